@@ -1,0 +1,8 @@
+# Thin adapters over real solvers, one interface (qp_types.hpp).
+add_library(eigenhand_solvers
+  qp_types.cpp
+  active_set_lsq.cpp
+  ipopt_qp.cpp
+)
+target_include_directories(eigenhand_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

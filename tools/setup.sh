@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of eigenhand from Debian packages.
+# Idempotent: re-running it only checks that the packages are present.
+set -euo pipefail
+PKGS=(cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libsuitesparse-dev
+  libnlopt-cxx-dev liburdfdom-dev libcgal-dev libyaml-cpp-dev libqhull-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  python3-matplotlib)
+missing=()
+for p in "${PKGS[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#PKGS[@]} packages present"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
