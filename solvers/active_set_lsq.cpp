@@ -1,0 +1,209 @@
+#include "solvers/active_set_lsq.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace eigenhand::solvers {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+bool all_finite(const MatrixXd& m) { return m.allFinite(); }
+
+MatrixXd gather_cols(const MatrixXd& m, const std::vector<int>& cols) {
+  MatrixXd out(m.rows(), static_cast<Eigen::Index>(cols.size()));
+  for (size_t k = 0; k < cols.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = m.col(cols[k]);
+  return out;
+}
+
+enum class Outcome { converged, iteration_limit, stalled };
+
+struct Descent {
+  Outcome outcome = Outcome::converged;
+  int iterations = 0;
+  VectorXd lambda;
+};
+
+// Passive-set descent on ||A y - f||^2 keeping E y = b (E may have no rows),
+// starting from a y >= 0 that satisfies the equalities. y is updated in place.
+// `stop_objective`: the descent ends as soon as the objective is at most this.
+Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
+                            VectorXd& y, int max_iterations, double optimality_rel, double stop_objective) {
+  const Eigen::Index n = A.cols();
+  const Eigen::Index p = E.rows();
+  Descent out;
+  out.lambda = VectorXd::Zero(p);
+  std::vector<char> passive(static_cast<size_t>(n), 0);
+  for (Eigen::Index j = 0; j < n; ++j) passive[static_cast<size_t>(j)] = y[j] > 0 ? 1 : 0;
+  std::vector<char> rejected(static_cast<size_t>(n), 0);
+  const double col_scale = std::max(A.cwiseAbs().maxCoeff(), 1e-300);
+
+  for (;;) {
+    const VectorXd r = A * y - f;
+    // Rounding noise of r: below it neither the objective nor mu means anything.
+    const double r_noise = 64.0 * std::numeric_limits<double>::epsilon() *
+                           (f.cwiseAbs().sum() + col_scale * y.cwiseAbs().sum());
+    if (r.squaredNorm() <= stop_objective || r.norm() <= r_noise) return out;
+    const VectorXd g = 2.0 * A.transpose() * r;
+    std::vector<int> free_set;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (passive[static_cast<size_t>(j)]) free_set.push_back(static_cast<int>(j));
+
+    // Equality multipliers from the passive columns (minimum-norm least squares).
+    VectorXd lambda = VectorXd::Zero(p);
+    if (p > 0 && !free_set.empty()) {
+      const MatrixXd EFt = gather_cols(E, free_set).transpose();
+      VectorXd gF(static_cast<Eigen::Index>(free_set.size()));
+      for (size_t k = 0; k < free_set.size(); ++k) gF[static_cast<Eigen::Index>(k)] = g[free_set[k]];
+      lambda = EFt.completeOrthogonalDecomposition().solve(gF);
+    }
+    out.lambda = lambda;
+    const VectorXd mu = p > 0 ? VectorXd(g - E.transpose() * lambda) : g;
+    const double scale = std::max(g.cwiseAbs().maxCoeff(), p > 0 ? (E.transpose() * lambda).cwiseAbs().maxCoeff() : 0.0);
+    const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
+
+    int enter = -1;
+    double most_negative = -tol;
+    bool any_negative = false;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (passive[static_cast<size_t>(j)] || mu[j] >= -tol) continue;
+      any_negative = true;
+      if (!rejected[static_cast<size_t>(j)] && mu[j] < most_negative) {
+        most_negative = mu[j];
+        enter = static_cast<int>(j);
+      }
+    }
+    if (enter < 0) {
+      out.outcome = any_negative ? Outcome::stalled : Outcome::converged;
+      return out;
+    }
+    if (out.iterations >= max_iterations) {
+      out.outcome = Outcome::iteration_limit;
+      return out;
+    }
+
+    // Inner loop: minimize over the passive set, stepping back to the first
+    // bound that the unconstrained subproblem solution would cross.
+    passive[static_cast<size_t>(enter)] = 1;
+    for (;;) {
+      ++out.iterations;
+      free_set.clear();
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (passive[static_cast<size_t>(j)]) free_set.push_back(static_cast<int>(j));
+      const auto k = static_cast<Eigen::Index>(free_set.size());
+      const MatrixXd AF = gather_cols(A, free_set);
+      VectorXd yF(k);
+      for (Eigen::Index i = 0; i < k; ++i) yF[i] = y[free_set[static_cast<size_t>(i)]];
+
+      VectorXd step(k);
+      if (p > 0) {
+        const MatrixXd EF = gather_cols(E, free_set);
+        // Particular step restoring E y = b (removes drift), then the least-
+        // squares step within the null space of E_F, both of minimum norm.
+        const VectorXd dp = EF.completeOrthogonalDecomposition().solve(VectorXd(b - EF * yF));
+        Eigen::ColPivHouseholderQR<MatrixXd> qr(EF.transpose());
+        const Eigen::Index rank = qr.rank();
+        const MatrixXd Q = qr.householderQ();
+        const MatrixXd Z = Q.rightCols(k - rank);
+        step = dp;
+        if (Z.cols() > 0) {
+          const VectorXd r0 = AF * (yF + dp) - f;
+          const VectorXd u = (AF * Z).completeOrthogonalDecomposition().solve(VectorXd(-r0));
+          step += Z * u;
+        }
+      } else {
+        step = AF.completeOrthogonalDecomposition().solve(VectorXd(f - AF * yF));
+      }
+      const VectorXd z = yF + step;
+      if (!z.allFinite()) {
+        out.outcome = Outcome::stalled;
+        return out;
+      }
+      double alpha = 1.0;
+      for (Eigen::Index i = 0; i < k; ++i)
+        if (z[i] <= 0.0) alpha = std::min(alpha, yF[i] / (yF[i] - z[i]));
+      const double y_max = std::max(z.cwiseAbs().maxCoeff(), 1e-300);
+      bool removed = false;
+      for (Eigen::Index i = 0; i < k; ++i) {
+        const int j = free_set[static_cast<size_t>(i)];
+        const double v = alpha >= 1.0 ? z[i] : yF[i] + alpha * (z[i] - yF[i]);
+        if (v <= 1e-15 * y_max) {
+          y[j] = 0.0;
+          passive[static_cast<size_t>(j)] = 0;
+          removed = true;
+        } else {
+          y[j] = v;
+        }
+      }
+      if (alpha >= 1.0 && !removed) break;
+      if (!passive[static_cast<size_t>(enter)]) break;  // the candidate left again at once
+      if (out.iterations >= max_iterations) {
+        out.outcome = Outcome::iteration_limit;
+        return out;
+      }
+    }
+    if (passive[static_cast<size_t>(enter)]) {
+      std::fill(rejected.begin(), rejected.end(), 0);
+    } else {
+      rejected[static_cast<size_t>(enter)] = 1;
+    }
+  }
+}
+
+}  // namespace
+
+QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings) {
+  const auto start = std::chrono::steady_clock::now();
+  QpResult res;
+  res.backend = "active_set";
+  const Eigen::Index n = pr.A.cols();
+  auto finish = [&](QpStatus st, std::string msg) {
+    res.status = st;
+    res.message = std::move(msg);
+    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return res;
+  };
+  std::string why;
+  if (!settings.IsValid(&why)) return finish(QpStatus::invalid_problem, "settings: " + why);
+  if (pr.f.size() != pr.A.rows() || pr.E.cols() != n || pr.b.size() != pr.E.rows() || (pr.E.rows() > 0 && pr.E.cols() != n))
+    return finish(QpStatus::invalid_problem, "sizes of A, f, E, b disagree");
+  if (!all_finite(pr.A) || !pr.f.allFinite() || !all_finite(pr.E) || !pr.b.allFinite())
+    return finish(QpStatus::invalid_problem, "problem data holds NaN or Inf");
+
+  res.y = VectorXd::Zero(n);
+  res.lambda = VectorXd::Zero(pr.E.rows());
+  const double feas_tol = settings.feasibility_abs + settings.feasibility_rel * (pr.b.size() ? pr.b.cwiseAbs().maxCoeff() : 0.0);
+
+  // Phase 1: least equality residual over y >= 0.
+  if (pr.E.rows() > 0) {
+    const Descent p1 = passive_set_descent(pr.E, pr.b, MatrixXd(0, n), VectorXd(0), res.y, settings.max_iterations,
+                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol);
+    res.iterations = p1.iterations;
+    res.equality_residual = (pr.E * res.y - pr.b).cwiseAbs().maxCoeff();
+    if (res.equality_residual > feas_tol) {
+      res.objective = (pr.A * res.y - pr.f).squaredNorm();
+      if (p1.outcome == Outcome::iteration_limit)
+        return finish(QpStatus::iteration_limit, "phase 1 (feasibility) reached the iteration limit");
+      return finish(QpStatus::infeasible, "no y >= 0 meets the equalities; least residual reported");
+    }
+  }
+
+  // Phase 2: optimality, keeping the equalities.
+  const Descent p2 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, res.y, settings.max_iterations - res.iterations,
+                                         settings.optimality_rel, 0.0);
+  res.iterations += p2.iterations;
+  res.lambda = p2.lambda;
+  res.objective = (pr.A * res.y - pr.f).squaredNorm();
+  res.equality_residual = pr.E.rows() ? (pr.E * res.y - pr.b).cwiseAbs().maxCoeff() : 0.0;
+  if (p2.outcome == Outcome::iteration_limit) return finish(QpStatus::iteration_limit, "phase 2 reached the iteration limit");
+  if (p2.outcome == Outcome::stalled)
+    return finish(QpStatus::numerical_error, "stalled: negative reduced costs remain but no bound can be released");
+  if (res.equality_residual > feas_tol) return finish(QpStatus::numerical_error, "equality residual grew past tolerance");
+  return finish(QpStatus::optimal, "optimal");
+}
+
+}  // namespace eigenhand::solvers

@@ -1,0 +1,33 @@
+// Dense active-set solver for the nonnegative least-squares QP with equalities
+//
+//   minimize ||A y - f||^2   subject to   E y = b,   y >= 0.
+//
+// Why hand-written: the per-grasp equilibrium QP has tens to about a hundred
+// unknowns and is solved by the million in sweeps. Ipopt (our reference, see
+// ipopt_qp.hpp) costs milliseconds of fixed overhead per solve, and Debian 12
+// packages no small dense QP library (qpOASES, OSQP, ProxSuite, quadprog are
+// absent; see shared/design/dependencies.md). Eigen 3.4 as packaged has no
+// NNLS module either. The tests check this solver against Ipopt.
+//
+// Method: the passive-set method of Lawson and Hanson (Solving Least Squares
+// Problems, 1974, ch. 23, algorithm NNLS), generalized to carry equality
+// constraints:
+//   phase 1  Lawson-Hanson NNLS on ||E y - b||: a feasible y, or the least
+//            equality residual when none exists (status infeasible);
+//   phase 2  from that feasible y, the same passive-set iteration on
+//            ||A y - f||, where every subproblem keeps E y = b by working in
+//            the null space of the passive columns of E (QR), and takes the
+//            minimum-norm step, so rank-deficient subproblems (the objective
+//            here has rank 6 while y has ~100 entries) stay well defined.
+// Reduced costs mu = grad - E' lambda decide which bound to release; a
+// candidate that cannot enter is skipped until the next progress, so the
+// method never cycles on degenerate ties and stops with a status.
+#pragma once
+
+#include "solvers/qp_types.hpp"
+
+namespace eigenhand::solvers {
+
+QpResult solve_lsq_active_set(const LsqProblem& problem, const QpSettings& settings = {});
+
+}  // namespace eigenhand::solvers

@@ -1,0 +1,35 @@
+// Ipopt (interior point, MUMPS) backend of the QP interface in qp_types.hpp.
+// Meant for the large sparse global QP; every solve pays a few ms of fixed
+// Ipopt set-up, so small dense per-grasp QPs belong to active_set_lsq.
+#pragma once
+
+#include <string>
+
+#include "solvers/qp_types.hpp"
+
+namespace eigenhand::solvers {
+
+struct IpoptSettings {
+  int max_iterations = 3000;
+  double tolerance = 1e-10;          // Ipopt "tol"
+  int print_level = 0;               // Ipopt print_level (0 = silent)
+  bool constant_derivatives = true;  // hessian_constant, jac_c_constant, jac_d_constant = yes
+  bool mehrotra = true;              // mehrotra_algorithm yes (only valid for convex QPs)
+  double max_seconds = 600;          // max_cpu_time (Ipopt measures CPU, not wall, time)
+  bool IsValid(std::string* why) const;
+};
+
+// Sparse convex QP (see SparseQp). Ain may have zero rows. H must be symmetric
+// (checked to a relative 1e-10) and positive semidefinite (not checked).
+// Invalid settings, sizes that disagree or NaN/Inf data give invalid_problem
+// without calling Ipopt. `lambda` holds the multipliers of the Aeq rows with
+// H y + c = Aeq' lambda - Ain' nu + z, nu >= 0, z the bound multipliers.
+// `y` is empty when Ipopt returned no point. Never throws.
+QpResult solve_qp_ipopt(const SparseQp& qp, const IpoptSettings& settings = {});
+
+// min ||A y - f||^2, E y = b, y >= 0, solved as the SparseQp with H = 2 A'A,
+// c = -2 A'f. `objective` is ||A y - f||^2 and `lambda` satisfies
+// 2 A'(A y - f) = E' lambda + mu, mu >= 0.
+QpResult solve_lsq_ipopt(const LsqProblem& problem, const IpoptSettings& settings = {});
+
+}  // namespace eigenhand::solvers

@@ -1,0 +1,116 @@
+// The active-set LSQ solver against hand-solved problems and its own KKT
+// conditions on random families (its agreement with Ipopt is in
+// tests/grasp/test_equilibrium_agreement.cpp).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "solvers/active_set_lsq.hpp"
+#include "tests/support/kkt.hpp"
+
+using eigenhand::solvers::LsqProblem;
+using eigenhand::solvers::QpStatus;
+using eigenhand::solvers::solve_lsq_active_set;
+
+TEST(ActiveSetLsq, HandSolvedProjectionOntoSimplexEdge) {
+  // min (y1-1)^2 + (y2-2)^2 s.t. y1 + y2 = 1, y >= 0: unconstrained optimum on
+  // the line is (0, 1) after clipping, objective 1 + 1 = 2.
+  LsqProblem p;
+  p.A = Eigen::Matrix2d::Identity();
+  p.f = Eigen::Vector2d(1, 2);
+  p.E = Eigen::RowVector2d(1, 1);
+  p.b = Eigen::VectorXd::Constant(1, 1.0);
+  const auto r = solve_lsq_active_set(p);
+  ASSERT_EQ(r.status, QpStatus::optimal) << r.message;
+  EXPECT_NEAR(r.y[0], 0.0, 1e-12);
+  EXPECT_NEAR(r.y[1], 1.0, 1e-12);
+  EXPECT_NEAR(r.objective, 2.0, 1e-12);
+  // grad = 2(y - f) = (-2, -2) = lambda * (1,1) + mu with mu_2 = 0 -> lambda = -2, mu_1 = 0.
+  EXPECT_NEAR(r.lambda[0], -2.0, 1e-10);
+}
+
+TEST(ActiveSetLsq, InteriorOptimumOfEqualityConstrainedLeastSquares) {
+  // min (y1-1)^2 + (y2-2)^2 s.t. y1 + y2 = 4: y = (1.5, 2.5), objective 0.5.
+  LsqProblem p;
+  p.A = Eigen::Matrix2d::Identity();
+  p.f = Eigen::Vector2d(1, 2);
+  p.E = Eigen::RowVector2d(1, 1);
+  p.b = Eigen::VectorXd::Constant(1, 4.0);
+  const auto r = solve_lsq_active_set(p);
+  ASSERT_EQ(r.status, QpStatus::optimal);
+  EXPECT_NEAR(r.y[0], 1.5, 1e-12);
+  EXPECT_NEAR(r.y[1], 2.5, 1e-12);
+  EXPECT_NEAR(r.objective, 0.5, 1e-12);
+}
+
+TEST(ActiveSetLsq, InfeasibleReportsLeastResidual) {
+  // y1 + y2 = -1 with y >= 0: the least residual is 1, at y = 0.
+  LsqProblem p;
+  p.A = Eigen::Matrix2d::Identity();
+  p.f = Eigen::Vector2d(1, 2);
+  p.E = Eigen::RowVector2d(1, 1);
+  p.b = Eigen::VectorXd::Constant(1, -1.0);
+  const auto r = solve_lsq_active_set(p);
+  EXPECT_EQ(r.status, QpStatus::infeasible);
+  EXPECT_NEAR(r.equality_residual, 1.0, 1e-12);
+}
+
+TEST(ActiveSetLsq, PlainNnlsWithoutEqualities) {
+  // min ||A y - f|| with A = I, f = (1, -1, 2): y = (1, 0, 2), objective 1.
+  LsqProblem p;
+  p.A = Eigen::Matrix3d::Identity();
+  p.f = Eigen::Vector3d(1, -1, 2);
+  p.E.resize(0, 3);
+  p.b.resize(0);
+  const auto r = solve_lsq_active_set(p);
+  ASSERT_EQ(r.status, QpStatus::optimal);
+  EXPECT_NEAR(r.y[0], 1.0, 1e-14);
+  EXPECT_NEAR(r.y[1], 0.0, 1e-14);
+  EXPECT_NEAR(r.y[2], 2.0, 1e-14);
+  EXPECT_NEAR(r.objective, 1.0, 1e-14);
+}
+
+TEST(ActiveSetLsq, RejectsBadSizesAndNaN) {
+  LsqProblem p;
+  p.A = Eigen::Matrix2d::Identity();
+  p.f = Eigen::Vector3d(1, 2, 3);
+  p.E = Eigen::RowVector2d(1, 1);
+  p.b = Eigen::VectorXd::Constant(1, 1.0);
+  EXPECT_EQ(solve_lsq_active_set(p).status, QpStatus::invalid_problem);
+  p.f = Eigen::Vector2d(1, std::numeric_limits<double>::quiet_NaN());
+  EXPECT_EQ(solve_lsq_active_set(p).status, QpStatus::invalid_problem);
+}
+
+TEST(ActiveSetLsq, RandomRankDeficientFamilyMeetsKkt) {
+  // The per-grasp shape: objective of rank 6 over many more unknowns, six
+  // equalities, feasible by construction (b = E y0 with y0 >= 0); half the
+  // trials have a zero optimum, half a positive one.
+  std::mt19937 rng(12345);
+  std::normal_distribution<double> nd;
+  int optimal = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 20 + trial % 80;
+    LsqProblem p;
+    p.A = Eigen::MatrixXd::NullaryExpr(6, n, [&] { return nd(rng); });
+    p.f = Eigen::VectorXd::Zero(6);
+    if (trial % 2) {  // a cone that cannot reach f: the optimum is strictly positive
+      p.A = p.A.cwiseAbs();
+      p.f = -Eigen::VectorXd::NullaryExpr(6, [&] { return std::abs(nd(rng)); });
+    }
+    p.E = Eigen::MatrixXd::NullaryExpr(6, n, [&] { return nd(rng); });
+    Eigen::VectorXd y0 = Eigen::VectorXd::NullaryExpr(n, [&] { return std::abs(nd(rng)); });
+    for (int j = 0; j < n; ++j)
+      if (j % 3) y0[j] = 0;
+    p.b = p.E * y0;
+    const auto r = solve_lsq_active_set(p);
+    ASSERT_EQ(r.status, QpStatus::optimal) << "trial " << trial << ": " << r.message;
+    ++optimal;
+    const auto kkt = eigenhand::test::lsq_kkt(p, r.y, r.lambda);
+    EXPECT_LT(kkt.primal, 1e-9 * (1 + p.b.cwiseAbs().maxCoeff())) << trial;
+    EXPECT_GE(kkt.min_y, 0.0) << trial;
+    EXPECT_GT(kkt.min_mu, -1e-8 * kkt.grad_scale) << trial;
+    EXPECT_LT(kkt.complementarity, 1e-8 * kkt.grad_scale * (1 + r.y.cwiseAbs().maxCoeff())) << trial;
+    EXPECT_LE(r.objective, (p.A * y0).squaredNorm() + 1e-12) << trial;
+  }
+  EXPECT_EQ(optimal, 300);
+}
