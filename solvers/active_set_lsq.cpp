@@ -47,7 +47,10 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     // Rounding noise of r: below it neither the objective nor mu means anything.
     const double r_noise = 64.0 * std::numeric_limits<double>::epsilon() *
                            (f.cwiseAbs().sum() + col_scale * y.cwiseAbs().sum());
-    if (r.squaredNorm() <= stop_objective || r.norm() <= r_noise) return out;
+    if (r.squaredNorm() <= stop_objective || r.norm() <= r_noise) {
+      out.lambda.setZero();  // a zero gradient is balanced by zero multipliers
+      return out;
+    }
     const VectorXd g = 2.0 * A.transpose() * r;
     std::vector<int> free_set;
     for (Eigen::Index j = 0; j < n; ++j)

@@ -22,37 +22,45 @@ using SpMat = Eigen::SparseMatrix<double>;
 constexpr double kIpoptInf = 2e19;
 double to_ipopt_bound(double v) { return std::isinf(v) ? std::copysign(kIpoptInf, v) : v; }
 
-// Ipopt's problem view of a SparseQp. Structure and values are copied once
+// Structure and values of a sparse matrix in Ipopt's triplet form, copied once
 // because Ipopt asks for them in separate calls and Eigen may be uncompressed.
+struct Triplets {
+  std::vector<Index> rows, cols;
+  std::vector<double> vals;
+  void add(const SpMat& M, Index row0, bool lower_only) {
+    for (Index j = 0; j < M.outerSize(); ++j)
+      for (SpMat::InnerIterator it(M, j); it; ++it)
+        if (!lower_only || it.row() >= j) {
+          rows.push_back(row0 + Index(it.row()));
+          cols.push_back(j);
+          vals.push_back(it.value());
+        }
+  }
+  bool fill(Index nele, Index* iRow, Index* jCol, Number* values, double factor) const {
+    if (values == nullptr) {
+      std::copy(rows.begin(), rows.end(), iRow);
+      std::copy(cols.begin(), cols.end(), jCol);
+    } else {
+      for (std::size_t k = 0; k < vals.size(); ++k) values[k] = factor * vals[k];
+    }
+    return nele == Index(vals.size());
+  }
+};
+
+// Ipopt's view of a SparseQp: constraints are the Aeq rows, then the Ain rows.
 class QpTnlp : public Ipopt::TNLP {
  public:
-  explicit QpTnlp(const SparseQp& qp) : qp_(qp) {
-    const SpMat* blocks[2] = {&qp.Aeq, &qp.Ain};
-    Index row0 = 0;
-    for (const SpMat* M : blocks) {
-      if (M->rows() == 0) continue;
-      for (Index j = 0; j < M->outerSize(); ++j)
-        for (SpMat::InnerIterator it(*M, j); it; ++it) {
-          jac_rows_.push_back(row0 + Index(it.row()));
-          jac_cols_.push_back(j);
-          jac_vals_.push_back(it.value());
-        }
-      row0 += Index(M->rows());
-    }
-    for (Index j = 0; j < qp.H.outerSize(); ++j)
-      for (SpMat::InnerIterator it(qp.H, j); it; ++it)
-        if (it.row() >= j) {
-          hess_rows_.push_back(Index(it.row()));
-          hess_cols_.push_back(j);
-          hess_vals_.push_back(it.value());
-        }
+  QpTnlp(const SparseQp& qp, bool stop_on_stall) : qp_(qp), stop_on_stall_(stop_on_stall) {
+    jac_.add(qp.Aeq, 0, false);
+    jac_.add(qp.Ain, Index(qp.beq.size()), false);
+    hess_.add(qp.H, 0, true);
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = Index(qp_.c.size());
     m = Index(qp_.beq.size() + qp_.bin.size());
-    nnz_jac = Index(jac_vals_.size());
-    nnz_h = Index(hess_vals_.size());
+    nnz_jac = Index(jac_.vals.size());
+    nnz_h = Index(hess_.vals.size());
     style = C_STYLE;
     return true;
   }
@@ -86,8 +94,7 @@ class QpTnlp : public Ipopt::TNLP {
   }
 
   bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
-    Eigen::Map<const Eigen::VectorXd> y(x, n);
-    Eigen::Map<Eigen::VectorXd>(g, n) = qp_.H * y + qp_.c;
+    Eigen::Map<Eigen::VectorXd>(g, n) = qp_.H * Eigen::Map<const Eigen::VectorXd>(x, n) + qp_.c;
     return true;
   }
 
@@ -102,24 +109,23 @@ class QpTnlp : public Ipopt::TNLP {
 
   bool eval_jac_g(Index, const Number*, bool, Index, Index nele, Index* iRow, Index* jCol,
                   Number* values) override {
-    if (values == nullptr) {
-      std::copy(jac_rows_.begin(), jac_rows_.end(), iRow);
-      std::copy(jac_cols_.begin(), jac_cols_.end(), jCol);
-    } else {
-      std::copy(jac_vals_.begin(), jac_vals_.end(), values);
-    }
-    return nele == Index(jac_vals_.size());
+    return jac_.fill(nele, iRow, jCol, values, 1.0);
   }
 
   bool eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index nele,
               Index* iRow, Index* jCol, Number* values) override {
-    if (values == nullptr) {
-      std::copy(hess_rows_.begin(), hess_rows_.end(), iRow);
-      std::copy(hess_cols_.begin(), hess_cols_.end(), jCol);
-    } else {
-      for (std::size_t k = 0; k < hess_vals_.size(); ++k) values[k] = obj_factor * hess_vals_[k];
-    }
-    return nele == Index(hess_vals_.size());
+    return hess_.fill(nele, iRow, jCol, values, obj_factor);
+  }
+
+  // Mehrotra mode has no filter line search and hence no restoration phase: on an
+  // infeasible QP it takes steps of 1e-20 until max_iter (3000 iterations, ~1.5 s
+  // on 2 variables). Stop it early so the caller can retry without Mehrotra.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number,
+                             Number, Number alpha_pr, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    tiny_steps_ = alpha_pr < 1e-8 ? tiny_steps_ + 1 : 0;
+    stalled = stop_on_stall_ && tiny_steps_ >= 5;
+    return !stalled;
   }
 
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*,
@@ -131,11 +137,13 @@ class QpTnlp : public Ipopt::TNLP {
   }
 
   Eigen::VectorXd y, lambda_eq;
+  bool stalled = false;
 
  private:
   const SparseQp& qp_;
-  std::vector<Index> jac_rows_, jac_cols_, hess_rows_, hess_cols_;
-  std::vector<double> jac_vals_, hess_vals_;
+  const bool stop_on_stall_;
+  int tiny_steps_ = 0;
+  Triplets jac_, hess_;
 };
 
 const char* status_name(Ipopt::ApplicationReturnStatus s) {
@@ -223,46 +231,43 @@ QpResult solve_qp_ipopt(const SparseQp& qp, const IpoptSettings& settings) {
     return r;
   }
   try {
-    // Without a console journal nothing can reach stdout, whatever Ipopt decides to print.
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(settings.print_level > 0);
-    auto opt = app->Options();
-    const char* yn[2] = {"no", "yes"};
-    const bool ok =
-        opt->SetStringValue("option_file_name", "") && opt->SetStringValue("sb", "yes") &&
-        opt->SetIntegerValue("print_level", settings.print_level) &&
-        opt->SetStringValue("linear_solver", "mumps") &&
-        opt->SetIntegerValue("mumps_pivot_order", 0) &&  // AMD: the default ordering is catastrophic here
-        opt->SetNumericValue("tol", settings.tolerance) &&
-        // Ipopt relaxes bounds by this factor and projects y back at the end, which breaks
-        // Aeq y = beq by as much; the default 1e-8 is far above our tolerance.
-        opt->SetNumericValue("bound_relax_factor", std::min(1e-8, settings.tolerance)) &&
-        opt->SetIntegerValue("max_iter", settings.max_iterations) &&
-        opt->SetNumericValue("max_cpu_time", settings.max_seconds) &&
-        opt->SetStringValue("hessian_constant", yn[settings.constant_derivatives]) &&
-        opt->SetStringValue("jac_c_constant", yn[settings.constant_derivatives]) &&
-        opt->SetStringValue("jac_d_constant", yn[settings.constant_derivatives]) &&
-        opt->SetStringValue("mehrotra_algorithm", yn[settings.mehrotra]);
-    Ipopt::ApplicationReturnStatus st = ok ? app->Initialize("") : Ipopt::Invalid_Option;
-    if (st == Ipopt::Solve_Succeeded) {
-      Ipopt::SmartPtr<QpTnlp> nlp = new QpTnlp(qp);
+    auto run = [&](bool mehrotra, double max_seconds) {
+      // Without a console journal nothing can reach stdout, whatever Ipopt decides to print.
+      Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(settings.print_level > 0);
+      auto opt = app->Options();
+      const char* yn[2] = {"no", "yes"};
+      const char* cd = yn[settings.constant_derivatives];
+      const bool ok =
+          opt->SetStringValue("option_file_name", "") && opt->SetStringValue("sb", "yes") &&
+          opt->SetIntegerValue("print_level", settings.print_level) &&
+          opt->SetStringValue("linear_solver", "mumps") &&
+          opt->SetIntegerValue("mumps_pivot_order", 0) &&  // AMD: the default ordering is catastrophic here
+          opt->SetNumericValue("tol", settings.tolerance) &&
+          // Ipopt relaxes bounds by this factor and projects y back at the end, which breaks
+          // Aeq y = beq by as much; the default 1e-8 is far above our tolerance.
+          opt->SetNumericValue("bound_relax_factor", std::min(1e-8, settings.tolerance)) &&
+          opt->SetIntegerValue("max_iter", settings.max_iterations) &&
+          opt->SetNumericValue("max_cpu_time", max_seconds) && opt->SetStringValue("hessian_constant", cd) &&
+          opt->SetStringValue("jac_c_constant", cd) && opt->SetStringValue("jac_d_constant", cd) &&
+          opt->SetStringValue("mehrotra_algorithm", yn[mehrotra]);
+      Ipopt::ApplicationReturnStatus st = ok ? app->Initialize("") : Ipopt::Invalid_Option;
+      if (st != Ipopt::Solve_Succeeded) return std::pair{st, false};
+      Ipopt::SmartPtr<QpTnlp> nlp = new QpTnlp(qp, mehrotra);
       st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
       r.y = nlp->y;
       r.lambda = nlp->lambda_eq;
-      if (Ipopt::IsValid(app->Statistics())) r.iterations = app->Statistics()->IterationCount();
+      if (Ipopt::IsValid(app->Statistics())) r.iterations += app->Statistics()->IterationCount();
+      return std::pair{st, nlp->stalled};
+    };
+    auto [st, stalled] = run(settings.mehrotra, settings.max_seconds);
+    if (stalled) {
+      const int first = r.iterations;
+      st = run(false, std::max(1e-3, settings.max_seconds - seconds_since(t0))).first;
+      r.message = " (mehrotra_algorithm stalled after " + std::to_string(first) + " iterations; retried without)";
     }
     r.status = map_status(st);
-    r.message = status_name(st);
+    r.message = status_name(st) + r.message;
     if (st == Ipopt::Solved_To_Acceptable_Level) r.message += " (acceptable, not optimal, tolerance)";
-  } catch (const Ipopt::IpoptException& e) {
-    r.status = QpStatus::numerical_error;
-    r.message = "Ipopt exception: " + e.Message();
-  } catch (const std::exception& e) {
-    r.status = QpStatus::numerical_error;
-    r.message = std::string("exception: ") + e.what();
-  } catch (...) {
-    r.status = QpStatus::numerical_error;
-    r.message = "unknown exception";
-  }
   if (r.y.size() == qp.c.size()) {
     r.objective = 0.5 * r.y.dot(qp.H * r.y) + qp.c.dot(r.y);
     r.equality_residual = qp.beq.size() ? (qp.Aeq * r.y - qp.beq).lpNorm<Eigen::Infinity>() : 0.0;

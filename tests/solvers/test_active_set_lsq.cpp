@@ -110,7 +110,7 @@ TEST(ActiveSetLsq, RandomRankDeficientFamilyMeetsKkt) {
     EXPECT_GE(kkt.min_y, 0.0) << trial;
     EXPECT_GT(kkt.min_mu, -1e-8 * kkt.grad_scale) << trial;
     EXPECT_LT(kkt.complementarity, 1e-8 * kkt.grad_scale * (1 + r.y.cwiseAbs().maxCoeff())) << trial;
-    EXPECT_LE(r.objective, (p.A * y0).squaredNorm() + 1e-12) << trial;
+    EXPECT_LE(r.objective, (p.A * y0 - p.f).squaredNorm() + 1e-12) << trial;
   }
   EXPECT_EQ(optimal, 300);
 }
