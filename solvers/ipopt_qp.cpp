@@ -268,6 +268,16 @@ QpResult solve_qp_ipopt(const SparseQp& qp, const IpoptSettings& settings) {
     r.status = map_status(st);
     r.message = status_name(st) + r.message;
     if (st == Ipopt::Solved_To_Acceptable_Level) r.message += " (acceptable, not optimal, tolerance)";
+  } catch (const Ipopt::IpoptException& e) {
+    r.status = QpStatus::numerical_error;
+    r.message = "Ipopt exception: " + e.Message();
+  } catch (const std::exception& e) {
+    r.status = QpStatus::numerical_error;
+    r.message = std::string("exception: ") + e.what();
+  } catch (...) {
+    r.status = QpStatus::numerical_error;
+    r.message = "unknown exception";
+  }
   if (r.y.size() == qp.c.size()) {
     r.objective = 0.5 * r.y.dot(qp.H * r.y) + qp.c.dot(r.y);
     r.equality_residual = qp.beq.size() ? (qp.Aeq * r.y - qp.beq).lpNorm<Eigen::Infinity>() : 0.0;

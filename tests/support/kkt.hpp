@@ -13,7 +13,10 @@ struct LsqKkt {
   double min_y = 0;            // min_j y_j
   double min_mu = 0;           // min_j mu_j, mu = grad - E' lambda
   double complementarity = 0;  // max_j |mu_j y_j|
-  double grad_scale = 1;       // max(||grad||_inf, ||E' lambda||_inf, 1e-300)
+  // max(||grad||_inf, ||E' lambda||_inf, 1e-6 * (gradient size that a
+  // residual the size of the data would give)): the floor keeps relative
+  // checks meaningful at a zero optimum, where the gradient is pure rounding.
+  double grad_scale = 1;
 };
 
 inline LsqKkt lsq_kkt(const solvers::LsqProblem& p, const Eigen::VectorXd& y, const Eigen::VectorXd& lambda) {
@@ -25,7 +28,10 @@ inline LsqKkt lsq_kkt(const solvers::LsqProblem& p, const Eigen::VectorXd& y, co
   k.min_y = y.size() ? y.minCoeff() : 0.0;
   k.min_mu = mu.size() ? mu.minCoeff() : 0.0;
   k.complementarity = y.size() ? mu.cwiseProduct(y).cwiseAbs().maxCoeff() : 0.0;
-  k.grad_scale = std::max({g.size() ? g.cwiseAbs().maxCoeff() : 0.0, Etl.size() ? Etl.cwiseAbs().maxCoeff() : 0.0, 1e-300});
+  const double a = p.A.size() ? p.A.cwiseAbs().maxCoeff() : 0.0;
+  const double natural = 2.0 * a * (p.f.cwiseAbs().sum() + a * y.cwiseAbs().sum());
+  k.grad_scale = std::max({g.size() ? g.cwiseAbs().maxCoeff() : 0.0, Etl.size() ? Etl.cwiseAbs().maxCoeff() : 0.0,
+                           1e-6 * natural, 1e-300});
   return k;
 }
 
