@@ -180,6 +180,12 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings) 
   res.y = VectorXd::Zero(n);
   res.lambda = VectorXd::Zero(pr.E.rows());
   const double feas_tol = settings.feasibility_abs + settings.feasibility_rel * (pr.b.size() ? pr.b.cwiseAbs().maxCoeff() : 0.0);
+  if (n == 0) {  // nothing to choose: feasible exactly when b vanishes
+    res.equality_residual = pr.b.size() ? pr.b.cwiseAbs().maxCoeff() : 0.0;
+    res.objective = pr.f.squaredNorm();
+    return res.equality_residual > feas_tol ? finish(QpStatus::infeasible, "no unknowns, and E y = b fails at y = 0")
+                                            : finish(QpStatus::optimal, "no unknowns");
+  }
 
   // Phase 1: least equality residual over y >= 0.
   if (pr.E.rows() > 0) {

@@ -11,3 +11,4 @@ function(eigenhand_test name)
 endfunction()
 
 eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_qp.cpp LIBS eigenhand_solvers)
+eigenhand_test(test_model model/test_kinematics_jacobians.cpp model/test_design_loader.cpp LIBS eigenhand_core)

@@ -45,18 +45,30 @@ void expect_lsq_kkt(const LsqProblem& p, const QpResult& r, double tol) {
 
 TEST(IpoptQp, HandSolvedLsqWithDegenerateBound) {
   // The projection of f = (1, 2) onto y1 + y2 = 1 is (0, 1): y1 sits on its
-  // bound with mu1 = 0, and lambda = grad_i = 2 (y - f)_i = -2.
+  // bound with mu1 = 0 (no strict complementarity), and lambda = 2 (y - f)_i = -2.
+  // An interior point method gets such a y only to about sqrt(mu): at the
+  // default tolerance 1e-10 Ipopt stops at y1 ~ 2e-6 (measured), so y is
+  // checked to 1e-5 there and to 1e-7 at tolerance 1e-14; the objective is
+  // first-order insensitive and meets 1e-8 either way.
   const LsqProblem p = two_var_lsq(1.0, 2.0, 1.0);
-  const QpResult r = solve_lsq_ipopt(p);
-  ASSERT_EQ(r.status, QpStatus::optimal) << r.message;
-  EXPECT_EQ(r.backend, "ipopt");
-  EXPECT_NEAR(r.y[0], 0.0, 1e-7);
-  EXPECT_NEAR(r.y[1], 1.0, 1e-7);
-  EXPECT_NEAR(r.objective, 2.0, 1e-8);
-  EXPECT_NEAR(r.lambda[0], -2.0, 1e-6);
-  EXPECT_GT(r.iterations, 0);
-  EXPECT_GT(r.seconds, 0.0);
-  expect_lsq_kkt(p, r, 1e-7);
+  for (const double tolerance : {1e-10, 1e-14}) {
+    SCOPED_TRACE("tolerance " + std::to_string(tolerance));
+    IpoptSettings s;
+    s.tolerance = tolerance;
+    const double y_tol = tolerance > 1e-12 ? 1e-5 : 1e-7;
+    const QpResult r = solve_lsq_ipopt(p, s);
+    ASSERT_EQ(r.status, QpStatus::optimal) << r.message;
+    EXPECT_EQ(r.backend, "ipopt");
+    ASSERT_EQ(r.y.size(), 2);
+    EXPECT_NEAR(r.y[0], 0.0, y_tol);
+    EXPECT_NEAR(r.y[1], 1.0, y_tol);
+    EXPECT_NEAR(r.objective, 2.0, 1e-8);
+    ASSERT_EQ(r.lambda.size(), 1);
+    EXPECT_NEAR(r.lambda[0], -2.0, 2 * y_tol);
+    EXPECT_GT(r.iterations, 0);
+    EXPECT_GT(r.seconds, 0.0);
+    expect_lsq_kkt(p, r, 1e-7);
+  }
 }
 
 TEST(IpoptQp, HandSolvedLsqPinsLambdaSign) {
@@ -78,11 +90,56 @@ TEST(IpoptQp, HandSolvedLsqPinsLambdaSign) {
 }
 
 TEST(IpoptQp, InfeasibleEquality) {
-  const QpResult r = solve_lsq_ipopt(two_var_lsq(1.0, 2.0, -1.0));
-  EXPECT_EQ(r.status, QpStatus::infeasible) << r.message;
-  EXPECT_EQ(r.message, "Infeasible_Problem_Detected");
-  ASSERT_EQ(r.y.size(), 2);
-  EXPECT_GT(r.equality_residual, 0.5);  // the least achievable is 1, at y = 0
+  // Mehrotra mode cannot detect infeasibility (it crawled through all 3000
+  // iterations, ~1.5 s); the backend must notice the stall and retry without it.
+  for (const bool mehrotra : {true, false}) {
+    SCOPED_TRACE(mehrotra ? "mehrotra" : "filter line search");
+    IpoptSettings s;
+    s.mehrotra = mehrotra;
+    const QpResult r = solve_lsq_ipopt(two_var_lsq(1.0, 2.0, -1.0), s);
+    EXPECT_EQ(r.status, QpStatus::infeasible) << r.message;
+    EXPECT_EQ(r.message.rfind("Infeasible_Problem_Detected", 0), 0u) << r.message;
+    EXPECT_LT(r.iterations, 100);
+    ASSERT_EQ(r.y.size(), 2);
+    EXPECT_NEAR(r.equality_residual, 1.0, 1e-6);  // the least achievable, at y = 0
+  }
+}
+
+TEST(IpoptQp, MoreEqualitiesThanVariables) {
+  // Ipopt itself refuses p > n (Not_Enough_Degrees_Of_Freedom); solve_lsq_ipopt keeps an
+  // independent row subset. Here E y = b pins y = (0.5, 1), objective (0.5-1)^2 + 1^2 = 1.25.
+  LsqProblem p;
+  p.A = MatrixXd::Identity(2, 2);
+  p.f = VectorXd{{1.0, 0.0}};
+  p.E = MatrixXd{{1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}};
+  p.b = VectorXd{{0.5, 1.0, 1.5}};
+  const QpResult r = solve_lsq_ipopt(p);
+  ASSERT_EQ(r.status, QpStatus::optimal) << r.message;
+  EXPECT_NEAR(r.y[0], 0.5, 1e-7);
+  EXPECT_NEAR(r.y[1], 1.0, 1e-7);
+  EXPECT_NEAR(r.objective, 1.25, 1e-8);
+  expect_lsq_kkt(p, r, 1e-7);  // lambda has all 3 entries and satisfies stationarity
+  p.b[2] = 2.0;  // now the third row contradicts the first two
+  const QpResult bad = solve_lsq_ipopt(p);
+  EXPECT_EQ(bad.status, QpStatus::infeasible) << bad.message;
+  EXPECT_NEAR(bad.equality_residual, 0.5, 1e-6);
+}
+
+TEST(IpoptQp, InconsistentDependentRowsAreInfeasible) {
+  // y1 + y2 = 1 and y1 + y2 = 2 with a free-ish third variable: Mehrotra mode keeps
+  // the violation constant (measured: 3000 iterations); the retry must classify it.
+  LsqProblem p;
+  p.A = MatrixXd::Identity(3, 3);
+  p.f = VectorXd{{1.0, 1.0, 1.0}};
+  p.E = MatrixXd{{1.0, 1.0, 0.0}, {1.0, 1.0, 0.0}};
+  p.b = VectorXd{{1.0, 2.0}};
+  for (const bool mehrotra : {true, false}) {
+    IpoptSettings s;
+    s.mehrotra = mehrotra;
+    const QpResult r = solve_lsq_ipopt(p, s);
+    EXPECT_EQ(r.status, QpStatus::infeasible) << r.message;
+    EXPECT_LT(r.iterations, 200) << r.message;
+  }
 }
 
 // min (y1-1)^2 + (y2-3)^2 - 10 + y3^2 + y1 y3

@@ -1,0 +1,105 @@
+#include "lib/analysis/equilibrium.hpp"
+
+#include <cmath>
+
+#include "solvers/active_set_lsq.hpp"
+#include "solvers/ipopt_qp.hpp"
+
+namespace eigenhand::analysis {
+
+const char* to_string(GraspStatus s) {
+  switch (s) {
+    case GraspStatus::stable: return "stable";
+    case GraspStatus::unbalanced: return "unbalanced";
+    case GraspStatus::slip: return "slip";
+    case GraspStatus::solver_failure: return "solver_failure";
+  }
+  return "unknown";
+}
+
+const char* to_string(Backend b) { return b == Backend::active_set ? "active_set" : "ipopt"; }
+
+bool EquilibriumSettings::IsValid(std::string* why) const {
+  if (tendon_force && !(std::isfinite(*tendon_force) && *tendon_force >= 0)) {
+    if (why) *why = "tendon force must be finite and >= 0";
+    return false;
+  }
+  return qp.IsValid(why);
+}
+
+solvers::LsqProblem equilibrium_problem(const model::HandModel& m, const grasp::GraspBlocks& b,
+                                        const EquilibriumSettings& s) {
+  const int ng = b.generators();
+  const int na = s.tendon_force ? 0 : b.actuators;
+  solvers::LsqProblem p;
+  p.A.setZero(6, ng + na);
+  p.A.leftCols(ng) = b.G;
+  p.A.block(3, 0, 3, ng) /= m.length_scale;
+  p.f.setZero(6);
+  p.E.resize(b.dofs, ng + na);
+  p.E.leftCols(ng) = b.JcT_D;
+  if (na > 0) p.E.rightCols(na) = -b.Jd.transpose();
+  p.b = b.tau_spring;
+  if (s.tendon_force) p.b += b.Jd.transpose() * Eigen::VectorXd::Constant(b.actuators, *s.tendon_force);
+  return p;
+}
+
+EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::GraspBlocks& b, const EquilibriumSettings& s) {
+  EquilibriumResult r;
+  std::string why;
+  if (!s.IsValid(&why)) {
+    r.message = "settings: " + why;
+    return r;
+  }
+  if (!b.tendons_defined) {
+    r.message = "a tendon segment has zero length in this posture: tendon torques are undefined";
+    return r;
+  }
+  const solvers::LsqProblem p = equilibrium_problem(m, b, s);
+  solvers::QpResult q;
+  if (s.backend == Backend::active_set) {
+    q = solvers::solve_lsq_active_set(p, s.qp);
+    if (s.fallback_to_ipopt &&
+        (q.status == solvers::QpStatus::numerical_error || q.status == solvers::QpStatus::iteration_limit)) {
+      const std::string first = q.message;
+      const int first_iterations = q.iterations;
+      q = solvers::solve_lsq_ipopt(p);
+      q.backend = "active_set>ipopt";
+      q.message = "active set: " + first + "; ipopt: " + q.message;
+      q.iterations += first_iterations;
+    }
+  } else {
+    q = solvers::solve_lsq_ipopt(p);
+  }
+  r.solver_status = q.status;
+  r.backend = q.backend;
+  r.iterations = q.iterations;
+  r.seconds = q.seconds;
+  r.message = q.message;
+  r.y = q.y;
+  r.lambda = q.lambda;
+  r.joint_residual = q.equality_residual;
+  if (q.status == solvers::QpStatus::infeasible) {
+    r.status = GraspStatus::slip;
+  } else if (q.status != solvers::QpStatus::optimal) {
+    r.status = GraspStatus::solver_failure;
+    return r;
+  }
+  const int ng = b.generators();
+  const Eigen::VectorXd yg = q.y.head(ng).cwiseMax(0.0);
+  r.normal_forces.setZero(static_cast<Eigen::Index>(b.contacts.size()));
+  for (std::size_t i = 0; i < b.contacts.size(); ++i)
+    r.normal_forces[static_cast<Eigen::Index>(i)] = yg.segment(b.contacts[i].col0, b.contacts[i].cols).sum();
+  r.total_normal_force = r.normal_forces.sum();
+  r.tendon_forces = s.tendon_force ? Eigen::VectorXd::Constant(b.actuators, *s.tendon_force)
+                                   : Eigen::VectorXd(q.y.tail(b.actuators).cwiseMax(0.0));
+  r.object_wrench = b.G * yg;
+  Eigen::Matrix<double, 6, 1> w = r.object_wrench;
+  w.tail<3>() /= m.length_scale;
+  r.unbalanced = w.norm();
+  if (r.status == GraspStatus::slip) return r;
+  r.status = r.unbalanced <= m.stable_tolerance * r.total_normal_force ? GraspStatus::stable : GraspStatus::unbalanced;
+  return r;
+}
+
+}  // namespace eigenhand::analysis

@@ -1,0 +1,56 @@
+// Per-grasp quasistatic equilibrium (seed §6.3; conventions "Per-grasp
+// analysis"): with contact-force weights y >= 0 (edge form) and tendon
+// tensions delta >= 0,
+//     minimize ||W G y||^2  subject to  J_c' D y - J_d' delta = tau_spring,
+// or with delta fixed (tendon_force set): J_c' D y = tau_spring + J_d' delta.
+// Verdict: slip if infeasible; stable if ||W G y|| <= stable_tolerance * sum(nu);
+// otherwise unbalanced. A solver failure is its own status.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "lib/grasp/grasp_blocks.hpp"
+#include "solvers/qp_types.hpp"
+
+namespace eigenhand::analysis {
+
+enum class GraspStatus { stable, unbalanced, slip, solver_failure };
+const char* to_string(GraspStatus s);
+
+enum class Backend { active_set, ipopt };
+const char* to_string(Backend b);
+
+struct EquilibriumSettings {
+  std::optional<double> tendon_force;  // N, every actuator; unset: tensions are unknowns
+  Backend backend = Backend::active_set;
+  bool fallback_to_ipopt = true;  // retry with Ipopt when the active-set solver reports trouble
+  solvers::QpSettings qp;
+  bool IsValid(std::string* why) const;
+};
+
+struct EquilibriumResult {
+  GraspStatus status = GraspStatus::solver_failure;
+  double unbalanced = 0.0;          // ||W G y||: force (N) and torque / rho
+  double total_normal_force = 0.0;  // sum of nu, N
+  Eigen::VectorXd normal_forces;    // nu per contact, N
+  Eigen::VectorXd tendon_forces;    // delta per actuator, N
+  double joint_residual = 0.0;      // ||hand equilibrium residual||_inf, N m (least achievable when slipping)
+  Eigen::Matrix<double, 6, 1> object_wrench = Eigen::Matrix<double, 6, 1>::Zero();  // G y, unscaled
+  solvers::QpStatus solver_status = solvers::QpStatus::not_run;
+  std::string backend;  // which solver gave the answer
+  int iterations = 0;
+  double seconds = 0.0;
+  std::string message;
+  Eigen::VectorXd y, lambda;  // solver variables (generator weights, then free tensions)
+};
+
+// The QP in the solvers' least-squares form (exposed so that tests can hand it
+// to a second solver and check KKT conditions).
+solvers::LsqProblem equilibrium_problem(const model::HandModel& m, const grasp::GraspBlocks& b,
+                                        const EquilibriumSettings& s);
+
+EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::GraspBlocks& b, const EquilibriumSettings& s);
+
+}  // namespace eigenhand::analysis

@@ -1,0 +1,31 @@
+// Linearized contact models (shared/design/conventions.md, seed §6.2.1 and
+// ch. 7): tangent basis, frictional wrench samples, and the same friction
+// set written as nonnegative generators of unit normal force.
+#pragma once
+
+#include <Eigen/Core>
+#include <utility>
+
+#include "lib/model/hand_model.hpp"
+
+namespace eigenhand::contact {
+
+// t1 = normalize(n x e), t2 = n x t1, with e = z unless |n_z| >= 0.9, then e = x.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> tangent_basis(const Eigen::Vector3d& n);
+
+// Number of frictional samples: k (pcwf) or 3k + 2 (soft).
+int sample_count(model::ContactModel m, int k);
+
+// The conventions' frictional samples w_j (6 x sample_count): force rows, then
+// torque about the contact point (for soft: torsion along n only).
+Eigen::MatrixXd wrench_samples(model::ContactModel m, const Eigen::Vector3d& n, double mu, double torsion, int k);
+
+// Edge form of the same friction set. With c = nu [n;0] + sum_j beta_j w_j,
+// nu >= 0, beta >= 0, sum beta <= nu, write s = nu - sum beta: then
+//   c = s [n;0] + sum_j beta_j ([n;0] + w_j),   s, beta >= 0,
+// so every column is a wrench of unit normal force, the weights are plain
+// nonnegative unknowns and nu is their sum. Rows: force (3), and for soft a
+// fourth row holding the torsion along n. Columns: 1 + sample_count.
+Eigen::MatrixXd unit_normal_generators(model::ContactModel m, const Eigen::Vector3d& n, double mu, double torsion, int k);
+
+}  // namespace eigenhand::contact

@@ -1,0 +1,203 @@
+#include "lib/model/design_loader.hpp"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+#include "lib/io/strict_yaml.hpp"
+
+namespace eigenhand::model {
+namespace fs = std::filesystem;
+using io::InputError;
+using io::Node;
+
+std::string resolve_design_file(const std::string& path) {
+  const fs::path p(path);
+  if (!fs::is_directory(p)) return path;
+  const fs::path named = p / (p.filename().string() + ".yaml");
+  if (fs::exists(named)) return named.string();
+  const fs::path plain = p / "design.yaml";
+  if (fs::exists(plain)) return plain.string();
+  // A trailing slash leaves filename() empty: use the folder's own name.
+  const fs::path canon = fs::weakly_canonical(p);
+  const fs::path named2 = canon / (canon.filename().string() + ".yaml");
+  if (fs::exists(named2)) return named2.string();
+  throw InputError(path, 0, "folder holds neither " + named.filename().string() + " nor design.yaml");
+}
+
+namespace {
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
+  return t;
+}
+
+void load_kinematics(const std::string& urdf_file, HandModel& m) {
+  if (!fs::exists(urdf_file)) throw InputError(urdf_file, 0, "cannot open file");
+  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDFFile(urdf_file);
+  if (!u) throw InputError(urdf_file, 0, "not a valid URDF (urdfdom could not parse it)");
+  const urdf::LinkConstSharedPtr root = u->getRoot();
+  if (!root) throw InputError(urdf_file, 0, "URDF has no root link");
+  m.links.push_back(Link{root->name, -1});
+  // Depth first, children in joint-name order: a stable order for postures.
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit = [&](const urdf::LinkConstSharedPtr& link, int li) {
+    std::vector<urdf::JointSharedPtr> children = link->child_joints;
+    std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
+    for (const auto& uj : children) {
+      Joint j;
+      j.name = uj->name;
+      j.parent_link = li;
+      j.origin = to_isometry(uj->parent_to_joint_origin_transform);
+      switch (uj->type) {
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS: j.type = JointType::revolute; break;
+        case urdf::Joint::PRISMATIC: j.type = JointType::prismatic; break;
+        case urdf::Joint::FIXED: j.type = JointType::fixed; break;
+        default: throw InputError(urdf_file, 0, "joint '" + uj->name + "': only revolute, continuous, prismatic and fixed joints are supported");
+      }
+      if (j.type != JointType::fixed) {
+        Eigen::Vector3d a(uj->axis.x, uj->axis.y, uj->axis.z);
+        if (!(a.norm() > 1e-12)) throw InputError(urdf_file, 0, "joint '" + uj->name + "': zero axis");
+        j.axis = a.normalized();
+        if (uj->type == urdf::Joint::CONTINUOUS || !uj->limits) {
+          j.lower = -1e300;
+          j.upper = 1e300;
+        } else {
+          j.lower = uj->limits->lower;
+          j.upper = uj->limits->upper;
+          if (j.lower > j.upper) throw InputError(urdf_file, 0, "joint '" + uj->name + "': lower limit above upper limit");
+        }
+        j.dof = static_cast<int>(m.dof_joints.size());
+        m.dof_joints.push_back(static_cast<int>(m.joints.size()));
+      }
+      const urdf::LinkConstSharedPtr child = u->getLink(uj->child_link_name);
+      j.child_link = static_cast<int>(m.links.size());
+      m.links.push_back(Link{child->name, static_cast<int>(m.joints.size())});
+      m.joints.push_back(j);
+      visit(child, j.child_link);
+    }
+  };
+  visit(root, 0);
+}
+
+LinearExpr read_expr(const Node& n, const HandModel& m) {
+  LinearExpr e;
+  std::string why;
+  if (!n.is_scalar()) n.fail("expected a number or a linear expression of parameters");
+  if (!parse_linear_expr(n.as_string(), m.parameter_index, &e, &why)) n.fail(why);
+  return e;
+}
+
+void load_parameters(const Node& root, HandModel& m) {
+  const auto params = root.get("parameters");
+  if (!params) return;
+  for (const auto& [name, p] : params->entries()) {
+    p.expect_map({"value", "free", "min", "max"});
+    Parameter par;
+    par.name = name;
+    par.value = p.at("value").as_double();
+    if (const auto f = p.get("free")) par.free = f->as_bool();
+    if (const auto lo = p.get("min")) par.min = lo->as_double();
+    if (const auto hi = p.get("max")) par.max = hi->as_double();
+    if (par.min > par.max) p.fail("min " + std::to_string(par.min) + " is above max " + std::to_string(par.max));
+    if (par.value < par.min || par.value > par.max) p.fail("value lies outside [min, max]");
+    m.parameter_index[name] = static_cast<int>(m.parameters.size());
+    m.parameters.push_back(par);
+  }
+}
+
+void load_actuation(const Node& root, HandModel& m) {
+  m.springs.assign(static_cast<std::size_t>(m.dofs()), Spring{LinearExpr::number(0), LinearExpr::number(0)});
+  if (const auto springs = root.get("springs")) {
+    for (const auto& [name, s] : springs->entries()) {
+      const int j = m.joint_index(name);
+      if (j < 0) s.fail("unknown joint '" + name + "'");
+      if (m.joints[static_cast<std::size_t>(j)].dof < 0) s.fail("joint '" + name + "' is fixed and takes no spring");
+      s.expect_map({"stiffness", "rest"});
+      Spring sp{read_expr(s.at("stiffness"), m), LinearExpr::number(0)};
+      if (const auto r = s.get("rest")) sp.rest = read_expr(*r, m);
+      if (sp.stiffness.evaluate(m.parameter_values()) < 0) s.fail("negative stiffness");
+      m.springs[static_cast<std::size_t>(m.joints[static_cast<std::size_t>(j)].dof)] = sp;
+    }
+  }
+  if (const auto acts = root.get("actuators")) {
+    for (const auto& [name, a] : acts->entries()) {
+      a.expect_map({"force"});
+      Actuator act{name, 1.0};
+      if (const auto f = a.get("force")) act.force = f->as_double();
+      if (act.force < 0) a.fail("negative actuator force");
+      m.actuators.push_back(act);
+    }
+  }
+  if (const auto tendons = root.get("tendons")) {
+    for (const auto& [name, t] : tendons->entries()) {
+      t.expect_map({"actuator", "ratio", "points"});
+      Tendon td;
+      td.name = name;
+      const Node an = t.at("actuator");
+      const std::string aname = an.as_string();
+      for (std::size_t i = 0; i < m.actuators.size(); ++i)
+        if (m.actuators[i].name == aname) td.actuator = static_cast<int>(i);
+      if (td.actuator < 0) an.fail("unknown actuator '" + aname + "'");
+      td.ratio = io::get_double(t, "ratio", 1.0);
+      if (!(td.ratio > 0)) t.at("ratio").fail("ratio must be positive");
+      for (const Node& pt : t.at("points").items()) {
+        pt.expect_map({"link", "position"});
+        RoutingPoint rp;
+        const Node ln = pt.at("link");
+        rp.link = m.link_index(ln.as_string());
+        if (rp.link < 0) ln.fail("unknown link '" + ln.as_string() + "'");
+        const Node pos = pt.at("position");
+        const auto xyz = pos.items();
+        if (xyz.size() != 3) pos.fail("expected a list of 3 coordinates");
+        rp.x = read_expr(xyz[0], m);
+        rp.y = read_expr(xyz[1], m);
+        rp.z = read_expr(xyz[2], m);
+        td.points.push_back(rp);
+      }
+      if (td.points.size() < 2) t.at("points").fail("a tendon needs at least 2 routing points");
+      m.tendons.push_back(td);
+    }
+  }
+}
+
+}  // namespace
+
+HandModel load_design(const std::string& path) {
+  const std::string file = resolve_design_file(path);
+  const Node root = Node::load_file(file);
+  root.expect_map({"format", "name", "urdf", "length_scale", "stable_tolerance", "grasp_force", "contact_model",
+                   "parameters", "springs", "actuators", "tendons"});
+  const Node fmt = root.at("format");
+  if (fmt.as_string() != "eigenhand-design/1") fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-design/1)");
+  HandModel m;
+  m.name = root.at("name").as_string();
+  m.design_file = file;
+  const Node un = root.at("urdf");
+  const fs::path urdf = fs::path(file).parent_path() / un.as_string();
+  m.urdf_file = urdf.string();
+  try {
+    load_kinematics(m.urdf_file, m);
+  } catch (const InputError& e) {
+    // Point at the design line that named the URDF too.
+    un.fail(e.what());
+  }
+  m.length_scale = io::get_double(root, "length_scale", m.length_scale);
+  if (!(m.length_scale > 0)) root.at("length_scale").fail("must be positive");
+  m.stable_tolerance = io::get_double(root, "stable_tolerance", m.stable_tolerance);
+  if (!(m.stable_tolerance >= 0)) root.at("stable_tolerance").fail("must be >= 0");
+  m.grasp_force = io::get_double(root, "grasp_force", m.grasp_force);
+  if (!(m.grasp_force > 0)) root.at("grasp_force").fail("must be positive");
+  if (const auto cm = root.get("contact_model"))
+    if (!contact_model_from_string(cm->as_string(), &m.contact_model)) cm->fail("expected pcwf or soft");
+  load_parameters(root, m);
+  load_actuation(root, m);
+  return m;
+}
+
+}  // namespace eigenhand::model

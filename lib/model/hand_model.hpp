@@ -1,0 +1,103 @@
+// The hand model: kinematic tree (from URDF) plus what URDF cannot say
+// (springs, tendons, actuators, design parameters, analysis defaults).
+// Built once by load_design() and never changed afterwards; everything that
+// depends on a posture lives in a per-thread workspace (lib/grasp).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "lib/model/linear_expr.hpp"
+
+namespace eigenhand::model {
+
+enum class JointType { revolute, prismatic, fixed };
+enum class ContactModel { pcwf, soft };
+const char* to_string(ContactModel m);
+bool contact_model_from_string(const std::string& s, ContactModel* out);
+
+struct Link {
+  std::string name;
+  int parent_joint = -1;  // index into joints; -1 for the root
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::fixed;
+  int parent_link = -1;
+  int child_link = -1;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // child frame at q = 0, in the parent frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the child frame
+  double lower = 0.0, upper = 0.0;
+  int dof = -1;  // index into the posture vector; -1 for fixed joints
+};
+
+struct Parameter {
+  std::string name;
+  double value = 0.0;
+  bool free = false;
+  double min = -1e300, max = 1e300;
+};
+
+struct Spring {  // per dof: tau = -k (q - rest)
+  LinearExpr stiffness;
+  LinearExpr rest;
+};
+
+struct RoutingPoint {
+  int link = -1;
+  LinearExpr x, y, z;  // in the link frame
+};
+
+struct Tendon {
+  std::string name;
+  int actuator = -1;
+  double ratio = 1.0;  // tendon tension = ratio * actuator tension (pulley splits)
+  std::vector<RoutingPoint> points;
+};
+
+struct Actuator {
+  std::string name;
+  double force = 1.0;  // default tension for analysis with a fixed tendon force, N
+};
+
+struct HandModel {
+  std::string name;
+  std::string design_file, urdf_file;
+  std::vector<Link> links;    // links[0] is the root (palm, base frame)
+  std::vector<Joint> joints;  // parents before children (depth first, by name)
+  std::vector<int> dof_joints;  // dof index -> joint index
+  std::vector<Spring> springs;  // per dof
+  std::vector<Actuator> actuators;
+  std::vector<Tendon> tendons;
+  std::vector<Parameter> parameters;
+  std::map<std::string, int> parameter_index;
+
+  double length_scale = 0.05;      // rho in W = diag(1,1,1,1/rho,...)
+  double stable_tolerance = 1e-6;  // relative to the total normal force
+  double grasp_force = 0.1;        // total normal force per grasp in the design QP, N
+  ContactModel contact_model = ContactModel::soft;  // for pool contacts that name none
+
+  int dofs() const { return static_cast<int>(dof_joints.size()); }
+  int link_index(const std::string& name) const;   // -1 if absent
+  int joint_index(const std::string& name) const;  // -1 if absent
+  std::vector<double> parameter_values() const;
+};
+
+// Actuation with parameters substituted: what the per-grasp blocks need.
+struct ResolvedActuation {
+  Eigen::VectorXd stiffness, rest;  // per dof
+  struct Route {
+    int actuator;
+    double ratio;
+    std::vector<int> links;
+    std::vector<Eigen::Vector3d> points;  // in link frames
+  };
+  std::vector<Route> routes;
+  int actuators = 0;
+};
+ResolvedActuation resolve_actuation(const HandModel& model, const std::vector<double>& parameter_values);
+
+}  // namespace eigenhand::model

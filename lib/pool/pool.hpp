@@ -1,0 +1,43 @@
+// Grasp pools (format eigenhand-pool/1, shared/design/conventions.md): the
+// purely geometric description of grasps that analysis and design consume.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/model/hand_model.hpp"
+
+namespace eigenhand::pool {
+
+struct Contact {
+  int link = -1;             // index into HandModel::links
+  Eigen::Vector3d position;  // in the link frame, m
+  Eigen::Vector3d normal;    // in the link frame, unit, from the link into the object
+  double friction = 0.0;
+  model::ContactModel model = model::ContactModel::soft;
+  double torsion = 0.0;      // soft: max torsional moment / normal force, m
+  int line = 0;              // where it stands in the pool file
+};
+
+struct Grasp {
+  std::string id, object;
+  Eigen::VectorXd q;  // posture in the model's dof order
+  Eigen::Vector3d object_origin = Eigen::Vector3d::Zero();
+  std::optional<double> object_radius;
+  std::vector<Contact> contacts;
+  int line = 0;
+};
+
+struct Pool {
+  std::string file;
+  std::string design;
+  int friction_edges = 8;
+  std::vector<Grasp> grasps;
+};
+
+// Reads and checks a pool against `model`. Throws io::InputError (FILE:LINE).
+Pool load_pool(const std::string& path, const model::HandModel& model);
+
+}  // namespace eigenhand::pool

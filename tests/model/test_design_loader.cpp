@@ -1,0 +1,129 @@
+// The design spec loader: values as written, and every kind of bad input as
+// an InputError naming the file and the line.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "lib/io/input_error.hpp"
+#include "lib/model/design_loader.hpp"
+#include "tests/support/fixtures.hpp"
+#include "tests/support/temp_files.hpp"
+
+using namespace eigenhand;
+
+TEST(LinearExpr, ParsesAndEvaluates) {
+  const std::map<std::string, int> idx{{"w", 0}, {"l_left_1", 1}, {"r", 2}};
+  const std::vector<double> v{0.06, 0.005, 0.004};
+  model::LinearExpr e;
+  std::string why;
+  ASSERT_TRUE(model::parse_linear_expr("-0.5*w + l_left_1", idx, &e, &why)) << why;
+  EXPECT_DOUBLE_EQ(e.evaluate(v), -0.025);
+  ASSERT_TRUE(model::parse_linear_expr("r + 2 * r - 0.001", idx, &e, &why)) << why;
+  EXPECT_DOUBLE_EQ(e.evaluate(v), 0.011);
+  ASSERT_TRUE(model::parse_linear_expr("1.5e-3", idx, &e, &why));
+  EXPECT_DOUBLE_EQ(e.evaluate(v), 0.0015);
+  EXPECT_FALSE(model::parse_linear_expr("2*", idx, &e, &why));
+  EXPECT_FALSE(model::parse_linear_expr("q + 1", idx, &e, &why));
+  EXPECT_NE(why.find("unknown parameter 'q'"), std::string::npos);
+  EXPECT_FALSE(model::parse_linear_expr("r r", idx, &e, &why));
+  EXPECT_FALSE(model::parse_linear_expr("", idx, &e, &why));
+}
+
+TEST(DesignLoader, ShippedGripperValues) {
+  const auto& m = test::gripper2f();
+  EXPECT_EQ(m.name, "gripper2f");
+  EXPECT_DOUBLE_EQ(m.length_scale, 0.05);
+  EXPECT_DOUBLE_EQ(m.stable_tolerance, 1e-6);
+  EXPECT_DOUBLE_EQ(m.grasp_force, 0.1);
+  ASSERT_EQ(m.actuators.size(), 1u);
+  ASSERT_EQ(m.tendons.size(), 2u);
+  const auto act = model::resolve_actuation(m, m.parameter_values());
+  for (int d = 0; d < 6; ++d) {
+    EXPECT_DOUBLE_EQ(act.stiffness[d], 0.001);
+    EXPECT_DOUBLE_EQ(act.rest[d], 0.0);
+    const auto& j = m.joints[m.dof_joints[d]];
+    EXPECT_DOUBLE_EQ(j.lower, -1.0);
+    EXPECT_DOUBLE_EQ(j.upper, 1.3);
+  }
+  const auto& l = m.parameters[m.parameter_index.at("l_right_3")];
+  EXPECT_TRUE(l.free);
+  EXPECT_DOUBLE_EQ(l.value, 0.005);
+  EXPECT_DOUBLE_EQ(l.min, -0.005);
+  EXPECT_DOUBLE_EQ(l.max, 0.005);
+}
+
+namespace {
+
+// Copies the shipped design into a scratch folder with one edit applied and
+// returns the InputError that loading it throws.
+struct EditedDesign {
+  test::TempDir dir;
+  std::string yaml, text;
+  EditedDesign(const std::string& from, const std::string& to) {
+    const std::string src = test::data("designs/gripper2f/");
+    std::filesystem::copy_file(src + "gripper2f.urdf", dir.file("gripper2f.urdf"));
+    text = test::replace_once(test::read_text(src + "gripper2f.yaml"), from, to);
+    yaml = dir.write("gripper2f.yaml", text);
+  }
+  io::InputError error() const {
+    try {
+      model::load_design(yaml);
+    } catch (const io::InputError& e) {
+      return e;
+    }
+    throw std::runtime_error("expected an InputError");
+  }
+};
+
+}  // namespace
+
+TEST(DesignLoader, UnknownKeyNamesFileAndLine) {
+  EditedDesign d("grasp_force: 0.1", "grasp_forse: 0.1");
+  const auto e = d.error();
+  EXPECT_EQ(e.file(), d.yaml);
+  EXPECT_EQ(e.line(), test::line_of(d.text, "grasp_forse"));
+  EXPECT_NE(std::string(e.what()).find("unknown key 'grasp_forse'"), std::string::npos) << e.what();
+}
+
+TEST(DesignLoader, DanglingNamesAreErrors) {
+  {
+    EditedDesign d("  left_2: {stiffness: k_left_2", "  left_9: {stiffness: k_left_2");
+    const auto e = d.error();
+    EXPECT_EQ(e.line(), test::line_of(d.text, "left_9"));
+    EXPECT_NE(std::string(e.what()).find("unknown joint 'left_9'"), std::string::npos) << e.what();
+  }
+  {
+    EditedDesign d("{link: left_2, position: [\"l_left_2\"", "{link: left_7, position: [\"l_left_2\"");
+    EXPECT_NE(std::string(d.error().what()).find("unknown link 'left_7'"), std::string::npos);
+    EXPECT_EQ(d.error().line(), test::line_of(d.text, "left_7"));
+  }
+  {
+    EditedDesign d("stiffness: k_left_3", "stiffness: k_left_33");
+    EXPECT_NE(std::string(d.error().what()).find("unknown parameter 'k_left_33'"), std::string::npos);
+  }
+  {
+    EditedDesign d("actuator: flexor", "actuator: extensor");
+    EXPECT_NE(std::string(d.error().what()).find("unknown actuator 'extensor'"), std::string::npos);
+  }
+}
+
+TEST(DesignLoader, BadValuesAreErrors) {
+  {
+    EditedDesign d("l_left_1: {value: 0.005, free: true, min: -0.005, max: 0.005}",
+                   "l_left_1: {value: 0.005, free: true, min: 0.005, max: -0.005}");
+    EXPECT_NE(std::string(d.error().what()).find("is above max"), std::string::npos) << d.error().what();
+    EXPECT_EQ(d.error().line(), test::line_of(d.text, "l_left_1: {"));
+  }
+  {
+    EditedDesign d("length_scale: 0.05", "length_scale: fifty");
+    EXPECT_NE(std::string(d.error().what()).find("expected a number"), std::string::npos);
+  }
+  {
+    EditedDesign d("urdf: gripper2f.urdf", "urdf: missing.urdf");
+    EXPECT_NE(std::string(d.error().what()).find("missing.urdf: cannot open file"), std::string::npos) << d.error().what();
+  }
+  {
+    EditedDesign d("format: eigenhand-design/1", "format: eigenhand-design/9");
+    EXPECT_NE(std::string(d.error().what()).find("unsupported format"), std::string::npos);
+  }
+}

@@ -1,0 +1,10 @@
+add_executable(eigenhand
+  eigenhand/main.cpp
+  eigenhand/cli_common.cpp
+  eigenhand/analyze_command.cpp
+  eigenhand/bench_command.cpp
+)
+target_link_libraries(eigenhand PRIVATE eigenhand_analysis CLI11::CLI11)
+target_compile_definitions(eigenhand PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
+# The binary sits at the top of the build folder: build/eigenhand.
+set_target_properties(eigenhand PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,14 @@
+// Each command registers its flags on a CLI11 subcommand and returns the
+// function that runs it once the command line is parsed.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace eigenhand::cli {
+
+using Runner = std::function<int()>;
+Runner add_analyze_command(CLI::App& app);
+Runner add_bench_command(CLI::App& app);
+
+}  // namespace eigenhand::cli

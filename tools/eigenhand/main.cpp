@@ -1,0 +1,28 @@
+// eigenhand: design and analysis of underactuated compliant hands.
+// Exit codes: 0 success, 2 bad input (file, flag or value), 1 internal failure.
+#include <iostream>
+#include <map>
+
+#include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"eigenhand: quasistatic analysis and design optimization of underactuated, compliant robotic hands.\n"
+               "Run 'eigenhand COMMAND --help' for the flags of a command."};
+  app.require_subcommand(0, 1);
+  std::map<CLI::App*, eigenhand::cli::Runner> runners;
+  CLI::App* analyze = app.add_subcommand("analyze", "Which grasps of a pool this hand holds (per-grasp equilibrium QP, seed §6.3)");
+  runners[analyze] = eigenhand::cli::add_analyze_command(*analyze);
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks on the shipped data (not tests); see 'bench --help'");
+  runners[bench] = eigenhand::cli::add_bench_command(*bench);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : eigenhand::cli::kBadInput;
+  }
+  for (const auto& [sub, run] : runners)
+    if (sub->parsed()) return eigenhand::cli::guarded(run);
+  std::cout << app.help();
+  return 0;
+}
