@@ -14,6 +14,7 @@ add_library(eigenhand_core
   contact/wrench_samples.cpp
   pool/random_grasps.cpp
   grasp/grasp_blocks.cpp
+  grasp/feasible_grasps.cpp
 )
 target_include_directories(eigenhand_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)

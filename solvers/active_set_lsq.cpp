@@ -22,6 +22,9 @@ MatrixXd gather_cols(const MatrixXd& m, const std::vector<int>& cols) {
 
 enum class Outcome { converged, iteration_limit, stalled };
 
+void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const std::vector<char>& passive,
+                         double tol, VectorXd& lambda, VectorXd& mu);
+
 struct Descent {
   Outcome outcome = Outcome::converged;
   int iterations = 0;
@@ -64,10 +67,11 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       for (size_t k = 0; k < free_set.size(); ++k) gF[static_cast<Eigen::Index>(k)] = g[free_set[k]];
       lambda = EFt.completeOrthogonalDecomposition().solve(gF);
     }
-    out.lambda = lambda;
-    const VectorXd mu = p > 0 ? VectorXd(g - E.transpose() * lambda) : g;
+    VectorXd mu = p > 0 ? VectorXd(g - E.transpose() * lambda) : g;
     const double scale = std::max(g.cwiseAbs().maxCoeff(), p > 0 ? (E.transpose() * lambda).cwiseAbs().maxCoeff() : 0.0);
     const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
+    if (p > 0 && mu.minCoeff() < -tol) correct_multipliers(E, free_set, passive, tol, lambda, mu);
+    out.lambda = lambda;
 
     int enter = -1;
     double most_negative = -tol;
@@ -155,6 +159,49 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       rejected[static_cast<size_t>(enter)] = 1;
     }
   }
+}
+
+
+// When the passive columns of E do not span all its rows, the multipliers are
+// not unique: lambda + N w fits the passive gradient for any w, N a basis of
+// null(E_F'). A bound may then look releasable under the minimum-norm lambda
+// yet not under another, and releasing it makes no progress. Before trusting
+// a negative reduced cost, look for the smallest w that makes every reduced
+// cost >= -tol: a least-distance problem, solved as Lawson and Hanson's LDP
+// (ch. 23) through the same NNLS iteration. Updates lambda and mu if found.
+void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const std::vector<char>& passive,
+                         double tol, VectorXd& lambda, VectorXd& mu) {
+  const Eigen::Index p = E.rows();
+  MatrixXd N;
+  if (free_set.empty()) {
+    N = MatrixXd::Identity(p, p);
+  } else {
+    Eigen::JacobiSVD<MatrixXd> svd(gather_cols(E, free_set).transpose(), Eigen::ComputeFullV);
+    svd.setThreshold(1e-12);
+    const Eigen::Index rank = svd.rank();
+    if (rank == p) return;
+    N = svd.matrixV().rightCols(p - rank);
+  }
+  std::vector<int> bounded;
+  for (Eigen::Index j = 0; j < E.cols(); ++j)
+    if (!passive[static_cast<size_t>(j)]) bounded.push_back(static_cast<int>(j));
+  // mu_j(w) = mu_j - (E_j' N) w >= -tol/2  <=>  G w >= h, G = -(E_j' N), h = -mu_j - tol/2.
+  const Eigen::Index d = N.cols(), m = static_cast<Eigen::Index>(bounded.size());
+  MatrixXd ldp(d + 1, m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const int j = bounded[static_cast<size_t>(i)];
+    ldp.col(i).head(d) = -(N.transpose() * E.col(j));
+    ldp(d, i) = -mu[j] - 0.5 * tol;  // half the slack, so rounding in w keeps mu >= -tol
+  }
+  VectorXd target = VectorXd::Zero(d + 1);
+  target[d] = 1.0;
+  VectorXd u = VectorXd::Zero(m);
+  passive_set_descent(ldp, target, MatrixXd(0, m), VectorXd(0), u, 10 * static_cast<int>(m + d + 1), 1e-12, 0.0);
+  const VectorXd r = ldp * u - target;
+  if (!(r[d] < -1e-12)) return;  // no such w: the negative reduced cost is real
+  const VectorXd w = -r.head(d) / r[d];
+  lambda += N * w;
+  mu -= E.transpose() * (N * w);
 }
 
 }  // namespace

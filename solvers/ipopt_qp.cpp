@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <vector>
 
@@ -18,7 +17,7 @@ using Ipopt::Index, Ipopt::Number;
 using SpMat = Eigen::SparseMatrix<double>;
 
 // Ipopt treats any bound beyond +-1e19 (nlp_*_bound_inf) as absent.
-constexpr double kIpoptInf = 2e19, kInf = std::numeric_limits<double>::infinity();
+constexpr double kIpoptInf = 2e19, kInf = INFINITY;
 double to_ipopt_bound(double v) { return std::isinf(v) ? std::copysign(kIpoptInf, v) : v; }
 
 // Structure and values of a sparse matrix in Ipopt's triplet form, copied once
@@ -29,11 +28,8 @@ struct Triplets {
   void add(const SpMat& M, Index row0, bool lower_only) {
     for (Index j = 0; j < M.outerSize(); ++j)
       for (SpMat::InnerIterator it(M, j); it; ++it)
-        if (!lower_only || it.row() >= j) {
-          rows.push_back(row0 + Index(it.row()));
-          cols.push_back(j);
-          vals.push_back(it.value());
-        }
+        if (!lower_only || it.row() >= j)
+          rows.push_back(row0 + Index(it.row())), cols.push_back(j), vals.push_back(it.value());
   }
   bool fill(Index nele, Index* iRow, Index* jCol, Number* values, double factor) const {
     if (values != nullptr) std::transform(vals.begin(), vals.end(), values, [=](double v) { return factor * v; });
@@ -239,7 +235,7 @@ QpResult solve_qp_ipopt(const SparseQp& qp, const IpoptSettings& settings) {
     }
     r.status = map_status(st);
     r.message = status_name(st) + r.message;
-    if (st == Ipopt::Solved_To_Acceptable_Level) r.message += " (acceptable, not optimal, tolerance)";
+    if (st == Ipopt::Solved_To_Acceptable_Level) r.message += " (met only Ipopt's acceptable_tol)";
   } catch (const Ipopt::IpoptException& e) {
     r.message = "Ipopt exception: " + e.Message();
   } catch (const std::exception& e) {

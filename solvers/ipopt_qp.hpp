@@ -1,6 +1,7 @@
 // Ipopt (interior point, MUMPS) backend of the QP interface in qp_types.hpp.
-// Meant for the large sparse global QP; every solve pays a few ms of fixed
-// Ipopt set-up, so small dense per-grasp QPs belong to active_set_lsq.
+// Meant for the large sparse global QP and as a reference in tests; every solve
+// pays ~4 ms of fixed Ipopt set-up, so the many small per-grasp QPs belong to
+// active_set_lsq.
 #pragma once
 
 #include <string>
@@ -25,11 +26,21 @@ struct IpoptSettings {
 // without calling Ipopt. `lambda` holds the multipliers of the Aeq rows with
 // H y + c = Aeq' lambda - Ain' nu + z, nu >= 0, z the bound multipliers.
 // `y` is empty when Ipopt returned no point. Never throws.
+//
+// Mehrotra mode cannot detect infeasibility (it stalls or diverges); such a run
+// is stopped after 10 iterations without progress in the constraint violation
+// and repeated once without Mehrotra, which the message then says. At a
+// degenerate optimum (bound active with zero multiplier) y is only accurate to
+// about sqrt(tolerance); the objective stays accurate to ~tolerance.
+// More equality rows than variables: Ipopt refuses (numerical_error,
+// "Not_Enough_Degrees_Of_Freedom"); solve_lsq_ipopt works around it.
 QpResult solve_qp_ipopt(const SparseQp& qp, const IpoptSettings& settings = {});
 
 // min ||A y - f||^2, E y = b, y >= 0, solved as the SparseQp with H = 2 A'A,
 // c = -2 A'f. `objective` is ||A y - f||^2 and `lambda` satisfies
-// 2 A'(A y - f) = E' lambda + mu, mu >= 0.
+// 2 A'(A y - f) = E' lambda + mu, mu >= 0. When E has more rows than columns,
+// Ipopt sees a maximal independent subset of them (the others get lambda 0) and
+// a violated dropped row makes the result infeasible.
 QpResult solve_lsq_ipopt(const LsqProblem& problem, const IpoptSettings& settings = {});
 
 }  // namespace eigenhand::solvers

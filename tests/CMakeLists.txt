@@ -12,3 +12,6 @@ endfunction()
 
 eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_qp.cpp LIBS eigenhand_solvers)
 eigenhand_test(test_model model/test_kinematics_jacobians.cpp model/test_design_loader.cpp LIBS eigenhand_core)
+eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_core)
+eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp
+  LIBS eigenhand_analysis)

@@ -47,13 +47,13 @@ std::vector<Grasp> random_grasps(const model::HandModel& m, const RandomGraspSpe
   return out;
 }
 
-RandomGraspSpec gripper2f_four_contact_spec(model::ContactModel contact_model) {
+RandomGraspSpec gripper2f_four_contact_spec(model::ContactModel contact_model, int first, int second) {
   RandomGraspSpec s;
   s.contact_model = contact_model;
   const Eigen::Vector3d lo(0.006, 0.006, -0.002), hi(0.006, 0.034, 0.002);
   for (const char* side : {"left", "right"}) {
     const double sx = std::string(side) == "left" ? 1.0 : -1.0;
-    for (int i : {2, 3}) {
+    for (int i : {first, second}) {
       RandomContactSite site;
       site.link = std::string(side) + "_" + std::to_string(i);
       site.point_min = Eigen::Vector3d(sx * lo.x(), lo.y(), lo.z());

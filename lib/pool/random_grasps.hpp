@@ -29,8 +29,8 @@ struct RandomGraspSpec {
 
 std::vector<Grasp> random_grasps(const model::HandModel& m, const RandomGraspSpec& spec, int count, std::uint64_t seed);
 
-// Sites for gripper2f: inner faces of the middle and distal links of both
-// fingers (4 contacts), normals toward the object.
-RandomGraspSpec gripper2f_four_contact_spec(model::ContactModel contact_model);
+// Sites for gripper2f: inner faces of links `first` and `second` (1..3) of
+// both fingers (4 contacts), normals toward the object.
+RandomGraspSpec gripper2f_four_contact_spec(model::ContactModel contact_model, int first = 1, int second = 2);
 
 }  // namespace eigenhand::pool

@@ -45,7 +45,7 @@ TEST(Kinematics, ContactJacobianMatchesCentralDifferences) {
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
   std::mt19937 rng(7);
-  const auto grasps = pool::random_grasps(m, pool::gripper2f_four_contact_spec(model::ContactModel::soft), 50, 99);
+  const auto grasps = pool::random_grasps(m, pool::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 50, 99);
   const double h = 1e-6;
   for (const auto& g : grasps) {
     grasp::GraspBlocks b;

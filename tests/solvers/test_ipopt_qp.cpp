@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -52,7 +53,7 @@ TEST(IpoptQp, HandSolvedLsqWithDegenerateBound) {
   // first-order insensitive and meets 1e-8 either way.
   const LsqProblem p = two_var_lsq(1.0, 2.0, 1.0);
   for (const double tolerance : {1e-10, 1e-14}) {
-    SCOPED_TRACE("tolerance " + std::to_string(tolerance));
+    SCOPED_TRACE(tolerance > 1e-12 ? "tolerance 1e-10" : "tolerance 1e-14");
     IpoptSettings s;
     s.tolerance = tolerance;
     const double y_tol = tolerance > 1e-12 ? 1e-5 : 1e-7;
