@@ -20,6 +20,101 @@ MatrixXd gather_cols(const MatrixXd& m, const std::vector<int>& cols) {
   return out;
 }
 
+
+// Small dense blocks live on the stack up to these sizes (free set x rows);
+// larger subproblems take the same code path on the heap. The per-grasp QPs
+// (tens of passive columns, a handful of joint rows) stay on the stack, which
+// removes the allocations that otherwise dominate their cost.
+constexpr int kStackFree = 48, kStackRows = 24;
+
+bool fits_stack(Eigen::Index k, Eigen::Index p, Eigen::Index m) {
+  return k <= kStackFree && p <= kStackRows && m <= kStackRows;
+}
+
+// Minimum of ||A_F (yF + d) - f|| over steps d with E_F (yF + d) = b, from one
+// column-pivoted QR of E_F' = Q R P': with d = Q [v; u], the equalities fix v
+// (R11' v = (P' (b - E_F yF))_1..r, which also removes drift) and u, the
+// null-space part, is the minimum-norm least-squares solution.
+template <int MK, int MP, int MM>
+void subproblem_step_impl(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
+                          const std::vector<int>& F, const VectorXd& yF, VectorXd& step) {
+  using MatMK = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MM, MK>;
+  using MatKM = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MK, MM>;
+  using MatKP = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MK, MP>;
+  using VecK = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MK, 1>;
+  using VecP = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MP, 1>;
+  using VecM = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MM, 1>;
+  const auto k = static_cast<Eigen::Index>(F.size());
+  const Eigen::Index p = E.rows(), m = A.rows();
+  MatMK AF(m, k);
+  for (Eigen::Index i = 0; i < k; ++i) AF.col(i) = A.col(F[static_cast<size_t>(i)]);
+  const VecK y = yF;
+  if (p == 0) {
+    const VecM rhs = f - AF * y;
+    Eigen::CompleteOrthogonalDecomposition<MatMK> cod(AF);
+    step = cod.solve(rhs);
+    return;
+  }
+  MatKP EFt(k, p);
+  for (Eigen::Index i = 0; i < k; ++i) EFt.row(i) = E.col(F[static_cast<size_t>(i)]).transpose();
+  const VecP rhs = b - EFt.transpose() * y;
+  Eigen::ColPivHouseholderQR<MatKP> qr(EFt);
+  const Eigen::Index r = qr.rank();
+  const VecP prhs = qr.colsPermutation().transpose() * rhs;
+  VecK c = VecK::Zero(k);
+  if (r > 0)
+    c.head(r) = qr.matrixQR().topLeftCorner(r, r).template triangularView<Eigen::Upper>().transpose().solve(prhs.head(r));
+  if (r < k) {
+    MatKM AQt = AF.transpose();
+    AQt.applyOnTheLeft(qr.householderQ().adjoint());  // (A_F Q)'
+    const MatMK AQ = AQt.transpose();
+    const VecM r0 = AF * y - f + AQ.leftCols(r) * c.head(r);
+    const MatMK N = AQ.rightCols(k - r);
+    Eigen::CompleteOrthogonalDecomposition<MatMK> cod(N);
+    c.tail(k - r) = cod.solve(VecM(-r0));
+  }
+  step = qr.householderQ() * c;
+}
+
+void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
+                     const std::vector<int>& F, const VectorXd& yF, VectorXd& step) {
+  if (fits_stack(static_cast<Eigen::Index>(F.size()), E.rows(), A.rows()))
+    subproblem_step_impl<kStackFree, kStackRows, kStackRows>(A, f, E, b, F, yF, step);
+  else
+    subproblem_step_impl<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(A, f, E, b, F, yF, step);
+}
+
+// Equality multipliers fitting the passive gradient, E_F' lambda = g_F, as the
+// basic least-squares solution from a column-pivoted QR of E_F'.
+template <int MK, int MP>
+void passive_multipliers_impl(const MatrixXd& E, const VectorXd& g, const std::vector<int>& F, VectorXd& lambda) {
+  using MatKP = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MK, MP>;
+  using VecK = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MK, 1>;
+  using VecP = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MP, 1>;
+  const auto k = static_cast<Eigen::Index>(F.size());
+  const Eigen::Index p = E.rows();
+  MatKP EFt(k, p);
+  VecK gF(k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    EFt.row(i) = E.col(F[static_cast<size_t>(i)]).transpose();
+    gF[i] = g[F[static_cast<size_t>(i)]];
+  }
+  Eigen::ColPivHouseholderQR<MatKP> qr(EFt);
+  const Eigen::Index r = qr.rank();
+  VecK qg = gF;
+  qg.applyOnTheLeft(qr.householderQ().adjoint());
+  VecP x = VecP::Zero(p);
+  if (r > 0) x.head(r) = qr.matrixQR().topLeftCorner(r, r).template triangularView<Eigen::Upper>().solve(qg.head(r));
+  lambda = qr.colsPermutation() * x;
+}
+
+void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector<int>& F, VectorXd& lambda) {
+  if (fits_stack(static_cast<Eigen::Index>(F.size()), E.rows(), 0))
+    passive_multipliers_impl<kStackFree, kStackRows>(E, g, F, lambda);
+  else
+    passive_multipliers_impl<Eigen::Dynamic, Eigen::Dynamic>(E, g, F, lambda);
+}
+
 enum class Outcome { converged, iteration_limit, stalled };
 
 void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const std::vector<char>& passive,
@@ -43,6 +138,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   std::vector<char> passive(static_cast<size_t>(n), 0);
   for (Eigen::Index j = 0; j < n; ++j) passive[static_cast<size_t>(j)] = y[j] > 0 ? 1 : 0;
   std::vector<char> rejected(static_cast<size_t>(n), 0);
+  bool corrected = false;
   const double col_scale = std::max(A.cwiseAbs().maxCoeff(), 1e-300);
 
   for (;;) {
@@ -61,29 +157,37 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
     VectorXd lambda = VectorXd::Zero(p);
-    if (p > 0 && !free_set.empty()) {
-      const MatrixXd EFt = gather_cols(E, free_set).transpose();
-      VectorXd gF(static_cast<Eigen::Index>(free_set.size()));
-      for (size_t k = 0; k < free_set.size(); ++k) gF[static_cast<Eigen::Index>(k)] = g[free_set[k]];
-      lambda = EFt.completeOrthogonalDecomposition().solve(gF);
-    }
+    if (p > 0 && !free_set.empty()) passive_multipliers(E, g, free_set, lambda);
     VectorXd mu = p > 0 ? VectorXd(g - E.transpose() * lambda) : g;
     const double scale = std::max(g.cwiseAbs().maxCoeff(), p > 0 ? (E.transpose() * lambda).cwiseAbs().maxCoeff() : 0.0);
     const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
-    if (p > 0 && mu.minCoeff() < -tol) correct_multipliers(E, free_set, passive, tol, lambda, mu);
-    out.lambda = lambda;
-
-    int enter = -1;
-    double most_negative = -tol;
-    bool any_negative = false;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (passive[static_cast<size_t>(j)] || mu[j] >= -tol) continue;
-      any_negative = true;
-      if (!rejected[static_cast<size_t>(j)] && mu[j] < most_negative) {
-        most_negative = mu[j];
-        enter = static_cast<int>(j);
+    auto pick = [&](bool* any_negative) {
+      int best = -1;
+      double most_negative = -tol;
+      *any_negative = false;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (passive[static_cast<size_t>(j)] || mu[j] >= -tol) continue;
+        *any_negative = true;
+        if (!rejected[static_cast<size_t>(j)] && mu[j] < most_negative) {
+          most_negative = mu[j];
+          best = static_cast<int>(j);
+        }
       }
+      return best;
+    };
+    // Every bound that looked releasable failed to enter: the minimum-norm
+    // multipliers may be the wrong ones (see correct_multipliers). From then
+    // until the next progress, candidates are judged on corrected ones.
+    if (corrected && p > 0) correct_multipliers(E, free_set, passive, tol, lambda, mu);
+    bool any_negative = false;
+    int enter = pick(&any_negative);
+    if (enter < 0 && any_negative && p > 0 && !corrected) {
+      corrected = true;
+      correct_multipliers(E, free_set, passive, tol, lambda, mu);
+      std::fill(rejected.begin(), rejected.end(), 0);
+      enter = pick(&any_negative);
     }
+    out.lambda = lambda;
     if (enter < 0) {
       out.outcome = any_negative ? Outcome::stalled : Outcome::converged;
       return out;
@@ -102,29 +206,10 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       for (Eigen::Index j = 0; j < n; ++j)
         if (passive[static_cast<size_t>(j)]) free_set.push_back(static_cast<int>(j));
       const auto k = static_cast<Eigen::Index>(free_set.size());
-      const MatrixXd AF = gather_cols(A, free_set);
       VectorXd yF(k);
       for (Eigen::Index i = 0; i < k; ++i) yF[i] = y[free_set[static_cast<size_t>(i)]];
-
       VectorXd step(k);
-      if (p > 0) {
-        const MatrixXd EF = gather_cols(E, free_set);
-        // Particular step restoring E y = b (removes drift), then the least-
-        // squares step within the null space of E_F, both of minimum norm.
-        const VectorXd dp = EF.completeOrthogonalDecomposition().solve(VectorXd(b - EF * yF));
-        Eigen::ColPivHouseholderQR<MatrixXd> qr(EF.transpose());
-        const Eigen::Index rank = qr.rank();
-        const MatrixXd Q = qr.householderQ();
-        const MatrixXd Z = Q.rightCols(k - rank);
-        step = dp;
-        if (Z.cols() > 0) {
-          const VectorXd r0 = AF * (yF + dp) - f;
-          const VectorXd u = (AF * Z).completeOrthogonalDecomposition().solve(VectorXd(-r0));
-          step += Z * u;
-        }
-      } else {
-        step = AF.completeOrthogonalDecomposition().solve(VectorXd(f - AF * yF));
-      }
+      subproblem_step(A, f, E, b, free_set, yF, step);
       const VectorXd z = yF + step;
       if (!z.allFinite()) {
         out.outcome = Outcome::stalled;
@@ -155,6 +240,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     }
     if (passive[static_cast<size_t>(enter)]) {
       std::fill(rejected.begin(), rejected.end(), 0);
+      corrected = false;
     } else {
       rejected[static_cast<size_t>(enter)] = 1;
     }

@@ -325,41 +325,60 @@ def stable_cylinder_pinch(radius, th1, th2):
         return fy_ / abs(fx)
 
     for a, b in brackets(fy, -1.0, 1.3):
-        t3 = bisect(fy, a, b)
-        s, p, n, c, fx, fy_, delta = cylinder_pinch_state((th1, th2, t3), radius)
+        try:
+            t3 = bisect(fy, a, b)
+            s, p, n, c, fx, fy_, delta = cylinder_pinch_state((th1, th2, t3), radius)
+        except (ValueError, np.linalg.LinAlgError):
+            continue            # a pole of fy (singular joint equations), not a root
         if R_JOINT < s < R_JOINT + D_LINK and delta > 0 and fx > 0 and abs(fy_) < 1e-12 * abs(fx) + 1e-18:
             return (th1, th2, t3), s, c
     raise RuntimeError(f"no stable pinch for radius {radius}, th1 {th1}, th2 {th2}")
 
 
-def stable_box_pinch(half_width, th2):
-    """Box pinch with vertical distal links (theta_3 = -theta_1 - theta_2, so the
-    box sides are flush with the distal inner faces): root-find theta_1 for the
-    requested box width, then the contact height along the face where fy = 0."""
-    def width_err(t1):
-        f0, u, n = distal_face((t1, th2, -t1 - th2))
-        return -f0[0] - half_width
-
-    (a, b), = [br for br in brackets(width_err, -1.0, 1.3) if True][:1]
-    t1 = bisect(width_err, a, b)
-    th = (t1, th2, -t1 - th2)
+def box_pinch_height(th):
+    """Distal links vertical: the contact height s along the distal face where
+    the pinch force is horizontal (fy = 0) with fx > 0, delta > 0; or None."""
     f0, u, n = distal_face(th)
 
     def fy(s):
         fx, fy_, delta = planar_finger_solve(th, [f0 + s * u])
         return fy_ / abs(fx)
 
-    (a, b), = brackets(fy, R_JOINT, R_JOINT + D_LINK, 400)
-    s = bisect(fy, a, b)
-    return th, s
+    for a, b in brackets(fy, R_JOINT, R_JOINT + D_LINK, 400):
+        try:
+            s = bisect(fy, a, b)
+            fx, fy_, delta = planar_finger_solve(th, [f0 + s * u])
+        except np.linalg.LinAlgError:
+            continue
+        if fx > 0 and delta > 0 and abs(fy_) < 1e-12 * fx:
+            return s
+    return None
+
+
+def stable_box_pinch(half_width, th2):
+    """Box pinch with vertical distal links (theta_3 = -theta_1 - theta_2, so the
+    box sides are flush with the distal inner faces): root-find theta_1 for the
+    requested box width; the contact height along the face is where fy = 0."""
+    def width_err(t1):
+        f0, u, n = distal_face((t1, th2, -t1 - th2))
+        return -f0[0] - half_width
+
+    for a, b in brackets(width_err, -1.0, 1.3):
+        t1 = bisect(width_err, a, b)
+        th = (t1, th2, -t1 - th2)
+        s = box_pinch_height(th)
+        if s is not None and LIMITS[0] <= th[2] <= LIMITS[1]:
+            return th, s
+    raise RuntimeError(f"no stable box pinch of half width {half_width} with theta_2 {th2}")
 
 
 # ---------------------------------------------------------------------------
 # Enveloping: close each joint in turn, proximal first, until the link's inner
 # face touches the object (a joint whose link never touches stays where it was).
-def close_onto_circle(th, i, circle, lo):
-    """Smallest theta_i >= lo at which the inner face of left link i is tangent
-    to the circle; returns (theta_i, s) or None."""
+def face_tangencies(th, i, circle):
+    """Angles theta_i at which the inner face line of left link i is tangent to
+    the circle (centre on the inner side), with the tangent point's distance s
+    along the link."""
     th = list(th)
     th[i] = 0.0
     q, rot0 = finger_frames("left", th)[i]           # frame of link i at theta_i = 0
@@ -367,18 +386,14 @@ def close_onto_circle(th, i, circle, lo):
     rho, alpha = math.hypot(v[0], v[1]), math.atan2(v[1], v[0])
     want = HALF_T + circle.r           # the centre's x in the link frame at tangency
     if rho < want:
-        return None
-    cands = []
+        return []
+    out = []
     for sgn in (1.0, -1.0):
         t = -alpha + sgn * math.acos(want / rho)
         t = (t + math.pi) % (2 * math.pi) - math.pi
-        if t >= lo - 1e-12:
-            cands.append(t)
-    # in the link frame the centre is rotz(theta) v  (the link turns by -theta)
-    for t in sorted(cands):
-        cl = rotz(t) @ v
-        return t, float(cl[1])
-    return None
+        cl = rotz(t) @ v               # the link turns by -theta: centre in its frame
+        out.append((t, float(cl[1])))
+    return out
 
 
 def first_touch(th, i, obj, lo, hi, step=1e-3):
@@ -403,14 +418,14 @@ def wrap_cylinder(circle, start, mu, model):
     th = list(start)
     specs = []
     for i in range(3):
-        touch = close_onto_circle(th, i, circle, th[i])
         first = first_touch(th, i, circle, th[i], LIMITS[1])
         if first is None:
-            continue              # this link never touches: keep its start angle
-        if touch is None or abs(touch[0] - first) > 1e-6 or not (R_JOINT < touch[1] < R_JOINT + D_LINK):
+            raise RuntimeError(f"link {i + 1} never touches the circle")
+        touch = [t for t in face_tangencies(th, i, circle) if abs(t[0] - first) < 1e-6]
+        if not touch or not (R_JOINT < touch[0][1] < R_JOINT + D_LINK):
             raise RuntimeError(f"link {i + 1} would touch the circle with a corner, not its face")
-        th[i] = touch[0]
-        specs.append((i + 1, touch[1]))
+        th[i] = touch[0][0]
+        specs.append((i + 1, touch[0][1]))
     contacts = symmetric_contacts(specs, mu, model)
     if abs(circle.c[1] - circle.r) < 1e-12 and abs(circle.c[0]) <= PALM_X:
         contacts.append(palm_contact(circle.c[0], mu, model))
@@ -576,8 +591,8 @@ def build_pool():
                             "fingertip pinch, theta_3 root-found for a horizontal pinch force"))
 
     # -- box pinches: distal links vertical, flush with the box sides.
-    for gid, half_w, t2, mu, model in [("pinch-box-w060", 0.030, 0.05, 0.8, "soft"),
-                                       ("pinch-box-w070", 0.035, 0.05, 0.8, "pcwf")]:
+    for gid, half_w, t2, mu, model in [("pinch-box-w144", 0.072, 0.03, 0.8, "soft"),
+                                       ("pinch-box-w160", 0.080, 0.05, 0.8, "pcwf")]:
         th, s = stable_box_pinch(half_w, t2)
         q3 = finger_frames("left", th)[2][0]
         lo, hi = q3[1] + R_JOINT, q3[1] + R_JOINT + D_LINK     # the box side spans the whole distal face
@@ -586,14 +601,18 @@ def build_pool():
                             symmetric_contacts([(3, s)], mu, model), "stable",
                             "fingertip pinch, face to face; contact height root-found for fy = 0"))
 
-    # -- enveloping grasps of cylinders lying on the palm.
-    for gid, radius, start, mu, model in [("envelop-cyl-r020", 0.020, (0.0, 0.0, 0.0), 0.8, "soft"),
-                                          ("envelop-cyl-r030", 0.030, (-0.6, 0.0, 0.0), 0.8, "soft"),
-                                          ("envelop-cyl-r035", 0.035, (-0.8, 0.0, 0.0), 0.8, "pcwf")]:
-        obj = Circle(0.0, radius, radius)
+    # -- enveloping grasps of cylinders: pre-shape with the proximal joints
+    #    fully open, then close each joint in turn until its link touches.
+    #    On the palm (it carries a contact too) or held 5 mm above it.
+    for gid, radius, lift, mu, model in [("envelop-cyl-r040", 0.040, 0.0, 1.0, "soft"),
+                                         ("envelop-cyl-r045-lifted", 0.045, 0.005, 0.8, "soft"),
+                                         ("envelop-cyl-r050-lifted", 0.050, 0.005, 0.8, "pcwf")]:
+        obj = Circle(0.0, radius + lift, radius)
+        start = (LIMITS[0], 0.0, 0.0)
         th, contacts = wrap_cylinder(obj, start, mu, model)
+        where = "on the palm" if lift == 0 else f"{lift * 1000:g} mm above the palm"
         grasps.append(Grasp(gid, f"cyl-r{round(radius * 1000):03d}", obj, mirror_joints(th), contacts, "stable",
-                            f"wrap from {start}: each joint closed in turn until its link touches"))
+                            f"wrap {where}: joints closed in turn from {start} until each link touches"))
 
     # -- enveloping grasps of boxes.
     # (a) box on the palm, sides flush with the straight proximal and middle
@@ -604,8 +623,8 @@ def build_pool():
     s3 = 2 * PITCH - h
     th = (0.0, 0.0, 2 * math.atan(s3 / HALF_T))
     obj = Rect(0.0, h / 2, 0.024, h / 2)
-    contacts = symmetric_contacts([(1, (R_JOINT + min(h, PITCH - R_JOINT)) / 2),
-                                   (2, (R_JOINT + D_LINK) / 2), (3, s3)], 0.8, "soft")
+    contacts = symmetric_contacts([(1, (R_JOINT + min(h, PITCH - R_JOINT)) / 2),      # middle of each flush patch
+                                   (2, (R_JOINT + (h - PITCH)) / 2), (3, s3)], 0.8, "soft")
     contacts.append(palm_contact(0.0, 0.8, "soft"))
     grasps.append(Grasp("envelop-box-w048", "box-w048-h076", obj, mirror_joints(th), contacts, "stable",
                         "box on the palm, flush with links 1-2, distal face on the top corner"))
