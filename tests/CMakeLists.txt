@@ -15,3 +15,6 @@ eigenhand_test(test_model model/test_kinematics_jacobians.cpp model/test_design_
 eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_core)
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp
   LIBS eigenhand_analysis)
+eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
+target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_cli eigenhand)

@@ -1,0 +1,7 @@
+add_executable(analyze_one_grasp analyze_one_grasp.cpp)
+target_link_libraries(analyze_one_grasp PRIVATE eigenhand_analysis)
+target_compile_definitions(analyze_one_grasp PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
+if(EIGENHAND_BUILD_TESTS)
+  add_test(NAME example.analyze_one_grasp COMMAND analyze_one_grasp)
+  set_tests_properties(example.analyze_one_grasp PROPERTIES PASS_REGULAR_EXPRESSION ": (stable|unbalanced|slip), unbalanced ")
+endif()
