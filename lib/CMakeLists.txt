@@ -28,3 +28,4 @@ add_library(eigenhand_analysis
 target_include_directories(eigenhand_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_analysis PUBLIC eigenhand_core eigenhand_solvers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
+

@@ -3,6 +3,7 @@ add_library(eigenhand_solvers
   qp_types.cpp
   active_set_lsq.cpp
   ipopt_qp.cpp
+  block_qp.cpp
 )
 target_include_directories(eigenhand_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 #include <numeric>
 #include <vector>
 
@@ -194,7 +195,17 @@ bool IpoptSettings::IsValid(std::string* why) const {
   return true;
 }
 
+// The MUMPS build inside Debian's Ipopt 3.11 is not reentrant: two solves at
+// once in one process crash it (segfaults, "PB allocation in
+// DMUMPS_LOAD_INIT"). Solves are therefore serialized process-wide; this lock
+// is the one piece of shared state the solvers keep, and it guards a library.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 QpResult solve_qp_ipopt(const SparseQp& qp, const IpoptSettings& settings) {
+  const std::lock_guard<std::mutex> lock(ipopt_mutex());
   const auto t0 = std::chrono::steady_clock::now();
   std::string why;
   if (!settings.IsValid(&why) || !(why = check_qp(qp)).empty()) return invalid(why);

@@ -1,6 +1,7 @@
 #include "lib/analysis/equilibrium.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "solvers/active_set_lsq.hpp"
 #include "solvers/ipopt_qp.hpp"
@@ -56,6 +57,23 @@ EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::Gr
     return r;
   }
   const solvers::LsqProblem p = equilibrium_problem(m, b, s);
+  // Ipopt's stopping test is absolute in the objective's units, and contact
+  // forces here are ~0.01 N (objective ~1e-4 N^2 and much less near
+  // equilibrium): it sees the objective scaled to the forces' size squared,
+  // with a tight tolerance, so that its verdicts are not decided by its own
+  // stopping error against stable_tolerance.
+  auto ipopt = [&] {
+    const double lever = std::max(p.E.size() ? p.E.cwiseAbs().maxCoeff() : 0.0, 1e-12);
+    const double force = std::max(p.b.size() ? p.b.cwiseAbs().maxCoeff() / lever : 0.0, 1e-9);
+    solvers::LsqProblem scaled = p;
+    scaled.A /= force;
+    solvers::IpoptSettings is;
+    is.tolerance = 1e-13;
+    solvers::QpResult r = solvers::solve_lsq_ipopt(scaled, is);
+    if (r.y.size() == p.A.cols()) r.objective = (p.A * r.y - p.f).squaredNorm();
+    r.lambda *= force * force;
+    return r;
+  };
   solvers::QpResult q;
   if (s.backend == Backend::active_set) {
     q = solvers::solve_lsq_active_set(p, s.qp);
@@ -63,13 +81,13 @@ EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::Gr
         (q.status == solvers::QpStatus::numerical_error || q.status == solvers::QpStatus::iteration_limit)) {
       const std::string first = q.message;
       const int first_iterations = q.iterations;
-      q = solvers::solve_lsq_ipopt(p);
+      q = ipopt();
       q.backend = "active_set>ipopt";
       q.message = "active set: " + first + "; ipopt: " + q.message;
       q.iterations += first_iterations;
     }
   } else {
-    q = solvers::solve_lsq_ipopt(p);
+    q = ipopt();
   }
   r.solver_status = q.status;
   r.backend = q.backend;
@@ -80,7 +98,15 @@ EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::Gr
   r.lambda = q.lambda;
   r.joint_residual = q.equality_residual;
   if (q.status == solvers::QpStatus::infeasible) {
+    // The forces of the least-residual point mean nothing physical: only the
+    // residual is reported.
     r.status = GraspStatus::slip;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    r.unbalanced = r.total_normal_force = nan;
+    r.normal_forces = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(b.contacts.size()), nan);
+    r.tendon_forces = Eigen::VectorXd::Constant(b.actuators, nan);
+    r.object_wrench.setConstant(nan);
+    return r;
   } else if (q.status != solvers::QpStatus::optimal) {
     r.status = GraspStatus::solver_failure;
     return r;
@@ -97,7 +123,6 @@ EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::Gr
   Eigen::Matrix<double, 6, 1> w = r.object_wrench;
   w.tail<3>() /= m.length_scale;
   r.unbalanced = w.norm();
-  if (r.status == GraspStatus::slip) return r;
   r.status = r.unbalanced <= m.stable_tolerance * r.total_normal_force ? GraspStatus::stable : GraspStatus::unbalanced;
   return r;
 }

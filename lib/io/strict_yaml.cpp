@@ -25,6 +25,8 @@ int Node::line() const {
   return m.line >= 0 ? m.line + 1 : 0;
 }
 
+int Node::offset() const { return node_.Mark().pos; }
+
 void Node::fail(const std::string& reason) const {
   throw InputError(file_, line(), (path_.empty() ? std::string() : path_ + ": ") + reason);
 }

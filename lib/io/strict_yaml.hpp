@@ -23,6 +23,7 @@ class Node {
   static Node load_file(const std::string& file);
 
   int line() const;  // 1-based line of this node (0 if unknown)
+  int offset() const;  // 0-based character offset of this node in its file (-1 if unknown)
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }  // e.g. grasps[3].contacts[0].normal
   [[noreturn]] void fail(const std::string& reason) const;

@@ -100,7 +100,10 @@ void load_parameters(const Node& root, HandModel& m) {
     p.expect_map({"value", "free", "min", "max"});
     Parameter par;
     par.name = name;
-    par.value = p.at("value").as_double();
+    const Node vn = p.at("value");
+    par.value = vn.as_double();
+    par.value_offset = vn.offset();
+    par.value_length = static_cast<int>(vn.as_string().size());
     if (const auto f = p.get("free")) par.free = f->as_bool();
     if (const auto lo = p.get("min")) par.min = lo->as_double();
     if (const auto hi = p.get("max")) par.max = hi->as_double();

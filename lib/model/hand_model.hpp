@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -38,7 +39,9 @@ struct Parameter {
   std::string name;
   double value = 0.0;
   bool free = false;
-  double min = -1e300, max = 1e300;
+  double min = -std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
+  int value_offset = -1;  // where its value is written in the design file, so
+  int value_length = 0;   // that an optimized copy changes only that text
 };
 
 struct Spring {  // per dof: tau = -k (q - rest)

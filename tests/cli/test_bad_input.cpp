@@ -175,3 +175,23 @@ TEST_F(BadInput, BadFlagsExitTwo) {
   EXPECT_EQ(help.code, 0);
   EXPECT_NE(help.output.find("--tendon-force"), std::string::npos);
 }
+
+TEST_F(BadInput, OutputIsByteIdenticalForOneOrTwoThreadsAndAcrossRuns) {
+  const std::string pool = std::string(EIGENHAND_DATA_DIR) + "/pools/gripper2f-basics.yaml";
+  std::string first_json, first_csv;
+  for (const char* threads : {"1", "2", "2"}) {
+    const CommandRun r = run("analyze --pool " + pool + " --threads " + threads + " --json " + dir.file("o.json") + " --csv " +
+                      dir.file("o.csv") + " -q");
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string json = eigenhand::test::read_text(dir.file("o.json"));
+    const std::string csv = eigenhand::test::read_text(dir.file("o.csv"));
+    if (first_json.empty()) {
+      first_json = json;
+      first_csv = csv;
+      EXPECT_GT(json.size(), 1000u);
+    } else {
+      EXPECT_EQ(json, first_json) << "threads " << threads;
+      EXPECT_EQ(csv, first_csv) << "threads " << threads;
+    }
+  }
+}

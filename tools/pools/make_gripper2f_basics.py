@@ -244,6 +244,7 @@ class Grasp:
     def __init__(self, gid, obj_label, obj, joints, contacts, intent, note):
         self.id, self.label, self.obj, self.joints = gid, obj_label, obj, joints
         self.contacts, self.intent, self.note = contacts, intent, note
+        self.wrap_start = None          # enveloping grasps: the pre-shape the wrap closed from
         self.origin = np.array([obj.c[0], obj.c[1], 0.0])
 
 
@@ -397,30 +398,62 @@ def face_tangencies(th, i, circle):
 
 
 def first_touch(th, i, obj, lo, hi, step=1e-3):
-    """First theta_i in [lo, hi] where left link i touches obj (signed distance
-    crosses zero), by scanning then bisection; None if it never does."""
+    """Close joint i of the left finger from lo toward hi (the other joints as
+    in th): the first angle at which link i or a link beyond it touches obj,
+    and which link that is; (None, None) if none does."""
     def dist(t):
         tt = list(th)
         tt[i] = t
-        return obj.polygon_distance(link_polygon(finger_frames("left", tt)[i]))
-    t = lo
+        fr = finger_frames("left", tt)
+        return min(obj.polygon_distance(link_polygon(fr[j])) for j in range(i, 3))
+
+    def which(t):
+        tt = list(th)
+        tt[i] = t
+        fr = finger_frames("left", tt)
+        return int(np.argmin([obj.polygon_distance(link_polygon(fr[j])) for j in range(i, 3)])) + i
+
     if dist(lo) <= 0:
-        return lo
+        return lo, which(lo)
+    t = lo
     while t < hi:
         t2 = min(hi, t + step)
         if dist(t2) <= 0:
-            return bisect(dist, t, t2)
+            tc = bisect(dist, t, t2)
+            return tc, which(tc)
         t = t2
-    return None
+    return None, None
+
+
+def check_wrap(g, start):
+    """The posture is what closing each joint in turn from `start`, proximal
+    first, gives: joint i stops where link i first touches (and no link beyond
+    it touches earlier); a joint whose link carries no contact closes through
+    its final angle without anything touching."""
+    final = [g.joints[f"left_{i}"] for i in (1, 2, 3)]
+    touching = {int(c.link[-1]) - 1 for c in g.contacts if c.link.startswith("left_")}
+    errs = []
+    for i in range(3):
+        th = final[:i] + list(start[i:])
+        if i in touching:
+            t, j = first_touch(th, i, g.obj, start[i], LIMITS[1])
+            if t is None or abs(t - final[i]) > 1e-6 or j != i:
+                errs.append(f"closing joint {i + 1}: first touch {t} by link {None if j is None else j + 1}, "
+                            f"not link {i + 1} at {final[i]}")
+        else:
+            t, j = first_touch(th, i, g.obj, start[i], final[i] - 1e-9)
+            if t is not None:
+                errs.append(f"closing joint {i + 1}: link {j + 1} touches at {t} before the free joint's angle")
+    return errs
 
 
 def wrap_cylinder(circle, start, mu, model):
     th = list(start)
     specs = []
     for i in range(3):
-        first = first_touch(th, i, circle, th[i], LIMITS[1])
-        if first is None:
-            raise RuntimeError(f"link {i + 1} never touches the circle")
+        first, who = first_touch(th, i, circle, th[i], LIMITS[1])
+        if first is None or who != i:
+            raise RuntimeError(f"closing joint {i + 1}, link {i + 1} is not the first to touch the circle")
         touch = [t for t in face_tangencies(th, i, circle) if abs(t[0] - first) < 1e-6]
         if not touch or not (R_JOINT < touch[0][1] < R_JOINT + D_LINK):
             raise RuntimeError(f"link {i + 1} would touch the circle with a corner, not its face")
@@ -513,11 +546,13 @@ def check_equilibrium(g):
     if res2.status == 0:
         y = res2.x
         nus = np.bincount(nu_of, weights=y[:-1], minlength=len(g.contacts))
-        # and the largest delta for which the grasp still balances
-        res3 = linprog(np.r_[np.zeros(nvar - 1), -1.0], A_eq=A2, b_eq=b2, bounds=[(0, None)] * nvar,
-                       method="highs")
-        dmax = res3.x[-1] if res3.status == 0 else float("inf")
-        return {"verdict": "stable", "delta": y[-1], "delta_max": dmax, "nu": nus, "sum_nu": nus.sum(),
+        # and the range of tendon tensions for which the grasp balances
+        rng = []
+        for sign in (1.0, -1.0):
+            r3 = linprog(np.r_[np.zeros(nvar - 1), sign], A_eq=A2, b_eq=b2, bounds=[(0, None)] * nvar,
+                         method="highs")
+            rng.append(r3.x[-1] if r3.status == 0 else float("inf"))
+        return {"verdict": "stable", "delta": y[-1], "delta_range": rng, "nu": nus, "sum_nu": nus.sum(),
                 "residual": float(np.abs(A @ y - b).max())}
     # unbalanced: least ||W G y||^2 subject to hand balance (QP, from the LP point)
     x0 = res.x
@@ -572,16 +607,66 @@ def check_geometry(g):
 
 
 # ---------------------------------------------------------------------------
+def hand_delta_range(g, skip_joints):
+    """Range of tendon tensions for which grasp g balances (hand and object),
+    ignoring the equations of skip_joints (LP)."""
+    from scipy.optimize import linprog
+    A, b, WG, nu_of = grasp_matrices(g)
+    keep = [i for i, j in enumerate(JOINTS) if j not in skip_joints]
+    A, b = A[keep], b[keep]
+    sa = 1.0 / np.maximum(np.abs(A).max(axis=1), 1e-12)
+    A2, b2 = np.vstack([A * sa[:, None], WG]), np.r_[b * sa, np.zeros(6)]
+    n = A.shape[1]
+    out = []
+    for sign in (1.0, -1.0):
+        r = linprog(np.r_[np.zeros(n - 1), sign], A_eq=A2, b_eq=b2, bounds=[(0, None)] * n, method="highs")
+        if r.status != 0:
+            return None
+        out.append(r.x[-1])
+    return out
+
+
+def corner_box_envelope(t1, t2, s1, mu, model):
+    """Box held off the palm by its left/right vertical sides' corners: the
+    bottom corner on the proximal face (s1 along it), the top corner on the
+    middle face, at the given posture; the box's half width and height follow.
+    theta_3 is set where the distal spring balances the tendon for the middle
+    of the tensions at which the grasp balances."""
+    fr = finger_frames("left", (t1, t2, 0.0))
+    bottom = fr[0][0] + fr[0][1] @ np.array([HALF_T, s1, 0.0])
+    q2, r2 = fr[1]
+    f0, u = q2 + r2 @ np.array([HALF_T, 0.0, 0.0]), r2 @ np.array([0.0, 1.0, 0.0])
+    s2 = (bottom[0] - f0[0]) / u[0]             # the top corner right above the bottom one
+    top = f0 + s2 * u
+    half_w, half_h = -bottom[0], 0.5 * (top[1] - bottom[1])
+    obj = Rect(0.0, 0.5 * (top[1] + bottom[1]), half_w, half_h)
+    contacts = symmetric_contacts([(1, s1), (2, s2)], mu, model)
+    label = f"box-w{round(2000 * half_w):03d}-h{round(2000 * half_h):03d}"
+    g = Grasp(f"envelop-{label}", label, obj, mirror_joints((t1, t2, 0.0)), contacts, "stable", "")
+    lo, hi = hand_delta_range(g, ("left_3", "right_3"))
+    hi = min(hi, K_SPRING * LIMITS[1] / tendon_arm(LIMITS[1]))   # a free distal joint balances at most this
+    want = 0.5 * (lo + hi)
+    t3 = bisect(lambda t: K_SPRING * t - want * tendon_arm(t), 0.0, LIMITS[1])
+    g.joints = mirror_joints((t1, t2, t3))
+    g.note = (f"box off the palm, corners on the proximal and middle faces; the distal link is free, "
+              f"theta_3 balances delta = {want:.6g} N (the grasp balances for delta in [{lo:.6g}, {hi:.6g}] N)")
+    return g
+
+
 def build_pool():
     grasps = []
 
     # -- symmetric fingertip pinches of cylinders, stable: fix theta_1, theta_2 and
     #    the radius, root-find theta_3 so that the pinch force is horizontal.
+    #    (Such balance points need theta_3 > theta_2 > theta_1: the spring torques
+    #    must make the joint torques fall off linearly along the finger, in
+    #    proportion to each joint's lever arm below the contact.)
     pinch_specs = [
-        ("pinch-cyl-r030", 0.030, -0.30, 0.25, 1.0, "soft"),
-        ("pinch-cyl-r040", 0.040, -0.40, 0.15, 0.6, "soft"),
-        ("pinch-cyl-r050", 0.050, -0.45, 0.10, 0.5, "pcwf"),
-        ("pinch-cyl-r060", 0.060, -0.55, 0.10, 0.5, "soft"),
+        ("pinch-cyl-r025", 0.025, -0.10, 0.10, 0.8, "soft"),
+        ("pinch-cyl-r030", 0.030, -0.15, 0.10, 0.6, "soft"),
+        ("pinch-cyl-r040", 0.040, -0.30, 0.10, 0.7, "pcwf"),
+        ("pinch-cyl-r050", 0.050, -0.45, 0.10, 0.5, "soft"),
+        ("pinch-cyl-r060", 0.060, -0.40, -0.05, 0.5, "soft"),
     ]
     for gid, radius, t1, t2, mu, model in pinch_specs:
         th, s, c = stable_cylinder_pinch(radius, t1, t2)
@@ -603,7 +688,10 @@ def build_pool():
 
     # -- enveloping grasps of cylinders: pre-shape with the proximal joints
     #    fully open, then close each joint in turn until its link touches.
-    #    On the palm (it carries a contact too) or held 5 mm above it.
+    #    On the palm (it carries a contact too) or held 5 mm above it. (With this
+    #    wrap, cylinders on the palm with r < 39 mm make the two distal links
+    #    cross, and larger ones slip unless mu is about 0.9 or more; the lifted
+    #    ones balance with mu = 0.8.)
     for gid, radius, lift, mu, model in [("envelop-cyl-r040", 0.040, 0.0, 1.0, "soft"),
                                          ("envelop-cyl-r045-lifted", 0.045, 0.005, 0.8, "soft"),
                                          ("envelop-cyl-r050-lifted", 0.050, 0.005, 0.8, "pcwf")]:
@@ -613,56 +701,53 @@ def build_pool():
         where = "on the palm" if lift == 0 else f"{lift * 1000:g} mm above the palm"
         grasps.append(Grasp(gid, f"cyl-r{round(radius * 1000):03d}", obj, mirror_joints(th), contacts, "stable",
                             f"wrap {where}: joints closed in turn from {start} until each link touches"))
+        grasps[-1].wrap_start = start
 
-    # -- enveloping grasps of boxes.
-    # (a) box on the palm, sides flush with the straight proximal and middle
-    #     links; the distal joint closes until its face meets the top corner.
-    #     Corner (x, y) = (-0.024, h) sits at (0.006, -(0.08 - h)) from the distal
-    #     joint, which it touches at s = 0.08 - h when theta_3 = 2 atan(s / 0.006).
-    h = 0.0756
-    s3 = 2 * PITCH - h
-    th = (0.0, 0.0, 2 * math.atan(s3 / HALF_T))
-    obj = Rect(0.0, h / 2, 0.024, h / 2)
-    contacts = symmetric_contacts([(1, (R_JOINT + min(h, PITCH - R_JOINT)) / 2),      # middle of each flush patch
-                                   (2, (R_JOINT + (h - PITCH)) / 2), (3, s3)], 0.8, "soft")
-    contacts.append(palm_contact(0.0, 0.8, "soft"))
-    grasps.append(Grasp("envelop-box-w048", "box-w048-h076", obj, mirror_joints(th), contacts, "stable",
-                        "box on the palm, flush with links 1-2, distal face on the top corner"))
+    # -- enveloping grasps of boxes held off the palm: joint 1 closes until the
+    #    (outward-leaning) proximal face meets the box's bottom corner, joint 2
+    #    until the middle face meets its top corner; the distal link never
+    #    touches and rests where its spring balances the tendon (theta_3 picked
+    #    in the middle of the range of tensions for which the grasp balances).
+    for t1, t2, s1, mu, model in [(-0.50, 0.60, 0.033, 0.8, "soft"),
+                                  (-0.60, 1.00, 0.025, 0.8, "pcwf")]:
+        g = corner_box_envelope(t1, t2, s1, mu, model)
+        g.wrap_start = (LIMITS[0], 0.0, 0.0)
+        grasps.append(g)
 
-    # (b) box held off the palm: proximal links splayed out (theta_1 = -phi), the
-    #     middle joint closes until link 2 stands vertical, flush with the box
-    #     side; the distal face closes onto the box's top corner.
-    phi = 0.3
-    th12 = (-phi, phi)
-    q3 = finger_frames("left", (th12[0], th12[1], 0.0))[2][0]
-    half_w = -(q3[0] + HALF_T)
-    s3 = 0.0042
-    top = q3[1] - s3
-    q2 = finger_frames("left", (th12[0], th12[1], 0.0))[1][0]
-    bottom = q2[1] + R_JOINT
-    obj = Rect(0.0, 0.5 * (top + bottom), half_w, 0.5 * (top - bottom))
-    th = (th12[0], th12[1], 2 * math.atan(s3 / HALF_T))
-    contacts = symmetric_contacts([(2, 0.5 * (R_JOINT + (top - q2[1]))), (3, s3)], 0.9, "soft")
-    grasps.append(Grasp("envelop-box-w", "box-w", obj, mirror_joints(th), contacts, "stable",
-                        "box off the palm: link 2 flush with the side, distal face on the top corner"))
-    wmm = round(2 * half_w * 1000)
-    grasps[-1].id, grasps[-1].label = f"envelop-box-w{wmm:03d}", f"box-w{wmm:03d}-h{round((top - bottom) * 1000):03d}"
-
-    # -- slip: a stable-looking pinch whose normals are tilted away from the
-    #    horizontal force it needs, with mu = 0.05.
-    th, s, c = stable_cylinder_pinch(0.035, -0.35, 0.20)
+    # -- slip: a pinch built like the stable ones (horizontal pinch force), but
+    #    its normals are tilted by about 0.29 rad from that force and mu = 0.05.
+    th, s, c = stable_cylinder_pinch(0.035, -0.25, 0.10)
     grasps.append(Grasp("slip-low-friction", "cyl-r035", Circle(0.0, float(c[1]), 0.035), mirror_joints(th),
                         symmetric_contacts([(3, s)], 0.05, "soft"), "slip",
                         "pinch with tilted normals and mu = 0.05"))
 
-    # -- unbalanced: symmetric pinch whose contacts sit off the balance point
-    #    along the distal links, so the pinch forces have a net y-component.
-    th = (0.0, 0.3, 0.5)
-    radius = 0.02
+    # -- unbalanced: the posture of pinch-cyl-r040 with the distal joints closed
+    #    0.03 rad further; the cylinder sits lower, touching the distal faces off
+    #    the balance point, so the pinch forces have a net -y component.
+    radius = 0.040
+    th0, s0, c0 = stable_cylinder_pinch(radius, -0.30, 0.10)
+    th = (th0[0], th0[1], th0[2] + 0.03)
     s, p, n, c, fx, fy, delta = cylinder_pinch_state(th, radius)
-    grasps.append(Grasp("unbalanced-offset", "cyl-r020", Circle(0.0, float(c[1]), radius), mirror_joints(th),
+    grasps.append(Grasp("unbalanced-offset", "cyl-r040", Circle(0.0, float(c[1]), radius), mirror_joints(th),
                         symmetric_contacts([(3, s)], 0.8, "soft"), "unbalanced",
-                        "pinch off the balance point: net y force"))
+                        "pinch off the balance point (distal joints 0.03 rad past it): net y force"))
+
+    # -- unbalanced too: a box hooked by the distal links. Proximal links splayed
+    #    out, the middle ones stand vertical, flush with the box sides, and the
+    #    distal faces press on the top corners (s = 0.0042 m). The hand balances,
+    #    but friction on the middle links cannot carry the distal links' push
+    #    toward the palm.
+    phi, s3 = 0.3, 0.0042
+    fr = finger_frames("left", (-phi, phi, 0.0))
+    q2, q3 = fr[1][0], fr[2][0]
+    half_w = -(q3[0] + HALF_T)
+    top, bottom = q3[1] - s3, q2[1] + R_JOINT
+    obj = Rect(0.0, 0.5 * (top + bottom), half_w, 0.5 * (top - bottom))
+    th = (-phi, phi, 2 * math.atan(s3 / HALF_T))   # the distal face reaches the corner (0.006, -s3)
+    contacts = symmetric_contacts([(2, 0.5 * (R_JOINT + (top - q2[1]))), (3, s3)], 0.9, "soft")
+    wmm, hmm = round(2 * half_w * 1000), round((top - bottom) * 1000)
+    grasps.append(Grasp("unbalanced-box-hook", f"box-w{wmm:03d}-h{hmm:03d}", obj, mirror_joints(th), contacts,
+                        "unbalanced", "box hooked by the distal links, middle links flush with its sides"))
     return grasps
 
 
@@ -699,8 +784,8 @@ def render_yaml(grasps):
     out.append("grasps:")
     for g in grasps:
         o = g.obj
-        shape = (f"cylinder radius {o.r!r} m" if isinstance(o, Circle)
-                 else f"box {2 * o.h[0]!r} x {2 * o.h[1]!r} m")
+        shape = (f"cylinder radius {o.r:.6g} m" if isinstance(o, Circle)
+                 else f"box {2 * o.h[0]:.6g} x {2 * o.h[1]:.6g} m (x by y)")
         out.append(f"  # {g.id}: {g.note}; {shape}; expected {g.intent}")
         out.append(f"  - id: {g.id}")
         out.append(f"    object: {g.label}")
@@ -727,39 +812,70 @@ def main():
     ids = [g.id for g in grasps]
     assert len(set(ids)) == len(ids), "duplicate ids"
     bad = False
-    print(f"{'grasp':22s} {'object':14s} {'intent':10s} {'check':10s} details")
     for g in grasps:
         errs = check_geometry(g)
+        if g.wrap_start is not None:
+            errs += check_wrap(g, g.wrap_start)
         res = check_equilibrium(g)
         th = [g.joints[f"left_{i}"] for i in (1, 2, 3)]
-        det = f"theta_left=({th[0]:.4f}, {th[1]:.4f}, {th[2]:.4f})"
+        ok = "ok" if res["verdict"] == g.intent and not errs else "MISMATCH"
+        print(f"{g.id:24s} object {g.label:14s} expected {res['verdict']:10s} (intended {g.intent}) {ok}")
+        print(f"    theta_left = theta_right = ({th[0]:.6f}, {th[1]:.6f}, {th[2]:.6f}); {len(g.contacts)} contacts;"
+              f" {g.note}")
         if len(g.contacts) == 2 and g.contacts[0].link == "left_3":
             q, rot = finger_frames("left", th)[2]
             fx, fy, delta = planar_finger_solve(th, [q + rot @ g.contacts[0].pos])
             n = rot @ g.contacts[0].normal
             f = np.array([fx, fy, 0.0])
             nu, ft = f @ n, np.linalg.norm(f - (f @ n) * n)
-            det += (f" planar: delta={delta:.9g} N f_left=({fx:.9g}, {fy:.3g}) N nu={nu:.9g} N"
-                    f" |f_t|/nu={ft / nu:.4f} (mu {g.contacts[0].mu})")
+            print(f"    planar pinch: delta = {delta:.9g} N, left force on the object = ({fx:.9g}, {fy:.3g}) N,"
+                  f" nu = {nu:.9g} N each, |f_t|/nu = {ft / nu:.4f} (mu {g.contacts[0].mu}), net object force"
+                  f" (0, {2 * fy:.3g}) N")
         if res["verdict"] == "stable":
-            det += (f" LP: delta in [{res['delta']:.6g}, {res['delta_max']:.6g}] N, least sum_nu={res['sum_nu']:.6g} N,"
-                    f" nu={np.array2string(res['nu'], precision=5)}")
+            lo, hi = res["delta_range"]
+            print(f"    LP: balances for delta in [{lo:.9g}, {hi:.9g}] N; least sum_nu = {res['sum_nu']:.9g} N"
+                  f" (delta {res['delta']:.9g} N), nu = {np.array2string(res['nu'], precision=6)}")
         elif res["verdict"] == "unbalanced":
-            det += f" QP: least ||WGy||={res['unbalanced']:.6g} with delta={res['delta']:.6g} N sum_nu={res['sum_nu']:.6g} N"
-        print(f"{g.id:22s} {g.label:14s} {g.intent:10s} {res['verdict']:10s} {det}")
+            print(f"    QP: least |W G x| = {res['unbalanced']:.6g} at delta = {res['delta']:.9g} N,"
+                  f" sum_nu = {res['sum_nu']:.6g} N")
+        else:
+            print("    LP: no contact forces within friction and no delta >= 0 meet the hand's balance")
         for e in errs:
             print(f"    GEOMETRY: {e}")
         if errs or res["verdict"] != g.intent:
             bad = True
+    counts = {v: sum(g.intent == v for g in grasps) for v in ("stable", "unbalanced", "slip")}
+    print(f"{len(grasps)} grasps: " + ", ".join(f"{n} {v}" for v, n in counts.items()))
     if bad:
         print("error: some grasp is inconsistent or does not have its intended verdict", file=sys.stderr)
         return 1
     text = render_yaml(grasps)
+    round_trip(text, grasps)
     if not args.check:
         with open(args.output, "w") as fh:
             fh.write(text)
-        print(f"wrote {os.path.normpath(args.output)} ({len(grasps)} grasps)")
+        print(f"wrote {os.path.normpath(args.output)}")
     return 0
+
+
+def round_trip(text, grasps):
+    """Parse the rendered YAML back (PyYAML, when installed) and check that it
+    holds exactly the numbers that were checked."""
+    try:
+        import yaml
+    except ImportError:
+        print("note: PyYAML not installed, round-trip check skipped")
+        return
+    doc = yaml.safe_load(text)
+    assert doc["format"] == "eigenhand-pool/1" and doc["design"] == "gripper2f"
+    assert len(doc["grasps"]) == len(grasps)
+    for d, g in zip(doc["grasps"], grasps):
+        assert d["id"] == g.id and d["joints"] == g.joints, g.id
+        assert d["object_origin"] == [float(x) for x in g.origin], g.id
+        for dc, c in zip(d["contacts"], g.contacts):
+            assert dc["link"] == c.link and dc["position"] == [float(x) for x in c.pos], g.id
+            assert dc["normal"] == [float(x) for x in c.normal] and dc["friction"] == c.mu, g.id
+            assert dc["model"] == c.model and dc.get("torsion") == c.torsion, g.id
 
 
 if __name__ == "__main__":

@@ -1,0 +1,129 @@
+#include "lib/design/design_problem.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "lib/design/linear_actuation.hpp"
+#include "lib/grasp/grasp_blocks.hpp"
+#include "solvers/active_set_lsq.hpp"
+#include "solvers/block_qp_ipm.hpp"
+
+namespace eigenhand::design {
+
+const char* to_string(DesignBackend b) { return b == DesignBackend::ipopt ? "ipopt" : "ipm"; }
+
+DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& pool, const DesignSpec& spec) {
+  const auto P = static_cast<Eigen::Index>(spec.free.size());
+  if (spec.lower.size() != P || spec.upper.size() != P) throw std::invalid_argument("bounds and free parameters disagree");
+  DesignProblem out;
+  out.p_scale.resize(P);
+  for (Eigen::Index k = 0; k < P; ++k) {
+    const double s = std::max(std::abs(spec.lower[k]), std::abs(spec.upper[k]));
+    out.p_scale[k] = std::isfinite(s) && s > 0 ? s : 1.0;
+  }
+  out.torque_scale = spec.tendon_force * m.length_scale;
+  if (!(out.torque_scale > 0)) throw std::invalid_argument("tendon force must be positive for the design QP");
+  out.qp.p_lower = spec.lower.cwiseQuotient(out.p_scale);
+  out.qp.p_upper = spec.upper.cwiseQuotient(out.p_scale);
+  out.qp.C = spec.C.rows() ? Eigen::MatrixXd(spec.C * out.p_scale.asDiagonal()) : Eigen::MatrixXd(0, P);
+  out.qp.d = spec.d;
+
+  const auto act = model::resolve_actuation(m, spec.values);
+  grasp::GraspBlocks b;
+  long col = 0, row = 0;
+  for (std::size_t gi = 0; gi < pool.grasps.size(); ++gi) {
+    const pool::Grasp& g = pool.grasps[gi];
+    grasp::build_grasp_blocks(m, act, g, pool.friction_edges, b);
+    solvers::QpBlock blk;
+    const int n = b.generators();
+    blk.Aeq.resize(7, n);
+    blk.Aeq.topRows(3) = b.G.topRows(3);
+    blk.Aeq.middleRows(3, 3) = b.G.bottomRows(3) / m.length_scale;
+    blk.Aeq.row(6).setOnes();
+    blk.beq = Eigen::VectorXd::Zero(7);
+    blk.beq[6] = spec.grasp_force;
+    // Form closure under the contact model: is {G x = 0, sum nu = F, x >= 0} non-empty?
+    solvers::LsqProblem feas;
+    feas.A.resize(0, n);
+    feas.f.resize(0);
+    feas.E = blk.Aeq;
+    feas.b = blk.beq;
+    const auto fr = n > 0 ? solvers::solve_lsq_active_set(feas) : solvers::QpResult{};
+    if (n == 0 || fr.status != solvers::QpStatus::optimal) {
+      const std::string why = n == 0 ? "no contacts" : "not form-closed under its contact model (no x with G x = 0, sum(nu) = F inside the friction cones)";
+      if (spec.strict) throw std::invalid_argument("grasp '" + g.id + "' is " + why);
+      out.excluded.push_back({static_cast<int>(gi), why});
+      continue;
+    }
+    const LinearActuation la = linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, g.q, spec.tendon_force);
+    blk.M = b.JcT_D / out.torque_scale;
+    blk.B = la.B * out.p_scale.asDiagonal() / out.torque_scale;
+    blk.a = la.a / out.torque_scale;
+    out.block_cols.emplace_back(col, n);
+    col += n;
+    out.block_rows.emplace_back(row, blk.Aeq.rows() + blk.M.rows());
+    row += blk.Aeq.rows() + blk.M.rows();
+    out.qp.blocks.push_back(std::move(blk));
+    out.grasp_of_block.push_back(static_cast<int>(gi));
+  }
+  if (out.qp.blocks.empty()) throw std::invalid_argument("no grasp of the pool is form-closed: nothing to optimize");
+  if (out.qp.C.rows()) {
+    // The equalities must admit a point inside the bounds: checked by the
+    // solver's feasibility phase on the shared block alone.
+    solvers::LsqProblem fe;
+    fe.A.resize(0, 2 * P);
+    fe.f.resize(0);
+    // p = lower + s, s >= 0, s <= upper - lower  ->  [C 0; I I] [s; t] = [d - C lower; upper - lower]
+    const Eigen::VectorXd lo = out.qp.p_lower, hi = out.qp.p_upper;
+    if (!lo.allFinite() || !hi.allFinite()) throw std::invalid_argument("parameters with equalities need finite bounds");
+    fe.E.setZero(out.qp.C.rows() + P, 2 * P);
+    fe.E.topLeftCorner(out.qp.C.rows(), P) = out.qp.C;
+    fe.E.bottomLeftCorner(P, P).setIdentity();
+    fe.E.bottomRightCorner(P, P).setIdentity();
+    fe.b.resize(out.qp.C.rows() + P);
+    fe.b.head(out.qp.C.rows()) = out.qp.d - out.qp.C * lo;
+    fe.b.tail(P) = hi - lo;
+    if (solvers::solve_lsq_active_set(fe).status != solvers::QpStatus::optimal)
+      throw std::invalid_argument("the parameter equalities cannot hold within the parameters' bounds");
+  }
+  return out;
+}
+
+DesignSolution solve_design(const DesignProblem& pr, DesignBackend backend) {
+  DesignSolution s;
+  if (backend == DesignBackend::ipopt) {
+    solvers::IpoptSettings is;
+    is.tolerance = 1e-10;
+    s.solver = solvers::solve_block_qp_ipopt(pr.qp, is);
+  } else {
+    s.solver = solvers::solve_block_qp_ipm(pr.qp);
+  }
+  if (s.solver.p.size() != pr.qp.shared()) return s;
+  s.p = s.solver.p.cwiseProduct(pr.p_scale);
+  s.objective = s.solver.objective * pr.torque_scale * pr.torque_scale;
+  for (double r : s.solver.block_residual) s.grasp_residual.push_back(r * pr.torque_scale);
+  for (Eigen::Index k = 0; k < pr.qp.shared(); ++k) {
+    const double span = pr.qp.p_upper[k] - pr.qp.p_lower[k];
+    const double tol = 1e-6 * (std::isfinite(span) && span > 0 ? span : 1.0);
+    s.active.push_back(s.solver.p[k] <= pr.qp.p_lower[k] + tol ? -1 : s.solver.p[k] >= pr.qp.p_upper[k] - tol ? 1 : 0);
+  }
+  return s;
+}
+
+std::vector<double> fixed_design_residuals(const DesignProblem& pr, const Eigen::VectorXd& p) {
+  const Eigen::VectorXd ps = p.cwiseQuotient(pr.p_scale);
+  std::vector<double> out;
+  for (const auto& blk : pr.qp.blocks) {
+    solvers::LsqProblem lp;
+    lp.A = blk.M;
+    lp.f = blk.B * ps + blk.a;
+    lp.E = blk.Aeq;
+    lp.b = blk.beq;
+    const auto r = solvers::solve_lsq_active_set(lp);
+    out.push_back(r.status == solvers::QpStatus::optimal ? std::sqrt(r.objective) * pr.torque_scale
+                                                         : std::numeric_limits<double>::quiet_NaN());
+  }
+  return out;
+}
+
+}  // namespace eigenhand::design

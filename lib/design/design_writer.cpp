@@ -1,0 +1,48 @@
+#include "lib/design/design_writer.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "lib/io/atomic_file.hpp"
+
+namespace eigenhand::design {
+
+std::string design_yaml_with_values(const model::HandModel& m, const std::vector<double>& values, const std::string& header) {
+  std::ifstream in(m.design_file);
+  if (!in) throw std::runtime_error(m.design_file + ": cannot read the design file again");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  // Splice from the end so that earlier offsets stay valid.
+  std::vector<std::size_t> order(m.parameters.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return m.parameters[a].value_offset > m.parameters[b].value_offset;
+  });
+  for (const std::size_t i : order) {
+    const auto& p = m.parameters[i];
+    if (values[i] == p.value) continue;
+    if (p.value_offset < 0 || static_cast<std::size_t>(p.value_offset + p.value_length) > text.size())
+      throw std::runtime_error(m.design_file + ": cannot locate the value of parameter '" + p.name + "'");
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.12g", values[i]);
+    text.replace(static_cast<std::size_t>(p.value_offset), static_cast<std::size_t>(p.value_length), buf);
+  }
+  return header + text;
+}
+
+void write_design_folder(const model::HandModel& m, const std::vector<double>& values, const std::string& header,
+                         const std::string& folder) {
+  namespace fs = std::filesystem;
+  io::write_file_atomically((fs::path(folder) / (m.name + ".yaml")).string(), design_yaml_with_values(m, values, header));
+  std::ifstream urdf(m.urdf_file, std::ios::binary);
+  std::stringstream ss;
+  ss << urdf.rdbuf();
+  io::write_file_atomically((fs::path(folder) / fs::path(m.urdf_file).filename()).string(), ss.str());
+}
+
+}  // namespace eigenhand::design

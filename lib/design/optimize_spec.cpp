@@ -1,0 +1,152 @@
+#include "lib/design/optimize_spec.hpp"
+
+#include <filesystem>
+
+#include "lib/io/strict_yaml.hpp"
+
+namespace eigenhand::design {
+using io::InputError;
+using io::Node;
+
+namespace {
+
+std::string relative_to(const std::string& spec_file, const std::string& p) {
+  const std::filesystem::path path(p);
+  return path.is_absolute() ? p : (std::filesystem::path(spec_file).parent_path() / path).lexically_normal().string();
+}
+
+int parameter_or_fail(const model::HandModel& m, const std::string& name, const std::string& file, int line) {
+  const auto it = m.parameter_index.find(name);
+  if (it == m.parameter_index.end()) throw InputError(file, line, "design '" + m.name + "' has no parameter '" + name + "'");
+  return it->second;
+}
+
+}  // namespace
+
+OptimizeSpec load_optimize_spec(const std::string& path) {
+  const Node root = Node::load_file(path);
+  root.expect_map({"format", "design", "pool", "transpose", "free", "bounds", "equalities", "baseline", "grasp_force",
+                   "tendon_force", "backend", "output", "strict"});
+  const Node fmt = root.at("format");
+  if (fmt.as_string() != "eigenhand-optimize/1") fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-optimize/1)");
+  OptimizeSpec s;
+  s.file = path;
+  s.design = relative_to(path, root.at("design").as_string());
+  s.pool = relative_to(path, root.at("pool").as_string());
+  s.output = relative_to(path, root.at("output").as_string());
+  if (const auto t = root.get("transpose")) s.transpose = t->as_bool();
+  if (const auto t = root.get("strict")) s.strict = t->as_bool();
+  if (const auto f = root.get("free"))
+    for (const Node& n : f->items()) s.free.push_back(n.as_string());
+  if (const auto b = root.get("bounds"))
+    for (const auto& [name, v] : b->entries()) {
+      const auto xs = v.items();
+      if (xs.size() != 2) v.fail("expected [min, max]");
+      s.bounds[name] = {xs[0].as_double(), xs[1].as_double()};
+    }
+  if (const auto eqs = root.get("equalities"))
+    for (const Node& e : eqs->items()) {
+      e.expect_map({"terms", "value"});
+      LinearEquality le;
+      le.line = e.line();
+      for (const auto& [name, c] : e.at("terms").entries()) le.terms[name] = c.as_double();
+      le.value = e.at("value").as_double();
+      s.equalities.push_back(le);
+    }
+  if (const auto b = root.get("baseline"))
+    for (const auto& [name, v] : b->entries()) s.baseline[name] = v.as_double();
+  if (const auto g = root.get("grasp_force")) {
+    s.grasp_force = g->as_double();
+    if (!(*s.grasp_force > 0)) g->fail("grasp_force must be positive");
+  }
+  if (const auto t = root.get("tendon_force")) {
+    s.tendon_force = t->as_double();
+    if (!(s.tendon_force > 0)) t->fail("tendon_force must be positive");
+  }
+  if (const auto b = root.get("backend")) {
+    const std::string v = b->as_string();
+    if (v == "ipopt") s.backend = DesignBackend::ipopt;
+    else if (v == "ipm") s.backend = DesignBackend::ipm;
+    else b->fail("expected ipopt or ipm, got '" + v + "'");
+  }
+  return s;
+}
+
+DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m) {
+  // Line numbers of the spec's entries, for errors on names and bounds.
+  const Node root = Node::load_file(s.file);
+  auto line_of_key = [&](const char* section, const std::string& key) {
+    if (const auto sec = root.get(section)) {
+      if (sec->is_map())
+        for (const auto& [k, v] : sec->entries())
+          if (k == key) return v.line();
+      if (sec->is_sequence())
+        for (const Node& n : sec->items())
+          if (n.is_scalar() && n.as_string() == key) return n.line();
+      return sec->line();
+    }
+    return 0;
+  };
+  DesignSpec d;
+  d.values = m.parameter_values();
+  if (s.free.empty()) {
+    for (std::size_t i = 0; i < m.parameters.size(); ++i)
+      if (m.parameters[i].free) d.free.push_back(static_cast<int>(i));
+  } else {
+    for (const auto& name : s.free) d.free.push_back(parameter_or_fail(m, name, s.file, line_of_key("free", name)));
+  }
+  if (d.free.empty()) throw InputError(s.file, 0, "no free parameters (the design marks none free and the spec names none)");
+  const auto P = static_cast<Eigen::Index>(d.free.size());
+  d.lower.resize(P);
+  d.upper.resize(P);
+  for (Eigen::Index k = 0; k < P; ++k) {
+    const auto& par = m.parameters[static_cast<std::size_t>(d.free[static_cast<std::size_t>(k)])];
+    d.lower[k] = par.min;
+    d.upper[k] = par.max;
+  }
+  for (const auto& [name, lh] : s.bounds) {
+    const int line = line_of_key("bounds", name);
+    const int idx = parameter_or_fail(m, name, s.file, line);
+    Eigen::Index k = -1;
+    for (Eigen::Index i = 0; i < P; ++i)
+      if (d.free[static_cast<std::size_t>(i)] == idx) k = i;
+    if (k < 0) throw InputError(s.file, line, "parameter '" + name + "' has bounds but is not free");
+    if (lh.first > lh.second) throw InputError(s.file, line, "crossed bounds for '" + name + "': min " + std::to_string(lh.first) + " > max " + std::to_string(lh.second));
+    d.lower[k] = lh.first;
+    d.upper[k] = lh.second;
+  }
+  d.C.setZero(static_cast<Eigen::Index>(s.equalities.size()), P);
+  d.d.resize(static_cast<Eigen::Index>(s.equalities.size()));
+  for (std::size_t e = 0; e < s.equalities.size(); ++e) {
+    const auto& le = s.equalities[e];
+    double rhs = le.value;
+    for (const auto& [name, c] : le.terms) {
+      const int idx = parameter_or_fail(m, name, s.file, le.line);
+      Eigen::Index k = -1;
+      for (Eigen::Index i = 0; i < P; ++i)
+        if (d.free[static_cast<std::size_t>(i)] == idx) k = i;
+      if (k >= 0) d.C(static_cast<Eigen::Index>(e), k) += c;
+      else rhs -= c * m.parameters[static_cast<std::size_t>(idx)].value;  // a fixed parameter moves to the right side
+    }
+    d.d[static_cast<Eigen::Index>(e)] = rhs;
+  }
+  d.grasp_force = s.grasp_force.value_or(m.grasp_force);
+  d.tendon_force = s.tendon_force;
+  d.strict = s.strict;
+  return d;
+}
+
+std::vector<double> baseline_values(const OptimizeSpec& s, const model::HandModel& m) {
+  std::vector<double> v = m.parameter_values();
+  const Node root = Node::load_file(s.file);
+  for (const auto& [name, value] : s.baseline) {
+    int line = 0;
+    if (const auto b = root.get("baseline"))
+      for (const auto& [k, n] : b->entries())
+        if (k == name) line = n.line();
+    v[static_cast<std::size_t>(parameter_or_fail(m, name, s.file, line))] = value;
+  }
+  return v;
+}
+
+}  // namespace eigenhand::design

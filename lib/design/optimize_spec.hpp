@@ -1,0 +1,46 @@
+// The optimize spec (format eigenhand-optimize/1): which design and pool,
+// which parameters are free and within which bounds, the baseline, the
+// output folder. Paths are relative to the spec's own folder.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/design/design_problem.hpp"
+
+namespace eigenhand::design {
+
+struct LinearEquality {
+  std::map<std::string, double> terms;  // parameter -> coefficient
+  double value = 0.0;
+  int line = 0;
+};
+
+struct OptimizeSpec {
+  std::string file;
+  std::string design, pool, output;
+  bool transpose = false;
+  std::vector<std::string> free;                               // empty: the design's free parameters
+  std::map<std::string, std::pair<double, double>> bounds;     // overrides of the design's bounds
+  std::vector<LinearEquality> equalities;
+  std::map<std::string, double> baseline;                      // empty: the design's values
+  std::optional<double> grasp_force;                           // default: the design's
+  double tendon_force = 1.0;
+  DesignBackend backend = DesignBackend::ipopt;
+  bool strict = false;
+};
+
+// Throws io::InputError (FILE:LINE).
+OptimizeSpec load_optimize_spec(const std::string& path);
+
+// Resolves names against the model: free indices, bounds, equalities, the
+// linearization point. Throws io::InputError at the spec line of the bad name
+// or crossed bound.
+DesignSpec resolve_design_spec(const OptimizeSpec& spec, const model::HandModel& m);
+
+// The full parameter vector of the baseline design.
+std::vector<double> baseline_values(const OptimizeSpec& spec, const model::HandModel& m);
+
+}  // namespace eigenhand::design
