@@ -342,8 +342,40 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings) 
   res.objective = (pr.A * res.y - pr.f).squaredNorm();
   res.equality_residual = pr.E.rows() ? (pr.E * res.y - pr.b).cwiseAbs().maxCoeff() : 0.0;
   if (p2.outcome == Outcome::iteration_limit) return finish(QpStatus::iteration_limit, "phase 2 reached the iteration limit");
-  if (p2.outcome == Outcome::stalled)
+  if (p2.outcome == Outcome::stalled) {
+    // A degenerate vertex: b lies on a lower-dimensional face of the cone of
+    // E's columns, so the passive columns span too few rows and improving
+    // needs two bounds released at once. A tiny deterministic perturbation of
+    // b removes the degeneracy; the answer is then projected back onto E y = b
+    // on the support found (changing the objective by about the same 1e-9).
+    VectorXd bp = pr.b;
+    const double scale = std::max(pr.b.cwiseAbs().maxCoeff(), 1e-300);
+    for (Eigen::Index i = 0; i < bp.size(); ++i) bp[i] += 1e-9 * scale * (1.0 + 0.37 * static_cast<double>(i)) * (i % 2 ? -1.0 : 1.0);
+    VectorXd y = VectorXd::Zero(n);
+    const Descent q1 = passive_set_descent(pr.E, bp, MatrixXd(0, n), VectorXd(0), y, settings.max_iterations,
+                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol);
+    const Descent q2 = passive_set_descent(pr.A, pr.f, pr.E, bp, y, settings.max_iterations, settings.optimality_rel, 0.0);
+    res.iterations += q1.iterations + q2.iterations;
+    std::vector<int> support;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (y[j] > 0) support.push_back(static_cast<int>(j));
+    if (q2.outcome == Outcome::converged && !support.empty()) {
+      const MatrixXd EF = gather_cols(pr.E, support);
+      VectorXd yF(static_cast<Eigen::Index>(support.size()));
+      for (std::size_t k = 0; k < support.size(); ++k) yF[static_cast<Eigen::Index>(k)] = y[support[k]];
+      yF += EF.completeOrthogonalDecomposition().solve(VectorXd(pr.b - EF * yF));
+      for (std::size_t k = 0; k < support.size(); ++k) y[support[k]] = std::max(0.0, yF[static_cast<Eigen::Index>(k)]);
+      const double resid = (pr.E * y - pr.b).cwiseAbs().maxCoeff();
+      if (resid <= feas_tol) {
+        res.y = y;
+        res.lambda = q2.lambda;
+        res.objective = (pr.A * res.y - pr.f).squaredNorm();
+        res.equality_residual = resid;
+        return finish(QpStatus::optimal, "optimal (degenerate vertex: solved with b perturbed by 1e-9 relative, projected back)");
+      }
+    }
     return finish(QpStatus::numerical_error, "stalled: negative reduced costs remain but no bound can be released");
+  }
   if (res.equality_residual > feas_tol) return finish(QpStatus::numerical_error, "equality residual grew past tolerance");
   return finish(QpStatus::optimal, "optimal");
 }

@@ -190,6 +190,9 @@ bool IpoptSettings::IsValid(std::string* why) const {
   auto fail = [why](const char* msg) { if (why) *why = msg; return false; };
   if (max_iterations < 0) return fail("max_iterations must be >= 0");
   if (!(tolerance > 0) || !std::isfinite(tolerance)) return fail("tolerance must be finite and > 0");
+  if (!(acceptable_tolerance > 0) || !std::isfinite(acceptable_tolerance)) return fail("acceptable_tolerance must be finite and > 0");
+  if (acceptable_iterations < 0) return fail("acceptable_iterations must be >= 0");
+  if (!(variable_upper_bound > 0)) return fail("variable_upper_bound must be > 0");
   if (print_level < 0 || print_level > 12) return fail("print_level must be in [0, 12]");
   if (!(max_seconds > 0) || !std::isfinite(max_seconds)) return fail("max_seconds must be finite and > 0");
   return true;
@@ -223,6 +226,8 @@ QpResult solve_qp_ipopt(const SparseQp& qp, const IpoptSettings& settings) {
           o->SetStringValue("linear_solver", "mumps") &&
           o->SetIntegerValue("mumps_pivot_order", 0) &&  // AMD: the default ordering is catastrophic here
           o->SetNumericValue("tol", settings.tolerance) &&
+          o->SetNumericValue("acceptable_tol", settings.acceptable_tolerance) &&
+          o->SetIntegerValue("acceptable_iter", settings.acceptable_iterations) &&
           o->SetIntegerValue("max_iter", settings.max_iterations) &&
           // Ipopt relaxes bounds by this factor and projects y back at the end, which breaks
           // Aeq y = beq by as much; the default 1e-8 is far above our tolerance.
@@ -286,7 +291,7 @@ QpResult solve_lsq_ipopt(const LsqProblem& pr, const IpoptSettings& settings) {
   qp.Aeq = Eigen::MatrixXd(pr.E(rows, Eigen::all)).sparseView();
   qp.beq = pr.b(rows);
   qp.lb = Eigen::VectorXd::Zero(n);
-  qp.ub = Eigen::VectorXd::Constant(n, kInf);
+  qp.ub = Eigen::VectorXd::Constant(n, settings.variable_upper_bound);
   QpResult r = solve_qp_ipopt(qp, settings);
   if (r.y.size() == n) {
     r.objective = (pr.A * r.y - pr.f).squaredNorm();

@@ -4,6 +4,7 @@
 // active_set_lsq.
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "solvers/qp_types.hpp"
@@ -13,6 +14,12 @@ namespace eigenhand::solvers {
 struct IpoptSettings {
   int max_iterations = 3000;
   double tolerance = 1e-10;          // Ipopt "tol"
+  double acceptable_tolerance = 1e-6;  // Ipopt "acceptable_tol": accepted after acceptable_iterations there
+  int acceptable_iterations = 15;      // Ipopt "acceptable_iter" (0: never stop at the acceptable level)
+  // solve_lsq_ipopt only: y <= this. An interior-point method drifts along an
+  // unbounded set of optima (e.g. a grasp balanced for any tendon force above
+  // some value); a finite box keeps its iterates and its answer finite.
+  double variable_upper_bound = std::numeric_limits<double>::infinity();
   int print_level = 0;               // Ipopt print_level (0 = silent)
   bool constant_derivatives = true;  // hessian_constant, jac_c_constant, jac_d_constant = yes
   bool mehrotra = true;              // mehrotra_algorithm yes (only valid for convex QPs)

@@ -13,7 +13,7 @@ endfunction()
 eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_qp.cpp LIBS eigenhand_solvers)
 eigenhand_test(test_model model/test_kinematics_jacobians.cpp model/test_design_loader.cpp LIBS eigenhand_core)
 eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_core)
-eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp
+eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
   LIBS eigenhand_analysis)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")

@@ -68,7 +68,10 @@ EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::Gr
     solvers::LsqProblem scaled = p;
     scaled.A /= force;
     solvers::IpoptSettings is;
-    is.tolerance = 1e-13;
+    is.tolerance = 1e-11;
+    is.acceptable_tolerance = 1e-10;  // Ipopt's default 1e-6 would decide verdicts near stable_tolerance
+    is.variable_upper_bound = 100 * force;
+    is.mehrotra = false;
     solvers::QpResult r = solvers::solve_lsq_ipopt(scaled, is);
     if (r.y.size() == p.A.cols()) r.objective = (p.A * r.y - p.f).squaredNorm();
     r.lambda *= force * force;
