@@ -15,6 +15,7 @@ add_library(eigenhand_core
   pool/random_grasps.cpp
   grasp/grasp_blocks.cpp
   grasp/feasible_grasps.cpp
+  pool/planar_objects.cpp pool/planar_builder.cpp pool/transpose.cpp pool/pool_writer.cpp
 )
 target_include_directories(eigenhand_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
@@ -24,8 +25,19 @@ add_library(eigenhand_analysis
   analysis/equilibrium.cpp
   analysis/pool_analysis.cpp
   analysis/report.cpp
+  analysis/form_closure.cpp
 )
 target_include_directories(eigenhand_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_analysis PUBLIC eigenhand_core eigenhand_solvers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 
+# eigenhand_design: linear-in-parameter actuation and the global design QP.
+add_library(eigenhand_design
+  design/linear_actuation.cpp
+  design/design_problem.cpp
+  design/optimize_spec.cpp
+  design/design_writer.cpp
+  design/optimize_report.cpp
+)
+target_include_directories(eigenhand_design PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eigenhand_design PUBLIC eigenhand_core eigenhand_solvers PRIVATE nlohmann_json::nlohmann_json)

@@ -139,7 +139,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   for (Eigen::Index j = 0; j < n; ++j) passive[static_cast<size_t>(j)] = y[j] > 0 ? 1 : 0;
   std::vector<char> rejected(static_cast<size_t>(n), 0);
   bool corrected = false;
-  const double col_scale = std::max(A.cwiseAbs().maxCoeff(), 1e-300);
+  const double col_scale = A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300;
 
   for (;;) {
     const VectorXd r = A * y - f;

@@ -10,5 +10,7 @@ namespace eigenhand::cli {
 using Runner = std::function<int()>;
 Runner add_analyze_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
+Runner add_pool_command(CLI::App& app);
+Runner add_optimize_command(CLI::App& app);
 
 }  // namespace eigenhand::cli

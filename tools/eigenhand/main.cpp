@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   runners[analyze] = eigenhand::cli::add_analyze_command(*analyze);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks on the shipped data (not tests); see 'bench --help'");
   runners[bench] = eigenhand::cli::add_bench_command(*bench);
+  CLI::App* optimize = app.add_subcommand("optimize", "Global design optimization of tendon routes and stiffnesses over a pool (seed §6.4.2)");
+  runners[optimize] = eigenhand::cli::add_optimize_command(*optimize);
+  if (CLI::App* pool = app.add_subcommand("pool", "Build grasp pools (build-planar: close the fingers on planar objects); see 'pool --help'")) runners[pool] = eigenhand::cli::add_pool_command(*pool);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

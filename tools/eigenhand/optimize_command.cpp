@@ -46,7 +46,11 @@ int run_optimize(const OptimizeOptions& o) {
 
   const model::HandModel m = model::load_design(spec.design);
   pool::Pool p = pool::load_pool(spec.pool, m);
-  if (spec.transpose) p = pool::with_transposes(m, p);
+  if (spec.transpose) {  // the seed's pool went from 70 to 140 grasps this way
+    const pool::TransposeMap map = pool::transpose_map(m);
+    const std::size_t n = p.grasps.size();
+    for (std::size_t i = 0; i < n; ++i) p.grasps.push_back(pool::transpose_grasp(map, p.grasps[i]));
+  }
   const design::DesignSpec ds = design::resolve_design_spec(spec, m);
   const std::vector<double> base = design::baseline_values(spec, m);
 

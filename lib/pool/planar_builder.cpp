@@ -1,0 +1,331 @@
+#include "lib/pool/planar_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "lib/io/input_error.hpp"
+#include "lib/model/kinematics.hpp"
+
+namespace eigenhand::pool {
+
+PlanarGeometry planar_geometry(const model::HandModel& m) {
+  PlanarGeometry g;
+  auto param = [&](const char* name, double fallback) {
+    const auto it = m.parameter_index.find(name);
+    return it == m.parameter_index.end() ? fallback : m.parameters[static_cast<std::size_t>(it->second)].value;
+  };
+  const double r = param("r", 0.004), d = param("d", 0.032), w = param("w", 0.06);
+  g.link_y0 = r;
+  g.link_y1 = r + d;
+  g.palm_x0 = -0.5 * w - g.link_half_width;
+  g.palm_x1 = 0.5 * w + g.link_half_width;
+  return g;
+}
+
+std::vector<PlanarFinger> planar_fingers(const model::HandModel& m) {
+  std::vector<PlanarFinger> fingers;
+  auto children = [&](int link) {
+    std::vector<int> out;
+    for (std::size_t j = 0; j < m.joints.size(); ++j)
+      if (m.joints[j].parent_link == link) out.push_back(static_cast<int>(j));
+    return out;
+  };
+  for (const int first : children(0)) {
+    PlanarFinger f;
+    const std::string& jn = m.joints[static_cast<std::size_t>(first)].name;
+    const auto us = jn.rfind('_');
+    f.name = us == std::string::npos ? jn : jn.substr(0, us);
+    for (int j = first;;) {
+      const model::Joint& joint = m.joints[static_cast<std::size_t>(j)];
+      const Eigen::Vector3d a = joint.axis;
+      const Eigen::Matrix3d r = joint.origin.linear();
+      if (joint.type != model::JointType::revolute || std::abs(std::abs(a.z()) - 1.0) > 1e-9 ||
+          std::abs(joint.origin.translation().z()) > 1e-12 || std::abs(r(2, 2) - 1.0) > 1e-12)
+        throw std::invalid_argument("design '" + m.name + "': joint '" + joint.name +
+                                    "' is not a revolute joint about z in the x-y plane; the planar builder needs a planar hand");
+      const double sign = -a.z();
+      if (f.dofs.empty()) f.inner_sign = sign;
+      else if (sign != f.inner_sign)
+        throw std::invalid_argument("design '" + m.name + "': the joints of finger '" + f.name + "' do not all flex toward the same side");
+      f.dofs.push_back(joint.dof);
+      f.links.push_back(joint.child_link);
+      const std::vector<int> next = children(joint.child_link);
+      if (next.size() > 1)
+        throw std::invalid_argument("design '" + m.name + "': link '" + m.links[static_cast<std::size_t>(joint.child_link)].name +
+                                    "' branches; the planar builder needs serial fingers");
+      if (next.empty()) break;
+      j = next[0];
+    }
+    fingers.push_back(std::move(f));
+  }
+  if (fingers.empty()) throw std::invalid_argument("design '" + m.name + "' has no fingers");
+  return fingers;
+}
+
+PlacedShape place_object(const PlanarObject& obj, const PlanarPlacement& p, const PlanarGeometry& g) {
+  if (!p.on_palm) return PlacedShape(obj.shape, Eigen::Vector2d(p.x, *p.y), p.rotation);
+  // Lowest point of the object placed at y = 0, lifted to the palm's top face.
+  const PlacedShape at0(obj.shape, Eigen::Vector2d(p.x, 0.0), p.rotation);
+  const double below = at0.support_value(Eigen::Vector2d(0.0, -1.0));  // = -min y
+  return PlacedShape(obj.shape, Eigen::Vector2d(p.x, g.palm_y1 + below), p.rotation);
+}
+
+namespace {
+
+struct Pose2 {
+  Eigen::Matrix2d R;
+  Eigen::Vector2d t;
+};
+
+Pose2 pose2(const Eigen::Isometry3d& T) { return {T.linear().topLeftCorner<2, 2>(), T.translation().head<2>()}; }
+
+}  // namespace
+
+Polygon2 link_box(const std::vector<Eigen::Isometry3d>& poses, int link, const PlanarGeometry& g) {
+  const Pose2 p = pose2(poses[static_cast<std::size_t>(link)]);
+  const double h = g.link_half_width;
+  Polygon2 box;
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(-h, g.link_y0), Eigen::Vector2d(h, g.link_y0), Eigen::Vector2d(h, g.link_y1),
+                                   Eigen::Vector2d(-h, g.link_y1)})
+    box.push_back(p.t + p.R * c);
+  return box;
+}
+
+namespace {
+
+// Contacts of `link` with the object, if its inner face is what touches;
+// otherwise an empty list and `why`.
+std::vector<Contact> face_contacts(const model::HandModel& m, const std::vector<Eigen::Isometry3d>& poses, int link,
+                                   double inner_sign, const PlacedShape& shape, const PlanarObject& obj,
+                                   const PlanarGeometry& g, double tol, std::string* why) {
+  const Pose2 p = pose2(poses[static_cast<std::size_t>(link)]);
+  const Eigen::Vector2d n = p.R * Eigen::Vector2d(inner_sign, 0.0);  // face normal, into the object
+  const double face_x = inner_sign * g.link_half_width;
+  const std::string& name = m.links[static_cast<std::size_t>(link)].name;
+  const std::vector<Eigen::Vector2d> sup = shape.support_points(-n);
+  std::vector<double> ys, gaps;
+  for (const auto& s : sup) {
+    const Eigen::Vector2d local = p.R.transpose() * (s - p.t);
+    gaps.push_back(inner_sign * (local.x() - face_x));
+    ys.push_back(local.y());
+  }
+  std::sort(ys.begin(), ys.end());
+  if (ys.front() > g.link_y1 + tol || ys.back() < g.link_y0 - tol) {
+    const bool tip = ys.front() > g.link_y1;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "link %s touches the object with the %s corner of its inner face (the object's tangent point on the face line is at "
+                  "y = %.4f m, the face spans [%.4f, %.4f])",
+                  name.c_str(), tip ? "tip" : "base", tip ? ys.front() : ys.back(), g.link_y0, g.link_y1);
+    *why = buf;
+    return {};
+  }
+  for (const double gap : gaps)
+    if (std::abs(gap) > tol) {
+      *why = "link " + name + " first touches the object with its tip, base or outer side, not its inner face";
+      return {};
+    }
+  const double lo = std::max(ys.front(), g.link_y0), hi = std::min(ys.back(), g.link_y1);
+  std::vector<double> at;
+  if (hi - lo > tol) at = {lo, hi};
+  else at = {std::clamp(0.5 * (lo + hi), g.link_y0, g.link_y1)};
+  std::vector<Contact> out;
+  for (const double y : at) {
+    Contact c;
+    c.link = link;
+    c.position = Eigen::Vector3d(face_x, y, 0.0);
+    c.normal = Eigen::Vector3d(inner_sign, 0.0, 0.0);
+    c.friction = obj.friction;
+    c.model = obj.model;
+    c.torsion = obj.model == model::ContactModel::soft ? obj.torsion : 0.0;
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string fmt_angle(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+}  // namespace
+
+PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, const PlanarPlacement& p, int index,
+                         const std::string& file, const PlanarBuildSettings& s) {
+  const PlanarGeometry g = planar_geometry(m);
+  const std::vector<PlanarFinger> fingers = planar_fingers(m);
+  const PlacedShape shape = place_object(obj, p, g);
+  const double tol = s.contact_tolerance;
+  auto bad = [&](const std::string& why) { throw io::InputError(file, p.line, obj.name + ": " + why); };
+
+  PlanarGrasp out;
+  out.line = p.line;
+  char idbuf[16];
+  std::snprintf(idbuf, sizeof idbuf, "%02d", index);
+  out.grasp.id = obj.name + "-" + idbuf;
+  out.grasp.object = obj.name;
+  out.grasp.object_origin = Eigen::Vector3d(shape.centre().x(), shape.centre().y(), 0.0);
+  out.grasp.line = p.line;
+
+  // Start posture.
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.dofs());
+  for (const auto& [finger, values] : p.start)
+    if (!finger.empty() && std::none_of(fingers.begin(), fingers.end(), [&](const PlanarFinger& f) { return f.name == finger; }))
+      bad("start names finger '" + finger + "', which design '" + m.name + "' does not have");
+  for (const PlanarFinger& f : fingers) {
+    auto it = p.start.find(f.name);
+    if (it == p.start.end()) it = p.start.find("");
+    if (it == p.start.end()) continue;
+    if (it->second.size() != f.dofs.size())
+      bad("start posture has " + std::to_string(it->second.size()) + " values, finger '" + f.name + "' has " +
+          std::to_string(f.dofs.size()) + " joints");
+    for (std::size_t i = 0; i < f.dofs.size(); ++i) {
+      const model::Joint& j = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(f.dofs[i])])];
+      const double v = it->second[i];
+      if (v < j.lower || v > j.upper)
+        bad("start value " + fmt_angle(v) + " of joint '" + j.name + "' is outside its limits [" + fmt_angle(j.lower) + ", " +
+            fmt_angle(j.upper) + "]");
+      q[f.dofs[i]] = v;
+    }
+  }
+
+  // The object must not reach into the palm, nor the open fingers into it.
+  const double min_y = -shape.support_value(Eigen::Vector2d(0.0, -1.0));
+  if (min_y < g.palm_y1 - tol)
+    bad("the object reaches below the palm's top face (lowest point y = " + fmt_angle(min_y) +
+        " m); raise it or use 'on_palm: true'");
+  std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(m, q, poses);
+  for (const PlanarFinger& f : fingers)
+    for (const int l : f.links)
+      if (shape.separation(link_box(poses, l, g)) <= tol)
+        bad("at the start posture link " + m.links[static_cast<std::size_t>(l)].name +
+            " already touches or overlaps the object; move the object or open the finger with 'start'");
+
+  // Palm contacts.
+  std::vector<Contact> contacts;
+  if (min_y <= g.palm_y1 + tol) {
+    std::vector<double> xs;
+    for (const auto& sp : shape.support_points(Eigen::Vector2d(0.0, -1.0))) xs.push_back(sp.x());
+    std::sort(xs.begin(), xs.end());
+    const double lo = std::max(xs.front(), g.palm_x0), hi = std::min(xs.back(), g.palm_x1);
+    if (hi >= lo - tol) {
+      std::vector<double> at;
+      if (hi - lo > tol) at = {lo, hi};
+      else at = {0.5 * (lo + hi)};
+      for (const double x : at) {
+        Contact c;
+        c.link = 0;
+        c.position = Eigen::Vector3d(x, g.palm_y1, 0.0);
+        c.normal = Eigen::Vector3d(0.0, 1.0, 0.0);
+        c.friction = obj.friction;
+        c.model = obj.model;
+        c.torsion = obj.model == model::ContactModel::soft ? obj.torsion : 0.0;
+        contacts.push_back(c);
+      }
+      out.palm = true;
+    }
+  }
+
+  auto reject = [&](const std::string& why) {
+    out.closed = false;
+    out.reason = why;
+    out.grasp.q = q;
+    out.grasp.contacts = contacts;
+    return out;
+  };
+
+  bool pinch = true;
+  for (const PlanarFinger& f : fingers) {
+    const std::size_t n = f.dofs.size();
+    bool touched = false;
+    for (std::size_t j = 0; j < n;) {
+      const int dof = f.dofs[j];
+      const double upper = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(dof)])].upper;
+      // Separation of the links the turning joint carries, at joint angle t.
+      auto min_sep = [&](double t) {
+        q[dof] = t;
+        model::forward_kinematics(m, q, poses);
+        double sep = std::numeric_limits<double>::infinity();
+        for (std::size_t k = j; k < n; ++k) sep = std::min(sep, shape.separation(link_box(poses, f.links[k], g)));
+        return sep;
+      };
+      double t = q[dof], lo = 0, hi = 0;
+      bool found = false;
+      while (t < upper) {
+        const double tn = std::min(t + s.scan_step, upper);
+        if (min_sep(tn) <= 0) {
+          lo = t;
+          hi = tn;
+          found = true;
+          break;
+        }
+        t = tn;
+      }
+      if (!found) {  // the joint reaches its limit untouched: the next one turns
+        q[dof] = upper;
+        ++j;
+        continue;
+      }
+      while (hi - lo > s.angle_tolerance) {
+        const double mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi) break;
+        (min_sep(mid) <= 0 ? hi : lo) = mid;
+      }
+      // Which links touch: those overlapping at hi. The posture stays at lo.
+      min_sep(hi);
+      std::vector<std::size_t> touching;
+      for (std::size_t k = j; k < n; ++k)
+        if (shape.separation(link_box(poses, f.links[k], g)) <= 0) touching.push_back(k);
+      min_sep(lo);
+      if (touching.empty()) touching.push_back(n - 1);  // cannot happen: min_sep(hi) <= 0
+      for (const std::size_t k : touching) {
+        std::string why;
+        const std::vector<Contact> c = face_contacts(m, poses, f.links[k], f.inner_sign, shape, obj, g, tol, &why);
+        if (c.empty()) return reject(why);
+        contacts.insert(contacts.end(), c.begin(), c.end());
+        if (k + 1 != n) pinch = false;
+      }
+      touched = true;
+      j = touching.back() + 1;
+    }
+    if (!touched) return reject("finger " + f.name + " closes fully without touching the object");
+  }
+  out.pinch = pinch;
+
+  // Final posture: no link inside the object, the fingers apart.
+  model::forward_kinematics(m, q, poses);
+  for (const PlanarFinger& f : fingers)
+    for (const int l : f.links)
+      if (shape.separation(link_box(poses, l, g)) < -tol)
+        return reject("link " + m.links[static_cast<std::size_t>(l)].name + " passes through the object");
+  for (std::size_t a = 0; a < fingers.size(); ++a)
+    for (std::size_t b = a + 1; b < fingers.size(); ++b)
+      for (const int la : fingers[a].links)
+        for (const int lb : fingers[b].links)
+          if (convex_separation(link_box(poses, la, g), link_box(poses, lb, g)) < -tol)
+            return reject("the fingers collide (links " + m.links[static_cast<std::size_t>(la)].name + " and " +
+                          m.links[static_cast<std::size_t>(lb)].name + " overlap)");
+
+  out.closed = true;
+  out.grasp.q = q;
+  out.grasp.contacts = std::move(contacts);
+  return out;
+}
+
+std::vector<PlanarGrasp> build_planar_grasps(const model::HandModel& m, const PlanarObjects& objects, const PlanarBuildSettings& s) {
+  if (objects.design && *objects.design != m.name)
+    throw io::InputError(objects.file, objects.design_line, "objects are meant for design '" + *objects.design + "', not '" + m.name + "'");
+  std::vector<PlanarGrasp> out;
+  for (const PlanarObject& obj : objects.objects) {
+    int index = 0;
+    for (const PlanarPlacement& p : obj.placements) out.push_back(close_planar(m, obj, p, ++index, objects.file, s));
+  }
+  return out;
+}
+
+}  // namespace eigenhand::pool

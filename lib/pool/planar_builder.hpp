@@ -1,0 +1,105 @@
+// Grasps of planar objects by a planar hand of serial fingers (such as
+// designs/gripper2f), built by closing the fingers on each placement of each
+// object the way an underactuated finger wraps (seed §6.4.2 builds its pool by
+// hand in GraspIt!; this is the automatic counterpart).
+//
+// Closing model, per finger, from its start posture (all joints 0 unless the
+// placement says otherwise):
+//   * the proximal joint turns first (toward flexion, the finger's inner side),
+//     carrying the whole finger rigidly;
+//   * when a link touches the object, its joint and every joint proximal to it
+//     stop; the joint just distal to it then turns, carrying the links beyond;
+//   * a joint that reaches its upper limit without a touch stops there and the
+//     next joint turns;
+//   * so a fingertip touch (the distal link first) ends the closing at once.
+// The fingers close independently (a pulley lets one finger flex on while the
+// other is blocked).
+//
+// Geometry is exact and 2-D (shared/design/conventions.md): link boxes
+// x in [-hw, hw], y in [r, r + d] in the link frame, with the inner face on
+// the side a positive joint angle moves the link toward; the palm box in the
+// base frame. For each turning joint the touch angle is the first root of the
+// separation between the object and the boxes of the links it carries
+// (PlacedShape::separation, which has the sign of the signed distance): a
+// scan in steps of `scan_step` brackets the first sign change, bisection
+// narrows it to `angle_tolerance` (1e-12 rad; at the fingertip's 0.12 m reach
+// that is ~1e-13 m). The touching link must meet the object with its inner
+// face: the object's support point in the direction of the face normal lies
+// on the face line (within `contact_tolerance`) and inside the face's extent;
+// a touch by a link's tip, outer side or a face-end corner rejects the
+// closing, as does a finger that closes fully without touching, a link
+// passing through the object, or the two fingers overlapping.
+//
+// Contacts: at the touching point of the inner face, normal = the face normal
+// (into the object), both in the link frame, z = 0; a flat object edge lying
+// flush on a face gives two contacts at the ends of the overlapping segment.
+// A palm contact (normal +y) wherever the object rests on the palm's top face
+// y = 0 (choose it by placement: on_palm: true). object_origin = the object's
+// centre. Contact friction, model and torsion come from the object.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "lib/model/hand_model.hpp"
+#include "lib/pool/planar_objects.hpp"
+#include "lib/pool/pool.hpp"
+
+namespace eigenhand::pool {
+
+struct PlanarGeometry {
+  double link_half_width = 0.006;             // box x in [-hw, hw] in the link frame
+  double link_y0 = 0.004, link_y1 = 0.036;    // box y in [r, r + d]
+  double palm_x0 = -0.036, palm_x1 = 0.036;   // palm box in the base frame
+  double palm_y0 = -0.02, palm_y1 = 0.0;      // top face y = palm_y1
+};
+
+// The conventions' geometry, with r, d and w taken from the design's
+// parameters of those names when it has them.
+PlanarGeometry planar_geometry(const model::HandModel& m);
+
+struct PlanarFinger {
+  std::string name;       // prefix of its joints' names ("left" for left_1..left_3)
+  std::vector<int> dofs;  // proximal to distal
+  std::vector<int> links;  // the child link of each of those joints
+  double inner_sign = 1;  // inner face at x = inner_sign * hw, normal (inner_sign, 0, 0), link frame
+};
+
+// The serial fingers of a planar hand: chains of revolute joints about +-z
+// starting at the root. Throws std::invalid_argument otherwise.
+std::vector<PlanarFinger> planar_fingers(const model::HandModel& m);
+
+struct PlanarBuildSettings {
+  double scan_step = 0.002;          // rad: sweep step that brackets the first touch
+  double angle_tolerance = 1e-12;    // rad: bisection stops below this bracket width
+  double contact_tolerance = 1e-9;   // m: gaps below this count as touching
+};
+
+struct PlanarGrasp {
+  Grasp grasp;          // id NAME-NN, object NAME, posture, contacts (complete only when closed)
+  int line = 0;         // the placement's line in the objects file
+  bool closed = false;  // false: the closing was rejected, see reason
+  std::string reason;
+  bool pinch = false;   // every finger touches with its distal link only
+  bool palm = false;    // the object rests on the palm (palm contacts)
+};
+
+// The object placed in the base frame (on_palm resolved: bottom at y = 0).
+PlacedShape place_object(const PlanarObject& obj, const PlanarPlacement& p, const PlanarGeometry& g);
+
+// A link's collision box in the base frame (counterclockwise corners).
+Polygon2 link_box(const std::vector<Eigen::Isometry3d>& poses, int link, const PlanarGeometry& g);
+
+// Closes the fingers on one placement. Throws io::InputError (file, the
+// placement's line) if the start posture is invalid or already overlaps the
+// object, or if the object reaches below the palm's top face; a closing that
+// goes wrong is returned with closed = false and the reason.
+PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, const PlanarPlacement& p, int index,
+                         const std::string& file, const PlanarBuildSettings& s = {});
+
+// Every placement of every object, in file order.
+std::vector<PlanarGrasp> build_planar_grasps(const model::HandModel& m, const PlanarObjects& objects,
+                                             const PlanarBuildSettings& s = {});
+
+}  // namespace eigenhand::pool

@@ -1,0 +1,584 @@
+#include "solvers/block_qp_ipm.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace eigenhand::solvers {
+
+bool IpmSettings::IsValid(std::string* why) const {
+  auto fail = [why](const char* msg) {
+    if (why) *why = msg;
+    return false;
+  };
+  if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  if (!(tolerance > 0 && tolerance < 1)) return fail("tolerance must be in (0, 1)");
+  if (!(max_seconds > 0) || !std::isfinite(max_seconds)) return fail("max_seconds must be finite and > 0");
+  if (threads < 1 || threads > 256) return fail("threads must be in [1, 256]");
+  return true;
+}
+
+namespace {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using Llt = Eigen::LLT<MatrixXd, Eigen::Lower>;
+
+constexpr Index kChunk = 16;   // blocks per partial sum: fixed, so sums do not depend on the thread count
+constexpr double kEta = 0.995;  // fraction of the step to the boundary
+constexpr double kRegD = 1e-13, kRegP = 1e-12;
+
+double inf_norm(const VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+// Largest alpha in (0, 1] with v + alpha dv >= 0 (v > 0); entries with dv >= 0 never limit.
+double max_step(const VectorXd& v, const VectorXd& dv) {
+  double a = 1.0;
+  for (Index i = 0; i < v.size(); ++i)
+    if (dv[i] < 0) a = std::min(a, -v[i] / dv[i]);
+  return a;
+}
+
+struct BlockState {
+  VectorXd x, z, u, r;     // u = (y, w): multipliers of the Aeq rows, then of the residual rows
+  VectorXd dx, dz, du, dr;  // last direction (affine after pass 2, combined after pass 3)
+  VectorXd rho, Rr;         // -(primal residual) + (0, Rr/2), and r-stationarity -w - 2r
+  VectorXd t_aff, t0, t1;   // K^-1 (right-hand side) for the affine, corrector and centering parts
+  Llt K;
+  double reg = -1;          // dual regularization delta_d, fixed at the first factorization
+  bool reduced = false;     // dependent Aeq rows were dropped: A, beq hold the independent ones
+  MatrixXd A;
+  VectorXd beq;
+};
+
+// One chunk's partial sums and extrema; chunks are reduced in index order.
+struct Acc {
+  MatrixXd S;
+  VectorXd v0, v1;
+  double s0 = 0, s1 = 0, s2 = 0, f = 0, primal = 0, dual = 0, dscale = 0, alpha = 1;
+  bool ok = true, threw = false;  // every Cholesky succeeded; a worker caught an exception
+  Index bad_block = -1;           // first block whose dependent equality rows contradict the others
+  void reset(Index P) {
+    S.setZero(P, P), v0.setZero(P), v1.setZero(P);
+    s0 = s1 = s2 = f = primal = dual = dscale = 0, alpha = 1, ok = true, threw = false, bad_block = -1;
+  }
+  void add(const Acc& o) {
+    S += o.S, v0 += o.v0, v1 += o.v1;
+    s0 += o.s0, s1 += o.s1, s2 += o.s2, f += o.f;
+    primal = std::max(primal, o.primal), dual = std::max(dual, o.dual), dscale = std::max(dscale, o.dscale);
+    alpha = std::min(alpha, o.alpha), ok = ok && o.ok, threw = threw || o.threw;
+    if (bad_block < 0) bad_block = o.bad_block;
+  }
+};
+
+struct Scratch {
+  MatrixXd G, Gs, K, W;
+  VectorXd Rx, dinv, h, Rc, t;
+};
+
+class Ipm {
+ public:
+  Ipm(const BlockQp& qp, const IpmSettings& s)
+      : qp_(qp), s_(s), P_(qp.shared()), c_(qp.C.rows()), nb_(static_cast<Index>(qp.blocks.size())) {}
+  BlockQpResult run();
+
+ private:
+  using BlockFn = void (Ipm::*)(Index, Acc&, Scratch&);
+  // Runs fn on every block, chunk by chunk; threads take chunks round-robin and
+  // only write their own chunk's Acc and their own blocks' state.
+  Acc for_blocks(BlockFn fn) {
+    const Index nchunks = (nb_ + kChunk - 1) / kChunk;
+    acc_.resize(static_cast<std::size_t>(nchunks));
+    std::atomic<bool> ok{true};
+    const int T = static_cast<int>(std::min<Index>(s_.threads, std::max<Index>(nchunks, 1)));
+    auto work = [&](int t) {
+      try {
+        Scratch sc;
+        for (Index c = t; c < nchunks; c += T) {
+          Acc& a = acc_[static_cast<std::size_t>(c)];
+          a.reset(P_);
+          for (Index j = c * kChunk; j < std::min(nb_, (c + 1) * kChunk); ++j) (this->*fn)(j, a, sc);
+        }
+      } catch (...) {
+        ok = false;
+      }
+    };
+    std::vector<std::thread> pool;
+    int started = 1;
+    try {
+      for (; started < T; ++started) pool.emplace_back(work, started);
+    } catch (...) {  // could not start a thread: run its share here
+    }
+    work(0);
+    for (int t = started; t < T; ++t) work(t);
+    for (auto& th : pool) th.join();
+    Acc tot;
+    tot.reset(P_);
+    for (const Acc& a : acc_) tot.add(a);
+    tot.threw = !ok;
+    return tot;
+  }
+
+  static const MatrixXd& Aeq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.A : b.Aeq; }
+  static const VectorXd& beq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.beq : b.beq; }
+  // G, the dual residual Rx = Aeq'y + M'w + z (zero at a solution) and D^-1 = x/z.
+  void prepare(const QpBlock& b, const BlockState& q, Scratch& s) const {
+    const MatrixXd& A = Aeq(b, q);
+    s.G.resize(A.rows() + b.M.rows(), b.M.cols());
+    s.G.topRows(A.rows()) = A;
+    s.G.bottomRows(b.M.rows()) = b.M;
+    s.Rx.noalias() = s.G.transpose() * q.u;
+    s.Rx += q.z;
+    s.dinv = q.x.cwiseQuotient(q.z);
+  }
+  void start_block(Index j, Acc& a, Scratch& s);
+  void factor_block(Index j, Acc& a, Scratch& s);
+  void affine_block(Index j, Acc& a, Scratch& s);
+  void corrector_block(Index j, Acc& a, Scratch& s);
+  void refine_block(Index j, Acc& a, Scratch& s);
+  void back_substitute(const QpBlock& b, BlockState& q, Scratch& s, const VectorXd& t, const VectorXd& dp) const;
+  bool factor_shared(const MatrixXd& S);
+  void solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd& Rcl, const VectorXd& Rcu,
+                    const VectorXd& El, const VectorXd& Eu, const VectorXd& EC);
+  bool certify_infeasible(std::string* why) const;
+
+  const BlockQp& qp_;
+  const IpmSettings& s_;
+  const Index P_, c_, nb_;
+  std::vector<BlockState> st_;
+  std::vector<Acc> acc_;
+  // Shared part: slacks are 1 and multipliers 0 where a bound is infinite (masks ml_, mu_ = 0),
+  // lf_, uf_ are the bounds with infinities replaced by 0, so masked products stay finite.
+  VectorXd p_, nu_, sl_, zl_, su_, zu_, ml_, mu_, lf_, uf_, El_, Eu_, EC_;
+  VectorXd dp_, dnu_, dsl_, dzl_, dsu_, dzu_;
+  Llt H_, T_;
+  double alpha_ = 0;  // step to apply to the blocks at the start of the next factor pass
+  double sm_ = 0;     // sigma * mu of the corrector
+};
+
+// Presolve: rows of Aeq that a rank-revealing QR finds dependent (relative
+// 1e-10) are dropped, after checking that they agree with the others, so that
+// the IPM sees a full-row-rank Aeq. Then Mehrotra's starting heuristic
+// (N&W 14.2, eq. 14.41ff.): the least-norm x of Aeq x = beq and the
+// least-squares z of the x-stationarity, shifted to be positive and balanced
+// so that the products x_i z_i are comparable.
+void Ipm::start_block(Index j, Acc& a, Scratch& s) {
+  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
+  BlockState& q = st_[static_cast<std::size_t>(j)];
+  const Index m = b.M.rows(), n = b.M.cols();
+  if (b.Aeq.rows() > 0) {
+    Eigen::ColPivHouseholderQR<MatrixXd> qr(n, b.Aeq.rows());
+    qr.setThreshold(1e-10);
+    qr.compute(b.Aeq.transpose());
+    if (qr.rank() < b.Aeq.rows()) {
+      std::vector<Index> keep(qr.colsPermutation().indices().data(),
+                              qr.colsPermutation().indices().data() + qr.rank());
+      std::sort(keep.begin(), keep.end());
+      q.reduced = true, q.A = b.Aeq(keep, Eigen::all), q.beq = b.beq(keep);
+    }
+  }
+  const MatrixXd& A = Aeq(b, q);
+  const Index e = A.rows();
+  MatrixXd AAt = A * A.transpose();
+  AAt.diagonal().array() += 1e-14 * (1.0 + (e ? AAt.diagonal().maxCoeff() : 0.0));
+  const Eigen::LLT<MatrixXd> f(AAt);
+  VectorXd x = e ? VectorXd(A.transpose() * f.solve(beq(b, q))) : VectorXd::Zero(n);
+  if (q.reduced) {
+    const VectorXd res = b.Aeq * x - b.beq;
+    const double scale = std::max({1.0, inf_norm(b.beq), b.Aeq.size() ? b.Aeq.cwiseAbs().maxCoeff() * inf_norm(x) : 0.0});
+    if (inf_norm(res) > 1e-9 * scale && a.bad_block < 0) a.bad_block = j;
+  }
+  const VectorXd w = -2.0 * (b.M * x - b.B * p_ - b.a);
+  const VectorXd Mw = b.M.transpose() * w;
+  const VectorXd y = e ? VectorXd(f.solve(-(A * Mw))) : VectorXd::Zero(0);
+  VectorXd z = -(A.transpose() * y + Mw);
+  if (n > 0) {
+    auto shift = [](VectorXd& v) {
+      const double scale = inf_norm(v) > 0 ? inf_norm(v) : 1.0;
+      v.array() += std::max(-1.5 * v.minCoeff(), 1e-2 * scale);
+    };
+    shift(x), shift(z);
+    const double xz = x.dot(z);
+    const double dx = 0.5 * xz / z.sum(), dz = 0.5 * xz / x.sum();
+    x.array() += dx, z.array() += dz;
+  }
+  q.x = x, q.z = z;
+  q.r = b.M * x - b.B * p_ - b.a;
+  q.u.resize(e + m);
+  q.u << y, -2.0 * q.r;
+  q.dx.setZero(n), q.dz.setZero(n), q.du.setZero(e + m), q.dr.setZero(m);
+  a.s0 += x.dot(z);
+  (void)s;
+}
+
+// Pass 1: take the last step, evaluate residuals, factor K_j, add the Schur
+// contribution and the affine right-hand side B' (K^-1 rho)_w.
+void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
+  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
+  BlockState& q = st_[static_cast<std::size_t>(j)];
+  const Index m = b.M.rows(), e = q.u.size() - m, k = e + m;
+  if (alpha_ > 0) {
+    q.x += alpha_ * q.dx, q.z += alpha_ * q.dz, q.u += alpha_ * q.du, q.r += alpha_ * q.dr;
+  }
+  prepare(b, q, s);
+  q.Rr = -q.u.tail(m) - 2.0 * q.r;
+  q.rho.noalias() = -(s.G * q.x);
+  q.rho.head(e) += beq(b, q);
+  q.rho.tail(m) += b.a + q.r;
+  q.rho.tail(m).noalias() += b.B * p_;
+  a.primal = std::max(a.primal, inf_norm(q.rho));
+  a.dual = std::max({a.dual, inf_norm(s.Rx), inf_norm(q.Rr)});
+  a.dscale = std::max({a.dscale, inf_norm(q.u.tail(m)), inf_norm(q.z)});
+  q.rho.tail(m) += 0.5 * q.Rr;
+  a.s0 += q.x.dot(q.z), a.f += q.r.squaredNorm();
+  a.v1.noalias() += b.B.transpose() * q.u.tail(m);
+  s.Gs = s.G * s.dinv.cwiseSqrt().asDiagonal();
+  s.K.setZero(k, k);
+  s.K.selfadjointView<Eigen::Lower>().rankUpdate(s.Gs);
+  // delta_d is scaled by the first K only: tied to the current K it would grow like 1/mu
+  // and its error in Aeq dx = -residual (delta_d dy) would stall primal feasibility.
+  if (q.reg < 0) q.reg = kRegD * (1.0 + (e ? s.K.diagonal().head(e).maxCoeff() : 0.0));
+  double reg = q.reg;
+  s.K.diagonal().tail(m).array() += 0.5;
+  s.K.diagonal().head(e).array() += reg;
+  for (int tries = 0;; ++tries) {
+    q.K.compute(s.K);
+    if (q.K.info() == Eigen::Success && std::isfinite(q.K.matrixLLT().diagonal().sum())) break;
+    if (tries == 4) {
+#ifdef IPM_TRACE
+      std::fprintf(stderr, "block %ld failed: reg %.2e xmin %.2e zmin %.2e dinv max %.2e min %.2e\n", (long)j, reg, q.x.minCoeff(), q.z.minCoeff(), s.dinv.maxCoeff(), s.dinv.minCoeff());
+#endif
+      a.ok = false;
+      return;
+    }
+    s.K.diagonal().head(e).array() += 99.0 * reg;
+    reg *= 100.0;
+  }
+  s.W.setZero(k, P_);
+  s.W.bottomRows(m) = b.B;
+  q.K.matrixL().solveInPlace(s.W);
+  a.S.noalias() += s.W.transpose() * s.W;
+  // Affine scaling: complementarity right-hand side -x z, so h = Rx + (-x z) / x = Rx - z.
+  s.h = s.Rx - q.z;
+  q.t_aff = q.rho;
+  q.t_aff.noalias() -= s.G * s.dinv.cwiseProduct(s.h);
+  q.K.solveInPlace(q.t_aff);
+  a.v0.noalias() += b.B.transpose() * q.t_aff.tail(m);
+}
+
+// Block Newton step for a shared step dp: du = t + K^-1 [0; B dp],
+// dx = D^-1 (G' du + h), dr = (Rr - dw) / 2, dz = (Rc - z dx) / x.
+void Ipm::back_substitute(const QpBlock& b, BlockState& q, Scratch& s, const VectorXd& t, const VectorXd& dp) const {
+  const Index m = b.M.rows();
+  q.du.setZero(q.u.size());
+  q.du.tail(m).noalias() = b.B * dp;
+  q.K.solveInPlace(q.du);
+  q.du += t;
+  q.dx.noalias() = s.G.transpose() * q.du;
+  q.dx = s.dinv.cwiseProduct(q.dx + s.h);
+  q.dz = (s.Rc - q.z.cwiseProduct(q.dx)).cwiseQuotient(q.x);
+  q.dr = 0.5 * (q.Rr - q.du.tail(m));
+}
+
+// Pass 2: the affine direction, its step length and complementarity sums; then
+// the corrector right-hand side split into a sigma-free part (t0) and the part
+// per unit of sigma*mu (t1), so that pass 3 needs no extra solve with K.
+void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
+  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
+  BlockState& q = st_[static_cast<std::size_t>(j)];
+  const Index m = b.M.rows();
+  prepare(b, q, s);
+  s.Rc = -q.x.cwiseProduct(q.z);
+  s.h = s.Rx - q.z;
+  back_substitute(b, q, s, q.t_aff, dp_);
+  a.alpha = std::min({a.alpha, max_step(q.x, q.dx), max_step(q.z, q.dz)});
+  a.s0 += q.x.dot(q.z), a.s1 += q.x.dot(q.dz) + q.z.dot(q.dx), a.s2 += q.dx.dot(q.dz);
+  s.Rc -= q.dx.cwiseProduct(q.dz);
+  s.h = s.Rx + s.Rc.cwiseQuotient(q.x);
+  q.t0 = q.rho;
+  q.t0.noalias() -= s.G * s.dinv.cwiseProduct(s.h);
+  q.K.solveInPlace(q.t0);
+  a.v0.noalias() += b.B.transpose() * q.t0.tail(m);
+  q.t1.noalias() = -(s.G * q.z.cwiseInverse());  // D^-1 (1 / x) = 1 / z
+  q.K.solveInPlace(q.t1);
+  a.v1.noalias() += b.B.transpose() * q.t1.tail(m);
+}
+
+// Pass 3: the combined predictor-corrector direction. Near the end D^-1 spans
+// ~1e+-12 and the rounding in dx = D^-1 (G' du + h) leaves the linearized
+// primal rows G dx - (0; B dp + dr) = -(residual) off by ~1e-10, which would
+// stall primal feasibility there. So the pass also starts one step of
+// iterative refinement of the whole Newton system: the block's primal row
+// error e, t_e = K^-1 (-e) (in t_aff, no longer needed) and the sums
+// B' t_e and B' dw for the shared row.
+void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
+  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
+  BlockState& q = st_[static_cast<std::size_t>(j)];
+  const Index m = b.M.rows();
+  prepare(b, q, s);
+  s.Rc = -q.x.cwiseProduct(q.z) - q.dx.cwiseProduct(q.dz);
+  s.Rc.array() += sm_;
+  s.h = s.Rx + s.Rc.cwiseQuotient(q.x);
+  s.t = q.t0 + sm_ * q.t1;
+  back_substitute(b, q, s, s.t, dp_);
+  q.t_aff.noalias() = q.rho - s.G * q.dx;
+  q.t_aff.tail(m) += q.dr - 0.5 * q.Rr;
+  q.t_aff.tail(m).noalias() += b.B * dp_;
+  q.K.solveInPlace(q.t_aff);
+  a.v0.noalias() += b.B.transpose() * q.t_aff.tail(m);
+  a.v1.noalias() += b.B.transpose() * q.du.tail(m);
+}
+
+// Pass 4: the refinement for the shared correction dp (dual rows kept:
+// ddx = D^-1 G' ddu, ddz = -D ddx, ddr = -ddw / 2), and the step length.
+void Ipm::refine_block(Index j, Acc& a, Scratch& s) {
+  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
+  BlockState& q = st_[static_cast<std::size_t>(j)];
+  const Index m = b.M.rows();
+  prepare(b, q, s);
+  s.t.setZero(q.u.size());
+  s.t.tail(m).noalias() = b.B * dp_;
+  q.K.solveInPlace(s.t);
+  s.t += q.t_aff;
+  s.h.noalias() = s.G.transpose() * s.t;
+  s.h = s.dinv.cwiseProduct(s.h);
+  q.dx += s.h;
+  q.dz -= q.z.cwiseProduct(s.h).cwiseQuotient(q.x);
+  q.du += s.t;
+  q.dr -= 0.5 * s.t.tail(m);
+  a.alpha = std::min({a.alpha, max_step(q.x, q.dx), max_step(q.z, q.dz)});
+}
+
+// H = S + bound barrier terms + delta_p I, and T = C H^-1 C' + delta I for the C rows.
+bool Ipm::factor_shared(const MatrixXd& S) {
+  MatrixXd H = S;
+  // delta_p from S (bounded by 2 sum B'B), not from the barrier terms, which grow like 1/mu.
+  H.diagonal().array() += kRegP * (1.0 + (P_ ? S.diagonal().maxCoeff() : 0.0));
+  H.diagonal() += ml_.cwiseProduct(zl_).cwiseQuotient(sl_) + mu_.cwiseProduct(zu_).cwiseQuotient(su_);
+  H_.compute(H);
+  if (H_.info() != Eigen::Success) return false;
+  if (c_ == 0) return true;
+  const MatrixXd HiCt = H_.solve(qp_.C.transpose());
+  MatrixXd T = qp_.C * HiCt;
+  T.diagonal().array() += kRegD * (1.0 + T.diagonal().maxCoeff());
+  T_.compute(T);
+  return T_.info() == Eigen::Success;
+}
+
+// Shared direction for complementarity right-hand sides Rcl, Rcu of the bound
+// slacks, given Rp-part rho_p and the block sum c_sum = sum B' (K^-1 rho)_w.
+void Ipm::solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd& Rcl, const VectorXd& Rcu,
+                       const VectorXd& El, const VectorXd& Eu, const VectorXd& EC) {
+  const VectorXd q = ml_.cwiseProduct(Rcl - zl_.cwiseProduct(El)).cwiseQuotient(sl_) -
+                     mu_.cwiseProduct(Rcu + zu_.cwiseProduct(Eu)).cwiseQuotient(su_);
+  const VectorXd rho = Rp - c_sum + q;
+  // [H -C'; C 0] (dp, dnu) = (rho, -EC): dnu from the Schur complement T, then dp.
+  if (c_ > 0) {
+    dnu_ = T_.solve(-EC - qp_.C * H_.solve(rho));
+    dp_ = H_.solve(rho + qp_.C.transpose() * dnu_);
+  } else {
+    dnu_.resize(0);
+    dp_ = H_.solve(rho);
+  }
+  dsl_ = ml_.cwiseProduct(dp_ + El);
+  dzl_ = ml_.cwiseProduct(Rcl - zl_.cwiseProduct(dsl_)).cwiseQuotient(sl_);
+  dsu_ = -mu_.cwiseProduct(dp_ + Eu);
+  dzu_ = mu_.cwiseProduct(Rcu - zu_.cwiseProduct(dsu_)).cwiseQuotient(su_);
+}
+
+// Farkas: v with Aeq'v <= 0, beq'v > 0 proves {Aeq x = beq, x >= 0} empty;
+// (nu, zl, zu >= 0) with C'nu + zl - zu = 0 and d'nu + l'zl - u'zu > 0 proves
+// {l <= p <= u, C p = d} empty. The diverging multipliers are the candidates;
+// the slack allowed in "= 0" / "<= 0" is tied to the size of the current iterate.
+bool Ipm::certify_infeasible(std::string* why) const {
+  for (Index j = 0; j < nb_; ++j) {
+    const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
+    const BlockState& q = st_[static_cast<std::size_t>(j)];
+    const VectorXd y = q.u.head(q.u.size() - b.M.rows());
+    const double scale = inf_norm(y);
+    if (scale == 0) continue;
+    const VectorXd Atv = Aeq(b, q).transpose() * (y / scale);
+    const double viol = Atv.size() ? std::max(0.0, Atv.maxCoeff()) : 0.0, bv = beq(b, q).dot(y) / scale;
+    if (bv > 1e-9 * std::max(1.0, inf_norm(b.beq)) && viol * (1.0 + q.x.lpNorm<1>()) <= 1e-6 * bv) {
+      *why = "block " + std::to_string(j) + ": Aeq x = beq has no solution x >= 0 (Farkas certificate)";
+      return true;
+    }
+  }
+  const double scale = std::max({inf_norm(nu_), inf_norm(zl_), inf_norm(zu_)});
+  if (scale > 0) {
+    VectorXd res = (zl_ - zu_) / scale;
+    if (c_) res += qp_.C.transpose() * nu_ / scale;
+    const double g = ((c_ ? qp_.d.dot(nu_) : 0.0) + lf_.dot(zl_) - uf_.dot(zu_)) / scale;
+    if (g > 1e-9 * (1.0 + inf_norm(lf_) + inf_norm(uf_) + inf_norm(qp_.d)) &&
+        inf_norm(res) * (1.0 + p_.lpNorm<1>()) <= 1e-6 * g) {
+      *why = "p_lower <= p <= p_upper, C p = d has no solution (Farkas certificate)";
+      return true;
+    }
+  }
+  return false;
+}
+
+BlockQpResult Ipm::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  BlockQpResult res;
+  res.backend = "ipm";
+  // Data scale for the primal residual.
+  double scale_p = std::max(0.0, inf_norm(qp_.d));
+  Index N = 0;  // complementarity pairs: x_i z_i, then the finite bounds of p
+  for (const QpBlock& b : qp_.blocks)
+    scale_p = std::max({scale_p, inf_norm(b.beq), inf_norm(b.a)}), N += b.M.cols();
+  const Index Nx = N;
+  const double inf = std::numeric_limits<double>::infinity();
+  ml_.setZero(P_), mu_.setZero(P_), lf_.setZero(P_), uf_.setZero(P_), p_.setZero(P_);
+  for (Index i = 0; i < P_; ++i) {
+    const double l = qp_.p_lower[i], u = qp_.p_upper[i];
+    if (l > -inf) ml_[i] = 1, lf_[i] = l, scale_p = std::max(scale_p, std::abs(l)), ++N;
+    if (u < inf) mu_[i] = 1, uf_[i] = u, scale_p = std::max(scale_p, std::abs(u)), ++N;
+    p_[i] = (l > -inf && u < inf) ? 0.5 * (l + u) : std::clamp(0.0, l, u);
+  }
+  scale_p += 1.0;
+  st_.resize(static_cast<std::size_t>(nb_));
+  const Acc start = for_blocks(&Ipm::start_block);
+  if (start.threw) throw std::runtime_error("starting point failed");
+  if (start.bad_block >= 0) {
+    res.status = QpStatus::infeasible;
+    res.message = "block " + std::to_string(start.bad_block) + ": dependent rows of Aeq x = beq contradict each other";
+    res.seconds = elapsed();
+    return res;
+  }
+  const double mu0 = start.s0 > 0 && Nx > 0 ? start.s0 / static_cast<double>(Nx) : 1.0;
+  sl_.setOnes(P_), su_.setOnes(P_), zl_.setZero(P_), zu_.setZero(P_), nu_.setZero(c_);
+  for (Index i = 0; i < P_; ++i) {
+    const double floor = 1e-2 * std::max(1.0, std::abs(p_[i]));
+    if (ml_[i]) sl_[i] = std::max(p_[i] - lf_[i], floor), zl_[i] = mu0 / sl_[i];
+    if (mu_[i]) su_[i] = std::max(uf_[i] - p_[i], floor), zu_[i] = mu0 / su_[i];
+  }
+  std::vector<double> history;  // relative primal residual per iteration
+  int tiny_steps = 0;
+  for (int it = 0;; ++it) {
+    const Acc f = for_blocks(&Ipm::factor_block);
+    alpha_ = 0;
+    if (f.threw) throw std::runtime_error("a worker failed in the factor pass");
+    EC_ = c_ ? VectorXd(qp_.C * p_ - qp_.d) : VectorXd(0);
+    El_ = ml_.cwiseProduct(p_ - sl_ - lf_);
+    Eu_ = mu_.cwiseProduct(p_ + su_ - uf_);
+    VectorXd Rp = -f.v1 + zl_ - zu_;
+    if (c_) Rp += qp_.C.transpose() * nu_;
+    const double primal = std::max({f.primal, inf_norm(EC_), inf_norm(El_), inf_norm(Eu_)}) / scale_p;
+    const double dual = std::max(f.dual, inf_norm(Rp)) / (1.0 + std::max({f.dscale, inf_norm(zl_), inf_norm(zu_)}));
+    const double s0 = f.s0 + sl_.dot(zl_) + su_.dot(zu_), mu = N ? s0 / static_cast<double>(N) : 0.0;
+    const double gap = s0 / (1.0 + f.f);
+    res.iterations = it;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " after %d iterations (relative primal %.2e, dual %.2e, gap %.2e)", it, primal,
+                  dual, gap);
+    if (!std::isfinite(primal + dual + gap + f.S.sum())) {
+      res.status = QpStatus::numerical_error, res.message = std::string("NaN or Inf in the iterate") + buf;
+      break;
+    }
+    if (primal <= s_.tolerance && dual <= s_.tolerance && gap <= s_.tolerance) {
+      res.status = QpStatus::optimal, res.message = std::string("optimal") + buf;
+      break;
+    }
+    if (!f.ok || !factor_shared(f.S)) {
+      res.status = QpStatus::numerical_error;
+      res.message = std::string(f.ok ? "Schur complement" : "a block matrix") + " failed to factor" + buf;
+      break;
+    }
+    history.push_back(primal);
+    const std::size_t h = history.size();
+    std::string why;
+    // Only a stalled primal residual (not halved in 5 iterations) prompts the infeasibility test.
+    if (h > 10 && primal > s_.tolerance && primal > 0.5 * history[h - 6] && certify_infeasible(&why)) {
+      res.status = QpStatus::infeasible, res.message = why + buf;
+      break;
+    }
+    if (it >= s_.max_iterations || elapsed() > s_.max_seconds) {
+      res.status = QpStatus::iteration_limit;
+      res.message = std::string(it >= s_.max_iterations ? "iteration limit" : "time limit") + buf;
+      break;
+    }
+    if (tiny_steps >= 10) {
+      res.status = QpStatus::numerical_error, res.message = std::string("no progress (step lengths < 1e-10)") + buf;
+      break;
+    }
+    // Predictor (affine scaling).
+    solve_shared(Rp, f.v0, -sl_.cwiseProduct(zl_), -su_.cwiseProduct(zu_), El_, Eu_, EC_);
+    const Acc a = for_blocks(&Ipm::affine_block);
+    if (a.threw) throw std::runtime_error("a worker failed in the predictor pass");
+    const double alpha_aff = std::min({a.alpha, max_step(sl_, dsl_), max_step(zl_, dzl_), max_step(su_, dsu_),
+                                       max_step(zu_, dzu_)});
+    const double s1 = a.s1 + sl_.dot(dzl_) + zl_.dot(dsl_) + su_.dot(dzu_) + zu_.dot(dsu_);
+    const double s2 = a.s2 + dsl_.dot(dzl_) + dsu_.dot(dzu_);
+    const double mu_aff = N ? (s0 + alpha_aff * s1 + alpha_aff * alpha_aff * s2) / static_cast<double>(N) : 0.0;
+    const double sigma = mu > 0 ? std::clamp(std::pow(std::max(0.0, mu_aff) / mu, 3), 0.0, 1.0) : 0.0;
+    sm_ = sigma * mu;
+    // Corrector: second-order term and centering (sigma mu) in the complementarity rows.
+    const VectorXd Rcl = -sl_.cwiseProduct(zl_) - dsl_.cwiseProduct(dzl_) + sm_ * ml_;
+    const VectorXd Rcu = -su_.cwiseProduct(zu_) - dsu_.cwiseProduct(dzu_) + sm_ * mu_;
+    solve_shared(Rp, a.v0 + sm_ * a.v1, Rcl, Rcu, El_, Eu_, EC_);
+    const Acc c = for_blocks(&Ipm::corrector_block);
+    if (c.threw) throw std::runtime_error("a worker failed in the corrector pass");
+    // Refinement of the shared rows: their residual for the computed direction, with the
+    // block corrections t_e folded in (bound and complementarity rows are exact already).
+    VectorXd rp_lin = Rp - c.v1 + dzl_ - dzu_;
+    VectorXd ec = EC_;
+    if (c_) rp_lin += qp_.C.transpose() * dnu_, ec += qp_.C * dp_;
+    const VectorXd dp0 = dp_, dnu0 = dnu_, dsl0 = dsl_, dzl0 = dzl_, dsu0 = dsu_, dzu0 = dzu_, zero = VectorXd::Zero(P_);
+    solve_shared(rp_lin, c.v0, zero, zero, zero, zero, ec);
+    const Acc rf = for_blocks(&Ipm::refine_block);
+    if (rf.threw) throw std::runtime_error("a worker failed in the refinement pass");
+    dp_ += dp0, dsl_ += dsl0, dzl_ += dzl0, dsu_ += dsu0, dzu_ += dzu0;
+    if (c_) dnu_ += dnu0;
+    const double amax = std::min({rf.alpha, max_step(sl_, dsl_), max_step(zl_, dzl_), max_step(su_, dsu_),
+                                  max_step(zu_, dzu_)});
+    const double alpha = std::min(1.0, kEta * amax);
+#ifdef IPM_TRACE
+    std::fprintf(stderr, "   blocks %.2e EC %.2e El %.2e Eu %.2e | Rblk %.2e Rp %.2e dsc %.2e\n", f.primal, inf_norm(EC_), inf_norm(El_), inf_norm(Eu_), f.dual, inf_norm(Rp), f.dscale);
+    std::fprintf(stderr, "it %d primal %.2e dual %.2e gap %.2e mu %.2e sigma %.2e aff %.3f alpha %.3f\n", it, primal, dual, gap, mu, sigma, alpha_aff, alpha);
+#endif
+    tiny_steps = alpha < 1e-10 ? tiny_steps + 1 : 0;
+    p_ += alpha * dp_, sl_ += alpha * dsl_, zl_ += alpha * dzl_, su_ += alpha * dsu_, zu_ += alpha * dzu_;
+    if (c_) nu_ += alpha * dnu_;
+    alpha_ = alpha;  // the blocks take the step at the start of the next factor pass
+  }
+  for (const BlockState& q : st_) res.x.push_back(q.x);
+  res.p = p_;
+  evaluate_block_solution(qp_, res);
+  res.seconds = elapsed();
+  return res;
+}
+
+}  // namespace
+
+BlockQpResult solve_block_qp_ipm(const BlockQp& qp, const IpmSettings& settings) {
+  const auto t0 = std::chrono::steady_clock::now();
+  BlockQpResult res;
+  res.backend = "ipm";
+  std::string why;
+  if (!settings.IsValid(&why) || !(why = qp.validate()).empty()) {
+    res.status = QpStatus::invalid_problem, res.message = why;
+    return res;
+  }
+  try {
+    res = Ipm(qp, settings).run();
+  } catch (const std::exception& e) {  // std::bad_alloc on a huge pool, mostly
+    res = BlockQpResult{};
+    res.backend = "ipm", res.status = QpStatus::numerical_error, res.message = std::string("exception: ") + e.what();
+  } catch (...) {
+    res = BlockQpResult{};
+    res.backend = "ipm", res.status = QpStatus::numerical_error, res.message = "unknown exception";
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace eigenhand::solvers
