@@ -550,6 +550,15 @@ BlockQpResult Ipm::run() {
     if (c_) nu_ += alpha * dnu_;
     alpha_ = alpha;  // the blocks take the step at the start of the next factor pass
   }
+#ifdef IPM_TRACE
+  for (Index j = 0; j < nb_; ++j) {
+    const QpBlock& b = qp_.blocks[j]; const BlockState& q = st_[j]; const Index m = b.M.rows(), e = q.u.size() - m;
+    VectorXd rr = b.M * q.x - b.B * p_ - b.a; VectorXd g = 2 * b.M.transpose() * rr;
+    VectorXd st = g - Aeq(b, q).transpose() * q.u.head(e) - q.z;
+    VectorXd xz = q.x.cwiseProduct(q.z);
+    std::fprintf(stderr, "end block %ld: |g - A'y - z| %.2e |r - rvar| %.2e |w+2r| %.2e max xz %.2e max z %.2e\n", (long)j, inf_norm(st), inf_norm(rr - q.r), inf_norm(q.u.tail(m) + 2 * q.r), xz.maxCoeff(), q.z.maxCoeff());
+  }
+#endif
   for (const BlockState& q : st_) res.x.push_back(q.x);
   res.p = p_;
   evaluate_block_solution(qp_, res);

@@ -1,31 +1,15 @@
 // Every malformed input reaches the user as `FILE:LINE: reason`, exit code 2,
 // and no output file. Runs the real eigenhand binary.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 
+#include "tests/support/run_command.hpp"
 #include "tests/support/temp_files.hpp"
 
 namespace {
 
-struct CommandRun {
-  int code = -1;
-  std::string output;
-};
-
-CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(EIGENHAND_BINARY) + " " + args + " 2>&1";
-  CommandRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using eigenhand::test::CommandRun;
+using eigenhand::test::run;
 
 const char* kValidPool = R"(format: eigenhand-pool/1
 design: gripper2f

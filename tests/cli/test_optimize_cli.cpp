@@ -1,0 +1,78 @@
+// eigenhand optimize end to end: what it writes, that an optimized design
+// loads as it is, and that bad specs are refused with nothing written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "tests/support/run_command.hpp"
+#include "tests/support/temp_files.hpp"
+
+using eigenhand::test::run;
+namespace fs = std::filesystem;
+
+namespace {
+
+class OptimizeCli : public ::testing::Test {
+ protected:
+  eigenhand::test::TempDir dir;
+  std::string data = EIGENHAND_DATA_DIR;
+  std::string spec(const std::string& extra = "", const std::string& pool = "pools/gripper2f-basics.yaml") {
+    return dir.write("spec.yaml", "format: eigenhand-optimize/1\ndesign: " + data + "/designs/gripper2f\npool: " + data + "/" +
+                                      pool + "\ntranspose: true\noutput: out\n" + extra);
+  }
+  void expect_rejected(const std::string& spec_file, const std::string& needle) {
+    const auto r = run("optimize " + spec_file + " -q");
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.output;
+    EXPECT_FALSE(fs::exists(dir.file("out")));
+    for (const auto& e : fs::directory_iterator(dir.path()))
+      EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+  }
+};
+
+}  // namespace
+
+TEST_F(OptimizeCli, WritesEverythingAndTheDesignLoads) {
+  const auto r = run("optimize " + spec() + " -q --no-plot");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"params.yaml", "params.json", "per_grasp.csv", "gripper2f/gripper2f.yaml", "gripper2f/gripper2f.urdf"})
+    EXPECT_TRUE(fs::exists(dir.file(std::string("out/") + f))) << f;
+  const std::string params = eigenhand::test::read_text(dir.file("out/params.yaml"));
+  EXPECT_NE(params.find("status: optimal"), std::string::npos);
+  // The optimized design folder is a design: analyze loads it.
+  const auto a = run("analyze --design " + dir.file("out/gripper2f") + " --pool " + data + "/pools/gripper2f-basics.yaml -q");
+  EXPECT_EQ(a.code, 0) << a.output;
+  const std::string yaml = eigenhand::test::read_text(dir.file("out/gripper2f/gripper2f.yaml"));
+  EXPECT_EQ(yaml.find("l_left_3: {value: 0.005,"), std::string::npos) << "l_left_3 should have moved off the baseline";
+  // A second run gives identical files.
+  const std::string csv = eigenhand::test::read_text(dir.file("out/per_grasp.csv"));
+  const std::string json = eigenhand::test::read_text(dir.file("out/params.json"));
+  ASSERT_EQ(run("optimize " + spec() + " -q --no-plot").code, 0);
+  EXPECT_EQ(eigenhand::test::read_text(dir.file("out/per_grasp.csv")), csv);
+  EXPECT_EQ(eigenhand::test::read_text(dir.file("out/params.json")), json);
+}
+
+TEST_F(OptimizeCli, CrossedBounds) {
+  expect_rejected(spec("bounds: {l_left_1: [0.004, -0.004]}\n"), "crossed bounds for 'l_left_1'");
+  EXPECT_NE(run("optimize " + spec("bounds: {l_left_1: [0.004, -0.004]}\n") + " -q").output.find("spec.yaml:6: "),
+            std::string::npos);
+}
+
+TEST_F(OptimizeCli, UnknownParameter) { expect_rejected(spec("free: [l_left_1, l_left_9]\n"), "no parameter 'l_left_9'"); }
+
+TEST_F(OptimizeCli, PoolForAnotherDesign) {
+  const std::string pool = eigenhand::test::replace_once(eigenhand::test::read_text(data + "/pools/gripper2f-basics.yaml"),
+                                                         "design: gripper2f", "design: sdm4f");
+  dir.write("other.yaml", pool);
+  const std::string s = dir.write("spec.yaml", "format: eigenhand-optimize/1\ndesign: " + data +
+                                                   "/designs/gripper2f\npool: other.yaml\noutput: out\n");
+  expect_rejected(s, "pool is for design 'sdm4f'");
+}
+
+TEST_F(OptimizeCli, InfeasibleEqualities) {
+  // l_left_1 + l_left_2 = 0.02 cannot hold with both in [-0.005, 0.005].
+  expect_rejected(spec("equalities:\n  - {terms: {l_left_1: 1, l_left_2: 1}, value: 0.02}\n"),
+                  "equalities cannot hold within the parameters' bounds");
+}
+
+TEST_F(OptimizeCli, UnknownKeyInSpec) { expect_rejected(spec("tranpose: true\n"), "unknown key 'tranpose'"); }

@@ -1,0 +1,30 @@
+// Runs the real eigenhand binary (EIGENHAND_BINARY) with arguments and
+// captures its exit code and combined output.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace eigenhand::test {
+
+struct CommandRun {
+  int code = -1;
+  std::string output;
+};
+
+inline CommandRun run(const std::string& args) {
+  const std::string cmd = std::string(EIGENHAND_BINARY) + " " + args + " 2>&1";
+  CommandRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace eigenhand::test
