@@ -35,9 +35,12 @@ bool fits_stack(Eigen::Index k, Eigen::Index p, Eigen::Index m) {
 // column-pivoted QR of E_F' = Q R P': with d = Q [v; u], the equalities fix v
 // (R11' v = (P' (b - E_F yF))_1..r, which also removes drift) and u, the
 // null-space part, is the minimum-norm least-squares solution.
+// Also returns in `lambda` the multipliers that fit the gradient at the full
+// step, 2 A_F'(A_F z - f) = E_F' lambda (basic least-squares solution), from
+// the same factorization: the next pricing needs them if the step is taken.
 template <int MK, int MP, int MM>
 void subproblem_step_impl(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
-                          const std::vector<int>& F, const VectorXd& yF, VectorXd& step) {
+                          const std::vector<int>& F, const VectorXd& yF, VectorXd& step, VectorXd& lambda) {
   using MatMK = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MM, MK>;
   using MatKM = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MK, MM>;
   using MatKP = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MK, MP>;
@@ -53,6 +56,7 @@ void subproblem_step_impl(const MatrixXd& A, const VectorXd& f, const MatrixXd& 
     const VecM rhs = f - AF * y;
     Eigen::CompleteOrthogonalDecomposition<MatMK> cod(AF);
     step = cod.solve(rhs);
+    lambda.resize(0);
     return;
   }
   MatKP EFt(k, p);
@@ -74,14 +78,19 @@ void subproblem_step_impl(const MatrixXd& A, const VectorXd& f, const MatrixXd& 
     c.tail(k - r) = cod.solve(VecM(-r0));
   }
   step = qr.householderQ() * c;
+  VecK gz = 2.0 * AF.transpose() * (AF * (y + step) - f);
+  gz.applyOnTheLeft(qr.householderQ().adjoint());
+  VecP x = VecP::Zero(p);
+  if (r > 0) x.head(r) = qr.matrixQR().topLeftCorner(r, r).template triangularView<Eigen::Upper>().solve(gz.head(r));
+  lambda = qr.colsPermutation() * x;
 }
 
 void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
-                     const std::vector<int>& F, const VectorXd& yF, VectorXd& step) {
+                     const std::vector<int>& F, const VectorXd& yF, VectorXd& step, VectorXd& lambda) {
   if (fits_stack(static_cast<Eigen::Index>(F.size()), E.rows(), A.rows()))
-    subproblem_step_impl<kStackFree, kStackRows, kStackRows>(A, f, E, b, F, yF, step);
+    subproblem_step_impl<kStackFree, kStackRows, kStackRows>(A, f, E, b, F, yF, step, lambda);
   else
-    subproblem_step_impl<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(A, f, E, b, F, yF, step);
+    subproblem_step_impl<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(A, f, E, b, F, yF, step, lambda);
 }
 
 // Equality multipliers fitting the passive gradient, E_F' lambda = g_F, as the
@@ -139,6 +148,8 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   for (Eigen::Index j = 0; j < n; ++j) passive[static_cast<size_t>(j)] = y[j] > 0 ? 1 : 0;
   std::vector<char> rejected(static_cast<size_t>(n), 0);
   bool corrected = false;
+  bool have_step_lambda = false;
+  VectorXd step_lambda;
   const double col_scale = A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300;
 
   for (;;) {
@@ -157,7 +168,9 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
     VectorXd lambda = VectorXd::Zero(p);
-    if (p > 0 && !free_set.empty()) passive_multipliers(E, g, free_set, lambda);
+    if (have_step_lambda) lambda = step_lambda;  // from the factorization of the step just taken
+    else if (p > 0 && !free_set.empty()) passive_multipliers(E, g, free_set, lambda);
+    have_step_lambda = false;
     VectorXd mu = p > 0 ? VectorXd(g - E.transpose() * lambda) : g;
     const double scale = std::max(g.cwiseAbs().maxCoeff(), p > 0 ? (E.transpose() * lambda).cwiseAbs().maxCoeff() : 0.0);
     const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
@@ -209,7 +222,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       VectorXd yF(k);
       for (Eigen::Index i = 0; i < k; ++i) yF[i] = y[free_set[static_cast<size_t>(i)]];
       VectorXd step(k);
-      subproblem_step(A, f, E, b, free_set, yF, step);
+      subproblem_step(A, f, E, b, free_set, yF, step, step_lambda);
       const VectorXd z = yF + step;
       if (!z.allFinite()) {
         out.outcome = Outcome::stalled;
@@ -231,7 +244,10 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
           y[j] = v;
         }
       }
-      if (alpha >= 1.0 && !removed) break;
+      if (alpha >= 1.0 && !removed) {
+        have_step_lambda = p > 0;
+        break;
+      }
       if (!passive[static_cast<size_t>(enter)]) break;  // the candidate left again at once
       if (out.iterations >= max_iterations) {
         out.outcome = Outcome::iteration_limit;

@@ -12,6 +12,25 @@ namespace eigenhand::design {
 
 const char* to_string(DesignBackend b) { return b == DesignBackend::ipopt ? "ipopt" : "ipm"; }
 
+DesignSpec default_design_spec(const model::HandModel& m) {
+  DesignSpec s;
+  s.values = m.parameter_values();
+  for (std::size_t i = 0; i < m.parameters.size(); ++i)
+    if (m.parameters[i].free) s.free.push_back(static_cast<int>(i));
+  const auto P = static_cast<Eigen::Index>(s.free.size());
+  s.lower.resize(P);
+  s.upper.resize(P);
+  for (Eigen::Index k = 0; k < P; ++k) {
+    const auto& par = m.parameters[static_cast<std::size_t>(s.free[static_cast<std::size_t>(k)])];
+    s.lower[k] = par.min;
+    s.upper[k] = par.max;
+  }
+  s.C.resize(0, P);
+  s.d.resize(0);
+  s.grasp_force = m.grasp_force;
+  return s;
+}
+
 DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& pool, const DesignSpec& spec) {
   const auto P = static_cast<Eigen::Index>(spec.free.size());
   if (spec.lower.size() != P || spec.upper.size() != P) throw std::invalid_argument("bounds and free parameters disagree");

@@ -36,6 +36,10 @@ struct DesignSpec {
   std::vector<double> values; // full parameter vector the linearization is taken around (design values)
 };
 
+// The design's own choice: every parameter it marks free, within its bounds,
+// no equalities, its grasp_force, delta = 1 N, linearized at its values.
+DesignSpec default_design_spec(const model::HandModel& m);
+
 struct ExcludedGrasp {
   int grasp = -1;  // index into the pool
   std::string reason;

@@ -87,12 +87,9 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
     }
     return 0;
   };
-  DesignSpec d;
-  d.values = m.parameter_values();
-  if (s.free.empty()) {
-    for (std::size_t i = 0; i < m.parameters.size(); ++i)
-      if (m.parameters[i].free) d.free.push_back(static_cast<int>(i));
-  } else {
+  DesignSpec d = default_design_spec(m);
+  if (!s.free.empty()) {
+    d.free.clear();
     for (const auto& name : s.free) d.free.push_back(parameter_or_fail(m, name, s.file, line_of_key("free", name)));
   }
   if (d.free.empty()) throw InputError(s.file, 0, "no free parameters (the design marks none free and the spec names none)");

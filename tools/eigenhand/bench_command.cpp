@@ -10,7 +10,15 @@
 #include <memory>
 #include <thread>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <random>
+
 #include "lib/analysis/equilibrium.hpp"
+#include "lib/design/design_problem.hpp"
+#include "lib/pool/transpose.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/grasp/feasible_grasps.hpp"
 #include "solvers/active_set_lsq.hpp"
@@ -99,6 +107,74 @@ int run_bench(const BenchOptions& o) {
   return kOk;
 }
 
+struct BenchOptimizeOptions {
+  std::string design = data_path("designs/gripper2f");
+  std::string pool = data_path("pools/household-2f.yaml");
+  std::vector<int> sizes = {140, 2000, 20000};
+  std::vector<std::string> backends = {"ipopt", "ipm"};
+  double skip_ipopt_above = 1e9;
+};
+
+// The shipped pool with transposes, replicated to `size` grasps with small
+// seeded posture perturbations (1e-3 rad), as the synthetic pools.
+pool::Pool synthetic_pool(const model::HandModel& m, const pool::Pool& base, int size) {
+  pool::Pool p = base;
+  const auto map = pool::transpose_map(m);
+  const std::size_t n = base.grasps.size();
+  for (std::size_t i = 0; i < n; ++i) p.grasps.push_back(pool::transpose_grasp(map, base.grasps[i]));
+  const std::vector<pool::Grasp> seeds = p.grasps;
+  p.grasps.clear();
+  std::mt19937_64 rng(20261212);
+  std::normal_distribution<double> nd(0.0, 1e-3);
+  for (int g = 0; g < size; ++g) {
+    pool::Grasp grasp = seeds[static_cast<std::size_t>(g) % seeds.size()];
+    if (g >= static_cast<int>(seeds.size()))
+      for (int d = 0; d < grasp.q.size(); ++d) grasp.q[d] += nd(rng);
+    grasp.id += "-" + std::to_string(g);
+    p.grasps.push_back(std::move(grasp));
+  }
+  return p;
+}
+
+int run_bench_optimize(const BenchOptimizeOptions& o) {
+  const model::HandModel m = model::load_design(o.design);
+  const pool::Pool base = pool::load_pool(o.pool, m);
+  const design::DesignSpec spec = design::default_design_spec(m);
+  const auto P = static_cast<Eigen::Index>(spec.free.size());
+  std::printf("bench optimize: %s replicated with perturbations, %ld free parameters, %u hardware threads\n",
+              o.pool.c_str(), static_cast<long>(P), std::thread::hardware_concurrency());
+  std::printf("%8s %8s %8s %12s %12s %12s %14s %6s %s\n", "grasps", "used", "backend", "build [s]", "solve [s]",
+              "peak [MB]", "objective", "iters", "status");
+  std::fflush(stdout);
+  for (const int size : o.sizes) {
+    for (const auto& backend : o.backends) {
+      if (backend == "ipopt" && size > o.skip_ipopt_above) continue;
+      // Each measurement in a child process, so that its peak memory is its own.
+      const pid_t pid = fork();
+      if (pid == 0) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const pool::Pool p = synthetic_pool(m, base, size);
+        const auto pr = design::build_design_problem(m, p, spec);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto sol = design::solve_design(pr, backend == "ipm" ? design::DesignBackend::ipm : design::DesignBackend::ipopt);
+        const auto t2 = std::chrono::steady_clock::now();
+        rusage ru{};
+        getrusage(RUSAGE_SELF, &ru);
+        std::printf("%8d %8zu %8s %12.3f %12.3f %12.1f %14.8e %6d %s\n", size, pr.qp.blocks.size(), backend.c_str(),
+                    std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count(),
+                    static_cast<double>(ru.ru_maxrss) / 1024.0, sol.objective, sol.solver.iterations,
+                    solvers::to_string(sol.solver.status));
+        std::fflush(stdout);
+        _exit(0);
+      }
+      int status = 0;
+      waitpid(pid, &status, 0);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) std::printf("%8d %8s %8s   (measurement failed)\n", size, "-", backend.c_str());
+    }
+  }
+  return kOk;
+}
+
 }  // namespace
 
 Runner add_bench_command(CLI::App& app) {
@@ -112,7 +188,14 @@ Runner add_bench_command(CLI::App& app) {
   a->add_option("--seconds", o->seconds, "time per measurement")->check(CLI::Range(0.01, 3600.0))->capture_default_str();
   a->add_option("--threads", o->threads, "thread counts to measure")->check(CLI::Range(1, 1024))->capture_default_str();
   a->add_option("--tendon-force", o->tendon_force, "fix tendon tensions (default: free)")->check(CLI::NonNegativeNumber);
-  return [o] { return run_bench(*o); };
+  auto oo = std::make_shared<BenchOptimizeOptions>();
+  CLI::App* b = app.add_subcommand("optimize", "global design QP solve time and peak memory over synthetic pool sizes");
+  b->add_option("--design", oo->design, "design")->capture_default_str();
+  b->add_option("--pool", oo->pool, "pool to replicate (with its transposes)")->capture_default_str();
+  b->add_option("--sizes", oo->sizes, "pool sizes")->check(CLI::Range(1, 10000000))->capture_default_str();
+  b->add_option("--backends", oo->backends, "ipopt and/or ipm")->check(CLI::IsMember({"ipopt", "ipm"}))->capture_default_str();
+  b->add_option("--skip-ipopt-above", oo->skip_ipopt_above, "do not run Ipopt on pools larger than this");
+  return [o, oo, a, b] { return a->parsed() ? run_bench(*o) : run_bench_optimize(*oo); };
 }
 
 }  // namespace eigenhand::cli
