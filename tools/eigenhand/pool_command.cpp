@@ -37,6 +37,7 @@ std::string describe(const pool::PlanarGrasp& g) {
 }
 
 std::string residual_text(double r) {
+  if (r < 1e-12) return "< 1e-12";  // rounding noise: not worth printing digits that vary by platform
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.3g", r);
   return buf;
@@ -142,7 +143,8 @@ Runner add_pool_command(CLI::App& app) {
   app.require_subcommand(1, 1);
   auto o = std::make_shared<BuildPlanarOptions>();
   CLI::App* build = app.add_subcommand(
-      "build-planar",
+      "build-planar", "Build a pool by closing a planar hand's fingers on planar objects; keeps the form-closed grasps");
+  build->footer(
       "Build a grasp pool for a planar hand (such as designs/gripper2f) from planar objects.\n"
       "For every placement of every object in the objects file (format eigenhand-objects/1, see\n"
       "lib/pool/planar_objects.hpp and pools/README.md) the fingers close link by link, the way an\n"
