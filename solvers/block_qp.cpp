@@ -45,9 +45,11 @@ void evaluate_block_solution(const BlockQp& qp, BlockQpResult& res) {
     const Eigen::VectorXd g = 2.0 * b.M.transpose() * r;
     gscale = std::max(gscale, g.cwiseAbs().maxCoeff());
     const double xmax = x.size() ? x.cwiseAbs().maxCoeff() : 0.0;
+    // Interior-point answers hold their zero entries at about the tolerance,
+    // not at 0: the support is what lies above 1e-5 of the block's largest.
     std::vector<int> support;
     for (Eigen::Index i = 0; i < x.size(); ++i)
-      if (x[i] > 1e-7 * xmax) support.push_back(static_cast<int>(i));
+      if (x[i] > 1e-5 * xmax) support.push_back(static_cast<int>(i));
     Eigen::VectorXd lambda = Eigen::VectorXd::Zero(b.Aeq.rows());
     if (!support.empty() && b.Aeq.rows()) {
       Eigen::MatrixXd At(support.size(), b.Aeq.rows());

@@ -18,6 +18,7 @@
 #include "lib/pool/pool_writer.hpp"
 #include "lib/pool/transpose.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/run_command.hpp"
 #include "tests/support/temp_files.hpp"
 
 using namespace eigenhand;
@@ -670,28 +671,19 @@ TEST(ShippedPool, HouseholdPoolIsUpToDateAndFormClosed) {
 }
 
 // ---------------------------------------------------------------------------
-// The command line (the eigenhand binary next to this test's folder)
+// The command line (the real eigenhand binary, EIGENHAND_BINARY)
 
 namespace {
 
-std::string eigenhand_binary() {
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe");
-  return (exe.parent_path().parent_path() / "eigenhand").string();
-}
-
 int run(const std::string& args, std::string* output) {
-  FILE* p = popen((eigenhand_binary() + " " + args + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf{};
-  output->clear();
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) output->append(buf.data(), n);
-  const int status = pclose(p);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = eigenhand::test::run(args);
+  *output = r.output;
+  return r.code;
 }
 
 }  // namespace
 
 TEST(PoolCommand, BuildsWritesAndRejectsBadInput) {
-  if (!std::filesystem::exists(eigenhand_binary())) GTEST_SKIP() << "no eigenhand binary at " << eigenhand_binary();
   test::TempDir dir;
   const std::string design = test::data("designs/gripper2f");
   std::string out;
