@@ -43,7 +43,7 @@ void evaluate_block_solution(const BlockQp& qp, BlockQpResult& res) {
     gp -= 2.0 * b.B.transpose() * r;
     // Block stationarity: g = 2 M' r = Aeq' lambda + mu, mu >= 0, mu' x = 0.
     const Eigen::VectorXd g = 2.0 * b.M.transpose() * r;
-    gscale = std::max(gscale, g.cwiseAbs().maxCoeff());
+    if (g.size()) gscale = std::max(gscale, g.cwiseAbs().maxCoeff());
     const double xmax = x.size() ? x.cwiseAbs().maxCoeff() : 0.0;
     // Interior-point answers hold their zero entries at about the tolerance,
     // not at 0: the support is what lies above 1e-5 of the block's largest.
@@ -70,12 +70,18 @@ void evaluate_block_solution(const BlockQp& qp, BlockQpResult& res) {
   for (Eigen::Index i = 0; i < P; ++i)
     primal = std::max(primal, std::max({0.0, qp.p_lower[i] - res.p[i], res.p[i] - qp.p_upper[i]}));
   // Shared stationarity: gp = C' nu + z, z >= 0 at a lower bound, <= 0 at an upper, 0 inside.
-  gscale = std::max(gscale, gp.cwiseAbs().maxCoeff());
+  if (P > 0) gscale = std::max(gscale, gp.cwiseAbs().maxCoeff());
   std::vector<int> inside;
-  for (Eigen::Index i = 0; i < P; ++i) {
-    const double span = std::max(1e-300, qp.p_upper[i] - qp.p_lower[i]);
-    if (res.p[i] - qp.p_lower[i] > 1e-7 * span && qp.p_upper[i] - res.p[i] > 1e-7 * span) inside.push_back(static_cast<int>(i));
-  }
+  // A parameter is at a bound when within 1e-7 of its span (or, for a
+  // half-infinite span, of 1 + |bound|) of a finite bound.
+  auto near = [&](Eigen::Index i, double bound) {
+    if (!std::isfinite(bound)) return false;
+    const double span = qp.p_upper[i] - qp.p_lower[i];
+    const double tol = 1e-7 * (std::isfinite(span) ? std::max(span, 1e-300) : 1.0 + std::abs(bound));
+    return std::abs(res.p[i] - bound) <= tol;
+  };
+  for (Eigen::Index i = 0; i < P; ++i)
+    if (!near(i, qp.p_lower[i]) && !near(i, qp.p_upper[i])) inside.push_back(static_cast<int>(i));
   Eigen::VectorXd nu = Eigen::VectorXd::Zero(qp.C.rows());
   if (qp.C.rows() && !inside.empty()) {
     Eigen::MatrixXd Ct(inside.size(), qp.C.rows());
@@ -88,8 +94,7 @@ void evaluate_block_solution(const BlockQp& qp, BlockQpResult& res) {
   }
   const Eigen::VectorXd z = qp.C.rows() ? Eigen::VectorXd(gp - qp.C.transpose() * nu) : gp;
   for (Eigen::Index i = 0; i < P; ++i) {
-    const double span = std::max(1e-300, qp.p_upper[i] - qp.p_lower[i]);
-    const bool at_lo = res.p[i] - qp.p_lower[i] <= 1e-7 * span, at_hi = qp.p_upper[i] - res.p[i] <= 1e-7 * span;
+    const bool at_lo = near(i, qp.p_lower[i]), at_hi = near(i, qp.p_upper[i]);
     if (at_lo && !at_hi) dual = std::max(dual, std::max(0.0, -z[i]));
     else if (at_hi && !at_lo) dual = std::max(dual, std::max(0.0, z[i]));
     else if (!at_lo && !at_hi) dual = std::max(dual, std::abs(z[i]));

@@ -9,15 +9,13 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace eigenhand::solvers {
 
 bool IpmSettings::IsValid(std::string* why) const {
-  auto fail = [why](const char* msg) {
-    if (why) *why = msg;
-    return false;
-  };
+  auto fail = [why](const char* msg) { return (why ? (*why = msg, false) : false); };
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
   if (!(tolerance > 0 && tolerance < 1)) return fail("tolerance must be in (0, 1)");
   if (!(max_seconds > 0) || !std::isfinite(max_seconds)) return fail("max_seconds must be finite and > 0");
@@ -34,26 +32,23 @@ using Llt = Eigen::LLT<MatrixXd, Eigen::Lower>;
 
 constexpr Index kChunk = 16;   // blocks per partial sum: fixed, so sums do not depend on the thread count
 constexpr double kEta = 0.995;  // fraction of the step to the boundary
-constexpr double kRegD = 1e-13, kRegP = 1e-12;
+constexpr double kRegD = 1e-13, kRegP = 1e-12, kRegX = 1e-12;
 
 double inf_norm(const VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 
 // Largest alpha in (0, 1] with v + alpha dv >= 0 (v > 0); entries with dv >= 0 never limit.
 double max_step(const VectorXd& v, const VectorXd& dv) {
-  double a = 1.0;
-  for (Index i = 0; i < v.size(); ++i)
-    if (dv[i] < 0) a = std::min(a, -v[i] / dv[i]);
-  return a;
+  return v.size() ? std::min(1.0, (dv.array() < 0).select(-v.array() / dv.array(), 1.0).minCoeff()) : 1.0;
 }
 
 struct BlockState {
-  VectorXd x, z, u, r;     // u = (y, w): multipliers of the Aeq rows, then of the residual rows
-  VectorXd dx, dz, du, dr;  // last direction (affine after pass 2, combined after pass 3)
+  VectorXd x, z, u, r;      // u = (y, w): multipliers of the Aeq rows, then of the residual rows
+  VectorXd dx, dz, du, dr;  // direction (affine after pass 2, then combined)
   VectorXd rho, Rr;         // -(primal residual) + (0, Rr/2), and r-stationarity -w - 2r
-  VectorXd t_aff, t0, t1;   // K^-1 (right-hand side) for the affine, corrector and centering parts
+  VectorXd t_aff, t0, t1;   // K^-1 (right-hand sides): affine (later refinement), corrector, centering
   Llt K;
-  double reg = -1;          // dual regularization delta_d, fixed at the first factorization
-  bool reduced = false;     // dependent Aeq rows were dropped: A, beq hold the independent ones
+  double reg = -1, regx = 0;  // delta_d (set at the first factorization) and delta_x
+  bool reduced = false;       // dependent Aeq rows dropped: A, beq hold the independent ones
   MatrixXd A;
   VectorXd beq;
 };
@@ -62,18 +57,14 @@ struct BlockState {
 struct Acc {
   MatrixXd S;
   VectorXd v0, v1;
-  double s0 = 0, s1 = 0, s2 = 0, f = 0, primal = 0, dual = 0, dscale = 0, alpha = 1;
+  double s0 = 0, s1 = 0, s2 = 0, f = 0, primal = 0, dual = 0, dscale = 0, alpha = 1, xz_max = 0;
   bool ok = true, threw = false;  // every Cholesky succeeded; a worker caught an exception
   Index bad_block = -1;           // first block whose dependent equality rows contradict the others
-  void reset(Index P) {
-    S.setZero(P, P), v0.setZero(P), v1.setZero(P);
-    s0 = s1 = s2 = f = primal = dual = dscale = 0, alpha = 1, ok = true, threw = false, bad_block = -1;
-  }
+  void reset(Index P) { *this = Acc{}, S.setZero(P, P), v0.setZero(P), v1.setZero(P); }
   void add(const Acc& o) {
-    S += o.S, v0 += o.v0, v1 += o.v1;
-    s0 += o.s0, s1 += o.s1, s2 += o.s2, f += o.f;
-    primal = std::max(primal, o.primal), dual = std::max(dual, o.dual), dscale = std::max(dscale, o.dscale);
-    alpha = std::min(alpha, o.alpha), ok = ok && o.ok, threw = threw || o.threw;
+    S += o.S, v0 += o.v0, v1 += o.v1, s0 += o.s0, s1 += o.s1, s2 += o.s2, f += o.f;
+    xz_max = std::max(xz_max, o.xz_max), primal = std::max(primal, o.primal), dual = std::max(dual, o.dual);
+    dscale = std::max(dscale, o.dscale), alpha = std::min(alpha, o.alpha), ok = ok && o.ok, threw = threw || o.threw;
     if (bad_block < 0) bad_block = o.bad_block;
   }
 };
@@ -122,21 +113,22 @@ class Ipm {
     Acc tot;
     tot.reset(P_);
     for (const Acc& a : acc_) tot.add(a);
-    tot.threw = !ok;
+    tot.threw = !ok;  // the callers turn this into numerical_error
     return tot;
   }
 
+  std::pair<const QpBlock&, BlockState&> at(Index j) {
+    return {qp_.blocks[static_cast<std::size_t>(j)], st_[static_cast<std::size_t>(j)]};
+  }
   static const MatrixXd& Aeq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.A : b.Aeq; }
   static const VectorXd& beq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.beq : b.beq; }
-  // G, the dual residual Rx = Aeq'y + M'w + z (zero at a solution) and D^-1 = x/z.
-  void prepare(const QpBlock& b, const BlockState& q, Scratch& s) const {
+  // G, the dual residual Rx = Aeq'y + M'w + z (zero at a solution) and (D + delta_x)^-1.
+  void prepare(const QpBlock& b, const BlockState& q, Scratch& s, bool need_rx = true) const {
     const MatrixXd& A = Aeq(b, q);
     s.G.resize(A.rows() + b.M.rows(), b.M.cols());
-    s.G.topRows(A.rows()) = A;
-    s.G.bottomRows(b.M.rows()) = b.M;
-    s.Rx.noalias() = s.G.transpose() * q.u;
-    s.Rx += q.z;
-    s.dinv = q.x.cwiseQuotient(q.z);
+    s.G.topRows(A.rows()) = A, s.G.bottomRows(b.M.rows()) = b.M;
+    if (need_rx) s.Rx.noalias() = s.G.transpose() * q.u, s.Rx += q.z;
+    s.dinv = q.x.cwiseQuotient(q.z + q.regx * q.x);
   }
   void start_block(Index j, Acc& a, Scratch& s);
   void factor_block(Index j, Acc& a, Scratch& s);
@@ -147,7 +139,10 @@ class Ipm {
   bool factor_shared(const MatrixXd& S);
   void solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd& Rcl, const VectorXd& Rcu,
                     const VectorXd& El, const VectorXd& Eu, const VectorXd& EC);
-  bool certify_infeasible(std::string* why) const;
+  bool certify_infeasible(std::string* why);
+  double shared_step() const {
+    return std::min({max_step(sl_, dsl_), max_step(zl_, dzl_), max_step(su_, dsu_), max_step(zu_, dzu_)});
+  }
 
   const BlockQp& qp_;
   const IpmSettings& s_;
@@ -161,28 +156,22 @@ class Ipm {
   Llt H_, T_;
   double alpha_ = 0;  // step to apply to the blocks at the start of the next factor pass
   double sm_ = 0;     // sigma * mu of the corrector
+  std::vector<double> h_;  // relative primal residual per iteration
 };
 
-// Presolve: rows of Aeq that a rank-revealing QR finds dependent (relative
-// 1e-10) are dropped, after checking that they agree with the others, so that
-// the IPM sees a full-row-rank Aeq. Then Mehrotra's starting heuristic
-// (N&W 14.2, eq. 14.41ff.): the least-norm x of Aeq x = beq and the
-// least-squares z of the x-stationarity, shifted to be positive and balanced
-// so that the products x_i z_i are comparable.
-void Ipm::start_block(Index j, Acc& a, Scratch& s) {
-  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
-  BlockState& q = st_[static_cast<std::size_t>(j)];
+// Presolve: Aeq rows that a rank-revealing QR finds dependent (relative 1e-10) are dropped once
+// checked against the rest, so the IPM sees full row rank. Then Mehrotra's start (N&W 14.2):
+// least-norm x of Aeq x = beq, least-squares z of the x-stationarity, shifted positive, balanced.
+void Ipm::start_block(Index j, Acc& a, Scratch&) {
+  auto [b, q] = at(j);
   const Index m = b.M.rows(), n = b.M.cols();
-  if (b.Aeq.rows() > 0) {
-    Eigen::ColPivHouseholderQR<MatrixXd> qr(n, b.Aeq.rows());
-    qr.setThreshold(1e-10);
-    qr.compute(b.Aeq.transpose());
-    if (qr.rank() < b.Aeq.rows()) {
-      std::vector<Index> keep(qr.colsPermutation().indices().data(),
-                              qr.colsPermutation().indices().data() + qr.rank());
-      std::sort(keep.begin(), keep.end());
-      q.reduced = true, q.A = b.Aeq(keep, Eigen::all), q.beq = b.beq(keep);
-    }
+  Eigen::ColPivHouseholderQR<MatrixXd> qr(n, b.Aeq.rows());
+  const Index rank = n > 0 && b.Aeq.rows() > 0 ? qr.setThreshold(1e-10).compute(b.Aeq.transpose()).rank() : 0;
+  if (rank < b.Aeq.rows()) {
+    const int* piv = qr.colsPermutation().indices().data();
+    std::vector<Index> keep(piv, piv + rank);
+    std::sort(keep.begin(), keep.end());
+    q.reduced = true, q.A = b.Aeq(keep, Eigen::all), q.beq = b.beq(keep);
   }
   const MatrixXd& A = Aeq(b, q);
   const Index e = A.rows();
@@ -190,43 +179,36 @@ void Ipm::start_block(Index j, Acc& a, Scratch& s) {
   AAt.diagonal().array() += 1e-14 * (1.0 + (e ? AAt.diagonal().maxCoeff() : 0.0));
   const Eigen::LLT<MatrixXd> f(AAt);
   VectorXd x = e ? VectorXd(A.transpose() * f.solve(beq(b, q))) : VectorXd::Zero(n);
-  if (q.reduced) {
-    const VectorXd res = b.Aeq * x - b.beq;
-    const double scale = std::max({1.0, inf_norm(b.beq), b.Aeq.size() ? b.Aeq.cwiseAbs().maxCoeff() * inf_norm(x) : 0.0});
-    if (inf_norm(res) > 1e-9 * scale && a.bad_block < 0) a.bad_block = j;
-  }
+  const double scale = std::max({1.0, inf_norm(b.beq), b.Aeq.size() ? b.Aeq.cwiseAbs().maxCoeff() * inf_norm(x) : 0.0});
+  if (q.reduced && inf_norm(b.Aeq * x - b.beq) > 1e-9 * scale && a.bad_block < 0) a.bad_block = j;
   const VectorXd w = -2.0 * (b.M * x - b.B * p_ - b.a);
   const VectorXd Mw = b.M.transpose() * w;
   const VectorXd y = e ? VectorXd(f.solve(-(A * Mw))) : VectorXd::Zero(0);
   VectorXd z = -(A.transpose() * y + Mw);
   if (n > 0) {
-    auto shift = [](VectorXd& v) {
-      const double scale = inf_norm(v) > 0 ? inf_norm(v) : 1.0;
-      v.array() += std::max(-1.5 * v.minCoeff(), 1e-2 * scale);
-    };
-    shift(x), shift(z);
-    const double xz = x.dot(z);
-    const double dx = 0.5 * xz / z.sum(), dz = 0.5 * xz / x.sum();
+    // Shift by at least 1% of the natural scale (for z that of the gradient M'w: when the least-
+    // squares z is ~0, e.g. for a square Aeq, a zero floor starts at mu ~ 1e-13 and stalls).
+    auto shift = [](VectorXd& v, double sc) { v.array() += std::max(-1.5 * v.minCoeff(), 1e-2 * (sc > 0 ? sc : 1.0)); };
+    shift(x, inf_norm(x)), shift(z, std::max(inf_norm(z), inf_norm(Mw)));
+    const double xz = x.dot(z), dx = 0.5 * xz / z.sum(), dz = 0.5 * xz / x.sum();
     x.array() += dx, z.array() += dz;
   }
   q.x = x, q.z = z;
+  // delta_x caps (D + delta_x)^-1 at 1e12 times the starting z/x: beyond that, rounding in the
+  // Cholesky of K (entries ~ x/z of the basic variables) exceeds its O(1) pivots.
+  q.regx = n > 0 ? kRegX * z.sum() / x.sum() : 0.0;
   q.r = b.M * x - b.B * p_ - b.a;
-  q.u.resize(e + m);
-  q.u << y, -2.0 * q.r;
+  q.u.resize(e + m), q.u << y, -2.0 * q.r;
   q.dx.setZero(n), q.dz.setZero(n), q.du.setZero(e + m), q.dr.setZero(m);
   a.s0 += x.dot(z);
-  (void)s;
 }
 
 // Pass 1: take the last step, evaluate residuals, factor K_j, add the Schur
 // contribution and the affine right-hand side B' (K^-1 rho)_w.
 void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
-  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
-  BlockState& q = st_[static_cast<std::size_t>(j)];
+  auto [b, q] = at(j);
   const Index m = b.M.rows(), e = q.u.size() - m, k = e + m;
-  if (alpha_ > 0) {
-    q.x += alpha_ * q.dx, q.z += alpha_ * q.dz, q.u += alpha_ * q.du, q.r += alpha_ * q.dr;
-  }
+  if (alpha_ > 0) q.x += alpha_ * q.dx, q.z += alpha_ * q.dz, q.u += alpha_ * q.du, q.r += alpha_ * q.dr;
   prepare(b, q, s);
   q.Rr = -q.u.tail(m) - 2.0 * q.r;
   q.rho.noalias() = -(s.G * q.x);
@@ -238,6 +220,7 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   a.dscale = std::max({a.dscale, inf_norm(q.u.tail(m)), inf_norm(q.z)});
   q.rho.tail(m) += 0.5 * q.Rr;
   a.s0 += q.x.dot(q.z), a.f += q.r.squaredNorm();
+  a.xz_max = std::max(a.xz_max, q.x.size() ? q.x.cwiseProduct(q.z).maxCoeff() : 0.0);
   a.v1.noalias() += b.B.transpose() * q.u.tail(m);
   s.Gs = s.G * s.dinv.cwiseSqrt().asDiagonal();
   s.K.setZero(k, k);
@@ -248,18 +231,16 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   double reg = q.reg;
   s.K.diagonal().tail(m).array() += 0.5;
   s.K.diagonal().head(e).array() += reg;
+  // A failed Cholesky (dependent rows left after presolve, or a degenerate vertex with fewer positive
+  // x than rows, where rounding ~1e-16 max diag K swamps true pivots ~mu) gets delta_d x100, up to
+  // 4 times, then (this iteration only) 1e-12 .. 1e-6 of the current max diagonal.
+  const double dmax = k ? s.K.diagonal().maxCoeff() : 0.0;
   for (int tries = 0;; ++tries) {
     q.K.compute(s.K);
     if (q.K.info() == Eigen::Success && std::isfinite(q.K.matrixLLT().diagonal().sum())) break;
-    if (tries == 4) {
-#ifdef IPM_TRACE
-      std::fprintf(stderr, "block %ld failed: reg %.2e xmin %.2e zmin %.2e dinv max %.2e min %.2e\n", (long)j, reg, q.x.minCoeff(), q.z.minCoeff(), s.dinv.maxCoeff(), s.dinv.minCoeff());
-#endif
-      a.ok = false;
-      return;
-    }
-    s.K.diagonal().head(e).array() += 99.0 * reg;
-    reg *= 100.0;
+    if (tries == 8) return void(a.ok = false);
+    const double next = tries < 4 ? 100.0 * reg : std::max(100.0 * reg, 1e-12 * std::pow(100.0, tries - 4) * dmax);
+    s.K.diagonal().head(e).array() += next - reg, reg = next;
   }
   s.W.setZero(k, P_);
   s.W.bottomRows(m) = b.B;
@@ -291,8 +272,7 @@ void Ipm::back_substitute(const QpBlock& b, BlockState& q, Scratch& s, const Vec
 // the corrector right-hand side split into a sigma-free part (t0) and the part
 // per unit of sigma*mu (t1), so that pass 3 needs no extra solve with K.
 void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
-  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
-  BlockState& q = st_[static_cast<std::size_t>(j)];
+  auto [b, q] = at(j);
   const Index m = b.M.rows();
   prepare(b, q, s);
   s.Rc = -q.x.cwiseProduct(q.z);
@@ -306,7 +286,7 @@ void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
   q.t0.noalias() -= s.G * s.dinv.cwiseProduct(s.h);
   q.K.solveInPlace(q.t0);
   a.v0.noalias() += b.B.transpose() * q.t0.tail(m);
-  q.t1.noalias() = -(s.G * q.z.cwiseInverse());  // D^-1 (1 / x) = 1 / z
+  q.t1.noalias() = -(s.G * s.dinv.cwiseQuotient(q.x));
   q.K.solveInPlace(q.t1);
   a.v1.noalias() += b.B.transpose() * q.t1.tail(m);
 }
@@ -319,8 +299,7 @@ void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
 // error e, t_e = K^-1 (-e) (in t_aff, no longer needed) and the sums
 // B' t_e and B' dw for the shared row.
 void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
-  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
-  BlockState& q = st_[static_cast<std::size_t>(j)];
+  auto [b, q] = at(j);
   const Index m = b.M.rows();
   prepare(b, q, s);
   s.Rc = -q.x.cwiseProduct(q.z) - q.dx.cwiseProduct(q.dz);
@@ -339,20 +318,16 @@ void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
 // Pass 4: the refinement for the shared correction dp (dual rows kept:
 // ddx = D^-1 G' ddu, ddz = -D ddx, ddr = -ddw / 2), and the step length.
 void Ipm::refine_block(Index j, Acc& a, Scratch& s) {
-  const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
-  BlockState& q = st_[static_cast<std::size_t>(j)];
+  auto [b, q] = at(j);
   const Index m = b.M.rows();
-  prepare(b, q, s);
+  prepare(b, q, s, false);
   s.t.setZero(q.u.size());
   s.t.tail(m).noalias() = b.B * dp_;
   q.K.solveInPlace(s.t);
   s.t += q.t_aff;
-  s.h.noalias() = s.G.transpose() * s.t;
+  s.h.noalias() = s.G.transpose() * s.t;  // products kept out of coefficient-wise expressions: no temporaries
   s.h = s.dinv.cwiseProduct(s.h);
-  q.dx += s.h;
-  q.dz -= q.z.cwiseProduct(s.h).cwiseQuotient(q.x);
-  q.du += s.t;
-  q.dr -= 0.5 * s.t.tail(m);
+  q.dx += s.h, q.dz -= q.z.cwiseProduct(s.h).cwiseQuotient(q.x), q.du += s.t, q.dr -= 0.5 * s.t.tail(m);
   a.alpha = std::min({a.alpha, max_step(q.x, q.dx), max_step(q.z, q.dz)});
 }
 
@@ -365,8 +340,7 @@ bool Ipm::factor_shared(const MatrixXd& S) {
   H_.compute(H);
   if (H_.info() != Eigen::Success) return false;
   if (c_ == 0) return true;
-  const MatrixXd HiCt = H_.solve(qp_.C.transpose());
-  MatrixXd T = qp_.C * HiCt;
+  MatrixXd T = qp_.C * H_.solve(qp_.C.transpose());
   T.diagonal().array() += kRegD * (1.0 + T.diagonal().maxCoeff());
   T_.compute(T);
   return T_.info() == Eigen::Success;
@@ -380,13 +354,8 @@ void Ipm::solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd
                      mu_.cwiseProduct(Rcu + zu_.cwiseProduct(Eu)).cwiseQuotient(su_);
   const VectorXd rho = Rp - c_sum + q;
   // [H -C'; C 0] (dp, dnu) = (rho, -EC): dnu from the Schur complement T, then dp.
-  if (c_ > 0) {
-    dnu_ = T_.solve(-EC - qp_.C * H_.solve(rho));
-    dp_ = H_.solve(rho + qp_.C.transpose() * dnu_);
-  } else {
-    dnu_.resize(0);
-    dp_ = H_.solve(rho);
-  }
+  dnu_ = c_ ? VectorXd(T_.solve(-EC - qp_.C * H_.solve(rho))) : VectorXd(0);
+  dp_ = c_ ? VectorXd(H_.solve(rho + qp_.C.transpose() * dnu_)) : VectorXd(H_.solve(rho));
   dsl_ = ml_.cwiseProduct(dp_ + El);
   dzl_ = ml_.cwiseProduct(Rcl - zl_.cwiseProduct(dsl_)).cwiseQuotient(sl_);
   dsu_ = -mu_.cwiseProduct(dp_ + Eu);
@@ -397,10 +366,9 @@ void Ipm::solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd
 // (nu, zl, zu >= 0) with C'nu + zl - zu = 0 and d'nu + l'zl - u'zu > 0 proves
 // {l <= p <= u, C p = d} empty. The diverging multipliers are the candidates;
 // the slack allowed in "= 0" / "<= 0" is tied to the size of the current iterate.
-bool Ipm::certify_infeasible(std::string* why) const {
+bool Ipm::certify_infeasible(std::string* why) {
   for (Index j = 0; j < nb_; ++j) {
-    const QpBlock& b = qp_.blocks[static_cast<std::size_t>(j)];
-    const BlockState& q = st_[static_cast<std::size_t>(j)];
+    auto [b, q] = at(j);
     const VectorXd y = q.u.head(q.u.size() - b.M.rows());
     const double scale = inf_norm(y);
     if (scale == 0) continue;
@@ -447,11 +415,10 @@ BlockQpResult Ipm::run() {
   scale_p += 1.0;
   st_.resize(static_cast<std::size_t>(nb_));
   const Acc start = for_blocks(&Ipm::start_block);
-  if (start.threw) throw std::runtime_error("starting point failed");
-  if (start.bad_block >= 0) {
+  if (start.threw) throw std::runtime_error("a worker failed in the start pass");
+  if (start.bad_block >= 0) {  // no iterate to report
     res.status = QpStatus::infeasible;
     res.message = "block " + std::to_string(start.bad_block) + ": dependent rows of Aeq x = beq contradict each other";
-    res.seconds = elapsed();
     return res;
   }
   const double mu0 = start.s0 > 0 && Nx > 0 ? start.s0 / static_cast<double>(Nx) : 1.0;
@@ -461,8 +428,8 @@ BlockQpResult Ipm::run() {
     if (ml_[i]) sl_[i] = std::max(p_[i] - lf_[i], floor), zl_[i] = mu0 / sl_[i];
     if (mu_[i]) su_[i] = std::max(uf_[i] - p_[i], floor), zu_[i] = mu0 / su_[i];
   }
-  std::vector<double> history;  // relative primal residual per iteration
   int tiny_steps = 0;
+  double kkt[3] = {0, 0, 0};  // absolute primal, relative dual, largest product at the last iterate
   for (int it = 0;; ++it) {
     const Acc f = for_blocks(&Ipm::factor_block);
     alpha_ = 0;
@@ -475,47 +442,41 @@ BlockQpResult Ipm::run() {
     const double primal = std::max({f.primal, inf_norm(EC_), inf_norm(El_), inf_norm(Eu_)}) / scale_p;
     const double dual = std::max(f.dual, inf_norm(Rp)) / (1.0 + std::max({f.dscale, inf_norm(zl_), inf_norm(zu_)}));
     const double s0 = f.s0 + sl_.dot(zl_) + su_.dot(zu_), mu = N ? s0 / static_cast<double>(N) : 0.0;
-    const double gap = s0 / (1.0 + f.f);
+    // Duality gap relative to the objective (bounds the objective error), and the largest
+    // single product relative to the mean block objective (what evaluate_block_solution reports).
+    const double xz_max = std::max({f.xz_max, P_ ? sl_.cwiseProduct(zl_).maxCoeff() : 0.0,
+                                    P_ ? su_.cwiseProduct(zu_).maxCoeff() : 0.0});
+    const double gap = std::max(s0 / (1.0 + f.f), xz_max / (1.0 + f.f / std::max<double>(1.0, double(nb_))));
+    kkt[0] = primal * scale_p, kkt[1] = dual, kkt[2] = xz_max;
     res.iterations = it;
     char buf[160];
     std::snprintf(buf, sizeof buf, " after %d iterations (relative primal %.2e, dual %.2e, gap %.2e)", it, primal,
                   dual, gap);
-    if (!std::isfinite(primal + dual + gap + f.S.sum())) {
-      res.status = QpStatus::numerical_error, res.message = std::string("NaN or Inf in the iterate") + buf;
-      break;
-    }
-    if (primal <= s_.tolerance && dual <= s_.tolerance && gap <= s_.tolerance) {
-      res.status = QpStatus::optimal, res.message = std::string("optimal") + buf;
-      break;
-    }
-    if (!f.ok || !factor_shared(f.S)) {
-      res.status = QpStatus::numerical_error;
-      res.message = std::string(f.ok ? "Schur complement" : "a block matrix") + " failed to factor" + buf;
-      break;
-    }
-    history.push_back(primal);
-    const std::size_t h = history.size();
+    QpStatus st = QpStatus::not_run;
     std::string why;
-    // Only a stalled primal residual (not halved in 5 iterations) prompts the infeasibility test.
-    if (h > 10 && primal > s_.tolerance && primal > 0.5 * history[h - 6] && certify_infeasible(&why)) {
-      res.status = QpStatus::infeasible, res.message = why + buf;
-      break;
+    h_.push_back(primal);
+    if (!std::isfinite(primal + dual + gap + f.S.sum())) {
+      st = QpStatus::numerical_error, why = "NaN or Inf in the iterate";
+    } else if (primal <= s_.tolerance && dual <= s_.tolerance && gap <= s_.tolerance) {
+      st = QpStatus::optimal, why = "optimal";
+    } else if (!f.ok || !factor_shared(f.S)) {
+      st = QpStatus::numerical_error, why = std::string(f.ok ? "Schur complement" : "a block matrix") + " failed to factor";
+    } else if (it > 10 && primal > std::max(s_.tolerance, 0.5 * h_[h_.size() - 6]) && certify_infeasible(&why)) {
+      st = QpStatus::infeasible;  // only a stalled primal residual (not halved in 5 iterations) is tested
+    } else if (it >= s_.max_iterations || elapsed() > s_.max_seconds) {
+      st = QpStatus::iteration_limit, why = it >= s_.max_iterations ? "iteration limit" : "time limit";
+    } else if (tiny_steps >= 10) {
+      st = QpStatus::numerical_error, why = "no progress (step lengths < 1e-10)";
     }
-    if (it >= s_.max_iterations || elapsed() > s_.max_seconds) {
-      res.status = QpStatus::iteration_limit;
-      res.message = std::string(it >= s_.max_iterations ? "iteration limit" : "time limit") + buf;
-      break;
-    }
-    if (tiny_steps >= 10) {
-      res.status = QpStatus::numerical_error, res.message = std::string("no progress (step lengths < 1e-10)") + buf;
+    if (st != QpStatus::not_run) {
+      res.status = st, res.message = why + buf;
       break;
     }
     // Predictor (affine scaling).
     solve_shared(Rp, f.v0, -sl_.cwiseProduct(zl_), -su_.cwiseProduct(zu_), El_, Eu_, EC_);
     const Acc a = for_blocks(&Ipm::affine_block);
     if (a.threw) throw std::runtime_error("a worker failed in the predictor pass");
-    const double alpha_aff = std::min({a.alpha, max_step(sl_, dsl_), max_step(zl_, dzl_), max_step(su_, dsu_),
-                                       max_step(zu_, dzu_)});
+    const double alpha_aff = std::min(a.alpha, shared_step());
     const double s1 = a.s1 + sl_.dot(dzl_) + zl_.dot(dsl_) + su_.dot(dzu_) + zu_.dot(dsu_);
     const double s2 = a.s2 + dsl_.dot(dzl_) + dsu_.dot(dzu_);
     const double mu_aff = N ? (s0 + alpha_aff * s1 + alpha_aff * alpha_aff * s2) / static_cast<double>(N) : 0.0;
@@ -538,30 +499,28 @@ BlockQpResult Ipm::run() {
     if (rf.threw) throw std::runtime_error("a worker failed in the refinement pass");
     dp_ += dp0, dsl_ += dsl0, dzl_ += dzl0, dsu_ += dsu0, dzu_ += dzu0;
     if (c_) dnu_ += dnu0;
-    const double amax = std::min({rf.alpha, max_step(sl_, dsl_), max_step(zl_, dzl_), max_step(su_, dsu_),
-                                  max_step(zu_, dzu_)});
-    const double alpha = std::min(1.0, kEta * amax);
-#ifdef IPM_TRACE
-    std::fprintf(stderr, "   blocks %.2e EC %.2e El %.2e Eu %.2e | Rblk %.2e Rp %.2e dsc %.2e\n", f.primal, inf_norm(EC_), inf_norm(El_), inf_norm(Eu_), f.dual, inf_norm(Rp), f.dscale);
-    std::fprintf(stderr, "it %d primal %.2e dual %.2e gap %.2e mu %.2e sigma %.2e aff %.3f alpha %.3f\n", it, primal, dual, gap, mu, sigma, alpha_aff, alpha);
-#endif
+    const double alpha = std::min(1.0, kEta * std::min(rf.alpha, shared_step()));
     tiny_steps = alpha < 1e-10 ? tiny_steps + 1 : 0;
     p_ += alpha * dp_, sl_ += alpha * dsl_, zl_ += alpha * dzl_, su_ += alpha * dsu_, zu_ += alpha * dzu_;
     if (c_) nu_ += alpha * dnu_;
     alpha_ = alpha;  // the blocks take the step at the start of the next factor pass
   }
-#ifdef IPM_TRACE
-  for (Index j = 0; j < nb_; ++j) {
-    const QpBlock& b = qp_.blocks[j]; const BlockState& q = st_[j]; const Index m = b.M.rows(), e = q.u.size() - m;
-    VectorXd rr = b.M * q.x - b.B * p_ - b.a; VectorXd g = 2 * b.M.transpose() * rr;
-    VectorXd st = g - Aeq(b, q).transpose() * q.u.head(e) - q.z;
-    VectorXd xz = q.x.cwiseProduct(q.z);
-    std::fprintf(stderr, "end block %ld: |g - A'y - z| %.2e |r - rvar| %.2e |w+2r| %.2e max xz %.2e max z %.2e\n", (long)j, inf_norm(st), inf_norm(rr - q.r), inf_norm(q.u.tail(m) + 2 * q.r), xz.maxCoeff(), q.z.maxCoeff());
-  }
-#endif
   for (const BlockState& q : st_) res.x.push_back(q.x);
   res.p = p_;
-  evaluate_block_solution(qp_, res);
+  bool empty = P_ == 0;
+  for (const QpBlock& b : qp_.blocks) empty = empty || b.M.cols() == 0;
+  if (!empty) {
+    evaluate_block_solution(qp_, res);
+  } else {  // evaluate_block_solution takes maxCoeff() of empty vectors there and crashes
+    res.objective = 0, res.block_residual.clear();
+    for (Index j = 0; j < nb_; ++j) {
+      auto [b, q] = at(j);
+      res.block_residual.push_back((b.M * q.x - b.B * p_ - b.a).norm());
+      res.objective += res.block_residual.back() * res.block_residual.back();
+    }
+    res.primal_residual = kkt[0], res.dual_residual = kkt[1], res.complementarity = kkt[2];
+    res.message += " (KKT measures are the IPM's own: evaluate_block_solution cannot take P = 0 or n_j = 0)";
+  }
   res.seconds = elapsed();
   return res;
 }
@@ -577,14 +536,16 @@ BlockQpResult solve_block_qp_ipm(const BlockQp& qp, const IpmSettings& settings)
     res.status = QpStatus::invalid_problem, res.message = why;
     return res;
   }
+  auto failed = [&](const std::string& msg) {
+    res = BlockQpResult{};
+    res.backend = "ipm", res.status = QpStatus::numerical_error, res.message = msg;
+  };
   try {
     res = Ipm(qp, settings).run();
   } catch (const std::exception& e) {  // std::bad_alloc on a huge pool, mostly
-    res = BlockQpResult{};
-    res.backend = "ipm", res.status = QpStatus::numerical_error, res.message = std::string("exception: ") + e.what();
+    failed(std::string("exception: ") + e.what());
   } catch (...) {
-    res = BlockQpResult{};
-    res.backend = "ipm", res.status = QpStatus::numerical_error, res.message = "unknown exception";
+    failed("unknown exception");
   }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;

@@ -8,32 +8,42 @@
 // p - s_l = p_lower, p + s_u = p_upper, s >= 0 (so p may start outside a
 // zero-width box).
 //
-// Method: Mehrotra's predictor-corrector (Nocedal & Wright, Numerical
+// Method: Mehrotra's predictor-corrector and starting point (Nocedal & Wright, Numerical
 // Optimization, 2nd ed., 16.6 and 14.2; S. Wright, Primal-Dual Interior-Point
 // Methods, ch. 10) with one step length for primal and dual variables (N&W
 // 16.6: separate lengths break dual feasibility of a QP). Each Newton system is
 // an arrowhead; per block, x_j (barrier diagonal D = Z/X) and r_j are
 // eliminated, leaving a (e_j + r_j)-square SPD matrix
-//   K_j = G_j D^-1 G_j' + diag(delta_d I, I/2),  G_j = [Aeq_j; M_j],
+//   K_j = G_j (D + delta_x I)^-1 G_j' + diag(delta_d I, I/2),  G_j = [Aeq_j; M_j],
 // whose Cholesky factor gives a P x P Schur contribution B_j' (K_j^-1)_ww B_j.
 // The shared system (Schur sum + bound barrier terms, bordered by C) is solved
 // by two small Choleskys; the blocks are back-substituted independently.
 //
-// Regularization (as in regularized IPMs, e.g. Friedlander & Orban 2012):
-// dual delta_d = 1e-13 (1 + max diag of Aeq D^-1 Aeq') on the block equality
-// multipliers, so rank-deficient Aeq_j (dependent rows) still factor, raised
-// x100 (up to 4 times) when a Cholesky fails; primal delta_p = 1e-12 (1 + max
-// diag) on p; dual 1e-13 (relative) on the C multipliers. The x block needs
-// none (D > 0) and the residual rows have I/2 from the Hessian. Residuals are
-// always evaluated on the unregularized problem, so the regularization only
-// perturbs the Newton direction, never the point accepted as optimal.
+// Rank-deficient Aeq_j: a presolve drops the rows a rank-revealing QR finds
+// dependent (relative 1e-10) after checking that they agree with the rest
+// (else infeasible). Regularization (as in regularized IPMs, Friedlander &
+// Orban 2012; Altman & Gondzio 1999), for near-dependence and rounding:
+// dual delta_d = 1e-13 (1 + max diag Aeq D^-1 Aeq' at the first iteration) on
+// the block equality multipliers, raised x100 (up to 4 times, then for that
+// iteration to 1e-12 .. 1e-6 of the current diagonal) for a Cholesky that
+// fails (degenerate vertices); primal delta_x = 1e-12 (mean z / mean x at the start) on x,
+// which caps (D + delta_x)^-1 so K stays factorizable as mu -> 0; primal
+// delta_p = 1e-12 (1 + max diag S) on p; dual 1e-13 (relative) on the C
+// multipliers. The scales are fixed, not tied to the current D: a delta
+// growing like 1/mu would perturb the step by delta * step and stall
+// feasibility. Residuals are always those of the unregularized problem, so the
+// regularization only perturbs Newton directions, never the accepted point.
+// One step of iterative refinement of the whole Newton system per iteration
+// removes the ~1e-10 rounding that D^-1 ~ 1e12 leaves in the primal rows.
 //
-// Stopping (all relative): primal max-residual / (1 + data scale), dual
-// max-residual / (1 + multiplier scale), and duality gap
-// (x'z + s'z_s) / (1 + objective), each <= tolerance. Infeasibility is only
-// claimed with a Farkas certificate built from the diverging multipliers (a
-// block whose {Aeq x = beq, x >= 0} is empty, or an empty {bounds, C p = d});
-// the problem decouples so that these are the only ways to be infeasible.
+// Stopping (all relative, each <= tolerance): primal max-residual /
+// (1 + largest |beq|, |a|, |d|, finite bound); dual max-residual / (1 +
+// largest multiplier); complementarity max(sum x_i z_i / (1 + objective),
+// max x_i z_i / (1 + objective / blocks)), slack pairs of p included.
+// Infeasibility is only claimed with a Farkas certificate built from the
+// diverging multipliers once the primal residual stalls (a block whose
+// {Aeq x = beq, x >= 0} is empty, or an empty {bounds, C p = d}): the problem
+// decouples so that these are the only ways to be infeasible.
 // The problem is not rescaled: data of very different magnitudes (forces in
 // kN next to lengths in m) should be scaled by the caller.
 //

@@ -112,7 +112,9 @@ DesignSolution solve_design(const DesignProblem& pr, DesignBackend backend) {
   DesignSolution s;
   if (backend == DesignBackend::ipopt) {
     solvers::IpoptSettings is;
-    is.tolerance = 1e-10;
+    is.tolerance = 1e-12;
+    is.acceptable_tolerance = 1e-10;
+    is.mehrotra = false;
     s.solver = solvers::solve_block_qp_ipopt(pr.qp, is);
   } else {
     s.solver = solvers::solve_block_qp_ipm(pr.qp);
