@@ -12,11 +12,7 @@ namespace eigenhand::design {
 
 const char* to_string(DesignBackend b) { return b == DesignBackend::ipopt ? "ipopt" : "ipm"; }
 
-DesignSpec default_design_spec(const model::HandModel& m) {
-  DesignSpec s;
-  s.values = m.parameter_values();
-  for (std::size_t i = 0; i < m.parameters.size(); ++i)
-    if (m.parameters[i].free) s.free.push_back(static_cast<int>(i));
+void set_design_bounds(const model::HandModel& m, DesignSpec& s) {
   const auto P = static_cast<Eigen::Index>(s.free.size());
   s.lower.resize(P);
   s.upper.resize(P);
@@ -25,7 +21,15 @@ DesignSpec default_design_spec(const model::HandModel& m) {
     s.lower[k] = par.min;
     s.upper[k] = par.max;
   }
-  s.C.resize(0, P);
+}
+
+DesignSpec default_design_spec(const model::HandModel& m) {
+  DesignSpec s;
+  s.values = m.parameter_values();
+  for (std::size_t i = 0; i < m.parameters.size(); ++i)
+    if (m.parameters[i].free) s.free.push_back(static_cast<int>(i));
+  set_design_bounds(m, s);
+  s.C.resize(0, static_cast<Eigen::Index>(s.free.size()));
   s.d.resize(0);
   s.grasp_force = m.grasp_force;
   return s;

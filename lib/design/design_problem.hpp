@@ -36,6 +36,9 @@ struct DesignSpec {
   std::vector<double> values; // full parameter vector the linearization is taken around (design values)
 };
 
+// Sets spec.lower/upper to the design's bounds of the parameters in spec.free.
+void set_design_bounds(const model::HandModel& m, DesignSpec& spec);
+
 // The design's own choice: every parameter it marks free, within its bounds,
 // no equalities, its grasp_force, delta = 1 N, linearized at its values.
 DesignSpec default_design_spec(const model::HandModel& m);

@@ -94,13 +94,7 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
   }
   if (d.free.empty()) throw InputError(s.file, 0, "no free parameters (the design marks none free and the spec names none)");
   const auto P = static_cast<Eigen::Index>(d.free.size());
-  d.lower.resize(P);
-  d.upper.resize(P);
-  for (Eigen::Index k = 0; k < P; ++k) {
-    const auto& par = m.parameters[static_cast<std::size_t>(d.free[static_cast<std::size_t>(k)])];
-    d.lower[k] = par.min;
-    d.upper[k] = par.max;
-  }
+  set_design_bounds(m, d);
   for (const auto& [name, lh] : s.bounds) {
     const int line = line_of_key("bounds", name);
     const int idx = parameter_or_fail(m, name, s.file, line);
