@@ -12,6 +12,8 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 option(EIGENHAND_BUILD_TESTS "Build the test suite" ON)
 option(EIGENHAND_BUILD_BENCHMARKS "Build Google Benchmark binaries" ON)
+# CGAL's jet fitting is GPL-3+: it lives in its own optional target (README, "Solvers and licenses").
+option(EIGENHAND_WITH_CGAL "Build eigenhand_curvature_cgal (CGAL jet fitting, GPL-3+) if CGAL is found" ON)
 
 # Where the shipped designs and pools live, so that `eigenhand analyze` runs
 # with no arguments from any working directory.
@@ -24,7 +26,17 @@ find_package(urdfdom REQUIRED CONFIG)
 find_package(yaml-cpp 0.7 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(Qhull REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+find_package(assimp 5 REQUIRED CONFIG)
+if(EIGENHAND_WITH_CGAL)
+  find_package(CGAL 5.5 QUIET)
+  if(CGAL_FOUND)
+    include(CGAL_Eigen3_support)  # CGAL::Eigen3_support; without it: "wrong number of template arguments"
+  else()
+    message(STATUS "CGAL 5.5 not found: building without eigenhand_curvature_cgal")
+  endif()
+endif()
 
 add_subdirectory(solvers)
 add_subdirectory(lib)

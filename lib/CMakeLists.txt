@@ -3,6 +3,19 @@ add_library(eigenhand_io io/strict_yaml.cpp io/atomic_file.cpp)
 target_include_directories(eigenhand_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp)
 
+# eigenhand_mesh: triangle meshes (assimp) and the Eigen curvature fit.
+add_library(eigenhand_mesh geometry/mesh.cpp geometry/curvature_eigen.cpp)
+target_include_directories(eigenhand_mesh PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eigenhand_mesh PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
+
+# eigenhand_curvature_cgal: CGAL's jet fitting (GPL-3+, heavy to compile), one
+# file, optional; nothing else in the project links it.
+if(EIGENHAND_WITH_CGAL AND TARGET CGAL::CGAL AND TARGET CGAL::Eigen3_support)
+  add_library(eigenhand_curvature_cgal geometry/curvature_cgal.cpp)
+  target_include_directories(eigenhand_curvature_cgal PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(eigenhand_curvature_cgal PUBLIC eigenhand_mesh PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+endif()
+
 # eigenhand_core: hand model, pools, contact models, per-grasp blocks.
 add_library(eigenhand_core
   model/linear_expr.cpp
@@ -12,13 +25,14 @@ add_library(eigenhand_core
   model/tendon.cpp
   pool/pool_loader.cpp
   contact/wrench_samples.cpp
+  contact/soft_finger.cpp
   pool/random_grasps.cpp
   grasp/grasp_blocks.cpp
   grasp/feasible_grasps.cpp
   pool/planar_objects.cpp pool/planar_builder.cpp pool/transpose.cpp pool/pool_writer.cpp
 )
 target_include_directories(eigenhand_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model)
+target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model eigenhand_mesh)
 
 # eigenhand_analysis: per-grasp equilibrium QP and its reports.
 add_library(eigenhand_analysis
@@ -41,3 +55,8 @@ add_library(eigenhand_design
 )
 target_include_directories(eigenhand_design PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_design PUBLIC eigenhand_core eigenhand_solvers PRIVATE nlohmann_json::nlohmann_json)
+
+# eigenhand_quality: grasp wrench space epsilon and volume (Qhull), LP form-closure check.
+add_library(eigenhand_quality quality/gws.cpp quality/strict_closure.cpp quality/quality_report.cpp)
+target_include_directories(eigenhand_quality PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eigenhand_quality PUBLIC eigenhand_core eigenhand_solvers PRIVATE Qhull::qhull_r nlohmann_json::nlohmann_json)

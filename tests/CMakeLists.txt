@@ -14,6 +14,7 @@ eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_q
 eigenhand_test(test_block_qp solvers/test_block_qp_ipm.cpp LIBS eigenhand_solvers)
 eigenhand_test(test_model model/test_kinematics_jacobians.cpp model/test_design_loader.cpp LIBS eigenhand_core)
 eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_core)
+eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_finger_pool.cpp LIBS eigenhand_core)
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
   LIBS eigenhand_analysis)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
@@ -28,3 +29,13 @@ add_dependencies(test_contact_cli eigenhand)
 eigenhand_test(test_pool pool/test_planar_builder.cpp LIBS eigenhand_analysis)
 target_compile_definitions(test_pool PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_pool eigenhand)
+eigenhand_test(test_quality quality/test_gws.cpp quality/test_quality_cli.cpp LIBS eigenhand_quality)
+target_compile_definitions(test_quality PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_quality eigenhand)
+# Geometry: mesh loading, curvature (both methods when CGAL is built), mesh-fitted pool contacts.
+eigenhand_test(test_geometry geometry/test_curvature.cpp geometry/test_mesh_io.cpp geometry/test_mesh_pool.cpp
+  LIBS eigenhand_mesh eigenhand_core)
+if(TARGET eigenhand_curvature_cgal)
+  target_link_libraries(test_geometry PRIVATE eigenhand_curvature_cgal)
+  target_compile_definitions(test_geometry PRIVATE EIGENHAND_HAVE_CGAL=1)
+endif()

@@ -5,8 +5,10 @@ add_executable(eigenhand
   eigenhand/bench_command.cpp
   eigenhand/pool_command.cpp
   eigenhand/optimize_command.cpp
+  eigenhand/contact_command.cpp
+  eigenhand/quality_command.cpp
 )
-target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design CLI11::CLI11)
+target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality CLI11::CLI11)
 target_compile_definitions(eigenhand PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
 # The binary sits at the top of the build folder: build/eigenhand.
 set_target_properties(eigenhand PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

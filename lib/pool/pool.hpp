@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/contact/soft_finger.hpp"
 #include "lib/model/hand_model.hpp"
 
 namespace eigenhand::pool {
@@ -18,6 +19,7 @@ struct Contact {
   double friction = 0.0;
   model::ContactModel model = model::ContactModel::soft;
   double torsion = 0.0;      // soft: max torsional moment / normal force, m
+  std::optional<contact::SoftFingerInput> soft_model;  // soft: the geometry and materials `torsion` was derived from
   int line = 0;              // where it stands in the pool file
 };
 

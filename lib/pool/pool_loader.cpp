@@ -1,6 +1,9 @@
 #include <cmath>
+#include <filesystem>
+#include <limits>
 #include <set>
 
+#include "lib/geometry/curvature.hpp"
 #include "lib/io/strict_yaml.hpp"
 #include "lib/pool/pool.hpp"
 
@@ -9,8 +12,146 @@ using io::Node;
 
 namespace {
 
+// ---- soft_model: e_z derived from the contact's geometry and materials
+// (seed ch. 7.3, App. C; lib/contact/soft_finger.hpp) instead of given as `torsion`.
+
+// A radius of curvature (m, negative for concave) or a modulus (Pa) where
+// YAML's .inf means flat or rigid; as_double takes finite numbers only.
+double read_number_or_inf(const Node& n) {
+  if (n.is_scalar()) {
+    const std::string s = n.as_string();
+    for (const char* inf : {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF"})
+      if (s == inf) return std::numeric_limits<double>::infinity();
+  }
+  return n.as_double();
+}
+
+contact::PrincipalRadii read_radii(const Node& n) {
+  const auto xs = n.items();
+  if (xs.size() != 2) n.fail("expected the 2 principal radii of curvature [R1, R2] (m; .inf for flat, negative for concave)");
+  contact::PrincipalRadii r{};
+  for (std::size_t i = 0; i < 2; ++i) {
+    r[i] = read_number_or_inf(xs[i]);
+    if (r[i] == 0) xs[i].fail("a radius of curvature cannot be 0 (.inf for flat, negative for concave)");
+  }
+  return r;
+}
+
+double read_positive(const Node& map, const std::string& key, const char* what, bool allow_inf = false) {
+  const Node n = map.at(key);
+  const double v = allow_inf ? read_number_or_inf(n) : n.as_double();
+  if (!(v > 0)) n.fail(std::string(what) + " must be positive, got " + n.as_string());
+  return v;
+}
+
+double read_poisson(const Node& map, const std::string& key) {
+  const Node n = map.at(key);
+  const double v = n.as_double();
+  if (!(v > -1.0 && v <= 0.5)) n.fail("Poisson's ratio must lie in (-1, 0.5], got " + n.as_string());
+  return v;
+}
+
+// The object's principal radii and the angle, from `object_radii` (+ `angle`)
+// or fitted to a mesh (seed §7.3; lib/geometry/curvature.hpp):
+//
+//   object_mesh: meshes/mug.off        # OFF, OBJ, STL, PLY, in metres; relative to the pool file's folder
+//   object_point: [0.01, 0.0, 0.035]  # the contact point, in the mesh file's own coordinates
+//   object_patch_radius: 0.004         # optional: fit every vertex within 4 mm of it, or
+//   object_patch_vertices: 40          # optional: its 40 nearest vertices (the default)
+//   finger_direction: [0.0, 0.0, 1.0]  # optional, instead of `angle`, in the mesh's coordinates
+//
+// The point is given in the mesh's coordinates, not in the base frame: a
+// pool gives no object orientation, principal radii do not depend on the
+// pose, and one mesh file then serves every grasp of its object. For the
+// same reason the angle cannot come from the grasp's kinematics: it is
+// `angle` (rad, between the finger's first principal direction and the
+// object's first one, d1, the direction of greatest convexity; default 0) or
+// it comes from `finger_direction`, the finger's first principal direction
+// expressed in the mesh's coordinates (projected on the tangent plane).
+// The fit is the Eigen quadric (eigenhand_core links no CGAL), with offset
+// and tilt terms; curvatures below 1e-3 1/m count as flat.
+void read_object_geometry(const Node& s, contact::SoftFingerInput& in) {
+  const auto mesh_n = s.get("object_mesh");
+  if (!mesh_n) {
+    for (const char* key : {"object_point", "object_patch_radius", "object_patch_vertices", "finger_direction"})
+      if (const auto kn = s.get(key)) kn->fail(std::string("'") + key + "' needs 'object_mesh'");
+    if (!s.has("object_radii")) s.fail("missing 'object_radii' (the object's principal radii) or 'object_mesh' (a mesh to fit them to)");
+    in.object_radii = read_radii(s.at("object_radii"));
+    in.angle = io::get_double(s, "angle", 0.0);
+    return;
+  }
+  if (s.has("object_radii")) mesh_n->fail("give either 'object_radii' or 'object_mesh', not both");
+  const Node point_n = s.at("object_point");
+  const Eigen::Vector3d point = point_n.as_vector3();
+  geometry::CurvatureSettings cs;
+  const auto radius_n = s.get("object_patch_radius");
+  const auto count_n = s.get("object_patch_vertices");
+  if (radius_n && count_n) count_n->fail("give either 'object_patch_radius' or 'object_patch_vertices', not both");
+  if (radius_n) cs.radius = read_positive(s, "object_patch_radius", "object_patch_radius (m)");
+  if (count_n) {
+    cs.vertex_count = count_n->as_int();
+    if (cs.vertex_count < 6) count_n->fail("object_patch_vertices must be at least 6 (the fit has 6 unknowns)");
+  }
+  std::filesystem::path mesh_path = mesh_n->as_string();
+  if (mesh_path.is_relative()) mesh_path = std::filesystem::path(s.file()).parent_path() / mesh_path;
+  geometry::Mesh mesh;
+  try {
+    mesh = geometry::load_mesh(mesh_path.string());
+  } catch (const io::InputError& e) {
+    mesh_n->fail(e.what());
+  }
+  const geometry::CurvatureResult r = geometry::principal_curvatures(mesh, point, cs);
+  if (!r.ok())
+    point_n.fail(std::string("cannot fit the curvature of '") + mesh_path.string() + "' here (" + geometry::to_string(r.status) +
+                 "): " + r.message);
+  in.object_radii = geometry::principal_radii(r);
+  const auto dir_n = s.get("finger_direction");
+  if (dir_n && s.has("angle")) dir_n->fail("give either 'angle' or 'finger_direction', not both");
+  in.angle = io::get_double(s, "angle", 0.0);
+  if (dir_n) {
+    in.angle = geometry::angle_to_first_direction(r, dir_n->as_vector3());
+    if (std::isnan(in.angle)) dir_n->fail("finger_direction is zero or along the object's surface normal");
+  }
+}
+
+// Reads `soft_model` and derives e_z into *torsion; a degenerate contact
+// (both flat, line contact, ...) is an error at the soft_model's line.
+contact::SoftFingerInput read_soft_model(const Node& s, double friction, double* torsion) {
+  s.expect_map({"model", "formula", "load", "finger_radii", "object_radii", "angle", "depth", "modulus", "finger_modulus",
+                "finger_poisson", "object_modulus", "object_poisson", "object_mesh", "object_point",
+                "object_patch_radius", "object_patch_vertices", "finger_direction"});
+  contact::SoftFingerInput in;
+  const Node mn = s.at("model");
+  if (!contact::soft_model_from_string(mn.as_string(), &in.model)) mn.fail("expected winkler or hertz, got '" + mn.as_string() + "'");
+  if (const auto fn = s.get("formula"))
+    if (!contact::torsion_formula_from_string(fn->as_string(), &in.formula)) fn->fail("expected seed or exact, got '" + fn->as_string() + "'");
+  in.friction = friction;
+  in.load = read_positive(s, "load", "load (the contact's normal force, N)");
+  in.finger_radii = read_radii(s.at("finger_radii"));
+  read_object_geometry(s, in);
+  const bool winkler = in.model == contact::SoftModel::winkler;
+  for (const char* key : {"depth", "modulus", "finger_modulus", "finger_poisson", "object_modulus", "object_poisson"}) {
+    const bool winkler_key = std::string(key) == "depth" || std::string(key) == "modulus";
+    if (const auto kn = s.get(key); kn && winkler_key != winkler)
+      kn->fail(std::string("'") + key + "' belongs to the " + (winkler ? "hertz" : "winkler") + " model, not " + mn.as_string());
+  }
+  if (winkler) {
+    in.depth = read_positive(s, "depth", "depth (layer thickness h, m)");
+    in.modulus = read_positive(s, "modulus", "modulus (K, Pa)");
+  } else {
+    in.finger_modulus = read_positive(s, "finger_modulus", "finger_modulus (Pa, .inf for rigid)", true);
+    in.finger_poisson = read_poisson(s, "finger_poisson");
+    in.object_modulus = read_positive(s, "object_modulus", "object_modulus (Pa, .inf for rigid)", true);
+    in.object_poisson = read_poisson(s, "object_poisson");
+  }
+  const contact::SoftFingerResult r = contact::soft_finger_model(in);
+  if (!r.ok()) s.fail(std::string("cannot derive the torsion (") + contact::to_string(r.status) + "): " + r.message);
+  *torsion = r.torsion;
+  return in;
+}
+
 Contact read_contact(const Node& c, const model::HandModel& m) {
-  c.expect_map({"link", "position", "normal", "friction", "model", "torsion"});
+  c.expect_map({"link", "position", "normal", "friction", "model", "torsion", "soft_model"});
   Contact k;
   k.line = c.line();
   const Node ln = c.at("link");
@@ -27,12 +168,22 @@ Contact read_contact(const Node& c, const model::HandModel& m) {
   if (const auto mn = c.get("model"))
     if (!model::contact_model_from_string(mn->as_string(), &k.model)) mn->fail("expected pcwf or soft, got '" + mn->as_string() + "'");
   const auto tn = c.get("torsion");
+  const auto sn = c.get("soft_model");
   if (k.model == model::ContactModel::soft) {
-    if (!tn) c.fail("a soft contact needs 'torsion' (max torsional moment over normal force, m)");
-    k.torsion = tn->as_double();
-    if (k.torsion < 0) tn->fail("negative torsion");
+    if (tn && sn) sn->fail("give either 'torsion' or 'soft_model', not both");
+    if (!tn && !sn)
+      c.fail("a soft contact needs 'torsion' (max torsional moment over normal force, m) or 'soft_model' (the geometry and "
+             "materials to derive it from)");
+    if (sn) {
+      k.soft_model = read_soft_model(*sn, k.friction, &k.torsion);
+    } else {
+      k.torsion = tn->as_double();
+      if (k.torsion < 0) tn->fail("negative torsion");
+    }
   } else if (tn) {
     tn->fail("'torsion' applies to soft contacts only");
+  } else if (sn) {
+    sn->fail("'soft_model' applies to soft contacts only");
   }
   return k;
 }

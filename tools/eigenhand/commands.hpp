@@ -12,5 +12,7 @@ Runner add_analyze_command(CLI::App& app);
 Runner add_bench_command(CLI::App& app);
 Runner add_pool_command(CLI::App& app);
 Runner add_optimize_command(CLI::App& app);
+Runner add_contact_command(CLI::App& app);
+Runner add_quality_command(CLI::App& app);
 
 }  // namespace eigenhand::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   CLI::App* optimize = app.add_subcommand("optimize", "Global design optimization of tendon routes and stiffnesses over a pool (seed §6.4.2)");
   runners[optimize] = eigenhand::cli::add_optimize_command(*optimize);
   if (CLI::App* pool = app.add_subcommand("pool", "Build grasp pools (build-planar: close the fingers on planar objects); see 'pool --help'")) runners[pool] = eigenhand::cli::add_pool_command(*pool);
+  if (CLI::App* quality = app.add_subcommand("quality", "Grasp wrench space epsilon and volume of every grasp of a pool (seed §2.1.3); prune below an epsilon")) runners[quality] = eigenhand::cli::add_quality_command(*quality);
+  if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (seed ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

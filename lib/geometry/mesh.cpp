@@ -1,0 +1,137 @@
+#include "lib/geometry/mesh.hpp"
+
+#include <Eigen/Geometry>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <array>
+#include <assimp/Importer.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+#include "lib/io/input_error.hpp"
+
+namespace eigenhand::geometry {
+namespace {
+
+// Exact-position key for the weld: the bit patterns of the three coordinates
+// (after +0.0 so that -0.0 and 0.0 weld).
+struct PositionKey {
+  std::array<std::uint64_t, 3> bits;
+  bool operator==(const PositionKey& o) const { return bits == o.bits; }
+};
+struct PositionHash {
+  std::size_t operator()(const PositionKey& k) const {
+    std::size_t h = 1469598103934665603ull;
+    for (const std::uint64_t b : k.bits) h = (h ^ b) * 1099511628211ull;
+    return h;
+  }
+};
+PositionKey key_of(double x, double y, double z) {
+  PositionKey k;
+  const double c[3] = {x + 0.0, y + 0.0, z + 0.0};
+  for (int i = 0; i < 3; ++i) std::memcpy(&k.bits[static_cast<std::size_t>(i)], &c[i], sizeof(double));
+  return k;
+}
+
+}  // namespace
+
+double triangle_area(const Mesh& mesh, int t) {
+  const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0));
+  const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(t, 1));
+  const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(t, 2));
+  return 0.5 * (b - a).cross(c - a).norm();
+}
+
+void compute_vertex_normals(Mesh& mesh) {
+  mesh.normals = Eigen::MatrixX3d::Zero(mesh.vertices.rows(), 3);
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(t, 0));
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.triangles(t, 1));
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.triangles(t, 2));
+    const Eigen::RowVector3d area_normal = (b - a).cross(c - a).transpose();  // 2 * area * unit normal
+    for (int j = 0; j < 3; ++j) mesh.normals.row(mesh.triangles(t, j)) += area_normal;
+  }
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    const double n = mesh.normals.row(v).norm();
+    if (n > 0) mesh.normals.row(v) /= n;
+  }
+}
+
+Mesh make_mesh(Eigen::MatrixX3d vertices, Eigen::MatrixX3i triangles) {
+  if (!vertices.allFinite()) throw std::invalid_argument("make_mesh: non-finite vertex coordinates");
+  if (triangles.size() > 0 && (triangles.minCoeff() < 0 || triangles.maxCoeff() >= vertices.rows()))
+    throw std::invalid_argument("make_mesh: triangle index out of range");
+  Mesh m;
+  m.vertices = std::move(vertices);
+  m.triangles = std::move(triangles);
+  compute_vertex_normals(m);
+  return m;
+}
+
+Mesh load_mesh(const std::string& path) {
+  // assimp's own message for a missing file is about its IO system; say it plainly.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw io::InputError(path, 0, "cannot read mesh: no such file");
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
+  if (!scene) throw io::InputError(path, 0, std::string("cannot read mesh: ") + importer.GetErrorString());
+
+  // Sub-meshes (OBJ groups, materials) are concatenated; node transforms are
+  // ignored, since OFF, STL and PLY have none and OBJ's are the identity.
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+  std::unordered_map<PositionKey, int, PositionHash> index_of;
+  for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
+    const aiMesh* am = scene->mMeshes[mi];
+    std::vector<int> remap(am->mNumVertices);
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      const aiVector3D& p = am->mVertices[v];
+      const double x = p.x, y = p.y, z = p.z;
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+        throw io::InputError(path, 0, "mesh has a vertex with non-finite coordinates");
+      const auto [it, inserted] = index_of.try_emplace(key_of(x, y, z), static_cast<int>(vertices.size()));
+      if (inserted) vertices.emplace_back(x, y, z);
+      remap[v] = it->second;
+    }
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      const Eigen::Vector3i t(remap[face.mIndices[0]], remap[face.mIndices[1]], remap[face.mIndices[2]]);
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+      triangles.push_back(t);
+    }
+  }
+  if (triangles.empty()) throw io::InputError(path, 0, "mesh has no triangles");
+
+  Mesh m;
+  m.file = path;
+  m.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (std::size_t i = 0; i < vertices.size(); ++i) m.vertices.row(static_cast<Eigen::Index>(i)) = vertices[i].transpose();
+  m.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t i = 0; i < triangles.size(); ++i) m.triangles.row(static_cast<Eigen::Index>(i)) = triangles[i].transpose();
+  compute_vertex_normals(m);
+  return m;
+}
+
+void write_off(const Mesh& mesh, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("write_off: cannot open '" + path + "' for writing");
+  out << "OFF\n" << mesh.vertex_count() << ' ' << mesh.triangle_count() << " 0\n";
+  char buf[96];
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2));
+    out << buf;
+  }
+  for (int t = 0; t < mesh.triangle_count(); ++t)
+    out << "3 " << mesh.triangles(t, 0) << ' ' << mesh.triangles(t, 1) << ' ' << mesh.triangles(t, 2) << '\n';
+  if (!out) throw std::runtime_error("write_off: failed writing '" + path + "'");
+}
+
+}  // namespace eigenhand::geometry

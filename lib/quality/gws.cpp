@@ -1,0 +1,232 @@
+#include "lib/quality/gws.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+
+#include "lib/contact/wrench_samples.hpp"
+
+// Qhull's C headers define macros (True, False, minimize_, ...): keep them
+// after every C++ header and out of gws.hpp.
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+namespace eigenhand::quality {
+
+const char* to_string(GwsStatus s) {
+  switch (s) {
+    case GwsStatus::ok: return "ok";
+    case GwsStatus::not_form_closed: return "not_form_closed";
+    case GwsStatus::degenerate: return "degenerate";
+    case GwsStatus::error: return "error";
+  }
+  return "error";
+}
+
+Eigen::MatrixXd gws_wrenches(const std::vector<GwsContact>& contacts, const Eigen::Vector3d& object_origin,
+                             int friction_edges, double rho) {
+  std::vector<Eigen::MatrixXd> gens;
+  Eigen::Index cols = 0;
+  for (const GwsContact& c : contacts) {
+    gens.push_back(contact::unit_normal_generators(c.model, c.normal, c.friction, c.torsion, friction_edges));
+    cols += gens.back().cols();
+  }
+  Eigen::MatrixXd w(6, cols);
+  Eigen::Index j0 = 0;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const Eigen::MatrixXd& g = gens[i];
+    for (Eigen::Index j = 0; j < g.cols(); ++j)
+      w.col(j0 + j) = grasp::object_wrench(contacts[i].point, contacts[i].normal, object_origin, g.col(j).head<3>(),
+                                           g.rows() == 4 ? g(3, j) : 0.0);
+    j0 += g.cols();
+  }
+  w.bottomRows(3) /= rho;
+  return w;
+}
+
+Eigen::MatrixXd gws_wrenches(const grasp::GraspBlocks& b, double rho) {
+  Eigen::MatrixXd w = b.G;
+  w.bottomRows(3) /= rho;
+  return w;
+}
+
+double gws_length_scale(const model::HandModel& m, const pool::Grasp& g) { return g.object_radius.value_or(m.length_scale); }
+
+namespace {
+
+double coordinate_scale(const Eigen::MatrixXd& w) { return w.size() ? w.cwiseAbs().maxCoeff() : 0.0; }
+
+// Epsilon, volume, facets and width of the hull Qhull just built. qh_getarea
+// may stop on an error like any Qhull call: with NOerrexit set (as
+// qh_new_qhull leaves it) that would exit() the process, so errors come back
+// here through setjmp, as in Qhull's own user_eg_r.c. Only C frames are
+// skipped and nothing here needs a destructor.
+int measure_hull(qhT* q, GwsQuality& r) {
+  const int code = setjmp(q->errexit);
+  if (code == 0) {
+    q->NOerrexit = False;
+    qh_getarea(q, q->facet_list);  // sets totvol (and totarea)
+    double eps = std::numeric_limits<double>::infinity();
+    int facets = 0;
+    // Facet planes are normal . x + offset = 0 with unit outward normals, so
+    // the origin's signed distance inside the facet is -offset.
+    for (facetT* facet = q->facet_list; facet && facet->next; facet = facet->next) {
+      eps = std::min(eps, -facet->offset);
+      ++facets;
+    }
+    r.epsilon = eps;
+    r.volume = q->totvol;
+    r.facets = facets;
+    // How far points stick out of, and vertices sink below, their facets:
+    // what a facet plane, hence epsilon, may be off by. With joggling, the
+    // planes are exact for the moved points, which moved by up to JOGGLEmax.
+    r.width = std::max({q->max_outside, q->max_vertex, -q->min_vertex, q->JOGGLEmax < REALmax / 2 ? q->JOGGLEmax : 0.0});
+  }
+  q->NOerrexit = True;
+  return code;
+}
+
+// Runs Qhull once on the points with the given options; fills r (epsilon,
+// volume, facets) on success and returns Qhull's exit code (qh_ERRnone = 0),
+// with everything Qhull printed in *log.
+int run_qhull(const Eigen::MatrixXd& w, const char* options, GwsQuality& r, std::string* log) {
+  // Qhull reads point j at points + 6 j: the column-major 6 x N matrix as it is.
+  // It wants a mutable array (and a mutable command string) but, with
+  // ismalloc = False, neither changes nor frees them.
+  std::vector<coordT> points(w.data(), w.data() + w.size());
+  std::string cmd = options;
+  // Qhull reports on a FILE*: capture it, so that a failure is a message
+  // in our result rather than text on the user's stderr.
+  char* buf = nullptr;
+  std::size_t len = 0;
+  FILE* err = open_memstream(&buf, &len);
+  if (!err) {
+    *log = "cannot open a memory stream for Qhull's messages";
+    return qh_ERRmem;
+  }
+  // One qhT per call (it is large: on the heap): libqhull_r keeps no global
+  // state, so concurrent calls on different threads are safe.
+  auto qh = std::make_unique<qhT>();
+  qh_zero(qh.get(), err);
+  // qh_new_qhull catches its own errors with setjmp/longjmp inside C code
+  // only (no C++ frame is skipped) and returns the exit code.
+  const int code = qh_new_qhull(qh.get(), 6, static_cast<int>(w.cols()), points.data(), False, cmd.data(), nullptr, err);
+  const int measured = code == qh_ERRnone ? measure_hull(qh.get(), r) : code;
+  qh_freeqhull(qh.get(), !qh_ALL);
+  int curlong = 0, totlong = 0;
+  qh_memfreeshort(qh.get(), &curlong, &totlong);
+  std::fclose(err);
+  *log = buf ? std::string(buf, len) : std::string();
+  std::free(buf);
+  return measured;
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", v);
+  return buf;
+}
+
+// First line of Qhull's report, for a one-line message.
+std::string first_line(const std::string& text) {
+  const auto start = text.find_first_not_of("\n ");
+  if (start == std::string::npos) return "no message";
+  return text.substr(start, text.find('\n', start) - start);
+}
+
+}  // namespace
+
+int affine_rank(const Eigen::MatrixXd& points, double rel_tol) {
+  if (points.cols() < 2) return 0;
+  const Eigen::MatrixXd centred = points.colwise() - points.rowwise().mean();
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(centred).singularValues();
+  const double tol = rel_tol * std::max(s.size() ? s[0] : 0.0, coordinate_scale(points));
+  int rank = 0;
+  for (Eigen::Index i = 0; i < s.size(); ++i) rank += s[i] > tol;
+  return rank;
+}
+
+GwsQuality gws_quality(const Eigen::MatrixXd& w) {
+  GwsQuality r;
+  r.points = static_cast<int>(w.cols());
+  if (w.rows() != 6) {
+    r.message = "wrench points must have 6 rows, got " + std::to_string(w.rows());
+    return r;
+  }
+  if (!w.allFinite()) {
+    r.message = "wrench points hold NaN or Inf";
+    return r;
+  }
+  // Degeneracy first, by linear algebra: points that do not span R^6 have a
+  // hull of no volume, which cannot hold a ball, so epsilon = 0 whatever
+  // Qhull would make of them (it stops with "initial simplex is flat").
+  // Frictionless contacts, coincident contacts and two-contact pcwf pinches land
+  // here. The same rule serves the LP test (strict_closure.hpp).
+  r.rank = affine_rank(w);
+  if (r.rank < 6) {
+    r.status = GwsStatus::degenerate;
+    r.message = "the " + std::to_string(r.points) + " wrench points span only " + std::to_string(r.rank) +
+                " of 6 dimensions: no wrench-space interior, epsilon = 0";
+    return r;
+  }
+  // Options: "Qx" (exact pre-merges: facets coplanar within rounding are
+  // merged while the hull is built; Qhull's default from 5-d up, named so it
+  // stays so) keeps every facet plane trustworthy to rounding, which is all
+  // epsilon, a min over facet planes, needs; the width check below makes
+  // sure. No "Qt": triangulating merged facets changes no facet plane, only
+  // the facet count. No "QJ" unless Qhull gives up (below).
+  const double scale = coordinate_scale(w);
+  std::string log;
+  int code = run_qhull(w, "qhull Qx", r, &log);
+  if (code == qh_ERRnone && r.width > kEpsilonTolerance * scale) {
+    code = qh_ERRwide;
+    log = "the hull's facets are " + short_number(r.width) + " wide\n" + log;
+  }
+  if (code == qh_ERRprec || code == qh_ERRtopology || code == qh_ERRwide) {
+    // Soft contacts put their [n;0] generator midway between their torsion
+    // poles and their samples on an ellipsoid; such nearly cospherical input
+    // makes Qhull stop at a "wide merge" of a duplicated ridge (QH6271) on a
+    // few shipped grasps (household-2f mug-06). "QJ" then joggles the points
+    // at random (Qhull's fixed default seed: reproducible) by a tiny amount
+    // until every facet is simplicial; epsilon and volume carry an error of
+    // that order, which width and the message report. ("Q12", allowing wide
+    // merges, left a facet 0.19 wide on mug-06, and "Q14" fails elsewhere.)
+    std::string joggled_log;
+    GwsQuality j = r;
+    const int jcode = run_qhull(w, "qhull QJ", j, &joggled_log);
+    if (jcode == qh_ERRnone) {
+      r = j;
+      code = jcode;
+      r.message = "joggled input (Qhull QJ, error up to " + short_number(r.width) + ") after: " + first_line(log);
+    } else {
+      log += joggled_log;
+    }
+  }
+  if (code == qh_ERRsingular) {
+    r.status = GwsStatus::degenerate;
+    r.epsilon = r.volume = 0.0;
+    r.message = "Qhull finds the wrench points flat: " + first_line(log);
+    return r;
+  }
+  if (code != qh_ERRnone || !std::isfinite(r.epsilon) || !std::isfinite(r.volume)) {
+    r.status = GwsStatus::error;
+    r.epsilon = r.volume = 0.0;
+    r.facets = 0;
+    r.message = code != qh_ERRnone ? "Qhull failed (exit " + std::to_string(code) + "): " + first_line(log)
+                                   : "Qhull returned a non-finite epsilon or volume";
+    return r;
+  }
+  r.status = r.epsilon > kEpsilonTolerance * scale ? GwsStatus::ok : GwsStatus::not_form_closed;
+  return r;
+}
+
+GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b) {
+  return gws_quality(gws_wrenches(b, gws_length_scale(m, g)));
+}
+
+}  // namespace eigenhand::quality
