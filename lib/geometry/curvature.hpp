@@ -14,6 +14,15 @@
 //          before that, or in a build without CGAL, the status is
 //          method_unavailable.
 // No CGAL type appears in this header.
+//
+// Accuracy (tests/geometry/test_curvature.cpp). A quadric, by either method,
+// misses the surface's quartic terms: on a sphere it returns k (1 + (rho k)^2 / 4)
+// for a patch of radius rho (0.6 % at rho = 0.15 R); keep rho k small, and
+// smaller still where the curvature changes fast (ellipsoid: rho k1 = 0.08
+// for 0.5 %). A degree-4 jet has no such bias (4e-5) but amplifies noise.
+// Vertex noise sigma gives each curvature an RMS error of about
+// 9.8 sigma / (sqrt(N) rho^2) with N patch vertices: the patch trades bias
+// (grows as rho^2) against noise (falls as rho^-3 at fixed vertex density).
 #pragma once
 
 #include <Eigen/Core>
@@ -31,7 +40,7 @@ enum class CurvatureStatus {
   invalid_input,       // CurvatureSettings::is_valid failed, a non-finite point, or a mesh without triangles
   off_surface,         // the point is farther from the mesh than the patch reaches: the fit would describe another place
   too_few_vertices,    // the patch holds fewer vertices than the fit has unknowns
-  ill_conditioned,     // the patch vertices do not span a surface (collinear, or folded over the tangent plane)
+  ill_conditioned,     // the patch's vertices do not determine a quadric (collinear, on two lines, on one ring)
   method_unavailable,  // cgal asked for, but not built or not registered
 };
 const char* to_string(CurvatureMethod m);
@@ -52,7 +61,7 @@ struct CurvatureSettings {
   // surface) and the error of the interpolated normal; without them the fit is
   // eq. 7.4 itself, through the foot point, and inherits both errors.
   bool fit_offset_and_tilt = true;
-  // cgal: degree of the jet (2 or 4). 4 removes the quartic bias of a quadric
+  // cgal: degree of the jet (2, 3 or 4). 4 removes the quartic bias of a quadric
   // on a large patch (see tests/geometry/test_curvature.cpp) at the price of
   // more variance under noise and a patch of at least 15 vertices.
   int jet_degree = 2;
@@ -72,7 +81,7 @@ struct CurvatureResult {
   // right-handed. The sign of d1 is arbitrary; at an umbilic (sphere) d1 is any
   // tangent direction.
   Eigen::Vector3d d1, d2, normal;
-  Eigen::Vector3d origin;  // the surface point where k1, k2 hold (eigen: on the fit above the foot point; cgal: above the patch vertex nearest to it)
+  Eigen::Vector3d origin;  // the point of the fitted surface above `foot`, where k1, k2 hold
   Eigen::Vector3d foot;    // the point of the mesh nearest to the query point
   double distance = 0;     // from the query point to `foot`, m
   // Fit quality as in seed §7.3: RMS over the patch vertices of the distance
@@ -93,8 +102,12 @@ CurvatureResult principal_curvatures(const Mesh& mesh, const Eigen::Vector3d& po
 
 // Principal radii for lib/contact/soft_finger, {1/k1, 1/k2} (so radii[0] <=
 // radii[1] for a convex point, and radii[0] belongs to d1): +infinity where
-// |k| <= flat_curvature (1/m; the default 1e-3 treats radii beyond 1 km as flat).
-contact::PrincipalRadii principal_radii(const CurvatureResult& r, double flat_curvature = 1e-3);
+// |k| <= max(flat_curvature, flat_ratio * max(|k1|, |k2|)). A fit does not
+// resolve curvatures that small: on noise-free cylinders the axial k2 came out
+// up to 1.6e-4 k1 either side of zero, and the wrong sign turns a line contact
+// into an interpenetration or a huge finite ellipse. flat_curvature (1/m,
+// radii beyond 1 km) covers planes, where k1 and k2 are both ~0.
+contact::PrincipalRadii principal_radii(const CurvatureResult& r, double flat_ratio = 1e-3, double flat_curvature = 1e-3);
 
 // Angle (rad, in [0, pi/2], all soft_finger needs since it enters as cos 2a)
 // between `direction` projected on the tangent plane and d1. NaN if the

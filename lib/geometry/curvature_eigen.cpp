@@ -106,13 +106,12 @@ std::string not_determined(int n) {
 }
 
 // The quadric fit, seed eq. 7.4 (+ c0 + c1 x + c2 y), in the frame (t1, t2, n0)
-// at the foot point. Coordinates are divided by the patch radius so the
-// design matrix has entries of order 1 whatever the units. The principal
-// curvatures of the graph z = f(x, y) at (0, 0) are the eigenvalues of the
-// shape operator I^-1 II with I = [[1+fx^2, fx fy], [fx fy, 1+fy^2]] and
-// II = Hessian / sqrt(1 + fx^2 + fy^2) (do Carmo, Differential Geometry of
-// Curves and Surfaces, §3.3, ex. 5): exact for any tilt, so the linear terms
-// need no small-angle approximation.
+// at the foot point. The principal curvatures of the graph z = f(x, y) at
+// (0, 0) are the eigenvalues of the shape operator I^-1 II, with
+// I = [[1+fx^2, fx fy], [fx fy, 1+fy^2]] and II = Hessian / sqrt(1 + fx^2 + fy^2)
+// (the Monge-patch formulas, e.g. do Carmo, Differential Geometry of Curves
+// and Surfaces, §3.3): exact for any tilt, so the linear terms need no
+// small-angle approximation.
 void fit_eigen(const Mesh& mesh, const SurfacePoint& at, const CurvatureSettings& s, CurvatureResult& r) {
   const int unknowns = s.fit_offset_and_tilt ? 6 : 3;
   const int n = r.vertices_used;
@@ -332,8 +331,9 @@ CurvatureResult principal_curvatures(const Mesh& mesh, const Eigen::Vector3d& po
   return r;
 }
 
-contact::PrincipalRadii principal_radii(const CurvatureResult& r, double flat_curvature) {
-  auto radius = [&](double k) { return std::isnan(k) ? kNaN : std::abs(k) <= flat_curvature ? kInf : 1.0 / k; };
+contact::PrincipalRadii principal_radii(const CurvatureResult& r, double flat_ratio, double flat_curvature) {
+  const double flat = std::max(flat_curvature, flat_ratio * std::max(std::abs(r.k1), std::abs(r.k2)));
+  auto radius = [&](double k) { return std::isnan(k) ? kNaN : std::abs(k) <= flat ? kInf : 1.0 / k; };
   return {radius(r.k1), radius(r.k2)};
 }
 

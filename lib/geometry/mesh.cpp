@@ -78,7 +78,8 @@ Mesh make_mesh(Eigen::MatrixX3d vertices, Eigen::MatrixX3i triangles) {
 Mesh load_mesh(const std::string& path) {
   // assimp's own message for a missing file is about its IO system; say it plainly.
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw io::InputError(path, 0, "cannot read mesh: no such file");
+  if (!std::filesystem::exists(path, ec)) throw io::InputError(path, 0, "cannot read mesh: no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw io::InputError(path, 0, "cannot read mesh: not a regular file");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
   if (!scene) throw io::InputError(path, 0, std::string("cannot read mesh: ") + importer.GetErrorString());

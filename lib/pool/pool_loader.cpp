@@ -69,7 +69,8 @@ double read_poisson(const Node& map, const std::string& key) {
 // it comes from `finger_direction`, the finger's first principal direction
 // expressed in the mesh's coordinates (projected on the tangent plane).
 // The fit is the Eigen quadric (eigenhand_core links no CGAL), with offset
-// and tilt terms; curvatures below 1e-3 1/m count as flat.
+// and tilt terms; curvatures below 1e-3 of the larger one (or 1e-3 1/m) count
+// as flat (geometry::principal_radii).
 void read_object_geometry(const Node& s, contact::SoftFingerInput& in) {
   const auto mesh_n = s.get("object_mesh");
   if (!mesh_n) {

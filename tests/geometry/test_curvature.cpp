@@ -17,7 +17,7 @@
 // about its noise-free value (the deviatoric part adds a Rayleigh-distributed
 // term). The test checks that the measured RMS is that (measured ratio
 // 0.95-1.05 with both quadric methods) and that no single error exceeds 5
-// times it. A degree-4 jet spends its extra terms on the noise: 3.7 times the RMS.
+// times it (measured: 2.4). A degree-4 jet spends its extra terms on the noise: 3.9 times the RMS.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -173,14 +173,19 @@ TEST(Curvature, GaussianNoiseWithinTheDerivedBound) {
         if (!c.ok() || !n.ok()) continue;
         const double rms = 9.8 * sigma / (std::sqrt(n.vertices_used) * n.patch_radius * n.patch_radius);
         for (const double e : {n.k1 - c.k1, n.k2 - c.k2}) {
-          if (method.jet_degree == 2) EXPECT_LT(std::abs(e), 5 * rms) << method.name << " R " << r;
+          if (method.jet_degree == 2) {
+            EXPECT_LT(std::abs(e), 5 * rms) << method.name << " R " << r;
+          }
           sum += e * e / (rms * rms);
           worst_ratio = std::max(worst_ratio, std::abs(e) / rms);
           ++count;
         }
         worst_rel = std::max({worst_rel, std::abs(n.k1 * r - 1), std::abs(n.k2 * r - 1)});
-        // The osculating residual measures the noise (sigma along the normal).
-        EXPECT_NEAR(n.residual_std, sigma, 0.15 * sigma) << method.name;
+        // The osculating quadric's residual measures the noise (sigma along
+        // the normal); a degree-4 jet's noisier k1, k2 add to it.
+        if (method.jet_degree == 2) {
+          EXPECT_NEAR(n.residual_std, sigma, 0.15 * sigma) << method.name;
+        }
       }
     }
     const double ratio = std::sqrt(sum / count);
@@ -275,7 +280,13 @@ TEST(Curvature, FlatDirectionsBecomeInfiniteRadii) {
   const contact::PrincipalRadii radii = geometry::principal_radii(r);
   EXPECT_DOUBLE_EQ(radii[0], 0.02);
   EXPECT_TRUE(std::isinf(radii[1]) && radii[1] > 0);
-  EXPECT_DOUBLE_EQ(geometry::principal_radii(r, 1e-12)[1], 1e9);
+  EXPECT_DOUBLE_EQ(geometry::principal_radii(r, 0, 1e-12)[1], 1e9);
+  r.k2 = -0.04;  // below 1e-3 |k1|: not resolved, flat
+  EXPECT_TRUE(std::isinf(geometry::principal_radii(r)[1]));
+  r.k2 = -0.06;
+  EXPECT_DOUBLE_EQ(geometry::principal_radii(r)[1], -1 / 0.06);
+  r.k1 = r.k2 = 1e-12;  // a plane
+  EXPECT_TRUE(std::isinf(geometry::principal_radii(r)[0]) && std::isinf(geometry::principal_radii(r)[1]));
 }
 
 TEST(Curvature, StatusesNameWhatIsWrong) {
@@ -284,7 +295,7 @@ TEST(Curvature, StatusesNameWhatIsWrong) {
     const CurvatureResult r = geometry::principal_curvatures(m, p, s);
     EXPECT_EQ(r.status, st) << geometry::to_string(r.status) << ": " << r.message;
     EXPECT_NE(r.message.find(needle), std::string::npos) << r.message;
-    EXPECT_TRUE(std::isnan(r.k1) && std::isnan(r.k2));
+    EXPECT_EQ(std::isnan(r.k1) && std::isnan(r.k2), st != CurvatureStatus::ok);
   };
   const Eigen::Vector3d top(0, 0, 0.02);
   CurvatureSettings s;
@@ -301,9 +312,21 @@ TEST(Curvature, StatusesNameWhatIsWrong) {
   s = {};
   s.radius = 1e-4;  // below the edge length: the foot triangle's corners at most
   expect(top, s, CurvatureStatus::too_few_vertices, "at least 6");
-  s = {};
-  s.vertex_count = 6;  // a vertex and its ring of neighbours: x^2 + y^2 nearly constant
-  expect(m.vertices.row(0).transpose(), s, CurvatureStatus::ill_conditioned, "do not determine");
   expect(top, {}, CurvatureStatus::ok, "");
+  // A ribbon: every vertex on one of two lines y = 0, y = 1 mm, so y^2 and y
+  // are proportional over the patch and the quadric is not determined.
+  std::vector<Eigen::Vector3d> v;
+  test::TriangleList t;
+  for (int i = 0; i < 20; ++i) {
+    v.emplace_back(i * 1e-3, 0, 0);
+    v.emplace_back(i * 1e-3, 1e-3, 0);
+    if (i > 0) {
+      t.push_back({2 * i - 2, 2 * i, 2 * i + 1});
+      t.push_back({2 * i - 2, 2 * i + 1, 2 * i - 1});
+    }
+  }
+  const CurvatureResult ribbon = geometry::principal_curvatures(test::mesh_of(v, t), {0.01, 5e-4, 0}, {});
+  EXPECT_EQ(ribbon.status, CurvatureStatus::ill_conditioned) << ribbon.message;
+  EXPECT_NE(ribbon.message.find("do not determine"), std::string::npos) << ribbon.message;
   EXPECT_EQ(geometry::principal_curvatures(geometry::Mesh{}, top, {}).status, CurvatureStatus::invalid_input);
 }

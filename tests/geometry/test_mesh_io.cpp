@@ -186,5 +186,5 @@ TEST(MeshIo, BadFilesAreInputErrorsNamingTheFile) {
   expect_input_error(dir.write("empty.stl", ""), "");
   expect_input_error(dir.write("mesh.xyz", "0 0 0\n"), "");
   // A folder is not a file.
-  expect_input_error(dir.path().string(), "no such file");
+  expect_input_error(dir.path().string(), "not a regular file");
 }
