@@ -20,6 +20,7 @@ eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_cli eigenhand)
+eigenhand_test(test_design design/test_design_qp.cpp LIBS eigenhand_design)
 eigenhand_test(test_optimize_cli cli/test_optimize_cli.cpp LIBS eigenhand_io)
 target_compile_definitions(test_optimize_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_optimize_cli eigenhand)

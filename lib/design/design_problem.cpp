@@ -1,5 +1,6 @@
 #include "lib/design/design_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -78,6 +79,28 @@ DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& 
       out.excluded.push_back({static_cast<int>(gi), why});
       continue;
     }
+    // Planar grasps make some of these rows dependent (e.g. out-of-plane
+    // force and torque rows); Ipopt's restoration phase fails on dependent
+    // equality rows, so only a maximal independent subset is kept (the
+    // others follow: feasibility was checked above on all of them).
+    {
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(blk.Aeq.transpose());
+      qr.setThreshold(1e-10);
+      const Eigen::Index rank = qr.rank();
+      if (rank < blk.Aeq.rows()) {
+        std::vector<Eigen::Index> keep;
+        for (Eigen::Index i = 0; i < rank; ++i) keep.push_back(qr.colsPermutation().indices()[i]);
+        std::sort(keep.begin(), keep.end());
+        Eigen::MatrixXd A2(rank, n);
+        Eigen::VectorXd b2(rank);
+        for (Eigen::Index i = 0; i < rank; ++i) {
+          A2.row(i) = blk.Aeq.row(keep[static_cast<std::size_t>(i)]);
+          b2[i] = blk.beq[keep[static_cast<std::size_t>(i)]];
+        }
+        blk.Aeq = A2;
+        blk.beq = b2;
+      }
+    }
     const LinearActuation la = linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, g.q, spec.tendon_force);
     blk.M = b.JcT_D / out.torque_scale;
     blk.B = la.B * out.p_scale.asDiagonal() / out.torque_scale;
@@ -115,11 +138,21 @@ DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& 
 DesignSolution solve_design(const DesignProblem& pr, DesignBackend backend) {
   DesignSolution s;
   if (backend == DesignBackend::ipopt) {
+    // Tight and without Mehrotra first (the accurate setting on these small,
+    // degenerate problems); Ipopt's restoration phase fails on some of them,
+    // so a failed run is repeated once at 1e-10 with Mehrotra's method.
     solvers::IpoptSettings is;
     is.tolerance = 1e-12;
     is.acceptable_tolerance = 1e-10;
     is.mehrotra = false;
     s.solver = solvers::solve_block_qp_ipopt(pr.qp, is);
+    if (s.solver.status != solvers::QpStatus::optimal) {
+      const std::string first = s.solver.message;
+      is.tolerance = 1e-10;
+      is.mehrotra = true;
+      s.solver = solvers::solve_block_qp_ipopt(pr.qp, is);
+      s.solver.message = "first run: " + first + "; retry with Mehrotra at 1e-10: " + s.solver.message;
+    }
   } else {
     s.solver = solvers::solve_block_qp_ipm(pr.qp);
   }
