@@ -1,3 +1,4 @@
+#include "lib/io/number_format.hpp"
 #include "lib/analysis/report.hpp"
 
 #include <cstdio>
@@ -9,11 +10,7 @@ namespace eigenhand::analysis {
 namespace {
 
 // %.9g keeps files short and stable across runs and thread counts.
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string num(double v) { return io::format_significant(v, 9); }
 
 std::string joined(const Eigen::VectorXd& v) {
   std::string s;

@@ -1,3 +1,4 @@
+#include "lib/io/number_format.hpp"
 #include "lib/design/optimize_report.hpp"
 
 #include <cmath>
@@ -8,13 +9,7 @@
 namespace eigenhand::design {
 namespace {
 
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string num(double v) { return io::format_significant(v, 10); }
 
 nlohmann::ordered_json jnum(double v) {
   if (!std::isfinite(v)) return nullptr;

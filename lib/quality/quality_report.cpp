@@ -1,3 +1,4 @@
+#include "lib/io/number_format.hpp"
 #include "lib/quality/quality_report.hpp"
 
 #include <cstdio>
@@ -11,11 +12,7 @@ namespace eigenhand::quality {
 namespace {
 
 // %.9g, as the analysis reports: short, and stable across runs.
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string num(double v) { return io::format_significant(v, 9); }
 
 double rounded(double v) { return std::stod(num(v)); }
 
