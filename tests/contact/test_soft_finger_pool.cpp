@@ -10,6 +10,7 @@
 #include "lib/contact/soft_finger.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/pool/pool.hpp"
+#include "tests/support/one_contact_pool.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/temp_files.hpp"
 
@@ -118,22 +119,7 @@ TEST(SoftFingerStatus, OutsideTheModelsDomain) {
 
 namespace {
 
-std::string pool_text(const std::string& contact_tail) {
-  return "format: eigenhand-pool/1\n"
-         "design: gripper2f\n"
-         "grasps:\n"
-         "  - id: pinch\n"
-         "    object: ball\n"
-         "    joints: {left_1: 0.3, left_2: 0.2, left_3: 0.1, right_1: 0.3, right_2: 0.2, right_3: 0.1}\n"
-         "    object_origin: [0.0, 0.09, 0.0]\n"
-         "    contacts:\n"
-         "      - link: left_3\n"
-         "        position: [0.006, 0.02, 0.0]\n"
-         "        normal: [1.0, 0.0, 0.0]\n"
-         "        friction: 0.8\n" +
-         contact_tail +
-         "      - {link: right_3, position: [-0.006, 0.02, 0.0], normal: [-1.0, 0.0, 0.0], friction: 0.5, model: soft, torsion: 0.002}\n";
-}
+std::string pool_text(const std::string& contact_tail) { return test::one_contact_pool(contact_tail); }
 
 const std::string kWinkler =
     "        model: soft\n"

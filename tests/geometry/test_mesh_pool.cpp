@@ -16,6 +16,7 @@
 #include "lib/io/input_error.hpp"
 #include "lib/pool/pool.hpp"
 #include "tests/geometry/synthetic_meshes.hpp"
+#include "tests/support/one_contact_pool.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/temp_files.hpp"
 
@@ -24,27 +25,15 @@ using namespace eigenhand;
 namespace {
 
 std::string pool_text(const std::string& object_keys) {
-  return "format: eigenhand-pool/1\n"
-         "design: gripper2f\n"
-         "grasps:\n"
-         "  - id: pinch\n"
-         "    object: ball\n"
-         "    joints: {left_1: 0.3, left_2: 0.2, left_3: 0.1, right_1: 0.3, right_2: 0.2, right_3: 0.1}\n"
-         "    object_origin: [0.0, 0.09, 0.0]\n"
-         "    contacts:\n"
-         "      - link: left_3\n"
-         "        position: [0.006, 0.02, 0.0]\n"
-         "        normal: [1.0, 0.0, 0.0]\n"
-         "        friction: 0.8\n"
-         "        model: soft\n"
-         "        soft_model:\n"
-         "          model: winkler\n"
-         "          load: 0.1\n"
-         "          finger_radii: [0.01, .inf]\n" +
-         object_keys +
-         "          depth: 0.002\n"
-         "          modulus: 1.0e6\n"
-         "      - {link: right_3, position: [-0.006, 0.02, 0.0], normal: [-1.0, 0.0, 0.0], friction: 0.5, model: soft, torsion: 0.002}\n";
+  return test::one_contact_pool(
+      "        model: soft\n"
+      "        soft_model:\n"
+      "          model: winkler\n"
+      "          load: 0.1\n"
+      "          finger_radii: [0.01, .inf]\n" +
+      object_keys +
+      "          depth: 0.002\n"
+      "          modulus: 1.0e6\n");
 }
 
 class MeshPool : public ::testing::Test {
