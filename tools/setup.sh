@@ -5,7 +5,7 @@ set -euo pipefail
 PKGS=(cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libsuitesparse-dev
   libnlopt-cxx-dev liburdfdom-dev libcgal-dev libassimp-dev libyaml-cpp-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-  python3-matplotlib)
+  python3-matplotlib python3-scipy python3-yaml)  # plots; the pool generator scripts in tools/pools
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
