@@ -28,11 +28,16 @@ namespace {
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using Llt = Eigen::LLT<MatrixXd, Eigen::Lower>;
 
-constexpr Index kChunk = 16;   // blocks per partial sum: fixed, so sums do not depend on the thread count
-constexpr double kEta = 0.995;  // fraction of the step to the boundary
-constexpr double kRegD = 1e-13, kRegP = 1e-12, kRegX = 1e-12;
+constexpr Index kChunk = 16;     // blocks per partial sum: fixed, so sums do not depend on the thread count
+constexpr double kEta = 0.995;   // fraction of the step to the boundary
+constexpr double kRank = 1e-10;  // presolve: relative threshold for dependent Aeq rows and M rows
+constexpr double kPivot = 1e-8;  // floor of a block equality-row pivot, relative to its diagonal entry
+constexpr double kRegP = 1e-12, kRegX = 1e-12, kRegC = 1e-13;
+constexpr double kZeroObjective = 1e-6;  // objectives below this fraction of the starting one count as zero
+constexpr double kAcceptable = 100;      // acceptable gap: kAcceptable * tolerance (see the header)
+constexpr int kStall = 5;        // iterations without a better acceptable point before stopping there
+constexpr int kNoProgress = 30;  // iterations without halving the largest relative KKT error: numerical_error
 
 double inf_norm(const VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 
@@ -41,29 +46,81 @@ double max_step(const VectorXd& v, const VectorXd& dv) {
   return v.size() ? std::min(1.0, (dv.array() < 0).select(-v.array() / dv.array(), 1.0).minCoeff()) : 1.0;
 }
 
+// Cholesky K = L L' (lower triangle of K read) in which pivot j is raised to floor[j] where it
+// falls below it. Where the pivot is bounded below by floor[j] in exact arithmetic this only
+// undoes rounding; elsewhere it is dynamic regularization (Altman & Gondzio 1999): only the pivots
+// that are too small are perturbed, by at most floor[j]. Fails only on NaN or Inf.
+class FloorCholesky {
+ public:
+  bool compute(const MatrixXd& K, const VectorXd& floor) {
+    const Index k = K.rows();
+    L_ = K;
+    raised_ = 0;
+    for (Index j = 0; j < k; ++j) {
+      double d = L_(j, j) - L_.row(j).head(j).squaredNorm();
+      if (!(d >= floor[j])) {
+        if (std::isnan(d)) return false;
+        d = floor[j], ++raised_;
+      }
+      const double ljj = std::sqrt(d);
+      L_(j, j) = ljj;
+      const Index below = k - j - 1;
+      if (below > 0) {
+        L_.col(j).tail(below).noalias() -= L_.bottomLeftCorner(below, j) * L_.row(j).head(j).transpose();
+        L_.col(j).tail(below) /= ljj;
+      }
+    }
+    return std::isfinite(L_.diagonal().sum());
+  }
+  template <typename T>
+  void solve_in_place(T& b) const {  // K^-1 b
+    L_.triangularView<Eigen::Lower>().solveInPlace(b);
+    L_.triangularView<Eigen::Lower>().adjoint().solveInPlace(b);
+  }
+  template <typename T>
+  void solve_l_in_place(T& b) const {  // L^-1 b
+    L_.triangularView<Eigen::Lower>().solveInPlace(b);
+  }
+  template <typename T>
+  T solve(T b) const {
+    solve_in_place(b);
+    return b;
+  }
+  int raised() const { return raised_; }
+
+ private:
+  MatrixXd L_;
+  int raised_ = 0;
+};
+
 struct BlockState {
   VectorXd x, z, u, r;      // u = (y, w): multipliers of the Aeq rows, then of the residual rows
   VectorXd dx, dz, du, dr;  // direction (affine after pass 2, then combined)
   VectorXd rho, Rr;         // -(primal residual) + (0, Rr/2), and r-stationarity -w - 2r
   VectorXd t_aff, t0, t1;   // K^-1 (right-hand sides): affine (later refinement), corrector, centering
-  Llt K;
-  double reg = -1, regx = 0;  // delta_d (set at the first factorization) and delta_x
-  bool reduced = false;       // dependent Aeq rows dropped: A, beq hold the independent ones
-  MatrixXd A;
-  VectorXd beq;
+  VectorXd xs;              // x of the best acceptable iterate (see the header), when one was kept
+  FloorCholesky K;
+  double regx = 0;        // delta_x
+  bool reduced = false;   // dependent Aeq rows dropped: A, beq hold the independent ones
+  bool rotated = false;   // residual rows reduced against Aeq: [Mr; 0], Br, ar replace M, B, a
+  MatrixXd A, Mr, Br;
+  VectorXd beq, ar;
 };
 
 // One chunk's partial sums and extrema; chunks are reduced in index order.
 struct Acc {
   MatrixXd S;
   VectorXd v0, v1;
-  double s0 = 0, s1 = 0, s2 = 0, f = 0, primal = 0, dual = 0, dscale = 0, alpha = 1, xz_max = 0;
+  double s0 = 0, s1 = 0, s2 = 0, f = 0, e = 0, primal = 0, dual = 0, dscale = 0, alpha = 1, xz_max = 0;
+  long raised = 0;                // pivots raised to their floor
+  long rotated = 0;               // blocks whose residual rows were reduced against Aeq
   bool ok = true, threw = false;  // every Cholesky succeeded; a worker caught an exception
   Index bad_block = -1;           // first block whose dependent equality rows contradict the others
   void reset(Index P) { *this = Acc{}, S.setZero(P, P), v0.setZero(P), v1.setZero(P); }
   void add(const Acc& o) {
-    S += o.S, v0 += o.v0, v1 += o.v1, s0 += o.s0, s1 += o.s1, s2 += o.s2, f += o.f;
-    xz_max = std::max(xz_max, o.xz_max), primal = std::max(primal, o.primal), dual = std::max(dual, o.dual);
+    S += o.S, v0 += o.v0, v1 += o.v1, s0 += o.s0, s1 += o.s1, s2 += o.s2, f += o.f, e += o.e;
+    raised += o.raised, rotated += o.rotated, xz_max = std::max(xz_max, o.xz_max);
+    primal = std::max(primal, o.primal), dual = std::max(dual, o.dual);
     dscale = std::max(dscale, o.dscale), alpha = std::min(alpha, o.alpha), ok = ok && o.ok, threw = threw || o.threw;
     if (bad_block < 0) bad_block = o.bad_block;
   }
@@ -71,7 +128,7 @@ struct Acc {
 
 struct Scratch {
   MatrixXd G, Gs, K, W;
-  VectorXd Rx, dinv, h, Rc, t;
+  VectorXd Rx, dinv, h, Rc, t, floor;
 };
 
 class Ipm {
@@ -120,13 +177,22 @@ class Ipm {
   std::pair<const QpBlock&, BlockState&> at(Index j) {
     return {qp_.blocks[static_cast<std::size_t>(j)], st_[static_cast<std::size_t>(j)]};
   }
+  // The block's data as the IPM sees it (after the presolve).
   static const MatrixXd& Aeq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.A : b.Aeq; }
   static const VectorXd& beq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.beq : b.beq; }
+  static const MatrixXd& Bj(const QpBlock& b, const BlockState& q) { return q.rotated ? q.Br : b.B; }
+  static const VectorXd& aj(const QpBlock& b, const BlockState& q) { return q.rotated ? q.ar : b.a; }
   // G, the dual residual Rx = Aeq'y + M'w + z (zero at a solution) and (D + delta_x)^-1.
   void prepare(const QpBlock& b, const BlockState& q, Scratch& s, bool need_rx = true) const {
     const MatrixXd& A = Aeq(b, q);
     s.G.resize(A.rows() + b.M.rows(), b.M.cols());
-    s.G.topRows(A.rows()) = A, s.G.bottomRows(b.M.rows()) = b.M;
+    s.G.topRows(A.rows()) = A;
+    if (!q.rotated) {
+      s.G.bottomRows(b.M.rows()) = b.M;
+    } else {  // Mr holds the nonzero rows only
+      s.G.middleRows(A.rows(), q.Mr.rows()) = q.Mr;
+      s.G.bottomRows(b.M.rows() - q.Mr.rows()).setZero();
+    }
     if (need_rx) s.Rx.noalias() = s.G.transpose() * q.u, s.Rx += q.z;
     s.dinv = q.x.cwiseQuotient(q.z + q.regx * q.x);
   }
@@ -153,20 +219,30 @@ class Ipm {
   // lf_, uf_ are the bounds with infinities replaced by 0, so masked products stay finite.
   VectorXd p_, nu_, sl_, zl_, su_, zu_, ml_, mu_, lf_, uf_, El_, Eu_, EC_;
   VectorXd dp_, dnu_, dsl_, dzl_, dsu_, dzu_;
-  Llt H_, T_;
-  double alpha_ = 0;  // step to apply to the blocks at the start of the next factor pass
-  double sm_ = 0;     // sigma * mu of the corrector
+  FloorCholesky H_, T_;
+  double alpha_ = 0;     // step to apply to the blocks at the start of the next factor pass
+  double sm_ = 0;        // sigma * mu of the corrector
+  bool save_ = false;    // the affine pass keeps the blocks' x (the current iterate is the best acceptable)
   std::vector<double> h_;  // relative primal residual per iteration
 };
 
-// Presolve: Aeq rows that a rank-revealing QR finds dependent (relative 1e-10) are dropped once
-// checked against the rest, so the IPM sees full row rank. Then Mehrotra's start (N&W 14.2):
-// least-norm x of Aeq x = beq, least-squares z of the x-stationarity, shifted positive, balanced.
+// Presolve, once per block (the rank tests are relative, kRank = 1e-10):
+// 1. Aeq rows that a rank-revealing QR finds dependent are dropped once checked against the rest,
+//    so the IPM sees a full-row-rank A. With A' = Q R (Q orthonormal, n x e), x_ln = Q R'^-1 beq
+//    is the least-norm solution and every x with A x = beq has Q Q' x = x_ln.
+// 2. So on the feasible set M x = M x_ln + M (I - Q Q') x: the part of M in the row space of A is
+//    constant there. The residual rows are rewritten as U' (M (I - Q Q') x - B p - (a - M x_ln)),
+//    U the orthogonal factor of a rank-revealing QR of M (I - Q Q'), whose rows below its rank are
+//    set to exactly zero: the same residual norm for every feasible x, and G = [A; M] of full row
+//    rank. (Planar blocks: joint torques are combinations of the in-plane wrench rows of G, and
+//    joints with no contact beyond them give zero rows.) Only done when that rank is short.
+// Then Mehrotra's start (N&W 14.2): x_ln, least-squares z of the x-stationarity, shifted
+// positive, balanced.
 void Ipm::start_block(Index j, Acc& a, Scratch&) {
   auto [b, q] = at(j);
   const Index m = b.M.rows(), n = b.M.cols();
   Eigen::ColPivHouseholderQR<MatrixXd> qr(n, b.Aeq.rows());
-  const Index rank = n > 0 && b.Aeq.rows() > 0 ? qr.setThreshold(1e-10).compute(b.Aeq.transpose()).rank() : 0;
+  const Index rank = n > 0 && b.Aeq.rows() > 0 ? qr.setThreshold(kRank).compute(b.Aeq.transpose()).rank() : 0;
   if (rank < b.Aeq.rows()) {
     const int* piv = qr.colsPermutation().indices().data();
     std::vector<Index> keep(piv, piv + rank);
@@ -174,16 +250,42 @@ void Ipm::start_block(Index j, Acc& a, Scratch&) {
     q.reduced = true, q.A = b.Aeq(keep, Eigen::all), q.beq = b.beq(keep);
   }
   const MatrixXd& A = Aeq(b, q);
-  const Index e = A.rows();
-  MatrixXd AAt = A * A.transpose();
-  AAt.diagonal().array() += 1e-14 * (1.0 + (e ? AAt.diagonal().maxCoeff() : 0.0));
-  const Eigen::LLT<MatrixXd> f(AAt);
-  VectorXd x = e ? VectorXd(A.transpose() * f.solve(beq(b, q))) : VectorXd::Zero(n);
+  const Index e = A.rows();  // <= n
+  Eigen::HouseholderQR<MatrixXd> qa(n, e);
+  MatrixXd Q(n, e);
+  if (e > 0) qa.compute(A.transpose()), Q = qa.householderQ() * MatrixXd::Identity(n, e);
+  const auto R = qa.matrixQR().topLeftCorner(e, e).triangularView<Eigen::Upper>();
+  VectorXd c = beq(b, q);
+  R.transpose().solveInPlace(c);
+  VectorXd x = Q * c;  // x_ln
   const double scale = std::max({1.0, inf_norm(b.beq), b.Aeq.size() ? b.Aeq.cwiseAbs().maxCoeff() * inf_norm(x) : 0.0});
   if (q.reduced && inf_norm(b.Aeq * x - b.beq) > 1e-9 * scale && a.bad_block < 0) a.bad_block = j;
-  const VectorXd w = -2.0 * (b.M * x - b.B * p_ - b.a);
-  const VectorXd Mw = b.M.transpose() * w;
-  const VectorXd y = e ? VectorXd(f.solve(-(A * Mw))) : VectorXd::Zero(0);
+  const double mscale = m > 0 && n > 0 ? b.M.rowwise().norm().maxCoeff() : 0.0;
+  if (mscale > 0) {
+    MatrixXd Mp = b.M;
+    if (e > 0) Mp.noalias() -= (b.M * Q) * Q.transpose();
+    const Eigen::ColPivHouseholderQR<MatrixXd> qm(Mp);
+    Index kr = 0;
+    for (Index i = 0; i < std::min(m, n); ++i) kr += std::abs(qm.matrixQR()(i, i)) > kRank * mscale;
+    if (kr < m) {
+      const MatrixXd Ut = qm.householderQ().transpose();
+      q.rotated = true, ++a.rotated;
+      q.Mr.noalias() = Ut.topRows(kr) * Mp;  // the rows below are zero
+      q.Br.noalias() = Ut * b.B;
+      q.ar.noalias() = Ut * (b.a - b.M * x);
+    }
+  }
+  // Residual r = M x - B p - a and the gradient M'w of the rows as the IPM sees them.
+  auto residual = [&](const VectorXd& v) {
+    VectorXd r = -(Bj(b, q) * p_ + aj(b, q));
+    if (q.rotated) r.head(q.Mr.rows()) += q.Mr * v;
+    else r += b.M * v;
+    return r;
+  };
+  const VectorXd w = -2.0 * residual(x);
+  const VectorXd Mw = q.rotated ? VectorXd(q.Mr.transpose() * w.head(q.Mr.rows())) : VectorXd(b.M.transpose() * w);
+  VectorXd y = -(Q.transpose() * Mw);  // least squares of A'y = -M'w
+  R.solveInPlace(y);
   VectorXd z = -(A.transpose() * y + Mw);
   if (n > 0) {
     // Shift by at least 1% of the natural scale (for z that of the gradient M'w: when the least-
@@ -197,7 +299,7 @@ void Ipm::start_block(Index j, Acc& a, Scratch&) {
   // delta_x caps (D + delta_x)^-1 at 1e12 times the starting z/x: beyond that, rounding in the
   // Cholesky of K (entries ~ x/z of the basic variables) exceeds its O(1) pivots.
   q.regx = n > 0 ? kRegX * z.sum() / x.sum() : 0.0;
-  q.r = b.M * x - b.B * p_ - b.a;
+  q.r = residual(x);
   q.u.resize(e + m), q.u << y, -2.0 * q.r;
   q.dx.setZero(n), q.dz.setZero(n), q.du.setZero(e + m), q.dr.setZero(m);
   a.s0 += x.dot(z);
@@ -213,45 +315,40 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   q.Rr = -q.u.tail(m) - 2.0 * q.r;
   q.rho.noalias() = -(s.G * q.x);
   q.rho.head(e) += beq(b, q);
-  q.rho.tail(m) += b.a + q.r;
-  q.rho.tail(m).noalias() += b.B * p_;
+  q.rho.tail(m) += aj(b, q) + q.r;
+  q.rho.tail(m).noalias() += Bj(b, q) * p_;
   a.primal = std::max(a.primal, inf_norm(q.rho));
   a.dual = std::max({a.dual, inf_norm(s.Rx), inf_norm(q.Rr)});
   a.dscale = std::max({a.dscale, inf_norm(q.u.tail(m)), inf_norm(q.z)});
+  // What the residuals can move the objective by (see the stopping test in the header).
+  a.e += q.u.cwiseAbs().dot(q.rho.cwiseAbs()) + q.x.cwiseAbs().dot(s.Rx.cwiseAbs()) + q.r.cwiseAbs().dot(q.Rr.cwiseAbs());
   q.rho.tail(m) += 0.5 * q.Rr;
   a.s0 += q.x.dot(q.z), a.f += q.r.squaredNorm();
   a.xz_max = std::max(a.xz_max, q.x.size() ? q.x.cwiseProduct(q.z).maxCoeff() : 0.0);
-  a.v1.noalias() += b.B.transpose() * q.u.tail(m);
+  a.v1.noalias() += Bj(b, q).transpose() * q.u.tail(m);
   s.Gs = s.G * s.dinv.cwiseSqrt().asDiagonal();
   s.K.setZero(k, k);
   s.K.selfadjointView<Eigen::Lower>().rankUpdate(s.Gs);
-  // delta_d is scaled by the first K only: tied to the current K it would grow like 1/mu
-  // and its error in Aeq dx = -residual (delta_d dy) would stall primal feasibility.
-  if (q.reg < 0) q.reg = kRegD * (1.0 + (e ? s.K.diagonal().head(e).maxCoeff() : 0.0));
-  double reg = q.reg;
   s.K.diagonal().tail(m).array() += 0.5;
-  s.K.diagonal().head(e).array() += reg;
-  // A failed Cholesky (dependent rows left after presolve, or a degenerate vertex with fewer positive
-  // x than rows, where rounding ~1e-16 max diag K swamps true pivots ~mu) gets delta_d x100, up to
-  // 4 times, then (this iteration only) 1e-12 .. 1e-6 of the current max diagonal.
-  const double dmax = k ? s.K.diagonal().maxCoeff() : 0.0;
-  for (int tries = 0;; ++tries) {
-    q.K.compute(s.K);
-    if (q.K.info() == Eigen::Success && std::isfinite(q.K.matrixLLT().diagonal().sum())) break;
-    if (tries == 8) return void(a.ok = false);
-    const double next = tries < 4 ? 100.0 * reg : std::max(100.0 * reg, 1e-12 * std::pow(100.0, tries - 4) * dmax);
-    s.K.diagonal().head(e).array() += next - reg, reg = next;
-  }
+  // Pivot floors: a residual-row pivot is a diagonal entry of a Schur complement of
+  // G D^-1 G' + diag(0, I/2), so >= 1/2 exactly; an equality-row pivot below kPivot times its
+  // diagonal entry (a degenerate vertex, where the positive x do not span the rows of A and
+  // rounding ~1e-16 max diag K swamps true pivots ~mu) is raised to that (dynamic regularization).
+  s.floor.resize(k);
+  s.floor.head(e) = kPivot * s.K.diagonal().head(e);
+  s.floor.tail(m).setConstant(0.5);
+  if (!q.K.compute(s.K, s.floor)) return void(a.ok = false);
+  a.raised += q.K.raised();
   s.W.setZero(k, P_);
-  s.W.bottomRows(m) = b.B;
-  q.K.matrixL().solveInPlace(s.W);
+  s.W.bottomRows(m) = Bj(b, q);
+  q.K.solve_l_in_place(s.W);
   a.S.noalias() += s.W.transpose() * s.W;
   // Affine scaling: complementarity right-hand side -x z, so h = Rx + (-x z) / x = Rx - z.
   s.h = s.Rx - q.z;
   q.t_aff = q.rho;
   q.t_aff.noalias() -= s.G * s.dinv.cwiseProduct(s.h);
-  q.K.solveInPlace(q.t_aff);
-  a.v0.noalias() += b.B.transpose() * q.t_aff.tail(m);
+  q.K.solve_in_place(q.t_aff);
+  a.v0.noalias() += Bj(b, q).transpose() * q.t_aff.tail(m);
 }
 
 // Block Newton step for a shared step dp: du = t + K^-1 [0; B dp],
@@ -259,8 +356,8 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
 void Ipm::back_substitute(const QpBlock& b, BlockState& q, Scratch& s, const VectorXd& t, const VectorXd& dp) const {
   const Index m = b.M.rows();
   q.du.setZero(q.u.size());
-  q.du.tail(m).noalias() = b.B * dp;
-  q.K.solveInPlace(q.du);
+  q.du.tail(m).noalias() = Bj(b, q) * dp;
+  q.K.solve_in_place(q.du);
   q.du += t;
   q.dx.noalias() = s.G.transpose() * q.du;
   q.dx = s.dinv.cwiseProduct(q.dx + s.h);
@@ -271,9 +368,11 @@ void Ipm::back_substitute(const QpBlock& b, BlockState& q, Scratch& s, const Vec
 // Pass 2: the affine direction, its step length and complementarity sums; then
 // the corrector right-hand side split into a sigma-free part (t0) and the part
 // per unit of sigma*mu (t1), so that pass 3 needs no extra solve with K.
+// The iterate is still the one pass 1 evaluated: the best acceptable one is kept here.
 void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
   auto [b, q] = at(j);
   const Index m = b.M.rows();
+  if (save_) q.xs = q.x;
   prepare(b, q, s);
   s.Rc = -q.x.cwiseProduct(q.z);
   s.h = s.Rx - q.z;
@@ -284,11 +383,11 @@ void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
   s.h = s.Rx + s.Rc.cwiseQuotient(q.x);
   q.t0 = q.rho;
   q.t0.noalias() -= s.G * s.dinv.cwiseProduct(s.h);
-  q.K.solveInPlace(q.t0);
-  a.v0.noalias() += b.B.transpose() * q.t0.tail(m);
+  q.K.solve_in_place(q.t0);
+  a.v0.noalias() += Bj(b, q).transpose() * q.t0.tail(m);
   q.t1.noalias() = -(s.G * s.dinv.cwiseQuotient(q.x));
-  q.K.solveInPlace(q.t1);
-  a.v1.noalias() += b.B.transpose() * q.t1.tail(m);
+  q.K.solve_in_place(q.t1);
+  a.v1.noalias() += Bj(b, q).transpose() * q.t1.tail(m);
 }
 
 // Pass 3: the combined predictor-corrector direction. Near the end D^-1 spans
@@ -309,10 +408,10 @@ void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
   back_substitute(b, q, s, s.t, dp_);
   q.t_aff.noalias() = q.rho - s.G * q.dx;
   q.t_aff.tail(m) += q.dr - 0.5 * q.Rr;
-  q.t_aff.tail(m).noalias() += b.B * dp_;
-  q.K.solveInPlace(q.t_aff);
-  a.v0.noalias() += b.B.transpose() * q.t_aff.tail(m);
-  a.v1.noalias() += b.B.transpose() * q.du.tail(m);
+  q.t_aff.tail(m).noalias() += Bj(b, q) * dp_;
+  q.K.solve_in_place(q.t_aff);
+  a.v0.noalias() += Bj(b, q).transpose() * q.t_aff.tail(m);
+  a.v1.noalias() += Bj(b, q).transpose() * q.du.tail(m);
 }
 
 // Pass 4: the refinement for the shared correction dp (dual rows kept:
@@ -322,8 +421,8 @@ void Ipm::refine_block(Index j, Acc& a, Scratch& s) {
   const Index m = b.M.rows();
   prepare(b, q, s, false);
   s.t.setZero(q.u.size());
-  s.t.tail(m).noalias() = b.B * dp_;
-  q.K.solveInPlace(s.t);
+  s.t.tail(m).noalias() = Bj(b, q) * dp_;
+  q.K.solve_in_place(s.t);
   s.t += q.t_aff;
   s.h.noalias() = s.G.transpose() * s.t;  // products kept out of coefficient-wise expressions: no temporaries
   s.h = s.dinv.cwiseProduct(s.h);
@@ -331,19 +430,21 @@ void Ipm::refine_block(Index j, Acc& a, Scratch& s) {
   a.alpha = std::min({a.alpha, max_step(q.x, q.dx), max_step(q.z, q.dz)});
 }
 
-// H = S + bound barrier terms + delta_p I, and T = C H^-1 C' + delta I for the C rows.
+// H = S + bound barrier terms + delta_p I, and T = C H^-1 C' + delta I for the C rows. S is a sum
+// of Gram matrices, so the pivots of H are at least its barrier and delta_p terms, those of T at
+// least delta: the floors only undo rounding.
 bool Ipm::factor_shared(const MatrixXd& S) {
   MatrixXd H = S;
   // delta_p from S (bounded by 2 sum B'B), not from the barrier terms, which grow like 1/mu.
-  H.diagonal().array() += kRegP * (1.0 + (P_ ? S.diagonal().maxCoeff() : 0.0));
-  H.diagonal() += ml_.cwiseProduct(zl_).cwiseQuotient(sl_) + mu_.cwiseProduct(zu_).cwiseQuotient(su_);
-  H_.compute(H);
-  if (H_.info() != Eigen::Success) return false;
+  VectorXd floor = ml_.cwiseProduct(zl_).cwiseQuotient(sl_) + mu_.cwiseProduct(zu_).cwiseQuotient(su_);
+  floor.array() += kRegP * (1.0 + (P_ ? S.diagonal().maxCoeff() : 0.0));
+  H.diagonal() += floor;
+  if (!H_.compute(H, floor)) return false;
   if (c_ == 0) return true;
-  MatrixXd T = qp_.C * H_.solve(qp_.C.transpose());
-  T.diagonal().array() += kRegD * (1.0 + T.diagonal().maxCoeff());
-  T_.compute(T);
-  return T_.info() == Eigen::Success;
+  MatrixXd T = qp_.C * H_.solve(MatrixXd(qp_.C.transpose()));
+  const double delta = kRegC * (1.0 + T.diagonal().maxCoeff());
+  T.diagonal().array() += delta;
+  return T_.compute(T, VectorXd::Constant(c_, delta));
 }
 
 // Shared direction for complementarity right-hand sides Rcl, Rcu of the bound
@@ -354,8 +455,8 @@ void Ipm::solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd
                      mu_.cwiseProduct(Rcu + zu_.cwiseProduct(Eu)).cwiseQuotient(su_);
   const VectorXd rho = Rp - c_sum + q;
   // [H -C'; C 0] (dp, dnu) = (rho, -EC): dnu from the Schur complement T, then dp.
-  dnu_ = c_ ? VectorXd(T_.solve(-EC - qp_.C * H_.solve(rho))) : VectorXd(0);
-  dp_ = c_ ? VectorXd(H_.solve(rho + qp_.C.transpose() * dnu_)) : VectorXd(H_.solve(rho));
+  dnu_ = c_ ? T_.solve(VectorXd(-EC - qp_.C * H_.solve(rho))) : VectorXd(0);
+  dp_ = c_ ? H_.solve(VectorXd(rho + qp_.C.transpose() * dnu_)) : H_.solve(rho);
   dsl_ = ml_.cwiseProduct(dp_ + El);
   dzl_ = ml_.cwiseProduct(Rcl - zl_.cwiseProduct(dsl_)).cwiseQuotient(sl_);
   dsu_ = -mu_.cwiseProduct(dp_ + Eu);
@@ -430,10 +531,21 @@ BlockQpResult Ipm::run() {
   }
   int tiny_steps = 0;
   double kkt[3] = {0, 0, 0};  // absolute primal, relative dual, largest product at the last iterate
+  double f_zero = 0;          // objectives below this count as zero in the gap test
+  // The best acceptable iterate: its score, iteration, message tail and p (blocks: BlockState::xs).
+  double best_score = inf;
+  int best_it = -1;
+  std::string best_buf;
+  VectorXd best_p;
+  double best_kkt[3] = {0, 0, 0};
+  double progress = inf;  // largest relative KKT error, last halved at iteration progress_it
+  int progress_it = 0;
+  long raised = 0;  // pivots raised to their floor, all iterations
   for (int it = 0;; ++it) {
     const Acc f = for_blocks(&Ipm::factor_block);
-    alpha_ = 0;
+    alpha_ = 0, save_ = false;
     if (f.threw) throw std::runtime_error("a worker failed in the factor pass");
+    raised += f.raised;
     EC_ = c_ ? VectorXd(qp_.C * p_ - qp_.d) : VectorXd(0);
     El_ = ml_.cwiseProduct(p_ - sl_ - lf_);
     Eu_ = mu_.cwiseProduct(p_ + su_ - uf_);
@@ -442,20 +554,31 @@ BlockQpResult Ipm::run() {
     const double primal = std::max({f.primal, inf_norm(EC_), inf_norm(El_), inf_norm(Eu_)}) / scale_p;
     const double dual = std::max(f.dual, inf_norm(Rp)) / (1.0 + std::max({f.dscale, inf_norm(zl_), inf_norm(zu_)}));
     const double s0 = f.s0 + sl_.dot(zl_) + su_.dot(zu_), mu = N ? s0 / static_cast<double>(N) : 0.0;
-    // Duality gap relative to the objective (bounds the objective error), and the largest
-    // single product relative to the mean block objective (what evaluate_block_solution reports).
+    // Objective error bound (complementarity plus what the residuals can move the objective
+    // by) relative to the objective, or to kZeroObjective of the starting one when smaller.
+    if (it == 0) f_zero = kZeroObjective * (f.f > 0 ? f.f : s0);
+    double e = f.e + zl_.cwiseAbs().dot(El_.cwiseAbs()) + zu_.cwiseAbs().dot(Eu_.cwiseAbs()) +
+               p_.cwiseAbs().dot(Rp.cwiseAbs());
+    if (c_) e += nu_.cwiseAbs().dot(EC_.cwiseAbs());
+    const double gap = (s0 + e) / std::max({f.f, f_zero, std::numeric_limits<double>::min()});
     const double xz_max = std::max({f.xz_max, P_ ? sl_.cwiseProduct(zl_).maxCoeff() : 0.0,
                                     P_ ? su_.cwiseProduct(zu_).maxCoeff() : 0.0});
-    const double gap = std::max(s0 / (1.0 + f.f), xz_max / (1.0 + f.f / std::max<double>(1.0, double(nb_))));
     kkt[0] = primal * scale_p, kkt[1] = dual, kkt[2] = xz_max;
     res.iterations = it;
-    char buf[160];
+    char buf[200];
     std::snprintf(buf, sizeof buf, " after %d iterations (relative primal %.2e, dual %.2e, gap %.2e)", it, primal,
                   dual, gap);
     QpStatus st = QpStatus::not_run;
     std::string why;
     h_.push_back(primal);
-    if (!std::isfinite(primal + dual + gap + f.S.sum())) {
+    const bool finite = std::isfinite(primal + dual + gap + f.S.sum());
+    const double score = std::max({primal, dual, gap});  // <= tolerance: optimal
+    if (score < 0.5 * progress) progress = score, progress_it = it;
+    if (finite && score > s_.tolerance && score <= kAcceptable * s_.tolerance && score < best_score) {
+      best_score = score, best_it = it, best_buf = buf, best_p = p_, save_ = true;
+      std::copy(kkt, kkt + 3, best_kkt);
+    }
+    if (!finite) {
       st = QpStatus::numerical_error, why = "NaN or Inf in the iterate";
     } else if (primal <= s_.tolerance && dual <= s_.tolerance && gap <= s_.tolerance) {
       st = QpStatus::optimal, why = "optimal";
@@ -467,6 +590,19 @@ BlockQpResult Ipm::run() {
       st = QpStatus::iteration_limit, why = it >= s_.max_iterations ? "iteration limit" : "time limit";
     } else if (tiny_steps >= 10) {
       st = QpStatus::numerical_error, why = "no progress (step lengths < 1e-10)";
+    } else if ((best_it >= 0 && it - best_it >= kStall) || it - progress_it >= kNoProgress) {
+      st = QpStatus::numerical_error, why = "no progress";
+    }
+    if (st != QpStatus::not_run && st != QpStatus::optimal && st != QpStatus::infeasible && best_it >= 0) {
+      // Back to the best acceptable iterate: optimal to kAcceptable times the tolerance.
+      char acc[200];
+      std::snprintf(acc, sizeof acc, "optimal to the acceptable level %g x tolerance (then %s at iteration %d)",
+                    kAcceptable, why.c_str(), it);
+      if (best_it != it)  // else the current iterate is the best one and xs was not written
+        for (BlockState& q : st_) q.x.swap(q.xs);
+      p_ = best_p, std::copy(best_kkt, best_kkt + 3, kkt);
+      res.status = QpStatus::optimal, res.iterations = best_it, res.message = acc + best_buf;
+      break;
     }
     if (st != QpStatus::not_run) {
       res.status = st, res.message = why + buf;
@@ -475,6 +611,7 @@ BlockQpResult Ipm::run() {
     // Predictor (affine scaling).
     solve_shared(Rp, f.v0, -sl_.cwiseProduct(zl_), -su_.cwiseProduct(zu_), El_, Eu_, EC_);
     const Acc a = for_blocks(&Ipm::affine_block);
+    save_ = false;
     if (a.threw) throw std::runtime_error("a worker failed in the predictor pass");
     const double alpha_aff = std::min(a.alpha, shared_step());
     const double s1 = a.s1 + sl_.dot(dzl_) + zl_.dot(dsl_) + su_.dot(dzu_) + zu_.dot(dsu_);
@@ -504,6 +641,12 @@ BlockQpResult Ipm::run() {
     p_ += alpha * dp_, sl_ += alpha * dsl_, zl_ += alpha * dzl_, su_ += alpha * dsu_, zu_ += alpha * dzu_;
     if (c_) nu_ += alpha * dnu_;
     alpha_ = alpha;  // the blocks take the step at the start of the next factor pass
+  }
+  if (raised > 0 || start.rotated > 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " [presolve reduced the residual rows of %ld blocks; %ld pivots raised to their floor]",
+                  start.rotated, raised);
+    res.message += buf;
   }
   for (const BlockState& q : st_) res.x.push_back(q.x);
   res.p = p_;

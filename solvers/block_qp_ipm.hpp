@@ -14,38 +14,67 @@
 // 16.6: separate lengths break dual feasibility of a QP). Each Newton system is
 // an arrowhead; per block, x_j (barrier diagonal D = Z/X) and r_j are
 // eliminated, leaving a (e_j + r_j)-square SPD matrix
-//   K_j = G_j (D + delta_x I)^-1 G_j' + diag(delta_d I, I/2),  G_j = [Aeq_j; M_j],
+//   K_j = G_j (D + delta_x I)^-1 G_j' + diag(0, I/2),  G_j = [Aeq_j; M_j],
 // whose Cholesky factor gives a P x P Schur contribution B_j' (K_j^-1)_ww B_j.
 // The shared system (Schur sum + bound barrier terms, bordered by C) is solved
 // by two small Choleskys; the blocks are back-substituted independently.
 //
-// Rank-deficient Aeq_j: a presolve drops the rows a rank-revealing QR finds
-// dependent (relative 1e-10) after checking that they agree with the rest
-// (else infeasible). Regularization (as in regularized IPMs, Friedlander &
-// Orban 2012; Altman & Gondzio 1999), for near-dependence and rounding:
-// dual delta_d = 1e-13 (1 + max diag Aeq D^-1 Aeq' at the first iteration) on
-// the block equality multipliers, raised x100 (up to 4 times, then for that
-// iteration to 1e-12 .. 1e-6 of the current diagonal) for a Cholesky that
-// fails (degenerate vertices); primal delta_x = 1e-12 (mean z / mean x at the start) on x,
-// which caps (D + delta_x)^-1 so K stays factorizable as mu -> 0; primal
-// delta_p = 1e-12 (1 + max diag S) on p; dual 1e-13 (relative) on the C
-// multipliers. The scales are fixed, not tied to the current D: a delta
-// growing like 1/mu would perturb the step by delta * step and stall
-// feasibility. Residuals are always those of the unregularized problem, so the
-// regularization only perturbs Newton directions, never the accepted point.
-// One step of iterative refinement of the whole Newton system per iteration
-// removes the ~1e-10 rounding that D^-1 ~ 1e12 leaves in the primal rows.
+// Presolve, per block (rank tests relative, 1e-10; the planar design blocks
+// have exact dependencies at ~1e-16 and genuine ones above 1e-5):
+// 1. Aeq rows that a rank-revealing QR finds dependent are dropped after
+//    checking that they agree with the rest (else infeasible).
+// 2. The residual rows are reduced against Aeq: on {Aeq x = beq} every x has
+//    Q Q' x = x_ln (Q an orthonormal basis of the row space of Aeq, x_ln the
+//    least-norm solution), so M x = M x_ln + M (I - Q Q') x. Where M (I - Q Q')
+//    has short rank, the block's rows become U' (M (I - Q Q') x - B p -
+//    (a - M x_ln)), U orthogonal from a rank-revealing QR, rows below the rank
+//    exactly zero: the same objective on the feasible set, and [Aeq; M] of
+//    full row rank. Without it, a joint torque row that is a combination of
+//    the in-plane wrench rows (or a joint with no contact beyond it) leaves a
+//    pivot of K exactly 1/2 under a diagonal ~1/mu, lost to rounding as
+//    mu -> 0: the Cholesky of K fails ("a block matrix failed to factor").
+//
+// Factorizations never fail on a merely singular K (numerical_error only on
+// NaN/Inf): the Cholesky of K_j raises a residual-row pivot below 1/2 to 1/2
+// (in exact arithmetic it is >= 1/2, a Schur complement of G D^-1 G' +
+// diag(0, I/2)) and an equality-row pivot below 1e-8 of its diagonal entry to
+// that (dynamic regularization of the pivots that are too small only, as in
+// Altman & Gondzio 1999: degenerate vertices, where the positive x do not span
+// the rows of Aeq, and the Aeq rows that are dependent on the support, e.g.
+// out-of-plane force and torque rows of a planar grasp). The shared H and T
+// pivots are floored at their barrier/regularization terms, which they exceed
+// in exact arithmetic. There is no other dual regularization: a fixed one
+// scaled by the first K grows with a poor start (z ~ 0 gives K ~ 1e14) and its
+// error in Aeq dx = -residual stalls primal feasibility. Primal delta_x =
+// 1e-12 (mean z / mean x at the start) on x caps (D + delta_x)^-1 so K stays
+// factorizable as mu -> 0; delta_p = 1e-12 (1 + max diag S) on p; 1e-13
+// (relative) on the C multipliers. Residuals are always those of the
+// unregularized problem, so regularization only perturbs Newton directions,
+// never the accepted point. One step of iterative refinement of the whole
+// Newton system per iteration removes the ~1e-10 rounding that D^-1 ~ 1e12
+// leaves in the primal rows.
 //
 // Stopping (all relative, each <= tolerance): primal max-residual /
 // (1 + largest |beq|, |a|, |d|, finite bound); dual max-residual / (1 +
-// largest multiplier); complementarity max(sum x_i z_i / (1 + objective),
-// max x_i z_i / (1 + objective / blocks)), slack pairs of p included.
+// largest multiplier); gap = (sum of the complementarity products x_i z_i and
+// of the bound slack pairs + sum |multiplier| |primal residual| + sum
+// |iterate| |dual residual|), a bound on the objective error, divided by
+// max(objective, 1e-6 starting objective): the objective is accurate to the
+// tolerance relative to itself (the design objectives are ~1e-6..1 in scaled
+// units: an absolute gap would leave 1e-4 relative errors), and an optimum
+// below 1e-6 of the starting objective counts as zero. If that cannot be
+// reached (rounding; e.g. tolerance 1e-14), the best iterate whose three
+// measures are <= 100 tolerance is returned as optimal once 5 further
+// iterations bring nothing better, with "acceptable" in the message; with no
+// such iterate, 30 iterations without halving the largest measure end in
+// numerical_error.
 // Infeasibility is only claimed with a Farkas certificate built from the
 // diverging multipliers once the primal residual stalls (a block whose
 // {Aeq x = beq, x >= 0} is empty, or an empty {bounds, C p = d}): the problem
 // decouples so that these are the only ways to be infeasible.
 // The problem is not rescaled: data of very different magnitudes (forces in
-// kN next to lengths in m) should be scaled by the caller.
+// kN next to lengths in m) should be scaled by the caller. The message ends
+// with how many blocks the presolve reduced and how many pivots were raised.
 //
 // Threads: blocks are processed in fixed chunks of 16 whose partial sums are
 // reduced in chunk order, so the result is bitwise identical for any

@@ -7,6 +7,10 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include "solvers/active_set_lsq.hpp"
 
 namespace eigenhand::solvers {
 namespace {
@@ -121,6 +125,154 @@ BlockQp random_problem(std::uint32_t seed, int blocks, int n, int e, int r, int 
   const VectorXd pf = VectorXd::NullaryExpr(P, [&] { return 0.05 * (2 * U(g) - 1); });  // inside the box
   qp.d = qp.C * pf;
   return qp;
+}
+
+// Design-shaped blocks without lib/design: the global design QP of a planar two-finger gripper
+// (conventions "Global design QP" and "Design parameters of the shipped two-finger gripper",
+// built as lib/design/design_problem.cpp does). Fingers in the base x-y plane, 3 joints each about
+// -z (left) / +z (right), consecutive joint centres 0.04 m apart, bases at x = -+0.03; contacts in
+// edge form (k = 8 friction edges; soft: 3k + 2 samples with torsion 0.002 m); per grasp
+// Aeq = [G force rows; G torque rows / 0.05; ones], beq = (0, .., 0, F), M = J_c' D, and the
+// closed-form tendon/spring torques tau_i = l_i cos(q_i/2) + r sin(q_i/2) - k_i q_i, all scaled
+// as the design problem is (torques by delta * length_scale, l by 5 mm, k by 0.002 N m/rad).
+// These blocks are rank-deficient in the planar ways: joint torques are combinations of the
+// in-plane wrench rows, joints beyond the last contact give zero rows of M, edges mirrored out of
+// the plane give identical columns of M, and the optima are degenerate.
+struct PlanarContact {
+  int finger;  // 0 left, 1 right, -1 palm
+  int link;    // 0..2 (proximal .. distal) on a finger
+  double px, py, nx, ny;  // in the link's frame (palm: base frame)
+  double mu;
+  bool soft;
+};
+struct PlanarGrasp {
+  double q[6];  // left_1..3, right_1..3
+  double ox, oy;  // object origin
+  std::vector<PlanarContact> contacts;
+};
+
+BlockQp planar_design_qp(const std::vector<PlanarGrasp>& grasps, double F = 0.1, int k = 8) {
+  using Eigen::Index;
+  using Eigen::Vector3d;
+  const double r = 0.004, link = 0.04, w = 0.06, rho = 0.05, torsion = 0.002, kPi = 3.14159265358979323846;
+  const double torque_scale = 1.0 * rho, l_scale = 0.005, k_scale = 0.002;
+  BlockQp qp;
+  qp.p_lower = VectorXd(12), qp.p_upper = VectorXd(12);
+  qp.p_lower << VectorXd::Constant(6, -0.005 / l_scale), VectorXd::Constant(6, 0.001 / k_scale);
+  qp.p_upper << VectorXd::Constant(6, 0.005 / l_scale), VectorXd::Constant(6, 0.002 / k_scale);
+  qp.C.resize(0, 12), qp.d.resize(0);
+  for (const PlanarGrasp& g : grasps) {
+    // Joint centres and link frames: left links rotate about -z (x -> (cos, -sin)), right about +z.
+    Vector3d centre[2][3], ex[2][3], ey[2][3];
+    for (int f = 0; f < 2; ++f) {
+      const double s = f == 0 ? -1.0 : 1.0;
+      Vector3d c(f == 0 ? -w / 2 : w / 2, 0, 0);
+      double phi = 0;
+      for (int i = 0; i < 3; ++i) {
+        phi += g.q[3 * f + i];
+        centre[f][i] = c;
+        ex[f][i] = Vector3d(std::cos(phi), s * std::sin(phi), 0);
+        ey[f][i] = Vector3d(-s * std::sin(phi), std::cos(phi), 0);
+        c += link * ey[f][i];
+      }
+    }
+    std::vector<Eigen::VectorXd> Gcols, Mcols;
+    for (const PlanarContact& c : g.contacts) {
+      Vector3d p(c.px, c.py, 0), n(c.nx, c.ny, 0);
+      if (c.finger >= 0) {
+        p = centre[c.finger][c.link] + c.px * ex[c.finger][c.link] + c.py * ey[c.finger][c.link];
+        n = c.nx * ex[c.finger][c.link] + c.ny * ey[c.finger][c.link];
+      }
+      const Vector3d t1 = n.cross(Vector3d::UnitZ()).normalized(), t2 = n.cross(t1);
+      // Edge-form generators: [n; 0] and [n + force of sample; torsion of sample along n].
+      std::vector<std::pair<Vector3d, double>> gen = {{n, 0.0}};
+      auto edge = [&](int j, double scale) { return Vector3d(c.mu * scale * (std::cos(2 * kPi * j / k) * t1 + std::sin(2 * kPi * j / k) * t2)); };
+      for (int j = 0; j < k; ++j) gen.push_back({n + edge(j, 1.0), 0.0});
+      if (c.soft) {
+        gen.push_back({n, torsion}), gen.push_back({n, -torsion});
+        for (int j = 0; j < k; ++j)
+          for (double sg : {1.0, -1.0}) gen.push_back({n + edge(j, std::sqrt(0.5)), sg * torsion * std::sqrt(0.5)});
+      }
+      for (const auto& [f, tn] : gen) {
+        Eigen::VectorXd gc(6), mc = Eigen::VectorXd::Zero(6);
+        gc.head(3) = f;
+        gc.tail(3) = (p - Vector3d(g.ox, g.oy, 0)).cross(f) + tn * n;
+        for (int i = 0; c.finger >= 0 && i <= c.link; ++i) {
+          const double axis = c.finger == 0 ? -1.0 : 1.0;  // joint axis along z
+          mc[3 * c.finger + i] = axis * (p - centre[c.finger][i]).cross(f).z() / torque_scale;
+        }
+        Gcols.push_back(gc), Mcols.push_back(mc);
+      }
+    }
+    const Index n = static_cast<Index>(Gcols.size());
+    QpBlock b;
+    b.Aeq.resize(7, n), b.M.resize(6, n);
+    for (Index j = 0; j < n; ++j) {
+      b.Aeq.col(j) << Gcols[j].head(3), Gcols[j].tail(3) / rho, 1.0;
+      b.M.col(j) = Mcols[j];
+    }
+    b.beq = VectorXd::Zero(7), b.beq[6] = F;
+    b.B = MatrixXd::Zero(6, 12), b.a.resize(6);
+    for (int i = 0; i < 6; ++i) {
+      b.B(i, i) = std::cos(g.q[i] / 2) * l_scale / torque_scale;
+      b.B(i, 6 + i) = -g.q[i] * k_scale / torque_scale;
+      b.a[i] = r * std::sin(g.q[i] / 2) / torque_scale;
+    }
+    qp.blocks.push_back(b);
+  }
+  return qp;
+}
+
+// The first four grasps of pools/gripper2f-basics.yaml (fingertip pinches of cylinders).
+std::vector<PlanarGrasp> basic_pinches() {
+  auto pinch = [](double q1, double q2, double q3, double oy, double py, double mu, bool soft) {
+    return PlanarGrasp{{q1, q2, q3, q1, q2, q3}, 0.0, oy, {{0, 2, 0.006, py, 1, 0, mu, soft}, {1, 2, -0.006, py, -1, 0, mu, soft}}};
+  };
+  return {pinch(-0.1, 0.1, 0.2973032941183674, 0.0849276070425786, 0.014860605070371116, 0.8, true),
+          pinch(-0.15, 0.1, 0.3459514884307371, 0.0806174592668604, 0.01214396759410073, 0.6, true),
+          pinch(-0.3, 0.1, 0.48333168145324795, 0.0837952265910663, 0.020037593041846515, 0.7, false),
+          pinch(-0.45, 0.1, 0.6016538628921309, 0.08640189196134578, 0.027623527129045575, 0.5, true)};
+}
+
+// Two wraps of pools/gripper2f-basics.yaml (envelop-cyl-r040 with its palm contact, envelop-box-w078-h025):
+// both are balanced exactly by some design, so the optimum of the pair is zero.
+std::vector<PlanarGrasp> basic_wraps() {
+  const double a = -0.5245793764209505, b = 0.8349827614684613, c = 0.8054316831613244, y1 = 0.01959591794226543,
+               y2 = 0.02040408205773455, y3 = 0.01959591794226546;
+  PlanarGrasp cyl{{a, b, c, a, b, c}, 0.0, 0.04,
+                  {{0, 0, 0.006, y1, 1, 0, 1.0, true}, {0, 1, 0.006, y2, 1, 0, 1.0, true}, {0, 2, 0.006, y3, 1, 0, 1.0, true},
+                   {1, 0, -0.006, y1, -1, 0, 1.0, true}, {1, 1, -0.006, y2, -1, 0, 1.0, true}, {1, 2, -0.006, y3, -1, 0, 1.0, true},
+                   {-1, 0, 0.0, 0.0, 0, 1, 1.0, true}}};
+  const double d = 1.1523083136935663, y4 = 0.020274558151419955;
+  PlanarGrasp box{{-0.6, 1.0, d, -0.6, 1.0, d}, 0.0, 0.036686132219781786,
+                  {{0, 0, 0.006, 0.025, 1, 0, 0.8, false}, {0, 1, 0.006, y4, 1, 0, 0.8, false},
+                   {1, 0, -0.006, 0.025, -1, 0, 0.8, false}, {1, 1, -0.006, y4, -1, 0, 0.8, false}}};
+  return {cyl, box};
+}
+
+// Independent reference: the whole problem as one dense nonnegative least-squares problem for
+// the active-set solver, with p = lower + s, s + t = upper - lower, s, t >= 0 (finite bounds, no C).
+double dense_objective(const BlockQp& qp) {
+  const Eigen::Index P = qp.shared();
+  Eigen::Index nx = 0, rows = 0, eqs = 0;
+  for (const QpBlock& b : qp.blocks) nx += b.M.cols(), rows += b.M.rows(), eqs += b.Aeq.rows();
+  LsqProblem lp;
+  lp.A.setZero(rows, nx + 2 * P), lp.f.setZero(rows);
+  lp.E.setZero(eqs + P, nx + 2 * P), lp.b.setZero(eqs + P);
+  Eigen::Index c = 0, r = 0, e = 0;
+  for (const QpBlock& b : qp.blocks) {
+    lp.A.block(r, c, b.M.rows(), b.M.cols()) = b.M, lp.A.block(r, nx, b.M.rows(), P) = -b.B;
+    lp.f.segment(r, b.M.rows()) = b.a + b.B * qp.p_lower;
+    lp.E.block(e, c, b.Aeq.rows(), b.Aeq.cols()) = b.Aeq, lp.b.segment(e, b.Aeq.rows()) = b.beq;
+    c += b.M.cols(), r += b.M.rows(), e += b.Aeq.rows();
+  }
+  lp.E.block(e, nx, P, P).setIdentity(), lp.E.block(e, nx + P, P, P).setIdentity();
+  lp.b.segment(e, P) = qp.p_upper - qp.p_lower;
+  QpSettings s;
+  s.max_iterations = 20000;
+  const QpResult res = solve_lsq_active_set(lp, s);
+  EXPECT_EQ(res.status, QpStatus::optimal) << res.message;
+  return res.objective;
 }
 
 BlockQpResult ipopt_reference(const BlockQp& qp) {
@@ -256,6 +408,93 @@ TEST(BlockQpIpm, InfeasibleSharedConstraintsAreDetected) {
   qp.d = VectorXd{{5.0}};  // p = 5 outside [-1, 3]
   const BlockQpResult r = solve_block_qp_ipm(qp);
   EXPECT_EQ(r.status, QpStatus::infeasible) << r.message;
+}
+
+// Regression for the design QP (lib/design): on these planar blocks the IPM stopped with "a block
+// matrix failed to factor after 42 iterations (relative primal 2.31e-05, ...)" (the pinches at
+// F = 0.1 are the design QP of the first four grasps of the basics pool), and with a gap test
+// absolute in the objective it was off by up to 3.5e-5 relative at the small objectives of a
+// light grasp force. The wraps have a zero optimum.
+TEST(BlockQpIpm, DesignShapedPlanarBlocksMatchADenseSolve) {
+  std::vector<PlanarGrasp> both = basic_pinches();
+  for (const PlanarGrasp& g : basic_wraps()) both.push_back(g);
+  for (const double F : {0.1, 0.01, 0.003}) {
+    for (const auto& [name, grasps] : {std::pair{"pinches", basic_pinches()}, std::pair{"both", both}}) {
+      SCOPED_TRACE(std::string(name) + ", F = " + std::to_string(F));
+      const BlockQp qp = planar_design_qp(grasps, F);
+      const BlockQpResult r = solve_block_qp_ipm(qp);
+      ASSERT_EQ(r.status, QpStatus::optimal) << r.message;
+      const double ref = dense_objective(qp);
+      ASSERT_GT(ref, 1e-8);
+      EXPECT_NEAR(r.objective, ref, 1e-8 * ref);
+      EXPECT_LE(r.primal_residual, 1e-12);
+    }
+    const BlockQpResult zero = solve_block_qp_ipm(planar_design_qp(basic_wraps(), F));
+    ASSERT_EQ(zero.status, QpStatus::optimal) << zero.message;
+    EXPECT_LE(zero.objective, 1e-16) << "F = " << F;
+    EXPECT_LE(zero.primal_residual, 1e-12);
+  }
+}
+
+TEST(BlockQpIpm, DesignShapedBlocksBitwiseIdenticalForAnyThreadCount) {
+  std::vector<PlanarGrasp> grasps;
+  std::mt19937 g(20261212);
+  std::normal_distribution<double> N(0.0, 1e-3);
+  for (int rep = 0; rep < 7; ++rep) {  // 42 blocks: 3 chunks of 16, the last one partial
+    for (PlanarGrasp gr : basic_pinches()) {
+      for (double& q : gr.q) q += N(g);
+      grasps.push_back(gr);
+    }
+    for (const PlanarGrasp& gr : basic_wraps()) grasps.push_back(gr);
+  }
+  const BlockQp qp = planar_design_qp(grasps, 0.03);
+  IpmSettings s;
+  const BlockQpResult one = solve_block_qp_ipm(qp, s);
+  ASSERT_EQ(one.status, QpStatus::optimal) << one.message;
+  for (int threads : {2, 3}) {
+    s.threads = threads;
+    const BlockQpResult many = solve_block_qp_ipm(qp, s);
+    ASSERT_EQ(many.status, QpStatus::optimal) << many.message;
+    EXPECT_EQ(many.iterations, one.iterations);
+    EXPECT_TRUE(same_bits(many.p, one.p)) << threads << " threads";
+    for (std::size_t j = 0; j < one.x.size(); ++j) ASSERT_TRUE(same_bits(many.x[j], one.x[j])) << "block " << j;
+    EXPECT_EQ(std::memcmp(&many.objective, &one.objective, sizeof(double)), 0);
+  }
+}
+
+TEST(BlockQpIpm, ResidualRowsInTheEqualityRowSpaceAgreeWithIpopt) {
+  // As in the planar blocks: residual rows that are combinations of Aeq rows (constant on the
+  // feasible set up to the rest), a duplicated row and a zero row, so [Aeq; M] has short rank.
+  for (const int c : {0, 2}) {
+    SCOPED_TRACE("C rows " + std::to_string(c));
+    BlockQp qp = random_problem(17, 6, 9, 4, 6, 8, c);
+    for (QpBlock& b : qp.blocks) {
+      const double s = b.M.norm() / b.Aeq.norm();
+      b.M.row(0) = s * (0.3 * b.Aeq.row(0) - 0.2 * b.Aeq.row(2));
+      b.M.row(2) = b.M.row(1);
+      b.M.row(3).setZero();
+      b.M.row(4) = s * b.Aeq.row(3) + 0.5 * b.M.row(5);
+    }
+    expect_agreement(qp, solve_block_qp_ipm(qp), ipopt_reference(qp), false);
+  }
+}
+
+TEST(BlockQpIpm, UnreachableToleranceIsNeverReportedAsMet) {
+  // Rounding keeps the gap measure above ~2e-14 here: at tolerance 1e-15 the best iterate within
+  // 100 x tolerance is returned as acceptable; at 1e-18 none is, and the solver gives up without
+  // claiming optimal.
+  const BlockQp qp = planar_design_qp(basic_pinches(), 0.003);
+  IpmSettings s;
+  s.tolerance = 1e-15;
+  const BlockQpResult r = solve_block_qp_ipm(qp, s);
+  ASSERT_EQ(r.status, QpStatus::optimal) << r.message;
+  EXPECT_NE(r.message.find("acceptable"), std::string::npos) << r.message;
+  EXPECT_NEAR(r.objective, dense_objective(qp), 1e-10 * r.objective);
+  s.tolerance = 1e-18;
+  const BlockQpResult none = solve_block_qp_ipm(qp, s);
+  EXPECT_EQ(none.status, QpStatus::numerical_error) << none.message;
+  EXPECT_LT(none.iterations, s.max_iterations);
+  EXPECT_EQ(none.x.size(), qp.blocks.size());
 }
 
 }  // namespace
