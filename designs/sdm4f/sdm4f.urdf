@@ -11,12 +11,12 @@
      link fN_2, L1 above it. Each link frame has its origin at its joint
      centre and is parallel to the base frame when all joints are at zero.
      Numbers and their sources: README.md.
-     L1 = 0.0806 m, L2 = 0.0755 m, w = 0.160 m, s = 0.060 m. -->
+     L1 = 0.0806 m, L2 = 0.0755 m, w = 0.120 m, s = 0.060 m. -->
 <robot name="sdm4f">
   <link name="palm">
     <collision>
       <origin xyz="0 0 -0.0125" rpy="0 0 0"/>
-      <geometry><box size="0.190 0.100 0.025"/></geometry>
+      <geometry><box size="0.150 0.100 0.025"/></geometry>
     </collision>
   </link>
   <link name="f1_1">
@@ -28,9 +28,9 @@
   <joint name="f1_1" type="revolute">
     <parent link="palm"/>
     <child link="f1_1"/>
-    <origin xyz="-0.080 -0.030 0" rpy="0 0 0"/>
+    <origin xyz="-0.060 -0.030 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.6" effort="10" velocity="10"/>
+    <limit lower="-0.6" upper="1.6" effort="10" velocity="10"/>
   </joint>
   <link name="f1_2">
     <collision>
@@ -54,9 +54,9 @@
   <joint name="f2_1" type="revolute">
     <parent link="palm"/>
     <child link="f2_1"/>
-    <origin xyz="-0.080 0.030 0" rpy="0 0 0"/>
+    <origin xyz="-0.060 0.030 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="0" upper="1.6" effort="10" velocity="10"/>
+    <limit lower="-0.6" upper="1.6" effort="10" velocity="10"/>
   </joint>
   <link name="f2_2">
     <collision>
@@ -80,9 +80,9 @@
   <joint name="f3_1" type="revolute">
     <parent link="palm"/>
     <child link="f3_1"/>
-    <origin xyz="0.080 -0.030 0" rpy="0 0 0"/>
+    <origin xyz="0.060 -0.030 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.6" effort="10" velocity="10"/>
+    <limit lower="-0.6" upper="1.6" effort="10" velocity="10"/>
   </joint>
   <link name="f3_2">
     <collision>
@@ -106,9 +106,9 @@
   <joint name="f4_1" type="revolute">
     <parent link="palm"/>
     <child link="f4_1"/>
-    <origin xyz="0.080 0.030 0" rpy="0 0 0"/>
+    <origin xyz="0.060 0.030 0" rpy="0 0 0"/>
     <axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.6" effort="10" velocity="10"/>
+    <limit lower="-0.6" upper="1.6" effort="10" velocity="10"/>
   </joint>
   <link name="f4_2">
     <collision>

@@ -21,9 +21,10 @@ parameters:
   # Proximal moment arm (pulley radius), m, and proximal stiffness, N m/rad:
   # fixed factors of the distal values (folded in when the design loads).
   a_prox: {value: 0.008}
-  k_prox: {value: 0.04}
-  # Rest angles: proximal straight, distal pre-curved 45 deg (README: why).
-  rest_prox: {value: 0.0}
+  k_prox: {value: 0.025}
+  # Rest angles: proximal splayed 25 deg outward, distal pre-curved 45 deg
+  # (README: why).
+  rest_prox: {value: -0.436332}
   rest_dist: {value: 0.785398}
 
 springs:

@@ -47,6 +47,20 @@ double upper_limit(const model::HandModel &m, int dof) {
   return m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(dof)])].upper;
 }
 
+// The contact normal at nearest points p (link a, object b), base frame,
+// pointing from the link into the object.
+Eigen::Vector3d contact_normal(const geometry::Proximity &p, const geometry::CollisionMesh &object,
+                               const Eigen::Isometry3d &object_pose) {
+  const Eigen::Vector3d d = p.point_b - p.point_a;
+  if (d.norm() > 1e-12) return d.normalized();
+  // Touching exactly: the object triangle's inward normal.
+  const auto &om = object.mesh();
+  const Eigen::Vector3i t = om.triangles.row(p.triangle_b).transpose();
+  const Eigen::Vector3d a = om.vertices.row(t[0]).transpose(), b = om.vertices.row(t[1]).transpose(),
+                        c = om.vertices.row(t[2]).transpose();
+  return -(object_pose.linear() * (b - a).cross(c - a)).normalized();
+}
+
 }  // namespace
 
 const char *to_string(ClosingStatus s) {
@@ -273,16 +287,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   // the palm, solves the QP. Returns false when Algorithm 2 gives up.
   auto touch = [&](int l, const geometry::Proximity &p, double s) -> bool {
     touching[static_cast<std::size_t>(l)] = 1;
-    Eigen::Vector3d nrm = p.point_b - p.point_a;
-    if (nrm.norm() > 1e-12) {
-      nrm.normalize();
-    } else {  // touching exactly: the object triangle's inward normal
-      const auto &om = object.mesh();
-      const Eigen::Vector3i t = om.triangles.row(p.triangle_b).transpose();
-      const Eigen::Vector3d a = om.vertices.row(t[0]).transpose(), b = om.vertices.row(t[1]).transpose(),
-                            c = om.vertices.row(t[2]).transpose();
-      nrm = -(object_pose.linear() * (b - a).cross(c - a)).normalized();
-    }
+    const Eigen::Vector3d nrm = contact_normal(p, object, object_pose);
     const Eigen::Isometry3d inv = poses[static_cast<std::size_t>(l)].inverse();
     std::vector<Eigen::Vector3d> points{p.point_a};
     if (st.contact_patches) {
@@ -345,8 +350,12 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       return finish(ClosingStatus::initial_collision,
                     "link '" + m.links[static_cast<std::size_t>(l)].name + "' intersects the object at the start");
   }
+  // A link that cannot move (the palm) touches at once; a moving link within
+  // the tolerance touches only when its motion presses into the object
+  // (decided at its first step below).
   for (int l = 0; l < nl; ++l)
-    if (!hand.links[static_cast<std::size_t>(l)].empty() && gap[static_cast<std::size_t>(l)] <= st.contact_tolerance) {
+    if (!hand.links[static_cast<std::size_t>(l)].empty() && link_dofs[static_cast<std::size_t>(l)].empty() &&
+        gap[static_cast<std::size_t>(l)] <= st.contact_tolerance) {
       if (!touch(l, last[static_cast<std::size_t>(l)], 0.0)) {
         end_state(0.0);
         return finish(res.status, res.message);
@@ -361,6 +370,9 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   record();
   Eigen::VectorXd qn;
   std::vector<int> limit_n;
+  std::vector<Eigen::Isometry3d> next_poses;
+  std::vector<char> leaving(static_cast<std::size_t>(nl), 0);  // within the tolerance but moving away this step
+  std::vector<geometry::Proximity> next_last(static_cast<std::size_t>(nl));
   while (s < 1.0) {
     bool any_free = false;
     for (int i = 0; i < n; ++i)
@@ -391,6 +403,8 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       // Conservative advancement: the step may not bring any moving link
       // closer than half the tolerance to the object.
       double shrink = 1.0;
+      bool have_next_poses = false;
+      std::fill(leaving.begin(), leaving.end(), 0);
       for (int l = 0; l < nl && !touched; ++l) {
         if (hand.links[static_cast<std::size_t>(l)].empty() || touching[static_cast<std::size_t>(l)]) continue;
         double bound = 0;
@@ -408,6 +422,25 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
           p = last[static_cast<std::size_t>(l)];
         }
         if (gap[static_cast<std::size_t>(l)] <= st.contact_tolerance) {
+          // Within the tolerance: the link touches only if this step presses
+          // it into the object. It leaves (and the step goes on) when its
+          // nearest point moves away along the normal and the distance after
+          // the step is no smaller: the distance of convex pieces along such
+          // a path does not dip in between, so nothing passes through.
+          if (!have_next_poses) model::forward_kinematics(m, qn, next_poses), have_next_poses = true;
+          const Eigen::Vector3d moved =
+              next_poses[static_cast<std::size_t>(l)] * (poses[static_cast<std::size_t>(l)].inverse() * p.point_a);
+          const bool away = (moved - p.point_a).dot(contact_normal(p, object, object_pose)) < 0;
+          if (away) {
+            ++res.distance_queries;
+            const geometry::Proximity pn = geometry::proximity(
+                hand.links[static_cast<std::size_t>(l)], next_poses[static_cast<std::size_t>(l)], object, object_pose);
+            if (!pn.colliding && pn.distance >= p.distance) {
+              leaving[static_cast<std::size_t>(l)] = 1;
+              next_last[static_cast<std::size_t>(l)] = pn;
+              continue;
+            }
+          }
           touched = true;
           if (!touch(l, p, s)) {
             end_state(s);
@@ -425,6 +458,12 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       }
       // Accept.
       for (int l = 0; l < nl; ++l) {
+        if (leaving[static_cast<std::size_t>(l)]) {  // measured at the new posture
+          last[static_cast<std::size_t>(l)] = next_last[static_cast<std::size_t>(l)];
+          gap[static_cast<std::size_t>(l)] = last[static_cast<std::size_t>(l)].distance;
+          exact[static_cast<std::size_t>(l)] = 1;
+          continue;
+        }
         double bound = 0;
         for (const int d : link_dofs[static_cast<std::size_t>(l)]) bound += dq[d] * hand.reach(d, l);
         if (bound > 0) gap[static_cast<std::size_t>(l)] -= bound, exact[static_cast<std::size_t>(l)] = 0;

@@ -4,7 +4,9 @@
 // joints that still move freely sit at the equilibrium of tendon and springs,
 // k_i (q_i - q0_i) = tau_i(q, s), found by Newton's method (a free finger
 // thus follows its analytic posture); a joint past its limit rests on it. A
-// link that comes within `contact_tolerance` of the object touches it: that
+// link that comes within `contact_tolerance` of the object and whose motion
+// presses into it touches it (a link within the tolerance that moves away,
+// such as a fingertip curling off the face it met on approach, goes on): that
 // link and every joint between it and the palm stop (the object is fixed and
 // rigid), while the joints beyond keep closing (passive adaptation). Motion
 // between levels is checked by conservative advancement: no point of a link

@@ -66,7 +66,8 @@ TEST(Sdm4f, Structure) {
     for (const char* k : {"_1", "_2"}) {
       const auto& j = m.joints[static_cast<std::size_t>(m.joint_index(std::string(f) + k))];
       EXPECT_EQ(j.type, model::JointType::revolute);
-      EXPECT_DOUBLE_EQ(j.lower, 0.0);
+      // README: the proximal joint reaches below 0 for its splayed rest.
+      EXPECT_DOUBLE_EQ(j.lower, std::string(k) == "_1" ? -0.6 : 0.0);
       EXPECT_DOUBLE_EQ(j.upper, 1.6);
     }
   const auto& tr = m.parameters[static_cast<std::size_t>(m.parameter_index.at("torque_ratio"))];
@@ -106,7 +107,7 @@ void expect_ratios(const model::HandModel& m, double torque_ratio, double stiffn
     const int p = dof_of(m, std::string(f) + "_1"), d = dof_of(m, std::string(f) + "_2");
     EXPECT_NEAR(act.stiffness[p], k, 1e-15);
     EXPECT_NEAR(act.stiffness[d] / act.stiffness[p], stiffness_ratio, 1e-12) << f;
-    EXPECT_NEAR(act.rest[p], 0.0, 1e-15);  // README: proximal straight at rest
+    EXPECT_NEAR(act.rest[p], -25 * M_PI / 180, 1e-6);  // README: proximal splayed 25 deg outward at rest
     EXPECT_NEAR(act.rest[d], 45 * M_PI / 180, 1e-6);
   }
 }
@@ -150,7 +151,7 @@ TEST(Sdm4f, OpposingPairsMirrorEachOther) {
     }
     // Flexion turns every fingertip toward the centre axis: |x| shrinks.
     const Eigen::Vector3d tip = poses[static_cast<std::size_t>(m.link_index("f1_2"))] * Eigen::Vector3d(0, 0, 0.0755);
-    EXPECT_GT(tip.x(), -0.08 - 1e-12);
+    EXPECT_GT(tip.x(), -0.06 - 1e-12);
   }
 }
 
@@ -161,7 +162,7 @@ TEST(Sdm4f, FreeFingerClosedForm) {
   const auto act = model::resolve_actuation(m, m.parameter_values());
   const double a = param(m, "a_prox"), k = param(m, "k_prox");
   const double tr = param(m, "torque_ratio"), sr = param(m, "stiffness_ratio");
-  for (double delta = 0.0; delta <= 1.5; delta += 0.125) {
+  for (double delta = 0.0; delta <= 1.25; delta += 0.125) {
     Eigen::VectorXd q(m.dofs());
     for (const char* f : kFingers) {
       q[dof_of(m, std::string(f) + "_1")] = act.rest[dof_of(m, std::string(f) + "_1")] + delta * a / k;
@@ -175,9 +176,9 @@ TEST(Sdm4f, FreeFingerClosedForm) {
     const Eigen::VectorXd residual = Jd.transpose() * delta - act.stiffness.cwiseProduct(q - act.rest);
     EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-15) << "delta " << delta;
   }
-  // At 1 N: proximal 25 deg + 0.2 rad, distal 45 deg + 0.4 rad.
-  EXPECT_NEAR(0.436332 + 1.0 * a / k, 0.636332, 1e-12);
-  EXPECT_NEAR(0.785398 + 1.0 * a * tr / (k * sr), 1.185398, 1e-12);
+  // At 1 N (README): proximal -25 deg + 0.32 rad, distal 45 deg + 0.64 rad.
+  EXPECT_NEAR(1.0 * a / k, 0.32, 1e-12);
+  EXPECT_NEAR(1.0 * a * tr / (k * sr), 0.64, 1e-12);
 }
 
 TEST(Sdm4f, EveryLinkHasACollisionBox) {

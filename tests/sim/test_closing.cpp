@@ -136,8 +136,40 @@ TEST(ClosingSdm4f, CentredCylinderIsEnvelopedAndStable) {
       EXPECT_NEAR(r.q[h.m.joint_index(std::string(f) + k)], r.q[h.m.joint_index(std::string("f1") + k)], 1e-9);
 }
 
-// The mug approached from its handle's side with the handle inside the
-// finger span (seed Figure 6.3, top row): the grasp does not hold.
+// A wall just in front of the fingertips at rest (within the contact
+// tolerance): flexion curls the tips away from it, so no link stops on it and
+// every finger ends where a free finger does (README closed form: proximal
+// rest + 1.6 rad, distal on its limit). A link within the tolerance touches
+// only when its motion presses into the object.
+TEST(ClosingSdm4f, FingertipsCurlingAwayFromAWallDoNotStop) {
+  Sdm h;
+  const std::vector<double> values = h.m.parameter_values();
+  const model::ResolvedActuation act = model::resolve_actuation(h.m, values);
+  std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(h.m, act.rest, poses);
+  double top = -1;
+  for (std::size_t l = 0; l < h.m.links.size(); ++l) {
+    const geometry::Mesh& mesh = h.hand.links[l].mesh();
+    for (int i = 0; i < mesh.vertex_count(); ++i)
+      top = std::max(top, (poses[l] * Eigen::Vector3d(mesh.vertices.row(i).transpose())).z());
+  }
+  const geometry::CollisionMesh wall(geometry::box_mesh(Eigen::Vector3d(0.4, 0.4, 0.02)));
+  ClosingSettings st;
+  const Eigen::Isometry3d pose = at(0, 0, top + 0.01 + 0.5 * st.contact_tolerance);
+  const ClosingResult r = simulate_closing(h.m, values, h.hand, wall, pose, pose.translation(), st);
+  EXPECT_EQ(r.status, ClosingStatus::no_contact) << to_string(r.status) << " " << r.message;
+  EXPECT_TRUE(r.events.empty());
+  EXPECT_DOUBLE_EQ(r.actuation, 1.0);
+  for (const char* f : {"f1", "f2", "f3", "f4"}) {
+    EXPECT_NEAR(r.q[h.m.joint_index(std::string(f) + "_1")], -0.436332 + 1.6, 1e-9) << f;
+    EXPECT_DOUBLE_EQ(r.q[h.m.joint_index(std::string(f) + "_2")], 1.6) << f;
+  }
+  EXPECT_GT(r.min_distance, st.contact_tolerance);
+}
+
+// The mug approached from its handle's side, not centred (3 cm off its axis
+// across the closing direction), with the handle inside the finger span
+// (seed Figure 6.3, top row): the grasp does not hold.
 TEST(ClosingSdm4f, MugWithTheHandleInsideTheFingerSpanIsNotStable) {
   Sdm h;
   const geometry::CollisionMesh mug(geometry::load_mesh(EIGENHAND_DATA_DIR "/pools/objects/mug.obj"));
@@ -146,9 +178,11 @@ TEST(ClosingSdm4f, MugWithTheHandleInsideTheFingerSpanIsNotStable) {
   const HandAxes axes = infer_hand_axes(h.m, h.m.parameter_values(), h.hand, s);
   EXPECT_EQ(axes.approach, Eigen::Vector3d::UnitZ());
   const auto starts = candidate_poses(mug.mesh(), axes, s);
-  const CandidatePose& c = starts[2];  // approach -x (from the handle's side), offset 0 across the handle
+  const CandidatePose& c = starts[38];  // approach -x (from the handle's side), 0.75 half-widths off centre
   ASSERT_EQ(c.axis, 0);
   ASSERT_EQ(c.sign, -1);
+  ASSERT_EQ(c.roll, 0);
+  ASSERT_DOUBLE_EQ(c.u, -0.75);
   const CandidateResult r = run_candidate(h.m, h.m.parameter_values(), h.hand, mug, axes, c, s);
   ASSERT_FALSE(r.miss);
   EXPECT_FALSE(is_stable(r.closing.status)) << to_string(r.closing.status);
