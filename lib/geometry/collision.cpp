@@ -4,6 +4,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -20,6 +21,13 @@ CollisionMesh::CollisionMesh(const Mesh &mesh) : mesh_(mesh) {
     v[static_cast<std::size_t>(i)] = mesh.vertices.row(i).transpose();
     radius_ = std::max(radius_, v[static_cast<std::size_t>(i)].norm());
   }
+  lower_ = mesh.vertices.colwise().minCoeff().transpose();
+  upper_ = mesh.vertices.colwise().maxCoeff().transpose();
+  edges_.reserve(static_cast<std::size_t>(3 * mesh.triangle_count()));
+  for (int t = 0; t < mesh.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) edges_.push_back(std::minmax(mesh.triangles(t, k), mesh.triangles(t, (k + 1) % 3)));
+  std::sort(edges_.begin(), edges_.end());
+  edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
   std::vector<fcl::Triangle> t(static_cast<std::size_t>(mesh.triangle_count()));
   for (int i = 0; i < mesh.triangle_count(); ++i)
     t[static_cast<std::size_t>(i)] = fcl::Triangle(mesh.triangles(i, 0), mesh.triangles(i, 1), mesh.triangles(i, 2));

@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "lib/geometry/mesh.hpp"
 
@@ -20,10 +22,17 @@ class CollisionMesh {
   const Mesh& mesh() const { return mesh_; }
   // Largest distance of a vertex from the mesh frame's origin (0 if empty).
   double radius() const { return radius_; }
+  // Axis-aligned bounds of the vertices in the mesh frame (zero if empty).
+  const Eigen::Vector3d& lower() const { return lower_; }
+  const Eigen::Vector3d& upper() const { return upper_; }
+  // The mesh's unique edges (vertex index pairs, smaller first, sorted).
+  const std::vector<std::pair<int, int>>& edges() const { return edges_; }
   const void* fcl_geometry() const { return bvh_.get(); }
 
  private:
   Mesh mesh_;
+  Eigen::Vector3d lower_ = Eigen::Vector3d::Zero(), upper_ = Eigen::Vector3d::Zero();
+  std::vector<std::pair<int, int>> edges_;
   std::shared_ptr<const void> bvh_;  // fcl::BVHModel<fcl::OBBRSSd>, kept opaque so FCL's headers stay in one file
   double radius_ = 0.0;
 };

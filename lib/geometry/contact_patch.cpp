@@ -1,51 +1,86 @@
 #include "lib/geometry/contact_patch.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 #include <utility>
 
 namespace eigenhand::geometry {
 namespace {
 
-// Edges (unique vertex pairs) of a mesh.
-std::vector<std::pair<int, int>> edges(const Mesh& m) {
-  std::set<std::pair<int, int>> e;
-  for (int t = 0; t < m.triangle_count(); ++t)
-    for (int k = 0; k < 3; ++k) e.insert(std::minmax(m.triangles(t, k), m.triangles(t, (k + 1) % 3)));
-  return {e.begin(), e.end()};
+// Squared distance from p to the box [lo, hi] (0 inside).
+double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
 }
 
-// Samples of mesh `from` (vertices, points along edges) within `reach` of
-// `centre` that lie within `band` of mesh `to`; returns the points on `from`
-// and their nearest points on `to`.
-void touching_samples(const CollisionMesh& from, const Eigen::Isometry3d& pose_from, const CollisionMesh& to,
-                      const Eigen::Isometry3d& pose_to, const Eigen::Vector3d& centre, double reach, int edge_samples,
-                      const PatchSettings& s, std::vector<Eigen::Vector3d>& on_from,
-                      std::vector<Eigen::Vector3d>& on_to) {
-  const Mesh& m = from.mesh();
-  for (const auto& [i, j] : edges(m)) {
-    const Eigen::Vector3d a = pose_from * Eigen::Vector3d(m.vertices.row(i).transpose());
-    const Eigen::Vector3d b = pose_from * Eigen::Vector3d(m.vertices.row(j).transpose());
-    // Skip edges wholly out of reach (distance from the centre to the segment).
-    const Eigen::Vector3d ab = b - a;
-    const double t = ab.squaredNorm() > 0 ? std::clamp((centre - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-    if ((a + t * ab - centre).norm() > reach) continue;
-    for (int k = 0; k <= edge_samples + 1; ++k) {
-      const Eigen::Vector3d p = a + (static_cast<double>(k) / (edge_samples + 1)) * ab;
-      if ((p - centre).norm() > reach) continue;
-      Eigen::Vector3d q;
-      if (point_distance(to, pose_to, p, &q) <= s.band) {
-        on_from.push_back(p);
-        on_to.push_back(q);
-      }
+// Distance from p to the nearest of triangles `tris` (vertices `v`, all in one
+// frame); `nearest` gets the point. Brute force: the sets here are the few
+// triangles near a contact.
+double distance_to(const Eigen::Vector3d& p, const std::vector<int>& tris, const Eigen::MatrixX3i& t,
+                   const std::vector<Eigen::Vector3d>& v, Eigen::Vector3d* nearest) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const int k : tris) {
+    const Eigen::Vector3d q = closest_point_on_triangle(p, v[static_cast<std::size_t>(t(k, 0))],
+                                                        v[static_cast<std::size_t>(t(k, 1))],
+                                                        v[static_cast<std::size_t>(t(k, 2))]);
+    const double d = (q - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      if (nearest) *nearest = q;
     }
   }
+  return std::sqrt(best);
+}
+
+// Distance from the point x to the convex polygon `poly` (2-D, in order;
+// 1 or 2 points: a point or a segment); 0 inside.
+double polygon_distance(const Eigen::Vector2d& x, const std::vector<Eigen::Vector2d>& poly) {
+  auto seg = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const Eigen::Vector2d ab = b - a;
+    const double t = ab.squaredNorm() > 0 ? std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (a + t * ab - x).norm();
+  };
+  if (poly.size() == 1) return (poly[0] - x).norm();
+  if (poly.size() == 2) return seg(poly[0], poly[1]);
+  double d = std::numeric_limits<double>::infinity();
+  bool inside = true;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Eigen::Vector2d& a = poly[i];
+    const Eigen::Vector2d& b = poly[(i + 1) % poly.size()];
+    const double c = (b - a).x() * (x - a).y() - (b - a).y() * (x - a).x();
+    inside = inside && c >= 0;  // counter-clockwise polygon
+    d = std::min(d, seg(a, b));
+  }
+  return inside ? 0.0 : d;
 }
 
 }  // namespace
+
+// Written out (Ericson, Real-Time Collision Detection, §5.1.5) because FCL
+// has no public point-triangle query and a BVH query per sample through
+// point_distance() cost more than the rest of a closing together; tested
+// against point_distance() in tests/sim/test_collision.cpp.
+Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                          const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double den = va + vb + vc;
+  if (!(std::abs(den) > 0)) return a;  // degenerate triangle: a is as good as any of its points
+  return a + ab * (vb / den) + ac * (vc / den);
+}
 
 double point_distance(const CollisionMesh& m, const Eigen::Isometry3d& pose, const Eigen::Vector3d& p,
                       Eigen::Vector3d* nearest) {
@@ -74,25 +109,68 @@ double point_distance(const CollisionMesh& m, const Eigen::Isometry3d& pose, con
 std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::Isometry3d& pose_a,
                                            const CollisionMesh& b, const Eigen::Isometry3d& pose_b,
                                            const Proximity& seed, const Eigen::Vector3d& n, const PatchSettings& s) {
-  std::vector<Eigen::Vector3d> pa{seed.point_a}, pb{seed.point_b};
-  // The region cannot extend beyond the smaller body.
-  const double reach = 2 * std::min(a.radius(), b.radius()) + s.band;
-  touching_samples(a, pose_a, b, pose_b, seed.point_a, reach, s.edge_samples, s, pa, pb);
-  std::vector<Eigen::Vector3d> pb2, pa2;
-
-  // samples find where a's boundary crosses b's faces.
-  touching_samples(b, pose_b, a, pose_a, seed.point_b, reach, s.edge_samples, s, pb2, pa2);
-  pa.insert(pa.end(), pa2.begin(), pa2.end());
-  // Tangent-plane coordinates about the seed point.
-  const Eigen::Vector3d e = std::abs(n.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d t1 = n.cross(e).normalized(), t2 = n.cross(t1);
+  if (a.empty() || b.empty()) return {seed.point_a};
+  // Everything in a's frame. The region lies within a's bounds grown by the
+  // band, so only b's triangles that reach into that box matter.
+  const Eigen::Vector3d lo = a.lower() - Eigen::Vector3d::Constant(s.band),
+                        hi = a.upper() + Eigen::Vector3d::Constant(s.band);
+  const Eigen::Isometry3d b_in_a = pose_a.inverse() * pose_b;
+  const Mesh& ma = a.mesh();
+  const Mesh& mb = b.mesh();
+  std::vector<Eigen::Vector3d> va(static_cast<std::size_t>(ma.vertex_count())),
+      vb(static_cast<std::size_t>(mb.vertex_count()));
+  for (int i = 0; i < ma.vertex_count(); ++i) va[static_cast<std::size_t>(i)] = ma.vertices.row(i).transpose();
+  for (int i = 0; i < mb.vertex_count(); ++i)
+    vb[static_cast<std::size_t>(i)] = b_in_a * Eigen::Vector3d(mb.vertices.row(i).transpose());
+  std::vector<int> near_b, all_a(static_cast<std::size_t>(ma.triangle_count()));
+  for (int k = 0; k < ma.triangle_count(); ++k) all_a[static_cast<std::size_t>(k)] = k;
+  std::vector<char> vertex_near(vb.size(), 0);
+  for (int k = 0; k < mb.triangle_count(); ++k) {
+    Eigen::Vector3d tlo = vb[static_cast<std::size_t>(mb.triangles(k, 0))], thi = tlo;
+    for (int j = 1; j < 3; ++j) {
+      tlo = tlo.cwiseMin(vb[static_cast<std::size_t>(mb.triangles(k, j))]);
+      thi = thi.cwiseMax(vb[static_cast<std::size_t>(mb.triangles(k, j))]);
+    }
+    if ((tlo.array() > hi.array()).any() || (thi.array() < lo.array()).any()) continue;
+    near_b.push_back(k);
+    for (int j = 0; j < 3; ++j) vertex_near[static_cast<std::size_t>(mb.triangles(k, j))] = 1;
+  }
+  std::vector<Eigen::Vector3d> pa{pose_a.inverse() * seed.point_a};
+  const int steps = s.edge_samples + 1;
+  // Samples on a's edges within the band of b's nearby triangles...
+  if (!near_b.empty())
+    for (const auto& [i, j] : a.edges()) {
+      const Eigen::Vector3d& p0 = va[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d e = va[static_cast<std::size_t>(j)] - p0;
+      for (int k = 0; k <= steps; ++k) {
+        const Eigen::Vector3d p = p0 + (static_cast<double>(k) / steps) * e;
+        if (distance_to(p, near_b, mb.triangles, vb, nullptr) <= s.band) pa.push_back(p);
+      }
+    }
+  // ... and on b's edges near a within the band of a (their nearest points
+  // on a): these find where a's faces meet b's edges and vertices.
+  for (const auto& [i, j] : b.edges()) {
+    if (!vertex_near[static_cast<std::size_t>(i)] && !vertex_near[static_cast<std::size_t>(j)]) continue;
+    const Eigen::Vector3d& p0 = vb[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d e = vb[static_cast<std::size_t>(j)] - p0;
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector3d p = p0 + (static_cast<double>(k) / steps) * e;
+      if (box_distance2(p, lo, hi) > 0) continue;
+      Eigen::Vector3d q;
+      if (distance_to(p, all_a, ma.triangles, va, &q) <= s.band) pa.push_back(q);
+    }
+  }
+  // Tangent-plane coordinates about the seed point (a's frame).
+  const Eigen::Vector3d nl = pose_a.linear().transpose() * n;
+  const Eigen::Vector3d ax = std::abs(nl.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d t1 = nl.cross(ax).normalized(), t2 = nl.cross(t1);
   std::vector<std::pair<Eigen::Vector2d, int>> pts;
   for (std::size_t i = 0; i < pa.size(); ++i) {
-    const Eigen::Vector3d d = pa[i] - seed.point_a;
+    const Eigen::Vector3d d = pa[i] - pa[0];
     pts.push_back({{d.dot(t1), d.dot(t2)}, static_cast<int>(i)});
   }
-  // Convex hull (Andrew's monotone chain) of the tangent-plane points; a
-  // handful of points, no library call needed.
+  // Convex hull (Andrew's monotone chain, counter-clockwise) of the
+  // tangent-plane points; a few dozen points, no library call needed.
   std::sort(pts.begin(), pts.end(), [](const auto& x, const auto& y) {
     return x.first.x() < y.first.x() || (x.first.x() == y.first.x() && x.first.y() < y.first.y());
   });
@@ -111,13 +189,36 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
   }
   hull.resize(k > 1 ? k - 1 : k);
   double extent = 0;
-  for (const auto& h : hull) extent = std::max(extent, h.first.norm());
+  for (const auto& h : hull)
+    for (const auto& g : hull) extent = std::max(extent, (h.first - g.first).norm());
   if (extent < s.merge || hull.empty()) return {seed.point_a};
-  // Keep at most max_points corners, evenly along the hull.
+  // Keep the corners that shape the region: the two farthest apart, then
+  // repeatedly the corner farthest outside the polygon of those kept, while
+  // it is more than `merge` outside (a segment keeps its two ends, a
+  // rectangle its four corners, whatever noise the samples carry).
+  std::vector<char> kept(hull.size(), 0);
+  std::size_t i0 = 0, i1 = 0;
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    for (std::size_t j = i + 1; j < hull.size(); ++j)
+      if ((hull[i].first - hull[j].first).norm() > (hull[i0].first - hull[i1].first).norm()) i0 = i, i1 = j;
+  kept[i0] = kept[i1] = 1;
+  for (int count = 2; count < std::max(s.max_points, 2); ++count) {
+    std::vector<Eigen::Vector2d> poly;
+    for (std::size_t i = 0; i < hull.size(); ++i)
+      if (kept[i]) poly.push_back(hull[i].first);
+    double far = s.merge;
+    std::size_t pick = hull.size();
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+      if (kept[i]) continue;
+      const double d = polygon_distance(hull[i].first, poly);
+      if (d > far) far = d, pick = i;
+    }
+    if (pick == hull.size()) break;
+    kept[pick] = 1;
+  }
   std::vector<Eigen::Vector3d> out;
-  const std::size_t m = hull.size();
-  const std::size_t keep = std::min<std::size_t>(m, static_cast<std::size_t>(std::max(s.max_points, 1)));
-  for (std::size_t i = 0; i < keep; ++i) out.push_back(pa[static_cast<std::size_t>(hull[i * m / keep].second)]);
+  for (std::size_t i = 0; i < hull.size(); ++i)
+    if (kept[i]) out.push_back(pose_a * pa[static_cast<std::size_t>(hull[i].second)]);
   return out;
 }
 

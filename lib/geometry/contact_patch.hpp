@@ -3,10 +3,13 @@
 // object touches along a segment or a polygon, and one point in place of it
 // puts a moment into the grasp that is not there (a cylinder lying on the
 // palm would tip about its single contact point). The region is sampled on
-// the features of both meshes near the nearest points (vertices and points
-// along edges) that lie within `band` of the other mesh; the samples are
-// reduced to the corners of their convex hull in the tangent plane, which
-// spans the same contact wrenches as the whole region for a common normal.
+// the features of both meshes (vertices and points along edges) that lie
+// within `band` of the other mesh, among those inside the first mesh's bounds
+// grown by the band; the samples are reduced to the corners of their convex
+// hull in the tangent plane, which span the same contact wrenches as the
+// whole region for a common normal, and of those to the few that shape it
+// (at most max_points; a corner closer than `merge` to the polygon of the
+// others is dropped).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -19,8 +22,8 @@ namespace eigenhand::geometry {
 struct PatchSettings {
   double band = 1e-4;    // m: a sample this close to the other mesh touches it
   int edge_samples = 4;  // points per mesh edge (besides its ends)
-  int max_points = 8;    // corners kept
-  double merge = 1e-3;   // m: a region smaller than this stays one point
+  int max_points = 8;    // corners kept at most
+  double merge = 1e-3;   // m: a region smaller than this stays one point; a corner this close to the others' polygon is dropped
 };
 
 // Points on mesh a (common frame) where a touches b, seeded by the nearest
@@ -30,7 +33,11 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
                                            const Proximity& seed, const Eigen::Vector3d& normal,
                                            const PatchSettings& s);
 
-// Distance from point p (common frame) to mesh m at pose.
+// The point of triangle abc nearest to p.
+Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                          const Eigen::Vector3d& c);
+
+// Distance from point p (common frame) to mesh m at pose (FCL).
 double point_distance(const CollisionMesh& m, const Eigen::Isometry3d& pose, const Eigen::Vector3d& p,
                       Eigen::Vector3d* nearest = nullptr);
 

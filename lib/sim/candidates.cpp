@@ -146,15 +146,33 @@ CandidateResult run_candidate(const model::HandModel& m, const std::vector<doubl
   // Travel limit: past the far side of the box plus the hand's reach.
   const double limit = 2 * (0.5 * (hi - lo).norm() + axes.reach + s.margin);
   Eigen::Isometry3d pose = start.object_pose;
-  // The hand moves by t along its approach axis: in the hand frame the object moves by -t.
+  // The hand moves by t along its approach axis: in the hand frame the object
+  // moves by -t. Each link keeps a lower bound on its distance (a move by t
+  // brings nothing closer than t), and only links whose bound is the
+  // smallest are measured again, until the smallest bound is exact.
+  const std::size_t nl = m.links.size();
+  std::vector<double> bound(nl, std::numeric_limits<double>::infinity());
+  std::vector<char> exact(nl, 0);
+  for (std::size_t l = 0; l < nl; ++l)
+    if (!hand.links[l].empty()) {
+      const geometry::Proximity p = geometry::proximity(hand.links[l], poses[l], object, pose);
+      bound[l] = p.colliding ? -1.0 : p.distance;
+      exact[l] = 1;
+    }
   for (int it = 0; it < 1000; ++it) {
     double dmin = std::numeric_limits<double>::infinity();
     std::size_t first = 0;
-    for (std::size_t l = 0; l < m.links.size(); ++l) {
-      if (hand.links[l].empty()) continue;
+    for (;;) {
+      std::size_t l = nl;
+      for (std::size_t k = 0; k < nl; ++k)
+        if (!hand.links[k].empty() && (l == nl || bound[k] < bound[l])) l = k;
+      if (l == nl || exact[l]) {
+        if (l < nl) dmin = bound[l], first = l;
+        break;
+      }
       const geometry::Proximity p = geometry::proximity(hand.links[l], poses[l], object, pose);
-      const double d = p.colliding ? -1.0 : p.distance;
-      if (d < dmin) dmin = d, first = l;
+      bound[l] = p.colliding ? -1.0 : p.distance;
+      exact[l] = 1;
     }
     if (dmin <= 2 * tol) {
       // The palm cannot move: if it is what the object meets, it touches
@@ -171,6 +189,8 @@ CandidateResult run_candidate(const model::HandModel& m, const std::vector<doubl
     }
     r.advance += step;
     pose.pretranslate(-step * axes.approach);
+    for (std::size_t l = 0; l < nl; ++l)
+      if (!hand.links[l].empty()) bound[l] -= step, exact[l] = 0;
   }
   r.object_pose = pose;
   r.object_origin = pose * (0.5 * (lo + hi));

@@ -102,7 +102,7 @@ bool ClosingSettings::IsValid(std::string *why) const {
   if (!(min_epsilon >= 0 && std::isfinite(min_epsilon))) return bad("min_epsilon must be finite and >= 0");
   if (!(friction >= 0 && std::isfinite(friction))) return bad("friction must be finite and >= 0");
   if (!(torsion >= 0 && std::isfinite(torsion))) return bad("torsion must be finite and >= 0");
-  if (friction_edges < 3) return bad("friction_edges must be >= 3");
+  if (friction_edges < 3 || gws_friction_edges < 3) return bad("friction_edges and gws_friction_edges must be >= 3");
   if (max_steps < 1 || max_newton_iterations < 1) return bad("max_steps and max_newton_iterations must be >= 1");
   model::ContactModel cm;
   if (!contact_model.empty() && !model::contact_model_from_string(contact_model, &cm))
@@ -498,6 +498,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
     case analysis::GraspStatus::stable:
       break;
   }
+  if (st.gws_friction_edges != st.friction_edges) grasp::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
   const quality::GwsQuality gq = quality::grasp_quality(m, grasp, blocks);
   res.epsilon = gq.epsilon;
   if (gq.epsilon < st.min_epsilon) return finish(ClosingStatus::low_epsilon, gq.message);

@@ -56,6 +56,13 @@ struct ClosingSettings {
   std::string contact_model;  // "", "pcwf" or "soft"
   double torsion = 0.001;     // m, soft contacts
   int friction_edges = 8;
+  // Edges of the cones in the GWS that prunes the final grasp (epsilon). The
+  // 6-D hull is most of a closing's cost and grows fast with its points;
+  // cones of fewer edges are inscribed in those of more, so this epsilon is
+  // a lower bound of the finer one's and pruning with it never keeps a grasp
+  // the finer cones would prune. Measured on 24 mug candidates (soft
+  // contacts): 4 edges gave the same outcomes as 8 in 45% of the time.
+  int gws_friction_edges = 4;
   // A touching link gets the corners of its contact region (lib/geometry/
   // contact_patch.hpp), all with the first contact's normal; off: one point.
   bool contact_patches = true;

@@ -28,6 +28,9 @@ void add_closing_flags(CLI::App& app, ClosingOptions& o) {
   app.add_option("--contact-model", c.contact_model, "pcwf or soft (default: the design's)");
   app.add_option("--torsion", c.torsion, "m, soft contacts' e_z")->capture_default_str();
   app.add_option("--friction-edges", c.friction_edges, "edges of the linearized friction cones")->capture_default_str();
+  app.add_option("--gws-friction-edges", c.gws_friction_edges,
+                 "edges of the cones in the GWS epsilon that prunes final grasps (fewer: faster, a lower bound)")
+      ->capture_default_str();
   app.add_option("--max-steps", c.max_steps, "advancement steps before giving up")->capture_default_str();
 }
 
