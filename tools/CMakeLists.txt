@@ -3,6 +3,7 @@ add_executable(eigenhand
   eigenhand/cli_common.cpp
   eigenhand/analyze_command.cpp
   eigenhand/bench_command.cpp
+  eigenhand/bench_candidates.cpp
   eigenhand/pool_command.cpp
   eigenhand/optimize_command.cpp
   eigenhand/contact_command.cpp

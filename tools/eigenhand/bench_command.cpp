@@ -22,6 +22,7 @@
 #include "lib/model/design_loader.hpp"
 #include "lib/grasp/feasible_grasps.hpp"
 #include "solvers/active_set_lsq.hpp"
+#include "tools/eigenhand/bench_candidates.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -195,7 +196,16 @@ Runner add_bench_command(CLI::App& app) {
   b->add_option("--sizes", oo->sizes, "pool sizes")->check(CLI::Range(1, 10000000))->capture_default_str();
   b->add_option("--backends", oo->backends, "ipopt and/or ipm")->check(CLI::IsMember({"ipopt", "ipm"}))->capture_default_str();
   b->add_option("--skip-ipopt-above", oo->skip_ipopt_above, "do not run Ipopt on pools larger than this");
-  return [o, oo, a, b] { return a->parsed() ? run_bench(*o) : run_bench_optimize(*oo); };
+  auto co = std::make_shared<BenchCandidatesOptions>();
+  CLI::App* c = app.add_subcommand("candidates",
+                                   "time per candidate grasp analysis (approach + closing) and candidates per second, "
+                                   "SDM hand on the shipped objects");
+  add_bench_candidates_flags(*c, *co);
+  return [o, oo, co, a, b] {
+    if (a->parsed()) return run_bench(*o);
+    if (b->parsed()) return run_bench_optimize(*oo);
+    return run_bench_candidates(*co);
+  };
 }
 
 }  // namespace eigenhand::cli

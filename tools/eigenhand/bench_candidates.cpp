@@ -1,0 +1,88 @@
+#include "tools/eigenhand/bench_candidates.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "lib/geometry/shapes.hpp"
+#include "lib/model/design_loader.hpp"
+#include "tools/eigenhand/cli_common.hpp"
+
+namespace eigenhand::cli {
+namespace {
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, p * static_cast<double>(v.size())))];
+}
+
+}  // namespace
+
+void add_bench_candidates_flags(CLI::App& app, BenchCandidatesOptions& o) {
+  add_closing_flags(app, o.common);
+  app.add_option("--object", o.objects, "object mesh, repeatable (default: glass, flask, mug, phone, airplane)");
+  app.add_option("-n,--count", o.count, "candidates per object")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--threads", o.threads, "thread counts to measure")->check(CLI::Range(1, 1024))->capture_default_str();
+}
+
+int run_bench_candidates(const BenchCandidatesOptions& o) {
+  std::vector<std::string> objects = o.objects;
+  if (objects.empty())
+    for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
+      objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
+  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const std::vector<double> values = m.parameter_values();
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  std::printf("bench candidates: design %s, %d candidates per object, %u hardware threads\n", m.name.c_str(), o.count,
+              std::thread::hardware_concurrency());
+  std::printf("Per candidate (approach + closing, one thread's wall time; times in ms):\n");
+  std::printf("%-10s %6s %6s %9s %9s %9s %9s %9s\n", "object", "cands", "stable", "mean", "median", "p90",
+              "stable", "other");
+  std::vector<geometry::CollisionMesh> meshes;
+  for (const auto& f : objects) meshes.emplace_back(load_object(f));
+  sim::CandidateSettings s;
+  s.count = o.count;
+  s.closing = o.common.closing;
+  std::vector<double> all, all_stable;
+  for (std::size_t k = 0; k < objects.size(); ++k) {
+    s.threads = 1;
+    const auto rs = sim::run_candidates(m, values, hand, meshes[k], s);
+    std::vector<double> t, ts, to;
+    for (const auto& r : rs) {
+      t.push_back(1e3 * r.seconds);
+      (!r.miss && sim::is_stable(r.closing.status) ? ts : to).push_back(1e3 * r.seconds);
+    }
+    auto mean = [](const std::vector<double>& v) {
+      double a = 0;
+      for (double x : v) a += x;
+      return v.empty() ? 0.0 : a / static_cast<double>(v.size());
+    };
+    std::printf("%-10s %6zu %6zu %9.2f %9.2f %9.2f %9.2f %9.2f\n",
+                std::filesystem::path(objects[k]).stem().string().c_str(), rs.size(), ts.size(), mean(t),
+                percentile(t, 0.5), percentile(t, 0.9), mean(ts), mean(to));
+    all.insert(all.end(), t.begin(), t.end());
+    all_stable.insert(all_stable.end(), ts.begin(), ts.end());
+  }
+  double sum = 0, sum_stable = 0;
+  for (double x : all) sum += x;
+  for (double x : all_stable) sum_stable += x;
+  std::printf("%-10s %6zu %6zu %9.2f %9.2f %9.2f %9.2f\n", "all", all.size(), all_stable.size(),
+              all.empty() ? 0.0 : sum / static_cast<double>(all.size()), percentile(all, 0.5), percentile(all, 0.9),
+              all_stable.empty() ? 0.0 : sum_stable / static_cast<double>(all_stable.size()));
+  std::printf("Throughput over all objects (wall time):\n%8s %12s %14s\n", "threads", "seconds", "candidates/s");
+  for (const int th : o.threads) {
+    s.threads = th;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::size_t n = 0;
+    for (const auto& mesh : meshes) n += sim::run_candidates(m, values, hand, mesh, s).size();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%8d %12.2f %14.1f\n", th, secs, static_cast<double>(n) / secs);
+    std::fflush(stdout);
+  }
+  return kOk;
+}
+
+}  // namespace eigenhand::cli
