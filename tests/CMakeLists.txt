@@ -49,6 +49,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME object_meshes_regenerate
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/objects/make_objects.py --check ${CMAKE_SOURCE_DIR}/pools/objects)
 endif()
+# tools/plot-sweep (issue 6): sweep CSV -> Figure 6.4 contours; deterministic SVG; malformed CSV: exit 2, nothing written.
+# Debian's python3 (python3-matplotlib, tools/setup.sh), as `eigenhand optimize` runs its plot script.
+add_test(NAME plot_sweep COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_sweep.py ${CMAKE_SOURCE_DIR}/tools/plot-sweep)
+set_tests_properties(plot_sweep PROPERTIES TIMEOUT 120)
 # Soft contact from a mesh (load + fit + e_z), both methods: a report, not a test.
 if(EIGENHAND_BUILD_BENCHMARKS)
   add_executable(bench_curvature geometry/bench_curvature.cpp)
