@@ -71,3 +71,8 @@ target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PR
 add_library(eigenhand_sim sim/closing.cpp sim/candidates.cpp)
 target_include_directories(eigenhand_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality)
+
+# eigenhand_sweep: design-parameter grid sweeps over candidate grasps (seed §6.4.1).
+add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp)
+target_include_directories(eigenhand_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json)

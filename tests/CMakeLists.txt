@@ -65,6 +65,7 @@ if(EIGENHAND_BUILD_BENCHMARKS)
 endif()
 # Quasistatic closing (Algorithm 2), geometry queries, candidates.
 eigenhand_test(test_sim sim/test_closing.cpp sim/test_collision.cpp LIBS eigenhand_sim)
+eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
 # Hardening (issue 9): byte-identical outputs over runs and threads; SIGKILL never leaves a partial output.
 eigenhand_test(test_hardening_cli cli/test_determinism.cpp cli/test_crash_safety.cpp LIBS eigenhand_io)
 target_compile_definitions(test_hardening_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")

@@ -11,9 +11,18 @@ add_executable(eigenhand
   eigenhand/closing_options.cpp
   eigenhand/simulate_command.cpp
   eigenhand/candidates_command.cpp
+  eigenhand/sweep_command.cpp
+  eigenhand/mpi_session.cpp
 )
-target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim CLI11::CLI11
+target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(eigenhand PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
 # The binary sits at the top of the build folder: build/eigenhand.
 set_target_properties(eigenhand PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# MPI (Open MPI from Debian) for `mpirun -np N eigenhand sweep`: optional;
+# without it a plain run works and a launched run says MPI is missing.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(eigenhand PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(eigenhand PRIVATE EIGENHAND_WITH_MPI=1)
+endif()

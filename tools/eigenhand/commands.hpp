@@ -16,5 +16,6 @@ Runner add_contact_command(CLI::App& app);
 Runner add_quality_command(CLI::App& app);
 Runner add_simulate_command(CLI::App& app);
 Runner add_candidates_command(CLI::App& app);
+Runner add_sweep_command(CLI::App& app);
 
 }  // namespace eigenhand::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   if (CLI::App* quality = app.add_subcommand("quality", "Grasp wrench space epsilon and volume of every grasp of a pool (seed §2.1.3); prune below an epsilon")) runners[quality] = eigenhand::cli::add_quality_command(*quality);
   if (CLI::App* simulate = app.add_subcommand("simulate", "Close the hand on an object quasistatically (seed Algorithm 2); dump the posture trace")) runners[simulate] = eigenhand::cli::add_simulate_command(*simulate);
   if (CLI::App* candidates = app.add_subcommand("candidates", "Candidate grasps of objects (seed Figure 6.2), each closed and judged; pools + Table 6.1")) runners[candidates] = eigenhand::cli::add_candidates_command(*candidates);
+  if (CLI::App* sweep = app.add_subcommand("sweep", "Design sweep over a grid of design parameters, every candidate re-closed (seed §6.4.1, Fig. 6.4)")) runners[sweep] = eigenhand::cli::add_sweep_command(*sweep);
   if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (seed ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
   try {
     app.parse(argc, argv);

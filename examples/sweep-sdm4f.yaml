@@ -1,0 +1,18 @@
+# The seed's design sweep (§6.4.1, Figure 6.4): the SDM hand over its two
+# named ratios, every candidate grasp of the five test objects re-closed in
+# every cell. 5 x 10 = 50 cells x 2,000 candidates.
+#   eigenhand sweep examples/sweep-sdm4f.yaml             (or: mpirun -np N eigenhand sweep ...)
+format: eigenhand-sweep/1
+design: ../designs/sdm4f
+candidates: 400            # per object (the seed: 150-1000)
+objects:
+  - ../pools/objects/glass.obj
+  - ../pools/objects/flask.obj
+  - ../pools/objects/mug.obj
+  - ../pools/objects/phone.obj
+  - ../pools/objects/airplane.obj
+grid:                      # first parameter: x axis of the plots; second: y
+  torque_ratio: {from: 0.2, to: 1.0, step: 0.2}      # distal / proximal moment arm
+  stiffness_ratio: {from: 0.1, to: 1.0, step: 0.1}   # distal / proximal stiffness
+closing: {}                # ClosingSettings overrides (friction, contact_tolerance, ...); defaults as `eigenhand candidates`
+output: ../sweep-sdm4f     # folder: sweep.csv, sweep.json, plots/, cells/ (the checkpoint)

@@ -1,0 +1,293 @@
+#include "lib/sweep/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "lib/geometry/shapes.hpp"
+#include "lib/io/atomic_file.hpp"
+#include "lib/io/input_error.hpp"
+#include "lib/model/design_loader.hpp"
+
+namespace eigenhand::sweep {
+namespace fs = std::filesystem;
+
+namespace {
+
+// FNV-1a, 64 bits: a fixed, documented hash (std::hash may differ between
+// library versions, and the checkpoint must outlive the process).
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void add(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  }
+  void add(const std::string& s) {
+    const std::uint64_t n = s.size();
+    add(&n, sizeof n);
+    add(s.data(), s.size());
+  }
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Shortest text that reads back to the same double.
+std::string exact(double v) {
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+struct CellWork {
+  CellResult result;
+  std::unique_ptr<model::HandModel> model;
+  std::vector<double> values;
+  std::unique_ptr<sim::HandGeometry> hand;
+  sim::HandAxes axes;
+  std::vector<std::vector<sim::CandidatePose>> starts;  // per object
+  std::vector<std::vector<signed char>> outcome;        // per object per candidate: 0 miss/none, 1 touched, 2 stable
+  std::vector<std::vector<char>> failed;                // solver_failure
+  std::atomic<long> remaining{0};
+  long first_item = 0, items = 0;
+};
+
+void save_cell(const std::string& dir, const std::string& fingerprint, const SweepSpec& spec, const CellResult& c) {
+  std::ostringstream o;
+  o << "eigenhand-sweep-cell/1\nfingerprint " << fingerprint << "\ncell " << c.cell << "\nvalues";
+  for (double v : c.values) o << " " << exact(v);
+  o << "\nstatus " << (c.ok ? "ok" : "failed") << "\nmessage " << c.message << "\n";
+  for (std::size_t k = 0; k < c.objects.size(); ++k) {
+    const ObjectCounts& n = c.objects[k];
+    o << "object " << spec.objects[k].name << " " << n.candidates << " " << n.touched << " " << n.stable << " "
+      << n.solver_failures << "\n";
+  }
+  o << "end\n";
+  io::write_file_atomically(cell_file(dir, c.cell), o.str());
+}
+
+}  // namespace
+
+std::string cell_file(const std::string& dir, int cell) {
+  char name[32];
+  std::snprintf(name, sizeof name, "cell-%06d.txt", cell);
+  return (fs::path(dir) / name).string();
+}
+
+bool read_cell(const std::string& path, const std::string& fingerprint, const SweepSpec& spec, CellResult& out) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::string line, word;
+  CellResult c;
+  if (!std::getline(in, line) || line != "eigenhand-sweep-cell/1") return false;
+  if (!std::getline(in, line) || line != "fingerprint " + fingerprint) return false;
+  if (!std::getline(in, line)) return false;
+  {
+    std::istringstream ls(line);
+    if (!(ls >> word >> c.cell) || word != "cell") return false;
+  }
+  if (!std::getline(in, line)) return false;
+  {
+    std::istringstream ls(line);
+    ls >> word;
+    if (word != "values") return false;
+    double v;
+    while (ls >> v) c.values.push_back(v);
+    if (c.values.size() != spec.axes.size()) return false;
+  }
+  if (!std::getline(in, line)) return false;
+  if (line == "status ok") c.ok = true;
+  else if (line != "status failed") return false;
+  if (!std::getline(in, line) || line.rfind("message ", 0) != 0) return false;
+  c.message = line.substr(8);
+  for (const auto& o : spec.objects) {
+    if (!std::getline(in, line)) return false;
+    std::istringstream ls(line);
+    std::string name;
+    ObjectCounts n;
+    if (!(ls >> word >> name >> n.candidates >> n.touched >> n.stable >> n.solver_failures) || word != "object" ||
+        name != o.name)
+      return false;
+    c.objects.push_back(n);
+  }
+  if (!std::getline(in, line) || line != "end") return false;
+  out = c;
+  return true;
+}
+
+std::string sweep_fingerprint(const SweepSpec& spec, const std::vector<geometry::Mesh>& meshes) {
+  Fnv f;
+  f.add(std::string("eigenhand-sweep-cell/1"));
+  f.add(read_text(spec.file));
+  const fs::path design(spec.design);
+  const fs::path folder = fs::is_directory(design) ? design : design.parent_path();
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (e.is_regular_file()) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& p : files) {
+    f.add(p.filename().string());
+    f.add(read_text(p.string()));
+  }
+  for (const auto& m : meshes) {
+    f.add(m.vertices.data(), sizeof(double) * static_cast<std::size_t>(m.vertices.size()));
+    f.add(m.triangles.data(), sizeof(int) * static_cast<std::size_t>(m.triangles.size()));
+  }
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(f.h));
+  return buf;
+}
+
+SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& meshes, const SweepSettings& st) {
+  if (meshes.size() != spec.objects.size()) throw std::invalid_argument("run_sweep: one mesh per object");
+  if (st.ranks < 1 || st.rank < 0 || st.rank >= st.ranks || st.threads < 1)
+    throw std::invalid_argument("run_sweep: bad rank or thread count");
+  {  // Every grid parameter must be the design's.
+    const model::HandModel base = model::load_design(spec.design);
+    for (const auto& a : spec.axes)
+      if (!base.parameter_index.count(a.parameter))
+        throw io::InputError(spec.file, 0, "grid: design '" + base.name + "' has no parameter '" + a.parameter + "'");
+  }
+  std::vector<geometry::CollisionMesh> objects;
+  for (const auto& m : meshes) objects.emplace_back(m);
+  const std::string fingerprint = st.checkpoint_dir.empty() ? "" : sweep_fingerprint(spec, meshes);
+  if (!st.checkpoint_dir.empty()) fs::create_directories(st.checkpoint_dir);
+
+  SweepRun run;
+  std::vector<std::unique_ptr<CellWork>> work;
+  long items = 0;
+  for (int cell = st.rank; cell < spec.cells(); cell += st.ranks) {
+    CellResult done;
+    if (!st.checkpoint_dir.empty() && read_cell(cell_file(st.checkpoint_dir, cell), fingerprint, spec, done) &&
+        done.cell == cell) {
+      run.cells.push_back(done);
+      ++run.resumed;
+      continue;
+    }
+    auto w = std::make_unique<CellWork>();
+    w->result.cell = cell;
+    w->result.values = spec.cell_values(cell);
+    std::map<std::string, double> overrides;
+    for (std::size_t k = 0; k < spec.axes.size(); ++k) overrides[spec.axes[k].parameter] = w->result.values[k];
+    try {
+      w->model = std::make_unique<model::HandModel>(model::load_design(spec.design, overrides));
+      w->values = w->model->parameter_values();
+      w->hand = std::make_unique<sim::HandGeometry>(
+          sim::make_hand_geometry(*w->model, geometry::load_link_meshes(*w->model)));
+      w->axes = sim::infer_hand_axes(*w->model, w->values, *w->hand, spec.candidates);
+    } catch (const std::exception& e) {
+      w->result.ok = false;
+      w->result.message = e.what();
+      w->result.objects.assign(spec.objects.size(), ObjectCounts{});
+      if (!st.checkpoint_dir.empty()) save_cell(st.checkpoint_dir, fingerprint, spec, w->result);
+      run.cells.push_back(w->result);
+      ++run.computed;
+      continue;
+    }
+    w->first_item = items;
+    for (std::size_t o = 0; o < spec.objects.size(); ++o) {
+      sim::CandidateSettings cs = spec.candidates;
+      cs.count = spec.objects[o].count;
+      w->starts.push_back(sim::candidate_poses(meshes[o], w->axes, cs));
+      w->outcome.emplace_back(w->starts.back().size(), 0);
+      w->failed.emplace_back(w->starts.back().size(), 0);
+      w->items += static_cast<long>(w->starts.back().size());
+    }
+    items += w->items;
+    w->remaining = w->items;
+    work.push_back(std::move(w));
+  }
+
+  // Candidates of all pending cells, shared by the threads in order.
+  std::atomic<long> next{0}, done{0};
+  std::mutex error_mutex;
+  std::string error;
+  std::vector<CellResult> finished(work.size());
+  auto finish_cell = [&](std::size_t k) {
+    CellWork& w = *work[k];
+    CellResult r = w.result;
+    r.ok = true;
+    int failures = 0;
+    for (std::size_t o = 0; o < spec.objects.size(); ++o) {
+      ObjectCounts n;
+      n.candidates = static_cast<int>(w.outcome[o].size());
+      for (std::size_t i = 0; i < w.outcome[o].size(); ++i) {
+        n.touched += w.outcome[o][i] >= 1;
+        n.stable += w.outcome[o][i] == 2;
+        n.solver_failures += w.failed[o][i];
+      }
+      failures += n.solver_failures;
+      r.objects.push_back(n);
+    }
+    if (failures) r.message = std::to_string(failures) + " closing(s) ended in solver_failure (not counted stable)";
+    if (!st.checkpoint_dir.empty()) save_cell(st.checkpoint_dir, fingerprint, spec, r);
+    finished[k] = r;
+    w.model.reset();  // free the cell's hand as soon as it is done
+    w.hand.reset();
+  };
+  auto worker = [&] {
+    std::size_t k = 0;
+    for (long i; (i = next++) < items;) {
+      while (i >= work[k]->first_item + work[k]->items) ++k;
+      CellWork& w = *work[k];
+      long j = i - w.first_item;
+      std::size_t o = 0;
+      while (j >= static_cast<long>(w.starts[o].size())) j -= static_cast<long>(w.starts[o].size()), ++o;
+      try {
+        sim::CandidateSettings cs = spec.candidates;
+        cs.threads = 1;
+        const sim::CandidateResult r = sim::run_candidate(*w.model, w.values, *w.hand, objects[o], w.axes,
+                                                          w.starts[o][static_cast<std::size_t>(j)], cs);
+        const bool touched = !r.miss && !r.closing.contacts.empty();
+        w.outcome[o][static_cast<std::size_t>(j)] =
+            static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : touched ? 1 : 0);
+        w.failed[o][static_cast<std::size_t>(j)] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (error.empty()) error = e.what();
+      }
+      ++done;
+      if (--w.remaining == 0) {
+        try {
+          finish_cell(k);
+        } catch (const std::exception& e) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (error.empty()) error = e.what();
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < st.threads && items > 0; ++t) pool.emplace_back(worker);
+  while (done < items) {
+    if (st.progress) st.progress(static_cast<std::size_t>(done.load()), static_cast<std::size_t>(items));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  for (auto& t : pool) t.join();
+  if (st.progress) st.progress(static_cast<std::size_t>(items), static_cast<std::size_t>(items));
+  if (!error.empty()) throw std::runtime_error("sweep: " + error);
+  for (auto& r : finished) {
+    run.cells.push_back(r);
+    ++run.computed;
+  }
+  std::sort(run.cells.begin(), run.cells.end(), [](const CellResult& a, const CellResult& b) { return a.cell < b.cell; });
+  return run;
+}
+
+}  // namespace eigenhand::sweep

@@ -1,0 +1,131 @@
+#include "lib/sweep/sweep_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace eigenhand::sweep {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string exact(double v) {
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return q + "\"";
+}
+
+}  // namespace
+
+SweepSummary summarize(const SweepSpec& spec, const std::vector<CellResult>& cells) {
+  SweepSummary s;
+  const std::size_t no = spec.objects.size();
+  std::vector<int> most(no, 0);
+  s.best_per_object.assign(no, -1);
+  for (const auto& c : cells) {
+    if (!c.ok) {
+      ++s.failed;
+      continue;
+    }
+    for (std::size_t o = 0; o < no; ++o)
+      if (s.best_per_object[o] < 0 || c.objects[o].stable > most[o]) most[o] = c.objects[o].stable, s.best_per_object[o] = c.cell;
+  }
+  double best = -1;
+  for (const auto& c : cells) {
+    std::vector<double> n(no, kNaN);
+    double avg = kNaN;
+    if (c.ok) {
+      avg = 0;
+      for (std::size_t o = 0; o < no; ++o) {
+        n[o] = most[o] > 0 ? static_cast<double>(c.objects[o].stable) / most[o] : 0.0;
+        avg += n[o];
+      }
+      avg /= static_cast<double>(no);
+      if (avg > best) best = avg, s.best = c.cell;
+    }
+    s.normalized.push_back(n);
+    s.average.push_back(avg);
+  }
+  return s;
+}
+
+std::string sweep_csv(const SweepSpec& spec, const std::vector<CellResult>& cells, const SweepSummary& s) {
+  std::ostringstream o;
+  o << "cell";
+  for (const auto& a : spec.axes) o << "," << a.parameter;
+  o << ",object,candidates,touched,stable,normalized,status,message\n";
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    const CellResult& c = cells[k];
+    std::string head = std::to_string(c.cell);
+    for (double v : c.values) head += "," + exact(v);
+    for (std::size_t j = 0; j < spec.objects.size(); ++j) {
+      o << head << "," << csv_field(spec.objects[j].name) << ",";
+      if (c.ok)
+        o << c.objects[j].candidates << "," << c.objects[j].touched << "," << c.objects[j].stable << ","
+          << exact(s.normalized[k][j]) << ",ok," << csv_field(c.message) << "\n";
+      else
+        o << ",,,,failed," << csv_field(c.message) << "\n";
+    }
+    o << head << ",average,,,," << (c.ok ? exact(s.average[k]) + ",ok," : std::string(",failed,"))
+      << csv_field(c.message) << "\n";
+  }
+  return o.str();
+}
+
+std::string sweep_json(const SweepSpec& spec, const std::vector<CellResult>& cells, const SweepSummary& s) {
+  using nlohmann::ordered_json;
+  auto values = [&](int cell) {
+    ordered_json v = ordered_json::object();
+    const auto x = spec.cell_values(cell);
+    for (std::size_t k = 0; k < spec.axes.size(); ++k) v[spec.axes[k].parameter] = x[k];
+    return v;
+  };
+  ordered_json j;
+  j["format"] = "eigenhand-sweep-summary/1";
+  j["spec"] = spec.file;
+  j["design"] = spec.design;
+  ordered_json axes = ordered_json::array();
+  for (const auto& a : spec.axes) axes.push_back({{"parameter", a.parameter}, {"values", a.values}});
+  j["grid"] = axes;
+  ordered_json objs = ordered_json::array();
+  for (const auto& o : spec.objects) objs.push_back({{"name", o.name}, {"mesh", o.mesh}, {"candidates", o.count}});
+  j["objects"] = objs;
+  j["cells"] = cells.size();
+  j["failed_cells"] = s.failed;
+  if (s.best >= 0) {
+    j["best"] = {{"cell", s.best}, {"values", values(s.best)}, {"average", s.average[static_cast<std::size_t>(s.best)]}};
+  } else {
+    j["best"] = nullptr;
+  }
+  ordered_json per = ordered_json::object();
+  for (std::size_t o = 0; o < spec.objects.size(); ++o) {
+    const int c = s.best_per_object[o];
+    if (c < 0) {
+      per[spec.objects[o].name] = nullptr;
+      continue;
+    }
+    const CellResult& r = cells[static_cast<std::size_t>(c)];
+    per[spec.objects[o].name] = {{"cell", c},
+                                 {"values", values(c)},
+                                 {"stable", r.objects[o].stable},
+                                 {"touched", r.objects[o].touched},
+                                 {"candidates", r.objects[o].candidates}};
+  }
+  j["best_per_object"] = per;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace eigenhand::sweep

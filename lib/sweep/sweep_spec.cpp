@@ -1,0 +1,133 @@
+#include "lib/sweep/sweep_spec.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "lib/io/strict_yaml.hpp"
+
+namespace eigenhand::sweep {
+using io::Node;
+
+namespace {
+
+std::string relative_to(const std::string& spec_file, const std::string& p) {
+  const std::filesystem::path path(p);
+  return path.is_absolute() ? p : (std::filesystem::path(spec_file).parent_path() / path).lexically_normal().string();
+}
+
+void read_closing(const Node& n, sim::ClosingSettings& c) {
+  n.expect_map({"contact_tolerance", "max_joint_step", "unbalance_limit", "min_epsilon", "friction", "contact_model",
+                "torsion", "friction_edges", "gws_friction_edges", "contact_patches", "max_steps"});
+  c.contact_tolerance = io::get_double(n, "contact_tolerance", c.contact_tolerance);
+  c.max_joint_step = io::get_double(n, "max_joint_step", c.max_joint_step);
+  c.unbalance_limit = io::get_double(n, "unbalance_limit", c.unbalance_limit);
+  c.min_epsilon = io::get_double(n, "min_epsilon", c.min_epsilon);
+  c.friction = io::get_double(n, "friction", c.friction);
+  c.contact_model = io::get_string(n, "contact_model", c.contact_model);
+  c.torsion = io::get_double(n, "torsion", c.torsion);
+  if (const auto v = n.get("friction_edges")) c.friction_edges = v->as_int();
+  if (const auto v = n.get("gws_friction_edges")) c.gws_friction_edges = v->as_int();
+  if (const auto v = n.get("contact_patches")) c.contact_patches = v->as_bool();
+  if (const auto v = n.get("max_steps")) c.max_steps = v->as_int();
+  std::string why;
+  if (!c.IsValid(&why)) n.fail("closing: " + why);
+}
+
+}  // namespace
+
+std::vector<double> grid_values(double from, double to, double step) {
+  std::vector<double> v;
+  if (!(step > 0) || !(to >= from)) return v;
+  const double n = (to - from) / step;
+  const long count = static_cast<long>(std::floor(n + 1e-9)) + 1;
+  for (long i = 0; i < count && i < 1000000; ++i) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.12g", from + static_cast<double>(i) * step);
+    v.push_back(std::strtod(buf, nullptr));
+  }
+  return v;
+}
+
+int SweepSpec::cells() const {
+  int n = 1;
+  for (const auto& a : axes) n *= static_cast<int>(a.values.size());
+  return n;
+}
+
+std::vector<double> SweepSpec::cell_values(int cell) const {
+  std::vector<double> v(axes.size());
+  for (std::size_t k = axes.size(); k-- > 0;) {
+    const int n = static_cast<int>(axes[k].values.size());
+    v[k] = axes[k].values[static_cast<std::size_t>(cell % n)];
+    cell /= n;
+  }
+  return v;
+}
+
+SweepSpec load_sweep_spec(const std::string& path) {
+  const Node root = Node::load_file(path);
+  root.expect_map({"format", "design", "objects", "candidates", "grid", "closing", "margin", "output"});
+  const Node fmt = root.at("format");
+  if (fmt.as_string() != "eigenhand-sweep/1")
+    fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-sweep/1)");
+  SweepSpec s;
+  s.file = path;
+  s.design = relative_to(path, root.at("design").as_string());
+  int count = 400;
+  if (const auto c = root.get("candidates")) {
+    count = c->as_int();
+    if (count < 1) c->fail("candidates must be >= 1");
+  }
+  const Node objects = root.at("objects");
+  for (const Node& o : objects.items()) {
+    SweepObject so;
+    if (o.is_scalar()) {
+      so.mesh = relative_to(path, o.as_string());
+    } else {
+      o.expect_map({"mesh", "name", "candidates"});
+      so.mesh = relative_to(path, o.at("mesh").as_string());
+      if (const auto c = o.get("candidates")) {
+        so.count = c->as_int();
+        if (so.count < 1) c->fail("candidates must be >= 1");
+      } else {
+        so.count = count;
+      }
+      if (const auto nm = o.get("name")) so.name = nm->as_string();
+    }
+    if (o.is_scalar()) so.count = count;
+    if (so.name.empty()) so.name = std::filesystem::path(so.mesh).stem().string();
+    for (const auto& other : s.objects)
+      if (other.name == so.name) o.fail("two objects are named '" + so.name + "'");
+    if (so.name == "average") o.fail("'average' is reserved for the mean over objects");
+    s.objects.push_back(so);
+  }
+  if (s.objects.empty()) objects.fail("give at least one object");
+  const Node grid = root.at("grid");
+  for (const auto& [name, v] : grid.entries()) {
+    GridAxis a;
+    a.parameter = name;
+    if (v.is_map()) {
+      v.expect_map({"from", "to", "step"});
+      const double from = v.at("from").as_double(), to = v.at("to").as_double(), step = v.at("step").as_double();
+      if (!(step > 0)) v.at("step").fail("step must be positive");
+      if (!(to >= from)) v.at("to").fail("to must be >= from");
+      if ((to - from) / step > 10000) v.fail("more than 10000 values");
+      a.values = grid_values(from, to, step);
+    } else {
+      for (const Node& x : v.items()) a.values.push_back(x.as_double());
+      if (a.values.empty()) v.fail("give at least one value");
+    }
+    s.axes.push_back(a);
+  }
+  if (s.axes.empty() || s.axes.size() > 2) grid.fail("give one or two parameters");
+  if (s.cells() > 100000) grid.fail("more than 100000 cells");
+  if (const auto c = root.get("closing")) read_closing(*c, s.candidates.closing);
+  s.candidates.margin = io::get_double(root, "margin", s.candidates.margin);
+  if (!(s.candidates.margin > 0)) root.at("margin").fail("margin must be positive");
+  if (const auto o = root.get("output")) s.output = relative_to(path, o->as_string());
+  return s;
+}
+
+}  // namespace eigenhand::sweep

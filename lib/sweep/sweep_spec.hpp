@@ -1,0 +1,44 @@
+// The sweep spec (eigenhand-sweep/1, YAML): which design, which objects and
+// how many candidate grasps of each, the grid of design parameters, and the
+// closing settings. Paths are relative to the spec file. See
+// examples/sweep-sdm4f.yaml for a commented example.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lib/sim/candidates.hpp"
+
+namespace eigenhand::sweep {
+
+struct SweepObject {
+  std::string name;  // default: the mesh file's stem
+  std::string mesh;
+  int count = 400;   // candidates
+};
+
+struct GridAxis {
+  std::string parameter;      // a design parameter
+  std::vector<double> values; // in order
+};
+
+struct SweepSpec {
+  std::string file;  // the spec itself
+  std::string design;
+  std::vector<SweepObject> objects;
+  std::vector<GridAxis> axes;  // 1 or 2; cell k: axis 0 index k / n1, axis 1 index k % n1
+  sim::CandidateSettings candidates;  // count unused (per object), threads set by the caller
+  std::string output;                 // folder ("" if the spec names none)
+  int cells() const;
+  std::vector<double> cell_values(int cell) const;  // one per axis
+};
+
+// Throws io::InputError (file, line, reason) on any malformed or unknown entry.
+SweepSpec load_sweep_spec(const std::string& path);
+
+// Values from `from` to `to` (inclusive, within 1e-9 of a step) by `step`,
+// each computed as from + i * step (no drift), rounded to 12 significant
+// digits so that 0.1 + 2 * 0.1 prints as 0.3.
+std::vector<double> grid_values(double from, double to, double step);
+
+}  // namespace eigenhand::sweep

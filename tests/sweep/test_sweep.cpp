@@ -1,0 +1,191 @@
+// Design sweeps (lib/sweep): grid values, spec errors, normalization on hand-
+// made counts, and on the SDM hand: threads and ranks give the same cells,
+// a checkpoint resumes without redoing finished cells, a cell the design
+// refuses is reported failed, and a checkpoint of another spec is not reused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "lib/io/input_error.hpp"
+#include "lib/sweep/sweep_report.hpp"
+#include "tests/support/temp_files.hpp"
+#include "lib/geometry/mesh.hpp"
+
+namespace eigenhand::sweep {
+namespace {
+namespace fs = std::filesystem;
+const std::string data = EIGENHAND_DATA_DIR;
+
+TEST(SweepSpec, GridValuesHaveNoDrift) {
+  EXPECT_EQ(grid_values(0.2, 1.0, 0.2), (std::vector<double>{0.2, 0.4, 0.6, 0.8, 1.0}));
+  const auto s = grid_values(0.1, 1.0, 0.1);
+  ASSERT_EQ(s.size(), 10u);
+  EXPECT_EQ(s[2], 0.3);  // not 0.30000000000000004
+  EXPECT_EQ(s[9], 1.0);
+  EXPECT_EQ(grid_values(1.0, 1.0, 0.5), std::vector<double>{1.0});
+  EXPECT_TRUE(grid_values(1.0, 0.0, 0.5).empty());
+}
+
+std::string small_spec(const std::string& grid, int candidates = 4) {
+  return "format: eigenhand-sweep/1\n"
+         "design: " + data + "/designs/sdm4f\n"
+         "candidates: " + std::to_string(candidates) + "\n"
+         "objects:\n"
+         "  - " + data + "/pools/objects/cylinder.obj\n"
+         "  - {mesh: " + data + "/pools/objects/mug.obj, name: cup, candidates: 3}\n"
+         "grid:\n" + grid;
+}
+
+TEST(SweepSpec, ReadsObjectsAndGrid) {
+  test::TempDir dir;
+  const SweepSpec s = load_sweep_spec(
+      dir.write("s.yaml", small_spec("  torque_ratio: [0.4, 0.8]\n  stiffness_ratio: {from: 0.1, to: 0.5, step: 0.2}\n")));
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].name, "cylinder");
+  EXPECT_EQ(s.objects[0].count, 4);
+  EXPECT_EQ(s.objects[1].name, "cup");
+  EXPECT_EQ(s.objects[1].count, 3);
+  ASSERT_EQ(s.axes.size(), 2u);
+  EXPECT_EQ(s.cells(), 6);
+  EXPECT_EQ(s.cell_values(0), (std::vector<double>{0.4, 0.1}));
+  EXPECT_EQ(s.cell_values(4), (std::vector<double>{0.8, 0.3}));  // first parameter slowest
+}
+
+TEST(SweepSpec, ErrorsNameTheFileAndLine) {
+  test::TempDir dir;
+  auto line_of_error = [&](const std::string& text) {
+    const std::string f = dir.write("bad.yaml", text);
+    try {
+      load_sweep_spec(f);
+    } catch (const io::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+      return e.line();
+    }
+    ADD_FAILURE() << "no error for:\n" << text;
+    return -1;
+  };
+  const std::string good = small_spec("  torque_ratio: [0.4]\n");
+  EXPECT_EQ(line_of_error(good + "colour: blue\n"), 9);  // unknown key: its own line
+  EXPECT_EQ(line_of_error(test::replace_once(good, "[0.4]", "{from: 0.4, to: 0.2, step: 0.1}")), 8);
+  EXPECT_EQ(line_of_error(test::replace_once(good, "candidates: 4", "candidates: 0")), 3);
+  EXPECT_EQ(line_of_error(test::replace_once(good, "name: cup", "name: average")), 6);
+  EXPECT_GT(line_of_error(good + "closing: {friction: -1}\n"), 0);
+}
+
+CellResult cell(int k, std::vector<double> v, std::vector<int> stable, bool ok = true) {
+  CellResult c;
+  c.cell = k;
+  c.values = std::move(v);
+  c.ok = ok;
+  for (int s : stable) c.objects.push_back({10, 8, s, 0});
+  if (!ok) c.message = "refused";
+  return c;
+}
+
+// Hand-computed: object A's best is 4, B's best is 2 (twice: first wins).
+TEST(SweepReport, NormalizesPerObjectAndAverages) {
+  SweepSpec spec;
+  spec.axes = {{"p", {1, 2, 3, 4}}};
+  spec.objects = {{"A", "a.obj", 10}, {"B", "b.obj", 10}};
+  const std::vector<CellResult> cells = {cell(0, {1}, {1, 2}), cell(1, {2}, {4, 1}), cell(2, {3}, {0, 0}, false),
+                                         cell(3, {4}, {2, 2})};
+  const SweepSummary s = summarize(spec, cells);
+  EXPECT_DOUBLE_EQ(s.normalized[0][0], 0.25);
+  EXPECT_DOUBLE_EQ(s.normalized[0][1], 1.0);
+  EXPECT_DOUBLE_EQ(s.average[0], 0.625);
+  EXPECT_DOUBLE_EQ(s.average[1], 0.75);
+  EXPECT_DOUBLE_EQ(s.average[3], 0.75);
+  EXPECT_TRUE(std::isnan(s.average[2]));
+  EXPECT_EQ(s.best, 1);  // 0.75 first reached at cell 1
+  EXPECT_EQ(s.best_per_object, (std::vector<int>{1, 0}));
+  EXPECT_EQ(s.failed, 1);
+  const std::string csv = sweep_csv(spec, cells, s);
+  EXPECT_NE(csv.find("cell,p,object,candidates,touched,stable,normalized,status,message\n"), std::string::npos);
+  EXPECT_NE(csv.find("1,2,A,10,8,4,1,ok,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("0,1,average,,,,0.625,ok,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("2,3,A,,,,,failed,refused\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("2,3,average,,,,,failed,refused\n"), std::string::npos) << csv;
+  const std::string json = sweep_json(spec, cells, s);
+  EXPECT_NE(json.find("\"best\": {\n    \"cell\": 1"), std::string::npos) << json;
+}
+
+struct Sweep {
+  test::TempDir dir;
+  SweepSpec spec;
+  std::vector<geometry::Mesh> meshes;
+  explicit Sweep(const std::string& grid) {
+    spec = load_sweep_spec(dir.write("s.yaml", small_spec(grid)));
+    for (const auto& o : spec.objects) meshes.push_back(geometry::load_mesh(o.mesh));
+  }
+  std::string csv(const SweepRun& r) const { return sweep_csv(spec, r.cells, summarize(spec, r.cells)); }
+};
+
+TEST(SweepSdm4f, ThreadsRanksAndResumeGiveTheSameCells) {
+  Sweep w("  torque_ratio: [0.4, 0.8]\n  stiffness_ratio: [0.3, 0.6]\n");
+  SweepSettings one;
+  const SweepRun a = run_sweep(w.spec, w.meshes, one);
+  ASSERT_EQ(a.cells.size(), 4u);
+  int touched = 0;
+  for (const auto& c : a.cells) {
+    EXPECT_TRUE(c.ok) << c.message;
+    EXPECT_EQ(c.objects[0].candidates, 4);
+    EXPECT_EQ(c.objects[1].candidates, 3);
+    touched += c.objects[0].touched + c.objects[1].touched;
+  }
+  EXPECT_GT(touched, 0);
+  const std::string reference = w.csv(a);
+
+  SweepSettings two = one;
+  two.threads = 2;
+  two.checkpoint_dir = w.dir.file("ck");
+  const SweepRun b = run_sweep(w.spec, w.meshes, two);
+  EXPECT_EQ(w.csv(b), reference);
+  EXPECT_EQ(b.computed, 4);
+  EXPECT_TRUE(fs::exists(cell_file(two.checkpoint_dir, 3)));
+
+  // Resume: a lost cell is recomputed, the others are read back.
+  fs::remove(cell_file(two.checkpoint_dir, 2));
+  const SweepRun c = run_sweep(w.spec, w.meshes, two);
+  EXPECT_EQ(c.resumed, 3);
+  EXPECT_EQ(c.computed, 1);
+  EXPECT_EQ(w.csv(c), reference);
+
+  // Two ranks into one folder: each computes its cells; together, the same.
+  SweepSettings r0 = one, r1 = one;
+  r0.checkpoint_dir = r1.checkpoint_dir = w.dir.file("ranks");
+  r0.ranks = r1.ranks = 2;
+  r1.rank = 1;
+  const SweepRun p0 = run_sweep(w.spec, w.meshes, r0), p1 = run_sweep(w.spec, w.meshes, r1);
+  EXPECT_EQ(p0.cells.size(), 2u);
+  EXPECT_EQ(p0.cells[1].cell, 2);
+  EXPECT_EQ(p1.cells[0].cell, 1);
+  std::vector<CellResult> all(4);
+  const std::string fp = sweep_fingerprint(w.spec, w.meshes);
+  for (int k = 0; k < 4; ++k) ASSERT_TRUE(read_cell(cell_file(r0.checkpoint_dir, k), fp, w.spec, all[static_cast<std::size_t>(k)]));
+  EXPECT_EQ(sweep_csv(w.spec, all, summarize(w.spec, all)), reference);
+
+  // A checkpoint of another spec (here: one more candidate) is not reused.
+  Sweep other("  torque_ratio: [0.4, 0.8]\n  stiffness_ratio: [0.3, 0.6]\n");
+  other.spec = load_sweep_spec(other.dir.write("s.yaml", test::replace_once(small_spec("  torque_ratio: [0.4, 0.8]\n  stiffness_ratio: [0.3, 0.6]\n"), "candidates: 4", "candidates: 5")));
+  EXPECT_NE(sweep_fingerprint(other.spec, other.meshes), fp);
+  CellResult ignored;
+  EXPECT_FALSE(read_cell(cell_file(two.checkpoint_dir, 0), sweep_fingerprint(other.spec, other.meshes), other.spec, ignored));
+}
+
+TEST(SweepSdm4f, ACellTheDesignRefusesIsReportedFailed) {
+  Sweep w("  torque_ratio: [0.6, 1.5]\n");  // the design bounds torque_ratio to [0.2, 1.0]
+  const SweepRun r = run_sweep(w.spec, w.meshes, SweepSettings{});
+  ASSERT_EQ(r.cells.size(), 2u);
+  EXPECT_TRUE(r.cells[0].ok);
+  EXPECT_FALSE(r.cells[1].ok);
+  EXPECT_NE(r.cells[1].message.find("torque_ratio"), std::string::npos) << r.cells[1].message;
+  const std::string csv = w.csv(r);
+  EXPECT_NE(csv.find("1,1.5,cylinder,,,,,failed,"), std::string::npos) << csv;
+  // A parameter the design does not have is bad input, before any work.
+  Sweep bad("  torque_ratoi: [0.6]\n");
+  EXPECT_THROW(run_sweep(bad.spec, bad.meshes, SweepSettings{}), io::InputError);
+}
+
+}  // namespace
+}  // namespace eigenhand::sweep
