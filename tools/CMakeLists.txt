@@ -20,9 +20,15 @@ target_compile_definitions(eigenhand PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DAT
 # The binary sits at the top of the build folder: build/eigenhand.
 set_target_properties(eigenhand PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # MPI (Open MPI from Debian) for `mpirun -np N eigenhand sweep`: optional;
-# without it a plain run works and a launched run says MPI is missing.
+# without it a plain run works and a launched run says MPI is missing. The
+# MPI calls live in a module loaded at run time (see mpi_plugin.cpp: Debian's
+# sequential MUMPS defines stub MPI symbols that would shadow libmpi's).
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  target_link_libraries(eigenhand PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(eigenhand PRIVATE EIGENHAND_WITH_MPI=1)
+  add_library(eigenhand_mpi MODULE eigenhand/mpi_plugin.cpp)
+  target_link_libraries(eigenhand_mpi PRIVATE MPI::MPI_CXX)
+  set_target_properties(eigenhand_mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  add_dependencies(eigenhand eigenhand_mpi)
+  target_compile_definitions(eigenhand PRIVATE EIGENHAND_MPI_MODULE="$<TARGET_FILE:eigenhand_mpi>")
+  target_link_libraries(eigenhand PRIVATE ${CMAKE_DL_LIBS})
 endif()

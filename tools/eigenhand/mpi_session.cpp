@@ -1,13 +1,44 @@
 #include "tools/eigenhand/mpi_session.hpp"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <stdexcept>
-
-#ifdef EIGENHAND_WITH_MPI
-#include <mpi.h>
-#endif
+#include <string>
 
 namespace eigenhand::cli {
+namespace {
+
+// The MPI module (mpi_plugin.cpp) and its functions, loaded on first use.
+struct MpiModule {
+  int (*init)(int*, int*) = nullptr;
+  void (*barrier)() = nullptr;
+  int (*max)(int) = nullptr;
+  void (*finalize)() = nullptr;
+};
+
+const MpiModule& module() {
+  static const MpiModule m = [] {
+#ifndef EIGENHAND_MPI_MODULE
+    throw std::runtime_error("launched by mpirun, but this eigenhand was built without MPI (install libopenmpi-dev)");
+    return MpiModule{};
+#else
+    void* h = dlopen(EIGENHAND_MPI_MODULE, RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+    if (!h) throw std::runtime_error(std::string("cannot load the MPI module: ") + dlerror());
+    MpiModule mm;
+    mm.init = reinterpret_cast<int (*)(int*, int*)>(dlsym(h, "eigenhand_mpi_init"));
+    mm.barrier = reinterpret_cast<void (*)()>(dlsym(h, "eigenhand_mpi_barrier"));
+    mm.max = reinterpret_cast<int (*)(int)>(dlsym(h, "eigenhand_mpi_max"));
+    mm.finalize = reinterpret_cast<void (*)()>(dlsym(h, "eigenhand_mpi_finalize"));
+    if (!mm.init || !mm.barrier || !mm.max || !mm.finalize)
+      throw std::runtime_error("the MPI module " EIGENHAND_MPI_MODULE " lacks a function");
+    return mm;
+#endif
+  }();
+  return m;
+}
+
+}  // namespace
 
 bool launched_by_mpirun() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"})
@@ -17,38 +48,18 @@ bool launched_by_mpirun() {
 
 MpiSession::MpiSession() {
   if (!launched_by_mpirun()) return;
-#ifdef EIGENHAND_WITH_MPI
-  int provided = 0;
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  if (module().init(&rank_, &size_) != 0) throw std::runtime_error("MPI_Init_thread failed");
   active_ = true;
-#else
-  throw std::runtime_error("launched by mpirun, but this eigenhand was built without MPI (install libopenmpi-dev)");
-#endif
 }
 
 MpiSession::~MpiSession() {
-#ifdef EIGENHAND_WITH_MPI
-  if (active_) MPI_Finalize();
-#endif
+  if (active_) module().finalize();
 }
 
 void MpiSession::barrier() const {
-#ifdef EIGENHAND_WITH_MPI
-  if (active_) MPI_Barrier(MPI_COMM_WORLD);
-#endif
+  if (active_) module().barrier();
 }
 
-int MpiSession::max_over_ranks(int v) const {
-#ifdef EIGENHAND_WITH_MPI
-  if (active_) {
-    int out = v;
-    MPI_Allreduce(&v, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    return out;
-  }
-#endif
-  return v;
-}
+int MpiSession::max_over_ranks(int v) const { return active_ ? module().max(v) : v; }
 
 }  // namespace eigenhand::cli
