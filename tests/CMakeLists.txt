@@ -66,6 +66,9 @@ endif()
 # Quasistatic closing (Algorithm 2), geometry queries, candidates.
 eigenhand_test(test_sim sim/test_closing.cpp sim/test_collision.cpp LIBS eigenhand_sim)
 eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
+eigenhand_test(test_sweep_cli cli/test_sweep_cli.cpp LIBS eigenhand_io)
+target_compile_definitions(test_sweep_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_sweep_cli eigenhand)
 # Hardening (issue 9): byte-identical outputs over runs and threads; SIGKILL never leaves a partial output.
 eigenhand_test(test_hardening_cli cli/test_determinism.cpp cli/test_crash_safety.cpp LIBS eigenhand_io)
 target_compile_definitions(test_hardening_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")

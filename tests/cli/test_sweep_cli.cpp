@@ -1,0 +1,141 @@
+// `eigenhand sweep` end to end (issue 6): 1 thread, 2 threads and 2 MPI
+// ranks give byte-identical CSV and JSON; a sweep killed with SIGKILL and run
+// again resumes from its checkpoint and gives the same files as an
+// uninterrupted run; bad input exits 2 naming file and line, writing nothing;
+// plots are written by tools/plot-sweep.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/support/temp_files.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using eigenhand::test::read_text;
+const std::string data = EIGENHAND_DATA_DIR;
+
+std::string spec_text() {
+  return "format: eigenhand-sweep/1\n"
+         "design: " + data + "/designs/sdm4f\n"
+         "candidates: 4\n"
+         "objects:\n"
+         "  - " + data + "/pools/objects/cylinder.obj\n"
+         "  - {mesh: " + data + "/pools/objects/mug.obj, candidates: 3}\n"
+         "grid:\n"
+         "  torque_ratio: [0.4, 0.8]\n"
+         "  stiffness_ratio: {from: 0.3, to: 0.6, step: 0.3}\n";
+}
+
+// Runs a shell command line, returns its exit code; output in *out.
+int shell(const std::string& cmd, std::string* out = nullptr) {
+  std::string full = cmd + " 2>&1";
+  FILE* p = popen(full.c_str(), "r");
+  std::string text;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) text.append(buf, n);
+  const int status = pclose(p);
+  if (out) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string sweep(const std::string& spec, const std::string& out, const std::string& extra = "") {
+  return std::string(EIGENHAND_BINARY) + " sweep " + spec + " -o " + out + " --no-plots -q " + extra;
+}
+
+class SweepCli : public ::testing::Test {
+ protected:
+  eigenhand::test::TempDir dir;
+  std::string spec = dir.write("spec.yaml", spec_text());
+};
+
+TEST_F(SweepCli, ThreadsAndMpiRanksGiveIdenticalFiles) {
+  ASSERT_EQ(shell(sweep(spec, dir.file("t1"), "--threads 1")), 0);
+  ASSERT_EQ(shell(sweep(spec, dir.file("t2"), "--threads 2")), 0);
+  const std::string csv = read_text(dir.file("t1/sweep.csv")), json = read_text(dir.file("t1/sweep.json"));
+  ASSERT_NE(csv.find("cell,torque_ratio,stiffness_ratio,object,candidates,touched,stable,normalized,status,message\n"),
+            std::string::npos);
+  EXPECT_NE(csv.find("3,0.8,0.6,average,"), std::string::npos) << csv;
+  EXPECT_EQ(read_text(dir.file("t2/sweep.csv")), csv);
+  EXPECT_EQ(read_text(dir.file("t2/sweep.json")), json);
+  // Two ranks (the set-up script installs Open MPI; CI runs as root).
+  std::string log;
+  const int code = shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe " +
+                             sweep(spec, dir.file("mpi"), "--threads 1"),
+                         &log);
+  ASSERT_EQ(code, 0) << log;
+  EXPECT_EQ(read_text(dir.file("mpi/sweep.csv")), csv);
+  EXPECT_EQ(read_text(dir.file("mpi/sweep.json")), json);
+}
+
+TEST_F(SweepCli, KilledAndResumedGivesTheUninterruptedResult) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(shell(sweep(spec, dir.file("ref"), "--threads 1")), 0);
+  const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string csv = read_text(dir.file("ref/sweep.csv"));
+  // Kill at 30% and 70% of the run (the second run resumes the first's cells).
+  int resumed_cells = 0;
+  for (const double at : {0.3, 0.7}) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      setpgid(0, 0);
+      execl("/bin/sh", "sh", "-c", sweep(spec, dir.file("run"), "--threads 1").c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    setpgid(pid, pid);
+    std::this_thread::sleep_for(std::chrono::duration<double>(at * full));
+    kill(-pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    // Nothing partial: the checkpoint holds whole cells only, no results yet
+    // unless the run had finished.
+    if (fs::exists(dir.file("run/cells")))
+      for (const auto& e : fs::directory_iterator(dir.file("run/cells"))) {
+        const std::string name = e.path().filename().string();
+        if (name[0] == '.') continue;  // a temporary being written when killed
+        EXPECT_EQ(read_text(e.path().string()).substr(read_text(e.path().string()).size() - 4), "end\n") << name;
+      }
+    if (fs::exists(dir.file("run/sweep.csv"))) EXPECT_EQ(read_text(dir.file("run/sweep.csv")), csv);
+  }
+  if (fs::exists(dir.file("run/cells")))
+    for (const auto& e : fs::directory_iterator(dir.file("run/cells"))) resumed_cells += e.path().filename().string()[0] != '.';
+  // The two killed runs together lasted as long as a whole one: some cells
+  // were finished and saved.
+  EXPECT_GT(resumed_cells, 0);
+  std::string log;
+  ASSERT_EQ(shell(std::string(EIGENHAND_BINARY) + " sweep " + spec + " -o " + dir.file("run") + " --no-plots --threads 1", &log), 0) << log;
+  EXPECT_NE(log.find(std::to_string(resumed_cells) + " resumed"), std::string::npos) << log;
+  EXPECT_EQ(read_text(dir.file("run/sweep.csv")), csv);
+  EXPECT_EQ(read_text(dir.file("run/sweep.json")), read_text(dir.file("ref/sweep.json")));
+}
+
+TEST_F(SweepCli, BadInputExitsTwoAndWritesNothing) {
+  const std::string bad = dir.write("bad.yaml", eigenhand::test::replace_once(spec_text(), "candidates: 4", "candidates: four"));
+  std::string log;
+  EXPECT_EQ(shell(sweep(bad, dir.file("out")), &log), 2);
+  EXPECT_NE(log.find(bad + ":3"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir.file("out")));
+  const std::string unknown = dir.write("unknown.yaml", eigenhand::test::replace_once(spec_text(), "torque_ratio:", "torque_ratoi:"));
+  EXPECT_EQ(shell(sweep(unknown, dir.file("out2")), &log), 2);
+  EXPECT_NE(log.find("no parameter 'torque_ratoi'"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(dir.file("out2/sweep.csv")));
+}
+
+TEST_F(SweepCli, WritesContourPlots) {
+  std::string log;
+  ASSERT_EQ(shell(std::string(EIGENHAND_BINARY) + " sweep " + spec + " -o " + dir.file("p") + " -q --threads 2", &log), 0)
+      << log;
+  for (const char* f : {"sweep-cylinder.svg", "sweep-mug.png", "sweep-average.svg", "sweep-average.png"})
+    EXPECT_TRUE(fs::exists(dir.file(std::string("p/plots/") + f))) << f;
+}
+
+}  // namespace
