@@ -73,6 +73,7 @@ target_include_directories(eigenhand_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality)
 
 # eigenhand_sweep: design-parameter grid sweeps over candidate grasps (seed §6.4.1).
-add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp)
+add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp)
 target_include_directories(eigenhand_sweep PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json)
+find_package(NLopt 2.7 REQUIRED CONFIG)
+target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt)

@@ -128,4 +128,51 @@ std::string sweep_json(const SweepSpec& spec, const std::vector<CellResult>& cel
   return j.dump(2) + "\n";
 }
 
+std::string search_csv(const SweepSpec& spec, const SearchResult& r) {
+  std::ostringstream o;
+  o << "evaluation,stage";
+  for (const auto& p : r.parameters) o << "," << p;
+  o << ",objective,average";
+  for (const auto& ob : spec.objects) o << "," << csv_field(ob.name + "_stable");
+  o << ",status,message\n";
+  for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
+    const SearchEvaluation& e = r.evaluations[i];
+    o << i << "," << e.stage;
+    for (double v : e.x) o << "," << exact(v);
+    o << "," << exact(e.objective) << "," << exact(e.average);
+    for (std::size_t k = 0; k < spec.objects.size(); ++k)
+      o << "," << (e.cell.ok ? std::to_string(e.cell.objects[k].stable) : std::string());
+    o << "," << (e.cell.ok ? "ok" : "failed") << "," << csv_field(e.cell.message) << "\n";
+  }
+  return o.str();
+}
+
+std::string search_json(const SweepSpec& spec, const SearchResult& r, const SweepSummary& s) {
+  using nlohmann::ordered_json;
+  auto point = [&](int i) -> ordered_json {
+    if (i < 0) return nullptr;
+    const SearchEvaluation& e = r.evaluations[static_cast<std::size_t>(i)];
+    ordered_json v = ordered_json::object();
+    for (std::size_t k = 0; k < r.parameters.size(); ++k) v[r.parameters[k]] = e.x[k];
+    return {{"evaluation", i}, {"stage", e.stage}, {"values", v}, {"objective", e.objective}, {"average", e.average}};
+  };
+  ordered_json j;
+  j["format"] = "eigenhand-search/1";
+  j["parameters"] = r.parameters;
+  j["objective"] = spec.search ? spec.search->objective : std::string("surrogate");
+  j["evaluations"] = r.evaluations.size();
+  j["nlopt"] = r.message;
+  j["best_objective"] = point(r.best);
+  j["best_average"] = point(r.best_average);
+  if (s.best >= 0) {
+    ordered_json v = ordered_json::object();
+    const auto x = spec.cell_values(s.best);
+    for (std::size_t k = 0; k < spec.axes.size(); ++k) v[spec.axes[k].parameter] = x[k];
+    j["grid_best"] = {{"cell", s.best}, {"values", v}, {"average", s.average[static_cast<std::size_t>(s.best)]}};
+  } else {
+    j["grid_best"] = nullptr;
+  }
+  return j.dump(2) + "\n";
+}
+
 }  // namespace eigenhand::sweep

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/sweep/design_search.hpp"
 #include "lib/sweep/sweep.hpp"
 
 namespace eigenhand::sweep {
@@ -26,5 +27,11 @@ struct SweepSummary {
 SweepSummary summarize(const SweepSpec& spec, const std::vector<CellResult>& cells);
 std::string sweep_csv(const SweepSpec& spec, const std::vector<CellResult>& cells, const SweepSummary& s);
 std::string sweep_json(const SweepSpec& spec, const std::vector<CellResult>& cells, const SweepSummary& s);
+
+// The continuous search: one row per evaluation (stage, point, objective,
+// normalized average, stable count per object), and a JSON with the best
+// points beside the grid's best cell.
+std::string search_csv(const SweepSpec& spec, const SearchResult& r);
+std::string search_json(const SweepSpec& spec, const SearchResult& r, const SweepSummary& s);
 
 }  // namespace eigenhand::sweep

@@ -50,6 +50,21 @@ std::vector<double> grid_values(double from, double to, double step) {
   return v;
 }
 
+bool SearchSettings::IsValid(std::string* why) const {
+  auto bad = [&](const std::string& w) {
+    if (why) *why = w;
+    return false;
+  };
+  if (global != "direct_l" && global != "crs2" && global != "none") return bad("global must be direct_l, crs2 or none");
+  if (local != "bobyqa" && local != "cobyla" && local != "none") return bad("local must be bobyqa, cobyla or none");
+  if (objective != "surrogate" && objective != "count") return bad("objective must be surrogate or count");
+  if (global_evaluations < 1 || local_evaluations < 1) return bad("evaluation budgets must be >= 1");
+  if (global == "none" && local == "none") return bad("give a global or a local method");
+  if (threads < 1) return bad("threads must be >= 1");
+  if (!bounds.empty() && bounds.size() != parameters.size()) return bad("one [min, max] per parameter");
+  return true;
+}
+
 int SweepSpec::cells() const {
   int n = 1;
   for (const auto& a : axes) n *= static_cast<int>(a.values.size());
@@ -68,7 +83,7 @@ std::vector<double> SweepSpec::cell_values(int cell) const {
 
 SweepSpec load_sweep_spec(const std::string& path) {
   const Node root = Node::load_file(path);
-  root.expect_map({"format", "design", "objects", "candidates", "grid", "closing", "margin", "output"});
+  root.expect_map({"format", "design", "objects", "candidates", "grid", "closing", "margin", "output", "search"});
   const Node fmt = root.at("format");
   if (fmt.as_string() != "eigenhand-sweep/1")
     fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-sweep/1)");
@@ -127,6 +142,28 @@ SweepSpec load_sweep_spec(const std::string& path) {
   s.candidates.margin = io::get_double(root, "margin", s.candidates.margin);
   if (!(s.candidates.margin > 0)) root.at("margin").fail("margin must be positive");
   if (const auto o = root.get("output")) s.output = relative_to(path, o->as_string());
+  if (const auto q = root.get("search")) {
+    q->expect_map({"parameters", "bounds", "global", "global_evaluations", "local", "local_evaluations", "objective",
+                   "seed"});
+    SearchSettings ss;
+    if (const auto p = q->get("parameters"))
+      for (const Node& x : p->items()) ss.parameters.push_back(x.as_string());
+    if (const auto b = q->get("bounds"))
+      for (const Node& x : b->items()) {
+        const auto v = x.items();
+        if (v.size() != 2) x.fail("expected [min, max]");
+        ss.bounds.emplace_back(v[0].as_double(), v[1].as_double());
+      }
+    ss.global = io::get_string(*q, "global", ss.global);
+    ss.local = io::get_string(*q, "local", ss.local);
+    ss.objective = io::get_string(*q, "objective", ss.objective);
+    if (const auto v = q->get("global_evaluations")) ss.global_evaluations = v->as_int();
+    if (const auto v = q->get("local_evaluations")) ss.local_evaluations = v->as_int();
+    if (const auto v = q->get("seed")) ss.seed = static_cast<unsigned>(v->as_int());
+    std::string why;
+    if (!ss.IsValid(&why)) q->fail(why);
+    s.search = ss;
+  }
   return s;
 }
 

@@ -4,6 +4,7 @@
 // examples/sweep-sdm4f.yaml for a commented example.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,20 @@ struct GridAxis {
   std::vector<double> values; // in order
 };
 
+// The continuous search after the grid (lib/sweep/design_search.hpp).
+struct SearchSettings {
+  std::vector<std::string> parameters;             // empty: the grid's axes
+  std::vector<std::pair<double, double>> bounds;   // empty: each parameter's min/max in the design
+  std::string global = "direct_l";                 // direct_l, crs2 or none
+  int global_evaluations = 30;
+  std::string local = "bobyqa";                    // bobyqa, cobyla or none
+  int local_evaluations = 15;
+  std::string objective = "surrogate";             // surrogate or count
+  unsigned seed = 1;                               // CRS2's random seed (nlopt_srand)
+  int threads = 1;
+  bool IsValid(std::string* why) const;
+};
+
 struct SweepSpec {
   std::string file;  // the spec itself
   std::string design;
@@ -29,6 +44,7 @@ struct SweepSpec {
   std::vector<GridAxis> axes;  // 1 or 2; cell k: axis 0 index k / n1, axis 1 index k % n1
   sim::CandidateSettings candidates;  // count unused (per object), threads set by the caller
   std::string output;                 // folder ("" if the spec names none)
+  std::optional<SearchSettings> search;  // the spec's search: section, if any
   int cells() const;
   std::vector<double> cell_values(int cell) const;  // one per axis
 };

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "lib/io/input_error.hpp"
+#include "lib/sweep/design_search.hpp"
 #include "lib/sweep/sweep_report.hpp"
 #include "tests/support/temp_files.hpp"
 #include "lib/geometry/mesh.hpp"
@@ -185,6 +186,41 @@ TEST(SweepSdm4f, ACellTheDesignRefusesIsReportedFailed) {
   // A parameter the design does not have is bad input, before any work.
   Sweep bad("  torque_ratoi: [0.6]\n");
   EXPECT_THROW(run_sweep(bad.spec, bad.meshes, SweepSettings{}), io::InputError);
+}
+
+
+// NLopt's DIRECT-L starts at the centre of the box (the design's bounds:
+// torque_ratio [0.2, 1.0], stiffness_ratio [0.1, 1.0]), stays inside it,
+// keeps to its budget, and the search is reproducible; with the count
+// objective the objective is the normalized average itself.
+TEST(SweepSearch, DirectLStartsAtTheCentreStaysInBoundsAndRepeats) {
+  Sweep w("  torque_ratio: [0.6]\n  stiffness_ratio: [0.3]\n");
+  w.spec.objects.resize(1);
+  w.meshes.resize(1);
+  w.spec.objects[0].count = 3;
+  SearchSettings s;
+  s.global_evaluations = 5;
+  s.local = "none";
+  s.objective = "count";
+  const SearchResult a = search_design(w.spec, w.meshes, {2}, s);
+  ASSERT_GE(a.evaluations.size(), 1u);
+  EXPECT_LE(a.evaluations.size(), 5u);
+  EXPECT_NEAR(a.evaluations[0].x[0], 0.6, 1e-12);
+  EXPECT_NEAR(a.evaluations[0].x[1], 0.55, 1e-12);
+  for (const auto& e : a.evaluations) {
+    EXPECT_GE(e.x[0], 0.2);
+    EXPECT_LE(e.x[0], 1.0);
+    EXPECT_GE(e.x[1], 0.1);
+    EXPECT_LE(e.x[1], 1.0);
+    EXPECT_TRUE(e.cell.ok) << e.cell.message;
+    EXPECT_DOUBLE_EQ(e.objective, e.average);
+    EXPECT_DOUBLE_EQ(e.average, e.cell.objects[0].stable / 2.0);  // normalized by the reference 2
+  }
+  const SearchResult b = search_design(w.spec, w.meshes, {2}, s);
+  EXPECT_EQ(search_csv(w.spec, a), search_csv(w.spec, b));
+  SearchSettings bad = s;
+  bad.parameters = {"torque_ratio", "nope"};
+  EXPECT_THROW(search_design(w.spec, w.meshes, {2}, bad), io::InputError);
 }
 
 }  // namespace

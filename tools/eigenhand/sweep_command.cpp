@@ -25,7 +25,7 @@ struct SweepOptions {
   std::string spec = data_path("examples/sweep-sdm4f.yaml");
   std::string output;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool fresh = false, no_plots = false, quiet = false;
+  bool fresh = false, no_plots = false, quiet = false, no_search = false;
 };
 
 std::string cell_text(const sweep::SweepSpec& spec, int cell) {
@@ -120,11 +120,39 @@ int run_sweep_command(const SweepOptions& o) {
     }
     std::cout << "wrote " << csv << "\nwrote " << json << "\n";
   }
+  if (!o.quiet && spec.axes.size() == 2 && spec.axes[0].parameter == "torque_ratio" &&
+      spec.axes[1].parameter == "stiffness_ratio")
+    std::cout << "the seed's best (§6.4.1): torque_ratio 0.6, stiffness_ratio 0.3\n";
+  if (spec.search && !o.no_search) {
+    // The continuous search (rank 0 only), normalized by the grid's best.
+    std::vector<int> reference(spec.objects.size(), 0);
+    for (std::size_t k = 0; k < spec.objects.size(); ++k)
+      if (s.best_per_object[k] >= 0) reference[k] = cells[static_cast<std::size_t>(s.best_per_object[k])].objects[k].stable;
+    sweep::SearchSettings ss = *spec.search;
+    ss.threads = o.threads;
+    const sweep::SearchResult r = sweep::search_design(spec, meshes, reference, ss, [&](const sweep::SearchEvaluation& e) {
+      if (o.quiet) return;
+      std::cout << "search " << e.stage << " #" << e.cell.cell << ":";
+      for (double v : e.x) std::cout << " " << num(v);
+      std::cout << "  objective " << num(e.objective) << ", average " << num(e.average) << "\n" << std::flush;
+    });
+    const std::string scsv = (fs::path(out) / "search.csv").string(), sjson = (fs::path(out) / "search.json").string();
+    io::write_file_atomically(scsv, sweep::search_csv(spec, r));
+    io::write_file_atomically(sjson, sweep::search_json(spec, r, s));
+    if (!o.quiet && r.best_average >= 0) {
+      const auto& b = r.evaluations[static_cast<std::size_t>(r.best_average)];
+      std::cout << "search (" << r.message << "): best average " << num(b.average) << " at";
+      for (std::size_t k = 0; k < b.x.size(); ++k) std::cout << " " << r.parameters[k] << " " << num(b.x[k]);
+      if (s.best >= 0) std::cout << "; the grid's best cell: " << num(s.average[static_cast<std::size_t>(s.best)]);
+      std::cout << "\nwrote " << scsv << "\nwrote " << sjson << "\n";
+    }
+  }
   if (!o.no_plots && spec.axes.size() >= 1) {
     const fs::path plots = fs::path(out) / "plots";
     fs::create_directories(plots);
     const std::string cmd = "/usr/bin/python3 '" + data_path("tools/plot-sweep") + "' '" + csv + "' '" +
                             (plots / "sweep").string() + "'" + (o.quiet ? " > /dev/null" : "");
+    std::cout << std::flush;
     if (std::system(cmd.c_str()) != 0) {
       std::cerr << "plotting failed (is python3-matplotlib installed? see tools/setup.sh); the CSV and JSON are "
                    "written\n";
@@ -147,12 +175,15 @@ Runner add_sweep_command(CLI::App& app) {
       "OUT/plots/sweep-*.png|svg (tools/plot-sweep re-plots from the CSV). Every finished cell is saved at once in\n"
       "OUT/cells/: a sweep stopped at any point (Ctrl-C, kill) resumes where it stopped when run again.\n"
       "Deterministic: identical files for any --threads, and under MPI (mpirun -np N eigenhand sweep SPEC) for any\n"
-      "number of ranks, which share the cells. Exit 0, 2 on bad input, 1 on an internal failure.");
+      "number of ranks, which share the cells. With a search: section, an NLopt search (DIRECT-L or CRS2, then BOBYQA\n"
+      "or COBYLA) over the parameters follows on rank 0, normalized by the grid's best; OUT/search.csv lists every\n"
+      "evaluation, OUT/search.json its best beside the grid's. Exit 0, 2 on bad input, 1 on an internal failure.");
   app.add_option("spec", o->spec, "sweep spec (eigenhand-sweep/1 YAML)")->capture_default_str();
   app.add_option("-o,--output", o->output, "output folder (default: the spec's output)");
   app.add_option("--threads", o->threads, "worker threads per process")->check(CLI::Range(1, 1024))->capture_default_str();
   app.add_flag("--fresh", o->fresh, "discard the checkpoint of an earlier run and start over");
   app.add_flag("--no-plots", o->no_plots, "write the CSV and JSON only");
+  app.add_flag("--no-search", o->no_search, "skip the spec's continuous search (search:)");
   app.add_flag("--quiet,-q", o->quiet, "no progress, no summary");
   return [o] { return run_sweep_command(*o); };
 }
