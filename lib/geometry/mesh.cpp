@@ -17,6 +17,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "lib/geometry/obj_reader.hpp"
 #include "lib/io/input_error.hpp"
 
 namespace eigenhand::geometry {
@@ -135,11 +136,83 @@ Mesh make_mesh(Eigen::MatrixX3d vertices, Eigen::MatrixX3i triangles) {
   return m;
 }
 
-Mesh load_mesh(const std::string& path) {
+namespace {
+
+// Welds vertices at identical positions and splits polygons into triangle
+// fans: what every reader's output goes through.
+class MeshBuilder {
+ public:
+  // The welded index of a vertex at (x, y, z); throws for non-finite coordinates.
+  int vertex(const std::string& path, double x, double y, double z) {
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      throw io::InputError(path, 0, "mesh has a vertex with non-finite coordinates");
+    const auto [it, inserted] = index_of_.try_emplace(key_of(x, y, z), static_cast<int>(vertices_.size()));
+    if (inserted) vertices_.emplace_back(x, y, z);
+    return it->second;
+  }
+  // A polygon of welded indices, split into a fan from its first corner
+  // (right for the convex faces mesh exporters write); triangles that
+  // collapse after the weld are dropped, and so are points and lines.
+  void polygon(const int* corners, std::size_t n) {
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const Eigen::Vector3i t(corners[0], corners[i], corners[i + 1]);
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+      triangles_.push_back(t);
+    }
+  }
+  Mesh finish(const std::string& path) {
+    if (triangles_.empty()) throw io::InputError(path, 0, "mesh has no triangles");
+    Mesh m;
+    m.file = path;
+    m.vertices.resize(static_cast<Eigen::Index>(vertices_.size()), 3);
+    for (std::size_t i = 0; i < vertices_.size(); ++i) m.vertices.row(static_cast<Eigen::Index>(i)) = vertices_[i].transpose();
+    m.triangles.resize(static_cast<Eigen::Index>(triangles_.size()), 3);
+    for (std::size_t i = 0; i < triangles_.size(); ++i) m.triangles.row(static_cast<Eigen::Index>(i)) = triangles_[i].transpose();
+    compute_vertex_normals(m);
+    return m;
+  }
+
+ private:
+  std::vector<Eigen::Vector3d> vertices_;
+  std::vector<Eigen::Vector3i> triangles_;
+  std::unordered_map<PositionKey, int, PositionHash> index_of_;
+};
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+void check_regular_file(const std::string& path) {
   // assimp's own message for a missing file is about its IO system; say it plainly.
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw io::InputError(path, 0, "cannot read mesh: no such file");
   if (!std::filesystem::is_regular_file(path, ec)) throw io::InputError(path, 0, "cannot read mesh: not a regular file");
+}
+
+// OBJ through read_obj (obj_reader.hpp), never assimp: vertices are welded in
+// the order faces use them, which is the order assimp's OBJ importer (one
+// vertex per face corner) gave, so the result is the same mesh.
+Mesh load_obj(const std::string& path) {
+  const ObjPolygons obj = read_obj(path);
+  MeshBuilder b;
+  std::vector<int> welded;
+  for (int f = 0; f < obj.faces(); ++f) {
+    welded.clear();
+    for (int k = obj.face_start[static_cast<std::size_t>(f)]; k < obj.face_start[static_cast<std::size_t>(f) + 1]; ++k) {
+      const Eigen::Vector3d& p = obj.vertices[static_cast<std::size_t>(obj.corners[static_cast<std::size_t>(k)])];
+      welded.push_back(b.vertex(path, p.x(), p.y(), p.z()));
+    }
+    b.polygon(welded.data(), welded.size());
+  }
+  return b.finish(path);
+}
+
+}  // namespace
+
+Mesh load_mesh_with_assimp(const std::string& path) {
+  check_regular_file(path);
   check_ply_header(path);
   check_off_counts(path);
   Assimp::Importer importer;
@@ -147,52 +220,43 @@ Mesh load_mesh(const std::string& path) {
   // scene (a face with no indices, an index past the vertices) into an error.
   // assimp's Triangulate step aborts the process on some malformed files
   // (ai_assert "numOut != pMesh->mNumFaces", found by tests/fuzz/fuzz_mesh),
-  // so polygons are split here, and the weld below does what
+  // so polygons are split here, and the weld does what
   // JoinIdenticalVertices would.
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (!scene) throw io::InputError(path, 0, std::string("cannot read mesh: ") + importer.GetErrorString());
 
   // Sub-meshes (OBJ groups, materials) are concatenated; node transforms are
   // ignored, since OFF, STL and PLY have none and OBJ's are the identity.
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<Eigen::Vector3i> triangles;
-  std::unordered_map<PositionKey, int, PositionHash> index_of;
+  MeshBuilder b;
+  std::vector<int> remap, welded;
   for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
     const aiMesh* am = scene->mMeshes[mi];
-    std::vector<int> remap(am->mNumVertices);
+    remap.assign(am->mNumVertices, 0);
     for (unsigned v = 0; v < am->mNumVertices; ++v) {
       const aiVector3D& p = am->mVertices[v];
-      const double x = p.x, y = p.y, z = p.z;
-      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-        throw io::InputError(path, 0, "mesh has a vertex with non-finite coordinates");
-      const auto [it, inserted] = index_of.try_emplace(key_of(x, y, z), static_cast<int>(vertices.size()));
-      if (inserted) vertices.emplace_back(x, y, z);
-      remap[v] = it->second;
+      remap[v] = b.vertex(path, p.x, p.y, p.z);
     }
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices < 3) continue;  // points and lines carry no surface
-      for (unsigned i = 0; i < face.mNumIndices; ++i)
+      welded.clear();
+      for (unsigned i = 0; i < face.mNumIndices; ++i) {
         if (face.mIndices[i] >= am->mNumVertices) throw io::InputError(path, 0, "mesh has a face with a vertex index out of range");
-      // A polygon is split into a fan from its first corner (right for the
-      // convex faces mesh exporters write).
-      for (unsigned i = 1; i + 1 < face.mNumIndices; ++i) {
-        const Eigen::Vector3i t(remap[face.mIndices[0]], remap[face.mIndices[i]], remap[face.mIndices[i + 1]]);
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
-        triangles.push_back(t);
+        welded.push_back(remap[face.mIndices[i]]);
       }
+      b.polygon(welded.data(), welded.size());
     }
   }
-  if (triangles.empty()) throw io::InputError(path, 0, "mesh has no triangles");
+  return b.finish(path);
+}
 
-  Mesh m;
-  m.file = path;
-  m.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
-  for (std::size_t i = 0; i < vertices.size(); ++i) m.vertices.row(static_cast<Eigen::Index>(i)) = vertices[i].transpose();
-  m.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (std::size_t i = 0; i < triangles.size(); ++i) m.triangles.row(static_cast<Eigen::Index>(i)) = triangles[i].transpose();
-  compute_vertex_normals(m);
-  return m;
+Mesh load_mesh(const std::string& path) {
+  check_regular_file(path);
+  const std::string ext = lower_extension(path);
+  if (ext == ".obj") return load_obj(path);
+  if (ext == ".off" || ext == ".stl" || ext == ".ply") return load_mesh_with_assimp(path);
+  // assimp picks its importer by extension for these three (and only that
+  // one); for any other name it guesses from the content, OBJ included.
+  throw io::InputError(path, 0, "cannot read mesh: unsupported format '" + ext + "' (eigenhand reads .obj, .off, .stl and .ply)");
 }
 
 void write_off(const Mesh& mesh, const std::string& path) {
