@@ -3,6 +3,7 @@
 // for identical input (whatever the thread count or the machine).
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -15,6 +16,17 @@ inline std::string format_significant(double v, int digits = 9) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
+}
+
+// The shortest decimal text that reads back to exactly v (std::to_chars),
+// for files that must round-trip (sweep checkpoints, tidy CSVs).
+inline std::string format_shortest(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (v == 0.0) v = 0.0;  // no "-0"
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace eigenhand::io

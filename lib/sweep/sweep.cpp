@@ -15,6 +15,7 @@
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/io/atomic_file.hpp"
+#include "lib/io/number_format.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 
@@ -45,15 +46,6 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-// Shortest text that reads back to the same double.
-std::string exact(double v) {
-  char buf[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
 
 struct CellWork {
   CellResult result;
@@ -71,7 +63,7 @@ struct CellWork {
 void save_cell(const std::string& dir, const std::string& fingerprint, const SweepSpec& spec, const CellResult& c) {
   std::ostringstream o;
   o << "eigenhand-sweep-cell/1\nfingerprint " << fingerprint << "\ncell " << c.cell << "\nvalues";
-  for (double v : c.values) o << " " << exact(v);
+  for (double v : c.values) o << " " << io::format_shortest(v);
   o << "\nstatus " << (c.ok ? "ok" : "failed") << "\nmessage " << c.message << "\n";
   for (std::size_t k = 0; k < c.objects.size(); ++k) {
     const ObjectCounts& n = c.objects[k];

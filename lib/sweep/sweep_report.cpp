@@ -7,19 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "lib/io/number_format.hpp"
+
 namespace eigenhand::sweep {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string exact(double v) {
-  char buf[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
 
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
@@ -70,16 +64,16 @@ std::string sweep_csv(const SweepSpec& spec, const std::vector<CellResult>& cell
   for (std::size_t k = 0; k < cells.size(); ++k) {
     const CellResult& c = cells[k];
     std::string head = std::to_string(c.cell);
-    for (double v : c.values) head += "," + exact(v);
+    for (double v : c.values) head += "," + io::format_shortest(v);
     for (std::size_t j = 0; j < spec.objects.size(); ++j) {
       o << head << "," << csv_field(spec.objects[j].name) << ",";
       if (c.ok)
         o << c.objects[j].candidates << "," << c.objects[j].touched << "," << c.objects[j].stable << ","
-          << exact(s.normalized[k][j]) << ",ok," << csv_field(c.message) << "\n";
+          << io::format_shortest(s.normalized[k][j]) << ",ok," << csv_field(c.message) << "\n";
       else
         o << ",,,,failed," << csv_field(c.message) << "\n";
     }
-    o << head << ",average,,,," << (c.ok ? exact(s.average[k]) + ",ok," : std::string(",failed,"))
+    o << head << ",average,,,," << (c.ok ? io::format_shortest(s.average[k]) + ",ok," : std::string(",failed,"))
       << csv_field(c.message) << "\n";
   }
   return o.str();
@@ -138,8 +132,8 @@ std::string search_csv(const SweepSpec& spec, const SearchResult& r) {
   for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
     const SearchEvaluation& e = r.evaluations[i];
     o << i << "," << e.stage;
-    for (double v : e.x) o << "," << exact(v);
-    o << "," << exact(e.objective) << "," << exact(e.average);
+    for (double v : e.x) o << "," << io::format_shortest(v);
+    o << "," << io::format_shortest(e.objective) << "," << io::format_shortest(e.average);
     for (std::size_t k = 0; k < spec.objects.size(); ++k)
       o << "," << (e.cell.ok ? std::to_string(e.cell.objects[k].stable) : std::string());
     o << "," << (e.cell.ok ? "ok" : "failed") << "," << csv_field(e.cell.message) << "\n";
