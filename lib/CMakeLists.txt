@@ -78,7 +78,9 @@ target_include_directories(eigenhand_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(NLopt 2.7 REQUIRED CONFIG)
 target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt)
 
-# eigenhand_planner: eigengrasp subspaces and PCA fits (seed ch. 3).
-add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp)
+# eigenhand_planner: eigengrasp subspaces and PCA fits, simulated annealing
+# after Ingber (1989) (seed ch. 3-5, App. A).
+add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
+  planner/annealing.cpp)
 target_include_directories(eigenhand_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry)
