@@ -1,0 +1,35 @@
+// The contact-distance quality of pre-grasps (seed §4.1, (4.5)-(4.6)). For
+// each desired contact i (a point on the hand with its outward surface
+// normal n_i, seed Figure 4.1) let o_i be the vector from the point to the
+// nearest point of the object's surface. Then
+//     Delta_i = |o_i| / gamma + (1 - n_i . o_i / |o_i|)          (4.5)
+//     Q       = sum_i (1 - Delta_i)                              (4.6)
+// with gamma = 0.05 m (the seed's 50 mm): Q is largest when every desired
+// contact sits on the object with its normal facing it. A desired contact on
+// the surface (|o_i| = 0) has no direction: its angular term is taken as 0.
+// The planner minimizes the energy -Q.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "lib/planner/mesh_query.hpp"
+
+namespace eigenhand::planner {
+
+constexpr double kContactGamma = 0.05;  // m (seed: gamma = 50 with distances in mm)
+
+// (4.5) for one desired contact: o from the point to the object, n unit.
+double contact_delta(const Eigen::Vector3d& o, const Eigen::Vector3d& n, double gamma = kContactGamma);
+
+struct ContactQuality {
+  double q = 0.0;              // (4.6)
+  std::vector<double> deltas;  // (4.5) per contact
+  std::vector<double> distances;
+};
+
+// Q of desired contacts given in the object's frame (points and unit normals).
+ContactQuality contact_quality(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
+                               const MeshQuery& object, double gamma = kContactGamma);
+
+}  // namespace eigenhand::planner

@@ -1,0 +1,192 @@
+#include "lib/planner/mesh_query.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "lib/geometry/contact_patch.hpp"
+
+namespace eigenhand::planner {
+
+namespace {
+
+constexpr int kLeafSize = 4;
+
+double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  double d2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
+    d2 += d * d;
+  }
+  return d2;
+}
+
+// Whether the ray p + t dir, t >= 0, meets the box (slab test).
+bool ray_hits_box(const Eigen::Vector3d& p, const Eigen::Vector3d& inv_dir, const Eigen::Vector3d& lo,
+                  const Eigen::Vector3d& hi) {
+  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    double ta = (lo[a] - p[a]) * inv_dir[a], tb = (hi[a] - p[a]) * inv_dir[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+// A direction along no axis, edge or simple diagonal of the shipped meshes.
+const Eigen::Vector3d kRay = Eigen::Vector3d(0.3841, 0.5929, 0.7077).normalized();
+
+}  // namespace
+
+MeshQuery::MeshQuery(const geometry::Mesh& mesh) {
+  const int n = mesh.triangle_count();
+  if (n < 1) throw std::invalid_argument("MeshQuery: the mesh has no triangles");
+  a_.resize(static_cast<std::size_t>(n));
+  b_.resize(static_cast<std::size_t>(n));
+  c_.resize(static_cast<std::size_t>(n));
+  centroid_.resize(static_cast<std::size_t>(n));
+  id_.resize(static_cast<std::size_t>(n));
+  for (int t = 0; t < n; ++t) {
+    const auto i = static_cast<std::size_t>(t);
+    a_[i] = mesh.vertices.row(mesh.triangles(t, 0)).transpose();
+    b_[i] = mesh.vertices.row(mesh.triangles(t, 1)).transpose();
+    c_[i] = mesh.vertices.row(mesh.triangles(t, 2)).transpose();
+    centroid_[i] = (a_[i] + b_[i] + c_[i]) / 3.0;
+    id_[i] = t;
+  }
+  nodes_.reserve(static_cast<std::size_t>(2 * n / kLeafSize + 2));
+  build(0, n);
+  lower_ = nodes_[0].lo;
+  upper_ = nodes_[0].hi;
+}
+
+int MeshQuery::build(int first, int count) {
+  const int index = static_cast<int>(nodes_.size());
+  nodes_.push_back(Node{});
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  Eigen::Vector3d clo = lo, chi = hi;
+  for (int t = first; t < first + count; ++t) {
+    const auto i = static_cast<std::size_t>(t);
+    lo = lo.cwiseMin(a_[i]).cwiseMin(b_[i]).cwiseMin(c_[i]);
+    hi = hi.cwiseMax(a_[i]).cwiseMax(b_[i]).cwiseMax(c_[i]);
+    clo = clo.cwiseMin(centroid_[i]);
+    chi = chi.cwiseMax(centroid_[i]);
+  }
+  nodes_[static_cast<std::size_t>(index)].lo = lo;
+  nodes_[static_cast<std::size_t>(index)].hi = hi;
+  if (count <= kLeafSize) {
+    nodes_[static_cast<std::size_t>(index)].first = first;
+    nodes_[static_cast<std::size_t>(index)].count = count;
+    return index;
+  }
+  Eigen::Index axis = 0;
+  (chi - clo).maxCoeff(&axis);
+  // Median split along the widest spread of centroids (the permutation moves
+  // all four arrays together).
+  std::vector<int> order(static_cast<std::size_t>(count));
+  std::iota(order.begin(), order.end(), first);
+  const int half = count / 2;
+  std::nth_element(order.begin(), order.begin() + half, order.end(), [&](int x, int y) {
+    const double cx = centroid_[static_cast<std::size_t>(x)][axis], cy = centroid_[static_cast<std::size_t>(y)][axis];
+    return cx < cy || (cx == cy && x < y);
+  });
+  auto permute = [&](auto& v) {
+    std::vector<typename std::decay_t<decltype(v)>::value_type> tmp;
+    tmp.reserve(order.size());
+    for (int o : order) tmp.push_back(v[static_cast<std::size_t>(o)]);
+    std::copy(tmp.begin(), tmp.end(), v.begin() + first);
+  };
+  permute(a_);
+  permute(b_);
+  permute(c_);
+  permute(centroid_);
+  permute(id_);
+  const int left = build(first, half);
+  const int right = build(first + half, count - half);
+  nodes_[static_cast<std::size_t>(index)].left = left;
+  nodes_[static_cast<std::size_t>(index)].right = right;
+  return index;
+}
+
+double MeshQuery::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point, int* triangle) const {
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
+  int best_t = -1;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (box_distance2(p, nd.lo, nd.hi) >= best) continue;
+    if (nd.left < 0) {
+      for (int t = nd.first; t < nd.first + nd.count; ++t) {
+        const auto i = static_cast<std::size_t>(t);
+        const Eigen::Vector3d q = geometry::closest_point_on_triangle(p, a_[i], b_[i], c_[i]);
+        const double d2 = (q - p).squaredNorm();
+        if (d2 < best) {
+          best = d2;
+          best_point = q;
+          best_t = id_[i];
+        }
+      }
+      continue;
+    }
+    const Node& l = nodes_[static_cast<std::size_t>(nd.left)];
+    const Node& r = nodes_[static_cast<std::size_t>(nd.right)];
+    const double dl = box_distance2(p, l.lo, l.hi), dr = box_distance2(p, r.lo, r.hi);
+    // Nearer child on top of the stack (visited first). Depth is at most
+    // log2(triangles) + 1, far below the stack's size.
+    if (dl <= dr) {
+      stack[top++] = nd.right;
+      stack[top++] = nd.left;
+    } else {
+      stack[top++] = nd.left;
+      stack[top++] = nd.right;
+    }
+  }
+  if (point) *point = best_point;
+  if (triangle) *triangle = best_t;
+  return std::sqrt(best);
+}
+
+bool MeshQuery::inside(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d inv(1.0 / kRay[0], 1.0 / kRay[1], 1.0 / kRay[2]);
+  int winding = 0;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (!ray_hits_box(p, inv, nd.lo, nd.hi)) continue;
+    if (nd.left >= 0) {
+      stack[top++] = nd.left;
+      stack[top++] = nd.right;
+      continue;
+    }
+    for (int t = nd.first; t < nd.first + nd.count; ++t) {
+      const auto i = static_cast<std::size_t>(t);
+      // Moller-Trumbore: p + s kRay = a + u (b - a) + v (c - a), s > 0.
+      const Eigen::Vector3d e1 = b_[i] - a_[i], e2 = c_[i] - a_[i];
+      const Eigen::Vector3d h = kRay.cross(e2);
+      const double det = e1.dot(h);
+      if (det == 0.0) continue;  // ray parallel to the triangle
+      const double f = 1.0 / det;
+      const Eigen::Vector3d s = p - a_[i];
+      const double u = f * s.dot(h);
+      if (u < 0.0 || u > 1.0) continue;
+      const Eigen::Vector3d qv = s.cross(e1);
+      const double v = f * kRay.dot(qv);
+      if (v < 0.0 || u + v > 1.0) continue;
+      if (f * e2.dot(qv) <= 0.0) continue;  // behind p
+      // det = (b-a).(kRay x (c-a)) = kRay . ((c-a) x (b-a)) = -kRay . n:
+      // det < 0 means the ray leaves through an outward face.
+      winding += det < 0 ? 1 : -1;
+    }
+  }
+  return winding > 0;
+}
+
+}  // namespace eigenhand::planner

@@ -1,0 +1,50 @@
+// Point queries on a fixed triangle mesh for the planner's energies, which
+// ask for the nearest surface point of many points per annealing step: an
+// axis-aligned bounding-box tree over the triangles, with
+// geometry::closest_point_on_triangle at the leaves (checked against FCL's
+// geometry::point_distance in tests/planner), and an inside test by the
+// signed crossings of a ray (a winding number, so shells that overlap, as in
+// the mug and the airplane, count as one solid). Built once, then read-only
+// (thread-safe queries).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "lib/geometry/mesh.hpp"
+
+namespace eigenhand::planner {
+
+class MeshQuery {
+ public:
+  MeshQuery() = default;
+  explicit MeshQuery(const geometry::Mesh& mesh);  // std::invalid_argument if the mesh has no triangles
+
+  // Distance from p to the surface (mesh frame); the nearest point and its
+  // triangle if asked.
+  double nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point = nullptr, int* triangle = nullptr) const;
+  // Whether p lies inside the solid the (closed, outward-wound) mesh bounds:
+  // the signed crossings of a ray from p, each +1 leaving a shell and -1
+  // entering one, sum to a positive number.
+  bool inside(const Eigen::Vector3d& p) const;
+
+  const Eigen::Vector3d& lower() const { return lower_; }
+  const Eigen::Vector3d& upper() const { return upper_; }
+  int triangle_count() const { return static_cast<int>(a_.size()); }
+
+ private:
+  struct Node {
+    Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+    int left = -1, right = -1;  // children (inner node), or -1
+    int first = 0, count = 0;   // leaf: triangles order_[first .. first+count)
+  };
+  int build(int first, int count);
+
+  std::vector<Eigen::Vector3d> a_, b_, c_;  // triangle corners, in tree order
+  std::vector<Eigen::Vector3d> centroid_;
+  std::vector<int> id_;  // original triangle index, in tree order
+  std::vector<Node> nodes_;
+  Eigen::Vector3d lower_ = Eigen::Vector3d::Zero(), upper_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace eigenhand::planner
