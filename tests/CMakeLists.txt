@@ -78,3 +78,5 @@ eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp LIBS eigenha
 # Eigengrasp planning (issue 8): subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6).
 eigenhand_test(test_planner planner/test_eigengrasps.cpp planner/test_posture_pca.cpp planner/test_annealing.cpp
   planner/test_contact_energy.cpp LIBS eigenhand_planner)
+# Dynamic validation in MuJoCo (issue 7): MJCF export, rest postures and tendon torques against the model, rollouts.
+eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp LIBS eigenhand_validate)
