@@ -14,7 +14,7 @@ option(EIGENHAND_BUILD_TESTS "Build the test suite" ON)
 option(EIGENHAND_BUILD_BENCHMARKS "Build Google Benchmark binaries" ON)
 # CGAL's jet fitting is GPL-3+: it lives in its own optional target (README, "Solvers and licenses").
 option(EIGENHAND_WITH_CGAL "Build eigenhand_curvature_cgal (CGAL jet fitting, GPL-3+) if CGAL is found" ON)
-# libFuzzer targets (tests/fuzz, run by tools/ci/fuzz.sh): clang only; instruments every target.
+# libFuzzer targets (tests/fuzz, run by tools/ci/fuzz.sh): clang only; ASan + UBSan on every target.
 option(EIGENHAND_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
 if(EIGENHAND_FUZZ)
   include(tests/fuzz/flags.cmake)

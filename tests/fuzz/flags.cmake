@@ -1,8 +1,12 @@
-# EIGENHAND_FUZZ=ON: every target is compiled with libFuzzer's coverage
-# instrumentation and ASan + UBSan (the fuzz targets alone link the libFuzzer
-# runtime). Included by the top-level CMakeLists.txt before any target.
+# EIGENHAND_FUZZ=ON: every target is compiled with ASan + UBSan (clang), and
+# the input-reading sources listed in tests/fuzz/CMakeLists.txt also with
+# libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link; on the
+# numerical code it would only slow the build and the fuzzing). The fuzz
+# targets alone link the libFuzzer runtime. The test suite can be built in the
+# same tree (tools/ci/sanitize.sh does, and tools/ci/fuzz.sh then reuses it).
+# Included by the top-level CMakeLists.txt before any target.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  message(FATAL_ERROR "EIGENHAND_FUZZ needs clang: CC=clang-14 CXX=clang++-14 (see tools/ci/fuzz.sh)")
+  message(FATAL_ERROR "EIGENHAND_FUZZ needs clang: CC=clang-14 CXX=clang++-14 (see tools/ci/sanitize.sh)")
 endif()
-add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 add_link_options(-fsanitize=address,undefined)

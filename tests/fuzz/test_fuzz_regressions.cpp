@@ -50,15 +50,18 @@ TEST(FuzzRegressions, Meshes) {
   };
   test::TempDir dir;
   int seen = 0;
-  // The first byte picks the extension, as in fuzz_mesh.cpp.
-  const std::map<std::string, std::pair<const char*, const char*>> extensions = {{"mesh", {".off", ".stl"}},
-                                                                                {"mesh_obj_ply", {".obj", ".ply"}}};
-  for (const auto& [target, ext] : extensions)
+  // As the targets read them (fuzz_mesh.cpp): for fuzz_mesh the first byte
+  // picks the extension; fuzz_mesh_ply and fuzz_obj take the whole file.
+  const std::map<std::string, std::pair<const char*, const char*>> extensions = {
+      {"mesh", {".off", ".stl"}}, {"mesh_ply", {".ply", nullptr}}, {"obj", {".obj", nullptr}}};
+  for (const auto& [target, ext] : extensions) {
+    if (!fs::exists(regressions / target)) continue;
     for (const auto& e : fs::directory_iterator(regressions / target)) {
       const std::string name = e.path().filename().string();
       const std::string bytes = test::read_text(e.path().string());
       ASSERT_FALSE(bytes.empty()) << name;
-      const std::string file = dir.write(std::string("mesh") + (bytes[0] % 2 ? ext.second : ext.first), bytes.substr(1));
+      const std::string file = ext.second ? dir.write(std::string("mesh") + (bytes[0] % 2 ? ext.second : ext.first), bytes.substr(1))
+                                          : dir.write(std::string("mesh") + ext.first, bytes);
       int triangles = -1;
       const std::string why = input_error_of([&] { triangles = geometry::load_mesh(file).triangle_count(); });
       ASSERT_TRUE(expected.count(name)) << "no expected message for " << name << " (got '" << why << "')";
@@ -70,6 +73,7 @@ TEST(FuzzRegressions, Meshes) {
       }
       ++seen;
     }
+  }
   EXPECT_EQ(seen, static_cast<int>(expected.size()));
 }
 

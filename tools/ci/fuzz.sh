@@ -1,37 +1,40 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (tests/fuzz, clang-14, ASan + UBSan) in their
-# own folder and runs each for a bounded time; fails on the first crash, leak,
-# uncaught exception, timeout (> 10 s per input) or memory blow-up (> 2 GB).
+# Builds the libFuzzer targets (tests/fuzz) in the sanitized tree
+# (tools/ci/sanitized_tree.sh: clang-14, ASan + UBSan, the tree sanitize.sh
+# builds and tests; only the fuzz targets are built if it is not there yet)
+# and runs each for a bounded time; fails on the first crash, leak, uncaught
+# exception, timeout (> 10 s per input) or memory blow-up (> 2 GB).
 #
-#   tools/ci/fuzz.sh [SECONDS_PER_TARGET]    (default 20)
+#   tools/ci/fuzz.sh [SECONDS_PER_TARGET]    (default 20; CI runs 10)
 #
 # Environment:
-#   BUILD_DIR  build folder (default build-fuzz)
+#   BUILD_DIR  build folder (default build-sanitize)
 #   TARGETS    space-separated subset of the targets (default: all)
 #   RUNS       run each target for this many executions instead of a time
 #              (the long run of tests/fuzz/README.md: RUNS=1000000)
-#   JOBS       build jobs (default 2); NICE (default 10)
+#   JOBS       build jobs (default 2); NICE (default 0; the long run: 19)
 #   SKIP_BUILD=1  use the targets already built (e.g. two runs side by side on TARGETS subsets)
 # The corpus of each target, grown across runs, is BUILD_DIR/corpus/TARGET,
-# seeded from the shipped designs, pools and examples (and tests/fuzz/seeds);
-# crash inputs land in BUILD_DIR/artifacts/ and logs in BUILD_DIR/logs/.
+# seeded from the shipped designs, pools, objects and examples (and
+# tests/fuzz/seeds, tests/fuzz/regressions); crash inputs land in
+# BUILD_DIR/artifacts/ and logs in BUILD_DIR/logs/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 src=$PWD
 secs=${1:-20}
-dir=${BUILD_DIR:-build-fuzz}
+dir=${BUILD_DIR:-build-sanitize}
 jobs=${JOBS:-2}
-nice_level=${NICE:-10}
-all="fuzz_pool fuzz_design_spec fuzz_urdf fuzz_mesh fuzz_mesh_obj_ply fuzz_optimize_spec fuzz_planar_objects"
+nice_level=${NICE:-0}
+all="fuzz_pool fuzz_design_spec fuzz_urdf fuzz_mesh fuzz_obj fuzz_mesh_ply fuzz_optimize_spec fuzz_planar_objects"
 targets=${TARGETS:-$all}
+# shellcheck source=tools/ci/sanitized_tree.sh
+. tools/ci/sanitized_tree.sh
 
 start=$(date +%s)
 if [ -z "${SKIP_BUILD:-}" ]; then
-CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DEIGENHAND_FUZZ=ON \
-  -DEIGENHAND_BUILD_TESTS=OFF -DEIGENHAND_BUILD_BENCHMARKS=OFF -DEIGENHAND_WITH_CGAL=OFF >/dev/null
-# shellcheck disable=SC2086
-nice -n "$nice_level" cmake --build "$dir" -j"$jobs" --target $targets
+  configure_sanitized_tree "$dir"
+  # shellcheck disable=SC2086
+  nice -n "$nice_level" cmake --build "$dir" -j"$jobs" --target $targets
 fi
 built=$(date +%s)
 
@@ -40,8 +43,9 @@ seeds() {  # the shipped files each target starts from
     fuzz_pool) ls pools/*.yaml tests/fuzz/seeds/pool/* ;;
     fuzz_design_spec) ls designs/*/*.yaml ;;
     fuzz_urdf) ls designs/*/*.urdf ;;
-    fuzz_mesh) ls tests/fuzz/seeds/mesh/*.off tests/fuzz/seeds/mesh/*.stl ;;
-    fuzz_mesh_obj_ply) ls tests/fuzz/seeds/mesh/*.obj tests/fuzz/seeds/mesh/*.ply ;;
+    fuzz_mesh) ls tests/fuzz/seeds/mesh/* ;;
+    fuzz_obj) ls tests/fuzz/seeds/obj/* pools/objects/*.obj ;;
+    fuzz_mesh_ply) ls tests/fuzz/seeds/ply/* pools/objects/*.ply ;;
     fuzz_optimize_spec) ls examples/*.yaml tests/fuzz/seeds/optimize_spec/* ;;
     fuzz_planar_objects) ls pools/objects/*.yaml tests/fuzz/seeds/planar_objects/* ;;
   esac
@@ -50,14 +54,13 @@ seeds() {  # the shipped files each target starts from
 dict() {
   case $1 in
     fuzz_urdf) echo "-dict=$src/tests/fuzz/urdf.dict" ;;
+    fuzz_obj) echo "-dict=$src/tests/fuzz/obj.dict" ;;
     fuzz_mesh*) ;;
     *) echo "-dict=$src/tests/fuzz/yaml.dict" ;;
   esac
 }
 
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
-export LSAN_OPTIONS="suppressions=$src/tools/ci/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export_sanitizer_options "$src"
 mkdir -p "$dir/logs" "$dir/artifacts"
 failed=()
 for t in $targets; do
