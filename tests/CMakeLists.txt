@@ -80,3 +80,6 @@ eigenhand_test(test_planner planner/test_eigengrasps.cpp planner/test_posture_pc
   planner/test_contact_energy.cpp LIBS eigenhand_planner)
 # Dynamic validation in MuJoCo (issue 7): MJCF export, rest postures and tendon torques against the model, rollouts.
 eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp LIBS eigenhand_validate)
+eigenhand_test(test_validate_cli validate/test_validate_cli.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)
+target_compile_definitions(test_validate_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_validate_cli eigenhand)

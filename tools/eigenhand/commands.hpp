@@ -17,5 +17,7 @@ Runner add_quality_command(CLI::App& app);
 Runner add_simulate_command(CLI::App& app);
 Runner add_candidates_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
+Runner add_export_command(CLI::App& app);
+Runner add_validate_command(CLI::App& app);
 
 }  // namespace eigenhand::cli

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   if (CLI::App* simulate = app.add_subcommand("simulate", "Close the hand on an object quasistatically (seed Algorithm 2); dump the posture trace")) runners[simulate] = eigenhand::cli::add_simulate_command(*simulate);
   if (CLI::App* candidates = app.add_subcommand("candidates", "Candidate grasps of objects (seed Figure 6.2), each closed and judged; pools + Table 6.1")) runners[candidates] = eigenhand::cli::add_candidates_command(*candidates);
   if (CLI::App* sweep = app.add_subcommand("sweep", "Design sweep over a grid of design parameters, every candidate re-closed (seed §6.4.1, Fig. 6.4)")) runners[sweep] = eigenhand::cli::add_sweep_command(*sweep);
+  if (CLI::App* exp = app.add_subcommand("export", "Export a design (and an object) to other tools' formats; 'export mjcf': MuJoCo")) runners[exp] = eigenhand::cli::add_export_command(*exp);
+  if (CLI::App* validate = app.add_subcommand("validate", "Dynamic validation in MuJoCo of quasistatic verdicts: one grasp, or --table (seed Table 6.1)")) runners[validate] = eigenhand::cli::add_validate_command(*validate);
   if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (seed ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,477 @@
+// eigenhand validate: the quasistatic verdict of a grasp against a dynamic
+// test in MuJoCo (lib/validate/mujoco_rollout.hpp), for one grasp or, with
+// --table, for every candidate of the five test objects (the seed's Table
+// 6.1: %G held over all candidates, %GA held among the best by analysis,
+// times of both methods, and a confusion table).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "lib/geometry/shapes.hpp"
+#include "lib/io/atomic_file.hpp"
+#include "lib/model/design_loader.hpp"
+#include "lib/validate/mjcf_export.hpp"
+#include "lib/validate/mujoco_rollout.hpp"
+#include "lib/validate/placement.hpp"
+#include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/closing_options.hpp"
+#include "tools/eigenhand/commands.hpp"
+
+namespace eigenhand::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct ValidateOptions {
+  ClosingOptions common;
+  std::vector<std::string> objects;
+  std::vector<double> position, rpy;
+  int candidate = -1, count = 400, top = 10;
+  double density = 500.0;
+  validate::RolloutSettings rollout;
+  double timestep = validate::MjcfSettings{}.timestep;
+  double impratio = validate::MjcfSettings{}.impratio;
+  int noslip = validate::MjcfSettings{}.noslip_iterations;
+  bool table = false, quiet = false;
+  int threads = 1;
+  std::string mjcf, json, csv, trace;
+};
+
+nlohmann::json jnum(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// Four significant digits, for the summary on stdout (files keep round-trip precision).
+std::string g4(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+std::string object_name(const std::string& path) { return fs::path(path).stem().string(); }
+
+validate::MjcfSettings mjcf_settings(const ValidateOptions& o) {
+  validate::MjcfSettings ms;
+  validate::apply_closing_contacts(o.common.closing, ms);
+  ms.timestep = o.timestep;
+  ms.impratio = o.impratio;
+  ms.noslip_iterations = o.noslip;
+  std::string why;
+  if (!ms.IsValid(&why)) throw std::invalid_argument(why);
+  if (!o.rollout.IsValid(&why)) throw std::invalid_argument(why);
+  return ms;
+}
+
+nlohmann::ordered_json rollout_json(const validate::RolloutResult& r) {
+  nlohmann::ordered_json j;
+  j["outcome"] = r.outcome;
+  j["held"] = r.held;
+  j["contacts"] = r.contacts;
+  j["contact_normal_force"] = jnum(r.contact_normal_force);
+  j["release_displacement"] = jnum(r.release_displacement);
+  j["release_rotation"] = jnum(r.release_rotation);
+  j["directions_held"] = r.directions_held;
+  j["directions"] = nlohmann::json::array();
+  for (const auto& d : r.directions)
+    j["directions"].push_back({{"gravity_direction", {d.direction.x(), d.direction.y(), d.direction.z()}},
+                               {"held", d.held},
+                               {"max_displacement", jnum(d.max_displacement)},
+                               {"max_rotation", jnum(d.max_rotation)},
+                               {"drift_velocity", jnum(d.drift_velocity)},
+                               {"seconds_held", d.seconds_held}});
+  j["steps"] = r.steps;
+  j["simulated_seconds"] = r.simulated;
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+const char* axis_label(const Eigen::Vector3d& d) {
+  static const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  for (int k = 0; k < 6; ++k) {
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    e[k / 2] = k % 2 ? -1 : 1;
+    if ((d - e).norm() < 1e-12) return names[k];
+  }
+  return "?";
+}
+
+// ---------------------------------------------------------------------------
+// One grasp.
+
+int run_single(const ValidateOptions& o) {
+  if (o.objects.size() > 1) throw std::invalid_argument("give one --object (or --table)");
+  if (o.candidate >= 0 && (!o.position.empty() || !o.rpy.empty()))
+    throw std::invalid_argument("give --candidate or --position/--rpy, not both");
+  const std::string object_path = o.objects.empty() ? data_path("pools/objects/cylinder.obj") : o.objects[0];
+  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const std::vector<double> values = m.parameter_values();
+  const validate::MjcfSettings ms = mjcf_settings(o);
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  validate::MjcfObject object;
+  object.mesh = load_object(object_path);
+  object.density = o.density;
+  const geometry::CollisionMesh cm(object.mesh);
+  sim::CandidateSettings s;
+  s.count = o.count;
+  s.closing = o.common.closing;
+  std::string why;
+  if (!s.IsValid(&why)) throw std::invalid_argument(why);
+  sim::CandidateResult q;
+  if (o.candidate >= 0) {
+    q = validate::quasistatic_candidate(m, values, hand, cm, s, o.candidate);
+  } else {
+    q.object_pose = validate::pose_from_xyz_rpy(o.position, o.rpy);
+    const geometry::Mesh& om = object.mesh;
+    q.object_origin =
+        q.object_pose * (0.5 * (om.vertices.colwise().minCoeff() + om.vertices.colwise().maxCoeff()).transpose());
+    const auto t0 = std::chrono::steady_clock::now();
+    q.closing = sim::simulate_closing(m, values, hand, cm, q.object_pose, q.object_origin, s.closing);
+    q.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  object.pose = q.object_pose;
+  const validate::MjcfExport e = validate::export_mjcf(m, values, &object, ms);
+  validate::RolloutSettings rs = o.rollout;
+  if (!o.trace.empty()) rs.trace_interval = 0.005;
+  const validate::RolloutResult r = validate::run_rollout(e, rs);
+  const std::string qs = q.miss ? "miss" : sim::to_string(q.closing.status);
+
+  std::string json_text;
+  if (!o.json.empty()) {
+    nlohmann::ordered_json j;
+    j["design"] = m.name;
+    j["object"] = object_path;
+    j["object_pose"] = pose_text(q.object_pose);
+    j["object_mass"] = e.object_mass;
+    j["object_pieces"] = e.object_pieces;
+    j["quasistatic"] = {{"outcome", qs},
+                        {"final_unbalance", jnum(q.closing.final_unbalance)},
+                        {"epsilon", jnum(q.closing.epsilon)},
+                        {"seconds", q.seconds}};
+    j["mujoco"] = rollout_json(r);
+    json_text = j.dump(2) + "\n";
+  }
+  if (!o.mjcf.empty()) {
+    validate::MjcfSettings file_settings = ms;
+    file_settings.mesh_file_prefix = fs::path(o.mjcf).stem().string() + ".meshes/";
+    validate::write_mjcf(validate::export_mjcf(m, values, &object, file_settings), o.mjcf);
+  }
+  if (!o.trace.empty()) {
+    std::ostringstream t;
+    t << "phase,time,displacement,rotation,actuation,contacts\n";
+    for (const auto& x : r.trace)
+      t << x.phase << "," << num(x.time) << "," << num(x.displacement) << "," << num(x.rotation) << ","
+        << num(x.actuation) << "," << x.contacts << "\n";
+    io::write_file_atomically(o.trace, t.str());
+  }
+  if (!o.json.empty()) io::write_file_atomically(o.json, json_text);
+  if (!o.quiet) {
+    std::cout << "design " << m.name << ", object " << object_path << " (" << e.object_pieces << " convex pieces, "
+              << g4(e.object_mass) << " kg)\n";
+    std::cout << "quasistatic: " << qs << ", final unbalance " << g4(q.closing.final_unbalance) << " N, epsilon "
+              << g4(q.closing.epsilon) << ", " << g4(1e3 * q.seconds) << " ms\n";
+    std::cout << "mujoco: " << r.outcome << " (" << r.contacts << " contacts, " << g4(r.contact_normal_force)
+              << " N normal after closing; release moved " << g4(1e3 * r.release_displacement) << " mm)\n";
+    for (const auto& d : r.directions)
+      std::cout << "  gravity " << axis_label(d.direction) << ": " << (d.held ? "held" : "lost") << ", max "
+                << g4(1e3 * d.max_displacement) << " mm, " << g4(d.max_rotation) << " rad"
+                << (d.held ? ", drift " + g4(1e6 * d.drift_velocity) + " um/s" : "") << "\n";
+    std::cout << "  " << r.steps << " steps (" << g4(r.simulated) << " s simulated), " << g4(1e3 * r.seconds)
+              << " ms\n";
+  }
+  return kOk;
+}
+
+// ---------------------------------------------------------------------------
+// Table 6.1.
+
+struct Row {
+  std::string object;
+  sim::CandidateResult q;
+  bool touched = false;
+  validate::RolloutResult r;
+  bool top = false;
+};
+
+bool touched(const sim::CandidateResult& r) {
+  return !r.miss && r.closing.status != sim::ClosingStatus::no_contact &&
+         r.closing.status != sim::ClosingStatus::initial_collision && !r.closing.contacts.empty();
+}
+
+bool balanced(sim::ClosingStatus s) { return s == sim::ClosingStatus::stable || s == sim::ClosingStatus::low_epsilon; }
+
+// Ordered by the analysis (seed §6.3.2): stable first; then by the final
+// unbalanced wrench (balanced grasps count as 0); then by epsilon, larger first.
+bool better(const Row& a, const Row& b) {
+  const auto& x = a.q.closing;
+  const auto& y = b.q.closing;
+  const bool sx = sim::is_stable(x.status), sy = sim::is_stable(y.status);
+  if (sx != sy) return sx;
+  auto unb = [](const sim::ClosingResult& c) {
+    if (balanced(c.status)) return 0.0;
+    return std::isfinite(c.final_unbalance) ? c.final_unbalance : std::numeric_limits<double>::infinity();
+  };
+  if (unb(x) != unb(y)) return unb(x) < unb(y);
+  const double ex = std::isfinite(x.epsilon) ? x.epsilon : -1.0, ey = std::isfinite(y.epsilon) ? y.epsilon : -1.0;
+  if (ex != ey) return ex > ey;
+  return a.q.start.index < b.q.start.index;
+}
+
+int run_table(const ValidateOptions& o) {
+  std::vector<std::string> objects = o.objects;
+  if (objects.empty())
+    for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
+      objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
+  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const std::vector<double> values = m.parameter_values();
+  const validate::MjcfSettings ms = mjcf_settings(o);
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  sim::CandidateSettings s;
+  s.count = o.count;
+  s.threads = o.threads;
+  s.closing = o.common.closing;
+  std::string why;
+  if (!s.IsValid(&why)) throw std::invalid_argument(why);
+  if (o.top < 1) throw std::invalid_argument("--top must be >= 1");
+  // Seed Table 6.1 (its dynamic test; #GA is the number of best candidates it tested).
+  const std::map<std::string, std::vector<double>> seed = {{"flask", {542, 13, 8, 100, 45.18}},
+                                                           {"airplane", {849, 9, 10, 90, 75.14}},
+                                                           {"mug", {337, 14, 10, 90, 29.56}},
+                                                           {"phone", {177, 44, 10, 100, 16.17}},
+                                                           {"glass", {220, 39, 10, 80, 36.9}}};
+
+  std::vector<Row> rows;
+  std::map<std::string, double> qs_time, mj_time;
+  std::map<std::string, int> pieces;
+  for (const std::string& path : objects) {
+    const std::string name = object_name(path);
+    validate::MjcfObject proto;
+    proto.mesh = load_object(path);
+    proto.density = o.density;
+    proto.pieces = std::make_shared<validate::Decomposition>(validate::decompose(proto.mesh, ms.decomposition));
+    const geometry::CollisionMesh cm(proto.mesh);
+    Progress qp("quasistatic " + name, o.quiet);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto rs = sim::run_candidates(m, values, hand, cm, s, [&](std::size_t d, std::size_t t) { qp.update(d, t); });
+    qs_time[name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    qp.finish();
+    const std::size_t first = rows.size();
+    for (auto& q : rs) {
+      Row row;
+      row.object = name;
+      row.touched = touched(q);
+      row.q = std::move(q);
+      rows.push_back(std::move(row));
+    }
+    // MuJoCo rollouts of the touched candidates, on o.threads threads (each
+    // rollout is single-threaded and deterministic, so the order of work does
+    // not change any result).
+    std::vector<std::size_t> work;
+    for (std::size_t k = first; k < rows.size(); ++k)
+      if (rows[k].touched) work.push_back(k);
+    Progress mp("mujoco " + name, o.quiet);
+    std::atomic<std::size_t> next{0}, done{0};
+    std::mutex err_mutex;
+    std::string error;
+    const auto t1 = std::chrono::steady_clock::now();
+    auto worker = [&] {
+      for (;;) {
+        const std::size_t i = next++;
+        if (i >= work.size()) return;
+        Row& row = rows[work[i]];
+        try {
+          validate::MjcfObject obj;
+          obj.pieces = proto.pieces;
+          obj.density = proto.density;
+          obj.mesh = geometry::Mesh{};  // the pieces carry the geometry
+          obj.pose = row.q.object_pose;
+          const validate::MjcfExport e = validate::export_mjcf(m, values, &obj, ms);
+          if (pieces.find(name) == pieces.end()) {
+            std::lock_guard<std::mutex> l(err_mutex);
+            pieces[name] = e.object_pieces;
+          }
+          row.r = validate::run_rollout(e, o.rollout);
+        } catch (const std::exception& ex) {
+          std::lock_guard<std::mutex> l(err_mutex);
+          if (error.empty()) error = row.object + "-" + std::to_string(row.q.start.index) + ": " + ex.what();
+        }
+        ++done;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < o.threads; ++t) pool.emplace_back(worker);
+    // The calling thread works too and reports progress between rollouts.
+    std::thread main_worker(worker);
+    while (done.load() < work.size() && error.empty()) {
+      mp.update(done.load(), work.size());
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    main_worker.join();
+    for (auto& t : pool) t.join();
+    mp.finish();
+    if (!error.empty()) throw std::runtime_error("validate: " + error);
+    mj_time[name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
+
+  // The table.
+  std::ostringstream t;
+  char line[400];
+  t << "design " << m.name << ", " << o.count << " candidates per object; MuJoCo " << mj_version() / 100.0
+    << ": held = the object stays within " << num(1e3 * o.rollout.position_tolerance) << " mm and "
+    << num(o.rollout.angle_tolerance) << " rad under gravity along +-x, +-y, +-z (" << num(o.rollout.hold_time)
+    << " s each)\n";
+  t << "#G: candidates that touched the object; %G: held in MuJoCo among them; #GA: best by quasistatic analysis\n"
+       "(stable, ordered by final unbalance then epsilon, at most "
+    << o.top << "); %GA: held among them. Times: per candidate, mean.\n";
+  t << "object     #G  stable  %G(MuJoCo)  #GA  %GA  | seed: #G   %G #GA  %GA | quasistatic ms  MuJoCo ms  ratio\n";
+  std::vector<std::string> names;
+  for (const auto& p : objects) names.push_back(object_name(p));
+  double sum_ga = 0, sum_g = 0;
+  int objects_with_ga = 0;
+  std::map<std::string, std::map<std::string, std::pair<int, int>>> confusion;  // object -> qs label -> (held, not)
+  std::map<std::string, std::pair<int, int>> confusion_all;
+  for (const std::string& name : names) {
+    std::vector<Row*> g;
+    for (auto& r : rows)
+      if (r.object == name && r.touched) g.push_back(&r);
+    int held = 0, stable = 0;
+    double qs_sum = 0, mj_sum = 0;
+    for (Row* r : g) {
+      held += r->r.held;
+      stable += sim::is_stable(r->q.closing.status);
+      qs_sum += r->q.seconds;
+      mj_sum += r->r.seconds;
+      auto& c = confusion_all[sim::to_string(r->q.closing.status)];
+      (r->r.held ? c.first : c.second)++;
+    }
+    std::sort(g.begin(), g.end(), [](const Row* a, const Row* b) { return better(*a, *b); });
+    int ga = 0, ga_held = 0;
+    for (Row* r : g) {
+      if (ga >= o.top || !sim::is_stable(r->q.closing.status)) break;
+      r->top = true;
+      ++ga;
+      ga_held += r->r.held;
+    }
+    const double pg = g.empty() ? 0 : 100.0 * held / g.size(), pga = ga ? 100.0 * ga_held / ga : 0;
+    sum_g += pg;
+    if (ga) sum_ga += pga, ++objects_with_ga;
+    const auto sd = seed.count(name) ? seed.at(name) : std::vector<double>{0, 0, 0, 0, 0};
+    const double qms = g.empty() ? 0 : 1e3 * qs_sum / g.size(), mms = g.empty() ? 0 : 1e3 * mj_sum / g.size();
+    std::snprintf(line, sizeof line, "%-9s %4zu %6d %9.1f%% %5d %5.0f%% | %8.0f %3.0f%% %3.0f %4.0f%% | %14.1f %10.1f %6.0fx\n",
+                  name.c_str(), g.size(), stable, pg, ga, pga, sd[0], sd[1], sd[2], sd[3], qms, mms,
+                  qms > 0 ? mms / qms : 0.0);
+    t << line;
+  }
+  std::snprintf(line, sizeof line, "mean                 %9.1f%%       %5.0f%% |      seed: 24%%      92%%\n",
+                names.empty() ? 0 : sum_g / names.size(), objects_with_ga ? sum_ga / objects_with_ga : 0.0);
+  t << line;
+  t << "\nconfusion over all touched candidates (quasistatic outcome against MuJoCo):\n";
+  t << "quasistatic            held  not held\n";
+  int tp = 0, fp = 0, fn = 0, tn = 0;
+  for (const auto& [label, c] : confusion_all) {
+    std::snprintf(line, sizeof line, "%-20s %6d %9d\n", label.c_str(), c.first, c.second);
+    t << line;
+    const bool st = label == "stable";
+    (st ? tp : fn) += c.first;
+    (st ? fp : tn) += c.second;
+  }
+  std::snprintf(line, sizeof line,
+                "stable: %d held, %d not (precision %.0f%%); not stable: %d held, %d not (%.0f%% of the held grasps "
+                "were called stable)\n",
+                tp, fp, tp + fp ? 100.0 * tp / (tp + fp) : 0.0, fn, tn, tp + fn ? 100.0 * tp / (tp + fn) : 0.0);
+  t << line;
+
+  // CSV, one row per candidate.
+  std::ostringstream csv;
+  csv << "object,index,touched,quasistatic,final_unbalance,epsilon,quasistatic_seconds,top,mujoco,held,"
+         "directions_held,contacts,contact_normal_force,release_displacement,max_displacement,max_drift_velocity,"
+         "mujoco_seconds,object_pose\n";
+  for (const Row& r : rows) {
+    double maxd = 0, maxv = 0;
+    for (const auto& d : r.r.directions) {
+      maxd = std::max(maxd, d.max_displacement);
+      if (d.held) maxv = std::max(maxv, d.drift_velocity);
+    }
+    csv << r.object << "," << r.q.start.index << "," << (r.touched ? 1 : 0) << ","
+        << (r.q.miss ? "miss" : sim::to_string(r.q.closing.status)) << "," << num(r.q.closing.final_unbalance) << ","
+        << num(r.q.closing.epsilon) << "," << num(r.q.seconds) << "," << (r.top ? 1 : 0) << ","
+        << (r.touched ? r.r.outcome : "") << "," << (r.touched ? (r.r.held ? "1" : "0") : "") << ","
+        << (r.touched ? std::to_string(r.r.directions_held) : "") << "," << (r.touched ? std::to_string(r.r.contacts) : "")
+        << "," << (r.touched ? num(r.r.contact_normal_force) : "") << ","
+        << (r.touched ? num(r.r.release_displacement) : "") << "," << (r.touched ? num(maxd) : "") << ","
+        << (r.touched ? num(maxv) : "") << "," << (r.touched ? num(r.r.seconds) : "") << ",\""
+        << pose_text(r.q.object_pose) << "\"\n";
+  }
+  if (!o.csv.empty()) io::write_file_atomically(o.csv, csv.str());
+  if (!o.json.empty()) {
+    nlohmann::ordered_json j;
+    j["design"] = m.name;
+    j["candidates_per_object"] = o.count;
+    for (const std::string& name : names) {
+      j["objects"][name]["quasistatic_seconds"] = qs_time[name];
+      j["objects"][name]["mujoco_seconds"] = mj_time[name];
+      j["objects"][name]["convex_pieces"] = pieces[name];
+    }
+    j["table"] = t.str();
+    io::write_file_atomically(o.json, j.dump(2) + "\n");
+  }
+  if (!o.quiet) {
+    std::cout << t.str();
+    for (const std::string& name : names)
+      std::cout << name << ": quasistatic " << num(qs_time[name]) << " s, MuJoCo " << num(mj_time[name]) << " s wall ("
+                << o.threads << " thread(s)), " << pieces[name] << " convex pieces\n";
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Runner add_validate_command(CLI::App& app) {
+  auto o = std::make_shared<ValidateOptions>();
+  app.description(
+      "Dynamic validation in MuJoCo of the quasistatic verdict (seed Table 6.1). The design is exported as MJCF\n"
+      "(see `eigenhand export mjcf`) with the object where the closing starts; the motors ramp to the actuator\n"
+      "force while the object is held in place (as in the quasistatic closing); then the object is released and\n"
+      "gravity pulls it along +x, -x, +y, -y, +z, -z of the hand's frame in turn (each from the released state):\n"
+      "held if it stays within --position-tolerance and --angle-tolerance every time. Deterministic (fixed step,\n"
+      "one thread per rollout). One grasp: --object with --position/--rpy or --candidate K -n N. --table: every\n"
+      "candidate of the objects (default the five test objects), the seed's Table 6.1 and a confusion table;\n"
+      "--csv writes one row per candidate.");
+  add_closing_flags(app, o->common);
+  app.add_option("--object", o->objects, "object mesh (repeatable with --table; default cylinder, or the five)");
+  app.add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->expected(3);
+  app.add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->expected(3);
+  app.add_option("--candidate", o->candidate, "validate candidate K (0-based) of the -n candidate starts");
+  app.add_option("-n,--count", o->count, "candidates per object")->capture_default_str();
+  app.add_option("--density", o->density, "object density, kg/m^3")->capture_default_str();
+  app.add_flag("--table", o->table, "every candidate of the objects: Table 6.1 and a confusion table");
+  app.add_option("--top", o->top, "#GA: best candidates by analysis tested (stable ones, at most this many)")
+      ->capture_default_str();
+  app.add_option("--threads", o->threads, "rollouts (and closings) in parallel with --table")->capture_default_str();
+  auto& r = o->rollout;
+  app.add_option("--close-time", r.close_time, "s, motor ramp")->capture_default_str();
+  app.add_option("--settle-time", r.settle_time, "s at full force before release")->capture_default_str();
+  app.add_option("--release-time", r.release_time, "s free without gravity")->capture_default_str();
+  app.add_option("--hold-time", r.hold_time, "s under gravity per direction, after the ramp")->capture_default_str();
+  app.add_option("--gravity-ramp", r.gravity_ramp, "s")->capture_default_str();
+  app.add_option("--position-tolerance", r.position_tolerance, "m")->capture_default_str();
+  app.add_option("--angle-tolerance", r.angle_tolerance, "rad")->capture_default_str();
+  app.add_option("--max-drift", r.max_drift_velocity, "m/s over the last half of a hold: above it the object still slides")
+      ->capture_default_str();
+  app.add_option("--timestep", o->timestep, "s, MuJoCo timestep")->capture_default_str();
+  app.add_option("--impratio", o->impratio, "MuJoCo impratio (friction stiffness; less creep)")->capture_default_str();
+  app.add_option("--noslip-iterations", o->noslip, "MuJoCo noslip post-pass iterations (0: off)")->capture_default_str();
+  app.add_option("--mjcf", o->mjcf, "also write the exported model (one grasp)");
+  app.add_option("--json", o->json, "write the result as JSON");
+  app.add_option("--csv", o->csv, "--table: one row per candidate");
+  app.add_option("--trace", o->trace, "one grasp: the object's displacement every 5 ms, per phase, as CSV");
+  app.add_flag("--quiet,-q", o->quiet, "no output on stdout");
+  return [o] { return o->table ? run_table(*o) : run_single(*o); };
+}
+
+}  // namespace eigenhand::cli
