@@ -77,7 +77,10 @@ add_dependencies(test_hardening_cli eigenhand)
 eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp LIBS eigenhand_core eigenhand_mesh)
 # Eigengrasp planning (issue 8): subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6).
 eigenhand_test(test_planner planner/test_eigengrasps.cpp planner/test_posture_pca.cpp planner/test_annealing.cpp
-  planner/test_contact_energy.cpp LIBS eigenhand_planner)
+  planner/test_contact_energy.cpp planner/test_grasp_planner.cpp LIBS eigenhand_planner)
+eigenhand_test(test_planner_cli planner/test_planner_cli.cpp LIBS eigenhand_planner)
+target_compile_definitions(test_planner_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_planner_cli eigenhand)
 # Dynamic validation in MuJoCo (issue 7): MJCF export, rest postures and tendon torques against the model, rollouts.
 eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp LIBS eigenhand_validate)
 eigenhand_test(test_validate_cli validate/test_validate_cli.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)

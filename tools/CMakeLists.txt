@@ -12,11 +12,13 @@ add_executable(eigenhand
   eigenhand/simulate_command.cpp
   eigenhand/candidates_command.cpp
   eigenhand/sweep_command.cpp
+  eigenhand/eigengrasps_command.cpp
+  eigenhand/plan_command.cpp
   eigenhand/export_command.cpp
   eigenhand/validate_command.cpp
   eigenhand/mpi_session.cpp
 )
-target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate CLI11::CLI11
+target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(eigenhand PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
 # The binary sits at the top of the build folder: build/eigenhand.

@@ -16,10 +16,16 @@ constexpr int kLeafSize = 4;
 double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   double d2 = 0;
   for (int a = 0; a < 3; ++a) {
-    const double d = std::max({lo[a] - p[a], 0.0, p[a] - hi[a]});
+    const double d = p[a] < lo[a] ? lo[a] - p[a] : (p[a] > hi[a] ? p[a] - hi[a] : 0.0);
     d2 += d * d;
   }
   return d2;
+}
+
+// Squared distance from p to the box's centre: the tie-break between children
+// whose boxes both hold p.
+double centre_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (p - 0.5 * (lo + hi)).squaredNorm();
 }
 
 // Whether the ray p + t dir, t >= 0, meets the box (slab test).
@@ -48,6 +54,7 @@ MeshQuery::MeshQuery(const geometry::Mesh& mesh) {
   b_.resize(static_cast<std::size_t>(n));
   c_.resize(static_cast<std::size_t>(n));
   centroid_.resize(static_cast<std::size_t>(n));
+  normal_.resize(static_cast<std::size_t>(n));
   id_.resize(static_cast<std::size_t>(n));
   for (int t = 0; t < n; ++t) {
     const auto i = static_cast<std::size_t>(t);
@@ -55,6 +62,8 @@ MeshQuery::MeshQuery(const geometry::Mesh& mesh) {
     b_[i] = mesh.vertices.row(mesh.triangles(t, 1)).transpose();
     c_[i] = mesh.vertices.row(mesh.triangles(t, 2)).transpose();
     centroid_[i] = (a_[i] + b_[i] + c_[i]) / 3.0;
+    const Eigen::Vector3d n = (b_[i] - a_[i]).cross(c_[i] - a_[i]);
+    normal_[i] = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();  // degenerate: no bound
     id_[i] = t;
   }
   nodes_.reserve(static_cast<std::size_t>(2 * n / kLeafSize + 2));
@@ -103,6 +112,7 @@ int MeshQuery::build(int first, int count) {
   permute(b_);
   permute(c_);
   permute(centroid_);
+  permute(normal_);
   permute(id_);
   const int left = build(first, half);
   const int right = build(first + half, count - half);
@@ -124,6 +134,9 @@ double MeshQuery::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point, int*
     if (nd.left < 0) {
       for (int t = nd.first; t < nd.first + nd.count; ++t) {
         const auto i = static_cast<std::size_t>(t);
+        // The distance to the triangle's plane bounds the distance to it from below.
+        const double h = normal_[i].dot(p - a_[i]);
+        if (h * h >= best) continue;
         const Eigen::Vector3d q = geometry::closest_point_on_triangle(p, a_[i], b_[i], c_[i]);
         const double d2 = (q - p).squaredNorm();
         if (d2 < best) {
@@ -137,9 +150,12 @@ double MeshQuery::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point, int*
     const Node& l = nodes_[static_cast<std::size_t>(nd.left)];
     const Node& r = nodes_[static_cast<std::size_t>(nd.right)];
     const double dl = box_distance2(p, l.lo, l.hi), dr = box_distance2(p, r.lo, r.hi);
-    // Nearer child on top of the stack (visited first). Depth is at most
+    // Nearer child on top of the stack (visited first); between two boxes
+    // that both hold p, the one with the nearer centre. Depth is at most
     // log2(triangles) + 1, far below the stack's size.
-    if (dl <= dr) {
+    const bool left_first =
+        dl < dr || (dl == dr && centre_distance2(p, l.lo, l.hi) <= centre_distance2(p, r.lo, r.hi));
+    if (left_first) {
       stack[top++] = nd.right;
       stack[top++] = nd.left;
     } else {

@@ -42,6 +42,7 @@ class MeshQuery {
 
   std::vector<Eigen::Vector3d> a_, b_, c_;  // triangle corners, in tree order
   std::vector<Eigen::Vector3d> centroid_;
+  std::vector<Eigen::Vector3d> normal_;  // unit normal of each triangle (zero if degenerate)
   std::vector<int> id_;  // original triangle index, in tree order
   std::vector<Node> nodes_;
   Eigen::Vector3d lower_ = Eigen::Vector3d::Zero(), upper_ = Eigen::Vector3d::Zero();

@@ -201,9 +201,12 @@ Runner add_bench_command(CLI::App& app) {
                                    "time per candidate grasp analysis (approach + closing) and candidates per second, "
                                    "SDM hand on the shipped objects");
   add_bench_candidates_flags(*c, *co);
-  return [o, oo, co, a, b] {
+  CLI::App* d = app.add_subcommand("anneal", "eigengrasp annealing iterations per second (contact energy, seed ch. 4)");
+  const Runner anneal = add_bench_anneal_flags(*d);
+  return [o, oo, co, a, b, d, anneal] {
     if (a->parsed()) return run_bench(*o);
     if (b->parsed()) return run_bench_optimize(*oo);
+    if (d->parsed()) return anneal();
     return run_bench_candidates(*co);
   };
 }

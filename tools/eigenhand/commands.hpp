@@ -17,6 +17,10 @@ Runner add_quality_command(CLI::App& app);
 Runner add_simulate_command(CLI::App& app);
 Runner add_candidates_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
+Runner add_eigengrasps_command(CLI::App& app);
+Runner add_plan_command(CLI::App& app);
+// `bench anneal` (in plan_command.cpp): registers its flags, returns its runner.
+Runner add_bench_anneal_flags(CLI::App& app);
 Runner add_export_command(CLI::App& app);
 Runner add_validate_command(CLI::App& app);
 

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   if (CLI::App* sweep = app.add_subcommand("sweep", "Design sweep over a grid of design parameters, every candidate re-closed (seed §6.4.1, Fig. 6.4)")) runners[sweep] = eigenhand::cli::add_sweep_command(*sweep);
   if (CLI::App* exp = app.add_subcommand("export", "Export a design (and an object) to other tools' formats; 'export mjcf': MuJoCo")) runners[exp] = eigenhand::cli::add_export_command(*exp);
   if (CLI::App* validate = app.add_subcommand("validate", "Dynamic validation in MuJoCo of quasistatic verdicts: one grasp, or --table (seed Table 6.1)")) runners[validate] = eigenhand::cli::add_validate_command(*validate);
+  if (CLI::App* eg = app.add_subcommand("eigengrasps", "Eigengrasp subspaces (seed ch. 3): 'eigengrasps fit' = PCA of recorded postures")) runners[eg] = eigenhand::cli::add_eigengrasps_command(*eg);
+  if (CLI::App* plan = app.add_subcommand("plan", "Eigengrasp grasp planning (seed ch. 4): annealing over palm pose + amplitudes, close the best, pool the form-closed")) runners[plan] = eigenhand::cli::add_plan_command(*plan);
   if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (seed ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,229 @@
+#include "lib/planner/grasp_planner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "lib/model/kinematics.hpp"
+#include "lib/planner/contact_energy.hpp"
+
+namespace eigenhand::planner {
+
+namespace {
+
+// Distance from point c to the box [lo, hi].
+double box_distance(const Eigen::Vector3d& c, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (c - c.cwiseMax(lo).cwiseMin(hi)).norm();
+}
+
+bool ancestor(const model::HandModel& m, int a, int l) {  // a is an ancestor of link l (or l itself)
+  for (int x = l; x >= 0;) {
+    if (x == a) return true;
+    const int j = m.links[static_cast<std::size_t>(x)].parent_joint;
+    x = j < 0 ? -1 : m.joints[static_cast<std::size_t>(j)].parent_link;
+  }
+  return false;
+}
+
+}  // namespace
+
+EigengraspProblem::EigengraspProblem(const model::HandModel& model, const EigengraspFile& eigengrasps,
+                                     const sim::HandGeometry& hand, const geometry::Mesh& object,
+                                     const PlannerSettings& settings)
+    : model_(model),
+      space_(eigengrasps.space),
+      contacts_(eigengrasps.desired_contacts),
+      hand_(hand),
+      object_(object),
+      query_(object),
+      settings_(settings) {
+  if (space_.dofs() != model.dofs()) throw std::invalid_argument("planner: the eigengrasps are for another number of joints");
+  if (contacts_.empty())
+    throw std::invalid_argument("planner: the eigengrasp file " + eigengrasps.file +
+                                " lists no desired_contacts (the contact energy needs them)");
+  if (hand.links.size() != model.links.size()) throw std::invalid_argument("planner: hand geometry of another design");
+  if (!(settings.gamma > 0) || !(settings.distinct_position >= 0) || !(settings.distinct_angle >= 0) ||
+      !(settings.reach_margin >= 0))
+    throw std::invalid_argument("planner: gamma must be positive, the distinctness thresholds and margin >= 0");
+  const Eigen::Vector3d lo = query_.lower(), hi = query_.upper();
+  object_size_ = (hi - lo).maxCoeff();
+  const std::size_t nl = model.links.size();
+  // Reach: the farthest point of any link from the palm origin at the origin posture.
+  std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(model, space_.origin().cwiseMax(space_.joint_lower()).cwiseMin(space_.joint_upper()), poses);
+  link_probe_.assign(nl, Eigen::Vector3d::Zero());
+  link_centre_.assign(nl, Eigen::Vector3d::Zero());
+  link_radius_.assign(nl, 0.0);
+  for (std::size_t l = 0; l < nl; ++l) {
+    const geometry::CollisionMesh& cm = hand.links[l];
+    if (cm.empty()) continue;
+    const Eigen::MatrixX3d& v = cm.mesh().vertices;
+    link_probe_[l] = v.colwise().mean().transpose();
+    link_centre_[l] = 0.5 * (cm.lower() + cm.upper());
+    for (Eigen::Index i = 0; i < v.rows(); ++i) {
+      const Eigen::Vector3d p = v.row(i).transpose();
+      reach_ = std::max(reach_, (poses[l] * p).norm());
+      link_radius_[l] = std::max(link_radius_[l], (p - link_centre_[l]).norm());
+    }
+  }
+  reach_ += settings.reach_margin;
+  if (settings.self_collision)
+    for (std::size_t a = 0; a < nl; ++a)
+      for (std::size_t b = a + 1; b < nl; ++b)
+        if (!hand.links[a].empty() && !hand.links[b].empty() && !ancestor(model, static_cast<int>(a), static_cast<int>(b)) &&
+            !ancestor(model, static_cast<int>(b), static_cast<int>(a)))
+          collision_pairs_.emplace_back(static_cast<int>(a), static_cast<int>(b));
+  const int k = space_.size();
+  lower_.resize(6 + k);
+  upper_.resize(6 + k);
+  lower_.head<3>() = lo - Eigen::Vector3d::Constant(reach_);
+  upper_.head<3>() = hi + Eigen::Vector3d::Constant(reach_);
+  lower_.segment<3>(3).setConstant(-M_PI);
+  upper_.segment<3>(3).setConstant(M_PI);
+  lower_.tail(k) = space_.amplitude_min();
+  upper_.tail(k) = space_.amplitude_max();
+}
+
+Eigen::Isometry3d EigengraspProblem::hand_in_object(const Eigen::VectorXd& x) const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  const Eigen::Vector3d r = x.segment<3>(3);
+  const double angle = r.norm();
+  if (angle > 0) t.linear() = Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
+  t.translation() = x.head<3>();
+  return t;
+}
+
+Eigen::VectorXd EigengraspProblem::posture(const Eigen::VectorXd& x) const {
+  return space_.posture_unclamped(x.tail(space_.size()));
+}
+
+std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const {
+  const Eigen::VectorXd q = posture(x);
+  if (!space_.within_joint_limits(q)) return std::nullopt;
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(model_, q, poses);
+  const Eigen::Isometry3d t = hand_in_object(x);
+  const Eigen::Vector3d lo = query_.lower(), hi = query_.upper();
+  const std::size_t nl = model_.links.size();
+  thread_local std::vector<Eigen::Isometry3d> in_object;
+  in_object.resize(nl);
+  // Legality first (collision queries are the cost of an illegal state), each
+  // behind a bounding-sphere test: a link whose sphere misses the object's
+  // box can neither touch the object nor lie inside it.
+  for (std::size_t l = 0; l < nl; ++l) {
+    const Eigen::Isometry3d& tl = in_object[l] = t * poses[l];
+    const geometry::CollisionMesh& cm = hand_.links[l];
+    if (cm.empty() || box_distance(tl * link_centre_[l], lo, hi) > link_radius_[l]) continue;
+    if (geometry::collides(cm, tl, object_, Eigen::Isometry3d::Identity())) return std::nullopt;
+    const Eigen::Vector3d probe = tl * link_probe_[l];
+    if (box_distance(probe, lo, hi) == 0.0 && query_.inside(probe)) return std::nullopt;
+  }
+  for (const auto& [a, b] : collision_pairs_) {
+    const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+    if ((poses[ia] * link_centre_[ia] - poses[ib] * link_centre_[ib]).norm() > link_radius_[ia] + link_radius_[ib]) continue;
+    if (geometry::collides(hand_.links[ia], poses[ia], hand_.links[ib], poses[ib])) return std::nullopt;
+  }
+  double total = 0.0;
+  for (const DesiredContact& c : contacts_) {
+    const Eigen::Isometry3d& tl = in_object[static_cast<std::size_t>(c.link)];
+    const Eigen::Vector3d p = tl * c.position;
+    Eigen::Vector3d nearest;
+    query_.nearest(p, &nearest);
+    total += 1.0 - contact_delta(nearest - p, tl.linear() * c.normal, settings_.gamma);
+  }
+  return total;
+}
+
+bool EigengraspProblem::distinct(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+  if ((a.head<3>() - b.head<3>()).norm() > settings_.distinct_position * object_size_) return true;
+  const Eigen::Matrix3d ra = hand_in_object(a).linear(), rb = hand_in_object(b).linear();
+  return Eigen::AngleAxisd(ra.transpose() * rb).angle() > settings_.distinct_angle;
+}
+
+AnnealProblem EigengraspProblem::annealing_problem() const {
+  AnnealProblem p;
+  p.lower = lower_;
+  p.upper = upper_;
+  p.energy = [this](const Eigen::VectorXd& x) -> std::optional<double> {
+    const auto q = quality(x);
+    if (!q) return std::nullopt;
+    return -*q;
+  };
+  p.distinct = [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return distinct(a, b); };
+  return p;
+}
+
+PlannedGrasp close_pregrasp(const model::HandModel& model, const sim::HandGeometry& hand,
+                            const geometry::CollisionMesh& object, const Eigen::Isometry3d& hand_in_object,
+                            const Eigen::VectorXd& q, const sim::ClosingSettings& closing) {
+  PlannedGrasp g;
+  g.hand_in_object = hand_in_object;
+  g.pregrasp = q;
+  model::HandModel pre = model;  // springs at rest in the pre-grasp posture
+  for (int d = 0; d < model.dofs(); ++d) pre.springs[static_cast<std::size_t>(d)].rest = model::LinearExpr::number(q[d]);
+  const Eigen::Isometry3d object_pose = hand_in_object.inverse();
+  const geometry::Mesh& om = object.mesh();
+  const Eigen::Vector3d lo = om.vertices.colwise().minCoeff().transpose(), hi = om.vertices.colwise().maxCoeff().transpose();
+  const Eigen::Vector3d origin = object_pose * (0.5 * (lo + hi));
+  g.closing = sim::simulate_closing(pre, model.parameter_values(), hand, object, object_pose, origin, closing);
+  g.grasp.q = g.closing.q;
+  g.grasp.object_origin = origin;
+  g.grasp.contacts = g.closing.contacts;
+  // Contacts from a closing that ended early (closing_slip, closing_unbalanced)
+  // are where the fingers stopped; they count like any other. A closing that
+  // failed (solver, step limit) or never started gives none.
+  const sim::ClosingStatus s = g.closing.status;
+  const bool usable = s != sim::ClosingStatus::initial_collision && s != sim::ClosingStatus::no_contact &&
+                      s != sim::ClosingStatus::solver_failure && s != sim::ClosingStatus::step_limit;
+  if (!g.closing.contacts.empty() && g.closing.q.size() == model.dofs()) {
+    std::vector<Eigen::Isometry3d> poses;
+    model::forward_kinematics(model, g.closing.q, poses);
+    std::vector<quality::GwsContact> gc;
+    for (const pool::Contact& c : g.closing.contacts) {
+      const Eigen::Isometry3d& tl = poses[static_cast<std::size_t>(c.link)];
+      gc.push_back(quality::GwsContact{tl * c.position, tl.linear() * c.normal, c.friction, c.model, c.torsion});
+    }
+    g.gws = quality::gws_quality(quality::gws_wrenches(gc, origin, closing.friction_edges, model.length_scale));
+    g.form_closed = usable && g.gws.form_closed();
+  }
+  return g;
+}
+
+PlanResult plan_grasps(const model::HandModel& model, const EigengraspFile& eigengrasps, const sim::HandGeometry& hand,
+                       const geometry::Mesh& object, const std::string& object_name, const PlannerSettings& settings,
+                       const sim::ClosingSettings& closing, int threads) {
+  const EigengraspProblem problem(model, eigengrasps, hand, object, settings);
+  PlanResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  r.annealing = Annealer(problem.annealing_problem(), settings.annealing).run();
+  const auto t1 = std::chrono::steady_clock::now();
+  r.anneal_seconds = std::chrono::duration<double>(t1 - t0).count();
+  const std::size_t n = r.annealing.best.size();
+  r.grasps.resize(n);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      const BestState& b = r.annealing.best[i];
+      PlannedGrasp g = close_pregrasp(model, hand, problem.object_collision(), problem.hand_in_object(b.x),
+                                      problem.posture(b.x), closing);
+      g.rank = static_cast<int>(i);
+      g.state = b.x;
+      g.amplitudes = b.x.tail(eigengrasps.space.size());
+      g.quality = -b.energy;
+      g.grasp.id = object_name + "-plan-s" + std::to_string(settings.annealing.seed) + "-" + std::to_string(i);
+      g.grasp.object = object_name;
+      r.grasps[i] = std::move(g);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  r.closing_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  for (const PlannedGrasp& g : r.grasps) r.form_closed += g.form_closed;
+  return r;
+}
+
+}  // namespace eigenhand::planner

@@ -1,0 +1,123 @@
+// eigenhand eigengrasps fit and eigenhand plan end to end: reports, written
+// files, FILE:LINE errors with nothing written.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "lib/planner/eigengrasps.hpp"
+#include "lib/planner/random.hpp"
+#include "lib/pool/pool.hpp"
+#include "tests/support/fixtures.hpp"
+#include "tests/support/run_command.hpp"
+#include "tests/support/temp_files.hpp"
+
+using namespace eigenhand;
+
+namespace {
+
+// 200 gripper2f postures in a 2-D subspace (flexion of both fingers, curl of
+// the distal joints) plus 1e-4 rad noise.
+std::string postures_csv() {
+  planner::Random rng(21);
+  std::string out = "right_3,right_2,right_1,left_3,left_2,left_1\n";
+  char buf[200];
+  for (int i = 0; i < 200; ++i) {
+    const double a = rng.uniform(0.0, 0.8), b = rng.uniform(-0.3, 0.3);
+    double q[6];  // left_1..3, right_1..3
+    for (int f = 0; f < 2; ++f) {
+      q[3 * f + 0] = a + 1e-4 * rng.normal();
+      q[3 * f + 1] = a + 0.5 * b + 1e-4 * rng.normal();
+      q[3 * f + 2] = 0.2 + b + 1e-4 * rng.normal();
+    }
+    std::snprintf(buf, sizeof buf, "%.10f,%.10f,%.10f,%.10f,%.10f,%.10f\n", q[5], q[4], q[3], q[2], q[1], q[0]);
+    out += buf;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(EigengraspsCli, FitWritesTheSubspaceAndReportsTheVariance) {
+  test::TempDir dir;
+  const std::string csv = dir.write("postures.csv", postures_csv());
+  const std::string out = dir.file("fit.yaml");
+  const auto r = test::run("eigengrasps fit " + csv + " -k 2 -o " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("200 postures of design gripper2f"), std::string::npos) << r.output;
+  const auto at = r.output.find("2 eigengrasps explain ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  EXPECT_GT(std::stod(r.output.substr(at + 22)), 99.99) << r.output;  // percent
+  const planner::EigengraspFile f = planner::load_eigengrasps(out, test::gripper2f());
+  ASSERT_EQ(f.space.size(), 2);
+  ASSERT_EQ(f.variance.size(), 2u);
+  EXPECT_GT(f.variance[0] + f.variance[1], 0.9999);
+  // The flexion direction (1,1,0,1,1,0)/2 lies in the fitted span.
+  Eigen::VectorXd flex(6);
+  flex << 1, 1, 0, 1, 1, 0;
+  const Eigen::VectorXd q = f.space.origin() + 0.1 * flex;
+  EXPECT_LE((f.space.project(q) - q).norm(), 1e-3);
+}
+
+TEST(EigengraspsCli, BadCsvExitsTwoAndWritesNothing) {
+  test::TempDir dir;
+  const std::string csv = dir.write("postures.csv", "left_1,left_2,left_3,right_1,right_2,right_3\n0,0,0,0,0,0\n0,0,0,0,zero,0\n");
+  const std::string out = dir.file("fit.yaml");
+  const auto r = test::run("eigengrasps fit " + csv + " -o " + out);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(csv + ":3: field 5 is not a finite number: 'zero'"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const auto k = test::run("eigengrasps fit " + dir.write("ok.csv", postures_csv()) + " -k 9 -o " + out);
+  EXPECT_EQ(k.code, 2) << k.output;
+  EXPECT_NE(k.output.find("-k must lie in [1, 6]"), std::string::npos) << k.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(PlanCli, WritesTheFormClosedGraspsAsAPool) {
+  test::TempDir dir;
+  const std::string pool = dir.file("pool.yaml"), csv = dir.file("plan.csv");
+  const auto r = test::run("plan --object " + test::data("pools/objects/cylinder.obj") +
+                           " --iterations 3000 --best 5 --threads 2 -o " + pool + " --csv " + csv);
+  ASSERT_EQ(r.code, 0) << r.output;
+  // The CSV has one row per closed pre-grasp; its form_closed column counts the pool's grasps.
+  const std::string rows = test::read_text(csv);
+  int lines = 0, closed = 0;
+  for (std::size_t at = rows.find('\n'); at != std::string::npos && at + 1 < rows.size(); at = rows.find('\n', at + 1)) {
+    ++lines;
+    const std::size_t end = rows.find('\n', at + 1);
+    closed += rows[end - 1] == '1';
+  }
+  EXPECT_EQ(lines, 5);
+  ASSERT_GT(closed, 0) << r.output;
+  const pool::Pool p = pool::load_pool(pool, test::gripper2f());
+  EXPECT_EQ(static_cast<int>(p.grasps.size()), closed);
+  EXPECT_NE(r.output.find("form-closed: " + std::to_string(closed) + " of 5"), std::string::npos) << r.output;
+  for (const auto& g : p.grasps) {
+    EXPECT_EQ(g.object, "cylinder");
+    EXPECT_FALSE(g.contacts.empty());
+  }
+  // Same seed, same pool byte for byte, whatever the thread count.
+  const std::string again = dir.file("again.yaml");
+  const auto r2 = test::run("plan --object " + test::data("pools/objects/cylinder.obj") +
+                            " --iterations 3000 --best 5 --threads 1 -q -o " + again);
+  ASSERT_EQ(r2.code, 0) << r2.output;
+  // (The header names the output path: compare from the document on.)
+  const std::string a = test::read_text(again), b = test::read_text(pool);
+  EXPECT_EQ(a.substr(a.find("format:")), b.substr(b.find("format:")));
+}
+
+TEST(PlanCli, BadInputExitsTwoAndWritesNothing) {
+  test::TempDir dir;
+  const std::string pool = dir.file("pool.yaml");
+  const auto missing = test::run("plan --object " + dir.file("nothing.obj") + " -o " + pool);
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  const std::string eg = dir.write("eg.yaml", test::replace_once(test::read_text(test::data("designs/gripper2f/eigengrasps.yaml")),
+                                                                 "    min: -0.6", "    min: 2.0"));
+  const auto bad = test::run("plan --object " + test::data("pools/objects/cylinder.obj") + " --eigengrasps " + eg +
+                             " --iterations 10 -o " + pool);
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find(eg + ":" + std::to_string(test::line_of(test::read_text(eg), "    min: 2.0")) + ": "),
+            std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(pool));
+}
