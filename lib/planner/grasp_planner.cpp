@@ -125,12 +125,17 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
     if ((poses[ia] * link_centre_[ia] - poses[ib] * link_centre_[ib]).norm() > link_radius_[ia] + link_radius_[ib]) continue;
     if (geometry::collides(hand_.links[ia], poses[ia], hand_.links[ib], poses[ib])) return std::nullopt;
   }
+  // Each desired contact's last nearest triangle starts its next search (the
+  // answer does not depend on it; annealing moves little from step to step).
+  thread_local std::vector<int> hints;
+  hints.resize(contacts_.size(), -1);
   double total = 0.0;
-  for (const DesiredContact& c : contacts_) {
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    const DesiredContact& c = contacts_[i];
     const Eigen::Isometry3d& tl = in_object[static_cast<std::size_t>(c.link)];
     const Eigen::Vector3d p = tl * c.position;
     Eigen::Vector3d nearest;
-    query_.nearest(p, &nearest);
+    query_.nearest(p, &nearest, &hints[i], hints[i]);
     total += 1.0 - contact_delta(nearest - p, tl.linear() * c.normal, settings_.gamma);
   }
   return total;

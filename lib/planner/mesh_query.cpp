@@ -68,6 +68,8 @@ MeshQuery::MeshQuery(const geometry::Mesh& mesh) {
   }
   nodes_.reserve(static_cast<std::size_t>(2 * n / kLeafSize + 2));
   build(0, n);
+  tree_index_.assign(static_cast<std::size_t>(n), 0);
+  for (int t = 0; t < n; ++t) tree_index_[static_cast<std::size_t>(id_[static_cast<std::size_t>(t)])] = t;
   lower_ = nodes_[0].lo;
   upper_ = nodes_[0].hi;
 }
@@ -121,25 +123,41 @@ int MeshQuery::build(int first, int count) {
   return index;
 }
 
-double MeshQuery::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point, int* triangle) const {
+double MeshQuery::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point, int* triangle, int hint) const {
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d best_point = Eigen::Vector3d::Zero();
-  int best_t = -1;
+  int best_t = std::numeric_limits<int>::max();
+  // The answer is the triangle of least (squared distance, index), so a hint
+  // (any triangle: its distance bounds the answer from above and prunes from
+  // the start) never changes it: boxes and triangles are skipped only when
+  // strictly farther than the best so far.
+  if (hint >= 0 && hint < triangle_count()) {
+    const auto i = static_cast<std::size_t>(tree_index_[static_cast<std::size_t>(hint)]);
+    best_point = geometry::closest_point_on_triangle(p, a_[i], b_[i], c_[i]);
+    best = (best_point - p).squaredNorm();
+    best_t = hint;
+  }
+  // Stack of (node, squared distance to its box), so that each box is
+  // measured once.
   int stack[128];
+  double stack_d2[128];
   int top = 0;
-  stack[top++] = 0;
+  stack[top] = 0;
+  stack_d2[top++] = box_distance2(p, nodes_[0].lo, nodes_[0].hi);
   while (top > 0) {
-    const Node& nd = nodes_[static_cast<std::size_t>(stack[--top])];
-    if (box_distance2(p, nd.lo, nd.hi) >= best) continue;
+    --top;
+    if (stack_d2[top] > best) continue;
+    const Node& nd = nodes_[static_cast<std::size_t>(stack[top])];
     if (nd.left < 0) {
       for (int t = nd.first; t < nd.first + nd.count; ++t) {
         const auto i = static_cast<std::size_t>(t);
-        // The distance to the triangle's plane bounds the distance to it from below.
+        // The distance to the triangle's plane bounds the distance to it from
+        // below (with a margin for rounding, so that a tie is never skipped).
         const double h = normal_[i].dot(p - a_[i]);
-        if (h * h >= best) continue;
+        if (h * h > best * (1 + 1e-12)) continue;
         const Eigen::Vector3d q = geometry::closest_point_on_triangle(p, a_[i], b_[i], c_[i]);
         const double d2 = (q - p).squaredNorm();
-        if (d2 < best) {
+        if (d2 < best || (d2 == best && id_[i] < best_t)) {
           best = d2;
           best_point = q;
           best_t = id_[i];
@@ -155,12 +173,15 @@ double MeshQuery::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point, int*
     // log2(triangles) + 1, far below the stack's size.
     const bool left_first =
         dl < dr || (dl == dr && centre_distance2(p, l.lo, l.hi) <= centre_distance2(p, r.lo, r.hi));
-    if (left_first) {
-      stack[top++] = nd.right;
-      stack[top++] = nd.left;
-    } else {
-      stack[top++] = nd.left;
-      stack[top++] = nd.right;
+    const int first = left_first ? nd.left : nd.right, second = left_first ? nd.right : nd.left;
+    const double d_first = left_first ? dl : dr, d_second = left_first ? dr : dl;
+    if (d_second <= best) {
+      stack[top] = second;
+      stack_d2[top++] = d_second;
+    }
+    if (d_first <= best) {
+      stack[top] = first;
+      stack_d2[top++] = d_first;
     }
   }
   if (point) *point = best_point;

@@ -21,8 +21,11 @@ class MeshQuery {
   explicit MeshQuery(const geometry::Mesh& mesh);  // std::invalid_argument if the mesh has no triangles
 
   // Distance from p to the surface (mesh frame); the nearest point and its
-  // triangle if asked.
-  double nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point = nullptr, int* triangle = nullptr) const;
+  // triangle if asked (of several at the same distance, the lowest index).
+  // `hint`, a triangle index (e.g. the answer for a nearby point), only
+  // speeds the search up: the answer is the same with any hint or none.
+  double nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point = nullptr, int* triangle = nullptr,
+                 int hint = -1) const;
   // Whether p lies inside the solid the (closed, outward-wound) mesh bounds:
   // the signed crossings of a ray from p, each +1 leaving a shell and -1
   // entering one, sum to a positive number.
@@ -44,6 +47,7 @@ class MeshQuery {
   std::vector<Eigen::Vector3d> centroid_;
   std::vector<Eigen::Vector3d> normal_;  // unit normal of each triangle (zero if degenerate)
   std::vector<int> id_;  // original triangle index, in tree order
+  std::vector<int> tree_index_;  // original triangle index -> tree order
   std::vector<Node> nodes_;
   Eigen::Vector3d lower_ = Eigen::Vector3d::Zero(), upper_ = Eigen::Vector3d::Zero();
 };

@@ -60,6 +60,28 @@ TEST(MeshQuery, NearestAgreesWithFcl) {
   }
 }
 
+TEST(MeshQuery, HintsDoNotChangeTheAnswer) {
+  const geometry::Mesh glass = geometry::load_mesh(test::data("pools/objects/glass.obj"));
+  const planner::MeshQuery q(glass);
+  planner::Random rng(8);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 300; ++i) points.emplace_back(rng.uniform(-0.08, 0.08), rng.uniform(-0.08, 0.08), rng.uniform(-0.1, 0.1));
+  // On the glass' axis every rim triangle ties: the lowest index wins.
+  points.emplace_back(0, 0, 0.2);
+  points.emplace_back(0, 0, 0);
+  for (const Eigen::Vector3d& p : points) {
+    Eigen::Vector3d a, b;
+    int ta = -1, tb = -1;
+    const double da = q.nearest(p, &a, &ta);
+    for (const int hint : {0, 17, q.triangle_count() - 1, static_cast<int>(rng.uniform(0, q.triangle_count())), ta}) {
+      const double db = q.nearest(p, &b, &tb, hint);
+      EXPECT_EQ(da, db);
+      EXPECT_EQ(ta, tb);
+      EXPECT_EQ(a, b);
+    }
+  }
+}
+
 TEST(MeshQuery, InsideByWindingNumber) {
   const planner::MeshQuery sphere(geometry::load_mesh(test::data("pools/objects/sphere.obj")));  // r = 0.04
   EXPECT_TRUE(sphere.inside(Eigen::Vector3d(0, 0, 0)));
