@@ -125,6 +125,18 @@ TEST(Eigengrasps, ShippedGripperFileLoads) {
   EXPECT_TRUE(f.space.within_joint_limits(f.space.posture(Eigen::Vector2d(0.5, 0.2))));
 }
 
+TEST(Eigengrasps, Sdm4fExampleLoads) {
+  const model::HandModel m = model::load_design(test::data("designs/sdm4f"));
+  const auto f = planner::load_eigengrasps(test::data("examples/eigengrasps/sdm4f.yaml"), m);
+  EXPECT_EQ(f.space.size(), 2);
+  EXPECT_EQ(f.desired_contacts.size(), 19u);
+  // The origin is the springs' rest; the amplitude box stays inside the joint limits.
+  const auto act = model::resolve_actuation(m, m.parameter_values());
+  EXPECT_LE((f.space.origin() - act.rest).cwiseAbs().maxCoeff(), 1e-6);
+  for (const double a : {-0.15, 1.2})
+    for (const double b : {-0.78, 0.8}) EXPECT_TRUE(f.space.within_joint_limits(f.space.posture_unclamped(Eigen::Vector2d(a, b))));
+}
+
 TEST(Eigengrasps, BadInputNamesFileAndLine) {
   struct Case {
     std::string from, to;  // one edit of kFile
