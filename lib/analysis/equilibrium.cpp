@@ -66,7 +66,7 @@ solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const grasp::
   solvers::LsqProblem p;
   p.A.setZero(6, ng + na + ns);
   p.A.leftCols(ng) = b.G;
-  p.A.block(3, 0, 3, ng) /= m.length_scale;
+  if (ng > 0) p.A.block(3, 0, 3, ng) /= m.length_scale;  // (a block of an empty matrix offsets a null pointer: UB)
   p.f.setZero(6);
   p.E.resize(static_cast<Eigen::Index>(rows.size()), ng + na + ns);
   p.b.resize(static_cast<Eigen::Index>(rows.size()));

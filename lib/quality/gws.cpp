@@ -45,13 +45,13 @@ Eigen::MatrixXd gws_wrenches(const std::vector<GwsContact>& contacts, const Eige
                                            g.rows() == 4 ? g(3, j) : 0.0);
     j0 += g.cols();
   }
-  w.bottomRows(3) /= rho;
+  if (w.cols() > 0) w.bottomRows(3) /= rho;  // no contacts: a block of an empty matrix offsets a null pointer (UB)
   return w;
 }
 
 Eigen::MatrixXd gws_wrenches(const grasp::GraspBlocks& b, double rho) {
   Eigen::MatrixXd w = b.G;
-  w.bottomRows(3) /= rho;
+  if (w.cols() > 0) w.bottomRows(3) /= rho;  // no contacts: a block of an empty matrix offsets a null pointer (UB)
   return w;
 }
 

@@ -11,7 +11,8 @@ TEST(TangentBasis, OrthonormalRightHandedAndAsConventionsSay) {
   std::mt19937 rng(3);
   std::normal_distribution<double> nd;
   for (int i = 0; i < 200; ++i) {
-    const Eigen::Vector3d n = Eigen::Vector3d(nd(rng), nd(rng), nd(rng)).normalized();
+    const double z = nd(rng), y = nd(rng), x = nd(rng);  // one draw per statement (argument order is unspecified): GCC's order
+    const Eigen::Vector3d n = Eigen::Vector3d(x, y, z).normalized();
     const auto [t1, t2] = contact::tangent_basis(n);
     EXPECT_NEAR(t1.norm(), 1, 1e-14);
     EXPECT_NEAR(t2.norm(), 1, 1e-14);

@@ -66,7 +66,10 @@ CurvatureResult fit(const geometry::Mesh& m, const Eigen::Vector3d& p, const Met
 
 Eigen::Vector3d random_unit(std::mt19937& rng) {
   std::normal_distribution<double> g;
-  return Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+  // One draw per statement: the order of a constructor's arguments is
+  // unspecified (GCC right to left, clang left to right); this is GCC's.
+  const double z = g(rng), y = g(rng), x = g(rng);
+  return Eigen::Vector3d(x, y, z).normalized();
 }
 
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {

@@ -1,36 +1,34 @@
 #!/usr/bin/env bash
-# AddressSanitizer + UndefinedBehaviorSanitizer build of eigenhand, then the
-# whole ctest suite. Usage: tools/ci/sanitize.sh [BUILD_DIR]  (default build-asan)
+# AddressSanitizer + UndefinedBehaviorSanitizer build of eigenhand and its
+# test suite (clang-14, tools/ci/sanitized_tree.sh), then the whole ctest
+# suite in it. CI runs it (README, "build, then run every test").
 #
-# GCC, -O1 -g, CGAL and benchmarks off (CGAL's jet fitting is the slowest TU to
-# compile and is GPL-only optional code; the Eigen curvature fit stays tested).
+#   tools/ci/sanitize.sh [BUILD_DIR]      (default build-sanitize)
+#
 # Any UB report aborts the test (-fno-sanitize-recover=undefined); leaks are
 # reported (detect_leaks=1) except those in third-party frames listed, with
 # reasons, in tools/ci/lsan.supp.
-# Environment: JOBS (default 2), NICE (default 10), CTEST_ARGS (extra ctest args).
-# Measured on the 2-core machine while other builds ran (load 4-8): building
-# from scratch ~39 min wall (about 18 CPU-minutes), the 190 tests 313 s with
-# -j2; the slowest are the solver/hull agreement sweeps and the
-# crash-safety/determinism CLI tests (25-65 s each under ASan).
+# Every test runs, the heaviest on smaller inputs: EIGENHAND_TEST_SCALE
+# (default here 0.25; tests/support/test_scale.hpp) shrinks their pools,
+# kill counts and sweeps, never the checks.
+# Environment: JOBS (default 2), NICE (default 0), CTEST_ARGS (extra ctest
+# args), EIGENHAND_TEST_SCALE. Timing: tools/ci/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 src=$PWD
-dir=${1:-build-asan}
+dir=${1:-build-sanitize}
 jobs=${JOBS:-2}
-nice_level=${NICE:-10}
-flags="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+nice_level=${NICE:-0}
+# shellcheck source=tools/ci/sanitized_tree.sh
+. tools/ci/sanitized_tree.sh
 start=$(date +%s)
-# RelWithDebInfo with its flags replaced: no -DNDEBUG, so assert() and Eigen's
-# bounds checks are on too.
-CXX=g++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++ \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DEIGENHAND_WITH_CGAL=OFF -DEIGENHAND_BUILD_BENCHMARKS=OFF -DEIGENHAND_BUILD_TESTS=ON
+configure_sanitized_tree "$dir"
 nice -n "$nice_level" cmake --build "$dir" -j"$jobs"
 built=$(date +%s)
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
-export LSAN_OPTIONS="suppressions=$src/tools/ci/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export_sanitizer_options "$src"
+export EIGENHAND_TEST_SCALE=${EIGENHAND_TEST_SCALE:-0.25}
 rc=0
+# shellcheck disable=SC2086
 nice -n "$nice_level" ctest --test-dir "$dir" --output-on-failure -j"$jobs" ${CTEST_ARGS:-} || rc=$?
 end=$(date +%s)
 echo "sanitize: build $((built - start)) s, tests $((end - built)) s, total $((end - start)) s (rc $rc)"
