@@ -65,7 +65,12 @@ target_link_libraries(eigenhand_quality PUBLIC eigenhand_core eigenhand_solvers 
 find_package(fcl 0.7 REQUIRED CONFIG)
 add_library(eigenhand_geometry geometry/shapes.cpp geometry/collision.cpp geometry/contact_patch.cpp)
 target_include_directories(eigenhand_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PRIVATE fcl urdfdom::urdfdom_model)
+# TinyXML (zlib licence; liburdfdom-dev depends on it): shapes.cpp re-reads the
+# URDF's <collision> elements, which urdfdom drops silently when it cannot parse them.
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+target_include_directories(eigenhand_geometry PRIVATE ${TINYXML_INCLUDE_DIR})
+target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PRIVATE fcl urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 
 # eigenhand_sim: quasistatic closing (seed Algorithm 2) and candidate grasps.
 add_library(eigenhand_sim sim/closing.cpp sim/candidates.cpp)

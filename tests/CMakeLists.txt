@@ -86,3 +86,7 @@ eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_
 eigenhand_test(test_validate_cli validate/test_validate_cli.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)
 target_compile_definitions(test_validate_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_validate_cli eigenhand)
+# Numerical robustness (issue 9, item 5): every degenerate input a clear error or a reported status.
+eigenhand_test(test_robustness robustness/test_degenerate_inputs.cpp LIBS eigenhand_sim eigenhand_design)
+target_compile_definitions(test_robustness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_robustness eigenhand)

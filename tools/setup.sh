@@ -3,7 +3,7 @@
 # Idempotent: re-running it only checks that the packages are present.
 set -euo pipefail
 PKGS=(cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libsuitesparse-dev
-  libnlopt-cxx-dev liburdfdom-dev libcgal-dev libassimp-dev libyaml-cpp-dev libqhull-dev
+  libnlopt-cxx-dev liburdfdom-dev libtinyxml-dev libcgal-dev libassimp-dev libyaml-cpp-dev libqhull-dev
   libfcl-dev libtbb-dev libopenmpi-dev openmpi-bin libmujoco-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   clang-14 libclang-rt-14-dev  # libFuzzer targets (tests/fuzz)

@@ -1,11 +1,15 @@
 #include "lib/geometry/shapes.hpp"
 
+#include <tinyxml.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <utility>
 
 #include "lib/io/input_error.hpp"
@@ -140,10 +144,71 @@ Mesh shape_mesh(const urdf::Geometry &g, const std::string &urdf_file, const std
   throw io::InputError(urdf_file, 0, where + "unknown geometry type");
 }
 
+// urdfdom drops a <collision> it cannot read (a coordinate "nan", "inf" or
+// "1e400" in its <origin>, a bad <geometry> size) with a console message
+// only, and returns the link without it: the hand would then pass through the
+// object there. So every <collision> is read again here (TinyXML, which
+// urdfdom's Debian package depends on) and its numbers checked; a link whose
+// collisions urdfdom did not all keep is refused.
+void check_number_list(const std::string &urdf_file, const TiXmlElement &e, const char *attribute, std::size_t count,
+                       const std::string &where) {
+  const char *text = e.Attribute(attribute);
+  if (!text) return;
+  std::istringstream in(text);
+  std::size_t n = 0;
+  for (std::string word; in >> word; ++n) {
+    char *end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    if (end == word.c_str() || *end != '\0' || !std::isfinite(v))
+      throw io::InputError(urdf_file, e.Row(),
+                           where + "<" + e.Value() + " " + attribute + ">: '" + word + "' is not a finite number");
+  }
+  if (count > 0 && n != count)
+    throw io::InputError(urdf_file, e.Row(),
+                         where + "<" + e.Value() + " " + attribute + ">: expected " + std::to_string(count) + " numbers, got " +
+                             std::to_string(n));
+}
+
+// Number of <collision> elements of each link, after checking their numbers.
+std::map<std::string, int> check_collisions(const std::string &urdf_file, const std::string &xml) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  std::map<std::string, int> count;
+  if (doc.Error()) return count;  // urdfdom refused the file already, or will say why
+  const TiXmlElement *robot = doc.FirstChildElement("robot");
+  if (!robot) return count;
+  for (const TiXmlElement *link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
+    const char *name = link->Attribute("name");
+    if (!name) continue;
+    for (const TiXmlElement *c = link->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+      const std::string where = "link '" + std::string(name) + "' <collision> ";
+      ++count[name];
+      if (const TiXmlElement *o = c->FirstChildElement("origin")) {
+        check_number_list(urdf_file, *o, "xyz", 3, where);
+        check_number_list(urdf_file, *o, "rpy", 3, where);
+      }
+      const TiXmlElement *g = c->FirstChildElement("geometry");
+      if (!g) continue;
+      for (const TiXmlElement *shape = g->FirstChildElement(); shape; shape = shape->NextSiblingElement()) {
+        check_number_list(urdf_file, *shape, "size", 3, where);
+        check_number_list(urdf_file, *shape, "radius", 1, where);
+        check_number_list(urdf_file, *shape, "length", 1, where);
+        check_number_list(urdf_file, *shape, "scale", 3, where);
+      }
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 std::vector<Mesh> load_link_meshes(const model::HandModel &model, const Tessellation &tess) {
-  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDFFile(model.urdf_file);
+  std::ifstream in(model.urdf_file, std::ios::binary);
+  if (!in) throw io::InputError(model.urdf_file, 0, "cannot open file");
+  std::stringstream xml;
+  xml << in.rdbuf();
+  const std::map<std::string, int> collisions = check_collisions(model.urdf_file, xml.str());
+  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(xml.str());
   if (!u) throw io::InputError(model.urdf_file, 0, "not a valid URDF (urdfdom could not parse it)");
   std::vector<Mesh> meshes(model.links.size());
   for (std::size_t l = 0; l < model.links.size(); ++l) {
@@ -159,6 +224,12 @@ std::vector<Mesh> load_link_meshes(const model::HandModel &model, const Tessella
     if (link->collision_array.empty() && link->collision && link->collision->geometry)
       append_mesh(meshes[l], shape_mesh(*link->collision->geometry, model.urdf_file, link->name, tess),
                   to_isometry(link->collision->origin));
+    const std::size_t kept = link->collision_array.empty() ? (link->collision ? 1 : 0) : link->collision_array.size();
+    const auto declared = collisions.find(link->name);
+    if (declared != collisions.end() && kept < static_cast<std::size_t>(declared->second))
+      throw io::InputError(model.urdf_file, 0,
+                           "link '" + link->name + "': urdfdom could read only " + std::to_string(kept) + " of its " +
+                               std::to_string(declared->second) + " <collision> elements (see its message above)");
   }
   return meshes;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 
 namespace eigenhand::model {
@@ -50,8 +51,13 @@ bool parse(const std::string& text, const std::map<std::string, int>& parameter_
       skip_space(text, i);
       if (i < text.size() && (std::isdigit(static_cast<unsigned char>(text[i])) || text[i] == '.')) {
         double v = 0;
+        const std::size_t start = i;
         if (!read_number(text, i, &v)) {
           *why = "bad number in '" + text + "'";
+          return false;
+        }
+        if (!std::isfinite(v)) {  // strtod reads 1e400 as inf
+          *why = "number '" + text.substr(start, i - start) + "' in '" + text + "' is not finite (beyond double precision)";
           return false;
         }
         coef *= v;
@@ -67,7 +73,12 @@ bool parse(const std::string& text, const std::map<std::string, int>& parameter_
         const std::string name = text.substr(start, i - start);
         const auto it = parameter_index.find(name);
         if (it == parameter_index.end()) {
-          *why = "unknown parameter '" + name + "'";
+          std::string lower = name;
+          for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+          if (lower == "nan" || lower == "inf" || lower == "infinity")
+            *why = "'" + name + "' in '" + text + "' is not a finite number";
+          else
+            *why = "unknown parameter '" + name + "'";
           return false;
         }
         names.push_back(it->second);
@@ -109,6 +120,13 @@ bool parse(const std::string& text, const std::map<std::string, int>& parameter_
       if (free_factor >= 0) e.terms.emplace_back(free_factor, coef);
       else e.constant += coef;
     }
+  }
+  // Products of large factors can overflow even when each factor is finite.
+  bool finite = std::isfinite(e.constant);
+  for (const auto& [p, c] : e.terms) finite = finite && std::isfinite(c);
+  if (!finite) {
+    *why = "'" + text + "' overflows (a coefficient is not finite)";
+    return false;
   }
   *out = e;
   return true;

@@ -1,7 +1,11 @@
 // Every malformed input reaches the user as `FILE:LINE: reason`, exit code 2,
 // and no output file. Runs the real eigenhand binary.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "tests/support/run_command.hpp"
 #include "tests/support/temp_files.hpp"
@@ -153,6 +157,16 @@ TEST_F(BadInput, MissingFile) {
 
 TEST_F(BadInput, BadFlagsExitTwo) {
   EXPECT_EQ(run("analyze --tendon-force -3").code, 2);
+  // Not a finite number >= 0: NaN (CLI::NonNegativeNumber let it through, and analyze went on with free tensions) and inf.
+  for (const char* f : {"nan", "inf", "-0.5", "1e400"}) {
+    const CommandRun r = run(std::string("analyze -q --tendon-force ") + f + " --json " + dir.file("o.json"));
+    EXPECT_EQ(r.code, 2) << f << ": " << r.output;
+    EXPECT_NE(r.output.find(std::string(f) == "nan" ? "--tendon-force 'nan': NaN is not a number any option accepts"
+                                                    : "must be a finite number >= 0, got '" + std::string(f) + "'"),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("o.json")));
+  }
   EXPECT_EQ(run("analyze --backend mosek").code, 2);
   EXPECT_EQ(run("frobnicate").code, 2);
   const CommandRun help = run("analyze --help");
@@ -178,4 +192,79 @@ TEST_F(BadInput, OutputIsByteIdenticalForOneOrTwoThreadsAndAcrossRuns) {
       EXPECT_EQ(csv, first_csv) << "threads " << threads;
     }
   }
+}
+
+namespace {
+
+// simulate and candidates: exit 2, `message` in the output, and nothing
+// written (the folder holds only what the test put there).
+class BadClosingInput : public ::testing::Test {
+ protected:
+  eigenhand::test::TempDir dir;
+  std::string objects = std::string(EIGENHAND_DATA_DIR) + "/pools/objects/";
+  std::string simulate_outputs() const { return " --json " + dir.file("s.json") + " --trace " + dir.file("s.csv"); }
+  std::string candidates_outputs() const { return " -o " + dir.file("c.yaml") + " --csv " + dir.file("c.csv"); }
+  void expect_refused(const std::string& args, const std::string& message, const std::vector<std::string>& inputs = {}) {
+    const CommandRun r = run(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << ": expected '" << message << "' in: " << r.output;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir.path())) {
+      const std::string name = e.path().filename().string();
+      EXPECT_TRUE(std::find(inputs.begin(), inputs.end(), name) != inputs.end()) << args << ": left behind " << e.path();
+    }
+  }
+};
+
+}  // namespace
+
+TEST_F(BadClosingInput, Simulate) {
+  const std::string o = simulate_outputs();
+  const std::string missing = dir.file("nope.obj");
+  expect_refused("simulate --object " + missing + o, missing + ": cannot read mesh: no such file");
+  const std::string bad = dir.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+  expect_refused("simulate --object " + bad + o, bad + ":4: f: vertex index 4 is out of range (the file has 3 vertices)", {"bad.obj"});
+  const std::string flat = dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_refused("simulate --object " + flat + o, flat + ": the object mesh is flat (its bounding box has no volume)", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --set torque_ratio" + o, "--set needs NAME=VALUE, got 'torque_ratio'", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --set torque_ratio=abc" + o, "--set torque_ratio=abc: the value is not a finite number", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --set torque_ratio=nan" + o, "--set torque_ratio=nan: the value is not a finite number", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --set nosuch=1" + o, "sdm4f.yaml:", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --set nosuch=1" + o, "override of unknown parameter 'nosuch' (design 'sdm4f' has no such parameter)", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --set torque_ratio=9" + o, "override torque_ratio = 9.000000 lies outside [", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --friction -1" + o, "friction must be finite and >= 0", {"bad.obj", "flat.obj"});
+  // NaN on the command line is refused before any option reads it (CLI11 would let it through range checks).
+  expect_refused("simulate --friction nan" + o, "error: --friction 'nan': NaN is not a number any option accepts", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --position 0 -nan 0.1" + o, "error: --position '-nan': NaN is not a number any option accepts", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --rpy=0,NaN,0" + o, "error: --rpy '0,NaN,0': NaN is not a number any option accepts", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --max-joint-step 0" + o, "max_joint_step must be > 0", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --contact-tolerance inf" + o, "contact_tolerance must be > 0", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --position 0 0 x" + o, "Could not convert: --position = 0,0,x", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --position 0 0" + o, "--position: At least 3 required but received 2", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --candidate 9 -n 4" + o, "--candidate must be < -n", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --design " + dir.file("nodesign") + o, dir.file("nodesign") + ": cannot open file", {"bad.obj", "flat.obj"});
+}
+
+TEST_F(BadClosingInput, Candidates) {
+  const std::string o = candidates_outputs(), cylinder = " --object " + objects + "cylinder.obj";
+  const std::string missing = dir.file("nope.obj");
+  expect_refused("candidates --object " + missing + o, missing + ": cannot read mesh: no such file");
+  // One bad object among good ones: nothing written for any.
+  const std::string bad = dir.write("bad.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n");
+  expect_refused("candidates" + cylinder + " --object " + bad + " -n 2 -o " + dir.file("pools"), bad + ":2: v: y 'nan' is not a finite number",
+                 {"bad.obj"});
+  expect_refused("candidates" + o, "--object is required", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " -n 0" + o, "count must be >= 1", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " -n -3" + o, "count must be >= 1", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " -n 2.5" + o, "Could not convert: --count = 2.5", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --threads 0" + o, "threads must be >= 1", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --margin nan" + o, "error: --margin 'nan': NaN is not a number any option accepts", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --margin -1" + o, "margin must be > 0", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --approach 0 0 0" + o, "approach must be a nonzero vector", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --approach nan 0 1" + o, "error: --approach 'nan': NaN is not a number any option accepts", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --friction-edges 2" + o, "friction_edges and gws_friction_edges must be >= 3", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --min-epsilon -1" + o, "min_epsilon must be finite and >= 0", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --set k=1" + o, "override of unknown parameter 'k'", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --set torque_ratio=inf" + o, "--set torque_ratio=inf: the value is not a finite number", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --object " + objects + "box.obj" + o, "with several --object, -o names a folder (one pool per object)",
+                 {"bad.obj"});
 }

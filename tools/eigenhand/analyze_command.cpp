@@ -57,7 +57,7 @@ Runner add_analyze_command(CLI::App& app) {
   app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();
   app.add_option("--pool", o->pool, "grasp pool (eigenhand-pool/1)")->capture_default_str();
   app.add_option("--tendon-force", o->tendon_force, "fix every tendon tension to F newtons (default: tensions are unknowns)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative());
   app.add_option("--json", o->json, "write the full results as JSON to FILE");
   app.add_option("--csv", o->csv, "write one row per grasp as CSV to FILE");
   app.add_option("--backend", o->backend, "QP solver: active_set (fast) or ipopt (reference)")

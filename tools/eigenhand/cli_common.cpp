@@ -2,10 +2,15 @@
 
 #include <unistd.h>
 
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include "lib/io/input_error.hpp"
 
@@ -13,6 +18,53 @@ namespace eigenhand::cli {
 
 std::string data_path(const std::string& relative) {
   return (std::filesystem::path(EIGENHAND_DATA_DIR) / relative).string();
+}
+
+namespace {
+
+bool spells_nan(std::string w) {
+  if (!w.empty() && (w[0] == '+' || w[0] == '-')) w.erase(0, 1);
+  for (char& c : w) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return w == "nan" || w.rfind("nan(", 0) == 0;
+}
+
+}  // namespace
+
+int refuse_nan_arguments(int argc, char** argv) {
+  std::string option;  // the last option word before this one
+  for (int i = 1; i < argc; ++i) {
+    std::string word = argv[i];
+    const auto eq = word.find('=');
+    const bool is_option = word.size() > 1 && word[0] == '-' && !std::isdigit(static_cast<unsigned char>(word[1])) && word[1] != '.' &&
+                           !spells_nan(word) && word.rfind("-inf", 0) != 0;
+    if (is_option) {
+      option = word.substr(0, eq);
+      if (word.rfind("--", 0) != 0 || eq == std::string::npos) continue;
+      word = word.substr(eq + 1);  // --flag=value
+    }
+    for (std::size_t start = 0;;) {  // CLI11 also splits "x,y,z"
+      const std::size_t comma = word.find(',', start);
+      if (spells_nan(word.substr(start, comma == std::string::npos ? std::string::npos : comma - start))) {
+        std::cerr << "error: " << (option.empty() ? "argument '" + std::string(argv[i]) + "'" : option + " '" + word + "'")
+                  << ": NaN is not a number any option accepts\n";
+        return kBadInput;
+      }
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return kOk;
+}
+
+CLI::Validator finite_non_negative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < 0) return "must be a finite number >= 0, got '" + text + "'";
+        return "";
+      },
+      "FINITE>=0");
 }
 
 int guarded(const std::function<int()>& body) {

@@ -14,6 +14,16 @@ enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2 };
 // Shipped data: designs/, pools/ of the source tree this binary was built from.
 std::string data_path(const std::string& relative);
 
+// NaN is never a meaningful value, but CLI11 reads "nan" as a double and lets
+// it through range checks (comparisons with NaN are false). Returns
+// kBadInput, with a message naming the argument, if any command-line word (or
+// the value of a --flag=value word) spells NaN; kOk otherwise.
+int refuse_nan_arguments(int argc, char** argv);
+
+// CLI11 check: a finite number >= 0 (CLI::NonNegativeNumber lets NaN through
+// and answers inf with its range printed in 309 digits).
+CLI::Validator finite_non_negative();
+
 // Runs `body`, turning io::InputError (and std::invalid_argument) into a
 // message on stderr and exit code 2, any other exception into exit code 1.
 int guarded(const std::function<int()>& body);
