@@ -13,8 +13,10 @@
 // "no result yet" and "overwriting a previous result" are exercised. After
 // every kill each output path must be absent or hold exactly the reference
 // bytes, and every other entry in the folder must be a temporary (hidden
-// ".NAME.tmpXXXXXX" files, "NAME.tmpXXXXXX" staging folders, "NAME.old").
-// A last uninterrupted run must then succeed and give the reference again.
+// ".NAME.tmpXXXXXX" files, "NAME.tmpXXXXXX" staging folders, "NAME.old") or
+// a folder that holds outputs. A last uninterrupted run must then succeed and
+// give the reference again. Under EIGENHAND_TEST_SCALE < 1 (sanitizer runs)
+// the inputs are smaller and there are fewer kills.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -32,8 +34,10 @@
 #include <vector>
 
 #include "tests/support/temp_files.hpp"
+#include "tests/support/test_scale.hpp"
 
 using eigenhand::test::read_text;
+using eigenhand::test::scaled;
 namespace fs = std::filesystem;
 
 namespace {
@@ -106,12 +110,29 @@ std::map<std::string, std::string> contents(const fs::path& p) {
   return out;
 }
 
-bool is_temporary(const std::string& name, const std::vector<std::string>& outputs) {
-  for (const auto& o : outputs) {
-    if (name.rfind("." + o + ".tmp", 0) == 0) return true;  // io::write_file_atomically
-    if (name.rfind(o + ".tmp", 0) == 0) return true;        // optimize's staging folder
-    if (name == o + ".old") return true;                    // optimize's previous result, being replaced
-  }
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+// `rel` (a path relative to the test folder) is a temporary of one of the
+// outputs, or lies inside one (a staging folder's contents).
+bool is_temporary(const fs::path& rel, const std::vector<std::string>& outputs) {
+  for (fs::path a = rel; !a.empty(); a = a.parent_path())
+    for (const auto& o : outputs) {
+      const fs::path op(o);
+      if (a.parent_path() != op.parent_path()) continue;
+      const std::string name = a.filename().string(), base = op.filename().string();
+      if (starts_with(name, "." + base + ".tmp")) return true;  // io::write_file_atomically
+      if (starts_with(name, base + ".tmp")) return true;        // optimize's staging folder
+      if (name == base + ".old") return true;                   // optimize's previous result, being replaced
+    }
+  return false;
+}
+
+// `rel` is an input, an output, inside an output folder, or a folder that holds outputs.
+bool is_expected(const std::string& rel, const std::vector<std::string>& outputs, const std::vector<std::string>& inputs) {
+  for (const auto& i : inputs)
+    if (rel == i) return true;
+  for (const auto& o : outputs)
+    if (rel == o || starts_with(rel, o + "/") || starts_with(o, rel + "/")) return true;
   return false;
 }
 
@@ -119,8 +140,10 @@ class CrashSafety : public ::testing::Test {
  protected:
   eigenhand::test::TempDir dir;
 
-  // `args` write `outputs` (names in dir). Kills it `kills` times.
-  void check(const std::string& args, const std::vector<std::string>& outputs, int kills, unsigned seed) {
+  // `args` write `outputs` (paths relative to dir: files, or folders published
+  // whole). Kills it `kills` times. `inputs`: files in dir the command reads.
+  void check(const std::string& args, const std::vector<std::string>& outputs, int kills, unsigned seed,
+             const std::vector<std::string>& inputs = {"input.yaml"}) {
     int code = -1;
     const double t = run_to_end(args, &code);
     ASSERT_EQ(code, 0) << args;
@@ -142,11 +165,13 @@ class CrashSafety : public ::testing::Test {
         if (!fs::exists(p)) continue;
         EXPECT_TRUE(contents(p) == reference[o]) << o << " is partial or differs after SIGKILL at " << at << " s of " << t << " s: " << args;
       }
-      for (const auto& e : fs::directory_iterator(dir.path())) {
-        const std::string name = e.path().filename().string();
-        bool expected = name == "input.yaml";
-        for (const auto& o : outputs) expected = expected || name == o;
-        EXPECT_TRUE(expected || is_temporary(name, outputs)) << "unexpected entry " << name << " after SIGKILL at " << at << " s";
+      for (auto e = fs::recursive_directory_iterator(dir.path()); e != fs::recursive_directory_iterator(); ++e) {
+        const fs::path rel = fs::relative(e->path(), dir.path());
+        if (is_temporary(rel, outputs)) {
+          e.disable_recursion_pending();
+          continue;
+        }
+        EXPECT_TRUE(is_expected(rel.string(), outputs, inputs)) << "unexpected entry " << rel << " after SIGKILL at " << at << " s";
       }
     }
     EXPECT_GT(killed, 0) << "every run ended before its kill: " << args << " (" << t << " s)";
@@ -178,26 +203,49 @@ std::string big_pool(int copies) {
 }  // namespace
 
 TEST_F(CrashSafety, AnalyzeOnABigPool) {
-  const std::string pool = dir.write("input.yaml", big_pool(20));  // 1,400 grasps
+  const std::string pool = dir.write("input.yaml", big_pool(scaled(20, 3)));  // 1,400 grasps at full scale
   const std::string d = dir.path().string();
-  check("analyze -q --threads 2 --pool " + pool + " --json " + d + "/r.json --csv " + d + "/r.csv", {"r.json", "r.csv"}, 5, 9001);
+  check("analyze -q --threads 2 --pool " + pool + " --json " + d + "/r.json --csv " + d + "/r.csv", {"r.json", "r.csv"}, scaled(5, 2), 9001);
 }
 
 TEST_F(CrashSafety, OptimizeHouseholdWithPlots) {
-  // The main job's spec (household pool with transposes, 140 grasps), output here, plots included.
+  // The main job's spec (household pool with transposes, 140 grasps; at a
+  // smaller test scale the basics pool, 30), output here, plots included.
+  const std::string pool = eigenhand::test::full_scale() ? "household-2f.yaml" : "gripper2f-basics.yaml";
   const std::string spec = dir.write("input.yaml", "format: eigenhand-optimize/1\ndesign: " + data + "/designs/gripper2f\npool: " + data +
-                                                       "/pools/household-2f.yaml\ntranspose: true\noutput: opt\n");
-  check("optimize -q " + spec, {"opt"}, 4, 9002);
+                                                       "/pools/" + pool + "\ntranspose: true\noutput: opt\n");
+  check("optimize -q " + spec, {"opt"}, scaled(4, 2), 9002);
 }
 
 TEST_F(CrashSafety, Quality) {
   const std::string d = dir.path().string();
   check("quality -q --pool " + data + "/pools/gripper2f-basics.yaml --json " + d + "/q.json --csv " + d + "/q.csv --min-epsilon 0.01 -o " +
             d + "/pruned.yaml",
-        {"q.json", "q.csv", "pruned.yaml"}, 4, 9003);
+        {"q.json", "q.csv", "pruned.yaml"}, scaled(4, 2), 9003);
 }
 
 TEST_F(CrashSafety, PoolBuildPlanar) {
   check("pool build-planar -q --transpose --objects " + data + "/pools/objects/household-2f.yaml -o " + dir.path().string() + "/pool.yaml",
-        {"pool.yaml"}, 4, 9004);
+        {"pool.yaml"}, scaled(4, 2), 9004);
+}
+
+// Closing on a candidate start of the default design (sdm4f) and object
+// (cylinder.obj): --json and --trace.
+TEST_F(CrashSafety, Simulate) {
+  const std::string d = dir.path().string();
+  check("simulate -q --candidate 0 -n 8 --json " + d + "/s.json --trace " + d + "/s.csv", {"s.json", "s.csv"}, scaled(6, 3), 9005, {});
+}
+
+TEST_F(CrashSafety, CandidatesOneObjectPoolAndCsv) {
+  const std::string d = dir.path().string();
+  check("candidates -q --threads 2 --object " + data + "/pools/objects/mug.obj -n " + std::to_string(scaled(8, 4)) + " -o " + d +
+            "/mug.yaml --csv " + d + "/mug.csv",
+        {"mug.yaml", "mug.csv"}, scaled(4, 2), 9006, {});
+}
+
+TEST_F(CrashSafety, CandidatesSeveralObjectsIntoAFolder) {
+  // One pool per object and candidates.csv in the folder, each file whole or absent.
+  const std::string d = dir.path().string(), o = data + "/pools/objects/";
+  check("candidates -q --threads 2 --object " + o + "cylinder.obj --object " + o + "box.obj --object " + o + "sphere.obj -n 4 -o " + d + "/pools",
+        {"pools/sdm4f-cylinder.yaml", "pools/sdm4f-box.yaml", "pools/sdm4f-sphere.yaml", "pools/candidates.csv"}, scaled(4, 2), 9007, {});
 }

@@ -1,7 +1,9 @@
 // Every command that writes results gives byte-identical files when run twice
 // on the same input, and for 1 or 2 threads where it has --threads (issue 9,
-// item 3). Each run is small (the shipped pools, at most 140 grasps) so the
-// whole file stays within a few seconds; optimize draws its plots once.
+// item 3). Each run is small (the shipped pools, at most 140 grasps; a few
+// candidates) so the whole file stays within a few seconds; optimize draws
+// its plots once. Under EIGENHAND_TEST_SCALE < 1 (sanitizer runs) some
+// variants are left out, never the comparison of 1 and 2 threads or of two runs.
 //
 // Outputs go to the same paths in every run: some files name their inputs and
 // outputs (the pool header of build-planar, the pool path in analyze --json),
@@ -15,6 +17,7 @@
 
 #include "tests/support/run_command.hpp"
 #include "tests/support/temp_files.hpp"
+#include "tests/support/test_scale.hpp"
 
 using eigenhand::test::read_text;
 using eigenhand::test::run;
@@ -67,7 +70,8 @@ TEST_F(Determinism, AnalyzeJsonAndCsvOverThreadsAndRuns) {
     const std::string args = "analyze -q --pool " + data + "/" + pool + " --json " + o + "/r.json --csv " + o + "/r.csv";
     const auto one = run_and_collect(args + " --threads 1");
     ASSERT_EQ(one.size(), 2u);
-    expect_same(one, run_and_collect(args + " --threads 1"), std::string("analyze --threads 1, twice: ") + pool);
+    if (eigenhand::test::full_scale())
+      expect_same(one, run_and_collect(args + " --threads 1"), std::string("analyze --threads 1, twice: ") + pool);
     expect_same(one, run_and_collect(args + " --threads 2"), std::string("analyze --threads 1 vs 2: ") + pool);
     expect_same(one, run_and_collect(args + " --threads 2"), std::string("analyze --threads 2, twice: ") + pool);
   }
@@ -99,7 +103,8 @@ TEST_F(Determinism, OptimizeOutputFolder) {
 }
 
 TEST_F(Determinism, PoolBuildPlanar) {
-  for (const char* extra : {"", " --transpose"}) {
+  for (const char* extra : {" --transpose", ""}) {
+    if (*extra == '\0' && !eigenhand::test::full_scale()) break;  // --transpose builds the plain grasps too
     const std::string args = "pool build-planar -q --objects " + data + "/pools/objects/household-2f.yaml -o " + out().string() +
                              "/pool.yaml" + extra;
     expect_same(run_and_collect(args), run_and_collect(args), std::string("pool build-planar") + extra);
@@ -125,4 +130,41 @@ TEST_F(Determinism, ContactReport) {
     EXPECT_FALSE(a.output.empty());
     EXPECT_EQ(run(args + extra).output, a.output) << extra;
   }
+}
+
+TEST_F(Determinism, SimulateJsonAndTrace) {
+  // simulate has no --threads: two runs. Candidate starts of the default
+  // design and object (sdm4f, cylinder.obj): 0 closes stable, 1 misses.
+  const std::string o = out().string();
+  for (const char* k : {"0", "1"}) {
+    const std::string args = std::string("simulate -q --candidate ") + k + " -n 8 --json " + o + "/s.json --trace " + o + "/s.csv";
+    const auto a = run_and_collect(args);
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_NE(a.at("s.json").find("\"outcome\": \""), std::string::npos);
+    expect_same(a, run_and_collect(args), std::string("simulate --candidate ") + k);
+  }
+  // From a given pose rather than a candidate start.
+  const std::string args = "simulate -q --position 0 0 0.08 --rpy 1.5708 0 0 --json " + o + "/s.json --trace " + o + "/s.csv";
+  expect_same(run_and_collect(args), run_and_collect(args), "simulate --position --rpy");
+}
+
+TEST_F(Determinism, CandidatesOneObjectOverThreadsAndRuns) {
+  const std::string o = out().string();
+  const std::string args = "candidates -q --object " + data + "/pools/objects/mug.obj -n " + std::to_string(eigenhand::test::scaled(8, 4)) +
+                           " -o " + o + "/mug.yaml --csv " + o + "/mug.csv";
+  const auto one = run_and_collect(args + " --threads 1");
+  ASSERT_EQ(one.size(), 2u);  // the pool and the CSV
+  expect_same(one, run_and_collect(args + " --threads 2"), "candidates --threads 1 vs 2");
+  expect_same(one, run_and_collect(args + " --threads 2"), "candidates --threads 2, twice");
+}
+
+TEST_F(Determinism, CandidatesFolderOfSeveralObjectsOverThreads) {
+  const std::string o = out().string(), objects = data + "/pools/objects/";
+  const std::string args = "candidates -q --object " + objects + "cylinder.obj --object " + objects + "box.obj --object " + objects +
+                           "sphere.obj -n 4 -o " + o + "/pools";
+  const auto one = run_and_collect(args + " --threads 1");
+  for (const char* f : {"pools/sdm4f-cylinder.yaml", "pools/sdm4f-box.yaml", "pools/sdm4f-sphere.yaml", "pools/candidates.csv"})
+    EXPECT_TRUE(one.count(f)) << f << " missing";
+  expect_same(one, run_and_collect(args + " --threads 2"), "candidates, several objects, --threads 1 vs 2");
+  expect_same(one, run_and_collect(args + " --threads 2"), "candidates, several objects, --threads 2 twice");
 }
