@@ -33,7 +33,7 @@ EigengraspSpace::EigengraspSpace(Eigen::VectorXd origin, Eigen::MatrixXd basis, 
   if (!names_.empty() && static_cast<Eigen::Index>(names_.size()) != k)
     throw std::invalid_argument("eigengrasp space: one name per eigengrasp");
   if (names_.empty())
-    for (Eigen::Index i = 0; i < k; ++i) names_.push_back("e" + std::to_string(i + 1));
+    for (Eigen::Index i = 0; i < k; ++i) names_.push_back(std::string("e").append(std::to_string(i + 1)));
   for (Eigen::Index i = 0; i < k; ++i)
     if (!(amin_[i] <= amax_[i])) throw std::invalid_argument("eigengrasp space: amplitude min above max");
   if (!origin_.allFinite() || !basis_.allFinite() || !amin_.allFinite() || !amax_.allFinite())
