@@ -4,6 +4,7 @@
 // 6.1: %G held over all candidates, %GA held among the best by analysis,
 // times of both methods, and a confusion table).
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -198,6 +199,15 @@ struct Row {
   bool top = false;
 };
 
+// Held when gravity pulls the object out of the palm, toward the fingertips
+// (+z of the hand's frame, its approach direction): the hand lifting the
+// object from above, the seed's "held in the hand against gravity".
+bool held_lift(const validate::RolloutResult& r) {
+  for (const auto& d : r.directions)
+    if (d.direction.z() > 0.5) return d.held;
+  return false;
+}
+
 bool touched(const sim::CandidateResult& r) {
   return !r.miss && r.closing.status != sim::ClosingStatus::no_contact &&
          r.closing.status != sim::ClosingStatus::initial_collision && !r.closing.contacts.empty();
@@ -321,78 +331,104 @@ int run_table(const ValidateOptions& o) {
   // The table.
   std::ostringstream t;
   char line[400];
-  t << "design " << m.name << ", " << o.count << " candidates per object; MuJoCo " << mj_version() / 100.0
-    << ": held = the object stays within " << num(1e3 * o.rollout.position_tolerance) << " mm and "
-    << num(o.rollout.angle_tolerance) << " rad under gravity along +-x, +-y, +-z (" << num(o.rollout.hold_time)
-    << " s each)\n";
+  const int v = mj_version();
+  t << "design " << m.name << ", " << o.count << " candidates per object, MuJoCo " << v / 100 << "." << v / 10 % 10 << "."
+    << v % 10 << ", object density " << num(o.density) << " kg/m^3\n";
+  t << "held: after closing and release the object stays within " << num(1e3 * o.rollout.position_tolerance) << " mm and "
+    << num(o.rollout.angle_tolerance) << " rad and comes to rest (drift < " << num(1e3 * o.rollout.max_drift_velocity)
+    << " mm/s) under gravity, " << num(o.rollout.hold_time) << " s;\n"
+    << "  all six: along each of +-x, +-y, +-z of the hand's frame in turn; lift: along +z (out of the palm).\n";
   t << "#G: candidates that touched the object; %G: held in MuJoCo among them; #GA: best by quasistatic analysis\n"
-       "(stable, ordered by final unbalance then epsilon, at most "
+       "(stable ones, ordered by final unbalance then epsilon, at most "
     << o.top << "); %GA: held among them. Times: per candidate, mean.\n";
-  t << "object     #G  stable  %G(MuJoCo)  #GA  %GA  | seed: #G   %G #GA  %GA | quasistatic ms  MuJoCo ms  ratio\n";
+  t << "                      ---- all six ----   --- lift (+z) ---\n";
+  t << "object     #G  stable  %G   #GA  %GA      %G   #GA  %GA   | seed: #G  %G #GA  %GA | quasistatic ms  MuJoCo ms ratio\n";
   std::vector<std::string> names;
   for (const auto& p : objects) names.push_back(object_name(p));
-  double sum_ga = 0, sum_g = 0;
+  double sum_g = 0, sum_ga = 0, sum_gl = 0, sum_gal = 0, sum_qms = 0, sum_mms = 0;
   int objects_with_ga = 0;
-  std::map<std::string, std::map<std::string, std::pair<int, int>>> confusion;  // object -> qs label -> (held, not)
-  std::map<std::string, std::pair<int, int>> confusion_all;
+  std::map<std::string, std::array<int, 4>> confusion;  // qs label -> held six, not, held lift, not
   for (const std::string& name : names) {
     std::vector<Row*> g;
     for (auto& r : rows)
       if (r.object == name && r.touched) g.push_back(&r);
-    int held = 0, stable = 0;
+    int held = 0, lift = 0, stable = 0;
     double qs_sum = 0, mj_sum = 0;
     for (Row* r : g) {
       held += r->r.held;
+      lift += held_lift(r->r);
       stable += sim::is_stable(r->q.closing.status);
       qs_sum += r->q.seconds;
       mj_sum += r->r.seconds;
-      auto& c = confusion_all[sim::to_string(r->q.closing.status)];
-      (r->r.held ? c.first : c.second)++;
+      auto& c = confusion[sim::to_string(r->q.closing.status)];
+      ++c[r->r.held ? 0 : 1];
+      ++c[held_lift(r->r) ? 2 : 3];
     }
     std::sort(g.begin(), g.end(), [](const Row* a, const Row* b) { return better(*a, *b); });
-    int ga = 0, ga_held = 0;
+    int ga = 0, ga_held = 0, ga_lift = 0;
     for (Row* r : g) {
       if (ga >= o.top || !sim::is_stable(r->q.closing.status)) break;
       r->top = true;
       ++ga;
       ga_held += r->r.held;
+      ga_lift += held_lift(r->r);
     }
-    const double pg = g.empty() ? 0 : 100.0 * held / g.size(), pga = ga ? 100.0 * ga_held / ga : 0;
-    sum_g += pg;
-    if (ga) sum_ga += pga, ++objects_with_ga;
+    auto pct = [](int a, std::size_t b) { return b ? 100.0 * a / static_cast<double>(b) : 0.0; };
+    const double pg = pct(held, g.size()), pga = pct(ga_held, static_cast<std::size_t>(ga));
+    const double pgl = pct(lift, g.size()), pgal = pct(ga_lift, static_cast<std::size_t>(ga));
+    sum_g += pg, sum_gl += pgl;
+    if (ga) sum_ga += pga, sum_gal += pgal, ++objects_with_ga;
     const auto sd = seed.count(name) ? seed.at(name) : std::vector<double>{0, 0, 0, 0, 0};
     const double qms = g.empty() ? 0 : 1e3 * qs_sum / g.size(), mms = g.empty() ? 0 : 1e3 * mj_sum / g.size();
-    std::snprintf(line, sizeof line, "%-9s %4zu %6d %9.1f%% %5d %5.0f%% | %8.0f %3.0f%% %3.0f %4.0f%% | %14.1f %10.1f %6.0fx\n",
-                  name.c_str(), g.size(), stable, pg, ga, pga, sd[0], sd[1], sd[2], sd[3], qms, mms,
+    sum_qms += qs_sum, sum_mms += mj_sum;
+    std::snprintf(line, sizeof line,
+                  "%-9s %4zu %5d %5.1f%% %4d %4.0f%%   %5.1f%% %4d %4.0f%%   | %7.0f %3.0f%% %3.0f %4.0f%% | %14.1f %10.1f %4.0fx\n",
+                  name.c_str(), g.size(), stable, pg, ga, pga, pgl, ga, pgal, sd[0], sd[1], sd[2], sd[3], qms, mms,
                   qms > 0 ? mms / qms : 0.0);
     t << line;
   }
-  std::snprintf(line, sizeof line, "mean                 %9.1f%%       %5.0f%% |      seed: 24%%      92%%\n",
-                names.empty() ? 0 : sum_g / names.size(), objects_with_ga ? sum_ga / objects_with_ga : 0.0);
+  std::size_t all_g = 0;
+  for (const Row& r : rows) all_g += r.touched;
+  const double n_obj = names.empty() ? 1.0 : static_cast<double>(names.size());
+  std::snprintf(line, sizeof line,
+                "mean                 %5.1f%%      %4.0f%%   %5.1f%%      %4.0f%%   |   seed:  24%%      92%%  | %14.1f %10.1f %4.0fx\n",
+                sum_g / n_obj, objects_with_ga ? sum_ga / objects_with_ga : 0.0, sum_gl / n_obj,
+                objects_with_ga ? sum_gal / objects_with_ga : 0.0, all_g ? 1e3 * sum_qms / all_g : 0.0,
+                all_g ? 1e3 * sum_mms / all_g : 0.0, sum_qms > 0 ? sum_mms / sum_qms : 0.0);
   t << line;
   t << "\nconfusion over all touched candidates (quasistatic outcome against MuJoCo):\n";
-  t << "quasistatic            held  not held\n";
-  int tp = 0, fp = 0, fn = 0, tn = 0;
-  for (const auto& [label, c] : confusion_all) {
-    std::snprintf(line, sizeof line, "%-20s %6d %9d\n", label.c_str(), c.first, c.second);
+  t << "quasistatic          six: held  not held   lift: held  not held\n";
+  int tp = 0, fp = 0, fn = 0, tn = 0, ltp = 0, lfp = 0, lfn = 0, ltn = 0;
+  for (const auto& [label, c] : confusion) {
+    std::snprintf(line, sizeof line, "%-20s %9d %9d %11d %9d\n", label.c_str(), c[0], c[1], c[2], c[3]);
     t << line;
     const bool st = label == "stable";
-    (st ? tp : fn) += c.first;
-    (st ? fp : tn) += c.second;
+    (st ? tp : fn) += c[0];
+    (st ? fp : tn) += c[1];
+    (st ? ltp : lfn) += c[2];
+    (st ? lfp : ltn) += c[3];
   }
-  std::snprintf(line, sizeof line,
-                "stable: %d held, %d not (precision %.0f%%); not stable: %d held, %d not (%.0f%% of the held grasps "
-                "were called stable)\n",
-                tp, fp, tp + fp ? 100.0 * tp / (tp + fp) : 0.0, fn, tn, tp + fn ? 100.0 * tp / (tp + fn) : 0.0);
-  t << line;
+  auto summary = [&](const char* what, int a, int b, int c, int d) {
+    std::snprintf(line, sizeof line,
+                  "%s: of the stable, %d held and %d not (%.0f%%); of the others, %d held and %d not (%.0f%%)\n", what, a,
+                  b, a + b ? 100.0 * a / (a + b) : 0.0, c, d, c + d ? 100.0 * c / (c + d) : 0.0);
+    t << line;
+  };
+  summary("six", tp, fp, fn, tn);
+  summary("lift", ltp, lfp, lfn, ltn);
+  (void)sum_ga;
 
   // CSV, one row per candidate.
   std::ostringstream csv;
   csv << "object,index,touched,quasistatic,final_unbalance,epsilon,quasistatic_seconds,top,mujoco,held,"
-         "directions_held,contacts,contact_normal_force,release_displacement,max_displacement,max_drift_velocity,"
+         "held_lift,directions_held,held_directions,contacts,contact_normal_force,release_displacement,max_displacement,"
+         "max_drift_velocity,"
          "mujoco_seconds,object_pose\n";
   for (const Row& r : rows) {
     double maxd = 0, maxv = 0;
+    std::string dirs;
+    for (const auto& d : r.r.directions)
+      if (d.held) dirs += axis_label(d.direction);
     for (const auto& d : r.r.directions) {
       maxd = std::max(maxd, d.max_displacement);
       if (d.held) maxv = std::max(maxv, d.drift_velocity);
@@ -401,7 +437,8 @@ int run_table(const ValidateOptions& o) {
         << (r.q.miss ? "miss" : sim::to_string(r.q.closing.status)) << "," << num(r.q.closing.final_unbalance) << ","
         << num(r.q.closing.epsilon) << "," << num(r.q.seconds) << "," << (r.top ? 1 : 0) << ","
         << (r.touched ? r.r.outcome : "") << "," << (r.touched ? (r.r.held ? "1" : "0") : "") << ","
-        << (r.touched ? std::to_string(r.r.directions_held) : "") << "," << (r.touched ? std::to_string(r.r.contacts) : "")
+        << (r.touched ? (held_lift(r.r) ? "1" : "0") : "") << ","
+        << (r.touched ? std::to_string(r.r.directions_held) : "") << "," << dirs << "," << (r.touched ? std::to_string(r.r.contacts) : "")
         << "," << (r.touched ? num(r.r.contact_normal_force) : "") << ","
         << (r.touched ? num(r.r.release_displacement) : "") << "," << (r.touched ? num(maxd) : "") << ","
         << (r.touched ? num(maxv) : "") << "," << (r.touched ? num(r.r.seconds) : "") << ",\""
