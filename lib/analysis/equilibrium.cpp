@@ -71,7 +71,7 @@ solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const grasp::
   p.E.resize(static_cast<Eigen::Index>(rows.size()), ng + na + ns);
   p.b.resize(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    p.E.row(static_cast<Eigen::Index>(r)) = E.row(rows[r]);
+    if (E.cols() > 0) p.E.row(static_cast<Eigen::Index>(r)) = E.row(rows[r]);  // (no unknowns: rows of a null pointer)
     p.b[static_cast<Eigen::Index>(r)] = rhs[rows[r]];
   }
   return p;

@@ -19,6 +19,17 @@
 
 #include "tests/support/temp_files.hpp"
 
+
+#if defined(__SANITIZE_ADDRESS__)
+#define EIGENHAND_TEST_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EIGENHAND_TEST_UNDER_ASAN 1
+#endif
+#endif
+#ifndef EIGENHAND_TEST_UNDER_ASAN
+#define EIGENHAND_TEST_UNDER_ASAN 0
+#endif
 namespace {
 namespace fs = std::filesystem;
 using eigenhand::test::read_text;
@@ -67,6 +78,12 @@ TEST_F(SweepCli, ThreadsAndMpiRanksGiveIdenticalFiles) {
   EXPECT_NE(csv.find("3,0.8,0.6,average,"), std::string::npos) << csv;
   EXPECT_EQ(read_text(dir.file("t2/sweep.csv")), csv);
   EXPECT_EQ(read_text(dir.file("t2/sweep.json")), json);
+#if EIGENHAND_TEST_UNDER_ASAN
+  // The MPI module is loaded with RTLD_DEEPBIND (tools/eigenhand/mpi_session.cpp),
+  // which AddressSanitizer's runtime refuses (google/sanitizers#611): the ranks
+  // are compared in the plain build (tools/ci/sanitize.sh runs this test without them).
+  return;
+#endif
   // Two ranks (the set-up script installs Open MPI; CI runs as root).
   std::string log;
   const int code = shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe " +
