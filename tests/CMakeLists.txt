@@ -37,7 +37,7 @@ target_compile_definitions(test_quality PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:
 add_dependencies(test_quality eigenhand)
 # Geometry: mesh loading, curvature (both methods when CGAL is built), mesh-fitted pool contacts.
 eigenhand_test(test_geometry geometry/test_curvature.cpp geometry/test_mesh_io.cpp geometry/test_mesh_pool.cpp geometry/test_obj_reader.cpp
-  LIBS eigenhand_mesh eigenhand_core)
+  geometry/test_ply_reader.cpp LIBS eigenhand_mesh eigenhand_core)
 if(TARGET eigenhand_curvature_cgal)
   target_link_libraries(test_geometry PRIVATE eigenhand_curvature_cgal)
   target_compile_definitions(test_geometry PRIVATE EIGENHAND_HAVE_CGAL=1)

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "lib/geometry/obj_reader.hpp"
+#include "lib/geometry/ply_reader.hpp"
 #include "lib/io/input_error.hpp"
 
 namespace eigenhand::geometry {
@@ -44,9 +45,11 @@ PositionKey key_of(double x, double y, double z) {
 }
 
 // assimp 5.2's PLY parser never returns on a header that lacks its
-// end_header line (found by tests/fuzz/fuzz_mesh). assimp takes any file
-// whose first three bytes read "ply" (any case) for PLY, whatever its
-// extension: such a file must have an end_header line before assimp sees it.
+// end_header line (found by tests/fuzz/fuzz_mesh). load_mesh reads .ply with
+// its own reader (ply_reader.hpp), but assimp takes any file whose first
+// three bytes read "ply" (any case) for PLY, whatever its extension: an .off
+// or .stl file starting so (and any file given to load_mesh_with_assimp)
+// must have an end_header line before assimp sees it.
 void check_ply_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char magic[3] = {};
@@ -209,6 +212,23 @@ Mesh load_obj(const std::string& path) {
   return b.finish(path);
 }
 
+// PLY through read_ply (ply_reader.hpp), never assimp: every vertex record is
+// welded in file order, used or not, as assimp's PLY importer keeps them all
+// in file order, then the faces are split into fans: the same mesh.
+Mesh load_ply(const std::string& path) {
+  const PlyPolygons ply = read_ply(path);
+  MeshBuilder b;
+  std::vector<int> welded(ply.vertices.size()), corners;
+  for (std::size_t v = 0; v < ply.vertices.size(); ++v) welded[v] = b.vertex(path, ply.vertices[v].x(), ply.vertices[v].y(), ply.vertices[v].z());
+  for (int f = 0; f < ply.faces(); ++f) {
+    corners.clear();
+    for (std::size_t k = ply.face_start[static_cast<std::size_t>(f)]; k < ply.face_start[static_cast<std::size_t>(f) + 1]; ++k)
+      corners.push_back(welded[static_cast<std::size_t>(ply.corners[k])]);
+    b.polygon(corners.data(), corners.size());
+  }
+  return b.finish(path);
+}
+
 }  // namespace
 
 Mesh load_mesh_with_assimp(const std::string& path) {
@@ -253,7 +273,8 @@ Mesh load_mesh(const std::string& path) {
   check_regular_file(path);
   const std::string ext = lower_extension(path);
   if (ext == ".obj") return load_obj(path);
-  if (ext == ".off" || ext == ".stl" || ext == ".ply") return load_mesh_with_assimp(path);
+  if (ext == ".ply") return load_ply(path);
+  if (ext == ".off" || ext == ".stl") return load_mesh_with_assimp(path);
   // assimp picks its importer by extension for these three (and only that
   // one); for any other name it guesses from the content, OBJ included.
   throw io::InputError(path, 0, "cannot read mesh: unsupported format '" + ext + "' (eigenhand reads .obj, .off, .stl and .ply)");

@@ -1,5 +1,5 @@
 // Triangle meshes as plain data: what the curvature fit (curvature.hpp) and
-// collision queries read. Files are OBJ (own reader), OFF, STL or PLY
+// collision queries read. Files are OBJ or PLY (own readers), OFF or STL
 // (assimp); coordinates are taken as metres
 // (conventions: SI everywhere; a mesh in millimetres must be rescaled first).
 #pragma once
@@ -23,23 +23,24 @@ struct Mesh {
   int triangle_count() const { return static_cast<int>(triangles.rows()); }
 };
 
-// Reads a mesh file: .obj with eigenhand's own reader (obj_reader.hpp:
-// assimp 5.2.5's OBJ importer corrupts the heap on malformed input), .off,
-// .stl and .ply with assimp (ValidateDataStructure only); any other
+// Reads a mesh file: .obj and .ply with eigenhand's own readers
+// (obj_reader.hpp, ply_reader.hpp: assimp 5.2.5's OBJ importer corrupts the
+// heap and its PLY importer crashes on malformed input), .off and .stl with
+// assimp (ValidateDataStructure only); any other
 // extension is refused (assimp would guess the format from the content, OBJ
 // included). Polygons are split into triangle fans, sub-meshes merged,
 // vertices at identical positions welded (STL repeats each vertex per face,
 // and assimp's join keeps them apart when their per-face normals differ),
 // points, lines and triangles that collapse after the weld dropped, and the
 // vertex normals computed. Coordinates are single precision in every format
-// (assimp's, and the OBJ reader rounds to float). A missing or unreadable
+// (assimp's, and the OBJ and PLY readers round to float). A missing or unreadable
 // file, one with no triangles or with non-finite coordinates, is an
 // io::InputError(path, line or 0, reason).
 Mesh load_mesh(const std::string& path);
 
-// load_mesh through assimp whatever the format, OBJ included: for the test
-// that checks the OBJ reader against assimp on the shipped files. Never on
-// files from elsewhere.
+// load_mesh through assimp whatever the format, OBJ and PLY included: for the
+// tests that check the OBJ and PLY readers against assimp on the shipped
+// files. Never on files from elsewhere.
 Mesh load_mesh_with_assimp(const std::string& path);
 
 // A mesh from arrays (tests, generated shapes): checks indices and finiteness

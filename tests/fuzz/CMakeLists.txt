@@ -8,7 +8,7 @@ set(eigenhand_fuzzed_sources
   model/linear_expr.cpp model/hand_model.cpp model/design_loader.cpp model/kinematics.cpp model/tendon.cpp
   pool/pool_loader.cpp pool/planar_objects.cpp contact/soft_finger.cpp
   design/optimize_spec.cpp
-  geometry/mesh.cpp geometry/obj_reader.cpp)
+  geometry/mesh.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp)
 list(TRANSFORM eigenhand_fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/lib/)
 set_source_files_properties(${eigenhand_fuzzed_sources} DIRECTORY ${PROJECT_SOURCE_DIR}/lib
   PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
@@ -29,16 +29,8 @@ eigenhand_fuzzer(fuzz_urdf fuzz_urdf.cpp eigenhand_core)
 eigenhand_fuzzer(fuzz_mesh fuzz_mesh.cpp eigenhand_mesh)
 eigenhand_fuzzer(fuzz_obj fuzz_mesh.cpp eigenhand_mesh)
 target_compile_definitions(fuzz_obj PRIVATE EIGENHAND_FUZZ_OBJ=1)
-# PLY meshes, without ASan (see fuzz_mesh.cpp): its own copy of the mesh
-# sources, compiled without ASan, with coverage.
-add_executable(fuzz_mesh_ply fuzz_mesh.cpp ${PROJECT_SOURCE_DIR}/lib/geometry/mesh.cpp ${PROJECT_SOURCE_DIR}/lib/geometry/obj_reader.cpp)
-target_include_directories(fuzz_mesh_ply PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(fuzz_mesh_ply PRIVATE EIGENHAND_FUZZ_PLY=1)
-target_compile_options(fuzz_mesh_ply PRIVATE -fno-sanitize=address -fsanitize=fuzzer-no-link)
-target_link_options(fuzz_mesh_ply PRIVATE -fsanitize=fuzzer -fno-sanitize=address)
-target_link_libraries(fuzz_mesh_ply PRIVATE Eigen3::Eigen assimp::assimp)
-set_target_properties(fuzz_mesh_ply PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
-set_property(GLOBAL APPEND PROPERTY EIGENHAND_FUZZERS fuzz_mesh_ply)
+eigenhand_fuzzer(fuzz_ply fuzz_mesh.cpp eigenhand_mesh)
+target_compile_definitions(fuzz_ply PRIVATE EIGENHAND_FUZZ_PLY=1)
 eigenhand_fuzzer(fuzz_optimize_spec fuzz_optimize_spec.cpp eigenhand_design)
 eigenhand_fuzzer(fuzz_planar_objects fuzz_planar_objects.cpp eigenhand_core)
 

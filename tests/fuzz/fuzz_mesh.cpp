@@ -1,12 +1,8 @@
-// Mesh loading (lib/geometry/mesh.hpp) through a temporary file, three targets:
-//   fuzz_mesh      OFF and STL (assimp), the first byte picks (byte % 2), the rest is the file;
-//   fuzz_obj       OBJ (eigenhand's own reader, obj_reader.hpp), the whole input is the file;
-//   fuzz_mesh_ply  PLY (assimp), the whole input is the file, built without ASan:
-//                  assimp's PLY importer allocates and fills a 16 MB stream buffer per
-//                  file, which under ASan's allocator costs 10-75 ms per input (page
-//                  faults on fresh mappings). There UBSan, Eigen's bounds asserts and
-//                  libFuzzer's crash, hang and memory checks stay on; the code after
-//                  assimp is the same as in fuzz_mesh.
+// Mesh loading (lib/geometry/mesh.hpp) through a temporary file, three targets,
+// all under ASan + UBSan:
+//   fuzz_mesh  OFF and STL (assimp), the first byte picks (byte % 2), the rest is the file;
+//   fuzz_obj   OBJ (eigenhand's own reader, obj_reader.hpp), the whole input is the file;
+//   fuzz_ply   PLY (eigenhand's own reader, ply_reader.hpp), the whole input is the file.
 #include <cmath>
 #include <cstdint>
 

@@ -37,23 +37,29 @@ std::string input_error_of(F f) {
 }  // namespace
 
 TEST(FuzzRegressions, Meshes) {
-  // file -> what the error must say, or "" for a file that loads (before the
-  // fixes: an abort in assimp's Triangulate step, assimp's PLY header parser
-  // never returning, or a 28-48 GB allocation for an OFF header's counts).
+  // file -> what the error must say (the start of it), or "" for a file that
+  // loads (before the fixes: an abort in assimp's Triangulate step, assimp's
+  // PLY header parser never returning, a 28-48 GB allocation for an OFF
+  // header's counts, a SEGV in assimp's PLY importer). The PLY inputs are now
+  // read by eigenhand's own reader (lib/geometry/ply_reader.cpp), which
+  // refuses what assimp let through.
   const std::map<std::string, std::string> expected = {
       {"off-truncated-face-triangulate-abort", "cannot read mesh: "},
       {"off-huge-vertex-count-oom", "cannot read mesh: OFF header declares 3000000001 elements, more than the file can hold"},
       {"off-digits-glued-to-keyword-oom", "cannot read mesh: OFF header declares 22222222222222222222... elements"},
-      {"ply-faces-triangulate-abort", ""},  // four good triangles: assimp's Triangulate aborted on its face list
-      {"ply-header-without-end-header-hang", "cannot read mesh: PLY header without an end_header line"},
-      {"ply-signature-no-end-header-hang", "cannot read mesh: PLY header without an end_header line"},
+      // Four triangles, but the fourth vertex's x is "0\0)\0\0..." (assimp read 0).
+      {"ply-faces-triangulate-abort", "vertex 3: x '0\\x00)\\x00\\x00"},
+      {"ply-header-without-end-header-hang",
+       "unknown header keyword '3' (format, comment, obj_info, element, property, end_header)"},
+      {"ply-signature-no-end-header-hang", "ply: the first line must be 'ply', got 'ply\\xe5'"},
+      {"ply-assimp-segv", "property: expected 'property TYPE NAME' or 'property list COUNTTYPE ITEMTYPE NAME', got 'property floatply'"},
   };
   test::TempDir dir;
   int seen = 0;
   // As the targets read them (fuzz_mesh.cpp): for fuzz_mesh the first byte
-  // picks the extension; fuzz_mesh_ply and fuzz_obj take the whole file.
+  // picks the extension; fuzz_ply and fuzz_obj take the whole file.
   const std::map<std::string, std::pair<const char*, const char*>> extensions = {
-      {"mesh", {".off", ".stl"}}, {"mesh_ply", {".ply", nullptr}}, {"obj", {".obj", nullptr}}};
+      {"mesh", {".off", ".stl"}}, {"ply", {".ply", nullptr}}, {"obj", {".obj", nullptr}}};
   for (const auto& [target, ext] : extensions) {
     if (!fs::exists(regressions / target)) continue;
     for (const auto& e : fs::directory_iterator(regressions / target)) {

@@ -348,7 +348,7 @@ TEST(Degenerate, NonFiniteNumbersInMeshes) {
   EXPECT_EQ(input_error([&] { geometry::load_mesh(dir.write("inf.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                                                        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                                                                        "end_header\n0 0 0\n1 0 0\n0 inf 0\n3 0 1 2\n")); }),
-            dir.file("inf.ply") + ": mesh has a vertex with non-finite coordinates");
+            dir.file("inf.ply") + ":12: vertex 2: y 'inf' is not a finite number");
   EXPECT_EQ(input_error([&] { geometry::load_mesh(dir.write("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 -nan\nf 1 2 3\n")); }),
             dir.file("nan.obj") + ":3: v: z '-nan' is not a finite number");
 }

@@ -25,7 +25,7 @@ secs=${1:-20}
 dir=${BUILD_DIR:-build-sanitize}
 jobs=${JOBS:-2}
 nice_level=${NICE:-0}
-all="fuzz_pool fuzz_design_spec fuzz_urdf fuzz_mesh fuzz_obj fuzz_mesh_ply fuzz_optimize_spec fuzz_planar_objects"
+all="fuzz_pool fuzz_design_spec fuzz_urdf fuzz_mesh fuzz_obj fuzz_ply fuzz_optimize_spec fuzz_planar_objects"
 targets=${TARGETS:-$all}
 # shellcheck source=tools/ci/sanitized_tree.sh
 . tools/ci/sanitized_tree.sh
@@ -45,7 +45,7 @@ seeds() {  # the shipped files each target starts from
     fuzz_urdf) ls designs/*/*.urdf ;;
     fuzz_mesh) ls tests/fuzz/seeds/mesh/* ;;
     fuzz_obj) ls tests/fuzz/seeds/obj/* pools/objects/*.obj ;;
-    fuzz_mesh_ply) ls tests/fuzz/seeds/ply/* pools/objects/*.ply ;;
+    fuzz_ply) ls tests/fuzz/seeds/ply/* pools/objects/*.ply ;;
     fuzz_optimize_spec) ls examples/*.yaml tests/fuzz/seeds/optimize_spec/* ;;
     fuzz_planar_objects) ls pools/objects/*.yaml tests/fuzz/seeds/planar_objects/* ;;
   esac
@@ -55,6 +55,7 @@ dict() {
   case $1 in
     fuzz_urdf) echo "-dict=$src/tests/fuzz/urdf.dict" ;;
     fuzz_obj) echo "-dict=$src/tests/fuzz/obj.dict" ;;
+    fuzz_ply) echo "-dict=$src/tests/fuzz/ply.dict" ;;
     fuzz_mesh*) ;;
     *) echo "-dict=$src/tests/fuzz/yaml.dict" ;;
   esac
