@@ -275,8 +275,9 @@ Mesh load_mesh(const std::string& path) {
   if (ext == ".obj") return load_obj(path);
   if (ext == ".ply") return load_ply(path);
   if (ext == ".off" || ext == ".stl") return load_mesh_with_assimp(path);
-  // assimp picks its importer by extension for these three (and only that
-  // one); for any other name it guesses from the content, OBJ included.
+  // assimp picks its importer by extension for these two (except that it
+  // takes any file starting "ply" for PLY: check_ply_header); for any other
+  // name it guesses from the content, OBJ included.
   throw io::InputError(path, 0, "cannot read mesh: unsupported format '" + ext + "' (eigenhand reads .obj, .off, .stl and .ply)");
 }
 
