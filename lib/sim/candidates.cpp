@@ -7,6 +7,7 @@
 #include <mutex>
 #include <thread>
 
+#include "lib/io/fnv1a.hpp"
 #include "lib/model/kinematics.hpp"
 
 namespace eigenhand::sim {
@@ -132,12 +133,10 @@ std::vector<CandidatePose> candidate_poses(const geometry::Mesh& object, const H
   return out;
 }
 
-CandidateResult run_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
-                              const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,
-                              const CandidateSettings& s) {
-  const auto t0 = std::chrono::steady_clock::now();
-  CandidateResult r;
-  r.start = start;
+Approach approach_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
+                            const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,
+                            const CandidateSettings& s) {
+  Approach r;
   const std::vector<Eigen::Isometry3d> poses = rest_poses(m, values);
   const geometry::Mesh& om = object.mesh();
   const Eigen::Vector3d lo = om.vertices.colwise().minCoeff().transpose(),
@@ -194,10 +193,52 @@ CandidateResult run_candidate(const model::HandModel& m, const std::vector<doubl
   }
   r.object_pose = pose;
   r.object_origin = pose * (0.5 * (lo + hi));
-  if (!r.miss) r.closing = simulate_closing(m, values, hand, object, pose, r.object_origin, s.closing);
+  return r;
+}
+
+std::uint64_t approach_fingerprint(const model::HandModel& m, const std::vector<double>& values,
+                                   const HandGeometry& hand, const HandAxes& axes) {
+  io::Fnv1a f;
+  for (const Eigen::Isometry3d& p : rest_poses(m, values)) f.add(p.matrix().data(), sizeof(double) * 16);
+  for (const geometry::CollisionMesh& l : hand.links) {
+    const geometry::Mesh& mesh = l.mesh();
+    const std::uint64_t nv = static_cast<std::uint64_t>(mesh.vertices.size()),
+                        nt = static_cast<std::uint64_t>(mesh.triangles.size());
+    f.add(&nv, sizeof nv);
+    f.add(mesh.vertices.data(), sizeof(double) * nv);
+    f.add(&nt, sizeof nt);
+    f.add(mesh.triangles.data(), sizeof(int) * nt);
+  }
+  f.add(axes.approach.data(), sizeof(double) * 3);
+  f.add(axes.closing.data(), sizeof(double) * 3);
+  f.add(axes.reach);
+  return f.h;
+}
+
+CandidateResult close_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
+                                const geometry::CollisionMesh& object, const CandidatePose& start,
+                                const Approach& approach, const CandidateSettings& s) {
+  CandidateResult r;
+  r.start = start;
+  r.miss = approach.miss;
+  r.advance = approach.advance;
+  r.object_pose = approach.object_pose;
+  r.object_origin = approach.object_origin;
+  if (!r.miss) r.closing = simulate_closing(m, values, hand, object, r.object_pose, r.object_origin, s.closing);
+  return r;
+}
+
+CandidateResult run_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
+                              const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,
+                              const CandidateSettings& s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CandidateResult r =
+      close_candidate(m, values, hand, object, start, approach_candidate(m, values, hand, object, axes, start, s), s);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
+
+bool touched(const CandidateResult& r) { return !r.miss && !r.closing.contacts.empty(); }
 
 std::vector<CandidateResult> run_candidates(const model::HandModel& m, const std::vector<double>& values,
                                             const HandGeometry& hand, const geometry::CollisionMesh& object,

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -62,9 +63,40 @@ struct CandidateResult {
   double seconds = 0;  // approach + closing
 };
 
+// The approach alone: the hand, at rest, moves along its approach axis until
+// a link comes within two contact tolerances of the object (or passes it).
+struct Approach {
+  bool miss = false;
+  double advance = 0;
+  Eigen::Isometry3d object_pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d object_origin = Eigen::Vector3d::Zero();
+};
+Approach approach_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
+                            const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,
+                            const CandidateSettings& s);
+
+// What the approach depends on besides the object, the start and the
+// settings: the links' poses at rest, their meshes and the hand's axes. Two
+// hands (e.g. two cells of a sweep over ratios that leave the rest posture
+// alone) with the same fingerprint approach every object identically, so
+// one's approaches serve the other. FNV-1a over the exact bits.
+std::uint64_t approach_fingerprint(const model::HandModel& m, const std::vector<double>& values,
+                                   const HandGeometry& hand, const HandAxes& axes);
+
+// The closing after a given approach (from approach_candidate, possibly of a
+// hand with the same approach_fingerprint): run_candidate without its approach.
+CandidateResult close_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
+                                const geometry::CollisionMesh& object, const CandidatePose& start,
+                                const Approach& approach, const CandidateSettings& s);
+
+// approach_candidate, then close_candidate.
 CandidateResult run_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
                               const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,
                               const CandidateSettings& s);
+
+// The hand touched the object (the seed's #G counts these): it came near it
+// and the closing made at least one contact.
+bool touched(const CandidateResult& r);
 
 // All candidates, on s.threads threads; results in pose order whatever the
 // thread count. `progress(done, total)` is called from the calling thread.

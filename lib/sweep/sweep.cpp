@@ -15,6 +15,7 @@
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/io/atomic_file.hpp"
+#include "lib/io/fnv1a.hpp"
 #include "lib/io/number_format.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
@@ -24,20 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// FNV-1a, 64 bits: a fixed, documented hash (std::hash may differ between
-// library versions, and the checkpoint must outlive the process).
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
-  void add(const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
-  }
-  void add(const std::string& s) {
-    const std::uint64_t n = s.size();
-    add(&n, sizeof n);
-    add(s.data(), s.size());
-  }
-};
+using Fnv = io::Fnv1a;
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -47,8 +35,18 @@ std::string read_text(const std::string& path) {
 }
 
 
+// The approaches of one hand at rest (sim::approach_fingerprint) to every
+// candidate of every object, computed once by whichever thread needs one
+// first and shared by all cells whose hands approach identically: in a
+// sweep over ratios that leave the rest posture alone, all of them.
+struct ApproachCache {
+  std::vector<std::vector<sim::Approach>> approaches;  // per object, per candidate
+  std::vector<std::unique_ptr<std::once_flag[]>> once;
+};
+
 struct CellWork {
   CellResult result;
+  ApproachCache* approaches = nullptr;
   std::unique_ptr<model::HandModel> model;
   std::vector<double> values;
   std::unique_ptr<sim::HandGeometry> hand;
@@ -163,6 +161,7 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
 
   SweepRun run;
   std::vector<std::unique_ptr<CellWork>> work;
+  std::map<std::uint64_t, std::unique_ptr<ApproachCache>> approach_caches;
   long items = 0;
   for (int cell = st.rank; cell < spec.cells(); cell += st.ranks) {
     CellResult done;
@@ -201,6 +200,15 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
       w->failed.emplace_back(w->starts.back().size(), 0);
       w->items += static_cast<long>(w->starts.back().size());
     }
+    auto& cache = approach_caches[sim::approach_fingerprint(*w->model, w->values, *w->hand, w->axes)];
+    if (!cache) {
+      cache = std::make_unique<ApproachCache>();
+      for (const auto& starts : w->starts) {
+        cache->approaches.emplace_back(starts.size());
+        cache->once.emplace_back(std::make_unique<std::once_flag[]>(starts.size()));
+      }
+    }
+    w->approaches = cache.get();
     items += w->items;
     w->remaining = w->items;
     work.push_back(std::move(w));
@@ -244,11 +252,15 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
       try {
         sim::CandidateSettings cs = spec.candidates;
         cs.threads = 1;
-        const sim::CandidateResult r = sim::run_candidate(*w.model, w.values, *w.hand, objects[o], w.axes,
-                                                          w.starts[o][static_cast<std::size_t>(j)], cs);
-        const bool touched = !r.miss && !r.closing.contacts.empty();
+        const auto c = static_cast<std::size_t>(j);
+        std::call_once(w.approaches->once[o][c], [&] {
+          w.approaches->approaches[o][c] =
+              sim::approach_candidate(*w.model, w.values, *w.hand, objects[o], w.axes, w.starts[o][c], cs);
+        });
+        const sim::CandidateResult r = sim::close_candidate(*w.model, w.values, *w.hand, objects[o], w.starts[o][c],
+                                                            w.approaches->approaches[o][c], cs);
         w.outcome[o][static_cast<std::size_t>(j)] =
-            static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : touched ? 1 : 0);
+            static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : sim::touched(r) ? 1 : 0);
         w.failed[o][static_cast<std::size_t>(j)] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);

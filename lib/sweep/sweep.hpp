@@ -4,6 +4,11 @@
 // every object (both the pre-contact posture and the forces depend on the
 // parameters) and count the stable grasps per object.
 //
+// Each candidate's approach (the hand at rest moving in until it nearly
+// touches) is computed once and shared by every cell whose hand is the same
+// at rest (sim::approach_fingerprint: rest link poses, link meshes, axes), so
+// a sweep over ratios that leave the rest posture alone approaches once.
+//
 // Work is shared by threads candidate by candidate, and by processes (MPI
 // ranks, or any runs given a rank) cell by cell. Each finished cell is saved
 // at once as one small file in the checkpoint folder (written whole or not at

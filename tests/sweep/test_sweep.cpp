@@ -12,6 +12,9 @@
 #include "lib/sweep/sweep_report.hpp"
 #include "tests/support/temp_files.hpp"
 #include "lib/geometry/mesh.hpp"
+#include "lib/geometry/shapes.hpp"
+#include "lib/model/design_loader.hpp"
+#include "lib/sim/candidates.hpp"
 
 namespace eigenhand::sweep {
 namespace {
@@ -172,6 +175,47 @@ TEST(SweepSdm4f, ThreadsRanksAndResumeGiveTheSameCells) {
   EXPECT_NE(sweep_fingerprint(other.spec, other.meshes), fp);
   CellResult ignored;
   EXPECT_FALSE(read_cell(cell_file(two.checkpoint_dir, 0), sweep_fingerprint(other.spec, other.meshes), other.spec, ignored));
+}
+
+// The sweep computes each candidate's approach once and shares it between
+// the cells whose hands are identical at rest (sim::approach_fingerprint).
+// The cells' counts must be those of candidates run from scratch with each
+// cell's design, and the fingerprint must tell hands that rest differently.
+TEST(SweepSdm4f, SharedApproachesGiveTheCountsOfCandidatesRunAlone) {
+  Sweep w("  torque_ratio: [0.4, 1.0]\n  stiffness_ratio: [0.2, 0.9]\n");
+  const SweepRun run = run_sweep(w.spec, w.meshes, SweepSettings{});
+  ASSERT_EQ(run.cells.size(), 4u);
+  std::vector<std::uint64_t> prints;
+  int stable = 0;
+  for (const CellResult& c : run.cells) {
+    ASSERT_TRUE(c.ok) << c.message;
+    const model::HandModel m = model::load_design(
+        w.spec.design, {{"torque_ratio", c.values[0]}, {"stiffness_ratio", c.values[1]}});
+    const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+    const sim::HandAxes axes = sim::infer_hand_axes(m, m.parameter_values(), hand, w.spec.candidates);
+    prints.push_back(sim::approach_fingerprint(m, m.parameter_values(), hand, axes));
+    for (std::size_t o = 0; o < w.spec.objects.size(); ++o) {
+      sim::CandidateSettings cs = w.spec.candidates;
+      cs.count = w.spec.objects[o].count;
+      const auto alone = sim::run_candidates(m, m.parameter_values(), hand, geometry::CollisionMesh(w.meshes[o]), cs);
+      int touched = 0, held = 0;
+      for (const auto& r : alone) {
+        touched += sim::touched(r);
+        held += !r.miss && sim::is_stable(r.closing.status);
+      }
+      EXPECT_EQ(c.objects[o].touched, touched) << "cell " << c.cell << " object " << o;
+      EXPECT_EQ(c.objects[o].stable, held) << "cell " << c.cell << " object " << o;
+      stable += held;
+    }
+  }
+  EXPECT_GT(stable, 0);  // the comparison includes grasps that hold
+  for (const std::uint64_t p : prints) EXPECT_EQ(p, prints[0]);  // the ratios leave the rest posture alone
+  // Another distal rest angle: another approach.
+  const model::HandModel bent = model::load_design(w.spec.design, {{"rest_dist", 0.6}});
+  const sim::HandGeometry hand = sim::make_hand_geometry(bent, geometry::load_link_meshes(bent));
+  EXPECT_NE(sim::approach_fingerprint(bent, bent.parameter_values(), hand,
+                                      sim::infer_hand_axes(bent, bent.parameter_values(), hand, w.spec.candidates)),
+            prints[0]);
 }
 
 TEST(SweepSdm4f, ACellTheDesignRefusesIsReportedFailed) {

@@ -33,12 +33,7 @@ struct CandidatesOptions {
   bool quiet = false;
 };
 
-std::string object_name(const std::string& path) { return fs::path(path).stem().string(); }
 
-bool touched(const sim::CandidateResult& r) {
-  return !r.miss && r.closing.status != sim::ClosingStatus::no_contact &&
-         r.closing.status != sim::ClosingStatus::initial_collision && !r.closing.contacts.empty();
-}
 
 std::string outcome_text(const sim::CandidateResult& r) {
   if (r.miss) return "miss";
@@ -75,7 +70,7 @@ std::string render_pool_text(const model::HandModel& m, const std::string& objec
   p.design = m.name;
   pool::PoolWriteOptions wo;
   for (const auto& r : rs) {
-    if (!touched(r)) continue;
+    if (!sim::touched(r)) continue;
     pool::Grasp g;
     g.id = object + "-" + std::to_string(r.start.index);
     g.object = object;
@@ -123,7 +118,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   std::string csv = csv_header();
   std::vector<std::pair<std::string, std::string>> pools;  // path, text
   for (std::size_t k = 0; k < o.objects.size(); ++k) {
-    const std::string name = object_name(o.objects[k]);
+    const std::string name = cli::object_name(o.objects[k]);
     const geometry::CollisionMesh object(meshes[k]);
     Progress progress("candidates " + name, o.quiet);
     const auto t0 = std::chrono::steady_clock::now();
@@ -134,7 +129,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
     int miss = 0, g = 0, stable = 0;
     for (const auto& r : rs) {
       miss += r.miss;
-      g += touched(r);
+      g += sim::touched(r);
       stable += !r.miss && sim::is_stable(r.closing.status);
     }
     char line[160];
@@ -193,7 +188,7 @@ Runner add_candidates_command(CLI::App& app) {
   app.add_option("--closing-axis", o->closing_axis, "hand-frame axis along which fingers oppose (default: inferred)")
       ->expected(3);
   app.add_flag("--quiet,-q", o->quiet, "no table, no progress");
-  return [o, &app] {
+  return [o] {
     std::string command = "eigenhand candidates";
     for (const auto& x : o->objects) command += " --object " + x;
     command += " --design " + o->common.design + " -n " + std::to_string(o->count);

@@ -67,6 +67,8 @@ CLI::Validator finite_non_negative() {
       "FINITE>=0");
 }
 
+std::string object_name(const std::string& mesh_path) { return std::filesystem::path(mesh_path).stem().string(); }
+
 int guarded(const std::function<int()>& body) {
   try {
     return body();

@@ -24,6 +24,9 @@ int refuse_nan_arguments(int argc, char** argv);
 // and answers inf with its range printed in 309 digits).
 CLI::Validator finite_non_negative();
 
+// An object's name in reports: its mesh file's name without the extension.
+std::string object_name(const std::string& mesh_path);
+
 // Runs `body`, turning io::InputError (and std::invalid_argument) into a
 // message on stderr and exit code 2, any other exception into exit code 1.
 int guarded(const std::function<int()>& body);

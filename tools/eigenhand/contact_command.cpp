@@ -41,7 +41,7 @@ contact::PrincipalRadii parse_radii(const std::string& flag, const std::vector<s
   return {parse_extended(flag, xs.at(0)), parse_extended(flag, xs.at(1))};
 }
 
-std::string json_number(double v) {
+std::string json_text(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "null" : v > 0 ? "\"inf\"" : "\"-inf\"";
   char buf[32];
   const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // shortest text that reads back as v
@@ -82,13 +82,13 @@ int run_contact(const ContactOptions& o) {
   const char* exact_form = winkler ? "(8/15) mu * ellipse mean radius" : "(3 pi/16) mu * ellipse mean radius";
   if (o.json) {
     std::cout << "{\"model\": \"" << contact::to_string(in.model) << "\", \"formula\": \"" << contact::to_string(in.formula)
-              << "\", \"units\": \"SI (m, N, Pa)\",\n \"load\": " << json_number(in.load) << ", \"friction\": "
-              << json_number(in.friction) << ",\n \"r_major\": " << json_number(r.r_major) << ", \"r_minor\": "
-              << json_number(r.r_minor) << ", \"a\": " << json_number(r.a) << ", \"b\": " << json_number(r.b)
-              << ",\n \"approach\": " << json_number(r.approach) << ", \"peak_pressure\": " << json_number(r.peak_pressure)
-              << ", \"effective_modulus\": " << json_number(r.effective_modulus) << ",\n \"torsion_seed\": "
-              << json_number(r.torsion_seed) << ", \"torsion_exact\": " << json_number(r.torsion_exact)
-              << ", \"torsion\": " << json_number(r.torsion) << "}\n";
+              << "\", \"units\": \"SI (m, N, Pa)\",\n \"load\": " << json_text(in.load) << ", \"friction\": "
+              << json_text(in.friction) << ",\n \"r_major\": " << json_text(r.r_major) << ", \"r_minor\": "
+              << json_text(r.r_minor) << ", \"a\": " << json_text(r.a) << ", \"b\": " << json_text(r.b)
+              << ",\n \"approach\": " << json_text(r.approach) << ", \"peak_pressure\": " << json_text(r.peak_pressure)
+              << ", \"effective_modulus\": " << json_text(r.effective_modulus) << ",\n \"torsion_seed\": "
+              << json_text(r.torsion_seed) << ", \"torsion_exact\": " << json_text(r.torsion_exact)
+              << ", \"torsion\": " << json_text(r.torsion) << "}\n";
     return kOk;
   }
   std::printf("soft-finger contact, %s model (seed ch. 7.3%s), SI units\n", contact::to_string(in.model),

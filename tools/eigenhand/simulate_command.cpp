@@ -10,6 +10,7 @@
 #include "lib/io/atomic_file.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/json_number.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -26,7 +27,6 @@ struct SimulateOptions {
 };
 
 // JSON numbers: non-finite values become null.
-nlohmann::json jnum(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 int run_simulate(const SimulateOptions& o) {
   const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
@@ -71,11 +71,11 @@ int run_simulate(const SimulateOptions& o) {
     j["outcome"] = r.miss ? "miss" : to_string(c.status);
     j["message"] = c.message;
     j["object_pose"] = pose_text(r.object_pose);
-    j["max_unbalance"] = jnum(c.max_unbalance);
-    j["final_unbalance"] = jnum(c.final_unbalance);
-    j["epsilon"] = jnum(c.epsilon);
+    j["max_unbalance"] = cli::json_number(c.max_unbalance);
+    j["final_unbalance"] = cli::json_number(c.final_unbalance);
+    j["epsilon"] = cli::json_number(c.epsilon);
     j["actuation"] = c.actuation;
-    j["min_distance"] = jnum(c.min_distance);
+    j["min_distance"] = cli::json_number(c.min_distance);
     nlohmann::ordered_json q;
     for (int i = 0; i < m.dofs() && i < c.q.size(); ++i)
       q[m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])].name] = c.q[i];
@@ -88,7 +88,7 @@ int run_simulate(const SimulateOptions& o) {
       e["position"] = {ct.position.x(), ct.position.y(), ct.position.z()};
       e["normal"] = {ct.normal.x(), ct.normal.y(), ct.normal.z()};
       if (c.final_qp.normal_forces.size() == static_cast<Eigen::Index>(c.contacts.size()))
-        e["normal_force"] = jnum(c.final_qp.normal_forces[static_cast<Eigen::Index>(k)]);
+        e["normal_force"] = cli::json_number(c.final_qp.normal_forces[static_cast<Eigen::Index>(k)]);
       j["contacts"].push_back(e);
     }
     j["events"] = nlohmann::json::array();
@@ -98,7 +98,7 @@ int run_simulate(const SimulateOptions& o) {
                              {"point", {ev.point.x(), ev.point.y(), ev.point.z()}},
                              {"normal", {ev.normal.x(), ev.normal.y(), ev.normal.z()}},
                              {"qp", analysis::to_string(ev.qp)},
-                             {"unbalance", jnum(ev.unbalance)}});
+                             {"unbalance", cli::json_number(ev.unbalance)}});
     json_text = j.dump(2) + "\n";
   }
   if (!o.trace.empty()) {

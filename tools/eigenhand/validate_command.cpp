@@ -24,6 +24,7 @@
 #include "lib/validate/mujoco_rollout.hpp"
 #include "lib/validate/placement.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/json_number.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -46,7 +47,6 @@ struct ValidateOptions {
   std::string mjcf, json, csv, trace;
 };
 
-nlohmann::json jnum(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 // Four significant digits, for the summary on stdout (files keep round-trip precision).
 std::string g4(double v) {
@@ -55,7 +55,6 @@ std::string g4(double v) {
   return b;
 }
 
-std::string object_name(const std::string& path) { return fs::path(path).stem().string(); }
 
 validate::MjcfSettings mjcf_settings(const ValidateOptions& o) {
   validate::MjcfSettings ms;
@@ -74,17 +73,17 @@ nlohmann::ordered_json rollout_json(const validate::RolloutResult& r) {
   j["outcome"] = r.outcome;
   j["held"] = r.held;
   j["contacts"] = r.contacts;
-  j["contact_normal_force"] = jnum(r.contact_normal_force);
-  j["release_displacement"] = jnum(r.release_displacement);
-  j["release_rotation"] = jnum(r.release_rotation);
+  j["contact_normal_force"] = cli::json_number(r.contact_normal_force);
+  j["release_displacement"] = cli::json_number(r.release_displacement);
+  j["release_rotation"] = cli::json_number(r.release_rotation);
   j["directions_held"] = r.directions_held;
   j["directions"] = nlohmann::json::array();
   for (const auto& d : r.directions)
     j["directions"].push_back({{"gravity_direction", {d.direction.x(), d.direction.y(), d.direction.z()}},
                                {"held", d.held},
-                               {"max_displacement", jnum(d.max_displacement)},
-                               {"max_rotation", jnum(d.max_rotation)},
-                               {"drift_velocity", jnum(d.drift_velocity)},
+                               {"max_displacement", cli::json_number(d.max_displacement)},
+                               {"max_rotation", cli::json_number(d.max_rotation)},
+                               {"drift_velocity", cli::json_number(d.drift_velocity)},
                                {"seconds_held", d.seconds_held}});
   j["steps"] = r.steps;
   j["simulated_seconds"] = r.simulated;
@@ -151,8 +150,8 @@ int run_single(const ValidateOptions& o) {
     j["object_mass"] = e.object_mass;
     j["object_pieces"] = e.object_pieces;
     j["quasistatic"] = {{"outcome", qs},
-                        {"final_unbalance", jnum(q.closing.final_unbalance)},
-                        {"epsilon", jnum(q.closing.epsilon)},
+                        {"final_unbalance", cli::json_number(q.closing.final_unbalance)},
+                        {"epsilon", cli::json_number(q.closing.epsilon)},
                         {"seconds", q.seconds}};
     j["mujoco"] = rollout_json(r);
     json_text = j.dump(2) + "\n";
@@ -208,10 +207,6 @@ bool held_lift(const validate::RolloutResult& r) {
   return false;
 }
 
-bool touched(const sim::CandidateResult& r) {
-  return !r.miss && r.closing.status != sim::ClosingStatus::no_contact &&
-         r.closing.status != sim::ClosingStatus::initial_collision && !r.closing.contacts.empty();
-}
 
 bool balanced(sim::ClosingStatus s) { return s == sim::ClosingStatus::stable || s == sim::ClosingStatus::low_epsilon; }
 
@@ -259,7 +254,7 @@ int run_table(const ValidateOptions& o) {
   std::map<std::string, double> qs_time, mj_time;
   std::map<std::string, int> pieces;
   for (const std::string& path : objects) {
-    const std::string name = object_name(path);
+    const std::string name = cli::object_name(path);
     validate::MjcfObject proto;
     proto.mesh = load_object(path);
     proto.density = o.density;
@@ -344,7 +339,7 @@ int run_table(const ValidateOptions& o) {
   t << "                      ---- all six ----   --- lift (+z) ---\n";
   t << "object     #G  stable  %G   #GA  %GA      %G   #GA  %GA   | seed: #G  %G #GA  %GA | quasistatic ms  MuJoCo ms ratio\n";
   std::vector<std::string> names;
-  for (const auto& p : objects) names.push_back(object_name(p));
+  for (const auto& p : objects) names.push_back(cli::object_name(p));
   double sum_g = 0, sum_ga = 0, sum_gl = 0, sum_gal = 0, sum_qms = 0, sum_mms = 0;
   int objects_with_ga = 0;
   std::map<std::string, std::array<int, 4>> confusion;  // qs label -> held six, not, held lift, not
