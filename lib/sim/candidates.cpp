@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "lib/io/fnv1a.hpp"
@@ -240,36 +241,72 @@ CandidateResult run_candidate(const model::HandModel& m, const std::vector<doubl
 
 bool touched(const CandidateResult& r) { return !r.miss && !r.closing.contacts.empty(); }
 
-std::vector<CandidateResult> run_candidates(const model::HandModel& m, const std::vector<double>& values,
-                                            const HandGeometry& hand, const geometry::CollisionMesh& object,
-                                            const CandidateSettings& s,
-                                            const std::function<void(std::size_t, std::size_t)>& progress) {
-  const HandAxes axes = infer_hand_axes(m, values, hand, s);
-  const std::vector<CandidatePose> starts = candidate_poses(object.mesh(), axes, s);
-  std::vector<CandidateResult> out(starts.size());
+namespace {
+
+// Runs job(i) for i in [0, n) on `threads` threads (in order on one), calling
+// progress(done, n) from the calling thread.
+void for_each_candidate(std::size_t n, int threads, const std::function<void(std::size_t)>& job,
+                        const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) {
+      job(i);
+      if (progress) progress(i + 1, n);
+    }
+    return;
+  }
   std::atomic<std::size_t> next{0}, done{0};
   auto work = [&] {
-    for (std::size_t i; (i = next++) < starts.size();) {
-      out[i] = run_candidate(m, values, hand, object, axes, starts[i], s);
+    for (std::size_t i; (i = next++) < n;) {
+      job(i);
       ++done;
     }
   };
   std::vector<std::thread> pool;
-  if (s.threads > 1)
-    for (int t = 0; t < s.threads; ++t) pool.emplace_back(work);
-  if (pool.empty()) {
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      out[i] = run_candidate(m, values, hand, object, axes, starts[i], s);
-      if (progress) progress(i + 1, starts.size());
-    }
-  } else {
-    while (done < starts.size()) {
-      if (progress) progress(done, starts.size());
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    for (auto& t : pool) t.join();
-    if (progress) progress(starts.size(), starts.size());
+  for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+  while (done < n) {
+    if (progress) progress(done, n);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
+  for (auto& t : pool) t.join();
+  if (progress) progress(n, n);
+}
+
+}  // namespace
+
+std::vector<CandidateResult> run_candidates(const model::HandModel& m, const std::vector<double>& values,
+                                            const HandGeometry& hand, const geometry::CollisionMesh& object,
+                                            const CandidateSettings& s,
+                                            const std::function<void(std::size_t, std::size_t)>& progress,
+                                            const std::vector<Approach>* approaches) {
+  const HandAxes axes = infer_hand_axes(m, values, hand, s);
+  const std::vector<CandidatePose> starts = candidate_poses(object.mesh(), axes, s);
+  if (approaches && approaches->size() != starts.size())
+    throw std::invalid_argument("run_candidates: one approach per candidate");
+  std::vector<CandidateResult> out(starts.size());
+  for_each_candidate(
+      starts.size(), s.threads,
+      [&](std::size_t i) {
+        if (!approaches) {
+          out[i] = run_candidate(m, values, hand, object, axes, starts[i], s);
+          return;
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        out[i] = close_candidate(m, values, hand, object, starts[i], (*approaches)[i], s);
+        out[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      },
+      progress);
+  return out;
+}
+
+std::vector<Approach> approach_candidates(const model::HandModel& m, const std::vector<double>& values,
+                                          const HandGeometry& hand, const geometry::CollisionMesh& object,
+                                          const CandidateSettings& s) {
+  const HandAxes axes = infer_hand_axes(m, values, hand, s);
+  const std::vector<CandidatePose> starts = candidate_poses(object.mesh(), axes, s);
+  std::vector<Approach> out(starts.size());
+  for_each_candidate(
+      starts.size(), s.threads,
+      [&](std::size_t i) { out[i] = approach_candidate(m, values, hand, object, axes, starts[i], s); }, {});
   return out;
 }
 

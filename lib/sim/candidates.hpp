@@ -100,9 +100,18 @@ bool touched(const CandidateResult& r);
 
 // All candidates, on s.threads threads; results in pose order whatever the
 // thread count. `progress(done, total)` is called from the calling thread.
+// `approaches`, if given, are those of a hand with the same
+// approach_fingerprint (one per candidate, in pose order): only the closings
+// are run.
 std::vector<CandidateResult> run_candidates(const model::HandModel& m, const std::vector<double>& values,
                                             const HandGeometry& hand, const geometry::CollisionMesh& object,
                                             const CandidateSettings& s,
-                                            const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                            const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                            const std::vector<Approach>* approaches = nullptr);
+
+// The approaches of all candidates (pose order), on s.threads threads.
+std::vector<Approach> approach_candidates(const model::HandModel& m, const std::vector<double>& values,
+                                          const HandGeometry& hand, const geometry::CollisionMesh& object,
+                                          const CandidateSettings& s);
 
 }  // namespace eigenhand::sim

@@ -22,6 +22,9 @@ struct Context {
   SearchResult* result;
   std::map<std::vector<double>, std::size_t> seen;  // evaluations by point (DIRECT revisits none, the local stage may)
   const std::function<void(const SearchEvaluation&)>* report;
+  // Approaches per object, by sim::approach_fingerprint: points that leave
+  // the hand's rest posture alone (the ratios) share them, as sweep cells do.
+  std::map<std::uint64_t, std::vector<std::vector<sim::Approach>>> approaches;
 };
 
 double normalizer(const Context& c, std::size_t o) {
@@ -41,18 +44,21 @@ SearchEvaluation evaluate(Context& c, const std::vector<double>& x) {
     const std::vector<double> values = m.parameter_values();
     const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
     double surrogate = 0, average = 0;
+    const sim::HandAxes axes = sim::infer_hand_axes(m, values, hand, c.spec->candidates);
+    auto& approaches = c.approaches[sim::approach_fingerprint(m, values, hand, axes)];
     for (std::size_t o = 0; o < c.spec->objects.size(); ++o) {
       sim::CandidateSettings cs = c.spec->candidates;
       cs.count = c.spec->objects[o].count;
       cs.threads = c.settings->threads;
-      const auto rs = sim::run_candidates(m, values, hand, (*c.objects)[o], cs);
+      if (approaches.size() <= o) approaches.push_back(sim::approach_candidates(m, values, hand, (*c.objects)[o], cs));
+      const auto rs = sim::run_candidates(m, values, hand, (*c.objects)[o], cs, {}, &approaches[o]);
       ObjectCounts n;
       double score = 0;
       const double force = m.actuators.empty() ? 1.0 : m.actuators[0].force;
       for (const auto& r : rs) {
         ++n.candidates;
         if (r.miss) continue;
-        n.touched += !r.closing.contacts.empty();
+        n.touched += sim::touched(r);
         const bool stable = sim::is_stable(r.closing.status);
         n.stable += stable;
         n.solver_failures += r.closing.status == sim::ClosingStatus::solver_failure;
@@ -144,7 +150,7 @@ SearchResult search_design(const SweepSpec& spec, const std::vector<geometry::Me
   }
   std::vector<geometry::CollisionMesh> objects;
   for (const auto& m : meshes) objects.emplace_back(m);
-  Context c{&spec, &objects, &reference, &s, res.parameters, "", &res, {}, &on_evaluation};
+  Context c{&spec, &objects, &reference, &s, res.parameters, "", &res, {}, &on_evaluation, {}};
   auto run = [&](nlopt_algorithm alg, int evaluations, std::vector<double>& x, const char* stage) {
     c.stage = stage;
     nlopt_opt opt = nlopt_create(alg, static_cast<unsigned>(n));
