@@ -16,6 +16,12 @@ option(EIGENHAND_BUILD_BENCHMARKS "Build Google Benchmark binaries" ON)
 option(EIGENHAND_WITH_CGAL "Build eigenhand_curvature_cgal (CGAL jet fitting, GPL-3+) if CGAL is found" ON)
 # libFuzzer targets (tests/fuzz, run by tools/ci/fuzz.sh): clang only; ASan + UBSan on every target.
 option(EIGENHAND_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+# Unity builds of the test programs and the CLI: their files share most of
+# their template instances (GoogleTest, Eigen, CLI11), and compiling each of
+# them once per batch instead of once per file roughly halved those targets'
+# compile time (tools/ci/README.md). The library's own files stay one per
+# translation unit (their heavy solver files compile in parallel).
+option(EIGENHAND_UNITY_BUILD "Unity-build the tests and the eigenhand CLI" ON)
 if(EIGENHAND_FUZZ)
   include(tests/fuzz/flags.cmake)
 endif()

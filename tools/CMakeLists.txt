@@ -21,6 +21,10 @@ add_executable(eigenhand
 target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner CLI11::CLI11
   nlohmann_json::nlohmann_json)
 target_compile_definitions(eigenhand PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
+if(EIGENHAND_UNITY_BUILD)
+  # Two batches, so that both cores compile the CLI.
+  set_target_properties(eigenhand PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)
+endif()
 # The binary sits at the top of the build folder: build/eigenhand.
 set_target_properties(eigenhand PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # MPI (Open MPI from Debian) for `mpirun -np N eigenhand sweep`: optional;

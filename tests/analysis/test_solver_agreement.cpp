@@ -10,6 +10,7 @@
 #include "solvers/ipopt_qp.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/kkt.hpp"
+#include "tests/support/test_scale.hpp"
 
 using namespace eigenhand;
 
@@ -32,7 +33,8 @@ TEST_P(SolverAgreement, ActiveSetMeetsKktAndAgreesWithIpopt) {
   grasp::FeasibleGraspSpec spec;
   spec.contacts = pool::gripper2f_four_contact_spec(c.contact_model, c.first_link, c.second_link);
   spec.tendon_force = c.tendon_force;
-  const auto grasps = grasp::feasible_random_grasps(m, spec, 60, 424242 + c.first_link);
+  const int count = test::scaled(60, 16);  // EIGENHAND_TEST_SCALE: fewer grasps of the same family under the sanitizers
+  const auto grasps = grasp::feasible_random_grasps(m, spec, count, 424242 + c.first_link);
   analysis::EquilibriumSettings s;
   s.tendon_force = c.tendon_force;
   grasp::GraspBlocks b;
@@ -68,8 +70,8 @@ TEST_P(SolverAgreement, ActiveSetMeetsKktAndAgreesWithIpopt) {
     ++compared;
     positive += ip.objective > floor;
   }
-  EXPECT_EQ(compared, 60);
-  EXPECT_GT(positive, 30);  // the family mostly has strictly positive optima, where agreement means something
+  EXPECT_EQ(compared, count);
+  EXPECT_GT(2 * positive, count);  // the family mostly has strictly positive optima, where agreement means something
 }
 
 INSTANTIATE_TEST_SUITE_P(FourContactGrasps, SolverAgreement,

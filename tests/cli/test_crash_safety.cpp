@@ -42,7 +42,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string data = EIGENHAND_DATA_DIR;
+const std::string kDataDir = EIGENHAND_DATA_DIR;
 
 std::vector<std::string> split(const std::string& args) {
   std::istringstream in(args);
@@ -185,7 +185,7 @@ class CrashSafety : public ::testing::Test {
 
 // A big generated pool: the shipped household pool, its grasps repeated `copies` times under new ids.
 std::string big_pool(int copies) {
-  const std::string text = read_text(data + "/pools/household-2f.yaml");
+  const std::string text = read_text(kDataDir + "/pools/household-2f.yaml");
   const std::string marker = "grasps:\n";
   const auto at = text.find(marker);
   if (at == std::string::npos) throw std::runtime_error("household-2f.yaml: no 'grasps:'");
@@ -212,20 +212,20 @@ TEST_F(CrashSafety, OptimizeHouseholdWithPlots) {
   // The main job's spec (household pool with transposes, 140 grasps; at a
   // smaller test scale the basics pool, 30), output here, plots included.
   const std::string pool = eigenhand::test::full_scale() ? "household-2f.yaml" : "gripper2f-basics.yaml";
-  const std::string spec = dir.write("input.yaml", "format: eigenhand-optimize/1\ndesign: " + data + "/designs/gripper2f\npool: " + data +
+  const std::string spec = dir.write("input.yaml", "format: eigenhand-optimize/1\ndesign: " + kDataDir + "/designs/gripper2f\npool: " + kDataDir +
                                                        "/pools/" + pool + "\ntranspose: true\noutput: opt\n");
   check("optimize -q " + spec, {"opt"}, scaled(4, 2), 9002);
 }
 
 TEST_F(CrashSafety, Quality) {
   const std::string d = dir.path().string();
-  check("quality -q --pool " + data + "/pools/gripper2f-basics.yaml --json " + d + "/q.json --csv " + d + "/q.csv --min-epsilon 0.01 -o " +
+  check("quality -q --pool " + kDataDir + "/pools/gripper2f-basics.yaml --json " + d + "/q.json --csv " + d + "/q.csv --min-epsilon 0.01 -o " +
             d + "/pruned.yaml",
         {"q.json", "q.csv", "pruned.yaml"}, scaled(4, 2), 9003);
 }
 
 TEST_F(CrashSafety, PoolBuildPlanar) {
-  check("pool build-planar -q --transpose --objects " + data + "/pools/objects/household-2f.yaml -o " + dir.path().string() + "/pool.yaml",
+  check("pool build-planar -q --transpose --objects " + kDataDir + "/pools/objects/household-2f.yaml -o " + dir.path().string() + "/pool.yaml",
         {"pool.yaml"}, scaled(4, 2), 9004);
 }
 
@@ -238,14 +238,14 @@ TEST_F(CrashSafety, Simulate) {
 
 TEST_F(CrashSafety, CandidatesOneObjectPoolAndCsv) {
   const std::string d = dir.path().string();
-  check("candidates -q --threads 2 --object " + data + "/pools/objects/mug.obj -n " + std::to_string(scaled(8, 4)) + " -o " + d +
+  check("candidates -q --threads 2 --object " + kDataDir + "/pools/objects/mug.obj -n " + std::to_string(scaled(8, 4)) + " -o " + d +
             "/mug.yaml --csv " + d + "/mug.csv",
         {"mug.yaml", "mug.csv"}, scaled(4, 2), 9006, {});
 }
 
 TEST_F(CrashSafety, CandidatesSeveralObjectsIntoAFolder) {
   // One pool per object and candidates.csv in the folder, each file whole or absent.
-  const std::string d = dir.path().string(), o = data + "/pools/objects/";
+  const std::string d = dir.path().string(), o = kDataDir + "/pools/objects/";
   check("candidates -q --threads 2 --object " + o + "cylinder.obj --object " + o + "box.obj --object " + o + "sphere.obj -n 4 -o " + d + "/pools",
         {"pools/sdm4f-cylinder.yaml", "pools/sdm4f-box.yaml", "pools/sdm4f-sphere.yaml", "pools/candidates.csv"}, scaled(4, 2), 9007, {});
 }

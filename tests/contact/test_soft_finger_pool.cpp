@@ -19,20 +19,20 @@ using contact::SoftFingerStatus;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 contact::SoftFingerInput base(contact::SoftModel m = contact::SoftModel::winkler) {
   contact::SoftFingerInput in;
   in.model = m;
   in.load = 0.1;
   in.friction = 0.8;
-  in.finger_radii = {0.01, kInf};
+  in.finger_radii = {0.01, kInfinity};
   in.object_radii = {0.02, 0.02};
   in.depth = 0.002;
   in.modulus = 1e6;
   in.finger_modulus = 2e6;
   in.finger_poisson = 0.49;
-  in.object_modulus = kInf;
+  in.object_modulus = kInfinity;
   in.object_poisson = 0.3;
   return in;
 }
@@ -49,24 +49,24 @@ void expect_status(const contact::SoftFingerInput& in, SoftFingerStatus s, const
 
 TEST(SoftFingerStatus, DegenerateGeometryIsNamed) {
   auto in = base();
-  in.finger_radii = {kInf, kInf};
-  in.object_radii = {kInf, kInf};
+  in.finger_radii = {kInfinity, kInfinity};
+  in.object_radii = {kInfinity, kInfinity};
   expect_status(in, SoftFingerStatus::flat_contact, "both surfaces are flat");
   const auto flat = contact::soft_finger_model(in);
   EXPECT_TRUE(std::isinf(flat.r_major) && std::isinf(flat.r_minor));
   in.finger_radii = {0.01, 0.01};
   in.object_radii = {-0.01, -0.01};  // a ball in a socket of its own radius
   expect_status(in, SoftFingerStatus::flat_contact, "fit each other exactly");
-  in.object_radii = {kInf, kInf};
-  in.finger_radii = {0.01, kInf};  // cylinder on a plane
+  in.object_radii = {kInfinity, kInfinity};
+  in.finger_radii = {0.01, kInfinity};  // cylinder on a plane
   expect_status(in, SoftFingerStatus::line_contact, "line contact");
   in.finger_radii = {0.02, 0.02};
   in.object_radii = {-0.01, -0.01};  // a ball in a tighter socket
   expect_status(in, SoftFingerStatus::interpenetrating, "intersect");
   for (const auto m : {contact::SoftModel::winkler, contact::SoftModel::hertz}) {
     in = base(m);
-    in.finger_radii = {kInf, kInf};
-    in.object_radii = {kInf, kInf};
+    in.finger_radii = {kInfinity, kInfinity};
+    in.object_radii = {kInfinity, kInfinity};
     expect_status(in, SoftFingerStatus::flat_contact, "flat");
   }
 }
@@ -81,7 +81,7 @@ TEST(SoftFingerStatus, InvalidValuesAreRefused) {
       {[](contact::SoftFingerInput& i) { i.object_radii[1] = std::nan(""); }, "object radius"},
       {[](contact::SoftFingerInput& i) { i.depth = 0; }, "depth"},
       {[](contact::SoftFingerInput& i) { i.modulus = -1e6; }, "modulus"},
-      {[](contact::SoftFingerInput& i) { i.modulus = kInf; }, "modulus"},
+      {[](contact::SoftFingerInput& i) { i.modulus = kInfinity; }, "modulus"},
   };
   for (const auto& [edit, needle] : cases) {
     auto in = base();
@@ -90,7 +90,7 @@ TEST(SoftFingerStatus, InvalidValuesAreRefused) {
   }
   const std::pair<void (*)(contact::SoftFingerInput&), const char*> hertz_cases[] = {
       {[](contact::SoftFingerInput& i) { i.finger_modulus = 0; }, "finger_modulus"},
-      {[](contact::SoftFingerInput& i) { i.finger_modulus = kInf; }, "both be rigid"},
+      {[](contact::SoftFingerInput& i) { i.finger_modulus = kInfinity; }, "both be rigid"},
       {[](contact::SoftFingerInput& i) { i.finger_poisson = 0.6; }, "finger_poisson"},
       {[](contact::SoftFingerInput& i) { i.object_poisson = -1; }, "object_poisson"},
   };
@@ -107,7 +107,7 @@ TEST(SoftFingerStatus, OutsideTheModelsDomain) {
   expect_status(in, SoftFingerStatus::out_of_range, "depth");
   in = base(contact::SoftModel::hertz);
   in.finger_radii = {0.01, 1e5};
-  in.object_radii = {kInf, kInf};
+  in.object_radii = {kInfinity, kInfinity};
   expect_status(in, SoftFingerStatus::out_of_range, "line contact");
   // Zero friction is allowed: no frictional torque.
   in = base();

@@ -13,6 +13,7 @@
 #include "lib/quality/quality_report.hpp"
 #include "lib/quality/strict_closure.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/test_scale.hpp"
 
 using namespace eigenhand;
 using quality::GwsContact;
@@ -299,7 +300,8 @@ TEST_P(HullLpAgreement, VerdictsAgree) {
   pool::RandomGraspSpec spec = pool::gripper2f_four_contact_spec(c.contact_model, c.first, c.second ? c.second : c.first);
   if (!c.second) spec.sites = {spec.sites[0], spec.sites[2]};
   spec.friction_min = 0.1;
-  const auto grasps = pool::random_grasps(m, spec, c.count, 31337 + 10 * c.first + c.second);
+  // EIGENHAND_TEST_SCALE: the first grasps of the same random family under the sanitizers.
+  const auto grasps = pool::random_grasps(m, spec, test::scaled(c.count, 30), 31337 + 10 * c.first + c.second);
   grasp::GraspBlocks b;
   int closed = 0, open = 0;
   for (const auto& g : grasps) {

@@ -14,10 +14,10 @@
 namespace eigenhand::validate {
 namespace {
 
-const std::string kData = EIGENHAND_DATA_DIR;
+const std::string kDataDir = EIGENHAND_DATA_DIR;
 
 struct Sdm {
-  model::HandModel m = model::load_design(kData + "/designs/sdm4f");
+  model::HandModel m = model::load_design(kDataDir + "/designs/sdm4f");
   std::vector<double> values = m.parameter_values();
   sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
 };
@@ -33,7 +33,7 @@ Eigen::Isometry3d centred_cylinder_pose() {
 
 MjcfExport export_cylinder(const Sdm& h, const Eigen::Isometry3d& pose, double density) {
   MjcfObject object;
-  object.mesh = geometry::load_mesh(kData + "/pools/objects/cylinder.obj");
+  object.mesh = geometry::load_mesh(kDataDir + "/pools/objects/cylinder.obj");
   object.pose = pose;
   object.density = density;
   MjcfSettings s;
@@ -50,7 +50,7 @@ TEST(MujocoRollout, CentredCylinderIsHeldInAllSixDirections) {
   Sdm h;
   const Eigen::Isometry3d pose = centred_cylinder_pose();
   // The quasistatic verdict first: stable.
-  const geometry::CollisionMesh cyl(geometry::load_mesh(kData + "/pools/objects/cylinder.obj"));
+  const geometry::CollisionMesh cyl(geometry::load_mesh(kDataDir + "/pools/objects/cylinder.obj"));
   const sim::ClosingResult qs =
       sim::simulate_closing(h.m, h.values, h.hand, cyl, pose, pose.translation(), sim::ClosingSettings{});
   ASSERT_EQ(qs.status, sim::ClosingStatus::stable) << qs.message;
