@@ -12,6 +12,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <yaml-cpp/yaml.h>
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/io/atomic_file.hpp"
@@ -124,7 +125,19 @@ bool read_cell(const std::string& path, const std::string& fingerprint, const Sw
 std::string sweep_fingerprint(const SweepSpec& spec, const std::vector<geometry::Mesh>& meshes) {
   Fnv f;
   f.add(std::string("eigenhand-sweep-cell/1"));
-  f.add(read_text(spec.file));
+  // The spec as data, without the sections no cell depends on (the search
+  // that follows the grid, the output folder) and without comments or
+  // layout: adding a search to a finished sweep reuses its cells.
+  {
+    YAML::Node doc = YAML::LoadFile(spec.file);
+    if (doc.IsMap()) {
+      doc.remove("search");
+      doc.remove("output");
+    }
+    YAML::Emitter out;
+    out << doc;
+    f.add(std::string(out.c_str()));
+  }
   const fs::path design(spec.design);
   const fs::path folder = fs::is_directory(design) ? design : design.parent_path();
   std::vector<fs::path> files;

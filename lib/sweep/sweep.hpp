@@ -62,8 +62,9 @@ struct SweepRun {
 // bounds) is a failed cell.
 SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& meshes, const SweepSettings& settings);
 
-// Fingerprint of a sweep's inputs (spec text, every file of the design's
-// folder, the meshes' vertices and triangles), as 16 hex digits.
+// Fingerprint of a sweep's inputs (the spec's data but its search: and
+// output: sections, every file of the design's folder, the meshes' vertices
+// and triangles), as 16 hex digits.
 std::string sweep_fingerprint(const SweepSpec& spec, const std::vector<geometry::Mesh>& meshes);
 
 // The checkpoint file of one cell, and reading one back (false if missing,

@@ -175,6 +175,15 @@ TEST(SweepSdm4f, ThreadsRanksAndResumeGiveTheSameCells) {
   EXPECT_NE(sweep_fingerprint(other.spec, other.meshes), fp);
   CellResult ignored;
   EXPECT_FALSE(read_cell(cell_file(two.checkpoint_dir, 0), sweep_fingerprint(other.spec, other.meshes), other.spec, ignored));
+
+  // What no cell depends on leaves the fingerprint alone: a search after the
+  // grid, another output folder, comments and layout.
+  Sweep same("  torque_ratio: [0.4, 0.8]\n  stiffness_ratio: [0.3, 0.6]\n");
+  same.spec = load_sweep_spec(same.dir.write(
+      "s.yaml", "# a comment\n" + small_spec("  torque_ratio: [0.4,   0.8]\n  stiffness_ratio: [0.3, 0.6]  # ratios\n") +
+                    "output: elsewhere\nsearch:\n  global: direct_l\n  global_evaluations: 4\n"));
+  ASSERT_TRUE(same.spec.search.has_value());
+  EXPECT_EQ(sweep_fingerprint(same.spec, same.meshes), fp);
 }
 
 // The sweep computes each candidate's approach once and shares it between
