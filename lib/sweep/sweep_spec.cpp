@@ -1,9 +1,11 @@
 #include "lib/sweep/sweep_spec.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include "lib/io/strict_yaml.hpp"
 
@@ -15,6 +17,11 @@ namespace {
 std::string relative_to(const std::string& spec_file, const std::string& p) {
   const std::filesystem::path path(p);
   return path.is_absolute() ? p : (std::filesystem::path(spec_file).parent_path() / path).lexically_normal().string();
+}
+
+std::string format_value(double v) {  // shortest round-trip form
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
 void read_closing(const Node& n, sim::ClosingSettings& c) {
@@ -98,11 +105,17 @@ SweepSpec load_sweep_spec(const std::string& path) {
   const Node objects = root.at("objects");
   for (const Node& o : objects.items()) {
     SweepObject so;
+    // A path without a file name ("", "dir/", "a/..") names a folder: no mesh, and no name from its stem.
+    auto mesh_of = [&](const Node& n) {
+      const std::string m = relative_to(path, n.as_string());
+      if (std::filesystem::path(m).filename().empty()) n.fail("mesh '" + n.as_string() + "' names a folder, not a file");
+      return m;
+    };
     if (o.is_scalar()) {
-      so.mesh = relative_to(path, o.as_string());
+      so.mesh = mesh_of(o);
     } else {
       o.expect_map({"mesh", "name", "candidates"});
-      so.mesh = relative_to(path, o.at("mesh").as_string());
+      so.mesh = mesh_of(o.at("mesh"));
       if (const auto c = o.get("candidates")) {
         so.count = c->as_int();
         if (so.count < 1) c->fail("candidates must be >= 1");
@@ -130,14 +143,29 @@ SweepSpec load_sweep_spec(const std::string& path) {
       if (!(to >= from)) v.at("to").fail("to must be >= from");
       if ((to - from) / step > 10000) v.fail("more than 10000 values");
       a.values = grid_values(from, to, step);
+      // The values are rounded to 12 significant digits: a step below that
+      // resolution of from and to would repeat them.
+      for (std::size_t i = 1; i < a.values.size(); ++i)
+        if (a.values[i] == a.values[i - 1])
+          v.at("step").fail("step is too small for the values (12 significant digits): " + format_value(a.values[i]) +
+                            " would repeat");
     } else {
-      for (const Node& x : v.items()) a.values.push_back(x.as_double());
+      const std::vector<Node> items = v.items();
+      if (items.size() > 100000) v.fail("more than 100000 values");
+      std::set<double> seen;  // 0 and -0 are the same value
+      for (const Node& x : items) {
+        const double value = x.as_double();
+        if (!seen.insert(value).second) x.fail("value " + format_value(value) + " is given twice");
+        a.values.push_back(value);
+      }
       if (a.values.empty()) v.fail("give at least one value");
     }
     s.axes.push_back(a);
   }
   if (s.axes.empty() || s.axes.size() > 2) grid.fail("give one or two parameters");
-  if (s.cells() > 100000) grid.fail("more than 100000 cells");
+  long long cells = 1;  // each axis has at most 100000 values: no overflow
+  for (const auto& a : s.axes) cells *= static_cast<long long>(a.values.size());
+  if (cells > 100000) grid.fail("more than 100000 cells");
   if (const auto c = root.get("closing")) read_closing(*c, s.candidates.closing);
   s.candidates.margin = io::get_double(root, "margin", s.candidates.margin);
   if (!(s.candidates.margin > 0)) root.at("margin").fail("margin must be positive");
@@ -147,12 +175,20 @@ SweepSpec load_sweep_spec(const std::string& path) {
                    "seed"});
     SearchSettings ss;
     if (const auto p = q->get("parameters"))
-      for (const Node& x : p->items()) ss.parameters.push_back(x.as_string());
+      for (const Node& x : p->items()) {
+        const std::string name = x.as_string();
+        for (const auto& seen : ss.parameters)
+          if (seen == name) x.fail("parameter '" + name + "' is listed twice");
+        ss.parameters.push_back(name);
+      }
+    // Checked here, not only when the search starts (after the whole grid).
     if (const auto b = q->get("bounds"))
       for (const Node& x : b->items()) {
         const auto v = x.items();
         if (v.size() != 2) x.fail("expected [min, max]");
-        ss.bounds.emplace_back(v[0].as_double(), v[1].as_double());
+        const double lo = v[0].as_double(), hi = v[1].as_double();
+        if (!(lo < hi)) x.fail("expected [min, max] with min < max");
+        ss.bounds.emplace_back(lo, hi);
       }
     ss.global = io::get_string(*q, "global", ss.global);
     ss.local = io::get_string(*q, "local", ss.local);

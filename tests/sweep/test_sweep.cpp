@@ -77,6 +77,58 @@ TEST(SweepSpec, ErrorsNameTheFileAndLine) {
   EXPECT_GT(line_of_error(good + "closing: {friction: -1}\n"), 0);
 }
 
+// The InputError of loading `text` as a spec: "LINE: reason" ("" if it loads).
+std::string spec_error(const test::TempDir& dir, const std::string& text) {
+  try {
+    load_sweep_spec(dir.write("bad.yaml", text));
+  } catch (const io::InputError& e) {
+    return std::to_string(e.line()) + ": " + e.reason();
+  }
+  return "";
+}
+
+TEST(SweepSpec, HugeGridsAreRefusedBeforeAnyAllocation) {
+  test::TempDir dir;
+  // A step of 1e-300 would be 1e300 values: refused by the count, not built.
+  EXPECT_EQ(spec_error(dir, small_spec("  torque_ratio: {from: 0, to: 1, step: 1.0e-300}\n")),
+            "8: grid.torque_ratio: more than 10000 values");
+  EXPECT_EQ(spec_error(dir, small_spec("  torque_ratio: {from: -1.0e308, to: 1.0e308, step: 1}\n")),
+            "8: grid.torque_ratio: more than 10000 values");
+  // Two lists of 46341 values: 2,147,488,281 cells, past INT_MAX (the product
+  // was an int: it wrapped negative and the grid was accepted).
+  std::string list = "[";
+  for (int i = 0; i < 46341; ++i) list += (i ? ", " : "") + std::to_string(i);
+  list += "]";
+  EXPECT_EQ(spec_error(dir, small_spec("  torque_ratio: " + list + "\n  stiffness_ratio: " + list + "\n")),
+            "8: grid: more than 100000 cells");  // the grid map starts at its first parameter
+}
+
+TEST(SweepSpec, EveryCellIsACellOfItsOwn) {
+  test::TempDir dir;
+  // A value given twice, 0 and -0 the same value.
+  EXPECT_EQ(spec_error(dir, small_spec("  torque_ratio: [0.4,\n    0.8, 0.4]\n")), "9: grid.torque_ratio[2]: value 0.4 is given twice");
+  EXPECT_EQ(spec_error(dir, small_spec("  torque_ratio: [0, -0]\n")), "8: grid.torque_ratio[1]: value -0 is given twice");
+  // A step below the 12 significant digits the values are rounded to.
+  EXPECT_EQ(spec_error(dir, small_spec("  torque_ratio:\n    from: 1\n    to: 1.000000000001\n    step: 1.0e-13\n")),
+            "11: grid.torque_ratio.step: step is too small for the values (12 significant digits): 1 would repeat");
+  EXPECT_EQ(spec_error(dir, small_spec("  torque_ratio: {from: 0.5, to: 0.5000000001, step: 1.0e-10}\n")), "");
+}
+
+TEST(SweepSpec, SearchAndObjectErrorsAreFoundAtLoad) {
+  test::TempDir dir;
+  const std::string good = small_spec("  torque_ratio: [0.4]\n");
+  // Before, bounds [max, min] waited for the search, after the whole grid had run.
+  EXPECT_EQ(spec_error(dir, good + "search:\n  parameters: [torque_ratio]\n  bounds: [[1.0, 0.2]]\n"),
+            "11: search.bounds[0]: expected [min, max] with min < max");
+  EXPECT_EQ(spec_error(dir, good + "search:\n  parameters: [torque_ratio, torque_ratio]\n"),
+            "10: search.parameters[1]: parameter 'torque_ratio' is listed twice");
+  // A mesh path naming a folder gave an object without a name.
+  EXPECT_EQ(spec_error(dir, test::replace_once(good, data + "/pools/objects/cylinder.obj", data + "/pools/objects/")),
+            "5: objects[0]: mesh '" + data + "/pools/objects/' names a folder, not a file");
+  EXPECT_EQ(spec_error(dir, test::replace_once(good, "{mesh: " + data + "/pools/objects/mug.obj", "{mesh: ''")),
+            "6: objects[1].mesh: mesh '' names a folder, not a file");
+}
+
 CellResult cell(int k, std::vector<double> v, std::vector<int> stable, bool ok = true) {
   CellResult c;
   c.cell = k;
