@@ -1,6 +1,7 @@
 #include "lib/planner/eigengrasps.hpp"
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -38,6 +39,10 @@ EigengraspSpace::EigengraspSpace(Eigen::VectorXd origin, Eigen::MatrixXd basis, 
     if (!(amin_[i] <= amax_[i])) throw std::invalid_argument("eigengrasp space: amplitude min above max");
   if (!origin_.allFinite() || !basis_.allFinite() || !amin_.allFinite() || !amax_.allFinite())
     throw std::invalid_argument("eigengrasp space: non-finite numbers");
+  // Every posture q_m + E a of the amplitude box finite (load_eigengrasps says which joint).
+  const Eigen::VectorXd reach = origin_.cwiseAbs() + basis_.cwiseAbs() * amin_.cwiseAbs().cwiseMax(amax_.cwiseAbs());
+  if (!reach.allFinite() || !(amax_ - amin_).allFinite())
+    throw std::invalid_argument("eigengrasp space: amplitude limits so large that postures overflow");
   // Thin QR with the basis' own column order: E = Q R, R upper triangular.
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(basis_);
   q_ = qr.householderQ() * Eigen::MatrixXd::Identity(d, k);
@@ -62,7 +67,7 @@ Eigen::VectorXd EigengraspSpace::posture(const Eigen::VectorXd& a) const {
 
 bool EigengraspSpace::within_joint_limits(const Eigen::VectorXd& q, double tolerance) const {
   for (Eigen::Index i = 0; i < q.size(); ++i)
-    if (q[i] < lower_[i] - tolerance || q[i] > upper_[i] + tolerance) return false;
+    if (!(q[i] >= lower_[i] - tolerance && q[i] <= upper_[i] + tolerance)) return false;  // NaN: not within
   return true;
 }
 
@@ -167,6 +172,20 @@ EigengraspFile load_eigengrasps(const std::string& path, const model::HandModel&
       const double v = vn->as_double();
       if (v < 0 || v > 1) vn->fail("variance is a fraction in [0, 1]");
       variance.push_back(v);
+    }
+  }
+  // Every posture of the amplitude box finite: |q_m| + sum_i |e_i| max(|a_min_i|, |a_max_i|)
+  // per joint, summed eigengrasp by eigengrasp (else q_m + E a overflows to inf or NaN).
+  {
+    Eigen::VectorXd reach = origin.cwiseAbs();
+    for (int i = 0; i < k; ++i) {
+      reach += basis.col(i).cwiseAbs() * std::max(std::abs(amin[i]), std::abs(amax[i]));
+      for (int j = 0; j < d; ++j)
+        if (!std::isfinite(reach[j]) || (basis(j, i) != 0 && !std::isfinite(amax[i] - amin[i])))
+          items[static_cast<std::size_t>(i)].fail(
+              "eigengrasp '" + names[static_cast<std::size_t>(i)] + "': amplitudes in [min, max] take joint '" +
+              m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(j)])].name +
+              "' beyond any finite angle");
     }
   }
   if (!variance.empty() && static_cast<int>(variance.size()) != k)

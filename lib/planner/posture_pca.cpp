@@ -136,13 +136,17 @@ PcaFit fit_eigengrasps(const Eigen::MatrixXd& x, int k, const model::HandModel& 
 
   Eigen::VectorXd lower, upper;
   joint_limits(m, lower, upper);
+  // The origin: the mean posture, inside the joint limits as every posture
+  // is (the rounded mean of values all at a limit can lie an ulp beyond it,
+  // e.g. (1.6 + 1.6 + 1.6) / 3, and load_eigengrasps refuses such an origin).
+  const Eigen::VectorXd origin = mean.transpose().cwiseMax(lower).cwiseMin(upper);
   const Eigen::MatrixXd basis = f.components.leftCols(k);
-  const Eigen::MatrixXd amplitudes = centred * basis;  // N x k (orthonormal basis)
+  const Eigen::MatrixXd amplitudes = (x.rowwise() - origin.transpose()) * basis;  // N x k (orthonormal basis)
   Eigen::VectorXd amin = amplitudes.colwise().minCoeff().transpose(), amax = amplitudes.colwise().maxCoeff().transpose();
   std::vector<std::string> names;
   for (int i = 0; i < k; ++i) names.push_back("pc" + std::to_string(i + 1));
   f.eigengrasps.design = m.name;
-  f.eigengrasps.space = EigengraspSpace(mean.transpose(), basis, amin, amax, lower, upper, names);
+  f.eigengrasps.space = EigengraspSpace(origin, basis, amin, amax, lower, upper, names);
   for (int i = 0; i < k; ++i) f.eigengrasps.variance.push_back(f.eigenvalues[i] / f.total_variance);
   return f;
 }

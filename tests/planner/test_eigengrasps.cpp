@@ -172,3 +172,23 @@ TEST(Eigengrasps, BadInputNamesFileAndLine) {
     EXPECT_NE(std::string(e.what()).find("eigengrasps.yaml:"), std::string::npos) << e.what();
   }
 }
+
+TEST(Eigengrasps, AmplitudeLimitsKeepEveryPostureFinite) {
+  // +-1e308 on two eigengrasps sharing left_1 with opposite signs: q_m + E a
+  // at the limits was inf - inf = NaN (fuzz_eigengrasps, regressions/eigengrasps).
+  std::string text = test::replace_once(kFile, "    min: -0.5\n    max: 0.8", "    min: -1.0e308\n    max: 1.0e308");
+  const io::InputError e = error_of(text);
+  EXPECT_EQ(e.line(), 5) << e.what();
+  EXPECT_EQ(e.reason(), "eigengrasps[0]: eigengrasp 'close': amplitudes in [min, max] take joint 'left_1' beyond any finite angle");
+  // Large but finite reach still loads (posture() clamps it into the joint limits).
+  const auto f = load_text(test::replace_once(kFile, "    min: -0.5\n    max: 0.8", "    min: -1.0e300\n    max: 1.0e300"));
+  EXPECT_TRUE(f.space.posture(f.space.amplitude_max()).allFinite());
+  // The constructor refuses such limits too, and a NaN posture is not within the limits.
+  const auto& s = f.space;
+  EXPECT_THROW(planner::EigengraspSpace(s.origin(), s.basis(), Eigen::Vector2d(-1e308, -1), Eigen::Vector2d(1e308, 1),
+                                        s.joint_lower(), s.joint_upper()),
+               std::invalid_argument);
+  Eigen::VectorXd q = s.origin();
+  q[2] = std::nan("");
+  EXPECT_FALSE(s.within_joint_limits(q));
+}

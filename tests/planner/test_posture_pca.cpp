@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "lib/io/input_error.hpp"
+#include "lib/model/design_loader.hpp"
 #include "lib/planner/random.hpp"
 #include "lib/planner/posture_pca.hpp"
 #include "tests/support/fixtures.hpp"
@@ -127,6 +128,32 @@ TEST(PosturePca, CsvRoundTripAndFit) {
   EXPECT_EQ(g.space.basis(), f.eigengrasps.space.basis());
   EXPECT_EQ(g.space.origin(), f.eigengrasps.space.origin());
   EXPECT_EQ(g.variance, f.eigengrasps.variance);
+}
+
+TEST(PosturePca, OriginStaysInsideTheJointLimits) {
+  // Three sdm4f postures with f1_1 at its upper limit 1.6: their mean is
+  // 1.6000000000000003, and the file `fit -o` wrote had an origin
+  // load_eigengrasps refuses (regressions/postures_csv).
+  const model::HandModel m = model::load_design(test::data("designs/sdm4f"));
+  const int f1_1 = m.joints[static_cast<std::size_t>(m.joint_index("f1_1"))].dof;
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(3, m.dofs());
+  x.col(f1_1).setConstant(1.6);
+  x.col((f1_1 + 1) % m.dofs()) << 0.0, 0.1, 0.2;
+  x.col((f1_1 + 2) % m.dofs()) << 0.0, 0.0, 0.1;
+  ASSERT_GT(x.col(f1_1).mean(), 1.6);
+  const planner::PcaFit f = planner::fit_eigengrasps(x, 2, m);
+  EXPECT_EQ(f.eigengrasps.space.origin()[f1_1], 1.6);
+  test::TempDir dir;
+  const std::string out = dir.write("fit.yaml", planner::render_eigengrasps(f.eigengrasps, m));
+  EXPECT_NO_THROW(planner::load_eigengrasps(out, m));
+  // The amplitude limits still cover every posture (relative to that origin).
+  for (Eigen::Index r = 0; r < x.rows(); ++r) {
+    const Eigen::VectorXd a = f.eigengrasps.space.amplitudes(x.row(r).transpose());
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_GE(a[i], f.eigengrasps.space.amplitude_min()[i] - 1e-12);
+      EXPECT_LE(a[i], f.eigengrasps.space.amplitude_max()[i] + 1e-12);
+    }
+  }
 }
 
 TEST(PosturePca, BadCsvNamesFileAndLine) {
