@@ -111,6 +111,10 @@ PcaFit fit_eigengrasps(const Eigen::MatrixXd& x, int k, const model::HandModel& 
   if (x.cols() != d) throw std::invalid_argument("postures have " + std::to_string(x.cols()) + " columns, the design " + std::to_string(d) + " dofs");
   if (x.rows() < 2) throw std::invalid_argument("PCA needs at least 2 postures");
   if (k < 1 || k > d) throw std::invalid_argument("-k must lie in [1, " + std::to_string(d) + "]");
+  // Identical postures: their rounded mean can differ from them by an ulp,
+  // and that noise would pass for variance.
+  if ((x.rowwise() - x.row(0)).cwiseAbs().maxCoeff() == 0)
+    throw std::invalid_argument("the postures are all the same: no variance to explain");
   const Eigen::RowVectorXd mean = x.colwise().mean();
   const Eigen::MatrixXd centred = x.rowwise() - mean;
   const Eigen::MatrixXd cov = centred.transpose() * centred / static_cast<double>(x.rows() - 1);
@@ -143,6 +147,10 @@ PcaFit fit_eigengrasps(const Eigen::MatrixXd& x, int k, const model::HandModel& 
   const Eigen::MatrixXd basis = f.components.leftCols(k);
   const Eigen::MatrixXd amplitudes = (x.rowwise() - origin.transpose()) * basis;  // N x k (orthonormal basis)
   Eigen::VectorXd amin = amplitudes.colwise().minCoeff().transpose(), amax = amplitudes.colwise().maxCoeff().transpose();
+  for (int i = 0; i < k; ++i)  // a component of rounding noise only (load_eigengrasps wants min < max)
+    if (!(amin[i] < amax[i]))
+      throw std::invalid_argument("the postures have no spread along component " + std::to_string(i + 1) +
+                                  " (all their amplitudes are equal): use a smaller -k");
   std::vector<std::string> names;
   for (int i = 0; i < k; ++i) names.push_back("pc" + std::to_string(i + 1));
   f.eigengrasps.design = m.name;

@@ -196,3 +196,19 @@ TEST(PosturePca, RefusesTooManyComponentsForTheData) {
   EXPECT_THROW(planner::fit_eigengrasps(s.postures, 7, test::gripper2f()), std::invalid_argument);
   EXPECT_NO_THROW(planner::fit_eigengrasps(s.postures, 2, test::gripper2f()));
 }
+
+TEST(PosturePca, RefusesIdenticalPostures) {
+  // Three copies of one sdm4f posture: the rounded mean differs from it by
+  // an ulp, which passed for variance and gave a component with min == max
+  // (fuzz_postures_csv, regressions/postures_csv).
+  const model::HandModel m = model::load_design(test::data("designs/sdm4f"));
+  Eigen::RowVectorXd q(8);
+  q << 0.785398, 0.1, 1.1, 0.15, 1.0, 1.1, 0.9, 0.25;
+  const Eigen::MatrixXd x = q.replicate(3, 1);
+  try {
+    planner::fit_eigengrasps(x, 1, m);
+    ADD_FAILURE() << "identical postures fitted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the postures are all the same: no variance to explain");
+  }
+}
