@@ -7,7 +7,7 @@ set(eigenhand_fuzzed_sources
   io/strict_yaml.cpp
   model/linear_expr.cpp model/hand_model.cpp model/design_loader.cpp model/kinematics.cpp model/tendon.cpp
   pool/pool_loader.cpp pool/planar_objects.cpp contact/soft_finger.cpp
-  design/optimize_spec.cpp
+  design/optimize_spec.cpp sweep/sweep_spec.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
   geometry/mesh.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp)
 list(TRANSFORM eigenhand_fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/lib/)
 set_source_files_properties(${eigenhand_fuzzed_sources} DIRECTORY ${PROJECT_SOURCE_DIR}/lib
@@ -33,6 +33,9 @@ eigenhand_fuzzer(fuzz_ply fuzz_mesh.cpp eigenhand_mesh)
 target_compile_definitions(fuzz_ply PRIVATE EIGENHAND_FUZZ_PLY=1)
 eigenhand_fuzzer(fuzz_optimize_spec fuzz_optimize_spec.cpp eigenhand_design)
 eigenhand_fuzzer(fuzz_planar_objects fuzz_planar_objects.cpp eigenhand_core)
+eigenhand_fuzzer(fuzz_sweep_spec fuzz_sweep_spec.cpp eigenhand_sweep)
+eigenhand_fuzzer(fuzz_eigengrasps fuzz_eigengrasps.cpp eigenhand_planner)
+eigenhand_fuzzer(fuzz_postures_csv fuzz_postures_csv.cpp eigenhand_planner)
 
 get_property(fuzzers GLOBAL PROPERTY EIGENHAND_FUZZERS)
 add_custom_target(fuzzers DEPENDS ${fuzzers})

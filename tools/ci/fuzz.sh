@@ -25,7 +25,8 @@ secs=${1:-20}
 dir=${BUILD_DIR:-build-sanitize}
 jobs=${JOBS:-2}
 nice_level=${NICE:-0}
-all="fuzz_pool fuzz_design_spec fuzz_urdf fuzz_mesh fuzz_obj fuzz_ply fuzz_optimize_spec fuzz_planar_objects"
+all="fuzz_pool fuzz_design_spec fuzz_urdf fuzz_mesh fuzz_obj fuzz_ply fuzz_optimize_spec fuzz_planar_objects
+  fuzz_sweep_spec fuzz_eigengrasps fuzz_postures_csv"
 targets=${TARGETS:-$all}
 # shellcheck source=tools/ci/sanitized_tree.sh
 . tools/ci/sanitized_tree.sh
@@ -48,6 +49,9 @@ seeds() {  # the shipped files each target starts from
     fuzz_ply) ls tests/fuzz/seeds/ply/* pools/objects/*.ply ;;
     fuzz_optimize_spec) ls examples/*.yaml tests/fuzz/seeds/optimize_spec/* ;;
     fuzz_planar_objects) ls pools/objects/*.yaml tests/fuzz/seeds/planar_objects/* ;;
+    fuzz_sweep_spec) ls examples/sweep-*.yaml tests/fuzz/seeds/sweep_spec/* ;;
+    fuzz_eigengrasps) ls designs/*/eigengrasps.yaml examples/eigengrasps/*.yaml ;;
+    fuzz_postures_csv) ls tests/fuzz/seeds/postures_csv/* ;;
   esac
   ls tests/fuzz/regressions/"${1#fuzz_}"/* 2>/dev/null || true
 }
@@ -56,6 +60,7 @@ dict() {
     fuzz_urdf) echo "-dict=$src/tests/fuzz/urdf.dict" ;;
     fuzz_obj) echo "-dict=$src/tests/fuzz/obj.dict" ;;
     fuzz_ply) echo "-dict=$src/tests/fuzz/ply.dict" ;;
+    fuzz_postures_csv) echo "-dict=$src/tests/fuzz/postures_csv.dict" ;;
     fuzz_mesh*) ;;
     *) echo "-dict=$src/tests/fuzz/yaml.dict" ;;
   esac
