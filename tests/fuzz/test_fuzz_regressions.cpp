@@ -12,7 +12,10 @@
 #include "lib/geometry/mesh.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
+#include "lib/planner/eigengrasps.hpp"
+#include "lib/planner/posture_pca.hpp"
 #include "lib/pool/pool.hpp"
+#include "lib/sweep/sweep_spec.hpp"
 #include "tests/support/temp_files.hpp"
 
 using namespace eigenhand;
@@ -116,4 +119,91 @@ TEST(FuzzRegressions, PoolIsAFolder) {
   test::TempDir dir;
   const model::HandModel m = model::load_design(data + "/designs/gripper2f");
   EXPECT_EQ(input_error_of([&] { pool::load_pool(dir.path().string(), m); }), "is a folder, not a file");
+}
+
+// The files of regressions/TARGET, each with what its error must say (the start of the reason).
+template <class Load>
+void replay(const std::string& target, const std::map<std::string, std::string>& expected, Load load) {
+  int seen = 0;
+  for (const auto& e : fs::directory_iterator(regressions / target)) {
+    const std::string name = e.path().filename().string();
+    const std::string why = input_error_of([&] { load(test::read_text(e.path().string())); });
+    ASSERT_TRUE(expected.count(name)) << "no expected message for " << name << " (got '" << why << "')";
+    if (expected.at(name).empty())
+      EXPECT_EQ(why, "") << name;
+    else
+      EXPECT_EQ(why.rfind(expected.at(name), 0), 0u) << name << ": got '" << why << "'";
+    ++seen;
+  }
+  EXPECT_EQ(seen, static_cast<int>(expected.size()));
+}
+
+TEST(FuzzRegressions, SweepSpecs) {
+  // Specs that loaded though their search bounds were [max, min] (refused
+  // only when the search started, after the grid), or whose object mesh
+  // named a folder (an object without a name).
+  const std::map<std::string, std::string> expected = {
+      {"search-bounds-min-above-max", "search.bounds[1]: expected [min, max] with min < max"},
+      {"object-mesh-without-file-name", "objects[0]: mesh '../pools/objects/glas  - ../pools/objects/' names a folder, not a file"},
+  };
+  test::TempDir dir;
+  replay("sweep_spec", expected, [&](const std::string& text) { sweep::load_sweep_spec(dir.write("spec.yaml", text)); });
+}
+
+TEST(FuzzRegressions, Eigengrasps) {
+  // Amplitude limits of +-1e308 on two eigengrasps sharing a joint with
+  // opposite signs: the posture at the limits was NaN (inf - inf), and
+  // within_joint_limits took NaN for within.
+  const std::map<std::string, std::string> expected = {
+      {"amplitude-limits-overflow-nan-posture",
+       "eigengrasps[0]: eigengrasp 'a': amplitudes in [min, max] take joint 'left_1' beyond any finite angle"},
+  };
+  const model::HandModel gripper2f = model::load_design(data + "/designs/gripper2f");
+  test::TempDir dir;
+  replay("eigengrasps", expected, [&](const std::string& text) { planner::load_eigengrasps(dir.write("eigengrasps.yaml", text), gripper2f); });
+}
+
+TEST(FuzzRegressions, PosturesCsv) {
+  // Postures that `eigengrasps fit` read and fitted, but whose eigengrasp file
+  // (`fit -o`) load_eigengrasps refused: the mean of three postures with
+  // f1_1 at its upper limit 1.6 is 1.6000000000000003, an origin outside the
+  // limits; three identical postures, whose rounded mean left an ulp of
+  // "variance" and a component with min == max. Each file reads; then either
+  // the fit refuses it (std::invalid_argument, what it must say) or it fits
+  // for every k its data allow and the rendered fit loads back.
+  const std::map<std::string, std::string> expected = {
+      {"mean-an-ulp-beyond-joint-limit", ""},
+      {"identical-postures-rounding-noise-fitted", "the postures are all the same: no variance to explain"},
+  };
+  const model::HandModel sdm4f = model::load_design(data + "/designs/sdm4f");
+  test::TempDir dir;
+  int seen = 0;
+  for (const auto& e : fs::directory_iterator(regressions / "postures_csv")) {
+    const std::string name = e.path().filename().string();
+    ASSERT_TRUE(expected.count(name)) << "no expected message for " << name;
+    planner::PostureTable t;
+    EXPECT_EQ(input_error_of([&] { t = planner::read_postures_csv(dir.write("postures.csv", test::read_text(e.path().string())), sdm4f); }), "")
+        << name;
+    int fitted = 0;
+    std::string refused;
+    for (int k = 1; k <= sdm4f.dofs(); ++k) {
+      planner::PcaFit f;
+      try {
+        f = planner::fit_eigengrasps(t.postures, k, sdm4f);
+      } catch (const std::invalid_argument& ex) {
+        refused = ex.what();
+        break;
+      }
+      EXPECT_TRUE(f.eigengrasps.space.within_joint_limits(f.eigengrasps.space.origin())) << name << ", k " << k;
+      const std::string text = planner::render_eigengrasps(f.eigengrasps, sdm4f);
+      EXPECT_EQ(input_error_of([&] { planner::load_eigengrasps(dir.write("fitted.yaml", text), sdm4f); }), "") << name << ", k " << k;
+      ++fitted;
+    }
+    if (expected.at(name).empty())
+      EXPECT_GE(fitted, 1) << name;
+    else
+      EXPECT_EQ(fitted == 0 ? refused : "fitted", expected.at(name)) << name;
+    ++seen;
+  }
+  EXPECT_EQ(seen, static_cast<int>(expected.size()));
 }
