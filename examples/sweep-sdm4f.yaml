@@ -16,3 +16,9 @@ grid:                      # first parameter: x axis of the plots; second: y
   stiffness_ratio: {from: 0.1, to: 1.0, step: 0.1}   # distal / proximal stiffness
 closing: {}                # ClosingSettings overrides (friction, contact_tolerance, ...); defaults as `eigenhand candidates`
 output: ../sweep-sdm4f     # folder: sweep.csv, sweep.json, plots/, cells/ (the checkpoint)
+search:                    # NLopt past the grid over the same two ratios, within the design's bounds
+  global: direct_l         # DIRECT-L from the box centre: 16 points of the whole box
+  global_evaluations: 16
+  local: bobyqa            # then BOBYQA from the global stage's best
+  local_evaluations: 8
+  objective: surrogate     # sigmoid of each candidate's final unbalance (lib/sweep/design_search.hpp)
