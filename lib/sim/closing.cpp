@@ -102,7 +102,9 @@ bool ClosingSettings::IsValid(std::string *why) const {
   if (!(min_epsilon >= 0 && std::isfinite(min_epsilon))) return bad("min_epsilon must be finite and >= 0");
   if (!(friction >= 0 && std::isfinite(friction))) return bad("friction must be finite and >= 0");
   if (!(torsion >= 0 && std::isfinite(torsion))) return bad("torsion must be finite and >= 0");
-  if (friction_edges < 3 || gws_friction_edges < 3) return bad("friction_edges and gws_friction_edges must be >= 3");
+  // 64 as in pools (pool_loader.cpp): finer cones change nothing measurable and the GWS hull grows with them.
+  if (friction_edges < 3 || gws_friction_edges < 3 || friction_edges > 64 || gws_friction_edges > 64)
+    return bad("friction_edges and gws_friction_edges must be between 3 and 64");
   if (max_steps < 1 || max_newton_iterations < 1) return bad("max_steps and max_newton_iterations must be >= 1");
   model::ContactModel cm;
   if (!contact_model.empty() && !model::contact_model_from_string(contact_model, &cm))

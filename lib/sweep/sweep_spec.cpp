@@ -14,6 +14,13 @@ using io::Node;
 
 namespace {
 
+// Every cell keeps each candidate's start pose (about 200 bytes) until it is
+// done, all pending cells at once: 100,000 per object is some 100 MB per
+// cell for five objects, and days of closing (the seed used 150-1,000).
+constexpr int kMaxCandidates = 100000;
+constexpr const char* kCandidatesRange = "candidates must be between 1 and 100000";
+
+
 std::string relative_to(const std::string& spec_file, const std::string& p) {
   const std::filesystem::path path(p);
   return path.is_absolute() ? p : (std::filesystem::path(spec_file).parent_path() / path).lexically_normal().string();
@@ -100,7 +107,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
   int count = 400;
   if (const auto c = root.get("candidates")) {
     count = c->as_int();
-    if (count < 1) c->fail("candidates must be >= 1");
+    if (count < 1 || count > kMaxCandidates) c->fail(kCandidatesRange);
   }
   const Node objects = root.at("objects");
   for (const Node& o : objects.items()) {
@@ -118,7 +125,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
       so.mesh = mesh_of(o.at("mesh"));
       if (const auto c = o.get("candidates")) {
         so.count = c->as_int();
-        if (so.count < 1) c->fail("candidates must be >= 1");
+        if (so.count < 1 || so.count > kMaxCandidates) c->fail(kCandidatesRange);
       } else {
         so.count = count;
       }

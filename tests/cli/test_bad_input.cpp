@@ -261,7 +261,8 @@ TEST_F(BadClosingInput, Candidates) {
   expect_refused("candidates" + cylinder + " --margin -1" + o, "margin must be > 0", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --approach 0 0 0" + o, "approach must be a nonzero vector", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --approach nan 0 1" + o, "error: --approach 'nan': NaN is not a number any option accepts", {"bad.obj"});
-  expect_refused("candidates" + cylinder + " --friction-edges 2" + o, "friction_edges and gws_friction_edges must be >= 3", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --friction-edges 2" + o, "friction_edges and gws_friction_edges must be between 3 and 64", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --gws-friction-edges 65" + o, "friction_edges and gws_friction_edges must be between 3 and 64", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --min-epsilon -1" + o, "min_epsilon must be finite and >= 0", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --set k=1" + o, "override of unknown parameter 'k'", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --set torque_ratio=inf" + o, "--set torque_ratio=inf: the value is not a finite number", {"bad.obj"});

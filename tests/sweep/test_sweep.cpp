@@ -73,6 +73,8 @@ TEST(SweepSpec, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(line_of_error(good + "colour: blue\n"), 9);  // unknown key: its own line
   EXPECT_EQ(line_of_error(test::replace_once(good, "[0.4]", "{from: 0.4, to: 0.2, step: 0.1}")), 8);
   EXPECT_EQ(line_of_error(test::replace_once(good, "candidates: 4", "candidates: 0")), 3);
+  EXPECT_EQ(line_of_error(test::replace_once(good, "candidates: 4", "candidates: 100001")), 3);  // memory and days: refused at load
+  EXPECT_EQ(line_of_error(test::replace_once(good, "candidates: 3", "candidates: 1000000000")), 6);
   EXPECT_EQ(line_of_error(test::replace_once(good, "name: cup", "name: average")), 6);
   EXPECT_GT(line_of_error(good + "closing: {friction: -1}\n"), 0);
 }
