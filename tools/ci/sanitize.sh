@@ -11,8 +11,8 @@
 # Every test runs, the heaviest on smaller inputs: EIGENHAND_TEST_SCALE
 # (default here 0.25; tests/support/test_scale.hpp) shrinks their pools,
 # kill counts and sweeps, never the checks.
-# Environment: JOBS (default 2), CTEST_JOBS (default JOBS + 1: many tests
-# wait on child processes and files), NICE (default 0), CTEST_ARGS (extra
+# Environment: JOBS (default 2), CTEST_JOBS (default JOBS; 3 on 2 cores was
+# slower: 249 s against 200 s), NICE (default 0), CTEST_ARGS (extra
 # ctest args), EIGENHAND_TEST_SCALE. Timing: tools/ci/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -30,7 +30,7 @@ export_sanitizer_options "$src"
 export EIGENHAND_TEST_SCALE=${EIGENHAND_TEST_SCALE:-0.25}
 rc=0
 # shellcheck disable=SC2086
-nice -n "$nice_level" ctest --test-dir "$dir" --output-on-failure -j"${CTEST_JOBS:-$((jobs + 1))}" ${CTEST_ARGS:-} || rc=$?
+nice -n "$nice_level" ctest --test-dir "$dir" --output-on-failure -j"${CTEST_JOBS:-$jobs}" ${CTEST_ARGS:-} || rc=$?
 end=$(date +%s)
 echo "sanitize: build $((built - start)) s, tests $((end - built)) s, total $((end - start)) s (rc $rc)"
 exit $rc
