@@ -13,6 +13,9 @@
 #   RUNS       run each target for this many executions instead of a time
 #              (the long run of tests/fuzz/README.md: RUNS=1000000)
 #   JOBS       build jobs (default 2); NICE (default 0; the long run: 19)
+#   TIMEOUT    seconds one input may take before it counts as a hang (default
+#              10; wall time, so a long run at nice 19 beside other work uses
+#              60 to tell starvation from a hang)
 #   SKIP_BUILD=1  use the targets already built (e.g. two runs side by side on TARGETS subsets)
 # The corpus of each target, grown across runs, is BUILD_DIR/corpus/TARGET,
 # seeded from the shipped designs, pools, objects and examples (and
@@ -77,7 +80,7 @@ for t in $targets; do
   log="$dir/logs/$t.log"
   rc=0
   # shellcheck disable=SC2046
-  nice -n "$nice_level" "$dir/fuzz/$t" $limit -timeout=10 -rss_limit_mb=2048 -max_len=4096 $(dict "$t") \
+  nice -n "$nice_level" "$dir/fuzz/$t" $limit -timeout="${TIMEOUT:-10}" -rss_limit_mb=2048 -max_len=4096 $(dict "$t") \
     -print_final_stats=1 -artifact_prefix="$dir/artifacts/$t-" "$corpus" "$dir/seeds/$t" >"$log" 2>&1 || rc=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   echo "fuzz: $t: $execs executions, corpus $(ls "$corpus" | wc -l) inputs, rc $rc"
