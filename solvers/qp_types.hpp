@@ -45,7 +45,12 @@ struct SparseQp {
 };
 
 struct QpSettings {
-  int max_iterations = 1000;
+  // Passive-set steps over both phases. The closing's largest per-grasp QPs
+  // (500-730 generator columns: many soft contacts, 8-edge cones) need 1,100-
+  // 3,100 steps at about 10 us each; at the old limit of 1,000 they fell back
+  // to Ipopt, which took 0.15-3.2 s apiece (measured on the sweep's cells at
+  // torque ratio 0.8). 20,000 steps cost at most ~0.2 s.
+  int max_iterations = 20000;
   // Equality residual accepted as feasible: abs + rel * max(1, ||b||_inf).
   double feasibility_abs = 1e-12;
   double feasibility_rel = 1e-9;

@@ -1,0 +1,71 @@
+// A large per-grasp QP recorded from the closing of the design sweep (see the
+// header of tests/solvers/data/closing_qp_243.txt): the active set must solve
+// it within its default step limit (no Ipopt fallback, which costs 0.15-3 s
+// on such problems) and agree with Ipopt on the optimum.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "solvers/active_set_lsq.hpp"
+#include "solvers/ipopt_qp.hpp"
+
+namespace {
+
+eigenhand::solvers::LsqProblem read_recorded_qp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream body;
+  for (std::string line; std::getline(in, line);)
+    if (line.empty() || line[0] != '#') body << line << '\n';
+  int m = 0, n = 0, p = 0;
+  body >> m >> n >> p;
+  eigenhand::solvers::LsqProblem pr;
+  pr.A.resize(m, n);
+  pr.f.resize(m);
+  pr.E.resize(p, n);
+  pr.b.resize(p);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) body >> pr.A(i, j);
+  for (int i = 0; i < m; ++i) body >> pr.f[i];
+  for (int i = 0; i < p; ++i)
+    for (int j = 0; j < n; ++j) body >> pr.E(i, j);
+  for (int i = 0; i < p; ++i) body >> pr.b[i];
+  EXPECT_FALSE(body.fail()) << path;
+  return pr;
+}
+
+}  // namespace
+
+TEST(LargeClosingQp, ActiveSetSolvesItWithinTheDefaultLimitAndAgreesWithIpopt) {
+  using namespace eigenhand::solvers;
+  const LsqProblem pr = read_recorded_qp(std::string(EIGENHAND_DATA_DIR) + "/tests/solvers/data/closing_qp_243.txt");
+  ASSERT_EQ(pr.A.cols(), 243);
+  const QpResult as = solve_lsq_active_set(pr);
+  ASSERT_EQ(as.status, QpStatus::optimal) << as.message;
+  EXPECT_GT(as.iterations, 1000);  // why the old limit was too low
+  EXPECT_LE(as.equality_residual, 1e-15);
+  EXPECT_GE(as.y.minCoeff(), 0.0);
+  // The old limit stops it short of the optimum, with a status.
+  QpSettings old;
+  old.max_iterations = 1000;
+  const QpResult short_run = solve_lsq_active_set(pr, old);
+  EXPECT_EQ(short_run.status, QpStatus::iteration_limit);
+  EXPECT_GT(short_run.objective, as.objective * (1 + 1e-4));
+
+  // Ipopt as in analyze_equilibrium: forces scaled to ~1, tight tolerances.
+  const double force = pr.b.cwiseAbs().maxCoeff() / pr.E.cwiseAbs().maxCoeff();
+  LsqProblem scaled = pr;
+  scaled.A /= force;
+  IpoptSettings is;
+  is.tolerance = 1e-11;
+  is.acceptable_tolerance = 1e-10;
+  is.variable_upper_bound = 100 * force;
+  is.mehrotra = false;
+  const QpResult ip = solve_lsq_ipopt(scaled, is);
+  ASSERT_EQ(ip.status, QpStatus::optimal) << ip.message;
+  const double ip_objective = (pr.A * ip.y - pr.f).squaredNorm();
+  // Measured: 2.544307837e-05 (active set) against 2.544307777e-05 (Ipopt),
+  // 2.4e-8 apart relative: Ipopt meets the equalities only to its tolerance.
+  EXPECT_NEAR(as.objective, ip_objective, 1e-6 * ip_objective);
+}
