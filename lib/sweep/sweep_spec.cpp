@@ -1,5 +1,6 @@
 #include "lib/sweep/sweep_spec.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -59,7 +60,9 @@ std::vector<double> grid_values(double from, double to, double step) {
   for (long i = 0; i < count && i < 1000000; ++i) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.12g", from + static_cast<double>(i) * step);
-    v.push_back(std::strtod(buf, nullptr));
+    // Rounding, and a last value within 1e-9 of a step past `to`, may leave
+    // [from, to]: a design bound there would refuse the cell.
+    v.push_back(std::clamp(std::strtod(buf, nullptr), from, to));
   }
   return v;
 }

@@ -54,7 +54,7 @@ SweepSpec load_sweep_spec(const std::string& path);
 
 // Values from `from` to `to` (inclusive, within 1e-9 of a step) by `step`,
 // each computed as from + i * step (no drift), rounded to 12 significant
-// digits so that 0.1 + 2 * 0.1 prints as 0.3.
+// digits so that 0.1 + 2 * 0.1 prints as 0.3, and clamped into [from, to].
 std::vector<double> grid_values(double from, double to, double step);
 
 }  // namespace eigenhand::sweep

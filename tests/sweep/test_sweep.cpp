@@ -31,6 +31,20 @@ TEST(SweepSpec, GridValuesHaveNoDrift) {
   EXPECT_TRUE(grid_values(1.0, 0.0, 0.5).empty());
 }
 
+TEST(SweepSpec, GridValuesStayInsideFromAndTo) {
+  // 0.1234567890123456 rounds to 12 digits as 0.123456789012, below `from`;
+  // a `to` within 1e-9 of a step short of the last value would fall below it.
+  const double from = 0.1234567890123456, to = 0.5234567890123999;
+  const auto v = grid_values(from, to, 0.1);
+  ASSERT_EQ(v.size(), 5u);
+  EXPECT_EQ(v.front(), from);
+  EXPECT_LE(v.back(), to);
+  EXPECT_GT(v.back(), 0.5234567890);
+  const auto w = grid_values(0.0, 1.0 - 1e-12, 0.25);  // 1 - 1e-12 counts as the fifth value
+  ASSERT_EQ(w.size(), 5u);
+  EXPECT_EQ(w.back(), 1.0 - 1e-12);
+}
+
 std::string small_spec(const std::string& grid, int candidates = 4) {
   return "format: eigenhand-sweep/1\n"
          "design: " + data + "/designs/sdm4f\n"
