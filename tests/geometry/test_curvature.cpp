@@ -27,6 +27,7 @@
 
 #include "lib/geometry/curvature.hpp"
 #include "tests/geometry/synthetic_meshes.hpp"
+#include "tests/support/test_scale.hpp"
 #ifdef EIGENHAND_HAVE_CGAL
 #include "lib/geometry/curvature_cgal.hpp"
 #endif
@@ -72,6 +73,10 @@ Eigen::Vector3d random_unit(std::mt19937& rng) {
   return Eigen::Vector3d(x, y, z).normalized();
 }
 
+// Sample points per mesh: fewer under the sanitizers (EIGENHAND_TEST_SCALE),
+// where each fit's scan of a 330,000-triangle mesh is ~100x slower.
+const int samples8 = eigenhand::test::scaled(8, 2), samples16 = eigenhand::test::scaled(16, 4);
+
 double angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::min(1.0, std::abs(a.dot(b)))) * 180 / std::numbers::pi;
 }
@@ -85,7 +90,7 @@ TEST(Curvature, SpheresWithinOnePercent) {
       const geometry::Mesh meshes[] = {test::ellipsoid_mesh(r, r, r, 5), test::latlong_sphere(r, 100, 200)};
       for (const auto& m : meshes) {
         std::mt19937 rng(11);
-        for (int q = 0; q < 8; ++q) {
+        for (int q = 0; q < samples8; ++q) {
           const Eigen::Vector3d u = random_unit(rng);
           const CurvatureResult c = fit(m, r * u, method, 0.15 * r);
           if (!c.ok()) continue;
@@ -115,7 +120,7 @@ TEST(Curvature, CylindersWithinOnePercent) {
       const geometry::Mesh m = test::cylinder_mesh(r, 6 * r, 256, 200);
       std::mt19937 rng(5);
       std::uniform_real_distribution<double> u(0, 1);
-      for (int q = 0; q < 8; ++q) {
+      for (int q = 0; q < samples8; ++q) {
         const double th = 2 * std::numbers::pi * u(rng), z = r * (2 + 2 * u(rng));  // away from the open ends
         const CurvatureResult c = fit(m, {r * std::cos(th), r * std::sin(th), z}, method, 0.15 * r);
         if (!c.ok()) continue;
@@ -140,7 +145,7 @@ TEST(Curvature, EllipsoidWithinOnePercent) {
   for (const Method& method : methods()) {
     double worst = 0, worst_dir = 0;
     std::mt19937 rng(3);
-    for (int q = 0; q < 16; ++q) {
+    for (int q = 0; q < samples16; ++q) {
       const Eigen::Vector3d p = test::ellipsoid_point(a, b, c, random_unit(rng));
       const test::ExactCurvature ex = test::ellipsoid_curvature(a, b, c, p);
       const CurvatureResult r = fit(m, p, method, 0.08 / ex.k1);
@@ -170,7 +175,7 @@ TEST(Curvature, GaussianNoiseWithinTheDerivedBound) {
       geometry::Mesh noisy = clean;
       test::add_noise(noisy, sigma, 42);
       std::mt19937 rng(3);
-      for (int q = 0; q < 16; ++q) {
+      for (int q = 0; q < samples16; ++q) {
         const Eigen::Vector3d p = r * random_unit(rng);
         const CurvatureResult c = fit(clean, p, method, 0.25 * r), n = fit(noisy, p, method, 0.25 * r);
         if (!c.ok() || !n.ok()) continue;
