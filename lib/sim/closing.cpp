@@ -488,12 +488,17 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   res.final_qp = solve_qp(1.0);
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
-  // Epsilon (a 6-D hull, most of a closing's cost) only prunes balanced grasps.
+  // Epsilon (a 6-D hull, most of a closing's cost) only prunes balanced
+  // grasps (and is taken for the others only on request).
   res.epsilon = kNaN;
   switch (e.status) {
     case analysis::GraspStatus::slip:
       return finish(ClosingStatus::slip, "");
     case analysis::GraspStatus::unbalanced:
+      if (st.epsilon_when_unbalanced) {
+        if (st.gws_friction_edges != st.friction_edges) grasp::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
+        res.epsilon = quality::grasp_quality(m, grasp, blocks).epsilon;
+      }
       return finish(ClosingStatus::unbalanced, "");
     case analysis::GraspStatus::solver_failure:
       return finish(ClosingStatus::solver_failure, "final QP: " + e.message);

@@ -69,6 +69,11 @@ struct ClosingSettings {
   int max_steps = 20000;  // advancement steps before giving up (status step_limit)
   int max_newton_iterations = 50;
   bool trace = false;  // keep every accepted step in ClosingResult::trace
+  // Also take the GWS epsilon of a final grasp that did not balance (status
+  // stays unbalanced): the design search's surrogate scores a near-balanced
+  // grasp only if balancing would not leave it pruned. Off by default: the
+  // hull is the larger part of a closing's cost.
+  bool epsilon_when_unbalanced = false;
   analysis::EquilibriumSettings qp;
   bool IsValid(std::string* why) const;
 };

@@ -50,6 +50,7 @@ SearchEvaluation evaluate(Context& c, const std::vector<double>& x) {
       sim::CandidateSettings cs = c.spec->candidates;
       cs.count = c.spec->objects[o].count;
       cs.threads = c.settings->threads;
+      cs.closing.epsilon_when_unbalanced = c.settings->objective == "surrogate";
       if (approaches.size() <= o) approaches.push_back(sim::approach_candidates(m, values, hand, (*c.objects)[o], cs));
       const auto rs = sim::run_candidates(m, values, hand, (*c.objects)[o], cs, {}, &approaches[o]);
       ObjectCounts n;
@@ -62,11 +63,16 @@ SearchEvaluation evaluate(Context& c, const std::vector<double>& x) {
         const bool stable = sim::is_stable(r.closing.status);
         n.stable += stable;
         n.solver_failures += r.closing.status == sim::ClosingStatus::solver_failure;
-        const bool balanced_but_pruned = r.closing.status == sim::ClosingStatus::low_epsilon;
+        // An unbalanced grasp whose contacts would be pruned once balanced
+        // (epsilon below min_epsilon) scores nothing: without this, objects
+        // with many near misses on thin parts (the airplane: 0-3 stable of
+        // 400, dozens nearly balanced) outweighed all the others.
         const double u = r.closing.final_unbalance;
-        if (r.closing.status == sim::ClosingStatus::stable || r.closing.status == sim::ClosingStatus::unbalanced)
-          if (std::isfinite(u) && !balanced_but_pruned)
-            score += 1.0 / (1.0 + std::exp((u - 0.05 * force) / (0.02 * force)));
+        const bool prunable = r.closing.status == sim::ClosingStatus::unbalanced &&
+                              !(r.closing.epsilon >= cs.closing.min_epsilon);
+        if ((r.closing.status == sim::ClosingStatus::stable || r.closing.status == sim::ClosingStatus::unbalanced) &&
+            std::isfinite(u) && !prunable)
+          score += 1.0 / (1.0 + std::exp((u - 0.05 * force) / (0.02 * force)));
       }
       e.cell.objects.push_back(n);
       surrogate += score / normalizer(c, o);

@@ -5,7 +5,8 @@
 // default objective is a smooth surrogate of it: each candidate scores the
 // sigmoid of its final unbalanced wrench, 1/(1 + exp((u - u0)/w)), with
 // u0 = 5% and w = 2% of the actuator force (a stable grasp, u = 0, scores
-// ~0.92; a slip or a pruned grasp scores 0), per object normalized by the
+// ~0.92; a slip, a pruned grasp, or an unbalanced one whose GWS epsilon is
+// below the closing's min_epsilon scores 0), per object normalized by the
 // grid's best stable count, averaged over objects. A global derivative-free
 // method (DIRECT-L, or CRS2 seeded) finds the basin, a local one (BOBYQA or
 // COBYLA) refines from the global best; every evaluation is kept.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "lib/io/input_error.hpp"
@@ -342,6 +343,65 @@ TEST(SweepSearch, DirectLStartsAtTheCentreStaysInBoundsAndRepeats) {
   SearchSettings bad = s;
   bad.parameters = {"torque_ratio", "nope"};
   EXPECT_THROW(search_design(w.spec, w.meshes, {2}, bad), io::InputError);
+}
+
+// The surrogate leaves out unbalanced grasps that balancing would leave
+// pruned: the closing then also takes their epsilon (on request only, with
+// every status unchanged), and the objective is the sigmoid sum over the
+// rest, recomputed here from candidates run alone.
+TEST(SweepSearch, SurrogateLeavesOutUnbalancedGraspsThatWouldBePruned) {
+  Sweep w("  torque_ratio: [0.8]\n  stiffness_ratio: [0.5]\n");
+  w.spec.objects[0].count = 6;
+  w.spec.objects[1].count = 16;
+  w.spec.objects[1].name = "airplane";  // thin wings: many near misses
+  w.meshes[1] = geometry::load_mesh(data + "/pools/objects/airplane.obj");
+  const model::HandModel m = model::load_design(w.spec.design, {{"torque_ratio", 0.6}, {"stiffness_ratio", 0.55}});
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const double force = m.actuators[0].force;
+  double expected = 0;
+  int unbalanced = 0, left_out = 0;
+  const std::vector<int> reference = {3, 2};
+  for (std::size_t o = 0; o < w.spec.objects.size(); ++o) {
+    sim::CandidateSettings cs = w.spec.candidates;
+    cs.count = w.spec.objects[o].count;
+    const auto plain = sim::run_candidates(m, m.parameter_values(), hand, geometry::CollisionMesh(w.meshes[o]), cs);
+    cs.closing.epsilon_when_unbalanced = true;
+    const auto with = sim::run_candidates(m, m.parameter_values(), hand, geometry::CollisionMesh(w.meshes[o]), cs);
+    ASSERT_EQ(plain.size(), with.size());
+    double score = 0;
+    for (std::size_t k = 0; k < plain.size(); ++k) {
+      const sim::ClosingResult &a = plain[k].closing, &b = with[k].closing;
+      ASSERT_EQ(plain[k].miss, with[k].miss);
+      if (plain[k].miss) continue;
+      EXPECT_EQ(a.status, b.status) << "candidate " << k;
+      EXPECT_TRUE(a.final_unbalance == b.final_unbalance || (std::isnan(a.final_unbalance) && std::isnan(b.final_unbalance)))
+          << "candidate " << k;
+      if (a.status == sim::ClosingStatus::unbalanced) {
+        ++unbalanced;
+        EXPECT_TRUE(std::isnan(a.epsilon));
+        EXPECT_FALSE(std::isnan(b.epsilon)) << "candidate " << k;
+      } else if (!std::isnan(a.epsilon)) {
+        EXPECT_EQ(a.epsilon, b.epsilon);
+      }
+      const bool counts = b.status == sim::ClosingStatus::stable ||
+                          (b.status == sim::ClosingStatus::unbalanced && b.epsilon >= cs.closing.min_epsilon);
+      left_out += b.status == sim::ClosingStatus::unbalanced && !counts;
+      if (counts) score += 1 / (1 + std::exp((b.final_unbalance - 0.05 * force) / (0.02 * force)));
+    }
+    expected += score / reference[o];
+  }
+  expected /= static_cast<double>(w.spec.objects.size());
+  EXPECT_GT(left_out, 0);  // measured: 3 unbalanced, 2 of them prunable
+  EXPECT_LT(left_out, unbalanced);
+  std::printf("[ measured ] %d unbalanced, %d of them left out as prunable\n", unbalanced, left_out);
+  SearchSettings s;
+  s.global_evaluations = 1;  // DIRECT-L's first point: the box centre (0.6, 0.55)
+  s.local = "none";
+  const SearchResult r = search_design(w.spec, w.meshes, reference, s);
+  ASSERT_GE(r.evaluations.size(), 1u);
+  EXPECT_NEAR(r.evaluations[0].x[0], 0.6, 1e-12);
+  EXPECT_NEAR(r.evaluations[0].x[1], 0.55, 1e-12);
+  EXPECT_NEAR(r.evaluations[0].objective, expected, 1e-12);
 }
 
 }  // namespace
