@@ -21,4 +21,4 @@ search:                    # NLopt past the grid over the same two ratios, withi
   global_evaluations: 16
   local: bobyqa            # then BOBYQA from the global stage's best
   local_evaluations: 8
-  objective: surrogate     # sigmoid of each candidate's final unbalance (lib/sweep/design_search.hpp)
+  objective: count         # the grid's own measure (normalized stable counts); README: why not the surrogate here
