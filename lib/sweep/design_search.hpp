@@ -1,15 +1,19 @@
 // Continuous design search with NLopt (issue 6, item 4): past the grid, over
 // the same ratios or any free design parameters within the design's bounds.
 // Each evaluation re-closes every candidate of every object at the point
-// (like one sweep cell). The stable count is piecewise constant, so the
-// default objective is a smooth surrogate of it: each candidate scores the
+// (like one sweep cell). The default objective is the grid's own measure,
+// the normalized stable count (piecewise constant, which DIRECT-L does not
+// mind). The other is a smooth surrogate of it: each candidate scores the
 // sigmoid of its final unbalanced wrench, 1/(1 + exp((u - u0)/w)), with
 // u0 = 5% and w = 2% of the actuator force (a stable grasp, u = 0, scores
 // ~0.92; a slip, a pruned grasp, or an unbalanced one whose GWS epsilon is
 // below the closing's min_epsilon scores 0), per object normalized by the
 // grid's best stable count, averaged over objects. A global derivative-free
 // method (DIRECT-L, or CRS2 seeded) finds the basin, a local one (BOBYQA or
-// COBYLA) refines from the global best; every evaluation is kept.
+// COBYLA) refines from the global best; every evaluation is kept. Measured
+// on the SDM hand and the five objects (README, "Design sweeps"): the
+// surrogate's optimum had a normalized count of 0.66, the count's 0.90:
+// near misses of an object with few stable grasps outweigh the rest.
 #pragma once
 
 #include <functional>

@@ -153,7 +153,7 @@ std::string search_json(const SweepSpec& spec, const SearchResult& r, const Swee
   ordered_json j;
   j["format"] = "eigenhand-search/1";
   j["parameters"] = r.parameters;
-  j["objective"] = spec.search ? spec.search->objective : std::string("surrogate");
+  j["objective"] = spec.search ? spec.search->objective : std::string("count");
   j["evaluations"] = r.evaluations.size();
   j["nlopt"] = r.message;
   j["best_objective"] = point(r.best);

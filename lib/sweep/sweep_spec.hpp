@@ -31,7 +31,7 @@ struct SearchSettings {
   int global_evaluations = 30;
   std::string local = "bobyqa";                    // bobyqa, cobyla or none
   int local_evaluations = 15;
-  std::string objective = "surrogate";             // surrogate or count
+  std::string objective = "count";  // count (the grid's measure) or surrogate (smooth; see design_search.hpp)
   unsigned seed = 1;                               // CRS2's random seed (nlopt_srand)
   int threads = 1;
   bool IsValid(std::string* why) const;

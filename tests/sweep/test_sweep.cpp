@@ -395,6 +395,7 @@ TEST(SweepSearch, SurrogateLeavesOutUnbalancedGraspsThatWouldBePruned) {
   EXPECT_LT(left_out, unbalanced);
   std::printf("[ measured ] %d unbalanced, %d of them left out as prunable\n", unbalanced, left_out);
   SearchSettings s;
+  s.objective = "surrogate";
   s.global_evaluations = 1;  // DIRECT-L's first point: the box centre (0.6, 0.55)
   s.local = "none";
   const SearchResult r = search_design(w.spec, w.meshes, reference, s);
