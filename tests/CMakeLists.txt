@@ -15,7 +15,7 @@ endfunction()
 
 eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_qp.cpp solvers/test_large_closing_qp.cpp LIBS eigenhand_solvers)
 eigenhand_test(test_block_qp solvers/test_block_qp_ipm.cpp LIBS eigenhand_solvers)
-eigenhand_test(test_model model/test_kinematics_jacobians.cpp model/test_design_loader.cpp LIBS eigenhand_core)
+eigenhand_test(test_model model/test_kinematics_jacobians.cpp model/test_design_loader.cpp LIBS eigenhand_core eigenhand_geometry)
 eigenhand_test(test_model_pulleys model/test_pulleys.cpp LIBS eigenhand_design eigenhand_core)
 eigenhand_test(test_sdm4f model/test_sdm4f.cpp LIBS eigenhand_core urdfdom::urdfdom_model)
 eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_core)

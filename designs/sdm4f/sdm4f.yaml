@@ -26,6 +26,16 @@ parameters:
   # (README: why).
   rest_prox: {value: -0.436332}
   rest_dist: {value: 0.785398}
+  # Proximal link length (proximal joint to distal joint), m: the URDF's
+  # 0.0806 by default. It moves the kinematics, so it cannot be free for the
+  # design QP; a sweep grid or a search (search: parameters: [l_prox]) varies it.
+  l_prox: {value: 0.0806, min: 0.05, max: 0.12}
+
+links:  # each proximal link at length l_prox (stretched along its distal joint's origin)
+  f1_1: {length: l_prox}
+  f2_1: {length: l_prox}
+  f3_1: {length: l_prox}
+  f4_1: {length: l_prox}
 
 springs:
   f1_1: {stiffness: k_prox, rest: rest_prox}

@@ -202,6 +202,20 @@ std::map<std::string, int> check_collisions(const std::string &urdf_file, const 
 
 }  // namespace
 
+namespace {
+
+// A link the design gives another length (model::Link::stretch): every
+// vertex p -> p + (s - 1) (p . u) u, the normals recomputed.
+void stretch_link_mesh(const model::Link &link, Mesh &mesh) {
+  if (link.stretch == 1.0 || mesh.vertices.rows() == 0) return;
+  const Eigen::RowVector3d u = link.stretch_axis.transpose();
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
+    mesh.vertices.row(i) += (link.stretch - 1.0) * mesh.vertices.row(i).dot(u) * u;
+  compute_vertex_normals(mesh);
+}
+
+}  // namespace
+
 std::vector<Mesh> load_link_meshes(const model::HandModel &model, const Tessellation &tess) {
   std::ifstream in(model.urdf_file, std::ios::binary);
   if (!in) throw io::InputError(model.urdf_file, 0, "cannot open file");
@@ -230,6 +244,7 @@ std::vector<Mesh> load_link_meshes(const model::HandModel &model, const Tessella
       throw io::InputError(model.urdf_file, 0,
                            "link '" + link->name + "': urdfdom could read only " + std::to_string(kept) + " of its " +
                                std::to_string(declared->second) + " <collision> elements (see its message above)");
+    stretch_link_mesh(model.links[l], meshes[l]);
   }
   return meshes;
 }

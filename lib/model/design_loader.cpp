@@ -154,6 +154,56 @@ void apply_overrides(const Node& root, const std::map<std::string, double>& over
   }
 }
 
+// `links:`: a link's length is the distance from its joint to its one child
+// joint. It enters the kinematics nonlinearly, so no free parameter may
+// appear in it (a sweep or a search varies it by reloading with overrides).
+void load_link_lengths(const Node& root, HandModel& m) {
+  const auto links = root.get("links");
+  if (!links) return;
+  for (const auto& [name, ln] : links->entries()) {
+    ln.expect_map({"length"});
+    const int l = m.link_index(name);
+    if (l < 0) ln.fail("unknown link '" + name + "'");
+    std::vector<int> children;
+    for (std::size_t j = 0; j < m.joints.size(); ++j)
+      if (m.joints[j].parent_link == l) children.push_back(static_cast<int>(j));
+    if (children.size() != 1)
+      ln.fail("link '" + name + "' has " + std::to_string(children.size()) +
+              " child joints: a length is defined for a link with exactly one");
+    Joint& child = m.joints[static_cast<std::size_t>(children[0])];
+    const double old_length = child.origin.translation().norm();
+    if (!(old_length > 1e-9)) ln.fail("link '" + name + "': its child joint '" + child.name + "' sits at its origin: no length to scale");
+    const Node len = ln.at("length");
+    const LinearExpr e = read_expr(len, m);
+    for (const auto& [p, c] : e.terms)
+      if (m.parameters[static_cast<std::size_t>(p)].free)
+        len.fail("parameter '" + m.parameters[static_cast<std::size_t>(p)].name +
+                 "' is free: a link length enters the kinematics nonlinearly, so it cannot be free for the design QP "
+                 "(give it free: false and sweep or search it)");
+    for (const auto& [p, c] : e.terms) m.parameters[static_cast<std::size_t>(p)].folded = true;
+    const double length = e.evaluate(m.parameter_values());
+    if (!(length > 0 && std::isfinite(length))) len.fail("length must be positive, got " + std::to_string(length));
+    Link& link = m.links[static_cast<std::size_t>(l)];
+    link.stretch_axis = child.origin.translation() / old_length;
+    link.stretch = length / old_length;
+    child.origin.translation() = length * link.stretch_axis;
+  }
+}
+
+// A coordinate expression of a routing point on a stretched link: p_k +
+// (s - 1) u_k (u . p), linear in the point's expressions.
+LinearExpr stretched(const Link& link, const LinearExpr* xyz[3], int k) {
+  LinearExpr out = *xyz[k];
+  const double f = (link.stretch - 1.0) * link.stretch_axis[k];
+  for (int i = 0; i < 3; ++i) {
+    const double c = f * link.stretch_axis[i];
+    if (c == 0.0) continue;
+    out.constant += c * xyz[i]->constant;
+    for (const auto& [p, coefficient] : xyz[i]->terms) out.terms.emplace_back(p, c * coefficient);
+  }
+  return out;
+}
+
 void load_actuation(const Node& root, HandModel& m) {
   m.springs.assign(static_cast<std::size_t>(m.dofs()), Spring{LinearExpr::number(0), LinearExpr::number(0)});
   if (const auto springs = root.get("springs")) {
@@ -204,6 +254,12 @@ void load_actuation(const Node& root, HandModel& m) {
         rp.x = read_expr(xyz[0], m);
         rp.y = read_expr(xyz[1], m);
         rp.z = read_expr(xyz[2], m);
+        const Link& link = m.links[static_cast<std::size_t>(rp.link)];
+        if (link.stretch != 1.0) {
+          const LinearExpr* p[3] = {&rp.x, &rp.y, &rp.z};
+          const LinearExpr x = stretched(link, p, 0), y = stretched(link, p, 1), z = stretched(link, p, 2);
+          rp.x = x, rp.y = y, rp.z = z;
+        }
         td.points.push_back(rp);
       }
       if (const auto pulleys = t.get("pulleys")) {
@@ -236,7 +292,7 @@ HandModel load_design(const std::string& path, const std::map<std::string, doubl
   const std::string file = resolve_design_file(path);
   const Node root = Node::load_file(file);
   root.expect_map({"format", "name", "urdf", "length_scale", "stable_tolerance", "grasp_force", "contact_model",
-                   "parameters", "springs", "actuators", "tendons"});
+                   "parameters", "links", "springs", "actuators", "tendons"});
   const Node fmt = root.at("format");
   if (fmt.as_string() != "eigenhand-design/1") fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-design/1)");
   HandModel m;
@@ -261,6 +317,7 @@ HandModel load_design(const std::string& path, const std::map<std::string, doubl
     if (!contact_model_from_string(cm->as_string(), &m.contact_model)) cm->fail("expected pcwf or soft");
   load_parameters(root, m);
   apply_overrides(root, overrides, m);
+  load_link_lengths(root, m);
   load_actuation(root, m);
   return m;
 }

@@ -22,6 +22,13 @@ bool contact_model_from_string(const std::string& s, ContactModel* out);
 struct Link {
   std::string name;
   int parent_joint = -1;  // index into joints; -1 for the root
+  // The design's `links: NAME: {length: EXPR}` stretches the link along the
+  // direction of its child joint's origin (unit, in the link frame) by this
+  // factor: the child joint's origin, the collision geometry
+  // (geometry::load_link_meshes) and the routing points on the link, as
+  // p + (stretch - 1) (p . u) u. 1: the URDF's link.
+  Eigen::Vector3d stretch_axis = Eigen::Vector3d::UnitZ();
+  double stretch = 1.0;
 };
 
 struct Joint {

@@ -116,6 +116,9 @@ struct Writer {
     bool has_mesh = false;
     for (const auto& c : cs)
       if (c && c->geometry && c->geometry->type == urdf::Geometry::MESH) has_mesh = true;
+    // A link the design stretches (links: lengths) goes as its stretched
+    // link mesh: the URDF's primitives have the old length.
+    if (m.links[static_cast<std::size_t>(l)].stretch != 1.0) has_mesh = true;
     const std::string& name = m.links[static_cast<std::size_t>(l)].name;
     int count = 0;
     if (has_mesh) {

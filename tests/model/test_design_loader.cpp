@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "lib/geometry/shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tests/support/fixtures.hpp"
@@ -126,4 +127,69 @@ TEST(DesignLoader, BadValuesAreErrors) {
     EditedDesign d("format: eigenhand-design/1", "format: eigenhand-design/9");
     EXPECT_NE(std::string(d.error().what()).find("unsupported format"), std::string::npos);
   }
+}
+
+// links: NAME: {length: EXPR} stretches a link along its child joint's
+// origin: here gripper2f's left_1 (child joint left_2 at (0, 0.040, 0)) to
+// 0.05 m, s = 1.25 along y.
+TEST(DesignLoader, LinkLengthStretchesTheLinkItsChildJointAndItsRoutingPoints) {
+  EditedDesign d("\nsprings:", "\nlinks:\n  left_1: {length: \"d + 0.018\"}\nsprings:");
+  const model::HandModel base = model::load_design(test::data("designs/gripper2f"));
+  const model::HandModel m = model::load_design(d.yaml);
+  const int l = m.link_index("left_1"), j = m.joint_index("left_2");
+  ASSERT_GE(l, 0);
+  EXPECT_NEAR(m.links[static_cast<std::size_t>(l)].stretch, 1.25, 1e-15);
+  EXPECT_TRUE(m.links[static_cast<std::size_t>(l)].stretch_axis.isApprox(Eigen::Vector3d::UnitY(), 1e-15));
+  EXPECT_TRUE(m.joints[static_cast<std::size_t>(j)].origin.translation().isApprox(Eigen::Vector3d(0, 0.05, 0), 1e-15));
+  for (std::size_t k = 0; k < m.joints.size(); ++k)  // the other joints stay
+    if (static_cast<int>(k) != j) EXPECT_TRUE(m.joints[k].origin.isApprox(base.joints[k].origin, 0.0));
+  // Routing points on left_1: (l_left_1, r, 0) -> (l_left_1, 1.25 r, 0) and
+  // (l_left_2, r + d, 0) -> (l_left_2, 1.25 (r + d), 0), for any values of
+  // the free l_left_* (the expressions stay linear in them).
+  const model::Tendon& t = m.tendons[0];
+  const model::Tendon& t0 = base.tendons[0];
+  std::vector<double> v = m.parameter_values();
+  for (double shift : {0.0, 0.003}) {
+    v[static_cast<std::size_t>(m.parameter_index.at("l_left_1"))] = shift;
+    v[static_cast<std::size_t>(m.parameter_index.at("l_left_2"))] = -shift;
+    for (std::size_t k = 0; k < t.points.size(); ++k) {
+      const model::RoutingPoint &p = t.points[k], &p0 = t0.points[k];
+      const double s = p.link == l ? 1.25 : 1.0;
+      EXPECT_NEAR(p.x.evaluate(v), p0.x.evaluate(v), 1e-15) << k;
+      EXPECT_NEAR(p.y.evaluate(v), s * p0.y.evaluate(v), 1e-15) << k;
+      EXPECT_NEAR(p.z.evaluate(v), p0.z.evaluate(v), 1e-15) << k;
+    }
+  }
+  // The collision mesh of left_1 stretches along y only; the others stay.
+  const auto meshes0 = geometry::load_link_meshes(base), meshes = geometry::load_link_meshes(m);
+  const auto& a = meshes0[static_cast<std::size_t>(l)].vertices;
+  const auto& b = meshes[static_cast<std::size_t>(l)].vertices;
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_GT(a.rows(), 0);
+  EXPECT_NEAR(b.col(1).maxCoeff(), 1.25 * a.col(1).maxCoeff(), 1e-15);
+  EXPECT_NEAR(b.col(1).minCoeff(), 1.25 * a.col(1).minCoeff(), 1e-15);
+  EXPECT_EQ(b.col(0), a.col(0));
+  EXPECT_EQ(b.col(2), a.col(2));
+  for (std::size_t k = 0; k < meshes.size(); ++k)
+    if (static_cast<int>(k) != l) EXPECT_EQ(meshes[k].vertices, meshes0[k].vertices) << k;
+  // The URDF's own length gives the URDF's model exactly.
+  EditedDesign same("\nsprings:", "\nlinks:\n  left_1: {length: 0.040}\nsprings:");
+  const model::HandModel n = model::load_design(same.yaml);
+  EXPECT_EQ(n.links[static_cast<std::size_t>(l)].stretch, 1.0);
+  EXPECT_EQ(n.joints[static_cast<std::size_t>(j)].origin.translation(), base.joints[static_cast<std::size_t>(j)].origin.translation());
+}
+
+TEST(DesignLoader, BadLinkLengthsAreErrors) {
+  auto message_and_line = [](const std::string& links, const std::string& needle, const std::string& line_of) {
+    EditedDesign d("\nsprings:", "\nlinks:\n" + links + "springs:");
+    const auto e = d.error();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), test::line_of(d.text, line_of)) << e.what();
+  };
+  message_and_line("  left_9: {length: 0.05}\n", "unknown link 'left_9'", "left_9");
+  message_and_line("  left_3: {length: 0.05}\n", "link 'left_3' has 0 child joints", "left_3: {length");
+  message_and_line("  palm: {length: 0.05}\n", "link 'palm' has 2 child joints", "palm: {length");
+  message_and_line("  left_1: {length: -0.01}\n", "length must be positive", "left_1: {length");
+  message_and_line("  left_1: {length: l_left_1}\n", "parameter 'l_left_1' is free", "left_1: {length");
+  message_and_line("  left_1: {lenght: 0.05}\n", "unknown key 'lenght'", "left_1: {lenght");
 }

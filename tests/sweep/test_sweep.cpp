@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "lib/io/input_error.hpp"
 #include "lib/sweep/design_search.hpp"
@@ -343,6 +344,45 @@ TEST(SweepSearch, DirectLStartsAtTheCentreStaysInBoundsAndRepeats) {
   SearchSettings bad = s;
   bad.parameters = {"torque_ratio", "nope"};
   EXPECT_THROW(search_design(w.spec, w.meshes, {2}, bad), io::InputError);
+}
+
+// The search over a kinematic parameter, sdm4f's proximal link length
+// (links: in the design; bounds [0.05, 0.12] from the design): the hand at
+// rest changes with it, so every evaluation computes its own approaches,
+// and the counts are those of candidates run alone with that length.
+TEST(SweepSearch, OverTheProximalLinkLength) {
+  Sweep w("  torque_ratio: [0.6]\n");
+  w.spec.objects.resize(1);
+  w.meshes.resize(1);
+  w.spec.objects[0].count = 3;
+  SearchSettings s;
+  s.parameters = {"l_prox"};
+  s.global_evaluations = 3;
+  s.local = "none";
+  const SearchResult r = search_design(w.spec, w.meshes, {2}, s);
+  ASSERT_GE(r.evaluations.size(), 2u);
+  EXPECT_NEAR(r.evaluations[0].x[0], 0.085, 1e-12);  // DIRECT-L starts at the centre
+  std::set<std::uint64_t> prints;
+  for (const auto& e : r.evaluations) {
+    ASSERT_TRUE(e.cell.ok) << e.cell.message;
+    EXPECT_GE(e.x[0], 0.05);
+    EXPECT_LE(e.x[0], 0.12);
+    const model::HandModel m = model::load_design(w.spec.design, {{"l_prox", e.x[0]}});
+    EXPECT_NEAR(m.joints[static_cast<std::size_t>(m.joint_index("f1_2"))].origin.translation().norm(), e.x[0], 1e-15);
+    const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+    prints.insert(sim::approach_fingerprint(m, m.parameter_values(), hand,
+                                            sim::infer_hand_axes(m, m.parameter_values(), hand, w.spec.candidates)));
+    sim::CandidateSettings cs = w.spec.candidates;
+    cs.count = 3;
+    int touched = 0, held = 0;
+    for (const auto& c : sim::run_candidates(m, m.parameter_values(), hand, geometry::CollisionMesh(w.meshes[0]), cs)) {
+      touched += sim::touched(c);
+      held += !c.miss && sim::is_stable(c.closing.status);
+    }
+    EXPECT_EQ(e.cell.objects[0].touched, touched) << e.x[0];
+    EXPECT_EQ(e.cell.objects[0].stable, held) << e.x[0];
+  }
+  EXPECT_EQ(prints.size(), r.evaluations.size());  // each length its own hand at rest
 }
 
 // The surrogate leaves out unbalanced grasps that balancing would leave
