@@ -321,11 +321,12 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       return false;
     }
     if (e.status == analysis::GraspStatus::slip) {
+      if (st.hold_object) return true;
       res.status = ClosingStatus::closing_slip;
       return false;
     }
     res.max_unbalance = std::max(res.max_unbalance, e.unbalanced);
-    if (e.unbalanced > st.unbalance_limit * force) {
+    if (e.unbalanced > st.unbalance_limit * force && !st.hold_object) {
       res.status = ClosingStatus::closing_unbalanced;
       return false;
     }

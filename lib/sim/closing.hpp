@@ -69,6 +69,13 @@ struct ClosingSettings {
   int max_steps = 20000;  // advancement steps before giving up (status step_limit)
   int max_newton_iterations = 50;
   bool trace = false;  // keep every accepted step in ClosingResult::trace
+  // The object is held in place while the hand closes, as the seed closes
+  // its dexterous hands (GraspIt's "close all fingers"): a contact event
+  // whose forces are infeasible or too unbalanced stops the touching link's
+  // joints only, not the closing; the final grasp is judged as always. Off:
+  // such an event ends the closing (closing_slip, closing_unbalanced), the
+  // quasistatic verdict for an object that is free to move.
+  bool hold_object = false;
   // Also take the GWS epsilon of a final grasp that did not balance (status
   // stays unbalanced): the design search's surrogate scores a near-balanced
   // grasp only if balancing would not leave it pruned. Off by default: the

@@ -34,7 +34,8 @@ std::string format_value(double v) {  // shortest round-trip form
 
 void read_closing(const Node& n, sim::ClosingSettings& c) {
   n.expect_map({"contact_tolerance", "max_joint_step", "unbalance_limit", "min_epsilon", "friction", "contact_model",
-                "torsion", "friction_edges", "gws_friction_edges", "contact_patches", "max_steps"});
+                "torsion", "friction_edges", "gws_friction_edges", "contact_patches", "max_steps",
+                "hold_object"});
   c.contact_tolerance = io::get_double(n, "contact_tolerance", c.contact_tolerance);
   c.max_joint_step = io::get_double(n, "max_joint_step", c.max_joint_step);
   c.unbalance_limit = io::get_double(n, "unbalance_limit", c.unbalance_limit);
@@ -45,6 +46,7 @@ void read_closing(const Node& n, sim::ClosingSettings& c) {
   if (const auto v = n.get("friction_edges")) c.friction_edges = v->as_int();
   if (const auto v = n.get("gws_friction_edges")) c.gws_friction_edges = v->as_int();
   if (const auto v = n.get("contact_patches")) c.contact_patches = v->as_bool();
+  if (const auto v = n.get("hold_object")) c.hold_object = v->as_bool();
   if (const auto v = n.get("max_steps")) c.max_steps = v->as_int();
   std::string why;
   if (!c.IsValid(&why)) n.fail("closing: " + why);

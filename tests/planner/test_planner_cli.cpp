@@ -121,3 +121,21 @@ TEST(PlanCli, BadInputExitsTwoAndWritesNothing) {
       << bad.output;
   EXPECT_FALSE(std::filesystem::exists(pool));
 }
+
+// --dimensions K plans in the subspace of the file's first K eigengrasps:
+// the CSV has K amplitude columns, and a K the file lacks is bad input.
+TEST(PlanCli, DimensionsTakeTheFirstEigengrasps) {
+  test::TempDir dir;
+  const std::string csv = dir.file("plan.csv");
+  const auto r = test::run("plan --design " + test::data("designs/human20") + " --object " +
+                           test::data("pools/objects/cylinder.obj") + " --iterations 200 --best 2 --hold-object --dimensions 2 -q --csv " + csv);
+  ASSERT_EQ(r.code == 0 || r.code == 1, true) << r.output;  // 1: no form-closed grasp, no pool asked for
+  const std::string rows = test::read_text(csv);
+  const std::string header = rows.substr(0, rows.find('\n'));
+  EXPECT_NE(header.find(",thumb_rotation_mcp_flexion,mcp_extension_pip_flexion,status,"), std::string::npos) << header;
+  const auto bad = test::run("plan --design " + test::data("designs/human20") + " --object " +
+                             test::data("pools/objects/cylinder.obj") + " --iterations 10 --dimensions 7");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--dimensions 7: "), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("defines 6 eigengrasps"), std::string::npos) << bad.output;
+}

@@ -189,5 +189,37 @@ TEST(ClosingSdm4f, MugWithTheHandleInsideTheFingerSpanIsNotStable) {
   EXPECT_FALSE(r.closing.contacts.empty());
 }
 
+// hold_object: a contact event with infeasible forces stops only the
+// touching link's joints. Closings that no event ended are the same either
+// way; those a slipping event ended go on and gather at least as many
+// contacts, and none ends in closing_slip or closing_unbalanced.
+TEST(ClosingSdm4f, HoldingTheObjectLetsTheOtherLinksCloseOn) {
+  Sdm h;
+  const geometry::CollisionMesh mug(geometry::load_mesh(EIGENHAND_DATA_DIR "/pools/objects/mug.obj"));
+  CandidateSettings s;
+  s.count = 24;
+  const auto plain = run_candidates(h.m, h.m.parameter_values(), h.hand, mug, s);
+  s.closing.hold_object = true;
+  const auto held = run_candidates(h.m, h.m.parameter_values(), h.hand, mug, s);
+  ASSERT_EQ(plain.size(), held.size());
+  int ended_by_an_event = 0;
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    if (plain[k].miss) continue;
+    const ClosingResult &a = plain[k].closing, &b = held[k].closing;
+    EXPECT_NE(b.status, ClosingStatus::closing_slip) << k;
+    EXPECT_NE(b.status, ClosingStatus::closing_unbalanced) << k;
+    if (a.status == ClosingStatus::closing_slip || a.status == ClosingStatus::closing_unbalanced) {
+      ++ended_by_an_event;
+      EXPECT_GE(b.contacts.size(), a.contacts.size()) << k;
+      EXPECT_GE(b.actuation, a.actuation) << k;
+    } else {
+      EXPECT_EQ(b.status, a.status) << k;
+      EXPECT_EQ(b.q, a.q) << k;
+      EXPECT_EQ(b.contacts.size(), a.contacts.size()) << k;
+    }
+  }
+  EXPECT_GT(ended_by_an_event, 0);  // the comparison includes closings an event ended
+}
+
 }  // namespace
 }  // namespace eigenhand::sim

@@ -34,6 +34,7 @@ struct PlanOptions {
   int runs = 1;
   int best = 20;
   int threads = 1;
+  int dimensions = 0;  // the first K eigengrasps of the file; 0: all
   bool quiet = false;
 };
 
@@ -58,12 +59,22 @@ struct Loaded {
 };
 
 Loaded load_inputs(const std::string& design, const std::vector<std::string>& set, const std::string& eigengrasps,
-                   const std::string& object) {
+                   const std::string& object, int dimensions = 0) {
   Loaded in{model::load_design(design, parse_overrides(set)), {}, {}, {}, {}};
   const std::string eg = eigengrasps.empty()
                              ? (std::filesystem::path(in.model.design_file).parent_path() / "eigengrasps.yaml").string()
                              : eigengrasps;
   in.eigengrasps = planner::load_eigengrasps(eg, in.model);
+  if (dimensions > 0) {  // the subspace of the first K eigengrasps (the seed's Figure 4.4 varies K)
+    const planner::EigengraspSpace& s = in.eigengrasps.space;
+    if (dimensions > s.size())
+      throw std::invalid_argument("--dimensions " + std::to_string(dimensions) + ": " + eg + " defines " +
+                                  std::to_string(s.size()) + " eigengrasps");
+    const std::vector<std::string> names(s.names().begin(), s.names().begin() + std::min<std::ptrdiff_t>(dimensions, static_cast<std::ptrdiff_t>(s.names().size())));
+    in.eigengrasps.space = planner::EigengraspSpace(s.origin(), s.basis().leftCols(dimensions), s.amplitude_min().head(dimensions),
+                                                    s.amplitude_max().head(dimensions), s.joint_lower(), s.joint_upper(), names);
+    if (!in.eigengrasps.variance.empty()) in.eigengrasps.variance.resize(static_cast<std::size_t>(dimensions));
+  }
   in.hand = sim::make_hand_geometry(in.model, geometry::load_link_meshes(in.model));
   in.object = load_object(object);
   in.object_name = std::filesystem::path(object).stem().string();
@@ -76,7 +87,7 @@ int run_plan(PlanOptions o) {
   if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
   std::string why;
   if (!o.common.closing.IsValid(&why)) throw std::invalid_argument(why);
-  const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object);
+  const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions);
   planner::PlannerSettings ps;
   ps.annealing.iterations = o.iterations;
   ps.annealing.best_count = o.best;
@@ -225,6 +236,9 @@ Runner add_plan_command(CLI::App& app) {
   app.add_option("--best", o->best, "distinct pre-grasps kept and closed per run")->check(CLI::Range(1, 10000))->capture_default_str();
   app.add_option("--threads", o->threads, "threads closing pre-grasps")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--csv", o->csv, "write every closed pre-grasp as a CSV row to FILE");
+  app.add_option("--dimensions", o->dimensions,
+                 "plan in the subspace of the file's first K eigengrasps (the seed's Table 4.1: 2; default: all)")
+      ->check(CLI::Range(1, 1000));
   app.add_flag("--quiet,-q", o->quiet, "no table");
   return [o] { return run_plan(*o); };
 }
