@@ -10,6 +10,14 @@ function(eigenhand_test name)
   if(EIGENHAND_UNITY_BUILD)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
+  if(EIGENHAND_FUZZ)
+    # The sanitized tree (tools/ci/sanitize.sh): the code under test (the
+    # library and the CLI) carries ASan + UBSan, the test programs' own code
+    # does not (it links the runtimes): it compiled 37% faster so, measured on
+    # three test programs (tools/ci/README.md).
+    target_compile_options(${name} PRIVATE -fno-sanitize=all)
+    target_compile_definitions(${name} PRIVATE EIGENHAND_TEST_UNDER_ASAN=1)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -20,11 +20,16 @@
 #include "tests/support/temp_files.hpp"
 
 
+// The binary under test runs under ASan in the sanitized tree, whose test
+// programs are not instrumented themselves: tests/CMakeLists.txt defines
+// EIGENHAND_TEST_UNDER_ASAN there; otherwise the compiler says.
+#ifndef EIGENHAND_TEST_UNDER_ASAN
 #if defined(__SANITIZE_ADDRESS__)
 #define EIGENHAND_TEST_UNDER_ASAN 1
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define EIGENHAND_TEST_UNDER_ASAN 1
+#endif
 #endif
 #endif
 #ifndef EIGENHAND_TEST_UNDER_ASAN
