@@ -91,7 +91,8 @@ eigenhand_test(test_hardening_cli cli/test_determinism.cpp cli/test_crash_safety
 target_compile_definitions(test_hardening_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_hardening_cli eigenhand)
 # Inputs the fuzz targets (tests/fuzz, tools/ci/fuzz.sh) found, now input errors.
-eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp LIBS eigenhand_core eigenhand_mesh eigenhand_sweep eigenhand_planner)
+eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/test_tinyxml_padding.cpp LIBS eigenhand_core eigenhand_mesh eigenhand_sweep eigenhand_planner ${TINYXML_LIBRARY})
+target_include_directories(test_fuzz_regressions PRIVATE ${TINYXML_INCLUDE_DIR})
 # Eigengrasp planning (issue 8): subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6).
 eigenhand_test(test_planner planner/test_eigengrasps.cpp planner/test_posture_pca.cpp planner/test_annealing.cpp
   planner/test_contact_energy.cpp planner/test_grasp_planner.cpp LIBS eigenhand_planner)

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <utility>
 
 #include "lib/io/input_error.hpp"
+#include "lib/io/xml_text.hpp"
 
 namespace eigenhand::geometry {
 namespace fs = std::filesystem;
@@ -217,12 +217,9 @@ void stretch_link_mesh(const model::Link &link, Mesh &mesh) {
 }  // namespace
 
 std::vector<Mesh> load_link_meshes(const model::HandModel &model, const Tessellation &tess) {
-  std::ifstream in(model.urdf_file, std::ios::binary);
-  if (!in) throw io::InputError(model.urdf_file, 0, "cannot open file");
-  std::stringstream xml;
-  xml << in.rdbuf();
-  const std::map<std::string, int> collisions = check_collisions(model.urdf_file, xml.str());
-  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(xml.str());
+  const std::string xml = io::read_xml_text(model.urdf_file);
+  const std::map<std::string, int> collisions = check_collisions(model.urdf_file, xml);
+  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(xml);
   if (!u) throw io::InputError(model.urdf_file, 0, "not a valid URDF (urdfdom could not parse it)");
   std::vector<Mesh> meshes(model.links.size());
   for (std::size_t l = 0; l < model.links.size(); ++l) {

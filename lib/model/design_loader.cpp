@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include "lib/io/strict_yaml.hpp"
+#include "lib/io/xml_text.hpp"
 
 namespace eigenhand::model {
 namespace fs = std::filesystem;
@@ -43,16 +42,7 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 }
 
 void load_kinematics(const std::string& urdf_file, HandModel& m) {
-  // Read here, not by urdf::parseURDFFile: its stream throws std::ios_base::failure
-  // on a folder, and fs::exists throws on a name too long (issue 9, hardening).
-  std::error_code ec;
-  if (!fs::exists(urdf_file, ec)) throw InputError(urdf_file, 0, "cannot open file");
-  if (!fs::is_regular_file(urdf_file, ec)) throw InputError(urdf_file, 0, "not a regular file");
-  std::ifstream in(urdf_file, std::ios::binary);
-  std::stringstream xml;
-  if (!in) throw InputError(urdf_file, 0, "cannot open file");
-  xml << in.rdbuf();  // an empty file inserts nothing: urdfdom then refuses it
-  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(xml.str());
+  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(io::read_xml_text(urdf_file));
   if (!u) throw InputError(urdf_file, 0, "not a valid URDF (urdfdom could not parse it)");
   const urdf::LinkConstSharedPtr root = u->getRoot();
   if (!root) throw InputError(urdf_file, 0, "URDF has no root link");

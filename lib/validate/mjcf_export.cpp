@@ -14,6 +14,7 @@
 #include "lib/geometry/shapes.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/xml_text.hpp"
 #include "lib/pool/pool_writer.hpp"
 
 namespace eigenhand::validate {
@@ -82,7 +83,7 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
 
 struct Writer {
   Writer(const model::HandModel& model, const std::vector<double>& values, const MjcfSettings& settings)
-      : m(model), s(settings), act(model::resolve_actuation(model, values)), urdf(urdf::parseURDFFile(model.urdf_file)) {}
+      : m(model), s(settings), act(model::resolve_actuation(model, values)), urdf(urdf::parseURDF(io::read_xml_text(model.urdf_file))) {}
   const model::HandModel& m;
   const MjcfSettings& s;
   model::ResolvedActuation act;
