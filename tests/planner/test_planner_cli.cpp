@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "lib/planner/eigengrasps.hpp"
 #include "lib/planner/random.hpp"
@@ -79,13 +83,30 @@ TEST(PlanCli, WritesTheFormClosedGraspsAsAPool) {
   const auto r = test::run("plan --object " + test::data("pools/objects/cylinder.obj") +
                            " --iterations 3000 --best 5 --threads 2 -o " + pool + " --csv " + csv);
   ASSERT_EQ(r.code, 0) << r.output;
-  // The CSV has one row per closed pre-grasp; its form_closed column counts the pool's grasps.
-  const std::string rows = test::read_text(csv);
+  // The CSV has one row per closed pre-grasp; its form_closed column counts
+  // the pool's grasps, and the posture where each closing ended follows it.
+  std::istringstream rows(test::read_text(csv));
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_NE(line.find(",status,contacts,epsilon,form_closed,q_left_1,q_left_2,q_left_3,q_right_1,q_right_2,q_right_3"),
+            std::string::npos)
+      << line;
+  const auto split = [](const std::string& row) {
+    std::vector<std::string> cells;
+    std::istringstream cs(row);
+    for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    return cells;
+  };
+  const std::vector<std::string> header = split(line);
+  ASSERT_EQ(header.size(), 22u) << line;  // run, seed, rank, quality, 6 pose, 2 amplitudes, 4 closing, 6 joints
+  ASSERT_EQ(header[15], "form_closed");
   int lines = 0, closed = 0;
-  for (std::size_t at = rows.find('\n'); at != std::string::npos && at + 1 < rows.size(); at = rows.find('\n', at + 1)) {
+  while (std::getline(rows, line)) {
     ++lines;
-    const std::size_t end = rows.find('\n', at + 1);
-    closed += rows[end - 1] == '1';
+    const std::vector<std::string> cells = split(line);
+    ASSERT_EQ(cells.size(), header.size()) << line;
+    closed += cells[15] == "1";
+    for (std::size_t k = 16; k < cells.size(); ++k) EXPECT_TRUE(std::isfinite(std::stod(cells[k]))) << line;
   }
   EXPECT_EQ(lines, 5);
   ASSERT_GT(closed, 0) << r.output;

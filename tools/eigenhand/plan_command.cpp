@@ -96,7 +96,9 @@ int run_plan(PlanOptions o) {
   std::ostringstream table, csv;
   csv << "run,seed,rank,quality,x,y,z,rx,ry,rz";
   for (const auto& name : in.eigengrasps.space.names()) csv << "," << name;
-  csv << ",status,contacts,epsilon,form_closed\n";
+  csv << ",status,contacts,epsilon,form_closed";
+  for (const int j : in.model.dof_joints) csv << ",q_" << in.model.joints[j].name;  // the posture where the closing ended
+  csv << "\n";
   table << "eigenhand plan: design " << in.model.name << ", object " << in.object_name << " (" << o.object << "), "
         << in.eigengrasps.space.size() << " eigengrasps, " << o.iterations << " iterations, best " << o.best << ", "
         << o.runs << " run(s)\n";
@@ -128,7 +130,9 @@ int run_plan(PlanOptions o) {
       csv << run + 1 << "," << ps.annealing.seed << "," << g.rank << "," << num(g.quality);
       for (Eigen::Index i = 0; i < g.state.size(); ++i) csv << "," << num(g.state[i]);
       csv << "," << sim::to_string(g.closing.status) << "," << g.closing.contacts.size() << ","
-          << (g.closing.contacts.empty() ? "" : num(g.gws.epsilon)) << "," << (g.form_closed ? 1 : 0) << "\n";
+          << (g.closing.contacts.empty() ? "" : num(g.gws.epsilon)) << "," << (g.form_closed ? 1 : 0);
+      for (Eigen::Index i = 0; i < g.closing.q.size(); ++i) csv << "," << num(g.closing.q[i]);
+      csv << "\n";
       if (g.form_closed) {
         out.grasps.push_back(g.grasp);
         wo.grasp_comments.push_back(g.grasp.id + ": pre-grasp quality Q " + general(g.quality) + ", closing " +
@@ -235,7 +239,7 @@ Runner add_plan_command(CLI::App& app) {
   app.add_option("--runs", o->runs, "runs with seeds seed, seed+1, ...")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--best", o->best, "distinct pre-grasps kept and closed per run")->check(CLI::Range(1, 10000))->capture_default_str();
   app.add_option("--threads", o->threads, "threads closing pre-grasps")->check(CLI::Range(1, 256))->capture_default_str();
-  app.add_option("--csv", o->csv, "write every closed pre-grasp as a CSV row to FILE");
+  app.add_option("--csv", o->csv, "write every closed pre-grasp as a CSV row to FILE: run, seed, rank, quality, palm pose, amplitudes, closing status, contacts, epsilon, form_closed, then q_JOINT, the posture where the closing ended (rad or m)");
   app.add_option("--dimensions", o->dimensions,
                  "plan in the subspace of the file's first K eigengrasps (the seed's Table 4.1: 2; default: all)")
       ->check(CLI::Range(1, 1000));
