@@ -7,7 +7,7 @@
 # relaxed, slightly flexed hand. Written by tools/hands/make_human20.py.
 format: eigenhand-eigengrasps/1
 design: human20
-origin: {index_ab: 0, index_mcp: 0.3, index_pip: 0.3, index_dip: 0.2, middle_ab: 0, middle_mcp: 0.3, middle_pip: 0.3, middle_dip: 0.2, ring_ab: 0, ring_mcp: 0.3, ring_pip: 0.3, ring_dip: 0.2, little_ab: 0, little_mcp: 0.3, little_pip: 0.3, little_dip: 0.2, thumb_rot: 0.5, thumb_cmc: 0.3, thumb_mcp: 0.2, thumb_ip: 0.2}
+origin: {index_ab: 0, index_mcp: 0.3, index_pip: 0.3, index_dip: 0.2, middle_ab: 0, middle_mcp: 0.3, middle_pip: 0.3, middle_dip: 0.2, ring_ab: 0, ring_mcp: 0.3, ring_pip: 0.3, ring_dip: 0.2, little_ab: 0, little_mcp: 0.3, little_pip: 0.3, little_dip: 0.2, thumb_rot: 0, thumb_cmc: 0, thumb_mcp: 0.2, thumb_ip: 0.2}
 eigengrasps:
   - name: thumb_rotation_mcp_flexion
     joints: {thumb_rot: 0.4, thumb_cmc: 0.6, thumb_mcp: 0.3, index_mcp: 1, middle_mcp: 1, ring_mcp: 1, little_mcp: 1, index_ab: 0.3}
@@ -52,6 +52,6 @@ desired_contacts:
   - {link: little_1, position: [0, 0.0165, 0.009], normal: [0, 0, 1]}
   - {link: little_2, position: [0, 0.0095, 0.009], normal: [0, 0, 1]}
   - {link: little_3, position: [0, 0.0085, 0.009], normal: [0, 0, 1]}
-  - {link: thumb_1, position: [0, 0.0225, 0.01], normal: [0, 0, 1]}
-  - {link: thumb_2, position: [0, 0.016, 0.01], normal: [0, 0, 1]}
-  - {link: thumb_3, position: [0, 0.013, 0.01], normal: [0, 0, 1]}
+  - {link: thumb_1, position: [0, 0.024, 0.01], normal: [0, 0, 1]}
+  - {link: thumb_2, position: [0, 0.0185, 0.01], normal: [0, 0, 1]}
+  - {link: thumb_3, position: [0, 0.015, 0.01], normal: [0, 0, 1]}

@@ -203,14 +203,14 @@
   <joint name="thumb_rot" type="revolute">
     <parent link="palm"/>
     <child link="thumb_0"/>
-    <origin xyz="0.042 0.018 -0.014" rpy="0 0 -0.785398"/>
-    <axis xyz="0 -1 0"/>
-    <limit lower="-0.2" upper="1.6" effort="10" velocity="10"/>
+    <origin xyz="0.034 0.02 -0.004" rpy="1.370796 0 3.141593"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-0.8" upper="0.8" effort="10" velocity="10"/>
   </joint>
   <link name="thumb_1">
     <collision>
-      <origin xyz="0 0.0225 0" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.043 0.02"/></geometry>
+      <origin xyz="0 0.024 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.046 0.02"/></geometry>
     </collision>
   </link>
   <joint name="thumb_cmc" type="revolute">
@@ -218,31 +218,31 @@
     <child link="thumb_1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.2" upper="1.2" effort="10" velocity="10"/>
+    <limit lower="-0.6" upper="1.2" effort="10" velocity="10"/>
   </joint>
   <link name="thumb_2">
     <collision>
-      <origin xyz="0 0.016 0" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.03 0.02"/></geometry>
+      <origin xyz="0 0.0185 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.035 0.02"/></geometry>
     </collision>
   </link>
   <joint name="thumb_mcp" type="revolute">
     <parent link="thumb_1"/>
     <child link="thumb_2"/>
-    <origin xyz="0 0.045 0" rpy="0 0 0"/>
+    <origin xyz="0 0.048 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="-0.1" upper="1" effort="10" velocity="10"/>
   </joint>
   <link name="thumb_3">
     <collision>
-      <origin xyz="0 0.0135 0" rpy="0 0 0"/>
-      <geometry><box size="0.02 0.025 0.02"/></geometry>
+      <origin xyz="0 0.0155 0" rpy="0 0 0"/>
+      <geometry><box size="0.02 0.029 0.02"/></geometry>
     </collision>
   </link>
   <joint name="thumb_ip" type="revolute">
     <parent link="thumb_2"/>
     <child link="thumb_3"/>
-    <origin xyz="0 0.032 0" rpy="0 0 0"/>
+    <origin xyz="0 0.037 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="-0.2" upper="1.3" effort="10" velocity="10"/>
   </joint>

@@ -61,3 +61,46 @@ TEST(Human20, EigengraspsAfterTable31) {
       EXPECT_TRUE(f.space.within_joint_limits(f.space.posture(amp))) << a << " " << b;
     }
 }
+
+// The thumb opposes the fingers (the fix after the first model, whose thumb
+// lay in the palm plane and flexed away from them): at rest its pad (the
+// distal link's +z face) faces the fingers (+y) and stands in front of the
+// palm; flexing curls it toward them; and somewhere inside the joint limits
+// its pad meets the index's pad, facing it, while the index is flexed no more
+// than a tip pinch needs (MCP 1.2, PIP 0.2, DIP 0.14). Searched on a grid of
+// the thumb's four joints; tolerances: pads within 12 mm, normals within
+// 45 degrees of opposite.
+TEST(Human20, ThumbOpposesTheFingers) {
+  const model::HandModel m = model::load_design(test::data("designs/human20"));
+  const auto dof = [&](const char* joint) { return m.joints[static_cast<std::size_t>(m.joint_index(joint))].dof; };
+  const auto pad = [&](const std::vector<Eigen::Isometry3d>& poses, const char* link, double length, double width) {
+    const Eigen::Isometry3d& t = poses[static_cast<std::size_t>(m.link_index(link))];
+    return std::make_pair(Eigen::Vector3d(t * Eigen::Vector3d(0, length / 2, width / 2)), Eigen::Vector3d(t.linear().col(2)));
+  };
+  std::vector<Eigen::Isometry3d> poses;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(20);
+  model::forward_kinematics(m, q, poses);
+  const auto [rest_point, rest_normal] = pad(poses, "thumb_3", 0.030, 0.020);
+  EXPECT_GT(rest_normal.y(), 0.9) << rest_normal.transpose();
+  EXPECT_GT(rest_point.z(), 0.08) << rest_point.transpose();
+  q[dof("thumb_cmc")] = 0.8;
+  model::forward_kinematics(m, q, poses);
+  const auto [flexed_point, flexed_normal] = pad(poses, "thumb_3", 0.030, 0.020);
+  EXPECT_GT(flexed_point.y(), rest_point.y() + 0.05) << flexed_point.transpose();
+
+  q.setZero();
+  q[dof("index_mcp")] = 1.2, q[dof("index_pip")] = 0.2, q[dof("index_dip")] = 0.14;
+  model::forward_kinematics(m, q, poses);
+  const auto [index_point, index_normal] = pad(poses, "index_3", 0.019, 0.018);
+  double best = 1e9;
+  for (double rot = -0.8; rot <= 0.8 + 1e-9; rot += 0.2)
+    for (double cmc = -0.6; cmc <= 1.2 + 1e-9; cmc += 0.1)
+      for (double mcp = -0.1; mcp <= 1.0 + 1e-9; mcp += 0.1)
+        for (double ip = -0.2; ip <= 1.3 + 1e-9; ip += 0.1) {
+          q[dof("thumb_rot")] = rot, q[dof("thumb_cmc")] = cmc, q[dof("thumb_mcp")] = mcp, q[dof("thumb_ip")] = ip;
+          model::forward_kinematics(m, q, poses);
+          const auto [p, n] = pad(poses, "thumb_3", 0.030, 0.020);
+          if (n.dot(index_normal) < -std::cos(M_PI / 4)) best = std::min(best, (p - index_point).norm());
+        }
+  EXPECT_LT(best, 0.012) << "nearest opposed thumb pad to the index pad, m";
+}

@@ -95,18 +95,26 @@ TEST(PlanCli, WritesTheFormClosedGraspsAsAPool) {
     std::vector<std::string> cells;
     std::istringstream cs(row);
     for (std::string c; std::getline(cs, c, ',');) cells.push_back(c);
+    if (!row.empty() && row.back() == ',') cells.emplace_back();  // an empty last cell
     return cells;
   };
   const std::vector<std::string> header = split(line);
-  ASSERT_EQ(header.size(), 22u) << line;  // run, seed, rank, quality, 6 pose, 2 amplitudes, 4 closing, 6 joints
+  ASSERT_EQ(header.size(), 23u) << line;  // run, seed, rank, quality, 6 pose, 2 amplitudes, 4 closing, 6 joints, links
   ASSERT_EQ(header[15], "form_closed");
+  ASSERT_EQ(header[22], "contact_links");
   int lines = 0, closed = 0;
   while (std::getline(rows, line)) {
     ++lines;
     const std::vector<std::string> cells = split(line);
     ASSERT_EQ(cells.size(), header.size()) << line;
     closed += cells[15] == "1";
-    for (std::size_t k = 16; k < cells.size(); ++k) EXPECT_TRUE(std::isfinite(std::stod(cells[k]))) << line;
+    for (std::size_t k = 16; k < 22; ++k) EXPECT_TRUE(std::isfinite(std::stod(cells[k]))) << line;
+    // As many contacts as the contacts column says touch at least one link, and only links of gripper2f.
+    if (cells[13] != "0") {
+      EXPECT_FALSE(cells[22].empty()) << line;
+      std::istringstream names(cells[22]);
+      for (std::string n; names >> n;) EXPECT_TRUE(n == "palm" || n.rfind("left_", 0) == 0 || n.rfind("right_", 0) == 0) << n;
+    }
   }
   EXPECT_EQ(lines, 5);
   ASSERT_GT(closed, 0) << r.output;

@@ -26,6 +26,17 @@
 namespace eigenhand::cli {
 namespace {
 
+// The links that touch, each once, in the model's link order, space-separated
+// (one CSV cell: link names hold no spaces or commas, the design loader's rule).
+std::string contact_links(const model::HandModel& model, const std::vector<pool::Contact>& contacts) {
+  std::vector<bool> touching(model.links.size(), false);
+  for (const pool::Contact& c : contacts) touching[static_cast<std::size_t>(c.link)] = true;
+  std::string out;
+  for (std::size_t l = 0; l < touching.size(); ++l)
+    if (touching[l]) out += (out.empty() ? "" : " ") + model.links[l].name;
+  return out;
+}
+
 struct PlanOptions {
   ClosingOptions common;
   std::string object, output, eigengrasps, csv;
@@ -98,7 +109,7 @@ int run_plan(PlanOptions o) {
   for (const auto& name : in.eigengrasps.space.names()) csv << "," << name;
   csv << ",status,contacts,epsilon,form_closed";
   for (const int j : in.model.dof_joints) csv << ",q_" << in.model.joints[j].name;  // the posture where the closing ended
-  csv << "\n";
+  csv << ",contact_links\n";
   table << "eigenhand plan: design " << in.model.name << ", object " << in.object_name << " (" << o.object << "), "
         << in.eigengrasps.space.size() << " eigengrasps, " << o.iterations << " iterations, best " << o.best << ", "
         << o.runs << " run(s)\n";
@@ -132,7 +143,7 @@ int run_plan(PlanOptions o) {
       csv << "," << sim::to_string(g.closing.status) << "," << g.closing.contacts.size() << ","
           << (g.closing.contacts.empty() ? "" : num(g.gws.epsilon)) << "," << (g.form_closed ? 1 : 0);
       for (Eigen::Index i = 0; i < g.closing.q.size(); ++i) csv << "," << num(g.closing.q[i]);
-      csv << "\n";
+      csv << "," << contact_links(in.model, g.closing.contacts) << "\n";
       if (g.form_closed) {
         out.grasps.push_back(g.grasp);
         wo.grasp_comments.push_back(g.grasp.id + ": pre-grasp quality Q " + general(g.quality) + ", closing " +
@@ -239,7 +250,7 @@ Runner add_plan_command(CLI::App& app) {
   app.add_option("--runs", o->runs, "runs with seeds seed, seed+1, ...")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--best", o->best, "distinct pre-grasps kept and closed per run")->check(CLI::Range(1, 10000))->capture_default_str();
   app.add_option("--threads", o->threads, "threads closing pre-grasps")->check(CLI::Range(1, 256))->capture_default_str();
-  app.add_option("--csv", o->csv, "write every closed pre-grasp as a CSV row to FILE: run, seed, rank, quality, palm pose, amplitudes, closing status, contacts, epsilon, form_closed, then q_JOINT, the posture where the closing ended (rad or m)");
+  app.add_option("--csv", o->csv, "write every closed pre-grasp as a CSV row to FILE: run, seed, rank, quality, palm pose, amplitudes, closing status, contacts, epsilon, form_closed, q_JOINT (the posture where the closing ended, rad or m), contact_links (the links touching, in link order, separated by spaces)");
   app.add_option("--dimensions", o->dimensions,
                  "plan in the subspace of the file's first K eigengrasps (the seed's Table 4.1: 2; default: all)")
       ->check(CLI::Range(1, 1000));

@@ -46,18 +46,28 @@ FINGERS = [
 ]
 FINGER_DEPTH = 0.018    # z extent of a finger link; its front face is flush with the palm's
 PALM = (0.084, 0.095, 0.028)  # x, y, z extent: x in [-w/2, w/2], y in [0, l], z in [-t, 0]
-# Thumb: carpometacarpal joint centre, the metacarpal's direction in the palm
-# plane (yaw from +y toward +x), segment lengths (metacarpal, proximal,
-# distal) and width.
-THUMB_CMC = (0.042, 0.018, -0.014)
-THUMB_YAW = math.pi / 4
-THUMB = (0.045, 0.032, 0.026)
+# Thumb: carpometacarpal joint centre; the thumb's base frame (thumb_0 at
+# rest), which stands it up out of the palm: its long axis (local +y) points
+# to the front (+z), leaning THUMB_BACK toward the wrist, its flexion axis
+# (local +x) is the palm's -x, so flexion curls it toward the fingers, and its
+# pad (local +z) faces them (+y). A thumb lying in the palm plane, as the
+# first model had it, flexed away from the fingers and never opposed them
+# (its pad faced across the palm). Segment lengths (metacarpal, proximal,
+# distal) after Buchholz et al. 1992 (0.251, 0.196, 0.158 of the hand length,
+# 0.19 m); width.
+THUMB_CMC = (0.034, 0.020, -0.004)
+THUMB_BACK = 0.2
+THUMB_RPY = (math.pi / 2 - THUMB_BACK, 0.0, math.pi)
+# The rotation turns the thumb about its long axis; positive turns its pad
+# from the fingers' front toward the palm's middle (-x), as opposition does.
+THUMB_ROT_AXIS = (0, 1, 0)
+THUMB = (0.048, 0.037, 0.030)
 THUMB_WIDTH = 0.020
 GAP = 0.001  # m between a link's box and the joints at its ends
 
 LIMITS = {  # rad: (lower, upper)
     "ab": (-0.4, 0.4), "mcp": (-0.5, 1.6), "pip": (-0.1, 1.9), "dip": (-0.2, 1.4),
-    "thumb_rot": (-0.2, 1.6), "thumb_cmc": (-0.2, 1.2), "thumb_mcp": (-0.1, 1.0), "thumb_ip": (-0.2, 1.3),
+    "thumb_rot": (-0.8, 0.8), "thumb_cmc": (-0.6, 1.2), "thumb_mcp": (-0.1, 1.0), "thumb_ip": (-0.2, 1.3),
 }
 STIFFNESS = {"ab": 0.2, "mcp": 0.05, "pip": 0.05, "dip": 0.05,
              "thumb_rot": 0.2, "thumb_cmc": 0.05, "thumb_mcp": 0.05, "thumb_ip": 0.05}  # N m/rad
@@ -67,7 +77,7 @@ FLEXOR_FORCE = 10.0  # N per finger
 # The origin of the eigengrasp subspace: a relaxed, slightly flexed hand (the
 # mean posture of Santello et al. 1998 is flexed, not flat).
 ORIGIN = {"ab": 0.0, "mcp": 0.3, "pip": 0.3, "dip": 0.2,
-          "thumb_rot": 0.5, "thumb_cmc": 0.3, "thumb_mcp": 0.2, "thumb_ip": 0.2}
+          "thumb_rot": 0.0, "thumb_cmc": 0.0, "thumb_mcp": 0.2, "thumb_ip": 0.2}
 
 
 def num(v):
@@ -89,9 +99,9 @@ def joints():
         out.append((name + "_mcp", "mcp", name + "_0", name + "_1", (0, 0, 0), (0, 0, 0), (1, 0, 0)))
         out.append((name + "_pip", "pip", name + "_1", name + "_2", (0, lengths[0], 0), (0, 0, 0), (1, 0, 0)))
         out.append((name + "_dip", "dip", name + "_2", name + "_3", (0, lengths[1], 0), (0, 0, 0), (1, 0, 0)))
-    # Thumb: the rotation turns the metacarpal about its own axis (local +y,
-    # positive = toward the fingers, about -y); then flexion about local +x.
-    out.append(("thumb_rot", "thumb_rot", "palm", "thumb_0", THUMB_CMC, (0, 0, -THUMB_YAW), (0, -1, 0)))
+    # Thumb: the rotation turns it about its own long axis (local +y,
+    # THUMB_ROT_AXIS); then flexion about local +x, the palm's -x at rest.
+    out.append(("thumb_rot", "thumb_rot", "palm", "thumb_0", THUMB_CMC, THUMB_RPY, THUMB_ROT_AXIS))
     out.append(("thumb_cmc", "thumb_cmc", "thumb_0", "thumb_1", (0, 0, 0), (0, 0, 0), (1, 0, 0)))
     out.append(("thumb_mcp", "thumb_mcp", "thumb_1", "thumb_2", (0, THUMB[0], 0), (0, 0, 0), (1, 0, 0)))
     out.append(("thumb_ip", "thumb_ip", "thumb_2", "thumb_3", (0, THUMB[1], 0), (0, 0, 0), (1, 0, 0)))

@@ -4,18 +4,23 @@ the posture where the closing ended, around the object, in the object's frame.
 
 Reads one row of the CSV `eigenhand plan --csv` writes (palm pose x, y, z,
 rx, ry, rz: the palm frame in the object's frame, rotation vector in rad;
-q_JOINT: the final posture) and writes a PNG with three views (along -z, -y
-and -x of the object's frame, orthographic) and one oblique view. For looking
+q_JOINT: the final posture), or the JSON of `eigenhand simulate --json`
+(object_pose: the object in the palm frame, x y z qw qx qy qz; joints), and
+writes a PNG with three views (along -z, -y and -x of the object's frame,
+orthographic) and one oblique view. For looking
 at what the planner found, not for measuring: the numbers are in the CSV.
 
     /usr/bin/python3 tools/hands/render_grasp.py --urdf designs/human20/human20.urdf \\
         --object pools/objects/glass.obj --csv plan.csv --rank 0 -o grasp.png
+    /usr/bin/python3 tools/hands/render_grasp.py --urdf designs/human20/human20.urdf \
+        --object pools/objects/glass.obj --json simulate.json -o grasp.png
 
 Python 3 with numpy and matplotlib (Debian python3-numpy, python3-matplotlib).
 Mesh geometry in the URDF is skipped (listed on stderr).
 """
 import argparse
 import csv
+import json
 import math
 import sys
 import xml.etree.ElementTree as ET
@@ -161,7 +166,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--urdf", required=True)
     ap.add_argument("--object", required=True, help="OBJ mesh, metres")
-    ap.add_argument("--csv", required=True, help="the CSV of eigenhand plan --csv")
+    source = ap.add_mutually_exclusive_group(required=True)
+    source.add_argument("--csv", help="the CSV of eigenhand plan --csv")
+    source.add_argument("--json", help="the JSON of eigenhand simulate --json")
     ap.add_argument("--rank", type=int, default=0, help="row with this rank (default 0)")
     ap.add_argument("--run", type=int, default=1, help="row of this run (default 1)")
     ap.add_argument("-o", "--output", required=True, help="PNG to write")
@@ -172,16 +179,28 @@ def main():
     import matplotlib.pyplot as plt
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-    rows = [r for r in csv.DictReader(open(a.csv)) if int(r["run"]) == a.run and int(r["rank"]) == a.rank]
-    if not rows:
-        sys.exit("%s: no row with run %d, rank %d" % (a.csv, a.run, a.rank))
-    row = rows[0]
-    posture = {k[2:]: float(v) for k, v in row.items() if k.startswith("q_")}
-    if not posture:
-        sys.exit("%s: no q_JOINT columns (written by eigenhand plan --csv since the posture was added)" % a.csv)
-    rvec = np.array([float(row[k]) for k in ("rx", "ry", "rz")])
-    angle = np.linalg.norm(rvec)
-    palm = transform(axis_angle(rvec, angle), [float(row[k]) for k in ("x", "y", "z")])
+    if a.csv:
+        rows = [r for r in csv.DictReader(open(a.csv)) if int(r["run"]) == a.run and int(r["rank"]) == a.rank]
+        if not rows:
+            sys.exit("%s: no row with run %d, rank %d" % (a.csv, a.run, a.rank))
+        row = rows[0]
+        posture = {k[2:]: float(v) for k, v in row.items() if k.startswith("q_")}
+        if not posture:
+            sys.exit("%s: no q_JOINT columns (written by eigenhand plan --csv since the posture was added)" % a.csv)
+        rvec = np.array([float(row[k]) for k in ("rx", "ry", "rz")])
+        palm = transform(axis_angle(rvec, np.linalg.norm(rvec)), [float(row[k]) for k in ("x", "y", "z")])
+        title = "run %s rank %s: quality %s, %s, %s contacts, epsilon %s, form-closed %s" % (
+            row["run"], row["rank"], row["quality"], row["status"], row["contacts"], row["epsilon"], row["form_closed"])
+    else:
+        d = json.load(open(a.json))
+        posture = d["joints"] or {}  # none when the closing did not start (initial collision): the zero posture
+        x, y, z, qw, qx, qy, qz = (float(t) for t in d["object_pose"].split(","))
+        q = np.array([qx, qy, qz])
+        n = np.linalg.norm(q)
+        rot = axis_angle(q / n, 2 * math.atan2(n, qw)) if n > 0 else np.eye(3)
+        palm = np.linalg.inv(transform(rot, [x, y, z]))  # the palm in the object's frame
+        contacts = d["contacts"] if isinstance(d["contacts"], int) else len(d["contacts"])
+        title = "%s, %s contacts, epsilon %s" % (d["outcome"], contacts, d["epsilon"])
     hand = [(n, f @ palm[:3, :3].T + palm[:3, 3]) for n, f in link_faces(a.urdf, posture)]
     v, tri = read_obj(a.object)
 
@@ -190,7 +209,7 @@ def main():
     lo = np.minimum(v.min(0), np.min([f.min(0) for _, f in hand], 0))
     hi = np.maximum(v.max(0), np.max([f.max(0) for _, f in hand], 0))
     c, r = (lo + hi) / 2, (hi - lo).max() / 2
-    for k, (title, elev, azim) in enumerate(views):
+    for k, (view, elev, azim) in enumerate(views):
         ax = fig.add_subplot(2, 2, k + 1, projection="3d")
         ax.set_proj_type("ortho")
         ax.add_collection3d(Poly3DCollection(v[tri], facecolor=(0.6, 0.7, 0.9, 0.35), edgecolor="none"))
@@ -205,10 +224,8 @@ def main():
         ax.set_xlabel("x")
         ax.set_ylabel("y")
         ax.set_zlabel("z")
-        ax.set_title(title)
-    fig.suptitle("%s, run %s rank %s: quality %s, %s, %s contacts, epsilon %s, form-closed %s" % (
-        a.object, row["run"], row["rank"], row["quality"], row["status"], row["contacts"], row["epsilon"],
-        row["form_closed"]))
+        ax.set_title(view)
+    fig.suptitle("%s, %s" % (a.object, title))
     fig.tight_layout()
     fig.savefig(a.output, dpi=70)
 
