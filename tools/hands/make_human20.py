@@ -29,12 +29,11 @@ stands on the +x side. Flexion is positive and turns a finger toward +z
 (about +x); abduction is positive toward the thumb (+x, about -z). Each link's
 frame has its origin at the joint at its base.
 """
-import argparse
-import filecmp
 import math
 import os
 import sys
-import tempfile
+
+from handgen import main, num, urdf_text, vec
 
 # name, MCP joint centre (x, y) on the palm, phalanx lengths (proximal,
 # middle, distal), link width (x), m.
@@ -80,16 +79,6 @@ ORIGIN = {"ab": 0.0, "mcp": 0.3, "pip": 0.3, "dip": 0.2,
           "thumb_rot": 0.0, "thumb_cmc": 0.0, "thumb_mcp": 0.2, "thumb_ip": 0.2}
 
 
-def num(v):
-    s = "%.6f" % v
-    s = s.rstrip("0").rstrip(".")
-    return "0" if s in ("-0", "") else s
-
-
-def vec(v):
-    return " ".join(num(x) for x in v)
-
-
 def joints():
     """(name, kind, parent, child, origin xyz, rpy, axis), parents first."""
     out = []
@@ -124,35 +113,14 @@ def links():
 
 
 def urdf():
-    lines = [
-        '<?xml version="1.0"?>',
-        "<!-- human20: a twenty-DOF human-like hand (designs/human20/README.md), written by",
-        "     tools/hands/make_human20.py: do not edit by hand. Base frame = palm frame: front",
-        "     (volar) face z = 0, normal +z; fingers along +y from the wrist at y = 0; thumb on",
-        "     the +x side. Flexion positive toward +z, abduction positive toward the thumb.",
-        "     Each link frame has its origin at the joint at its base. -->",
-        '<robot name="human20">',
+    comment = [
+        "human20: a twenty-DOF human-like hand (designs/human20/README.md), written by",
+        "tools/hands/make_human20.py: do not edit by hand. Base frame = palm frame: front",
+        "(volar) face z = 0, normal +z; fingers along +y from the wrist at y = 0; thumb on",
+        "the +x side. Flexion positive toward +z, abduction positive toward the thumb.",
+        "Each link frame has its origin at the joint at its base.",
     ]
-    by_child = {j[3]: j for j in joints()}
-    for name, centre, size in links():
-        if size is None:
-            lines.append('  <link name="%s"/>' % name)
-        else:
-            lines += ['  <link name="%s">' % name, "    <collision>",
-                      '      <origin xyz="%s" rpy="0 0 0"/>' % vec(centre),
-                      '      <geometry><box size="%s"/></geometry>' % vec(size),
-                      "    </collision>", "  </link>"]
-        if name in by_child:
-            jn, kind, parent, child, xyz, rpy, axis = by_child[name]
-            lo, hi = LIMITS[kind]
-            lines += ['  <joint name="%s" type="revolute">' % jn,
-                      '    <parent link="%s"/>' % parent, '    <child link="%s"/>' % child,
-                      '    <origin xyz="%s" rpy="%s"/>' % (vec(xyz), vec(rpy)),
-                      '    <axis xyz="%s"/>' % vec(axis),
-                      '    <limit lower="%s" upper="%s" effort="10" velocity="10"/>' % (num(lo), num(hi)),
-                      "  </joint>"]
-    lines.append("</robot>")
-    return "\n".join(lines) + "\n"
+    return urdf_text("human20", comment, joints(), links(), LIMITS)
 
 
 def design():
@@ -244,34 +212,10 @@ def eigengrasps():
     return "\n".join(lines) + "\n"
 
 
-def write_all(folder):
-    os.makedirs(folder, exist_ok=True)
-    for name, text in (("human20.urdf", urdf()), ("human20.yaml", design()), ("eigengrasps.yaml", eigengrasps())):
-        with open(os.path.join(folder, name), "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-    return ["human20.urdf", "human20.yaml", "eigengrasps.yaml"]
-
-
-def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("-o", "--output", default=os.path.join(here, "..", "..", "designs", "human20"))
-    ap.add_argument("--check", metavar="DIR", help="regenerate and compare with DIR byte for byte")
-    a = ap.parse_args()
-    if a.check:
-        with tempfile.TemporaryDirectory() as tmp:
-            names = write_all(tmp)
-            bad = [n for n in names if not os.path.exists(os.path.join(a.check, n))
-                   or not filecmp.cmp(os.path.join(tmp, n), os.path.join(a.check, n), shallow=False)]
-            if bad:
-                print("make_human20: differs from the generator: " + ", ".join(bad), file=sys.stderr)
-                return 1
-        print("make_human20: %s up to date" % a.check)
-        return 0
-    for n in write_all(a.output):
-        print(os.path.join(a.output, n))
-    return 0
+def files():
+    return [("human20.urdf", urdf()), ("human20.yaml", design()), ("eigengrasps.yaml", eigengrasps())]
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    here = os.path.dirname(os.path.abspath(__file__))
+    sys.exit(main("make_human20", __doc__.split("\n")[0], os.path.join(here, "..", "..", "designs", "human20"), files))
