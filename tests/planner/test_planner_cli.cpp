@@ -168,3 +168,46 @@ TEST(PlanCli, DimensionsTakeTheFirstEigengrasps) {
   EXPECT_NE(bad.output.find("--dimensions 7: "), std::string::npos) << bad.output;
   EXPECT_NE(bad.output.find("defines 6 eigengrasps"), std::string::npos) << bad.output;
 }
+
+// --trace: the annealing's progress (the seed's Figure 4.4): a row every
+// --trace-every iterations per run, the best quality never falls, and the
+// last row's best is the quality of the run's best pre-grasp.
+TEST(PlanCli, TraceRecordsTheBestQualityAlongTheRun) {
+  test::TempDir dir;
+  const std::string trace = dir.file("trace.csv"), csv = dir.file("plan.csv");
+  const auto r = test::run("plan --object " + test::data("pools/objects/cylinder.obj") +
+                           " --iterations 3000 --runs 2 --best 3 -q --trace-every 1000 --trace " + trace + " --csv " + csv);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  std::istringstream rows(test::read_text(trace));
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line, "run,seed,iteration,best_quality,current_quality,generating_temperature,acceptance_temperature");
+  std::vector<std::vector<double>> t;
+  while (std::getline(rows, line)) {
+    std::vector<double> v;
+    std::istringstream cs(line);
+    for (std::string c; std::getline(cs, c, ',');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 7u) << line;
+    t.push_back(v);
+  }
+  ASSERT_EQ(t.size(), 6u);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    EXPECT_EQ(t[i][0], i < 3 ? 1 : 2);
+    EXPECT_EQ(t[i][2], 1000.0 * static_cast<double>(i % 3 + 1));
+    EXPECT_GE(t[i][3], t[i][4]);  // the best is at least the current
+    if (i % 3) EXPECT_GE(t[i][3], t[i - 1][3]);
+  }
+  // The plan CSV's rank-0 row of each run has the trace's final best quality.
+  std::istringstream plan(test::read_text(csv));
+  std::getline(plan, line);
+  int checked = 0;
+  while (std::getline(plan, line)) {
+    std::istringstream cs(line);
+    std::string run, seed, rank, quality;
+    std::getline(cs, run, ','), std::getline(cs, seed, ','), std::getline(cs, rank, ','), std::getline(cs, quality, ',');
+    if (rank != "0") continue;
+    EXPECT_DOUBLE_EQ(std::stod(quality), t[run == "1" ? 2 : 5][3]) << line;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+}

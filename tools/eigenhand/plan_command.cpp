@@ -39,7 +39,8 @@ std::string contact_links(const model::HandModel& model, const std::vector<pool:
 
 struct PlanOptions {
   ClosingOptions common;
-  std::string object, output, eigengrasps, csv;
+  std::string object, output, eigengrasps, csv, trace;
+  long trace_every = 1000;
   long iterations = 70000;
   std::uint64_t seed = 1;
   int runs = 1;
@@ -102,9 +103,11 @@ int run_plan(PlanOptions o) {
   planner::PlannerSettings ps;
   ps.annealing.iterations = o.iterations;
   ps.annealing.best_count = o.best;
+  if (!o.trace.empty()) ps.annealing.trace_every = o.trace_every;
   if (!ps.annealing.IsValid(&why)) throw std::invalid_argument(why);
 
-  std::ostringstream table, csv;
+  std::ostringstream table, csv, trace;
+  trace << "run,seed,iteration,best_quality,current_quality,generating_temperature,acceptance_temperature\n";
   csv << "run,seed,rank,quality,x,y,z,rx,ry,rz";
   for (const auto& name : in.eigengrasps.space.names()) csv << "," << name;
   csv << ",status,contacts,epsilon,form_closed";
@@ -125,6 +128,9 @@ int run_plan(PlanOptions o) {
         planner::plan_grasps(in.model, in.eigengrasps, in.hand, in.object, in.object_name, ps, o.common.closing, o.threads);
     anneal_seconds += r.anneal_seconds;
     closing_seconds += r.closing_seconds;
+    for (const planner::AnnealTracePoint& t : r.annealing.trace)
+      trace << run + 1 << "," << ps.annealing.seed << "," << t.iteration << "," << num(-t.best_energy) << ","
+            << num(-t.current_energy) << "," << num(t.generating_temperature) << "," << num(t.acceptance_temperature) << "\n";
     const auto& c = r.annealing.counters;
     table << "run " << run + 1 << " (seed " << ps.annealing.seed << "): " << planner::to_string(r.annealing.status)
           << ", " << c.iterations << " iterations, " << c.illegal << " illegal states redrawn, " << c.stuck
@@ -163,6 +169,7 @@ int run_plan(PlanOptions o) {
         << " s, closing " << fixed(closing_seconds, 1) << " s in all\n";
 
   if (!o.csv.empty()) io::write_file_atomically(o.csv, csv.str());
+  if (!o.trace.empty()) io::write_file_atomically(o.trace, trace.str());
   if (!o.output.empty()) {
     if (out.grasps.empty()) {
       if (!o.quiet) std::cout << table.str() << std::flush;
@@ -251,6 +258,10 @@ Runner add_plan_command(CLI::App& app) {
   app.add_option("--best", o->best, "distinct pre-grasps kept and closed per run")->check(CLI::Range(1, 10000))->capture_default_str();
   app.add_option("--threads", o->threads, "threads closing pre-grasps")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--csv", o->csv, "write every closed pre-grasp as a CSV row to FILE: run, seed, rank, quality, palm pose, amplitudes, closing status, contacts, epsilon, form_closed, q_JOINT (the posture where the closing ended, rad or m), contact_links (the links touching, in link order, separated by spaces)");
+  app.add_option("--trace", o->trace,
+                 "write the annealing's progress as CSV to FILE: run, seed, iteration, best and current quality Q, the two "
+                 "temperatures, every --trace-every iterations and at the end (the seed's Figure 4.4)");
+  app.add_option("--trace-every", o->trace_every, "iterations between --trace rows")->check(CLI::Range(1L, 100000000L))->capture_default_str();
   app.add_option("--dimensions", o->dimensions,
                  "plan in the subspace of the file's first K eigengrasps (the seed's Table 4.1: 2; default: all)")
       ->check(CLI::Range(1, 1000));
