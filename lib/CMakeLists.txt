@@ -84,9 +84,9 @@ find_package(NLopt 2.7 REQUIRED CONFIG)
 target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt)
 
 # eigenhand_planner: eigengrasp subspaces and PCA fits, simulated annealing
-# after Ingber (1989), the contact-distance energy, planning with closing (seed ch. 3-5, App. A).
+# after Ingber (1989), the contact-distance and potential-quality energies, planning with closing (seed ch. 3-5, App. A).
 add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
-  planner/annealing.cpp planner/mesh_query.cpp planner/contact_energy.cpp planner/grasp_planner.cpp)
+  planner/annealing.cpp planner/mesh_query.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp)
 target_include_directories(eigenhand_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry eigenhand_sim eigenhand_quality)
 

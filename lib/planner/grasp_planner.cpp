@@ -129,16 +129,30 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
   // answer does not depend on it; annealing moves little from step to step).
   thread_local std::vector<int> hints;
   hints.resize(contacts_.size(), -1);
+  const bool potential = settings_.energy == PlannerEnergy::potential_quality;
+  thread_local std::vector<PotentialContact> pcs;
+  pcs.clear();
   double total = 0.0;
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
     const DesiredContact& c = contacts_[i];
     const Eigen::Isometry3d& tl = in_object[static_cast<std::size_t>(c.link)];
-    const Eigen::Vector3d p = tl * c.position;
+    const Eigen::Vector3d p = tl * c.position, n = tl.linear() * c.normal;
     Eigen::Vector3d nearest;
     query_.nearest(p, &nearest, &hints[i], hints[i]);
-    total += 1.0 - contact_delta(nearest - p, tl.linear() * c.normal, settings_.gamma);
+    const double delta = contact_delta(nearest - p, n, settings_.gamma);
+    total += 1.0 - delta;
+    if (potential) pcs.push_back(PotentialContact{p, n, delta});
   }
-  return total;
+  if (!potential) return total;
+  return potential_quality(pcs, 0.5 * (lo + hi), settings_.potential).epsilon;
+}
+
+const char* to_string(PlannerEnergy e) {
+  switch (e) {
+    case PlannerEnergy::contact_distance: return "contact-distance";
+    case PlannerEnergy::potential_quality: return "potential-quality";
+  }
+  return "?";
 }
 
 bool EigengraspProblem::distinct(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {

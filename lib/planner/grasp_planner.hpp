@@ -35,6 +35,7 @@
 #include "lib/geometry/collision.hpp"
 #include "lib/planner/annealing.hpp"
 #include "lib/planner/contact_energy.hpp"
+#include "lib/planner/potential_quality.hpp"
 #include "lib/planner/eigengrasps.hpp"
 #include "lib/planner/mesh_query.hpp"
 #include "lib/pool/pool.hpp"
@@ -43,8 +44,15 @@
 
 namespace eigenhand::planner {
 
+// What the annealing maximizes: the contact-distance quality (4.6), or the
+// potential quality (5.1) (potential_quality.hpp).
+enum class PlannerEnergy { contact_distance, potential_quality };
+const char* to_string(PlannerEnergy e);
+
 struct PlannerSettings {
   AnnealSettings annealing;  // 70,000 iterations, 20 best by default
+  PlannerEnergy energy = PlannerEnergy::contact_distance;
+  PotentialQualitySettings potential;  // for potential_quality (rho: the design's length_scale when planning)
   double gamma = kContactGamma;
   double distinct_position = 0.2;         // fraction of the object size
   double distinct_angle = 20.0 * M_PI / 180.0;  // rad
@@ -80,7 +88,7 @@ class EigengraspProblem {
   // Palm pose in the object frame, and the posture (unclamped), of a state.
   Eigen::Isometry3d hand_in_object(const Eigen::VectorXd& state) const;
   Eigen::VectorXd posture(const Eigen::VectorXd& state) const;
-  // Q of (4.6), or nothing for an illegal state.
+  // Q of (4.6) or (5.1) (settings.energy), or nothing for an illegal state.
   std::optional<double> quality(const Eigen::VectorXd& state) const;
   bool distinct(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
   AnnealProblem annealing_problem() const;  // energy = -quality

@@ -211,3 +211,31 @@ TEST(PlanCli, TraceRecordsTheBestQualityAlongTheRun) {
   }
   EXPECT_EQ(checked, 2);
 }
+
+// --energy potential-quality plans on the GWS epsilon of (5.1): the best
+// pre-grasp's quality is an epsilon (|Q| < 1 here, where the contact-distance
+// Q of 15 desired contacts reaches several units), and an unknown energy is
+// bad input.
+TEST(PlanCli, PotentialQualityEnergy) {
+  test::TempDir dir;
+  const std::string csv = dir.file("plan.csv");
+  const auto r = test::run("plan --object " + test::data("pools/objects/cylinder.obj") +
+                           " --iterations 400 --best 2 --energy potential-quality --csv " + csv);
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
+  EXPECT_NE(r.output.find("potential-quality energy"), std::string::npos) << r.output;
+  std::istringstream rows(test::read_text(csv));
+  std::string line;
+  std::getline(rows, line);
+  int n = 0;
+  while (std::getline(rows, line)) {
+    std::istringstream cs(line);
+    std::string cell;
+    for (int k = 0; k < 4; ++k) std::getline(cs, cell, ',');
+    EXPECT_LT(std::fabs(std::stod(cell)), 1.0) << line;
+    ++n;
+  }
+  EXPECT_EQ(n, 2);
+  const auto bad = test::run("plan --object " + test::data("pools/objects/cylinder.obj") + " --iterations 10 --energy fast");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--energy"), std::string::npos) << bad.output;
+}

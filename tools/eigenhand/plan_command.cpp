@@ -39,7 +39,7 @@ std::string contact_links(const model::HandModel& model, const std::vector<pool:
 
 struct PlanOptions {
   ClosingOptions common;
-  std::string object, output, eigengrasps, csv, trace;
+  std::string object, output, eigengrasps, csv, trace, energy = "contact-distance";
   long trace_every = 1000;
   long iterations = 70000;
   std::uint64_t seed = 1;
@@ -104,6 +104,16 @@ int run_plan(PlanOptions o) {
   ps.annealing.iterations = o.iterations;
   ps.annealing.best_count = o.best;
   if (!o.trace.empty()) ps.annealing.trace_every = o.trace_every;
+  if (o.energy == "potential-quality") {
+    // (5.1): the closing's friction and prune cones, the design's torque
+    // scale. epsilon spans about [-1, 0.5], not Q's [-n, n]: cooler acceptance.
+    ps.energy = planner::PlannerEnergy::potential_quality;
+    ps.potential.friction = o.common.closing.friction;
+    ps.potential.friction_edges = o.common.closing.gws_friction_edges;
+    ps.potential.rho = in.model.length_scale;
+    ps.annealing.acceptance_t0 = 0.1;
+    ps.annealing.acceptance_final = 1e-4;
+  }
   if (!ps.annealing.IsValid(&why)) throw std::invalid_argument(why);
 
   std::ostringstream table, csv, trace;
@@ -114,7 +124,8 @@ int run_plan(PlanOptions o) {
   for (const int j : in.model.dof_joints) csv << ",q_" << in.model.joints[j].name;  // the posture where the closing ended
   csv << ",contact_links\n";
   table << "eigenhand plan: design " << in.model.name << ", object " << in.object_name << " (" << o.object << "), "
-        << in.eigengrasps.space.size() << " eigengrasps, " << o.iterations << " iterations, best " << o.best << ", "
+        << in.eigengrasps.space.size() << " eigengrasps, " << planner::to_string(ps.energy) << " energy, " << o.iterations
+        << " iterations, best " << o.best << ", "
         << o.runs << " run(s)\n";
   pool::Pool out;
   out.design = in.model.name;
@@ -258,6 +269,12 @@ Runner add_plan_command(CLI::App& app) {
   app.add_option("--best", o->best, "distinct pre-grasps kept and closed per run")->check(CLI::Range(1, 10000))->capture_default_str();
   app.add_option("--threads", o->threads, "threads closing pre-grasps")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_option("--csv", o->csv, "write every closed pre-grasp as a CSV row to FILE: run, seed, rank, quality, palm pose, amplitudes, closing status, contacts, epsilon, form_closed, q_JOINT (the posture where the closing ended, rad or m), contact_links (the links touching, in link order, separated by spaces)");
+  app.add_option("--energy", o->energy,
+                 "what the annealing maximizes: contact-distance (the quality Q of (4.5)-(4.6)) or potential-quality "
+                 "(the GWS epsilon of (5.1): each desired contact's friction cone, --friction, --gws-friction-edges "
+                 "edges, scaled by its closeness 1 - Delta_i; rewards pinches, costs a 6-D hull per iteration)")
+      ->check(CLI::IsMember({"contact-distance", "potential-quality"}))
+      ->capture_default_str();
   app.add_option("--trace", o->trace,
                  "write the annealing's progress as CSV to FILE: run, seed, iteration, best and current quality Q, the two "
                  "temperatures, every --trace-every iterations and at the end (the seed's Figure 4.4)");
