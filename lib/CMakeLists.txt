@@ -1,5 +1,5 @@
-# eigenhand_io: strict YAML reading, XML text for TinyXML, atomic output files.
-add_library(eigenhand_io io/strict_yaml.cpp io/atomic_file.cpp io/xml_text.cpp)
+# eigenhand_io: strict YAML reading, CSV fields, XML text for TinyXML, atomic output files.
+add_library(eigenhand_io io/strict_yaml.cpp io/atomic_file.cpp io/xml_text.cpp io/csv_fields.cpp)
 target_include_directories(eigenhand_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp)
 
@@ -86,7 +86,8 @@ target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json
 # eigenhand_planner: eigengrasp subspaces and PCA fits, simulated annealing
 # after Ingber (1989), the contact-distance and potential-quality energies, planning with closing (seed ch. 3-5, App. A).
 add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
-  planner/annealing.cpp planner/mesh_query.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp)
+  planner/annealing.cpp planner/mesh_query.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp
+  planner/interactive_planner.cpp)
 target_include_directories(eigenhand_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry eigenhand_sim eigenhand_quality)
 

@@ -14,6 +14,8 @@ add_executable(eigenhand
   eigenhand/sweep_command.cpp
   eigenhand/eigengrasps_command.cpp
   eigenhand/plan_command.cpp
+  eigenhand/plan_inputs.cpp
+  eigenhand/plan_interactive.cpp
   eigenhand/export_command.cpp
   eigenhand/validate_command.cpp
   eigenhand/mpi_session.cpp

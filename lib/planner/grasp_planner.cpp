@@ -76,17 +76,39 @@ EigengraspProblem::EigengraspProblem(const model::HandModel& model, const Eigeng
             !ancestor(model, static_cast<int>(b), static_cast<int>(a)))
           collision_pairs_.emplace_back(static_cast<int>(a), static_cast<int>(b));
   const int k = space_.size();
-  lower_.resize(6 + k);
-  upper_.resize(6 + k);
-  lower_.head<3>() = lo - Eigen::Vector3d::Constant(reach_);
-  upper_.head<3>() = hi + Eigen::Vector3d::Constant(reach_);
-  lower_.segment<3>(3).setConstant(-M_PI);
-  upper_.segment<3>(3).setConstant(M_PI);
+  const int np = pose_variables();
+  lower_.resize(np + k);
+  upper_.resize(np + k);
+  if (settings.cone) {
+    const ConeSearch& c = *settings.cone;
+    if (!(c.approach.norm() > 0) || !c.approach.allFinite() || !(c.max_distance >= 0) || !std::isfinite(c.max_distance) ||
+        !(c.max_angle >= 0) || !(c.max_angle <= M_PI))
+      throw std::invalid_argument("planner: the cone search needs a nonzero approach direction, max_distance >= 0 and max_angle in [0, pi]");
+    cone_axis_ = c.approach.normalized();
+    cone_e1_ = cone_axis_.unitOrthogonal();
+    cone_e2_ = cone_axis_.cross(cone_e1_);
+    lower_.head<3>() << 0.0, 0.0, -M_PI;
+    upper_.head<3>() << c.max_distance, c.max_angle, M_PI;
+  } else {
+    lower_.head<3>() = lo - Eigen::Vector3d::Constant(reach_);
+    upper_.head<3>() = hi + Eigen::Vector3d::Constant(reach_);
+    lower_.segment<3>(3).setConstant(-M_PI);
+    upper_.segment<3>(3).setConstant(M_PI);
+  }
   lower_.tail(k) = space_.amplitude_min();
   upper_.tail(k) = space_.amplitude_max();
 }
 
 Eigen::Isometry3d EigengraspProblem::hand_in_object(const Eigen::VectorXd& x) const {
+  if (settings_.cone) {
+    const double distance = x[0], theta = x[1], phi = x[2];
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(theta, std::cos(phi) * cone_e1_ + std::sin(phi) * cone_e2_).toRotationMatrix();
+    Eigen::Isometry3d move = Eigen::Isometry3d::Identity();
+    move.linear() = r;
+    move.translation() = distance * (r * cone_axis_);
+    return wrist_ * move;
+  }
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   const Eigen::Vector3d r = x.segment<3>(3);
   const double angle = r.norm();
@@ -96,7 +118,7 @@ Eigen::Isometry3d EigengraspProblem::hand_in_object(const Eigen::VectorXd& x) co
 }
 
 Eigen::VectorXd EigengraspProblem::posture(const Eigen::VectorXd& x) const {
-  return space_.posture_unclamped(x.tail(space_.size()));
+  return space_.posture_unclamped(x.tail(space_.size()));  // the pose variables come first, 6 or 3
 }
 
 std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const {
@@ -156,8 +178,9 @@ const char* to_string(PlannerEnergy e) {
 }
 
 bool EigengraspProblem::distinct(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-  if ((a.head<3>() - b.head<3>()).norm() > settings_.distinct_position * object_size_) return true;
-  const Eigen::Matrix3d ra = hand_in_object(a).linear(), rb = hand_in_object(b).linear();
+  const Eigen::Isometry3d ta = hand_in_object(a), tb = hand_in_object(b);
+  if ((ta.translation() - tb.translation()).norm() > settings_.distinct_position * object_size_) return true;
+  const Eigen::Matrix3d ra = ta.linear(), rb = tb.linear();
   return Eigen::AngleAxisd(ra.transpose() * rb).angle() > settings_.distinct_angle;
 }
 

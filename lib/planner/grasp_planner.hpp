@@ -49,8 +49,22 @@ namespace eigenhand::planner {
 enum class PlannerEnergy { contact_distance, potential_quality };
 const char* to_string(PlannerEnergy e);
 
+// The interactive planner's palm pose (seed §5.3.1, Figure 5.2): from the
+// operator's wrist pose W (the palm frame in the object's frame), the palm
+// moves |l| along a direction d inside a cone of half-angle max_angle around
+// the approach direction l (palm frame), and turns with it: palm =
+// W * Translation(|l| d) * R, where R turns l onto d, d = R l, R =
+// AngleAxis(theta, cos(phi) e1 + sin(phi) e2) for e1, e2 perpendicular to l.
+// The state is then [|l|, theta, phi, amplitudes]: 3 + K variables, not 6 + K.
+struct ConeSearch {
+  Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();  // l's direction in the palm frame (normalized on use)
+  double max_distance = 0.15;                            // m: |l| in [0, max_distance]
+  double max_angle = 30.0 * M_PI / 180.0;                // rad: theta in [0, max_angle]; phi in [-pi, pi]
+};
+
 struct PlannerSettings {
   AnnealSettings annealing;  // 70,000 iterations, 20 best by default
+  std::optional<ConeSearch> cone;  // set: the interactive parameterization (set_wrist gives W)
   PlannerEnergy energy = PlannerEnergy::contact_distance;
   PotentialQualitySettings potential;  // for potential_quality (rho: the design's length_scale when planning)
   double gamma = kContactGamma;
@@ -77,7 +91,12 @@ class EigengraspProblem {
   EigengraspProblem(const model::HandModel& model, const EigengraspFile& eigengrasps, const sim::HandGeometry& hand,
                     const geometry::Mesh& object, const PlannerSettings& settings);
 
-  int variables() const { return 6 + space_.size(); }
+  int variables() const { return pose_variables() + space_.size(); }
+  int pose_variables() const { return settings_.cone ? 3 : 6; }
+  // The operator's wrist pose W for the cone search (identity until set). Not
+  // thread-safe against evaluations: set it between annealing steps.
+  void set_wrist(const Eigen::Isometry3d& wrist) { wrist_ = wrist; }
+  const Eigen::Isometry3d& wrist() const { return wrist_; }
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
   double object_size() const { return object_size_; }
@@ -103,6 +122,8 @@ class EigengraspProblem {
   PlannerSettings settings_;
   Eigen::VectorXd lower_, upper_;
   double object_size_ = 0, reach_ = 0;
+  Eigen::Isometry3d wrist_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d cone_axis_ = Eigen::Vector3d::UnitZ(), cone_e1_ = Eigen::Vector3d::UnitX(), cone_e2_ = Eigen::Vector3d::UnitY();
   std::vector<Eigen::Vector3d> link_probe_;         // per link: a point of its mesh (inside test), link frame
   std::vector<Eigen::Vector3d> link_centre_;        // per link: centre of its mesh's box, link frame
   std::vector<double> link_radius_;                 // per link: largest vertex distance from that centre

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lib/io/csv_fields.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/pool/pool_writer.hpp"
 
@@ -18,30 +19,9 @@ using io::InputError;
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) out.push_back(trim(field));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-bool parse_double(const std::string& s, double* v) {
-  if (s.empty()) return false;
-  const char* b = s.data();
-  const char* e = s.data() + s.size();
-  if (*b == '+') ++b;  // from_chars takes no leading '+'
-  const auto r = std::from_chars(b, e, *v);
-  return r.ec == std::errc() && r.ptr == e && std::isfinite(*v);
-}
+using io::csv_number;
+using io::csv_split;
+using io::csv_trim;
 
 }  // namespace
 
@@ -58,9 +38,9 @@ PostureTable read_postures_csv(const std::string& path, const model::HandModel& 
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
-    const std::string s = trim(line);
+    const std::string s = csv_trim(line);
     if (s.empty() || s[0] == '#') continue;
-    const std::vector<std::string> fields = split(s);
+    const std::vector<std::string> fields = csv_split(s);
     if (column_dof.empty()) {  // the header
       std::vector<int> seen(static_cast<std::size_t>(m.dofs()), 0);
       for (const std::string& name : fields) {
@@ -85,7 +65,7 @@ PostureTable read_postures_csv(const std::string& path, const model::HandModel& 
     std::vector<double> row(static_cast<std::size_t>(m.dofs()));
     for (std::size_t c = 0; c < fields.size(); ++c) {
       double v = 0;
-      if (!parse_double(fields[c], &v))
+      if (!csv_number(fields[c], &v))
         throw InputError(path, lineno, "field " + std::to_string(c + 1) + " is not a finite number: '" + fields[c] + "'");
       const int dof = column_dof[c];
       if (v < lower[dof] || v > upper[dof])

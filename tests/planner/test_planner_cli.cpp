@@ -239,3 +239,27 @@ TEST(PlanCli, PotentialQualityEnergy) {
   EXPECT_EQ(bad.code, 2) << bad.output;
   EXPECT_NE(bad.output.find("--energy"), std::string::npos) << bad.output;
 }
+
+// plan --interactive replays a stream: a still wrist gives form-closed
+// grasps, the pool holds them, the time to the first is reported; a bad
+// stream is bad input naming its line, and nothing is written.
+TEST(PlanCli, InteractiveReplaysAStream) {
+  test::TempDir dir;
+  const std::string stream = dir.write("still.csv", "time,x,y,z,rx,ry,rz\n0,0,-0.09,0,0,0,0\n");
+  const std::string pool = dir.file("pool.yaml"), csv = dir.file("found.csv");
+  const auto r = test::run("plan --interactive --input " + stream + " --object " + test::data("pools/objects/cylinder.obj") +
+                           " --approach 0 1 0 --duration 0.6 --restart-every 1000 --threads 2 -o " + pool + " --csv " + csv);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("3000 iterations"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("sample 0 (line 2, stream 0.000 s): candidate "), std::string::npos) << r.output;
+  const pool::Pool p = pool::load_pool(pool, test::gripper2f());
+  EXPECT_FALSE(p.grasps.empty());
+  for (const auto& g : p.grasps) EXPECT_EQ(g.id.rfind("cylinder-interactive-r", 0), 0u) << g.id;
+  EXPECT_EQ(test::read_text(csv).substr(0, 60), "candidate,run,rank,iteration,stream_time,sample,quality,dist");
+  const std::string bad = dir.write("bad.csv", "time,x,y,z,rx,ry,rz\n0,0,-0.09,0,0,0\n");
+  const std::string pool2 = dir.file("pool2.yaml");
+  const auto b = test::run("plan --interactive --input " + bad + " --object " + test::data("pools/objects/cylinder.obj") + " -o " + pool2);
+  EXPECT_EQ(b.code, 2) << b.output;
+  EXPECT_NE(b.output.find(bad + ":2: 6 fields, the header has 7"), std::string::npos) << b.output;
+  EXPECT_FALSE(std::filesystem::exists(pool2));
+}

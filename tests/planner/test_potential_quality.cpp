@@ -17,7 +17,7 @@ namespace {
 std::vector<planner::PotentialContact> tetrahedron(double delta) {
   const double r = 0.03 / std::sqrt(3.0);
   std::vector<planner::PotentialContact> out;
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(r, r, r), Eigen::Vector3d(r, -r, -r), Eigen::Vector3d(-r, r, -r),
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(r, r, r), Eigen::Vector3d(r, -r, -r), Eigen::Vector3d(-r, r, -r),
                                   Eigen::Vector3d(-r, -r, r)})
     out.push_back(planner::PotentialContact{p, -p.normalized(), delta});
   return out;

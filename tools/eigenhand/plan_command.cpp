@@ -22,78 +22,14 @@
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
+#include "tools/eigenhand/plan_inputs.hpp"
 
 namespace eigenhand::cli {
 namespace {
 
-// The links that touch, each once, in the model's link order, space-separated
-// (one CSV cell: link names hold no spaces or commas, the design loader's rule).
-std::string contact_links(const model::HandModel& model, const std::vector<pool::Contact>& contacts) {
-  std::vector<bool> touching(model.links.size(), false);
-  for (const pool::Contact& c : contacts) touching[static_cast<std::size_t>(c.link)] = true;
-  std::string out;
-  for (std::size_t l = 0; l < touching.size(); ++l)
-    if (touching[l]) out += (out.empty() ? "" : " ") + model.links[l].name;
-  return out;
-}
-
-struct PlanOptions {
-  ClosingOptions common;
-  std::string object, output, eigengrasps, csv, trace, energy = "contact-distance";
-  long trace_every = 1000;
-  long iterations = 70000;
-  std::uint64_t seed = 1;
-  int runs = 1;
-  int best = 20;
-  int threads = 1;
-  int dimensions = 0;  // the first K eigengrasps of the file; 0: all
-  bool quiet = false;
-};
-
-std::string fixed(double v, int digits = 3) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string general(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-struct Loaded {
-  model::HandModel model;
-  planner::EigengraspFile eigengrasps;
-  sim::HandGeometry hand;
-  geometry::Mesh object;
-  std::string object_name;
-};
-
-Loaded load_inputs(const std::string& design, const std::vector<std::string>& set, const std::string& eigengrasps,
-                   const std::string& object, int dimensions = 0) {
-  Loaded in{model::load_design(design, parse_overrides(set)), {}, {}, {}, {}};
-  const std::string eg = eigengrasps.empty()
-                             ? (std::filesystem::path(in.model.design_file).parent_path() / "eigengrasps.yaml").string()
-                             : eigengrasps;
-  in.eigengrasps = planner::load_eigengrasps(eg, in.model);
-  if (dimensions > 0) {  // the subspace of the first K eigengrasps (the seed's Figure 4.4 varies K)
-    const planner::EigengraspSpace& s = in.eigengrasps.space;
-    if (dimensions > s.size())
-      throw std::invalid_argument("--dimensions " + std::to_string(dimensions) + ": " + eg + " defines " +
-                                  std::to_string(s.size()) + " eigengrasps");
-    const std::vector<std::string> names(s.names().begin(), s.names().begin() + std::min<std::ptrdiff_t>(dimensions, static_cast<std::ptrdiff_t>(s.names().size())));
-    in.eigengrasps.space = planner::EigengraspSpace(s.origin(), s.basis().leftCols(dimensions), s.amplitude_min().head(dimensions),
-                                                    s.amplitude_max().head(dimensions), s.joint_lower(), s.joint_upper(), names);
-    if (!in.eigengrasps.variance.empty()) in.eigengrasps.variance.resize(static_cast<std::size_t>(dimensions));
-  }
-  in.hand = sim::make_hand_geometry(in.model, geometry::load_link_meshes(in.model));
-  in.object = load_object(object);
-  in.object_name = std::filesystem::path(object).stem().string();
-  return in;
-}
-
 int run_plan(PlanOptions o) {
+  if (o.interactive) return run_plan_interactive(o);
+  if (!o.input.empty()) throw std::invalid_argument("--input is for --interactive");
   if (o.object.empty()) throw std::invalid_argument("--object is required");
   if (o.runs < 1) throw std::invalid_argument("--runs must be >= 1");
   if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
@@ -282,6 +218,28 @@ Runner add_plan_command(CLI::App& app) {
   app.add_option("--dimensions", o->dimensions,
                  "plan in the subspace of the file's first K eigengrasps (the seed's Table 4.1: 2; default: all)")
       ->check(CLI::Range(1, 1000));
+  app.add_flag("--interactive", o->interactive,
+               "the interactive planner (seed ch. 5): replay --input, an operator stream of wrist poses and eigengrasp "
+               "targets; annealing over the cone [|l|, theta, phi] from the wrist plus the amplitudes, restarted every "
+               "--restart-every iterations, each run's best --candidates-per-run queued and closed on --threads workers");
+  app.add_option("--input", o->input,
+                 "operator stream CSV for --interactive: header time,x,y,z,rx,ry,rz[,NAME,sigma_NAME]... (wrist = palm "
+                 "frame in the object's frame, m and rotation vector; per eigengrasp an amplitude target and its "
+                 "confidence in [0, 1], empty: none), times non-decreasing from 0 s");
+  app.add_option("--iterations-per-second", o->iterations_per_second,
+                 "--interactive: stream seconds advance by 1/this per iteration (a deterministic replay)")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--duration", o->duration, "--interactive: stream seconds to replay (default: the last sample + 2 s)");
+  app.add_option("--candidates-per-run", o->candidates_per_run, "--interactive: best distinct pre-grasps of each run closed")
+      ->check(CLI::Range(1, 1000))->capture_default_str();
+  app.add_option("--restart-every", o->restart_every, "--interactive: iterations per annealing run (seed: 2000)")
+      ->check(CLI::Range(1L, 100000000L))->capture_default_str();
+  app.add_option("--approach", o->approach, "--interactive: the search direction l in the palm frame (default 0 0 1, the palm normal)")
+      ->expected(3);
+  app.add_option("--cone-distance", o->cone_distance, "--interactive: m, largest |l| along the search direction")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--cone-angle", o->cone_angle_deg, "--interactive: degrees, half-angle of the search cone")
+      ->check(CLI::Range(0.0, 180.0))->capture_default_str();
   app.add_flag("--quiet,-q", o->quiet, "no table");
   return [o] { return run_plan(*o); };
 }
