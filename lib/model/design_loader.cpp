@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <set>
 
 #include "lib/io/strict_yaml.hpp"
 #include "lib/io/xml_text.hpp"
@@ -47,8 +48,17 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
   const urdf::LinkConstSharedPtr root = u->getRoot();
   if (!root) throw InputError(urdf_file, 0, "URDF has no root link");
   m.links.push_back(Link{root->name, -1});
+  // urdfdom lets a joint whose parent is its own child (or a longer loop)
+  // through; walking it would recurse until the stack overflows (fuzz finding
+  // #18). A hand is a tree: every link is reached once, and no chain is
+  // deeper than this.
+  constexpr int kMaxDepth = 1000;
+  std::set<std::string> reached = {root->name};
   // Depth first, children in joint-name order: a stable order for postures.
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit = [&](const urdf::LinkConstSharedPtr& link, int li) {
+  std::function<void(const urdf::LinkConstSharedPtr&, int, int)> visit = [&](const urdf::LinkConstSharedPtr& link, int li,
+                                                                             int depth) {
+    if (depth > kMaxDepth)
+      throw InputError(urdf_file, 0, "link '" + link->name + "' lies more than " + std::to_string(kMaxDepth) + " joints from the root");
     std::vector<urdf::JointSharedPtr> children = link->child_joints;
     std::sort(children.begin(), children.end(), [](const auto& a, const auto& b) { return a->name < b->name; });
     for (const auto& uj : children) {
@@ -79,13 +89,18 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
         m.dof_joints.push_back(static_cast<int>(m.joints.size()));
       }
       const urdf::LinkConstSharedPtr child = u->getLink(uj->child_link_name);
+      if (!child) throw InputError(urdf_file, 0, "joint '" + uj->name + "': child link '" + uj->child_link_name + "' does not exist");
+      if (!reached.insert(child->name).second)
+        throw InputError(urdf_file, 0,
+                         "joint '" + uj->name + "' leads back to link '" + child->name +
+                             "', already reached from the root: the links must form a tree, without loops");
       j.child_link = static_cast<int>(m.links.size());
       m.links.push_back(Link{child->name, static_cast<int>(m.joints.size())});
       m.joints.push_back(j);
-      visit(child, j.child_link);
+      visit(child, j.child_link, depth + 1);
     }
   };
-  visit(root, 0);
+  visit(root, 0, 0);
 }
 
 LinearExpr read_expr(const Node& n, HandModel& m) {

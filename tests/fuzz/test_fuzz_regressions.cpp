@@ -102,17 +102,42 @@ TEST(FuzzRegressions, DesignNamesAnUnusableUrdf) {
 }
 
 TEST(FuzzRegressions, Urdfs) {
-  // URDFs that urdfdom refuses (and leaked memory on: tools/ci/lsan.supp), with the shipped spec naming them.
+  // URDFs, with the shipped spec naming them: urdfdom refuses most (and
+  // leaked memory on one: tools/ci/lsan.supp; TinyXML overread another, #17);
+  // the loader refuses the loop urdfdom let through (#18: the walk of the
+  // tree recursed until the stack overflowed).
+  const std::map<std::string, std::string> expected = {
+      {"joint-loop-stack-overflow",
+       "joint 'left_2' leads back to link 'left_2', already reached from the root: the links must form a tree, without loops"},
+  };
   test::TempDir dir;
   dir.write("gripper2f.yaml", test::read_text(data + "/designs/gripper2f/gripper2f.yaml"));
   int seen = 0;
   for (const auto& e : fs::directory_iterator(regressions / "urdf")) {
     dir.write("gripper2f.urdf", test::read_text(e.path().string()));
     const std::string why = input_error_of([&] { model::load_design(dir.file("gripper2f.yaml")); });
-    EXPECT_NE(why.find("not a valid URDF (urdfdom could not parse it)"), std::string::npos) << e.path() << ": got '" << why << "'";
+    const auto it = expected.find(e.path().filename().string());
+    const std::string want = it != expected.end() ? it->second : "not a valid URDF (urdfdom could not parse it)";
+    EXPECT_NE(why.find(want), std::string::npos) << e.path() << ": got '" << why << "'";
     ++seen;
   }
-  EXPECT_GT(seen, 0);
+  EXPECT_GT(seen, 2);
+}
+
+// #18's other half: a chain deeper than the loader walks (a tree, but 1,001
+// joints from the root) is refused, not recursed into.
+TEST(FuzzRegressions, UrdfChainsDeeperThanAThousandJoints) {
+  std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n  <link name=\"l0\"/>\n";
+  for (int i = 1; i <= 1001; ++i)
+    urdf += "  <link name=\"l" + std::to_string(i) + "\"/>\n  <joint name=\"j" + std::to_string(i) +
+            "\" type=\"fixed\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) +
+            "\"/></joint>\n";
+  urdf += "</robot>\n";
+  test::TempDir dir;
+  dir.write("gripper2f.yaml", test::read_text(data + "/designs/gripper2f/gripper2f.yaml"));
+  dir.write("gripper2f.urdf", urdf);
+  const std::string why = input_error_of([&] { model::load_design(dir.file("gripper2f.yaml")); });
+  EXPECT_NE(why.find("link 'l1001' lies more than 1000 joints from the root"), std::string::npos) << why;
 }
 
 TEST(FuzzRegressions, PoolIsAFolder) {
