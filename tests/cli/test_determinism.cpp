@@ -168,3 +168,26 @@ TEST_F(Determinism, CandidatesFolderOfSeveralObjectsOverThreads) {
   expect_same(one, run_and_collect(args + " --threads 2"), "candidates, several objects, --threads 1 vs 2");
   expect_same(one, run_and_collect(args + " --threads 2"), "candidates, several objects, --threads 2 twice");
 }
+
+TEST_F(Determinism, PlanPoolCsvAndTraceOverThreads) {
+  const std::string o = out().string();
+  const std::string args = "plan -q --object " + data + "/pools/objects/cylinder.obj --iterations 3000 --best 5 -o " + o +
+                           "/pool.yaml --csv " + o + "/plan.csv --trace " + o + "/trace.csv --trace-every 500";
+  const auto one = run_and_collect(args + " --threads 1");
+  ASSERT_EQ(one.size(), 3u);
+  expect_same(one, run_and_collect(args + " --threads 2"), "plan --threads 1 vs 2");
+  expect_same(one, run_and_collect(args + " --threads 2"), "plan --threads 2, twice");
+}
+
+TEST_F(Determinism, PlanInteractiveOverThreads) {
+  const std::string o = out().string();
+  eigenhand::test::TempDir in;
+  const std::string stream = in.write("still.csv", "time,x,y,z,rx,ry,rz\n0,0,-0.09,0,0,0,0\n0.2,0.01,-0.09,0,0,0,0\n");
+  const std::string args = "plan --interactive -q --input " + stream + " --object " + data +
+                           "/pools/objects/cylinder.obj --approach 0 1 0 --duration 0.4 --restart-every 500 -o " + o +
+                           "/pool.yaml --csv " + o + "/found.csv";
+  const auto one = run_and_collect(args + " --threads 1");
+  ASSERT_EQ(one.size(), 2u);
+  expect_same(one, run_and_collect(args + " --threads 2"), "plan --interactive --threads 1 vs 2");
+  expect_same(one, run_and_collect(args + " --threads 2"), "plan --interactive --threads 2, twice");
+}

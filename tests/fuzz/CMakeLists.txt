@@ -8,6 +8,7 @@ set(eigenhand_fuzzed_sources
   model/linear_expr.cpp model/hand_model.cpp model/design_loader.cpp model/kinematics.cpp model/tendon.cpp
   pool/pool_loader.cpp pool/planar_objects.cpp contact/soft_finger.cpp
   design/optimize_spec.cpp sweep/sweep_spec.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
+  planner/interactive_planner.cpp io/csv_fields.cpp
   geometry/mesh.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp)
 list(TRANSFORM eigenhand_fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/lib/)
 set_source_files_properties(${eigenhand_fuzzed_sources} DIRECTORY ${PROJECT_SOURCE_DIR}/lib
@@ -36,6 +37,7 @@ eigenhand_fuzzer(fuzz_planar_objects fuzz_planar_objects.cpp eigenhand_core)
 eigenhand_fuzzer(fuzz_sweep_spec fuzz_sweep_spec.cpp eigenhand_sweep)
 eigenhand_fuzzer(fuzz_eigengrasps fuzz_eigengrasps.cpp eigenhand_planner)
 eigenhand_fuzzer(fuzz_postures_csv fuzz_postures_csv.cpp eigenhand_planner)
+eigenhand_fuzzer(fuzz_operator_stream fuzz_operator_stream.cpp eigenhand_planner)
 
 get_property(fuzzers GLOBAL PROPERTY EIGENHAND_FUZZERS)
 add_custom_target(fuzzers DEPENDS ${fuzzers})

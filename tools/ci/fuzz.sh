@@ -29,7 +29,7 @@ dir=${BUILD_DIR:-build-sanitize}
 jobs=${JOBS:-2}
 nice_level=${NICE:-0}
 all="fuzz_pool fuzz_design_spec fuzz_urdf fuzz_mesh fuzz_obj fuzz_ply fuzz_optimize_spec fuzz_planar_objects
-  fuzz_sweep_spec fuzz_eigengrasps fuzz_postures_csv"
+  fuzz_sweep_spec fuzz_eigengrasps fuzz_postures_csv fuzz_operator_stream"
 targets=${TARGETS:-$all}
 # shellcheck source=tools/ci/sanitized_tree.sh
 . tools/ci/sanitized_tree.sh
@@ -55,6 +55,7 @@ seeds() {  # the shipped files each target starts from
     fuzz_sweep_spec) ls examples/sweep-*.yaml tests/fuzz/seeds/sweep_spec/* ;;
     fuzz_eigengrasps) ls designs/*/eigengrasps.yaml examples/eigengrasps/*.yaml ;;
     fuzz_postures_csv) ls tests/fuzz/seeds/postures_csv/* ;;
+    fuzz_operator_stream) ls tests/fuzz/seeds/operator_stream/* ;;
   esac
   ls tests/fuzz/regressions/"${1#fuzz_}"/* 2>/dev/null || true
 }
@@ -63,7 +64,7 @@ dict() {
     fuzz_urdf) echo "-dict=$src/tests/fuzz/urdf.dict" ;;
     fuzz_obj) echo "-dict=$src/tests/fuzz/obj.dict" ;;
     fuzz_ply) echo "-dict=$src/tests/fuzz/ply.dict" ;;
-    fuzz_postures_csv) echo "-dict=$src/tests/fuzz/postures_csv.dict" ;;
+    fuzz_postures_csv | fuzz_operator_stream) echo "-dict=$src/tests/fuzz/postures_csv.dict" ;;
     fuzz_mesh*) ;;
     *) echo "-dict=$src/tests/fuzz/yaml.dict" ;;
   esac
