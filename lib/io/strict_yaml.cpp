@@ -1,6 +1,7 @@
 #include "lib/io/strict_yaml.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -95,14 +96,15 @@ std::string Node::as_string() const {
 double Node::as_double() const {
   if (!node_.IsScalar()) fail("expected a number");
   const std::string s = node_.Scalar();
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
+  // strtod, not std::stod: stod throws on underflow, so a subnormal such as
+  // 3.335e-321 (which eigenhand's own writers can print, e.g. the mean of
+  // fitted postures; fuzz finding #20) was refused although it is a finite
+  // number. Underflow gives the subnormal (or 0); overflow gives inf and is
+  // refused below.
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end == s.c_str() || static_cast<std::size_t>(end - s.c_str()) != s.size())
     fail("expected a number, got '" + s + "'");
-  }
-  if (used != s.size()) fail("expected a number, got '" + s + "'");
   if (!std::isfinite(v)) fail("expected a finite number, got '" + s + "'");
   return v;
 }

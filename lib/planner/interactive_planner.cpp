@@ -71,8 +71,14 @@ OperatorStream read_operator_stream(const std::string& path, const EigengraspSpa
     if (!s.samples.empty() && o.time < s.samples.back().time)
       throw InputError(path, lineno, "time: " + f[0] + " comes before the previous sample's");
     const Eigen::Vector3d r(v[4], v[5], v[6]);
+    // stableNorm: |r|^2 overflows for components near 1e154 and more (fuzz
+    // finding #19: a NaN wrist). An angle beyond 1000 rad is no tracker's
+    // output and has lost its precision: refused.
+    const double angle = r.stableNorm();
+    if (!(angle <= 1000.0))
+      throw InputError(path, lineno, "rx, ry, rz: a rotation vector of " + pool::format_number(angle) + " rad; at most 1000");
     o.wrist.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
-    if (r.norm() > 0) o.wrist.linear() = Eigen::AngleAxisd(r.norm(), r / r.norm()).toRotationMatrix();
+    if (angle > 0) o.wrist.linear() = Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
     o.amplitudes.assign(static_cast<std::size_t>(space.size()), std::nullopt);
     std::vector<std::optional<double>> value(static_cast<std::size_t>(space.size())), sigma = value;
     for (std::size_t c = 0; c < column.size(); ++c) {

@@ -13,6 +13,7 @@
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/planner/eigengrasps.hpp"
+#include "lib/planner/interactive_planner.hpp"
 #include "lib/planner/posture_pca.hpp"
 #include "lib/pool/pool.hpp"
 #include "lib/sweep/sweep_spec.hpp"
@@ -199,6 +200,9 @@ TEST(FuzzRegressions, PosturesCsv) {
   const std::map<std::string, std::string> expected = {
       {"mean-an-ulp-beyond-joint-limit", ""},
       {"identical-postures-rounding-noise-fitted", "the postures are all the same: no variance to explain"},
+      // A posture value of 1e-320 (subnormal): the fitted origin 3.335e-321
+      // was written, and the YAML reader (std::stod) refused it (#20).
+      {"subnormal-mean-refused-by-yaml", ""},
   };
   const model::HandModel sdm4f = model::load_design(data + "/designs/sdm4f");
   test::TempDir dir;
@@ -231,4 +235,25 @@ TEST(FuzzRegressions, PosturesCsv) {
     ++seen;
   }
   EXPECT_EQ(seen, static_cast<int>(expected.size()));
+}
+
+TEST(FuzzRegressions, OperatorStreams) {
+  // The interactive planner's stream (plan --interactive --input): a rotation
+  // vector with a component of 1e306 overflowed |r|^2 and made a NaN wrist (#19).
+  const std::map<std::string, std::string> expected = {
+      {"huge-rotation-vector-nan-wrist", "rx, ry, rz: a rotation vector of 1e+306 rad; at most 1000"},
+  };
+  const model::HandModel m = model::load_design(data + "/designs/gripper2f");
+  const planner::EigengraspFile eg = planner::load_eigengrasps(data + "/designs/gripper2f", m);
+  test::TempDir dir;
+  int seen = 0;
+  for (const auto& e : fs::directory_iterator(regressions / "operator_stream")) {
+    const std::string name = e.path().filename().string();
+    ASSERT_TRUE(expected.count(name)) << "no expected message for " << name;
+    const std::string why = input_error_of(
+        [&] { planner::read_operator_stream(dir.write("stream.csv", test::read_text(e.path().string())), eg.space); });
+    EXPECT_EQ(why, expected.at(name)) << name;
+    ++seen;
+  }
+  EXPECT_GT(seen, 0);
 }
