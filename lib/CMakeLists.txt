@@ -3,8 +3,8 @@ add_library(eigenhand_io io/strict_yaml.cpp io/atomic_file.cpp io/xml_text.cpp i
 target_include_directories(eigenhand_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp)
 
-# eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL) and the Eigen curvature fit.
-add_library(eigenhand_mesh geometry/mesh.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
+# eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL), oriented boxes and the Eigen curvature fit.
+add_library(eigenhand_mesh geometry/mesh.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
 target_include_directories(eigenhand_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_mesh PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
 

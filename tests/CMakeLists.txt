@@ -100,7 +100,7 @@ target_include_directories(test_fuzz_regressions PRIVATE ${TINYXML_INCLUDE_DIR})
 # Eigengrasp planning (issue 8): subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6).
 eigenhand_test(test_planner planner/test_eigengrasps.cpp planner/test_posture_pca.cpp planner/test_annealing.cpp
   planner/test_contact_energy.cpp planner/test_potential_quality.cpp planner/test_grasp_planner.cpp
-  planner/test_interactive_planner.cpp LIBS eigenhand_planner)
+  planner/test_interactive_planner.cpp planner/test_oriented_box.cpp LIBS eigenhand_planner)
 eigenhand_test(test_planner_cli planner/test_planner_cli.cpp LIBS eigenhand_planner)
 target_compile_definitions(test_planner_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_planner_cli eigenhand)

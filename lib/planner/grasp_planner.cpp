@@ -56,10 +56,12 @@ EigengraspProblem::EigengraspProblem(const model::HandModel& model, const Eigeng
   link_probe_.assign(nl, Eigen::Vector3d::Zero());
   link_centre_.assign(nl, Eigen::Vector3d::Zero());
   link_radius_.assign(nl, 0.0);
+  link_box_.assign(nl, std::nullopt);
   for (std::size_t l = 0; l < nl; ++l) {
     const geometry::CollisionMesh& cm = hand.links[l];
     if (cm.empty()) continue;
     const Eigen::MatrixX3d& v = cm.mesh().vertices;
+    link_box_[l] = geometry::box_of(cm.mesh());
     link_probe_[l] = v.colwise().mean().transpose();
     link_centre_[l] = 0.5 * (cm.lower() + cm.upper());
     for (Eigen::Index i = 0; i < v.rows(); ++i) {
@@ -138,14 +140,20 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
     const Eigen::Isometry3d& tl = in_object[l] = t * poses[l];
     const geometry::CollisionMesh& cm = hand_.links[l];
     if (cm.empty() || box_distance(tl * link_centre_[l], lo, hi) > link_radius_[l]) continue;
-    if (geometry::collides(cm, tl, object_, Eigen::Isometry3d::Identity())) return std::nullopt;
+    const std::optional<geometry::OrientedBox>& box = link_box_[l];
+    if (box ? query_.touches_box(geometry::transformed(*box, tl))
+            : geometry::collides(cm, tl, object_, Eigen::Isometry3d::Identity()))
+      return std::nullopt;
     const Eigen::Vector3d probe = tl * link_probe_[l];
     if (box_distance(probe, lo, hi) == 0.0 && query_.inside(probe)) return std::nullopt;
   }
   for (const auto& [a, b] : collision_pairs_) {
     const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
     if ((poses[ia] * link_centre_[ia] - poses[ib] * link_centre_[ib]).norm() > link_radius_[ia] + link_radius_[ib]) continue;
-    if (geometry::collides(hand_.links[ia], poses[ia], hand_.links[ib], poses[ib])) return std::nullopt;
+    const std::optional<geometry::OrientedBox>&ba = link_box_[ia], &bb = link_box_[ib];
+    if (ba && bb ? geometry::overlaps(geometry::transformed(*ba, poses[ia]), geometry::transformed(*bb, poses[ib]))
+                 : geometry::collides(hand_.links[ia], poses[ia], hand_.links[ib], poses[ib]))
+      return std::nullopt;
   }
   // Each desired contact's last nearest triangle starts its next search (the
   // answer does not depend on it; annealing moves little from step to step).

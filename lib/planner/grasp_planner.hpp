@@ -15,7 +15,10 @@
 // amplitudes a, inside the subspace's amplitude limits.
 // A state is illegal when the posture q_m + E a leaves the joint limits, a
 // link intersects the object or lies inside it, or (optionally) two links of
-// different branches of the kinematic tree intersect each other.
+// different branches of the kinematic tree intersect each other. Links that
+// are boxes (every shipped hand's) are tested as solid boxes
+// (geometry/oriented_box.hpp, MeshQuery::touches_box), any other link mesh
+// by FCL.
 // Two states are distinct (best list) when their palm positions are more
 // than `distinct_position` times the object size (largest bounding-box
 // extent) apart, or their palm orientations more than `distinct_angle`.
@@ -127,6 +130,7 @@ class EigengraspProblem {
   std::vector<Eigen::Vector3d> link_probe_;         // per link: a point of its mesh (inside test), link frame
   std::vector<Eigen::Vector3d> link_centre_;        // per link: centre of its mesh's box, link frame
   std::vector<double> link_radius_;                 // per link: largest vertex distance from that centre
+  std::vector<std::optional<geometry::OrientedBox>> link_box_;  // per link: its mesh as a box, if it is one
   std::vector<std::pair<int, int>> collision_pairs_;  // link pairs checked for self-collision
 };
 

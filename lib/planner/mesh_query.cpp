@@ -189,6 +189,31 @@ double MeshQuery::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point, int*
   return std::sqrt(best);
 }
 
+bool MeshQuery::touches_box(const geometry::OrientedBox& box) const {
+  // The box's own axis-aligned bounds reject most nodes at the cost of six
+  // comparisons; the box's axes (may_overlap) the rest that are far.
+  const Eigen::Vector3d reach = box.axes.cwiseAbs() * box.half;
+  const Eigen::Vector3d blo = box.centre - reach, bhi = box.centre + reach;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[static_cast<std::size_t>(stack[--top])];
+    if ((nd.lo.array() > bhi.array()).any() || (nd.hi.array() < blo.array()).any()) continue;
+    if (!geometry::may_overlap(box, nd.lo, nd.hi)) continue;
+    if (nd.left >= 0) {
+      stack[top++] = nd.left;
+      stack[top++] = nd.right;
+      continue;
+    }
+    for (int t = nd.first; t < nd.first + nd.count; ++t) {
+      const auto i = static_cast<std::size_t>(t);
+      if (geometry::overlaps(box, a_[i], b_[i], c_[i])) return true;
+    }
+  }
+  return false;
+}
+
 bool MeshQuery::inside(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d inv(1.0 / kRay[0], 1.0 / kRay[1], 1.0 / kRay[2]);
   int winding = 0;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lib/geometry/mesh.hpp"
+#include "lib/geometry/oriented_box.hpp"
 
 namespace eigenhand::planner {
 
@@ -30,6 +31,10 @@ class MeshQuery {
   // the signed crossings of a ray from p, each +1 leaving a shell and -1
   // entering one, sum to a positive number.
   bool inside(const Eigen::Vector3d& p) const;
+  // Whether the solid box (mesh frame) meets a triangle of the surface: the
+  // planner's collision test for box links (geometry/oriented_box.hpp says
+  // why it is not FCL's). A box wholly inside the solid meets none.
+  bool touches_box(const geometry::OrientedBox& box) const;
 
   const Eigen::Vector3d& lower() const { return lower_; }
   const Eigen::Vector3d& upper() const { return upper_; }
