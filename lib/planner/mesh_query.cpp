@@ -14,12 +14,7 @@ namespace {
 constexpr int kLeafSize = 4;
 
 double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  double d2 = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double d = p[a] < lo[a] ? lo[a] - p[a] : (p[a] > hi[a] ? p[a] - hi[a] : 0.0);
-    d2 += d * d;
-  }
-  return d2;
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();  // branch-free: the hot loop of nearest()
 }
 
 // Squared distance from p to the box's centre: the tie-break between children

@@ -54,7 +54,7 @@ int run_plan_interactive(const PlanOptions& o) {
         << " stuck iterations), " << r.candidates.size()
         << " pre-grasps queued, " << r.form_closed << " form-closed; wall " << fixed(r.wall_seconds, 2) << " s on "
         << o.threads << " closing thread(s)\n";
-  table << "  cand  run  iteration  stream s  wall s  sample  quality   epsilon\n";
+  table << "  cand  run  iteration  stream s  queued s  closed s  sample  quality   epsilon   (wall s since the start)\n";
   csv << "candidate,run,rank,iteration,stream_time,sample,quality,distance,theta,phi";
   for (const auto& name : in.eigengrasps.space.names()) csv << "," << name;
   csv << ",status,contacts,epsilon,form_closed\n";
@@ -72,8 +72,8 @@ int run_plan_interactive(const PlanOptions& o) {
         << (g.closing.contacts.empty() ? "" : num(g.gws.epsilon)) << "," << (g.form_closed ? 1 : 0) << "\n";
     if (!g.form_closed) continue;
     char line[160];
-    std::snprintf(line, sizeof line, "  %4zu  %3d  %9ld  %8.3f  %6.3f  %6d  %8.4f  %s\n", i, c.run, c.iteration,
-                  c.stream_time, c.closed_wall, c.sample, g.quality, general(g.gws.epsilon).c_str());
+    std::snprintf(line, sizeof line, "  %4zu  %3d  %9ld  %8.3f  %8.3f  %8.3f  %6d  %8.4f  %s\n", i, c.run, c.iteration,
+                  c.stream_time, c.queued_wall, c.closed_wall, c.sample, g.quality, general(g.gws.epsilon).c_str());
     table << line;
     out.grasps.push_back(g.grasp);
     wo.grasp_comments.push_back(g.grasp.id + ": found at iteration " + std::to_string(c.iteration) + " (stream " +
