@@ -1,5 +1,6 @@
 #include "lib/planner/interactive_planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -120,6 +121,7 @@ bool same_pose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) { return 
 
 struct Job {
   std::size_t index;
+  std::size_t approach;  // wrist moves before it was queued
   Eigen::Isometry3d hand_in_object;
   Eigen::VectorXd posture;
 };
@@ -164,8 +166,14 @@ InteractiveResult plan_interactive(const model::HandModel& model, const Eigengra
         std::unique_lock<std::mutex> lock(m);
         cv.wait(lock, [&] { return done || !queue.empty(); });
         if (queue.empty()) return;
-        job = std::move(queue.front());
-        queue.pop_front();
+        // The newest approach's pre-grasps first, in queue order: a backlog
+        // from an approach the operator has left must not delay the answer
+        // for the current one. Only the order of the closings changes, not
+        // which are closed, so the result stays deterministic.
+        auto it = queue.begin();
+        while (it->approach != queue.back().approach) ++it;
+        job = std::move(*it);
+        queue.erase(it);
       }
       PlannedGrasp g = close_pregrasp(model, hand, problem.object_collision(), job.hand_in_object, job.posture, closing);
       const double t = wall();
@@ -199,10 +207,21 @@ InteractiveResult plan_interactive(const model::HandModel& model, const Eigengra
   BestList run_best(settings.candidates_per_run,
                     [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return problem.distinct(x, y); });
   int run = 0;
+  // Palm poses and postures queued so far: a run often ends on the state the
+  // previous one ended on (a restart from a good grasp rarely finds a legal
+  // way out of it), and closing it again would only repeat a result.
+  std::vector<std::pair<Eigen::Matrix4d, Eigen::VectorXd>> queued;
   auto flush = [&](long iteration) {
     std::lock_guard<std::mutex> lock(m);
     int rank = 0;
     for (const BestState& b : run_best.states()) {
+      const Eigen::Isometry3d palm = problem.hand_in_object(b.x);
+      const Eigen::VectorXd q = problem.posture(b.x);
+      if (std::any_of(queued.begin(), queued.end(), [&](const auto& e) { return e.first == palm.matrix() && e.second == q; })) {
+        ++r.repeats;
+        continue;
+      }
+      queued.emplace_back(palm.matrix(), q);
       InteractiveCandidate c;
       c.run = run;
       c.iteration = iteration;
@@ -214,7 +233,7 @@ InteractiveResult plan_interactive(const model::HandModel& model, const Eigengra
       c.grasp.amplitudes = b.x.tail(k);
       c.grasp.quality = -b.energy;
       c.grasp.grasp.id = object_name + "-interactive-r" + std::to_string(run) + "-" + std::to_string(rank++);
-      queue.push_back(Job{slots.size(), problem.hand_in_object(b.x), problem.posture(b.x)});
+      queue.push_back(Job{slots.size(), changes.size(), palm, q});
       slots.push_back(std::move(c));
     }
     cv.notify_all();

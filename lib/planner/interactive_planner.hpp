@@ -5,7 +5,8 @@
 // (ConeSearch, §5.3.1) from the current wrist pose, restarted every
 // `restart_every` iterations (2,000), each run's best distinct pre-grasps
 // queued; closing and form-closure tests of the queued pre-grasps on worker
-// threads. Amplitude targets bias the neighbour generation ((5.5)-(5.6),
+// threads, the current approach's first (a backlog from a wrist pose the
+// operator has left waits). Amplitude targets bias the neighbour generation ((5.5)-(5.6),
 // Annealer::set_target).
 //
 // The replay is deterministic: stream time advances with the iterations
@@ -72,6 +73,7 @@ struct InteractiveCandidate {
 struct InteractiveResult {
   std::vector<InteractiveCandidate> candidates;  // in queue order
   int form_closed = 0;
+  int repeats = 0;  // runs' best pre-grasps not queued: the same palm pose and posture as one queued before
   AnnealCounters counters;
   long iterations = 0;
   double wall_seconds = 0;

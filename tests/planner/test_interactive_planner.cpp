@@ -104,7 +104,15 @@ TEST(InteractivePlanner, AStillWristYieldsFormClosedGraspsTheSameOnAnyThreadCoun
   const planner::InteractiveResult a = planner::plan_interactive(s.m, s.eg, s.hand, s.cylinder, "cylinder", stream, quick(), {}, 1);
   const planner::InteractiveResult b = planner::plan_interactive(s.m, s.eg, s.hand, s.cylinder, "cylinder", stream, quick(), {}, 2);
   EXPECT_EQ(a.iterations, 4000);
-  ASSERT_GE(a.candidates.size(), 4u);  // at least one per run
+  ASSERT_GE(a.candidates.size() + static_cast<std::size_t>(a.repeats), 4u);  // at least one per run
+  EXPECT_EQ(a.repeats, b.repeats);
+  EXPECT_GT(a.repeats, 0) << "the still wrist makes runs end on a state queued before";
+  // A repeat of a queued pre-grasp is not queued again.
+  for (std::size_t i = 0; i < a.candidates.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_FALSE(a.candidates[i].grasp.hand_in_object.matrix() == a.candidates[j].grasp.hand_in_object.matrix() &&
+                   a.candidates[i].grasp.pregrasp == a.candidates[j].grasp.pregrasp)
+          << i << " repeats " << j;
   EXPECT_GT(a.form_closed, 0);
   ASSERT_EQ(a.approaches.size(), 1u);
   ASSERT_GE(a.approaches[0].first_form_closed, 0);

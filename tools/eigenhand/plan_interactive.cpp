@@ -52,7 +52,7 @@ int run_plan_interactive(const PlanOptions& o) {
         << general(o.iterations_per_second) << " iterations per stream second\n";
   table << r.iterations << " iterations (" << r.counters.illegal << " illegal states redrawn, " << r.counters.stuck
         << " stuck iterations), " << r.candidates.size()
-        << " pre-grasps queued, " << r.form_closed << " form-closed; wall " << fixed(r.wall_seconds, 2) << " s on "
+        << " pre-grasps queued (" << r.repeats << " repeats of queued ones skipped), " << r.form_closed << " form-closed; wall " << fixed(r.wall_seconds, 2) << " s on "
         << o.threads << " closing thread(s)\n";
   table << "  cand  run  iteration  stream s  queued s  closed s  sample  quality   epsilon   (wall s since the start)\n";
   csv << "candidate,run,rank,iteration,stream_time,sample,quality,distance,theta,phi";
