@@ -4,6 +4,7 @@ add_executable(eigenhand
   eigenhand/analyze_command.cpp
   eigenhand/bench_command.cpp
   eigenhand/bench_candidates.cpp
+  eigenhand/bench_interactive.cpp
   eigenhand/pool_command.cpp
   eigenhand/optimize_command.cpp
   eigenhand/contact_command.cpp

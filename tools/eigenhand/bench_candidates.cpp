@@ -11,16 +11,6 @@
 #include "tools/eigenhand/cli_common.hpp"
 
 namespace eigenhand::cli {
-namespace {
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, p * static_cast<double>(v.size())))];
-}
-
-}  // namespace
-
 void add_bench_candidates_flags(CLI::App& app, BenchCandidatesOptions& o) {
   add_closing_flags(app, o.common);
   app.add_option("--object", o.objects, "object mesh, repeatable (default: glass, flask, mug, phone, airplane)");

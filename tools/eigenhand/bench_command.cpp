@@ -203,10 +203,15 @@ Runner add_bench_command(CLI::App& app) {
   add_bench_candidates_flags(*c, *co);
   CLI::App* d = app.add_subcommand("anneal", "eigengrasp annealing iterations per second (contact energy, seed ch. 4)");
   const Runner anneal = add_bench_anneal_flags(*d);
-  return [o, oo, co, a, b, d, anneal] {
+  CLI::App* e = app.add_subcommand("interactive",
+                                   "interactive planner (seed ch. 5): time to the first form-closed grasp per approach "
+                                   "on a shipped operator stream, human20 and the glass");
+  const Runner interactive = add_bench_interactive_flags(*e);
+  return [o, oo, co, a, b, d, e, anneal, interactive] {
     if (a->parsed()) return run_bench(*o);
     if (b->parsed()) return run_bench_optimize(*oo);
     if (d->parsed()) return anneal();
+    if (e->parsed()) return interactive();
     return run_bench_candidates(*co);
   };
 }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -103,6 +104,12 @@ void Progress::update(std::size_t done, std::size_t total) {
 
 void Progress::finish() {
   if (enabled_) std::fprintf(stderr, "\n");
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1), p * static_cast<double>(v.size())))];
 }
 
 }  // namespace eigenhand::cli

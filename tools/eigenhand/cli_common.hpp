@@ -6,6 +6,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace eigenhand::cli {
 
@@ -13,6 +14,9 @@ enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2 };
 
 // Shipped data: designs/, pools/ of the source tree this binary was built from.
 std::string data_path(const std::string& relative);
+
+// The p-quantile of v by nearest rank (the benchmarks' medians; 0 if empty).
+double percentile(std::vector<double> v, double p);
 
 // NaN is never a meaningful value, but CLI11 reads "nan" as a double and lets
 // it through range checks (comparisons with NaN are false). Returns

@@ -21,6 +21,8 @@ Runner add_eigengrasps_command(CLI::App& app);
 Runner add_plan_command(CLI::App& app);
 // `bench anneal` (in plan_command.cpp): registers its flags, returns its runner.
 Runner add_bench_anneal_flags(CLI::App& app);
+// `bench interactive` (bench_interactive.cpp): the same.
+Runner add_bench_interactive_flags(CLI::App& app);
 Runner add_export_command(CLI::App& app);
 Runner add_validate_command(CLI::App& app);
 
