@@ -23,7 +23,7 @@ quality::GwsQuality potential_quality(const std::vector<PotentialContact>& conta
     q.message = "no desired contact within reach of the object (every 1 - Delta_i <= 0)";
     return q;
   }
-  return quality::gws_quality(all);
+  return quality::gws_quality(all, /*volume=*/false);
 }
 
 }  // namespace eigenhand::planner

@@ -66,11 +66,11 @@ double coordinate_scale(const Eigen::MatrixXd& w) { return w.size() ? w.cwiseAbs
 // qh_new_qhull leaves it) that would exit() the process, so errors come back
 // here through setjmp, as in Qhull's own user_eg_r.c. Only C frames are
 // skipped and nothing here needs a destructor.
-int measure_hull(qhT* q, GwsQuality& r) {
+int measure_hull(qhT* q, bool volume, GwsQuality& r) {
   const int code = setjmp(q->errexit);
   if (code == 0) {
     q->NOerrexit = False;
-    qh_getarea(q, q->facet_list);  // sets totvol (and totarea)
+    if (volume) qh_getarea(q, q->facet_list);  // sets totvol (and totarea)
     double eps = std::numeric_limits<double>::infinity();
     int facets = 0;
     // Facet planes are normal . x + offset = 0 with unit outward normals, so
@@ -80,7 +80,7 @@ int measure_hull(qhT* q, GwsQuality& r) {
       ++facets;
     }
     r.epsilon = eps;
-    r.volume = q->totvol;
+    r.volume = volume ? q->totvol : 0.0;
     r.facets = facets;
     // How far points stick out of, and vertices sink below, their facets:
     // what a facet plane, hence epsilon, may be off by. With joggling, the
@@ -94,7 +94,7 @@ int measure_hull(qhT* q, GwsQuality& r) {
 // Runs Qhull once on the points with the given options; fills r (epsilon,
 // volume, facets) on success and returns Qhull's exit code (qh_ERRnone = 0),
 // with everything Qhull printed in *log.
-int run_qhull(const Eigen::MatrixXd& w, const char* options, GwsQuality& r, std::string* log) {
+int run_qhull(const Eigen::MatrixXd& w, const char* options, bool volume, GwsQuality& r, std::string* log) {
   // Qhull reads point j at points + 6 j: the column-major 6 x N matrix as it is.
   // It wants a mutable array (and a mutable command string) but, with
   // ismalloc = False, neither changes nor frees them.
@@ -116,7 +116,7 @@ int run_qhull(const Eigen::MatrixXd& w, const char* options, GwsQuality& r, std:
   // qh_new_qhull catches its own errors with setjmp/longjmp inside C code
   // only (no C++ frame is skipped) and returns the exit code.
   const int code = qh_new_qhull(qh.get(), 6, static_cast<int>(w.cols()), points.data(), False, cmd.data(), nullptr, err);
-  const int measured = code == qh_ERRnone ? measure_hull(qh.get(), r) : code;
+  const int measured = code == qh_ERRnone ? measure_hull(qh.get(), volume, r) : code;
   qh_freeqhull(qh.get(), !qh_ALL);
   int curlong = 0, totlong = 0;
   qh_memfreeshort(qh.get(), &curlong, &totlong);
@@ -151,7 +151,7 @@ int affine_rank(const Eigen::MatrixXd& points, double rel_tol) {
   return rank;
 }
 
-GwsQuality gws_quality(const Eigen::MatrixXd& w) {
+GwsQuality gws_quality(const Eigen::MatrixXd& w, bool volume) {
   GwsQuality r;
   r.points = static_cast<int>(w.cols());
   if (w.rows() != 6) {
@@ -182,7 +182,7 @@ GwsQuality gws_quality(const Eigen::MatrixXd& w) {
   // the facet count. No "QJ" unless Qhull gives up (below).
   const double scale = coordinate_scale(w);
   std::string log;
-  int code = run_qhull(w, "qhull Qx", r, &log);
+  int code = run_qhull(w, "qhull Qx", volume, r, &log);
   if (code == qh_ERRnone && r.width > kEpsilonTolerance * scale) {
     code = qh_ERRwide;
     log = "the hull's facets are " + short_number(r.width) + " wide\n" + log;
@@ -198,7 +198,7 @@ GwsQuality gws_quality(const Eigen::MatrixXd& w) {
     // merges, left a facet 0.19 wide on mug-06, and "Q14" fails elsewhere.)
     std::string joggled_log;
     GwsQuality j = r;
-    const int jcode = run_qhull(w, "qhull QJ", j, &joggled_log);
+    const int jcode = run_qhull(w, "qhull QJ", volume, j, &joggled_log);
     if (jcode == qh_ERRnone) {
       r = j;
       code = jcode;

@@ -48,7 +48,7 @@ struct GwsQuality {
   // <= 0 when it is not (then -epsilon is the largest violation of a facet
   // inequality, not a distance to the hull). 0 for degenerate and error.
   double epsilon = 0.0;
-  double volume = 0.0;  // 6-D volume of the hull in the scaled wrench coordinates
+  double volume = 0.0;  // 6-D volume of the hull in the scaled wrench coordinates (0 if not asked for)
   int facets = 0;       // hull facets (after Qhull's merging of coplanar ones)
   double width = 0.0;   // bound on epsilon's error from Qhull (facet width; joggle size with QJ)
   int points = 0;       // wrench points given
@@ -82,7 +82,9 @@ int affine_rank(const Eigen::MatrixXd& points, double rel_tol = kRankTolerance);
 
 // Epsilon and volume of conv(columns of `wrenches`), a 6 x N matrix. Never
 // throws: every failure is a status with a message.
-GwsQuality gws_quality(const Eigen::MatrixXd& wrenches);
+// `volume` false skips the volume (about a tenth of Qhull's time in 6-D:
+// the planner's closings and its potential-quality energy need only epsilon).
+GwsQuality gws_quality(const Eigen::MatrixXd& wrenches, bool volume = true);
 
 // Of a pool grasp whose blocks `b` were built from `g` (grasp::build_grasp_blocks).
 GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b);

@@ -51,6 +51,12 @@ TEST(GwsPolytopes, CrossPolytopeHasInscribedRadiusOneOverSqrt6) {
   EXPECT_EQ(q.facets, 64);
   EXPECT_EQ(q.rank, 6);
   EXPECT_TRUE(quality::strict_form_closure_lp(cross_polytope()).strictly_inside);
+  // Without the volume: the same hull, epsilon and status.
+  const auto nv = quality::gws_quality(cross_polytope(), /*volume=*/false);
+  EXPECT_EQ(nv.status, GwsStatus::ok);
+  EXPECT_EQ(nv.epsilon, q.epsilon);
+  EXPECT_EQ(nv.facets, 64);
+  EXPECT_EQ(nv.volume, 0.0);
 }
 
 TEST(GwsPolytopes, HypercubeHasInscribedRadiusOne) {
