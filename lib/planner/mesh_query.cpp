@@ -187,7 +187,11 @@ double MeshQuery::nearest(const Eigen::Vector3d& p, Eigen::Vector3d* point, int*
 bool MeshQuery::touches_box(const geometry::OrientedBox& box) const {
   // The box's own axis-aligned bounds reject most nodes at the cost of six
   // comparisons; the box's axes (may_overlap) the rest that are far.
-  const Eigen::Vector3d reach = box.axes.cwiseAbs() * box.half;
+  // (geometry::may_overlap's two halves, unrolled here with what they share
+  // computed once per query: the hot loop of the planner's legality test.)
+  const Eigen::Matrix3d abs_axes = box.axes.cwiseAbs();
+  const Eigen::Matrix3d axes_t = box.axes.transpose();
+  const Eigen::Vector3d reach = abs_axes * box.half;
   const Eigen::Vector3d blo = box.centre - reach, bhi = box.centre + reach;
   int stack[128];
   int top = 0;
@@ -195,7 +199,9 @@ bool MeshQuery::touches_box(const geometry::OrientedBox& box) const {
   while (top > 0) {
     const Node& nd = nodes_[static_cast<std::size_t>(stack[--top])];
     if ((nd.lo.array() > bhi.array()).any() || (nd.hi.array() < blo.array()).any()) continue;
-    if (!geometry::may_overlap(box, nd.lo, nd.hi)) continue;
+    // The box's own axes: the node's extent along them is |axes|^T e.
+    const Eigen::Vector3d t = axes_t * (0.5 * (nd.lo + nd.hi) - box.centre);
+    if (((t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).array() > 0).any()) continue;
     if (nd.left >= 0) {
       stack[top++] = nd.left;
       stack[top++] = nd.right;
