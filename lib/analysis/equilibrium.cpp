@@ -41,6 +41,10 @@ bool EquilibriumSettings::IsValid(std::string *why) const {
         if (why) *why = "balanced dofs must be >= 0";
         return false;
       }
+  if (!external_wrench.allFinite()) {
+    if (why) *why = "the external wrench must be finite";
+    return false;
+  }
   return qp.IsValid(why);
 }
 
@@ -67,7 +71,8 @@ solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const grasp::
   p.A.setZero(6, ng + na + ns);
   p.A.leftCols(ng) = b.G;
   if (ng > 0) p.A.block(3, 0, 3, ng) /= m.length_scale;  // (a block of an empty matrix offsets a null pointer: UB)
-  p.f.setZero(6);
+  p.f = -s.external_wrench;  // G y should cancel it
+  p.f.tail<3>() /= m.length_scale;
   p.E.resize(static_cast<Eigen::Index>(rows.size()), ng + na + ns);
   p.b.resize(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -108,6 +113,7 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::Gr
     const double force = std::max(p.b.size() ? p.b.cwiseAbs().maxCoeff() / lever : 0.0, 1e-9);
     solvers::LsqProblem scaled = p;
     scaled.A /= force;
+    scaled.f /= force;
     solvers::IpoptSettings is;
     is.tolerance = 1e-11;
     is.acceptable_tolerance = 1e-10;  // Ipopt's default 1e-6 would decide
@@ -165,7 +171,7 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::Gr
   r.tendon_forces = s.tendon_force ? Eigen::VectorXd::Constant(b.actuators, *s.tendon_force)
                                    : Eigen::VectorXd(q.y.segment(ng, b.actuators).cwiseMax(0.0));
   r.object_wrench = b.G * yg;
-  Eigen::Matrix<double, 6, 1> w = r.object_wrench;
+  Eigen::Matrix<double, 6, 1> w = r.object_wrench + s.external_wrench;
   w.tail<3>() /= m.length_scale;
   r.unbalanced = w.norm();
   r.status = r.unbalanced <= m.stable_tolerance * r.total_normal_force ? GraspStatus::stable : GraspStatus::unbalanced;

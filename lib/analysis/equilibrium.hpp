@@ -1,10 +1,13 @@
 // Per-grasp quasistatic equilibrium (seed §6.3; conventions "Per-grasp
 // analysis"): with contact-force weights y >= 0 (edge form) and tendon
 // tensions delta >= 0,
-//     minimize ||W G y||^2  subject to  J_c' D y - J_d' delta = tau_spring,
-// or with delta fixed (tendon_force set): J_c' D y = tau_spring + J_d' delta.
-// Verdict: slip if infeasible; stable if ||W G y|| <= stable_tolerance * sum(nu);
-// otherwise unbalanced. A solver failure is its own status.
+//     minimize ||W (G y + w_ext)||^2  subject to  J_c' D y - J_d' delta = tau_spring,
+// or with delta fixed (tendon_force set): J_c' D y = tau_spring + J_d' delta;
+// w_ext is an external wrench on the object (its weight, say; zero by
+// default: the seed's analysis, which knows nothing of the object's mass).
+// Verdict: slip if infeasible; stable if ||W (G y + w_ext)|| <=
+// stable_tolerance * sum(nu); otherwise unbalanced. A solver failure is its
+// own status.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,12 +40,15 @@ struct EquilibriumSettings {
   // -1) at its lower. The stop adds an unknown torque that can only push away
   // from the limit (one more nonnegative unknown per stop, after the tensions).
   std::vector<std::pair<int, int>> stops;
+  // Wrench the world applies to the object besides the contacts (N and N m,
+  // base frame, about the grasp's object_origin as G's columns are).
+  Eigen::Matrix<double, 6, 1> external_wrench = Eigen::Matrix<double, 6, 1>::Zero();
   bool IsValid(std::string* why) const;
 };
 
 struct EquilibriumResult {
   GraspStatus status = GraspStatus::solver_failure;
-  double unbalanced = 0.0;          // ||W G y||: force (N) and torque / rho
+  double unbalanced = 0.0;          // ||W (G y + w_ext)||: force (N) and torque / rho
   double total_normal_force = 0.0;  // sum of nu, N
   Eigen::VectorXd normal_forces;    // nu per contact, N
   Eigen::VectorXd tendon_forces;    // delta per actuator, N

@@ -109,6 +109,8 @@ bool ClosingSettings::IsValid(std::string *why) const {
   model::ContactModel cm;
   if (!contact_model.empty() && !model::contact_model_from_string(contact_model, &cm))
     return bad("contact_model must be pcwf or soft");
+  for (const ObjectLoad &l : loads)
+    if (!l.force.allFinite() || !l.point.allFinite()) return bad("every load's force and point must be finite");
   return qp.IsValid(why);
 }
 
@@ -271,10 +273,11 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   grasp.id = "closing";
   grasp.object_origin = object_origin;
   grasp::GraspBlocks blocks;
-  auto solve_qp = [&](double s) {
+  auto solve_qp = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
     grasp.q = q;
     grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
     analysis::EquilibriumSettings qs = st.qp;
+    qs.external_wrench = load;
     qs.tendon_force = s * force;
     qs.balanced_dofs = std::vector<int>{};
     qs.stops.clear();
@@ -312,7 +315,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       fixed[static_cast<std::size_t>(d)] = 1;
       res.stopped[static_cast<std::size_t>(d)] = 1;
     }
-    const analysis::EquilibriumResult e = solve_qp(s);
+    const analysis::EquilibriumResult e = solve_qp(s, st.qp.external_wrench);
     ContactEvent ev{s, l, p.point_a, nrm, e.status, e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced};
     res.events.push_back(ev);
     if (e.status == analysis::GraspStatus::solver_failure) {
@@ -486,9 +489,15 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   // The grasp: actuation set to the design's level with the posture frozen.
   // (A joint resting on its limit with no contact beyond it carries no
   // contact force: like a free joint, it stays out of the QP.)
-  res.final_qp = solve_qp(1.0);
+  res.final_qp = solve_qp(1.0, st.qp.external_wrench);
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
+  if (e.status == analysis::GraspStatus::stable || e.status == analysis::GraspStatus::unbalanced)
+    for (const ObjectLoad &l : st.loads) {
+      Eigen::Matrix<double, 6, 1> w;
+      w << l.force, (object_pose * l.point - object_origin).cross(l.force);
+      res.load_qp.push_back(solve_qp(1.0, w));
+    }
   // Epsilon (a 6-D hull, most of a closing's cost) only prunes balanced
   // grasps (and is taken for the others only on request).
   res.epsilon = kNaN;

@@ -44,6 +44,13 @@ struct HandGeometry {
 };
 HandGeometry make_hand_geometry(const model::HandModel& model, std::vector<geometry::Mesh> link_meshes);
 
+// A force on the object besides the contacts: `force` (N, base frame) at
+// `point` (object frame, e.g. its centre of mass).
+struct ObjectLoad {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
 struct ClosingSettings {
   double contact_tolerance = 1e-4;  // m: a link this close to the object touches it
   double max_joint_step = 0.05;     // rad between equilibrium samples (path accuracy)
@@ -82,6 +89,12 @@ struct ClosingSettings {
   // hull is the larger part of a closing's cost.
   bool epsilon_when_unbalanced = false;
   analysis::EquilibriumSettings qp;
+  // Loads to test the final grasp against, each alone: the final QP again
+  // with the load as its external wrench (ClosingResult::load_qp), the
+  // quasistatic counterpart of pulling the object with its weight in turn
+  // along several directions (validate --table). Not run when the final QP
+  // has no feasible forces (a load changes only its objective).
+  std::vector<ObjectLoad> loads;
   bool IsValid(std::string* why) const;
 };
 
@@ -127,6 +140,9 @@ struct ClosingResult {
       std::numeric_limits<double>::quiet_NaN();  // GWS epsilon of the final contacts; NaN unless the final QP balanced
   double min_distance = 0.0;                     // smallest link-object distance at the end (>= 0 unless colliding)
   analysis::EquilibriumResult final_qp;
+  // One per ClosingSettings::loads, in order, when the final QP was feasible
+  // (stable, unbalanced, low_epsilon); empty otherwise.
+  std::vector<analysis::EquilibriumResult> load_qp;
   std::vector<ContactEvent> events;
   std::vector<ClosingStep> trace;
   int steps = 0, distance_queries = 0;

@@ -3,6 +3,8 @@
 
 #include "lib/analysis/equilibrium.hpp"
 #include "lib/grasp/grasp_blocks.hpp"
+#include "lib/model/kinematics.hpp"
+#include "lib/pool/pool.hpp"
 #include "lib/pool/random_grasps.hpp"
 #include "tests/support/fixtures.hpp"
 
@@ -82,4 +84,65 @@ TEST(Equilibrium, GraspMapAboutTwoOriginsDiffersByMomentTransfer) {
       EXPECT_NEAR((b.G.col(j).tail<3>() - expected).norm(), 0, 1e-15);
     }
   }
+}
+
+TEST(Equilibrium, AnExternalLoadIsHeldUpToTheFrictionTheTendonBuys) {
+  // The shipped symmetric pinch (pools/gripper2f-basics.yaml, pinch-cyl-r025:
+  // soft contacts, mu = 0.8) at its balancing tension 0.0635549296 N, which
+  // the numpy check gives with nu = 0.00419418865 N per contact. In the base
+  // frame the normals are (+-n_x, n_y, 0): each contact's friction along its
+  // in-plane tangent t1 = (n_y, -n_x, 0) (wrench_samples.hpp) cancels the
+  // normal force's y part, c1 = nu n_y / n_x. A load along z, through the
+  // contacts' midpoint, is parallel to every joint axis: it changes no joint
+  // torque, so nu and c1 stay, and friction along t2 = -z carries the load,
+  // each contact at most mu nu v, where (u, v) = (|c1| / (mu nu), v) lies on
+  // the 8-edge friction polygon (vertices at multiples of 45 degrees):
+  // v = s + (1 - s)(1 - u / s), s = sqrt(1/2), for u <= s.
+  const auto& m = test::gripper2f();
+  const pool::Pool p = pool::load_pool(test::data("pools/gripper2f-basics.yaml"), m);
+  const pool::Grasp* g = nullptr;
+  for (const auto& x : p.grasps)
+    if (x.id == "pinch-cyl-r025") g = &x;
+  ASSERT_NE(g, nullptr);
+  const auto act = model::resolve_actuation(m, m.parameter_values());
+  grasp::GraspBlocks b;
+  grasp::build_grasp_blocks(m, act, *g, 8, b);
+  std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(m, g->q, poses);
+  Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  for (const auto& c : g->contacts) mid += 0.5 * (poses[static_cast<std::size_t>(c.link)] * c.position);
+  const Eigen::Vector3d n = poses[static_cast<std::size_t>(g->contacts[0].link)].linear() * g->contacts[0].normal;
+  ASSERT_NEAR(n.z(), 0.0, 1e-12);
+  const double nu = 0.00419418865, mu = 0.8, s = std::sqrt(0.5);
+  const double u = std::abs(n.y() / n.x()) / mu;
+  ASSERT_LT(u, s);
+  const double capacity = 2 * mu * nu * (s + (1 - s) * (1 - u / s));
+  EXPECT_LT(capacity, 2 * nu * std::sqrt(mu * mu - mu * mu * u * u));  // inside the exact cone
+  auto loaded = [&](double fz) {
+    analysis::EquilibriumSettings es;
+    es.tendon_force = 0.0635549296;
+    const Eigen::Vector3d f(0, 0, fz);
+    es.external_wrench << f, (mid - g->object_origin).cross(f);
+    return analysis::analyze_equilibrium(m, b, es);
+  };
+  const auto none = loaded(0.0);
+  ASSERT_EQ(none.status, GraspStatus::stable);
+  EXPECT_NEAR(none.normal_forces[0], nu, 1e-10);
+  for (const double sign : {1.0, -1.0}) {
+    const auto held = loaded(sign * 0.99 * capacity);
+    EXPECT_EQ(held.status, GraspStatus::stable) << sign << ": " << held.unbalanced;
+    EXPECT_NEAR(held.total_normal_force, 2 * nu, 1e-9);
+    EXPECT_NEAR(held.object_wrench[2], -sign * 0.99 * capacity, 1e-9);  // friction carries it all
+    const auto lost = loaded(sign * 1.01 * capacity);
+    EXPECT_EQ(lost.status, GraspStatus::unbalanced) << sign;
+    EXPECT_NEAR(lost.object_wrench[2], -sign * capacity, 1e-9);  // all friction can give
+    // What is left: the excess force at the midpoint, (f, (mid - o) x f / rho).
+    const Eigen::Vector3d excess(0, 0, sign * 0.01 * capacity);
+    EXPECT_NEAR(lost.unbalanced,
+                std::hypot(excess.norm(), ((mid - g->object_origin).cross(excess) / m.length_scale).norm()), 1e-10);  // nu to 9 digits
+  }
+  // Bad input is refused, not solved.
+  analysis::EquilibriumSettings bad;
+  bad.external_wrench[1] = std::nan("");
+  EXPECT_EQ(analysis::analyze_equilibrium(m, b, bad).status, GraspStatus::solver_failure);
 }

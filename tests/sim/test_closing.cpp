@@ -136,6 +136,46 @@ TEST(ClosingSdm4f, CentredCylinderIsEnvelopedAndStable) {
       EXPECT_NEAR(r.q[h.m.joint_index(std::string(f) + k)], r.q[h.m.joint_index(std::string("f1") + k)], 1e-9);
 }
 
+// Loads on the final grasp of the centred cylinder (its axis along y), each
+// through the cylinder's centre: a push into the palm (-z) of any size is
+// met by the palm, which no joint limits; a pull along the axis is met by
+// friction alone, at most mu times the total normal force, so a load beyond
+// it is left over at least by the excess; no load is the final QP itself.
+TEST(ClosingSdm4f, LoadsOnTheFinalGraspAreHeldUpToWhatFrictionAndThePalmGive) {
+  Sdm h;
+  const geometry::CollisionMesh cyl(geometry::load_mesh(EIGENHAND_DATA_DIR "/pools/objects/cylinder.obj"));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
+  pose.pretranslate(Eigen::Vector3d(0, 0, 0.035 + 5e-5));
+  ClosingSettings st;
+  const double heavy = 2.3;  // N: a solid cylinder of 500 kg/m^3
+  st.loads = {ObjectLoad{}, ObjectLoad{Eigen::Vector3d(0, 0, -10.0), Eigen::Vector3d::Zero()},
+              ObjectLoad{Eigen::Vector3d(0, heavy, 0), Eigen::Vector3d::Zero()},
+              ObjectLoad{Eigen::Vector3d(0, -heavy, 0), Eigen::Vector3d::Zero()}};
+  const ClosingResult r = simulate_closing(h.m, h.m.parameter_values(), h.hand, cyl, pose, pose.translation(), st);
+  ASSERT_EQ(r.status, ClosingStatus::stable) << r.message;
+  ASSERT_EQ(r.load_qp.size(), 4u);
+  EXPECT_EQ(r.load_qp[0].status, r.final_qp.status);
+  EXPECT_EQ(r.load_qp[0].unbalanced, r.final_qp.unbalanced);
+  EXPECT_EQ(r.load_qp[1].status, analysis::GraspStatus::stable) << r.load_qp[1].unbalanced;
+  EXPECT_GT(r.load_qp[1].total_normal_force, 10.0);  // the palm pushes back
+  const double friction = st.friction * r.final_qp.total_normal_force;
+  ASSERT_LT(friction, heavy);
+  for (int k : {2, 3}) {
+    EXPECT_EQ(r.load_qp[static_cast<std::size_t>(k)].status, analysis::GraspStatus::unbalanced);
+    EXPECT_GE(r.load_qp[static_cast<std::size_t>(k)].unbalanced, heavy - st.friction * r.load_qp[static_cast<std::size_t>(k)].total_normal_force - 1e-9);
+  }
+  // A closing that never reaches a feasible final QP runs no loads.
+  ClosingSettings none = st;
+  const ClosingResult miss = simulate_closing(h.m, h.m.parameter_values(), h.hand, cyl,
+                                              Eigen::Translation3d(0, 0, 1.0) * pose, Eigen::Vector3d(0, 0, 1.035), none);
+  EXPECT_EQ(miss.status, ClosingStatus::no_contact);
+  EXPECT_TRUE(miss.load_qp.empty());
+  // Non-finite loads are refused.
+  none.loads[1].force.x() = std::nan("");
+  EXPECT_FALSE(none.IsValid(nullptr));
+}
+
 // A wall just in front of the fingertips at rest (within the contact
 // tolerance): flexion curls the tips away from it, so no link stops on it and
 // every finger ends where a free finger does (README closed form: proximal
