@@ -3,7 +3,10 @@
 // nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "lib/validate/mujoco_rollout.hpp"
@@ -60,6 +63,48 @@ TEST(ValidateCli, OneGraspAsJson) {
   EXPECT_EQ(nlohmann::json::parse(test::read_text(json))["mujoco"]["outcome"], "no_contact");
   EXPECT_EQ(test::run("validate --position-tolerance 0 -q --json " + dir.file("bad.json")).code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir.file("bad.json")));
+}
+
+TEST(ValidateCli, TableWithTheWeightInTheAnalysis) {
+  test::TempDir dir;
+  const std::string csv = dir.file("t.csv"), json = dir.file("t.json");
+  const auto r = test::run("validate --table -n 4 --object " + kData + "/pools/objects/cylinder.obj --hold-time 0.2 --threads 2 -q --csv " +
+                           csv + " --json " + json);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(test::read_text(json));
+  // The weight: the mesh's volume at 500 kg/m^3 and 9.81 m/s^2; the shipped
+  // cylinder (r 0.035 m, h 0.12 m, a prism over the inscribed 64-gon) holds 0.16% less than the round one.
+  const double round = M_PI * 0.035 * 0.035 * 0.12 * 500 * 9.81;
+  EXPECT_NEAR(j["objects"]["cylinder"]["weight"].get<double>(), round * 64 / (2 * M_PI) * std::sin(2 * M_PI / 64), 1e-4 * round);
+  EXPECT_NE(j["table"].get<std::string>().find("with the weight in the quasistatic analysis"), std::string::npos);
+  // One CSV row per candidate; the loaded analysis runs on stable grasps only.
+  std::istringstream in(test::read_text(csv));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto col = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  ASSERT_LT(col("loaded_directions"), header.size());
+  int rows = 0, stable = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    for (std::stringstream c(line); std::getline(c, line, ',');) f.push_back(line);
+    ASSERT_GT(f.size(), col("top_loaded_lift"));
+    if (f[col("quasistatic")] != "stable") {
+      EXPECT_EQ(f[col("loaded_directions")], "") << rows;
+      EXPECT_EQ(f[col("top_loaded_six")], "0");
+    } else {
+      // These candidates rest on the palm: a push into it (gravity along -z)
+      // is always balanced, by the palm's normal force.
+      EXPECT_NE(f[col("loaded_directions")].find("-z"), std::string::npos) << rows;
+      ++stable;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_GE(stable, 1);
 }
 
 }  // namespace

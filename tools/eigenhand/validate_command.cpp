@@ -196,7 +196,39 @@ struct Row {
   bool touched = false;
   validate::RolloutResult r;
   bool top = false;
+  bool top_loaded_six = false, top_loaded_lift = false;
 };
+
+// The six gravity directions of the rollout (+x, -x, +y, -y, +z, -z of the
+// hand's frame), in its order; +z (index 4) is the lift.
+Eigen::Vector3d gravity_direction(int k) {
+  Eigen::Vector3d e = Eigen::Vector3d::Zero();
+  e[k / 2] = k % 2 ? -1 : 1;
+  return e;
+}
+constexpr int kLift = 4;
+
+// The quasistatic analysis with the object's weight (ClosingSettings::loads,
+// one per direction): which directions a stable grasp balances, and the
+// leftover wrench over the weight in each (0 when balanced, +inf when the
+// closing gave no loaded QP).
+struct Loaded {
+  std::array<bool, 6> held{};
+  std::array<double, 6> unbalance{};
+  int count = 0;
+};
+Loaded loaded_verdict(const sim::ClosingResult& c, double weight) {
+  Loaded l;
+  l.unbalance.fill(std::numeric_limits<double>::infinity());
+  if (!sim::is_stable(c.status) || c.load_qp.size() != 6) return l;
+  for (std::size_t k = 0; k < 6; ++k) {
+    const analysis::EquilibriumResult& e = c.load_qp[k];
+    l.held[k] = e.status == analysis::GraspStatus::stable;
+    l.unbalance[k] = l.held[k] ? 0.0 : (std::isfinite(e.unbalanced) ? e.unbalanced / weight : l.unbalance[k]);
+    l.count += l.held[k];
+  }
+  return l;
+}
 
 // Held when gravity pulls the object out of the palm, toward the fingertips
 // (+z of the hand's frame, its approach direction): the hand lifting the
@@ -253,6 +285,7 @@ int run_table(const ValidateOptions& o) {
   std::vector<Row> rows;
   std::map<std::string, double> qs_time, mj_time;
   std::map<std::string, int> pieces;
+  std::map<std::string, double> weights;  // N
   for (const std::string& path : objects) {
     const std::string name = cli::object_name(path);
     validate::MjcfObject proto;
@@ -260,9 +293,17 @@ int run_table(const ValidateOptions& o) {
     proto.density = o.density;
     proto.pieces = std::make_shared<validate::Decomposition>(validate::decompose(proto.mesh, ms.decomposition));
     const geometry::CollisionMesh cm(proto.mesh);
+    // The weight along each rollout direction, at the centre of mass, for
+    // the loaded analysis (the quasistatic counterpart of the rollout).
+    const double weight = proto.density * proto.pieces->mass.volume * o.rollout.gravity;
+    weights[name] = weight;
+    sim::CandidateSettings so = s;
+    so.closing.loads.clear();
+    for (int k = 0; k < 6; ++k)
+      so.closing.loads.push_back(sim::ObjectLoad{weight * gravity_direction(k), proto.pieces->mass.centroid});
     Progress qp("quasistatic " + name, o.quiet);
     const auto t0 = std::chrono::steady_clock::now();
-    auto rs = sim::run_candidates(m, values, hand, cm, s, [&](std::size_t d, std::size_t t) { qp.update(d, t); });
+    auto rs = sim::run_candidates(m, values, hand, cm, so, [&](std::size_t d, std::size_t t) { qp.update(d, t); });
     qs_time[name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     qp.finish();
     const std::size_t first = rows.size();
@@ -403,19 +444,80 @@ int run_table(const ValidateOptions& o) {
     (st ? ltp : lfn) += c[2];
     (st ? lfp : ltn) += c[3];
   }
-  auto summary = [&](const char* what, int a, int b, int c, int d) {
+  auto summary = [&](const char* what, const char* which, int a, int b, int c, int d) {
     std::snprintf(line, sizeof line,
-                  "%s: of the stable, %d held and %d not (%.0f%%); of the others, %d held and %d not (%.0f%%)\n", what, a,
-                  b, a + b ? 100.0 * a / (a + b) : 0.0, c, d, c + d ? 100.0 * c / (c + d) : 0.0);
+                  "%s: of the %s, %d held and %d not (%.0f%%); of the others, %d held and %d not (%.0f%%)\n", what, which,
+                  a, b, a + b ? 100.0 * a / (a + b) : 0.0, c, d, c + d ? 100.0 * c / (c + d) : 0.0);
     t << line;
   };
-  summary("six", tp, fp, fn, tn);
-  summary("lift", ltp, lfp, lfn, ltn);
+  summary("six", "stable", tp, fp, fn, tn);
+  summary("lift", "stable", ltp, lfp, lfn, ltn);
   (void)sum_ga;
+
+  // The same with the weight in the analysis: the final QP of every stable
+  // grasp again with the object's weight along each rollout direction.
+  t << "\nwith the weight in the quasistatic analysis (the final QP with the object's weight at its centre of mass\n"
+       "along each direction; #GA: stable ones, ordered by directions balanced, then leftover wrench over the\n"
+       "weight, then as above; lift: by the +z load first):\n";
+  t << "object    weight N  qs six  qs lift   #GA six  %GA six   #GA lift  %GA lift\n";
+  double sum_l6 = 0, sum_ll = 0;
+  int with_l6 = 0, with_ll = 0;
+  std::array<int, 4> c6{}, cl{};  // label held & MuJoCo held, label & not, no label & held, neither
+  for (const std::string& name : names) {
+    std::vector<std::pair<Row*, Loaded>> g;
+    for (auto& r : rows)
+      if (r.object == name && r.touched) g.emplace_back(&r, loaded_verdict(r.q.closing, weights[name]));
+    int qs6 = 0, qsl = 0;
+    for (const auto& [r, l] : g) {
+      const bool six = l.count == 6, lift = l.held[kLift];
+      qs6 += six, qsl += lift;
+      ++c6[(six ? 0 : 2) + (r->r.held ? 0 : 1)];
+      ++cl[(lift ? 0 : 2) + (held_lift(r->r) ? 0 : 1)];
+    }
+    auto total = [](const Loaded& l) {
+      double x = 0;
+      for (double u : l.unbalance) x += u;
+      return x;
+    };
+    auto by_six = [&](const std::pair<Row*, Loaded>& a, const std::pair<Row*, Loaded>& b) {
+      if (a.second.count != b.second.count) return a.second.count > b.second.count;
+      if (total(a.second) != total(b.second)) return total(a.second) < total(b.second);
+      return better(*a.first, *b.first);
+    };
+    auto by_lift = [&](const std::pair<Row*, Loaded>& a, const std::pair<Row*, Loaded>& b) {
+      if (a.second.unbalance[kLift] != b.second.unbalance[kLift]) return a.second.unbalance[kLift] < b.second.unbalance[kLift];
+      return by_six(a, b);
+    };
+    auto pick = [&](auto order, bool Row::*flag, bool lift) {
+      std::sort(g.begin(), g.end(), order);
+      int n = 0, held = 0;
+      for (auto& [r, l] : g) {
+        if (n >= o.top || !sim::is_stable(r->q.closing.status)) break;
+        r->*flag = true;
+        ++n;
+        held += lift ? held_lift(r->r) : r->r.held;
+      }
+      return std::make_pair(n, held);
+    };
+    const auto [n6, h6] = pick(by_six, &Row::top_loaded_six, false);
+    const auto [nl, hl] = pick(by_lift, &Row::top_loaded_lift, true);
+    const double p6 = n6 ? 100.0 * h6 / n6 : 0.0, pl = nl ? 100.0 * hl / nl : 0.0;
+    if (n6) sum_l6 += p6, ++with_l6;
+    if (nl) sum_ll += pl, ++with_ll;
+    std::snprintf(line, sizeof line, "%-9s %8.3f %7d %8d %9d %7.0f%% %10d %8.0f%%\n", name.c_str(), weights[name], qs6, qsl,
+                  n6, p6, nl, pl);
+    t << line;
+  }
+  std::snprintf(line, sizeof line, "mean                                         %7.0f%%            %8.0f%%\n",
+                with_l6 ? sum_l6 / with_l6 : 0.0, with_ll ? sum_ll / with_ll : 0.0);
+  t << line;
+  summary("six", "stable grasps balancing the weight in all six", c6[0], c6[1], c6[2], c6[3]);
+  summary("lift", "stable grasps balancing it along +z", cl[0], cl[1], cl[2], cl[3]);
 
   // CSV, one row per candidate.
   std::ostringstream csv;
-  csv << "object,index,touched,quasistatic,final_unbalance,epsilon,quasistatic_seconds,top,mujoco,held,"
+  csv << "object,index,touched,quasistatic,final_unbalance,epsilon,quasistatic_seconds,top,loaded_directions,"
+         "loaded_lift_unbalance,top_loaded_six,top_loaded_lift,mujoco,held,"
          "held_lift,directions_held,held_directions,contacts,contact_normal_force,release_displacement,max_displacement,"
          "max_drift_velocity,"
          "mujoco_seconds,object_pose\n";
@@ -430,7 +532,11 @@ int run_table(const ValidateOptions& o) {
     }
     csv << r.object << "," << r.q.start.index << "," << (r.touched ? 1 : 0) << ","
         << (r.q.miss ? "miss" : sim::to_string(r.q.closing.status)) << "," << num(r.q.closing.final_unbalance) << ","
-        << num(r.q.closing.epsilon) << "," << num(r.q.seconds) << "," << (r.top ? 1 : 0) << ","
+        << num(r.q.closing.epsilon) << "," << num(r.q.seconds) << "," << (r.top ? 1 : 0) << ",";
+    const Loaded l = loaded_verdict(r.q.closing, weights[r.object]);
+    for (int k = 0; k < 6; ++k)
+      if (l.held[static_cast<std::size_t>(k)]) csv << axis_label(gravity_direction(k));
+    csv << "," << num(l.unbalance[kLift]) << "," << (r.top_loaded_six ? 1 : 0) << "," << (r.top_loaded_lift ? 1 : 0) << ","
         << (r.touched ? r.r.outcome : "") << "," << (r.touched ? (r.r.held ? "1" : "0") : "") << ","
         << (r.touched ? (held_lift(r.r) ? "1" : "0") : "") << ","
         << (r.touched ? std::to_string(r.r.directions_held) : "") << "," << dirs << "," << (r.touched ? std::to_string(r.r.contacts) : "")
@@ -448,6 +554,7 @@ int run_table(const ValidateOptions& o) {
       j["objects"][name]["quasistatic_seconds"] = qs_time[name];
       j["objects"][name]["mujoco_seconds"] = mj_time[name];
       j["objects"][name]["convex_pieces"] = pieces[name];
+      j["objects"][name]["weight"] = weights[name];
     }
     j["table"] = t.str();
     io::write_file_atomically(o.json, j.dump(2) + "\n");
