@@ -208,25 +208,34 @@ Eigen::Vector3d gravity_direction(int k) {
 }
 constexpr int kLift = 4;
 
-// The quasistatic analysis with the object's weight (ClosingSettings::loads,
-// one per direction): which directions a stable grasp balances, and the
-// leftover wrench over the weight in each (0 when balanced, +inf when the
-// closing gave no loaded QP).
+// The quasistatic analysis with the object's weight (ClosingSettings::loads):
+// the weight times each factor along each direction, factor-major. Which
+// directions a stable grasp balances, the leftover wrench over the weight in
+// each (0 when balanced, +inf when the closing gave no loaded QP), and the
+// margin: the largest factor it still balances (0: not even the weight).
+constexpr std::array<double, 3> kLoadFactors = {1.0, 2.0, 4.0};
 struct Loaded {
   std::array<bool, 6> held{};
   std::array<double, 6> unbalance{};
+  std::array<double, 6> margin{};
   int count = 0;
+  double margins = 0;  // sum over the directions
 };
 Loaded loaded_verdict(const sim::ClosingResult& c, double weight) {
   Loaded l;
   l.unbalance.fill(std::numeric_limits<double>::infinity());
-  if (!sim::is_stable(c.status) || c.load_qp.size() != 6) return l;
-  for (std::size_t k = 0; k < 6; ++k) {
-    const analysis::EquilibriumResult& e = c.load_qp[k];
-    l.held[k] = e.status == analysis::GraspStatus::stable;
-    l.unbalance[k] = l.held[k] ? 0.0 : (std::isfinite(e.unbalanced) ? e.unbalanced / weight : l.unbalance[k]);
-    l.count += l.held[k];
-  }
+  if (!sim::is_stable(c.status) || c.load_qp.size() != 6 * kLoadFactors.size()) return l;
+  for (std::size_t f = 0; f < kLoadFactors.size(); ++f)
+    for (std::size_t k = 0; k < 6; ++k) {
+      const analysis::EquilibriumResult& e = c.load_qp[6 * f + k];
+      const bool ok = e.status == analysis::GraspStatus::stable;
+      if (ok) l.margin[k] = std::max(l.margin[k], kLoadFactors[f]);
+      if (f > 0) continue;
+      l.held[k] = ok;
+      l.unbalance[k] = ok ? 0.0 : (std::isfinite(e.unbalanced) ? e.unbalanced / weight : l.unbalance[k]);
+      l.count += ok;
+    }
+  for (double m : l.margin) l.margins += m;
   return l;
 }
 
@@ -299,8 +308,9 @@ int run_table(const ValidateOptions& o) {
     weights[name] = weight;
     sim::CandidateSettings so = s;
     so.closing.loads.clear();
-    for (int k = 0; k < 6; ++k)
-      so.closing.loads.push_back(sim::ObjectLoad{weight * gravity_direction(k), proto.pieces->mass.centroid});
+    for (const double f : kLoadFactors)
+      for (int k = 0; k < 6; ++k)
+        so.closing.loads.push_back(sim::ObjectLoad{f * weight * gravity_direction(k), proto.pieces->mass.centroid});
     Progress qp("quasistatic " + name, o.quiet);
     const auto t0 = std::chrono::steady_clock::now();
     auto rs = sim::run_candidates(m, values, hand, cm, so, [&](std::size_t d, std::size_t t) { qp.update(d, t); });
@@ -457,8 +467,9 @@ int run_table(const ValidateOptions& o) {
   // The same with the weight in the analysis: the final QP of every stable
   // grasp again with the object's weight along each rollout direction.
   t << "\nwith the weight in the quasistatic analysis (the final QP with the object's weight at its centre of mass\n"
-       "along each direction; #GA: stable ones, ordered by directions balanced, then leftover wrench over the\n"
-       "weight, then as above; lift: by the +z load first):\n";
+       "along each direction, and twice and four times it; #GA: stable ones, ordered by directions balanced, then\n"
+       "by the margins (the largest multiple still balanced, summed), then leftover wrench over the weight, then as\n"
+       "above; lift: by the +z load first):\n";
   t << "object    weight N  qs six  qs lift   #GA six  %GA six   #GA lift  %GA lift\n";
   double sum_l6 = 0, sum_ll = 0;
   int with_l6 = 0, with_ll = 0;
@@ -481,11 +492,13 @@ int run_table(const ValidateOptions& o) {
     };
     auto by_six = [&](const std::pair<Row*, Loaded>& a, const std::pair<Row*, Loaded>& b) {
       if (a.second.count != b.second.count) return a.second.count > b.second.count;
+      if (a.second.margins != b.second.margins) return a.second.margins > b.second.margins;
       if (total(a.second) != total(b.second)) return total(a.second) < total(b.second);
       return better(*a.first, *b.first);
     };
     auto by_lift = [&](const std::pair<Row*, Loaded>& a, const std::pair<Row*, Loaded>& b) {
       if (a.second.unbalance[kLift] != b.second.unbalance[kLift]) return a.second.unbalance[kLift] < b.second.unbalance[kLift];
+      if (a.second.margin[kLift] != b.second.margin[kLift]) return a.second.margin[kLift] > b.second.margin[kLift];
       return by_six(a, b);
     };
     auto pick = [&](auto order, bool Row::*flag, bool lift) {
@@ -517,7 +530,7 @@ int run_table(const ValidateOptions& o) {
   // CSV, one row per candidate.
   std::ostringstream csv;
   csv << "object,index,touched,quasistatic,final_unbalance,epsilon,quasistatic_seconds,top,loaded_directions,"
-         "loaded_lift_unbalance,top_loaded_six,top_loaded_lift,mujoco,held,"
+         "loaded_lift_unbalance,loaded_lift_margin,top_loaded_six,top_loaded_lift,mujoco,held,"
          "held_lift,directions_held,held_directions,contacts,contact_normal_force,release_displacement,max_displacement,"
          "max_drift_velocity,"
          "mujoco_seconds,object_pose\n";
@@ -536,7 +549,7 @@ int run_table(const ValidateOptions& o) {
     const Loaded l = loaded_verdict(r.q.closing, weights[r.object]);
     for (int k = 0; k < 6; ++k)
       if (l.held[static_cast<std::size_t>(k)]) csv << axis_label(gravity_direction(k));
-    csv << "," << num(l.unbalance[kLift]) << "," << (r.top_loaded_six ? 1 : 0) << "," << (r.top_loaded_lift ? 1 : 0) << ","
+    csv << "," << num(l.unbalance[kLift]) << "," << num(l.margin[kLift]) << "," << (r.top_loaded_six ? 1 : 0) << "," << (r.top_loaded_lift ? 1 : 0) << ","
         << (r.touched ? r.r.outcome : "") << "," << (r.touched ? (r.r.held ? "1" : "0") : "") << ","
         << (r.touched ? (held_lift(r.r) ? "1" : "0") : "") << ","
         << (r.touched ? std::to_string(r.r.directions_held) : "") << "," << dirs << "," << (r.touched ? std::to_string(r.r.contacts) : "")
