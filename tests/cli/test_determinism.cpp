@@ -191,3 +191,21 @@ TEST_F(Determinism, PlanInteractiveOverThreads) {
   expect_same(one, run_and_collect(args + " --threads 2"), "plan --interactive --threads 1 vs 2");
   expect_same(one, run_and_collect(args + " --threads 2"), "plan --interactive --threads 2, twice");
 }
+
+TEST_F(Determinism, ValidateTableAndOneGraspOverThreads) {
+  // MuJoCo rollouts are single-threaded with a fixed step; the files leave
+  // out the measured times unless --timings is given.
+  const std::string o = out().string();
+  const std::string table = "validate --table -n 4 -q --hold-time 0.2 --object " + data + "/pools/objects/cylinder.obj --csv " +
+                            o + "/t.csv --json " + o + "/t.json";
+  const auto one = run_and_collect(table + " --threads 1");
+  ASSERT_EQ(one.size(), 2u);
+  expect_same(one, run_and_collect(table + " --threads 2"), "validate --table --threads 1 vs 2");
+  const std::string single = "validate -q --hold-time 0.2 --candidate 0 -n 4 --object " + data +
+                             "/pools/objects/cylinder.obj --json " + o + "/v.json";
+  const auto first = run_and_collect(single);
+  expect_same(first, run_and_collect(single), "validate --json, twice");
+  // With --timings the times are in the files (and then they differ).
+  run_and_collect(single + " --timings");
+  EXPECT_NE(read_text(o + "/v.json").find("\"seconds\""), std::string::npos);
+}

@@ -76,7 +76,13 @@ TEST(ValidateCli, TableWithTheWeightInTheAnalysis) {
   // cylinder (r 0.035 m, h 0.12 m, a prism over the inscribed 64-gon) holds 0.16% less than the round one.
   const double round = M_PI * 0.035 * 0.035 * 0.12 * 500 * 9.81;
   EXPECT_NEAR(j["objects"]["cylinder"]["weight"].get<double>(), round * 64 / (2 * M_PI) * std::sin(2 * M_PI / 64), 1e-4 * round);
-  EXPECT_NE(j["table"].get<std::string>().find("with the weight in the quasistatic analysis"), std::string::npos);
+  const auto& c = j["objects"]["cylinder"];
+  EXPECT_GE(c["touched"].get<int>(), c["stable"].get<int>());
+  EXPECT_EQ(c["top"].get<int>(), std::min(c["stable"].get<int>(), 10));  // #GA: the stable ones, at most --top
+  EXPECT_LE(c["loaded"]["balanced_lift"].get<int>(), c["stable"].get<int>());
+  EXPECT_LE(c["loaded"]["top_lift_held"].get<int>(), c["loaded"]["top_lift"].get<int>());
+  EXPECT_FALSE(j.contains("table"));  // the text holds times: only with --timings
+  EXPECT_FALSE(c.contains("mujoco_seconds"));
   // One CSV row per candidate; the loaded analysis runs on stable grasps only.
   std::istringstream in(test::read_text(csv));
   std::string line;

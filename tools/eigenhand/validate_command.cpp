@@ -43,6 +43,7 @@ struct ValidateOptions {
   double impratio = validate::MjcfSettings{}.impratio;
   int noslip = validate::MjcfSettings{}.noslip_iterations;
   bool table = false, quiet = false;
+  bool timings = false;  // measured wall-clock times in --json and --csv too (they differ between runs)
   int threads = 1;
   std::string mjcf, json, csv, trace;
 };
@@ -68,7 +69,7 @@ validate::MjcfSettings mjcf_settings(const ValidateOptions& o) {
   return ms;
 }
 
-nlohmann::ordered_json rollout_json(const validate::RolloutResult& r) {
+nlohmann::ordered_json rollout_json(const validate::RolloutResult& r, bool timings) {
   nlohmann::ordered_json j;
   j["outcome"] = r.outcome;
   j["held"] = r.held;
@@ -87,7 +88,7 @@ nlohmann::ordered_json rollout_json(const validate::RolloutResult& r) {
                                {"seconds_held", d.seconds_held}});
   j["steps"] = r.steps;
   j["simulated_seconds"] = r.simulated;
-  j["seconds"] = r.seconds;
+  if (timings) j["seconds"] = r.seconds;
   return j;
 }
 
@@ -151,9 +152,9 @@ int run_single(const ValidateOptions& o) {
     j["object_pieces"] = e.object_pieces;
     j["quasistatic"] = {{"outcome", qs},
                         {"final_unbalance", cli::json_number(q.closing.final_unbalance)},
-                        {"epsilon", cli::json_number(q.closing.epsilon)},
-                        {"seconds", q.seconds}};
-    j["mujoco"] = rollout_json(r);
+                        {"epsilon", cli::json_number(q.closing.epsilon)}};
+    if (o.timings) j["quasistatic"]["seconds"] = q.seconds;
+    j["mujoco"] = rollout_json(r, o.timings);
     json_text = j.dump(2) + "\n";
   }
   if (!o.mjcf.empty()) {
@@ -394,6 +395,7 @@ int run_table(const ValidateOptions& o) {
   double sum_g = 0, sum_ga = 0, sum_gl = 0, sum_gal = 0, sum_qms = 0, sum_mms = 0;
   int objects_with_ga = 0;
   std::map<std::string, std::array<int, 4>> confusion;  // qs label -> held six, not, held lift, not
+  nlohmann::ordered_json per_object;  // the table's numbers, for --json
   for (const std::string& name : names) {
     std::vector<Row*> g;
     for (auto& r : rows)
@@ -427,6 +429,18 @@ int run_table(const ValidateOptions& o) {
     const auto sd = seed.count(name) ? seed.at(name) : std::vector<double>{0, 0, 0, 0, 0};
     const double qms = g.empty() ? 0 : 1e3 * qs_sum / g.size(), mms = g.empty() ? 0 : 1e3 * mj_sum / g.size();
     sum_qms += qs_sum, sum_mms += mj_sum;
+    nlohmann::ordered_json& jo = per_object[name];
+    jo["touched"] = g.size();
+    jo["stable"] = stable;
+    jo["held_six"] = held;
+    jo["held_lift"] = lift;
+    jo["top"] = ga;
+    jo["top_held_six"] = ga_held;
+    jo["top_held_lift"] = ga_lift;
+    if (o.timings) {
+      jo["quasistatic_ms_per_candidate"] = qms;
+      jo["mujoco_ms_per_candidate"] = mms;
+    }
     std::snprintf(line, sizeof line,
                   "%-9s %4zu %5d %5.1f%% %4d %4.0f%%   %5.1f%% %4d %4.0f%%   | %7.0f %3.0f%% %3.0f %4.0f%% | %14.1f %10.1f %4.0fx\n",
                   name.c_str(), g.size(), stable, pg, ga, pga, pgl, ga, pgal, sd[0], sd[1], sd[2], sd[3], qms, mms,
@@ -519,6 +533,14 @@ int run_table(const ValidateOptions& o) {
     if (nl) sum_ll += pl, ++with_ll;
     std::snprintf(line, sizeof line, "%-9s %8.3f %7d %8d %9d %7.0f%% %10d %8.0f%%\n", name.c_str(), weights[name], qs6, qsl,
                   n6, p6, nl, pl);
+    nlohmann::ordered_json& jl = per_object[name]["loaded"];
+    jl["weight"] = weights[name];
+    jl["balanced_six"] = qs6;
+    jl["balanced_lift"] = qsl;
+    jl["top_six"] = n6;
+    jl["top_six_held"] = h6;
+    jl["top_lift"] = nl;
+    jl["top_lift_held"] = hl;
     t << line;
   }
   std::snprintf(line, sizeof line, "mean                                         %7.0f%%            %8.0f%%\n",
@@ -529,11 +551,11 @@ int run_table(const ValidateOptions& o) {
 
   // CSV, one row per candidate.
   std::ostringstream csv;
-  csv << "object,index,touched,quasistatic,final_unbalance,epsilon,quasistatic_seconds,top,loaded_directions,"
+  csv << "object,index,touched,quasistatic,final_unbalance,epsilon," << (o.timings ? "quasistatic_seconds," : "") << "top,loaded_directions,"
          "loaded_lift_unbalance,loaded_lift_margin,top_loaded_six,top_loaded_lift,mujoco,held,"
          "held_lift,directions_held,held_directions,contacts,contact_normal_force,release_displacement,max_displacement,"
          "max_drift_velocity,"
-         "mujoco_seconds,object_pose\n";
+      << (o.timings ? "mujoco_seconds," : "") << "object_pose\n";
   for (const Row& r : rows) {
     double maxd = 0, maxv = 0;
     std::string dirs;
@@ -545,7 +567,7 @@ int run_table(const ValidateOptions& o) {
     }
     csv << r.object << "," << r.q.start.index << "," << (r.touched ? 1 : 0) << ","
         << (r.q.miss ? "miss" : sim::to_string(r.q.closing.status)) << "," << num(r.q.closing.final_unbalance) << ","
-        << num(r.q.closing.epsilon) << "," << num(r.q.seconds) << "," << (r.top ? 1 : 0) << ",";
+        << num(r.q.closing.epsilon) << "," << (o.timings ? num(r.q.seconds) + "," : "") << (r.top ? 1 : 0) << ",";
     const Loaded l = loaded_verdict(r.q.closing, weights[r.object]);
     for (int k = 0; k < 6; ++k)
       if (l.held[static_cast<std::size_t>(k)]) csv << axis_label(gravity_direction(k));
@@ -555,7 +577,7 @@ int run_table(const ValidateOptions& o) {
         << (r.touched ? std::to_string(r.r.directions_held) : "") << "," << dirs << "," << (r.touched ? std::to_string(r.r.contacts) : "")
         << "," << (r.touched ? num(r.r.contact_normal_force) : "") << ","
         << (r.touched ? num(r.r.release_displacement) : "") << "," << (r.touched ? num(maxd) : "") << ","
-        << (r.touched ? num(maxv) : "") << "," << (r.touched ? num(r.r.seconds) : "") << ",\""
+        << (r.touched ? num(maxv) : "") << "," << (o.timings ? (r.touched ? num(r.r.seconds) : "") + "," : "") << "\""
         << pose_text(r.q.object_pose) << "\"\n";
   }
   if (!o.csv.empty()) io::write_file_atomically(o.csv, csv.str());
@@ -563,13 +585,18 @@ int run_table(const ValidateOptions& o) {
     nlohmann::ordered_json j;
     j["design"] = m.name;
     j["candidates_per_object"] = o.count;
+    j["density"] = o.density;
+    j["top"] = o.top;
     for (const std::string& name : names) {
-      j["objects"][name]["quasistatic_seconds"] = qs_time[name];
-      j["objects"][name]["mujoco_seconds"] = mj_time[name];
+      j["objects"][name] = per_object[name];
       j["objects"][name]["convex_pieces"] = pieces[name];
       j["objects"][name]["weight"] = weights[name];
+      if (o.timings) {
+        j["objects"][name]["quasistatic_seconds"] = qs_time[name];
+        j["objects"][name]["mujoco_seconds"] = mj_time[name];
+      }
     }
-    j["table"] = t.str();
+    if (o.timings) j["table"] = t.str();  // the text holds the times
     io::write_file_atomically(o.json, j.dump(2) + "\n");
   }
   if (!o.quiet) {
@@ -621,6 +648,9 @@ Runner add_validate_command(CLI::App& app) {
   app.add_option("--mjcf", o->mjcf, "also write the exported model (one grasp)");
   app.add_option("--json", o->json, "write the result as JSON");
   app.add_option("--csv", o->csv, "--table: one row per candidate");
+  app.add_flag("--timings", o->timings,
+               "also write the measured wall-clock times into --json and --csv (then they differ from run to run; "
+               "without it identical runs write identical files, and the times are only printed)");
   app.add_option("--trace", o->trace, "one grasp: the object's displacement every 5 ms, per phase, as CSV");
   app.add_flag("--quiet,-q", o->quiet, "no output on stdout");
   return [o] { return o->table ? run_table(*o) : run_single(*o); };
