@@ -82,6 +82,9 @@ TEST(ValidateCli, TableWithTheWeightInTheAnalysis) {
   EXPECT_LE(c["loaded"]["balanced_lift"].get<int>(), c["stable"].get<int>());
   EXPECT_LE(c["loaded"]["top_lift_held"].get<int>(), c["loaded"]["top_lift"].get<int>());
   EXPECT_FALSE(j.contains("table"));  // the text holds times: only with --timings
+  int by_margin = 0;  // every stable grasp in one margin class
+  for (const auto& m : j["lift_by_margin"]) by_margin += m["stable"].get<int>();
+  EXPECT_EQ(by_margin, c["stable"].get<int>());
   EXPECT_FALSE(c.contains("mujoco_seconds"));
   // One CSV row per candidate; the loaded analysis runs on stable grasps only.
   std::istringstream in(test::read_text(csv));

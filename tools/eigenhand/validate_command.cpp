@@ -548,6 +548,20 @@ int run_table(const ValidateOptions& o) {
   t << line;
   summary("six", "stable grasps balancing the weight in all six", c6[0], c6[1], c6[2], c6[3]);
   summary("lift", "stable grasps balancing it along +z", cl[0], cl[1], cl[2], cl[3]);
+  // The lift in MuJoCo against the margin along +z (the largest multiple of
+  // the weight the stable grasp still balances): how much the margin tells.
+  std::map<double, std::array<int, 2>> by_margin;  // margin -> lifted, not
+  for (const Row& r : rows)
+    if (r.touched && sim::is_stable(r.q.closing.status))
+      ++by_margin[loaded_verdict(r.q.closing, weights[r.object]).margin[kLift]][held_lift(r.r) ? 0 : 1];
+  t << "lift in MuJoCo of the stable grasps by their margin along +z:";
+  nlohmann::ordered_json lift_by_margin = nlohmann::ordered_json::array();
+  for (const auto& [margin, c] : by_margin) {
+    lift_by_margin.push_back({{"margin", margin}, {"lifted", c[0]}, {"stable", c[0] + c[1]}});
+    std::snprintf(line, sizeof line, "  x%g: %d of %d (%.0f%%)", margin, c[0], c[0] + c[1], 100.0 * c[0] / (c[0] + c[1]));
+    t << line;
+  }
+  t << "\n";
 
   // CSV, one row per candidate.
   std::ostringstream csv;
@@ -596,6 +610,7 @@ int run_table(const ValidateOptions& o) {
         j["objects"][name]["mujoco_seconds"] = mj_time[name];
       }
     }
+    j["lift_by_margin"] = lift_by_margin;
     if (o.timings) j["table"] = t.str();  // the text holds the times
     io::write_file_atomically(o.json, j.dump(2) + "\n");
   }
