@@ -63,7 +63,7 @@ target_link_libraries(eigenhand_quality PUBLIC eigenhand_core eigenhand_solvers 
 
 # eigenhand_geometry: link collision meshes from the URDF, FCL distance queries.
 find_package(fcl 0.7 REQUIRED CONFIG)
-add_library(eigenhand_geometry geometry/shapes.cpp geometry/collision.cpp geometry/contact_patch.cpp)
+add_library(eigenhand_geometry geometry/shapes.cpp geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/box_triangle_distance.cpp)
 target_include_directories(eigenhand_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 # TinyXML (zlib licence; liburdfdom-dev depends on it): shapes.cpp re-reads the
 # URDF's <collision> elements, which urdfdom drops silently when it cannot parse them.
@@ -86,7 +86,7 @@ target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json
 # eigenhand_planner: eigengrasp subspaces and PCA fits, simulated annealing
 # after Ingber (1989), the contact-distance and potential-quality energies, planning with closing (seed ch. 3-5, App. A).
 add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
-  planner/annealing.cpp planner/mesh_query.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp
+  planner/annealing.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp
   planner/interactive_planner.cpp)
 target_include_directories(eigenhand_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry eigenhand_sim eigenhand_quality)

@@ -127,7 +127,16 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::Gr
   };
   solvers::QpResult q;
   if (s.backend == Backend::active_set) {
-    q = solvers::solve_lsq_active_set(p, s.qp);
+    // With Ipopt behind it, the active set gets 20 n + 1000 iterations (n
+    // variables) at most: on the candidates of `bench candidates` every
+    // solve that converged took at most 9.3 n, and the few that reached the
+    // default cap of 20,000 (cycling among degenerate contact patches, ~300
+    // variables) cost more than the rest of their closing.
+    solvers::QpSettings as = s.qp;
+    if (s.fallback_to_ipopt)
+      as.max_iterations = static_cast<int>(
+          std::min<long long>(as.max_iterations, 20LL * static_cast<long long>(p.A.cols()) + 1000));
+    q = solvers::solve_lsq_active_set(p, as);
     if (s.fallback_to_ipopt &&
         (q.status == solvers::QpStatus::numerical_error || q.status == solvers::QpStatus::iteration_limit)) {
       const std::string first = q.message;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace eigenhand::geometry {
@@ -37,10 +38,42 @@ CollisionMesh::CollisionMesh(const Mesh &mesh) : mesh_(mesh) {
   model->endModel();
   model->computeLocalAABB();
   bvh_ = model;
+  box_ = box_of(mesh);
+  query_ = std::make_shared<const MeshQuery>(mesh);
 }
+
+namespace {
+// b's triangles against the box a (b's side through its tree).
+Proximity box_proximity(const OrientedBox &box_a, const Eigen::Isometry3d &pose_a, const CollisionMesh &b,
+                        const Eigen::Isometry3d &pose_b) {
+  const MeshQuery::BoxNearest n = b.query()->nearest_to_box(transformed(box_a, pose_b.inverse() * pose_a));
+  Proximity p;
+  p.colliding = n.colliding;
+  if (n.colliding) return p;
+  p.distance = n.distance;
+  p.point_a = pose_b * n.on_box;
+  p.point_b = pose_b * n.on_surface;
+  p.triangle_b = n.triangle;
+  return p;
+}
+}  // namespace
 
 Proximity proximity(const CollisionMesh &a, const Eigen::Isometry3d &pose_a, const CollisionMesh &b,
                     const Eigen::Isometry3d &pose_b) {
+  if (!a.empty() && !b.empty()) {
+    if (a.box()) return box_proximity(*a.box(), pose_a, b, pose_b);
+    if (b.box()) {
+      Proximity p = box_proximity(*b.box(), pose_b, a, pose_a);
+      std::swap(p.point_a, p.point_b);
+      std::swap(p.triangle_a, p.triangle_b);
+      return p;
+    }
+  }
+  return proximity_fcl(a, pose_a, b, pose_b);
+}
+
+Proximity proximity_fcl(const CollisionMesh &a, const Eigen::Isometry3d &pose_a, const CollisionMesh &b,
+                        const Eigen::Isometry3d &pose_b) {
   Proximity p;
   if (a.empty() || b.empty()) {
     p.distance = std::numeric_limits<double>::infinity();

@@ -1,15 +1,21 @@
 // Distance and collision queries between triangle meshes through FCL
-// (BVHModel<OBBRSS>, exact triangle-triangle distance). A CollisionMesh is
-// built once and shared read-only between threads; a query takes the two
-// bodies' poses in one common frame (here: the hand's base frame).
+// (BVHModel<OBBRSS>, exact triangle-triangle distance), and, when one mesh
+// is a box (every shipped hand's links are), through the other's own
+// bounding-box tree (MeshQuery::nearest_to_box: the same exact distance at a
+// fraction of the cost). A CollisionMesh is built once and shared read-only
+// between threads; a query takes the two bodies' poses in one common frame
+// (here: the hand's base frame).
 #pragma once
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include "lib/geometry/mesh.hpp"
+#include "lib/geometry/mesh_query.hpp"
+#include "lib/geometry/oriented_box.hpp"
 
 namespace eigenhand::geometry {
 
@@ -28,11 +34,17 @@ class CollisionMesh {
   // The mesh's unique edges (vertex index pairs, smaller first, sorted).
   const std::vector<std::pair<int, int>>& edges() const { return edges_; }
   const void* fcl_geometry() const { return bvh_.get(); }
+  // The box the mesh is (geometry::box_of), if it is one; its tree for point
+  // and box queries (null if empty).
+  const OrientedBox* box() const { return box_ ? &*box_ : nullptr; }
+  const MeshQuery* query() const { return query_.get(); }
 
  private:
   Mesh mesh_;
   Eigen::Vector3d lower_ = Eigen::Vector3d::Zero(), upper_ = Eigen::Vector3d::Zero();
   std::vector<std::pair<int, int>> edges_;
+  std::optional<OrientedBox> box_;
+  std::shared_ptr<const MeshQuery> query_;
   std::shared_ptr<const void> bvh_;  // fcl::BVHModel<fcl::OBBRSSd>, kept opaque so FCL's headers stay in one file
   double radius_ = 0.0;
 };
@@ -41,13 +53,19 @@ struct Proximity {
   bool colliding = false;  // the meshes intersect (then distance is 0 and the points mean nothing)
   double distance = 0.0;   // m, >= 0
   Eigen::Vector3d point_a = Eigen::Vector3d::Zero(), point_b = Eigen::Vector3d::Zero();  // nearest points, common frame
-  int triangle_a = -1, triangle_b = -1;  // the triangles they lie on
+  int triangle_a = -1, triangle_b = -1;  // the triangles they lie on (-1 on a box's side of a box query)
 };
 
 // Distance (with nearest points) between a at pose_a and b at pose_b. Either
-// empty: distance +infinity.
+// empty: distance +infinity. A box against a mesh goes through the mesh's
+// tree (there `colliding` means the solid box meets a triangle; tied nearest
+// points, as between parallel faces, may be another pair of the same
+// distance than FCL's); anything else through FCL, as proximity_fcl.
 Proximity proximity(const CollisionMesh& a, const Eigen::Isometry3d& pose_a, const CollisionMesh& b,
                     const Eigen::Isometry3d& pose_b);
+// Always through FCL's mesh-mesh distance (the reference in tests).
+Proximity proximity_fcl(const CollisionMesh& a, const Eigen::Isometry3d& pose_a, const CollisionMesh& b,
+                        const Eigen::Isometry3d& pose_b);
 
 // Whether the two meshes intersect (faster than proximity()).
 bool collides(const CollisionMesh& a, const Eigen::Isometry3d& pose_a, const CollisionMesh& b,

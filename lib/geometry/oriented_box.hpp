@@ -6,7 +6,7 @@
 // links are URDF <box> elements, and the planner asks "does this link meet
 // the object?" some 10^5 times per second. FCL answers it as mesh against
 // mesh, walking pairs of OBBRSS nodes of both trees; one box tested against
-// the object's tree (planner::MeshQuery::touches_box) does a fraction of the
+// the object's tree (geometry::MeshQuery::touches_box) does a fraction of the
 // work. The tests (tests/geometry/test_oriented_box.cpp) check every answer
 // against FCL's triangle-mesh collision.
 //

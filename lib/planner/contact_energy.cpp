@@ -11,7 +11,7 @@ double contact_delta(const Eigen::Vector3d& o, const Eigen::Vector3d& n, double 
 }
 
 ContactQuality contact_quality(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
-                               const MeshQuery& object, double gamma) {
+                               const geometry::MeshQuery& object, double gamma) {
   if (points.size() != normals.size()) throw std::invalid_argument("contact_quality: one normal per point");
   if (!(gamma > 0)) throw std::invalid_argument("contact_quality: gamma must be positive");
   ContactQuality out;

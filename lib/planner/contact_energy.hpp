@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "lib/planner/mesh_query.hpp"
+#include "lib/geometry/mesh_query.hpp"
 
 namespace eigenhand::planner {
 
@@ -30,6 +30,6 @@ struct ContactQuality {
 
 // Q of desired contacts given in the object's frame (points and unit normals).
 ContactQuality contact_quality(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,
-                               const MeshQuery& object, double gamma = kContactGamma);
+                               const geometry::MeshQuery& object, double gamma = kContactGamma);
 
 }  // namespace eigenhand::planner

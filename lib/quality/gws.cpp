@@ -225,8 +225,8 @@ GwsQuality gws_quality(const Eigen::MatrixXd& w, bool volume) {
   return r;
 }
 
-GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b) {
-  return gws_quality(gws_wrenches(b, gws_length_scale(m, g)));
+GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b, bool volume) {
+  return gws_quality(gws_wrenches(b, gws_length_scale(m, g)), volume);
 }
 
 }  // namespace eigenhand::quality

@@ -87,6 +87,7 @@ int affine_rank(const Eigen::MatrixXd& points, double rel_tol = kRankTolerance);
 GwsQuality gws_quality(const Eigen::MatrixXd& wrenches, bool volume = true);
 
 // Of a pool grasp whose blocks `b` were built from `g` (grasp::build_grasp_blocks).
-GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b);
+GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b,
+                         bool volume = true);
 
 }  // namespace eigenhand::quality

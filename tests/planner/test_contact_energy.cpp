@@ -8,14 +8,14 @@
 #include "lib/geometry/shapes.hpp"
 #include "lib/planner/random.hpp"
 #include "lib/planner/contact_energy.hpp"
-#include "lib/planner/mesh_query.hpp"
+#include "lib/geometry/mesh_query.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace eigenhand;
 
 TEST(ContactEnergy, HandComputedCase) {
   // A cube of side 0.02 m centred at the origin.
-  const planner::MeshQuery cube(geometry::box_mesh(Eigen::Vector3d::Constant(0.02)));
+  const geometry::MeshQuery cube(geometry::box_mesh(Eigen::Vector3d::Constant(0.02)));
   // Contact A, 0.01 m above the top face, its normal 60 degrees off the
   // direction to the face: o = (0, 0, -0.01), n.o/|o| = cos 60 = 0.5, so
   // Delta = 0.01/0.05 + (1 - 0.5) = 0.7.
@@ -41,7 +41,7 @@ TEST(ContactEnergy, HandComputedCase) {
 
 TEST(MeshQuery, NearestAgreesWithFcl) {
   const geometry::Mesh mug = geometry::load_mesh(test::data("pools/objects/mug.obj"));
-  const planner::MeshQuery q(mug);
+  const geometry::MeshQuery q(mug);
   const geometry::CollisionMesh fcl(mug);
   planner::Random rng(7);
   for (int i = 0; i < 400; ++i) {
@@ -62,7 +62,7 @@ TEST(MeshQuery, NearestAgreesWithFcl) {
 
 TEST(MeshQuery, HintsDoNotChangeTheAnswer) {
   const geometry::Mesh glass = geometry::load_mesh(test::data("pools/objects/glass.obj"));
-  const planner::MeshQuery q(glass);
+  const geometry::MeshQuery q(glass);
   planner::Random rng(8);
   std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < 300; ++i) points.emplace_back(rng.uniform(-0.08, 0.08), rng.uniform(-0.08, 0.08), rng.uniform(-0.1, 0.1));
@@ -83,14 +83,14 @@ TEST(MeshQuery, HintsDoNotChangeTheAnswer) {
 }
 
 TEST(MeshQuery, InsideByWindingNumber) {
-  const planner::MeshQuery sphere(geometry::load_mesh(test::data("pools/objects/sphere.obj")));  // r = 0.04
+  const geometry::MeshQuery sphere(geometry::load_mesh(test::data("pools/objects/sphere.obj")));  // r = 0.04
   EXPECT_TRUE(sphere.inside(Eigen::Vector3d(0, 0, 0)));
   EXPECT_TRUE(sphere.inside(Eigen::Vector3d(0.02, -0.015, 0.01)));
   EXPECT_FALSE(sphere.inside(Eigen::Vector3d(0.05, 0, 0)));
   EXPECT_FALSE(sphere.inside(Eigen::Vector3d(-0.03, 0.03, 0.03)));  // 0.052 from the centre
   // The mug: inside its 4 mm wall, not in the cup's hollow or far away.
   // The body (outer radius 0.04) starts at the box's -x side; the handle is on +x.
-  const planner::MeshQuery mug(geometry::load_mesh(test::data("pools/objects/mug.obj")));
+  const geometry::MeshQuery mug(geometry::load_mesh(test::data("pools/objects/mug.obj")));
   const double x0 = mug.lower().x();
   EXPECT_NEAR(x0, -0.055, 1e-6);
   EXPECT_TRUE(mug.inside(Eigen::Vector3d(x0 + 0.002, 0, 0)));   // in the wall
@@ -105,7 +105,7 @@ TEST(MeshQuery, InsideByWindingNumber) {
   geometry::append_mesh(two, cube, shift);
   shift.translation() = Eigen::Vector3d(0.01, 0, 0);
   geometry::append_mesh(two, cube, shift);
-  const planner::MeshQuery both(two);
+  const geometry::MeshQuery both(two);
   EXPECT_TRUE(both.inside(Eigen::Vector3d(0.005, 0.001, 0.002)));  // in both
   EXPECT_TRUE(both.inside(Eigen::Vector3d(-0.007, 0, 0)));         // in the first only
   EXPECT_TRUE(both.inside(Eigen::Vector3d(0.017, 0, 0)));          // in the second only

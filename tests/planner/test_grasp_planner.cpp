@@ -74,7 +74,7 @@ TEST(GraspPlanner, EnergyIsTheContactQualityOfTheDesiredContacts) {
     pts.push_back(p.hand_in_object(x) * poses[c.link] * c.position);
     nrm.push_back(p.hand_in_object(x).linear() * poses[c.link].linear() * c.normal);
   }
-  const planner::ContactQuality ref = planner::contact_quality(pts, nrm, planner::MeshQuery(cyl));
+  const planner::ContactQuality ref = planner::contact_quality(pts, nrm, geometry::MeshQuery(cyl));
   EXPECT_NEAR(*qual, ref.q, 1e-12);
   // The palm's middle desired contact faces the cylinder 0.025 m away (a
   // vertex of its 64-gon at y = -0.035, float32): Delta = 0.025/0.05 + 0 = 0.5.

@@ -10,7 +10,7 @@
 #include "lib/geometry/mesh.hpp"
 #include "lib/geometry/oriented_box.hpp"
 #include "lib/geometry/shapes.hpp"
-#include "lib/planner/mesh_query.hpp"
+#include "lib/geometry/mesh_query.hpp"
 #include "lib/planner/random.hpp"
 #include "tests/support/fixtures.hpp"
 
@@ -181,7 +181,7 @@ TEST(MeshQuery, TouchesBoxAgreesWithFcl) {
   // a non-convex solid), in random poses.
   for (const char* name : {"pools/objects/glass.obj", "pools/objects/mug.obj"}) {
     const geometry::Mesh object = geometry::load_mesh(test::data(name));
-    const planner::MeshQuery query(object);
+    const geometry::MeshQuery query(object);
     const geometry::CollisionMesh fcl_object(object);
     const Eigen::Vector3d centre = 0.5 * (query.lower() + query.upper());
     planner::Random rng(17);

@@ -1,13 +1,14 @@
-#include "lib/planner/mesh_query.hpp"
+#include "lib/geometry/mesh_query.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 
+#include "lib/geometry/box_triangle_distance.hpp"
 #include "lib/geometry/contact_patch.hpp"
 
-namespace eigenhand::planner {
+namespace eigenhand::geometry {
 
 namespace {
 
@@ -215,6 +216,89 @@ bool MeshQuery::touches_box(const geometry::OrientedBox& box) const {
   return false;
 }
 
+MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
+  BoxNearest out;
+  const Eigen::Matrix3d abs_axes = box.axes.cwiseAbs();
+  const Eigen::Matrix3d axes_t = box.axes.transpose();
+  const Eigen::Vector3d reach = abs_axes * box.half;
+  const Eigen::Vector3d blo = box.centre - reach, bhi = box.centre + reach;
+  // A lower bound on the distance from the box to anything in [lo, hi]: the
+  // larger of the gap between the two axis-aligned boxes and the gaps along
+  // the box's own axes (each a separating-axis projection, so a bound).
+  auto node_bound = [&](const Node& nd) {
+    const double aabb = (nd.lo - bhi).cwiseMax(blo - nd.hi).cwiseMax(0.0).norm();
+    const Eigen::Vector3d t = axes_t * (0.5 * (nd.lo + nd.hi) - box.centre);
+    const double own = (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).maxCoeff();
+    return std::max(aabb, own);
+  };
+  double best = std::numeric_limits<double>::infinity();
+  int best_t = std::numeric_limits<int>::max();
+  // Answer (least distance, then least original index): the order of the
+  // search only speeds it up. Returns true when the box meets the triangle.
+  auto test = [&](std::size_t i) {
+    // A lower bound first: the distance of the box from the triangle's plane.
+    // (The box reaches half . |axes^T n| along the unit normal n.)
+    const double plane =
+        std::abs(normal_[i].dot(box.centre - a_[i])) - (axes_t * normal_[i]).cwiseAbs().dot(box.half);
+    if (plane > best * (1 + 1e-12)) return false;
+    // Then the gaps along the box's axes (the triangle's corners projected).
+    const Eigen::Vector3d pa = axes_t * (a_[i] - box.centre), pb = axes_t * (b_[i] - box.centre),
+                          pc = axes_t * (c_[i] - box.centre);
+    const Eigen::Vector3d lo = pa.cwiseMin(pb).cwiseMin(pc), hi = pa.cwiseMax(pb).cwiseMax(pc);
+    const double axes_gap = (lo - box.half).cwiseMax(-box.half - hi).maxCoeff();
+    if (axes_gap > best * (1 + 1e-12)) return false;
+    const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i]);
+    if (d.overlapping) {
+      out.colliding = true;
+      out.distance = 0.0;
+      out.triangle = id_[i];
+      return true;
+    }
+    if (d.distance < best || (d.distance == best && id_[i] < best_t)) {
+      best = d.distance;
+      best_t = id_[i];
+      out.on_box = d.on_box;
+      out.on_surface = d.on_triangle;
+    }
+    return false;
+  };
+  // A first bound from the triangle nearest the box's centre.
+  int hint = -1;
+  nearest(box.centre, nullptr, &hint);
+  if (test(static_cast<std::size_t>(tree_index_[static_cast<std::size_t>(hint)]))) return out;
+  int stack[128];
+  double stack_d[128];
+  int top = 0;
+  stack[top] = 0;
+  stack_d[top++] = node_bound(nodes_[0]);
+  while (top > 0) {
+    --top;
+    if (stack_d[top] > best) continue;
+    const Node& nd = nodes_[static_cast<std::size_t>(stack[top])];
+    if (nd.left < 0) {
+      for (int t = nd.first; t < nd.first + nd.count; ++t)
+        if (test(static_cast<std::size_t>(t))) return out;
+      continue;
+    }
+    const double dl = node_bound(nodes_[static_cast<std::size_t>(nd.left)]);
+    const double dr = node_bound(nodes_[static_cast<std::size_t>(nd.right)]);
+    const bool left_first = dl <= dr;
+    const int first = left_first ? nd.left : nd.right, second = left_first ? nd.right : nd.left;
+    const double d_first = left_first ? dl : dr, d_second = left_first ? dr : dl;
+    if (d_second <= best) {
+      stack[top] = second;
+      stack_d[top++] = d_second;
+    }
+    if (d_first <= best) {
+      stack[top] = first;
+      stack_d[top++] = d_first;
+    }
+  }
+  out.distance = best;
+  out.triangle = best_t;
+  return out;
+}
+
 bool MeshQuery::inside(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d inv(1.0 / kRay[0], 1.0 / kRay[1], 1.0 / kRay[2]);
   int winding = 0;
@@ -252,4 +336,4 @@ bool MeshQuery::inside(const Eigen::Vector3d& p) const {
   return winding > 0;
 }
 
-}  // namespace eigenhand::planner
+}  // namespace eigenhand::geometry

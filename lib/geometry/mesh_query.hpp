@@ -14,12 +14,12 @@
 #include "lib/geometry/mesh.hpp"
 #include "lib/geometry/oriented_box.hpp"
 
-namespace eigenhand::planner {
+namespace eigenhand::geometry {
 
 class MeshQuery {
  public:
   MeshQuery() = default;
-  explicit MeshQuery(const geometry::Mesh& mesh);  // std::invalid_argument if the mesh has no triangles
+  explicit MeshQuery(const Mesh& mesh);  // std::invalid_argument if the mesh has no triangles
 
   // Distance from p to the surface (mesh frame); the nearest point and its
   // triangle if asked (of several at the same distance, the lowest index).
@@ -34,7 +34,21 @@ class MeshQuery {
   // Whether the solid box (mesh frame) meets a triangle of the surface: the
   // planner's collision test for box links (geometry/oriented_box.hpp says
   // why it is not FCL's). A box wholly inside the solid meets none.
-  bool touches_box(const geometry::OrientedBox& box) const;
+  bool touches_box(const OrientedBox& box) const;
+  // Distance from the solid box (mesh frame) to the surface, with the
+  // nearest points (box, surface) and the surface triangle (original index;
+  // of several at the same distance, the lowest): the closing's link-object
+  // distance for box links (geometry/box_triangle_distance.hpp says why it
+  // is not FCL's). `colliding` when a triangle meets the box; a box wholly
+  // inside the solid is at the distance of the nearest (inner) surface, as
+  // FCL's surface-surface distance has it.
+  struct BoxNearest {
+    bool colliding = false;
+    double distance = 0.0;
+    Eigen::Vector3d on_box = Eigen::Vector3d::Zero(), on_surface = Eigen::Vector3d::Zero();
+    int triangle = -1;
+  };
+  BoxNearest nearest_to_box(const OrientedBox& box) const;
 
   const Eigen::Vector3d& lower() const { return lower_; }
   const Eigen::Vector3d& upper() const { return upper_; }
@@ -57,4 +71,4 @@ class MeshQuery {
   Eigen::Vector3d lower_ = Eigen::Vector3d::Zero(), upper_ = Eigen::Vector3d::Zero();
 };
 
-}  // namespace eigenhand::planner
+}  // namespace eigenhand::geometry
