@@ -187,4 +187,36 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::Gr
   return r;
 }
 
+LoadCapacity load_capacity(const model::HandModel &m, const grasp::GraspBlocks &b, const EquilibriumSettings &s,
+                           const Eigen::Matrix<double, 6, 1> &load, double max_multiple, double rel_tol) {
+  LoadCapacity c;
+  if (!(max_multiple > 0) || !(rel_tol > 0) || !load.allFinite()) return c;
+  EquilibriumSettings loaded = s;
+  auto balances = [&](double t) {
+    loaded.external_wrench = s.external_wrench + t * load;
+    const EquilibriumResult e = analyze_equilibrium(m, b, loaded);
+    ++c.solves;
+    if (e.status == GraspStatus::solver_failure) ++c.failures;
+    return e.status == GraspStatus::stable;
+  };
+  double lo = 0.0, hi = std::min(1.0, max_multiple);
+  // Bracket: double while balanced.
+  while (balances(hi)) {
+    lo = hi;
+    if (hi >= max_multiple) {
+      c.multiple = max_multiple;
+      return c;
+    }
+    hi = std::min(2 * hi, max_multiple);
+  }
+  // Bisect [lo balanced, hi not]; at most 60 halvings (a capacity far below
+  // 1 stops at 2^-60 of the start).
+  for (int k = 0; k < 60 && hi - lo > rel_tol * hi; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (balances(mid) ? lo : hi) = mid;
+  }
+  c.multiple = lo;
+  return c;
+}
+
 }  // namespace eigenhand::analysis

@@ -69,4 +69,20 @@ solvers::LsqProblem equilibrium_problem(const model::HandModel& m, const grasp::
 
 EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::GraspBlocks& b, const EquilibriumSettings& s);
 
+// How much of a load a grasp carries: the largest t in [0, max_multiple]
+// such that the grasp still balances s.external_wrench + t * load (status
+// stable). The leftover ||W (G y + w_ext + t load)|| minimized over the same
+// feasible y is convex in t, so the t it balances form an interval from 0
+// (the grasp must balance t = 0, which is not checked): found by doubling
+// from t = 1, then bisection until the bracket is within rel_tol of its
+// upper end (t below 1 the same way). A solve that fails counts as not
+// balanced and is counted in `failures`.
+struct LoadCapacity {
+  double multiple = 0.0;  // the largest t found balanced (max_multiple: never lost)
+  int solves = 0, failures = 0;
+};
+LoadCapacity load_capacity(const model::HandModel& m, const grasp::GraspBlocks& b, const EquilibriumSettings& s,
+                           const Eigen::Matrix<double, 6, 1>& load, double max_multiple = 1024.0,
+                           double rel_tol = 1e-2);
+
 }  // namespace eigenhand::analysis

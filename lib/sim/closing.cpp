@@ -109,8 +109,11 @@ bool ClosingSettings::IsValid(std::string *why) const {
   model::ContactModel cm;
   if (!contact_model.empty() && !model::contact_model_from_string(contact_model, &cm))
     return bad("contact_model must be pcwf or soft");
-  for (const ObjectLoad &l : loads)
-    if (!l.force.allFinite() || !l.point.allFinite()) return bad("every load's force and point must be finite");
+  for (const auto *set : {&loads, &capacity_loads})
+    for (const ObjectLoad &l : *set)
+      if (!l.force.allFinite() || !l.point.allFinite()) return bad("every load's force and point must be finite");
+  if (!(capacity_limit > 0 && std::isfinite(capacity_limit)) || !(capacity_tolerance > 0 && capacity_tolerance < 1))
+    return bad("capacity_limit must be finite and > 0, capacity_tolerance in (0, 1)");
   return qp.IsValid(why);
 }
 
@@ -273,9 +276,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   grasp.id = "closing";
   grasp.object_origin = object_origin;
   grasp::GraspBlocks blocks;
-  auto solve_qp = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
-    grasp.q = q;
-    grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
+  auto qp_settings = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
     analysis::EquilibriumSettings qs = st.qp;
     qs.external_wrench = load;
     qs.tendon_force = s * force;
@@ -286,7 +287,12 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
         qs.balanced_dofs->push_back(i);
         if (limit[static_cast<std::size_t>(i)] != 0) qs.stops.emplace_back(i, limit[static_cast<std::size_t>(i)]);
       }
-    return analysis::analyze_equilibrium(m, blocks, qs);
+    return qs;
+  };
+  auto solve_qp = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
+    grasp.q = q;
+    grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
+    return analysis::analyze_equilibrium(m, blocks, qp_settings(s, load));
   };
   // Registers a touch on link l (nearest points p), stops the joints up to
   // the palm, solves the QP. Returns false when Algorithm 2 gives up.
@@ -498,6 +504,17 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       w << l.force, (object_pose * l.point - object_origin).cross(l.force);
       res.load_qp.push_back(solve_qp(1.0, w));
     }
+  if (e.status == analysis::GraspStatus::stable && !st.capacity_loads.empty()) {
+    grasp.q = q;
+    grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
+    const analysis::EquilibriumSettings qs = qp_settings(1.0, st.qp.external_wrench);
+    for (const ObjectLoad &l : st.capacity_loads) {
+      Eigen::Matrix<double, 6, 1> w;
+      w << l.force, (object_pose * l.point - object_origin).cross(l.force);
+      res.load_capacity.push_back(
+          analysis::load_capacity(m, blocks, qs, w, st.capacity_limit, st.capacity_tolerance));
+    }
+  }
   // Epsilon (a 6-D hull, most of a closing's cost) only prunes balanced
   // grasps (and is taken for the others only on request).
   res.epsilon = kNaN;

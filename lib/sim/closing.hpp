@@ -95,6 +95,12 @@ struct ClosingSettings {
   // along several directions (validate --table). Not run when the final QP
   // has no feasible forces (a load changes only its objective).
   std::vector<ObjectLoad> loads;
+  // Loads whose capacity to find, each alone, when the final QP balances:
+  // the largest multiple of the load the final grasp still balances
+  // (analysis::load_capacity, up to capacity_limit, to capacity_tolerance;
+  // ClosingResult::load_capacity). About a dozen QPs each.
+  std::vector<ObjectLoad> capacity_loads;
+  double capacity_limit = 1024.0, capacity_tolerance = 1e-2;
   bool IsValid(std::string* why) const;
 };
 
@@ -143,6 +149,9 @@ struct ClosingResult {
   // One per ClosingSettings::loads, in order, when the final QP was feasible
   // (stable, unbalanced, low_epsilon); empty otherwise.
   std::vector<analysis::EquilibriumResult> load_qp;
+  // One per ClosingSettings::capacity_loads, in order, when the final QP
+  // balanced (stable, low_epsilon); empty otherwise.
+  std::vector<analysis::LoadCapacity> load_capacity;
   std::vector<ContactEvent> events;
   std::vector<ClosingStep> trace;
   int steps = 0, distance_queries = 0;

@@ -141,6 +141,25 @@ TEST(Equilibrium, AnExternalLoadIsHeldUpToTheFrictionTheTendonBuys) {
     EXPECT_NEAR(lost.unbalanced,
                 std::hypot(excess.norm(), ((mid - g->object_origin).cross(excess) / m.length_scale).norm()), 1e-10);  // nu to 9 digits
   }
+  // The capacity found by load_capacity: a 1 N load along z (either sign)
+  // through the midpoint is carried `capacity` times, to the bisection's
+  // tolerance (below, never above: the multiple returned is balanced).
+  for (const double sign : {1.0, -1.0}) {
+    analysis::EquilibriumSettings es;
+    es.tendon_force = 0.0635549296;
+    const Eigen::Vector3d f(0, 0, sign);
+    Eigen::Matrix<double, 6, 1> unit;
+    unit << f, (mid - g->object_origin).cross(f);
+    const analysis::LoadCapacity c = analysis::load_capacity(m, b, es, unit, 1024.0, 1e-4);
+    EXPECT_LE(c.multiple, capacity * (1 + 1e-9)) << sign;
+    EXPECT_GT(c.multiple, capacity * (1 - 2e-4)) << sign;
+    EXPECT_EQ(c.failures, 0);
+    EXPECT_LT(c.solves, 40);
+    // In units of 1/1000 of it: doubling to 1024 and never lost.
+    const analysis::LoadCapacity small = analysis::load_capacity(m, b, es, 1e-3 * capacity * unit, 1024.0, 1e-2);
+    EXPECT_NEAR(small.multiple, 1000.0, 10.0) << sign;
+    EXPECT_EQ(analysis::load_capacity(m, b, es, 1e-6 * capacity * unit, 64.0).multiple, 64.0);
+  }
   // Bad input is refused, not solved.
   analysis::EquilibriumSettings bad;
   bad.external_wrench[1] = std::nan("");

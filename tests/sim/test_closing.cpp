@@ -165,12 +165,36 @@ TEST(ClosingSdm4f, LoadsOnTheFinalGraspAreHeldUpToWhatFrictionAndThePalmGive) {
     EXPECT_EQ(r.load_qp[static_cast<std::size_t>(k)].status, analysis::GraspStatus::unbalanced);
     EXPECT_GE(r.load_qp[static_cast<std::size_t>(k)].unbalanced, heavy - st.friction * r.load_qp[static_cast<std::size_t>(k)].total_normal_force - 1e-9);
   }
+  // Capacities: the palm takes any push (the limit), and along the axis the
+  // grasp carries at most what friction gives, mu * sum(nu) < 2.3 N; the
+  // multiple found is balanced (checked by a loaded QP at it) and the next
+  // step up is not.
+  ClosingSettings cap = st;
+  cap.loads.clear();
+  cap.capacity_loads = {ObjectLoad{Eigen::Vector3d(0, 0, -1.0), Eigen::Vector3d::Zero()},
+                        ObjectLoad{Eigen::Vector3d(0, 1.0, 0), Eigen::Vector3d::Zero()}};
+  cap.capacity_limit = 64;
+  cap.capacity_tolerance = 1e-3;
+  const ClosingResult c = simulate_closing(h.m, h.m.parameter_values(), h.hand, cyl, pose, pose.translation(), cap);
+  ASSERT_EQ(c.load_capacity.size(), 2u);
+  EXPECT_EQ(c.load_capacity[0].multiple, 64.0);
+  const double axis = c.load_capacity[1].multiple;
+  EXPECT_GT(axis, 0.0);
+  EXPECT_LE(axis, friction * (1 + 1e-9));
+  for (const double f : {axis, axis * (1 + 2e-3)}) {
+    ClosingSettings at = st;
+    at.loads = {ObjectLoad{Eigen::Vector3d(0, f, 0), Eigen::Vector3d::Zero()}};
+    const ClosingResult x = simulate_closing(h.m, h.m.parameter_values(), h.hand, cyl, pose, pose.translation(), at);
+    EXPECT_EQ(x.load_qp.at(0).status, f == axis ? analysis::GraspStatus::stable : analysis::GraspStatus::unbalanced) << f;
+  }
   // A closing that never reaches a feasible final QP runs no loads.
   ClosingSettings none = st;
+  none.capacity_loads = cap.capacity_loads;
   const ClosingResult miss = simulate_closing(h.m, h.m.parameter_values(), h.hand, cyl,
                                               Eigen::Translation3d(0, 0, 1.0) * pose, Eigen::Vector3d(0, 0, 1.035), none);
   EXPECT_EQ(miss.status, ClosingStatus::no_contact);
   EXPECT_TRUE(miss.load_qp.empty());
+  EXPECT_TRUE(miss.load_capacity.empty());
   // Non-finite loads are refused.
   none.loads[1].force.x() = std::nan("");
   EXPECT_FALSE(none.IsValid(nullptr));

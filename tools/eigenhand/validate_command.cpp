@@ -215,12 +215,14 @@ constexpr int kLift = 4;
 // each (0 when balanced, +inf when the closing gave no loaded QP), and the
 // margin: the largest factor it still balances (0: not even the weight).
 constexpr std::array<double, 3> kLoadFactors = {1.0, 2.0, 4.0};
+constexpr double kCapacityLimit = 1024.0;
 struct Loaded {
   std::array<bool, 6> held{};
   std::array<double, 6> unbalance{};
   std::array<double, 6> margin{};
   int count = 0;
   double margins = 0;  // sum over the directions
+  double lift_capacity = 0;  // the largest multiple of the weight balanced along +z (ClosingSettings::capacity_loads)
 };
 Loaded loaded_verdict(const sim::ClosingResult& c, double weight) {
   Loaded l;
@@ -237,6 +239,7 @@ Loaded loaded_verdict(const sim::ClosingResult& c, double weight) {
       l.count += ok;
     }
   for (double m : l.margin) l.margins += m;
+  if (c.load_capacity.size() == 1) l.lift_capacity = c.load_capacity[0].multiple;
   return l;
 }
 
@@ -312,6 +315,12 @@ int run_table(const ValidateOptions& o) {
     for (const double f : kLoadFactors)
       for (int k = 0; k < 6; ++k)
         so.closing.loads.push_back(sim::ObjectLoad{f * weight * gravity_direction(k), proto.pieces->mass.centroid});
+    // And how many times its weight a stable grasp carries along +z, to 1%
+    // (the lift's ranking: the discrete margins above saturate at 4 for
+    // light objects, where the grasps that carry most are not told apart).
+    so.closing.capacity_loads = {sim::ObjectLoad{weight * gravity_direction(kLift), proto.pieces->mass.centroid}};
+    so.closing.capacity_limit = kCapacityLimit;
+    so.closing.capacity_tolerance = 1e-2;
     Progress qp("quasistatic " + name, o.quiet);
     const auto t0 = std::chrono::steady_clock::now();
     auto rs = sim::run_candidates(m, values, hand, cm, so, [&](std::size_t d, std::size_t t) { qp.update(d, t); });
@@ -483,7 +492,8 @@ int run_table(const ValidateOptions& o) {
   t << "\nwith the weight in the quasistatic analysis (the final QP with the object's weight at its centre of mass\n"
        "along each direction, and twice and four times it; #GA: stable ones, ordered by directions balanced, then\n"
        "by the margins (the largest multiple still balanced, summed), then leftover wrench over the weight, then as\n"
-       "above; lift: by the +z load first):\n";
+       "above; lift: by the capacity along +z first, the largest multiple of the weight balanced, to 1%, at most\n"
+       "1024):\n";
   t << "object    weight N  qs six  qs lift   #GA six  %GA six   #GA lift  %GA lift\n";
   double sum_l6 = 0, sum_ll = 0;
   int with_l6 = 0, with_ll = 0;
@@ -511,6 +521,7 @@ int run_table(const ValidateOptions& o) {
       return better(*a.first, *b.first);
     };
     auto by_lift = [&](const std::pair<Row*, Loaded>& a, const std::pair<Row*, Loaded>& b) {
+      if (a.second.lift_capacity != b.second.lift_capacity) return a.second.lift_capacity > b.second.lift_capacity;
       if (a.second.unbalance[kLift] != b.second.unbalance[kLift]) return a.second.unbalance[kLift] < b.second.unbalance[kLift];
       if (a.second.margin[kLift] != b.second.margin[kLift]) return a.second.margin[kLift] > b.second.margin[kLift];
       return by_six(a, b);
@@ -566,7 +577,7 @@ int run_table(const ValidateOptions& o) {
   // CSV, one row per candidate.
   std::ostringstream csv;
   csv << "object,index,touched,quasistatic,final_unbalance,epsilon," << (o.timings ? "quasistatic_seconds," : "") << "top,loaded_directions,"
-         "loaded_lift_unbalance,loaded_lift_margin,top_loaded_six,top_loaded_lift,mujoco,held,"
+         "loaded_lift_unbalance,loaded_lift_margin,lift_capacity,top_loaded_six,top_loaded_lift,mujoco,held,"
          "held_lift,directions_held,held_directions,contacts,contact_normal_force,release_displacement,max_displacement,"
          "max_drift_velocity,"
       << (o.timings ? "mujoco_seconds," : "") << "object_pose\n";
@@ -585,7 +596,8 @@ int run_table(const ValidateOptions& o) {
     const Loaded l = loaded_verdict(r.q.closing, weights[r.object]);
     for (int k = 0; k < 6; ++k)
       if (l.held[static_cast<std::size_t>(k)]) csv << axis_label(gravity_direction(k));
-    csv << "," << num(l.unbalance[kLift]) << "," << num(l.margin[kLift]) << "," << (r.top_loaded_six ? 1 : 0) << "," << (r.top_loaded_lift ? 1 : 0) << ","
+    csv << "," << num(l.unbalance[kLift]) << "," << num(l.margin[kLift]) << "," << num(l.lift_capacity) << ","
+        << (r.top_loaded_six ? 1 : 0) << "," << (r.top_loaded_lift ? 1 : 0) << ","
         << (r.touched ? r.r.outcome : "") << "," << (r.touched ? (r.r.held ? "1" : "0") : "") << ","
         << (r.touched ? (held_lift(r.r) ? "1" : "0") : "") << ","
         << (r.touched ? std::to_string(r.r.directions_held) : "") << "," << dirs << "," << (r.touched ? std::to_string(r.r.contacts) : "")
