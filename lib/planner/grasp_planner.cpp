@@ -37,8 +37,8 @@ EigengraspProblem::EigengraspProblem(const model::HandModel& model, const Eigeng
       contacts_(eigengrasps.desired_contacts),
       hand_(hand),
       object_(object),
-      query_(object),
       settings_(settings) {
+  if (!object_.query()) throw std::invalid_argument("planner: the object mesh has no triangles");
   if (space_.dofs() != model.dofs()) throw std::invalid_argument("planner: the eigengrasps are for another number of joints");
   if (contacts_.empty())
     throw std::invalid_argument("planner: the eigengrasp file " + eigengrasps.file +
@@ -47,7 +47,7 @@ EigengraspProblem::EigengraspProblem(const model::HandModel& model, const Eigeng
   if (!(settings.gamma > 0) || !(settings.distinct_position >= 0) || !(settings.distinct_angle >= 0) ||
       !(settings.reach_margin >= 0))
     throw std::invalid_argument("planner: gamma must be positive, the distinctness thresholds and margin >= 0");
-  const Eigen::Vector3d lo = query_.lower(), hi = query_.upper();
+  const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
   object_size_ = (hi - lo).maxCoeff();
   const std::size_t nl = model.links.size();
   // Reach: the farthest point of any link from the palm origin at the origin posture.
@@ -129,7 +129,7 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
   thread_local std::vector<Eigen::Isometry3d> poses;
   model::forward_kinematics(model_, q, poses);
   const Eigen::Isometry3d t = hand_in_object(x);
-  const Eigen::Vector3d lo = query_.lower(), hi = query_.upper();
+  const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
   const std::size_t nl = model_.links.size();
   thread_local std::vector<Eigen::Isometry3d> in_object;
   in_object.resize(nl);
@@ -141,11 +141,11 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
     const geometry::CollisionMesh& cm = hand_.links[l];
     if (cm.empty() || box_distance(tl * link_centre_[l], lo, hi) > link_radius_[l]) continue;
     const std::optional<geometry::OrientedBox>& box = link_box_[l];
-    if (box ? query_.touches_box(geometry::transformed(*box, tl))
+    if (box ? object_query().touches_box(geometry::transformed(*box, tl))
             : geometry::collides(cm, tl, object_, Eigen::Isometry3d::Identity()))
       return std::nullopt;
     const Eigen::Vector3d probe = tl * link_probe_[l];
-    if (box_distance(probe, lo, hi) == 0.0 && query_.inside(probe)) return std::nullopt;
+    if (box_distance(probe, lo, hi) == 0.0 && object_query().inside(probe)) return std::nullopt;
   }
   for (const auto& [a, b] : collision_pairs_) {
     const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
@@ -168,7 +168,7 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
     const Eigen::Isometry3d& tl = in_object[static_cast<std::size_t>(c.link)];
     const Eigen::Vector3d p = tl * c.position, n = tl.linear() * c.normal;
     Eigen::Vector3d nearest;
-    query_.nearest(p, &nearest, &hints[i], hints[i]);
+    object_query().nearest(p, &nearest, &hints[i], hints[i]);
     const double delta = contact_delta(nearest - p, n, settings_.gamma);
     total += 1.0 - delta;
     if (potential) pcs.push_back(PotentialContact{p, n, delta});

@@ -104,7 +104,7 @@ class EigengraspProblem {
   const Eigen::VectorXd& upper() const { return upper_; }
   double object_size() const { return object_size_; }
   double reach() const { return reach_; }
-  const geometry::MeshQuery& object_query() const { return query_; }
+  const geometry::MeshQuery& object_query() const { return *object_.query(); }  // the collision mesh's own tree
   const geometry::CollisionMesh& object_collision() const { return object_; }
 
   // Palm pose in the object frame, and the posture (unclamped), of a state.
@@ -121,7 +121,6 @@ class EigengraspProblem {
   std::vector<DesiredContact> contacts_;
   const sim::HandGeometry& hand_;
   geometry::CollisionMesh object_;
-  geometry::MeshQuery query_;
   PlannerSettings settings_;
   Eigen::VectorXd lower_, upper_;
   double object_size_ = 0, reach_ = 0;
