@@ -1,5 +1,7 @@
 #include "lib/validate/mujoco_rollout.hpp"
 
+#include <array>
+
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -99,6 +101,7 @@ bool RolloutSettings::IsValid(std::string* why) const {
   if (!(position_tolerance > 0) || !(angle_tolerance > 0) || !(max_drift_velocity > 0))
     return fail("tolerances must be > 0");
   if (!(gravity >= 0)) return fail("gravity must be >= 0");
+  if (!(hold_mass >= 0 && std::isfinite(hold_mass))) return fail("hold_mass must be finite and >= 0");
   for (const auto& d : directions)
     if (!(d.norm() > 0) || !d.allFinite()) return fail("gravity directions must be non-zero");
   return true;
@@ -225,6 +228,21 @@ RolloutResult run_rollout(const MjcfExport& e, const RolloutSettings& s) {
   mjtNum start_quat[4];
   std::copy(d->xquat + 4 * ob, d->xquat + 4 * ob + 4, start_quat);
   const int n_close = steps_of(s.close_time), n_settle = steps_of(s.settle_time);
+  // The object's mass and inertia scaled to hold_mass while held (mj_setConst
+  // recomputes what depends on them; it works on a scratch mjData, as it
+  // moves the state to qpos0).
+  const double own_mass = m->body_mass[ob];
+  const std::array<mjtNum, 3> own_inertia = {m->body_inertia[3 * ob], m->body_inertia[3 * ob + 1],
+                                             m->body_inertia[3 * ob + 2]};
+  auto scale_object = [&](double factor) {
+    m->body_mass[ob] = factor * own_mass;
+    for (int i = 0; i < 3; ++i) m->body_inertia[3 * ob + i] = factor * own_inertia[static_cast<std::size_t>(i)];
+    mjData* scratch = mj_makeData(m);
+    mj_setConst(m, scratch);
+    mj_deleteData(scratch);
+  };
+  const bool heavy_hold = s.hold_object_while_closing && s.hold_mass > 0 && own_mass > 0;
+  if (heavy_hold) scale_object(s.hold_mass / own_mass);
   for (int k = 0; k < n_close + n_settle; ++k) {
     const double a = std::min(1.0, (k + 1) / static_cast<double>(n_close));
     set_actuation(sim, h, e, a);
@@ -238,8 +256,12 @@ RolloutResult run_rollout(const MjcfExport& e, const RolloutSettings& s) {
   }
   mj_forward(m, d);
   r.q_closed = hand_q(sim, h);
-  r.contacts = object_contacts(m, d, ob, &r.contact_normal_force);
+  r.contacts = object_contacts(m, d, ob, &r.contact_normal_force);  // the grip as held
   if (r.contacts == 0) return finish("no_contact");
+  if (heavy_hold) {
+    scale_object(1.0);
+    mj_forward(m, d);
+  }
 
   // 2. Release, no gravity.
   const Eigen::Vector3d closed_com(d->xipos[3 * ob], d->xipos[3 * ob + 1], d->xipos[3 * ob + 2]);

@@ -82,6 +82,14 @@ struct RolloutSettings {
   double close_time = 0.4;   // s, control ramp from 0 to the actuator forces
   double settle_time = 0.3;  // s at full force, object still held
   bool hold_object_while_closing = true;
+  // Mass (kg) the held object has while the hand closes on it, its own
+  // restored at the release; 0 keeps its own. MuJoCo's contact is a spring
+  // per unit of the contact's effective mass, so a light object put back at
+  // its pose every step lets the fingers sink in deeper the lighter it is
+  // (a 4 g phone was ejected at the release by grasps that lift it at 39 g);
+  // holding every object as a 1 kg one makes the closing independent of the
+  // object's mass, as the quasistatic closing's fixed object is.
+  double hold_mass = 1.0;
   double release_time = 0.2;  // s, object free, no gravity
   double gravity = 9.81;      // m/s^2
   double gravity_ramp = 0.1;  // s

@@ -109,6 +109,31 @@ TEST(MujocoRollout, HeavyCylinderSlipsAlongItsAxisButRestsOnThePalm) {
   }
 }
 
+// While held, every object closes as a 1 kg one (RolloutSettings::hold_mass):
+// the closed posture and grip are then the same for a tube of 50 kg/m^3 and
+// a solid of 500, where with its own mass the lighter one lets the fingers
+// sink deeper (MuJoCo's contact spring is per unit of effective mass).
+TEST(MujocoRollout, TheHeldClosingDoesNotDependOnTheObjectsMass) {
+  Sdm h;
+  RolloutSettings s;
+  s.directions.clear();  // closing and release only
+  s.directions.push_back(-Eigen::Vector3d::UnitZ());
+  auto closed = [&](double density, double hold_mass) {
+    RolloutSettings t = s;
+    t.hold_mass = hold_mass;
+    return run_rollout(export_cylinder(h, centred_cylinder_pose(), density), t);
+  };
+  const RolloutResult light = closed(50.0, 1.0), solid = closed(500.0, 1.0);
+  ASSERT_EQ(light.q_closed.size(), solid.q_closed.size());
+  EXPECT_LT((light.q_closed - solid.q_closed).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(light.contact_normal_force, solid.contact_normal_force, 1e-6 * solid.contact_normal_force);
+  const RolloutResult own_light = closed(50.0, 0.0), own_solid = closed(500.0, 0.0);
+  EXPECT_GT((own_light.q_closed - own_solid.q_closed).cwiseAbs().maxCoeff(), 1e-6);
+  RolloutSettings bad = s;
+  bad.hold_mass = -1;
+  EXPECT_FALSE(bad.IsValid(nullptr));
+}
+
 TEST(MujocoRollout, AGraspWithNoContactIsNotHeld) {
   Sdm h;
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();

@@ -662,6 +662,11 @@ Runner add_validate_command(CLI::App& app) {
   auto& r = o->rollout;
   app.add_option("--close-time", r.close_time, "s, motor ramp")->capture_default_str();
   app.add_option("--settle-time", r.settle_time, "s at full force before release")->capture_default_str();
+  app.add_option("--hold-mass", r.hold_mass,
+                 "kg the object weighs while held during closing, its own restored at the release (0: its own all along; "
+                 "MuJoCo's contacts are softer on lighter bodies)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--release-time", r.release_time, "s free without gravity")->capture_default_str();
   app.add_option("--hold-time", r.hold_time, "s under gravity per direction, after the ramp")->capture_default_str();
   app.add_option("--gravity-ramp", r.gravity_ramp, "s")->capture_default_str();
