@@ -51,32 +51,67 @@ BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::V
   const Eigen::Matrix3d rt = box.axes.transpose();
   const Eigen::Vector3d& h = box.half;
   const Eigen::Vector3d v[3] = {rt * (a - box.centre), rt * (b - box.centre), rt * (c - box.centre)};
-  // The common case first (a small triangle of a tessellated surface off a
-  // face of the link): all three corners in the region beyond one face,
-  // |x_j| <= h_j for the other axes and s x_k > h_k. That region is convex,
-  // so the triangle lies in it, and there the distance to the box is
-  // s x_k - h_k, linear: least at a corner.
-  auto face_region = [&](const Eigen::Vector3d& p) {
-    int region = -1;
-    for (int k = 0; k < 3; ++k) {
-      if (std::abs(p[k]) <= h[k]) continue;
-      if (region >= 0) return -1;  // beyond two faces: an edge or corner region
-      region = 2 * k + (p[k] > 0 ? 1 : 0);
-    }
-    return region;
+  // The common cases first (a small triangle of a tessellated surface near
+  // the link): all three corners in the same outer region of the box, the
+  // region beyond one face, one edge or one corner (per axis: |x_k| <= h_k,
+  // or beyond +h_k, or beyond -h_k; not all within). Each such region is
+  // convex, so it holds the whole triangle, and in it the distance to the
+  // box has a simple form: beyond face k it is s x_k - h_k (linear: least at
+  // a corner of the triangle); beyond the edge along axis i it is the
+  // distance to that edge's line in the (j, k) plane (least on the boundary
+  // of the triangle's projection, which misses the edge: on one of its
+  // edges); beyond a box corner it is the distance to that corner.
+  auto region_of = [&](const Eigen::Vector3d& p) {
+    int code = 0;  // base 3 digit per axis: 0 within, 1 beyond +h, 2 beyond -h
+    for (int k = 2; k >= 0; --k) code = 3 * code + (std::abs(p[k]) <= h[k] ? 0 : (p[k] > 0 ? 1 : 2));
+    return code;
   };
-  const int region = face_region(v[0]);
-  if (region >= 0 && face_region(v[1]) == region && face_region(v[2]) == region) {
-    const int k = region / 2;
-    const double sign = (region & 1) ? 1.0 : -1.0;
-    int pick = 0;
-    for (int i = 1; i < 3; ++i)
-      if (sign * v[i][k] < sign * v[pick][k]) pick = i;
-    Eigen::Vector3d on_box = v[pick];
-    on_box[k] = sign * h[k];
-    out.distance = sign * v[pick][k] - h[k];
+  const int region = region_of(v[0]);
+  if (region != 0 && region_of(v[1]) == region && region_of(v[2]) == region) {
+    Eigen::Vector3d sign = Eigen::Vector3d::Zero();  // per axis: 0 within, +-1 beyond
+    for (int k = 0, r = region; k < 3; ++k, r /= 3) sign[k] = r % 3 == 0 ? 0.0 : (r % 3 == 1 ? 1.0 : -1.0);
+    const int beyond = (sign.array() != 0).count();
+    if (beyond == 1) {
+      int k = 0;
+      while (sign[k] == 0) ++k;
+      int pick = 0;
+      for (int i = 1; i < 3; ++i)
+        if (sign[k] * v[i][k] < sign[k] * v[pick][k]) pick = i;
+      Eigen::Vector3d on_box = v[pick];
+      on_box[k] = sign[k] * h[k];
+      out.distance = sign[k] * v[pick][k] - h[k];
+      out.on_box = box.centre + box.axes * on_box;
+      out.on_triangle = box.centre + box.axes * v[pick];
+      return out;
+    }
+    const Eigen::Vector3d corner = sign.cwiseProduct(h);
+    if (beyond == 3) {
+      const Eigen::Vector3d q = closest_point_on_triangle(corner, v[0], v[1], v[2]);
+      out.distance = (q - corner).norm();
+      out.on_box = box.centre + box.axes * corner;
+      out.on_triangle = box.centre + box.axes * q;
+      return out;
+    }
+    int i = 0;  // the edge's axis
+    while (sign[i] != 0) ++i;
+    Eigen::Vector3d mask = Eigen::Vector3d::Ones();
+    mask[i] = 0;
+    double best2 = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d best_q = v[0];
+    for (int e = 0; e < 3; ++e) {
+      const Eigen::Vector3d& q0 = v[e];
+      const Eigen::Vector3d d = v[(e + 1) % 3] - q0;
+      const Eigen::Vector3d dp = d.cwiseProduct(mask), rp = (corner - q0).cwiseProduct(mask);
+      const double dd = dp.squaredNorm();
+      const double t = dd > 0 ? std::clamp(rp.dot(dp) / dd, 0.0, 1.0) : 0.0;
+      const double d2 = (rp - t * dp).squaredNorm();
+      if (d2 < best2) best2 = d2, best_q = q0 + t * d;
+    }
+    Eigen::Vector3d on_box = corner;
+    on_box[i] = best_q[i];
+    out.distance = std::sqrt(best2);
     out.on_box = box.centre + box.axes * on_box;
-    out.on_triangle = box.centre + box.axes * v[pick];
+    out.on_triangle = box.centre + box.axes * best_q;
     return out;
   }
   if (overlaps(box, a, b, c)) {

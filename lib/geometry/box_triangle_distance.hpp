@@ -16,7 +16,10 @@
 // triangle vertex to the box (a clamp in the box's frame), each box corner to
 // the triangle, and each of the 12 box edges to each of the 3 triangle
 // edges (segment-segment). Overlap is decided first, by the separating axis
-// test (geometry::overlaps).
+// test (geometry::overlaps). Before all that, a triangle that lies wholly in
+// one outer region of the box (beyond one face, one edge or one corner: the
+// usual case for a small triangle of a tessellated object) is measured in
+// closed form for that region.
 #pragma once
 
 #include <Eigen/Core>

@@ -228,7 +228,9 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
   auto node_bound = [&](const Node& nd) {
     const double aabb = (nd.lo - bhi).cwiseMax(blo - nd.hi).cwiseMax(0.0).norm();
     const Eigen::Vector3d t = axes_t * (0.5 * (nd.lo + nd.hi) - box.centre);
-    const double own = (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).maxCoeff();
+    // (the node lies in the box-frame bounds of its own box: the distance to
+    // those bounds, the norm of the per-axis gaps, is a bound too)
+    const double own = (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).cwiseMax(0.0).norm();
     return std::max(aabb, own);
   };
   double best = std::numeric_limits<double>::infinity();
@@ -241,11 +243,12 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
     const double plane =
         std::abs(normal_[i].dot(box.centre - a_[i])) - (axes_t * normal_[i]).cwiseAbs().dot(box.half);
     if (plane > best * (1 + 1e-12)) return false;
-    // Then the gaps along the box's axes (the triangle's corners projected).
+    // Then the distance from the box to the triangle's bounds in the box's
+    // frame (the norm of the gaps along the box's axes).
     const Eigen::Vector3d pa = axes_t * (a_[i] - box.centre), pb = axes_t * (b_[i] - box.centre),
                           pc = axes_t * (c_[i] - box.centre);
     const Eigen::Vector3d lo = pa.cwiseMin(pb).cwiseMin(pc), hi = pa.cwiseMax(pb).cwiseMax(pc);
-    const double axes_gap = (lo - box.half).cwiseMax(-box.half - hi).maxCoeff();
+    const double axes_gap = (lo - box.half).cwiseMax(-box.half - hi).cwiseMax(0.0).norm();
     if (axes_gap > best * (1 + 1e-12)) return false;
     const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i]);
     if (d.overlapping) {

@@ -51,6 +51,32 @@ TEST(BoxTriangleDistance, SmallTiltedTriangleBeyondOneFace) {
   EXPECT_LT((e.on_box - Eigen::Vector3d(1, -1, 0)).norm(), 1e-14);
 }
 
+TEST(BoxTriangleDistance, TrianglesBeyondOneEdgeAndBeyondOneCorner) {
+  // Every corner beyond x = 1 and y = 1 with |z| <= 1 (the region of the
+  // edge along z): the distance is that of (1, 1) from the triangle's
+  // projection on z = 0, nearest on its edge x + y = 2.7, at its middle:
+  // 0.7 / sqrt 2, at (1.35, 1.35, 0.25) on the triangle (the middle of its
+  // first edge) and (1, 1, 0.25) on the box.
+  const BoxTriangleDistance d = box_triangle_distance(unit_box(), {1.5, 1.2, 0}, {1.2, 1.5, 0.5}, {2, 2, -0.5});
+  ASSERT_FALSE(d.overlapping);
+  EXPECT_NEAR(d.distance, 0.7 / std::sqrt(2.0), 1e-15);
+  EXPECT_LT((d.on_triangle - Eigen::Vector3d(1.35, 1.35, 0.25)).norm(), 1e-15);
+  EXPECT_LT((d.on_box - Eigen::Vector3d(1, 1, 0.25)).norm(), 1e-15);
+  // Beyond x = -1 and z = 1, the triangle's projection an edge-on segment
+  // (it lies in the plane y = 0.3): nearest at its corner (-1.2, 0.3, 1.1).
+  const BoxTriangleDistance f = box_triangle_distance(unit_box(), {-1.2, 0.3, 1.1}, {-1.5, 0.3, 1.1}, {-1.4, 0.3, 1.9});
+  ASSERT_FALSE(f.overlapping);
+  EXPECT_NEAR(f.distance, std::hypot(0.2, 0.1), 1e-15);
+  EXPECT_LT((f.on_box - Eigen::Vector3d(-1, 0.3, 1)).norm(), 1e-15);
+  // Every corner beyond the corner (1, 1, 1): the distance is that corner's
+  // from the plane x + y + z = 5, 2 / sqrt 3, met at the triangle's centroid.
+  const BoxTriangleDistance c = box_triangle_distance(unit_box(), {2, 1.5, 1.5}, {1.5, 2, 1.5}, {1.5, 1.5, 2});
+  ASSERT_FALSE(c.overlapping);
+  EXPECT_NEAR(c.distance, 2 / std::sqrt(3.0), 1e-15);
+  EXPECT_LT((c.on_triangle - Eigen::Vector3d::Constant(5.0 / 3)).norm(), 1e-15);
+  EXPECT_LT((c.on_box - Eigen::Vector3d::Ones()).norm(), 1e-15);
+}
+
 TEST(BoxTriangleDistance, EdgeAgainstEdge) {
   // The box edge along x at y = z = 1 and a triangle edge along (0, 1, -1)
   // (perpendicular to it) passing at distance g along (0, 1, 1)/sqrt 2, the
