@@ -148,6 +148,14 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   for (Eigen::Index j = 0; j < n; ++j) passive[static_cast<size_t>(j)] = y[j] > 0 ? 1 : 0;
   std::vector<char> rejected(static_cast<size_t>(n), 0);
   bool corrected = false;
+  // Progress is a lower objective. Between two such decreases each bound
+  // enters at most once (rejected marks it, whether it stayed or not):
+  // at a degenerate vertex, steps of length zero could otherwise trade the
+  // same few bounds in and out forever (seen on contact patches with ~300
+  // columns and 4 equality rows, stuck at one objective until the cap). With
+  // every candidate used up the descent stalls, which the caller resolves by
+  // perturbing b.
+  double progress_objective = (A * y - f).squaredNorm();
   bool have_step_lambda = false;
   VectorXd step_lambda;
   const double col_scale = A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300;
@@ -254,9 +262,11 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
         return out;
       }
     }
-    if (passive[static_cast<size_t>(enter)]) {
+    const double objective = (A * y - f).squaredNorm();
+    if (passive[static_cast<size_t>(enter)] && objective < progress_objective * (1.0 - 1e-12)) {
       std::fill(rejected.begin(), rejected.end(), 0);
       corrected = false;
+      progress_objective = objective;
     } else {
       rejected[static_cast<size_t>(enter)] = 1;
     }

@@ -19,9 +19,10 @@
 //            the null space of the passive columns of E (QR), and takes the
 //            minimum-norm step, so rank-deficient subproblems (the objective
 //            here has rank 6 while y has ~100 entries) stay well defined.
-// Reduced costs mu = grad - E' lambda decide which bound to release; a
-// candidate that cannot enter is skipped until the next progress, so the
-// method never cycles on degenerate ties and stops with a status.
+// Reduced costs mu = grad - E' lambda decide which bound to release; between
+// two decreases of the objective each bound may enter once (one that cannot
+// enter, or enters without a decrease, is skipped until the next one), so
+// the method never cycles on degenerate ties and stops with a status.
 #pragma once
 
 #include "solvers/qp_types.hpp"

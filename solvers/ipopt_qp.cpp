@@ -284,15 +284,38 @@ QpResult solve_lsq_ipopt(const LsqProblem& pr, const IpoptSettings& settings) {
     rows.resize(qr.rank());
     for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = qr.colsPermutation().indices()[i];
   }
+  // Lifted: the residual r = A y - f is a free variable of its own, and the
+  // QP minimizes r'r subject to E y = b, A y - r = f. Its Hessian is 2 I on
+  // the m residuals alone; the direct form's 2 A'A is a dense n x n block
+  // (A has few rows, n is up to several hundred generator columns), which
+  // MUMPS factorized densely at every Ipopt iteration: 0.1 s per solve on
+  // the closing's largest grasps (n = 324) against milliseconds lifted.
+  const Eigen::Index m = pr.A.rows();
+  const auto kept = static_cast<Eigen::Index>(rows.size());
   SparseQp qp;
-  Eigen::MatrixXd AtA = pr.A.transpose() * pr.A;
-  qp.H = (AtA + AtA.transpose()).sparseView();  // = 2 A'A, exactly symmetric whatever the GEMM rounding
-  qp.c = -2.0 * pr.A.transpose() * pr.f;
-  qp.Aeq = Eigen::MatrixXd(pr.E(rows, Eigen::all)).sparseView();
-  qp.beq = pr.b(rows);
-  qp.lb = Eigen::VectorXd::Zero(n);
-  qp.ub = Eigen::VectorXd::Constant(n, settings.variable_upper_bound);
+  qp.H.resize(n + m, n + m);
+  std::vector<Eigen::Triplet<double>> h, a;
+  for (Eigen::Index i = 0; i < m; ++i) h.emplace_back(n + i, n + i, 2.0);
+  qp.H.setFromTriplets(h.begin(), h.end());
+  qp.c = Eigen::VectorXd::Zero(n + m);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < kept; ++i)
+      if (pr.E(rows[static_cast<std::size_t>(i)], j) != 0.0) a.emplace_back(i, j, pr.E(rows[static_cast<std::size_t>(i)], j));
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (pr.A(i, j) != 0.0) a.emplace_back(kept + i, j, pr.A(i, j));
+  }
+  for (Eigen::Index i = 0; i < m; ++i) a.emplace_back(kept + i, n + i, -1.0);
+  qp.Aeq.resize(kept + m, n + m);
+  qp.Aeq.setFromTriplets(a.begin(), a.end());
+  qp.beq.resize(kept + m);
+  qp.beq << pr.b(rows), pr.f;
+  qp.lb.resize(n + m);
+  qp.ub.resize(n + m);
+  qp.lb << Eigen::VectorXd::Zero(n), Eigen::VectorXd::Constant(m, -kInf);
+  qp.ub << Eigen::VectorXd::Constant(n, settings.variable_upper_bound), Eigen::VectorXd::Constant(m, kInf);
   QpResult r = solve_qp_ipopt(qp, settings);
+  if (r.y.size() == n + m) r.y.conservativeResize(n);
+  if (r.lambda.size() == kept + m) r.lambda.conservativeResize(kept);
   if (r.y.size() == n) {
     r.objective = (pr.A * r.y - pr.f).squaredNorm();
     r.equality_residual = p > 0 ? (pr.E * r.y - pr.b).lpNorm<Eigen::Infinity>() : 0.0;

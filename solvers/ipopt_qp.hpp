@@ -43,8 +43,9 @@ struct IpoptSettings {
 // "Not_Enough_Degrees_Of_Freedom"); solve_lsq_ipopt works around it.
 QpResult solve_qp_ipopt(const SparseQp& qp, const IpoptSettings& settings = {});
 
-// min ||A y - f||^2, E y = b, y >= 0, solved as the SparseQp with H = 2 A'A,
-// c = -2 A'f. `objective` is ||A y - f||^2 and `lambda` satisfies
+// min ||A y - f||^2, E y = b, y >= 0, solved as the SparseQp over (y, r)
+// minimizing r'r with E y = b, A y - r = f (r free; a sparse Hessian where
+// the direct H = 2 A'A is dense). `objective` is ||A y - f||^2 and `lambda` satisfies
 // 2 A'(A y - f) = E' lambda + mu, mu >= 0. When E has more rows than columns,
 // Ipopt sees a maximal independent subset of them (the others get lambda 0) and
 // a violated dropped row makes the result infeasible.
