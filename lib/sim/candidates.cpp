@@ -306,7 +306,12 @@ std::vector<Approach> approach_candidates(const model::HandModel& m, const std::
   std::vector<Approach> out(starts.size());
   for_each_candidate(
       starts.size(), s.threads,
-      [&](std::size_t i) { out[i] = approach_candidate(m, values, hand, object, axes, starts[i], s); }, {});
+      [&](std::size_t i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        out[i] = approach_candidate(m, values, hand, object, axes, starts[i], s);
+        out[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      },
+      {});
   return out;
 }
 

@@ -70,6 +70,7 @@ struct Approach {
   double advance = 0;
   Eigen::Isometry3d object_pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d object_origin = Eigen::Vector3d::Zero();
+  double seconds = 0;  // wall time of this approach (approach_candidates measures it)
 };
 Approach approach_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
                             const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,

@@ -193,7 +193,8 @@ int run_single(const ValidateOptions& o) {
 
 struct Row {
   std::string object;
-  sim::CandidateResult q;
+  sim::CandidateResult q;  // q.seconds: closing and analysis from the approach's end
+  double approach_seconds = 0;
   bool touched = false;
   validate::RolloutResult r;
   bool top = false;
@@ -296,7 +297,7 @@ int run_table(const ValidateOptions& o) {
                                                            {"glass", {220, 39, 10, 80, 36.9}}};
 
   std::vector<Row> rows;
-  std::map<std::string, double> qs_time, mj_time;
+  std::map<std::string, double> ap_time, qs_time, mj_time;
   std::map<std::string, int> pieces;
   std::map<std::string, double> weights;  // N
   for (const std::string& path : objects) {
@@ -321,17 +322,24 @@ int run_table(const ValidateOptions& o) {
     so.closing.capacity_loads = {sim::ObjectLoad{weight * gravity_direction(kLift), proto.pieces->mass.centroid}};
     so.closing.capacity_limit = kCapacityLimit;
     so.closing.capacity_tolerance = 1e-2;
+    // The approach first, timed apart: it is where both methods start (the
+    // rollout begins at its end), so the analysis is timed from there too.
+    const auto ta = std::chrono::steady_clock::now();
+    const std::vector<sim::Approach> approaches = sim::approach_candidates(m, values, hand, cm, so);
+    ap_time[name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
     Progress qp("quasistatic " + name, o.quiet);
     const auto t0 = std::chrono::steady_clock::now();
-    auto rs = sim::run_candidates(m, values, hand, cm, so, [&](std::size_t d, std::size_t t) { qp.update(d, t); });
+    auto rs = sim::run_candidates(m, values, hand, cm, so, [&](std::size_t d, std::size_t t) { qp.update(d, t); },
+                                  &approaches);
     qs_time[name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     qp.finish();
     const std::size_t first = rows.size();
-    for (auto& q : rs) {
+    for (std::size_t i = 0; i < rs.size(); ++i) {
       Row row;
       row.object = name;
-      row.touched = touched(q);
-      row.q = std::move(q);
+      row.touched = touched(rs[i]);
+      row.approach_seconds = approaches[i].seconds;
+      row.q = std::move(rs[i]);
       rows.push_back(std::move(row));
     }
     // MuJoCo rollouts of the touched candidates, on o.threads threads (each
@@ -396,12 +404,14 @@ int run_table(const ValidateOptions& o) {
     << "  all six: along each of +-x, +-y, +-z of the hand's frame in turn; lift: along +z (out of the palm).\n";
   t << "#G: candidates that touched the object; %G: held in MuJoCo among them; #GA: best by quasistatic analysis\n"
        "(stable ones, ordered by final unbalance then epsilon, at most "
-    << o.top << "); %GA: held among them. Times: per candidate, mean.\n";
-  t << "                      ---- all six ----   --- lift (+z) ---\n";
-  t << "object     #G  stable  %G   #GA  %GA      %G   #GA  %GA   | seed: #G  %G #GA  %GA | quasistatic ms  MuJoCo ms ratio\n";
+    << o.top << "); %GA: held among them. Times: per touched candidate, mean, one thread's wall time: the\n"
+       "approach (where both methods start), the quasistatic closing and analysis from there, the MuJoCo rollout\n"
+       "from there; ratio: MuJoCo over analysis.\n";
+  t << "                      ---- all six ----   --- lift (+z) ---                           ------------ ms ------------\n";
+  t << "object     #G  stable  %G   #GA  %GA      %G   #GA  %GA   | seed: #G  %G #GA  %GA | approach analysis  MuJoCo ratio\n";
   std::vector<std::string> names;
   for (const auto& p : objects) names.push_back(cli::object_name(p));
-  double sum_g = 0, sum_ga = 0, sum_gl = 0, sum_gal = 0, sum_qms = 0, sum_mms = 0;
+  double sum_g = 0, sum_ga = 0, sum_gl = 0, sum_gal = 0, sum_ams = 0, sum_qms = 0, sum_mms = 0;
   int objects_with_ga = 0;
   std::map<std::string, std::array<int, 4>> confusion;  // qs label -> held six, not, held lift, not
   nlohmann::ordered_json per_object;  // the table's numbers, for --json
@@ -410,8 +420,9 @@ int run_table(const ValidateOptions& o) {
     for (auto& r : rows)
       if (r.object == name && r.touched) g.push_back(&r);
     int held = 0, lift = 0, stable = 0;
-    double qs_sum = 0, mj_sum = 0;
+    double ap_sum = 0, qs_sum = 0, mj_sum = 0;
     for (Row* r : g) {
+      ap_sum += r->approach_seconds;
       held += r->r.held;
       lift += held_lift(r->r);
       stable += sim::is_stable(r->q.closing.status);
@@ -436,8 +447,9 @@ int run_table(const ValidateOptions& o) {
     sum_g += pg, sum_gl += pgl;
     if (ga) sum_ga += pga, sum_gal += pgal, ++objects_with_ga;
     const auto sd = seed.count(name) ? seed.at(name) : std::vector<double>{0, 0, 0, 0, 0};
-    const double qms = g.empty() ? 0 : 1e3 * qs_sum / g.size(), mms = g.empty() ? 0 : 1e3 * mj_sum / g.size();
-    sum_qms += qs_sum, sum_mms += mj_sum;
+    const double ams = g.empty() ? 0 : 1e3 * ap_sum / g.size(), qms = g.empty() ? 0 : 1e3 * qs_sum / g.size(),
+                 mms = g.empty() ? 0 : 1e3 * mj_sum / g.size();
+    sum_ams += ap_sum, sum_qms += qs_sum, sum_mms += mj_sum;
     nlohmann::ordered_json& jo = per_object[name];
     jo["touched"] = g.size();
     jo["stable"] = stable;
@@ -447,12 +459,13 @@ int run_table(const ValidateOptions& o) {
     jo["top_held_six"] = ga_held;
     jo["top_held_lift"] = ga_lift;
     if (o.timings) {
+      jo["approach_ms_per_candidate"] = ams;
       jo["quasistatic_ms_per_candidate"] = qms;
       jo["mujoco_ms_per_candidate"] = mms;
     }
     std::snprintf(line, sizeof line,
-                  "%-9s %4zu %5d %5.1f%% %4d %4.0f%%   %5.1f%% %4d %4.0f%%   | %7.0f %3.0f%% %3.0f %4.0f%% | %14.1f %10.1f %4.0fx\n",
-                  name.c_str(), g.size(), stable, pg, ga, pga, pgl, ga, pgal, sd[0], sd[1], sd[2], sd[3], qms, mms,
+                  "%-9s %4zu %5d %5.1f%% %4d %4.0f%%   %5.1f%% %4d %4.0f%%   | %7.0f %3.0f%% %3.0f %4.0f%% | %8.2f %8.2f %7.1f %4.0fx\n",
+                  name.c_str(), g.size(), stable, pg, ga, pga, pgl, ga, pgal, sd[0], sd[1], sd[2], sd[3], ams, qms, mms,
                   qms > 0 ? mms / qms : 0.0);
     t << line;
   }
@@ -460,10 +473,14 @@ int run_table(const ValidateOptions& o) {
   for (const Row& r : rows) all_g += r.touched;
   const double n_obj = names.empty() ? 1.0 : static_cast<double>(names.size());
   std::snprintf(line, sizeof line,
-                "mean                 %5.1f%%      %4.0f%%   %5.1f%%      %4.0f%%   |   seed:  24%%      92%%  | %14.1f %10.1f %4.0fx\n",
+                "mean                 %5.1f%%      %4.0f%%   %5.1f%%      %4.0f%%   |   seed:  24%%      92%%  | %8.2f %8.2f %7.1f %4.0fx\n",
                 sum_g / n_obj, objects_with_ga ? sum_ga / objects_with_ga : 0.0, sum_gl / n_obj,
-                objects_with_ga ? sum_gal / objects_with_ga : 0.0, all_g ? 1e3 * sum_qms / all_g : 0.0,
-                all_g ? 1e3 * sum_mms / all_g : 0.0, sum_qms > 0 ? sum_mms / sum_qms : 0.0);
+                objects_with_ga ? sum_gal / objects_with_ga : 0.0, all_g ? 1e3 * sum_ams / all_g : 0.0,
+                all_g ? 1e3 * sum_qms / all_g : 0.0, all_g ? 1e3 * sum_mms / all_g : 0.0,
+                sum_qms > 0 ? sum_mms / sum_qms : 0.0);
+  t << line;
+  std::snprintf(line, sizeof line, "counting the approach in the quasistatic time as well: %.0fx\n",
+                sum_ams + sum_qms > 0 ? sum_mms / (sum_ams + sum_qms) : 0.0);
   t << line;
   t << "\nconfusion over all touched candidates (quasistatic outcome against MuJoCo):\n";
   t << "quasistatic          six: held  not held   lift: held  not held\n";
@@ -576,7 +593,7 @@ int run_table(const ValidateOptions& o) {
 
   // CSV, one row per candidate.
   std::ostringstream csv;
-  csv << "object,index,touched,quasistatic,final_unbalance,epsilon," << (o.timings ? "quasistatic_seconds," : "") << "top,loaded_directions,"
+  csv << "object,index,touched,quasistatic,final_unbalance,epsilon," << (o.timings ? "approach_seconds,quasistatic_seconds," : "") << "top,loaded_directions,"
          "loaded_lift_unbalance,loaded_lift_margin,lift_capacity,top_loaded_six,top_loaded_lift,mujoco,held,"
          "held_lift,directions_held,held_directions,contacts,contact_normal_force,release_displacement,max_displacement,"
          "max_drift_velocity,"
@@ -592,7 +609,7 @@ int run_table(const ValidateOptions& o) {
     }
     csv << r.object << "," << r.q.start.index << "," << (r.touched ? 1 : 0) << ","
         << (r.q.miss ? "miss" : sim::to_string(r.q.closing.status)) << "," << num(r.q.closing.final_unbalance) << ","
-        << num(r.q.closing.epsilon) << "," << (o.timings ? num(r.q.seconds) + "," : "") << (r.top ? 1 : 0) << ",";
+        << num(r.q.closing.epsilon) << "," << (o.timings ? num(r.approach_seconds) + "," + num(r.q.seconds) + "," : "") << (r.top ? 1 : 0) << ",";
     const Loaded l = loaded_verdict(r.q.closing, weights[r.object]);
     for (int k = 0; k < 6; ++k)
       if (l.held[static_cast<std::size_t>(k)]) csv << axis_label(gravity_direction(k));
@@ -618,6 +635,7 @@ int run_table(const ValidateOptions& o) {
       j["objects"][name]["convex_pieces"] = pieces[name];
       j["objects"][name]["weight"] = weights[name];
       if (o.timings) {
+        j["objects"][name]["approach_seconds"] = ap_time[name];
         j["objects"][name]["quasistatic_seconds"] = qs_time[name];
         j["objects"][name]["mujoco_seconds"] = mj_time[name];
       }
