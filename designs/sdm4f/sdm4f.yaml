@@ -30,6 +30,9 @@ parameters:
   # 0.0806 by default. It moves the kinematics, so it cannot be free for the
   # design QP; a sweep grid or a search (search: parameters: [l_prox]) varies it.
   l_prox: {value: 0.0806, min: 0.05, max: 0.12}
+  # Tension of each finger's tendon, N (README: an estimate). Fixed: the
+  # design QP fixes the tension; vary it by reloading (--set tendon_force=10).
+  tendon_force: {value: 5.0}
 
 links:  # each proximal link at length l_prox (stretched along its distal joint's origin)
   f1_1: {length: l_prox}
@@ -48,7 +51,7 @@ springs:
   f4_2: {stiffness: "k_prox*stiffness_ratio", rest: rest_dist}
 
 actuators:
-  flexor: {force: 5.0}    # N, per finger: the differential gives each tendon this tension
+  flexor: {force: tendon_force}  # N, per finger: the differential gives each tendon this tension
 
 # One flexor tendon per finger, all on the same actuator with ratio 1 (the
 # differential: every finger sees the same tension delta). The tendon runs

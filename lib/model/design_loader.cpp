@@ -227,7 +227,19 @@ void load_actuation(const Node& root, HandModel& m) {
     for (const auto& [name, a] : acts->entries()) {
       a.expect_map({"force"});
       Actuator act{name, 1.0};
-      if (const auto f = a.get("force")) act.force = f->as_double();
+      if (const auto f = a.get("force")) {
+        // A number or an expression of fixed parameters (so that a sweep or
+        // `--set` can vary it by reloading); a free one would make the
+        // tension a design unknown, which the design QP does not take.
+        const LinearExpr e = read_expr(*f, m);
+        for (const auto& [p, c] : e.terms)
+          if (m.parameters[static_cast<std::size_t>(p)].free)
+            f->fail("parameter '" + m.parameters[static_cast<std::size_t>(p)].name +
+                    "' is free: an actuator force takes fixed parameters only (give it free: false)");
+        for (const auto& [p, c] : e.terms) m.parameters[static_cast<std::size_t>(p)].folded = true;
+        act.force = e.evaluate(m.parameter_values());
+        if (!std::isfinite(act.force)) f->fail("actuator force is not finite");
+      }
       if (act.force < 0) a.fail("negative actuator force");
       m.actuators.push_back(act);
     }

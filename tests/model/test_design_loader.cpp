@@ -193,3 +193,17 @@ TEST(DesignLoader, BadLinkLengthsAreErrors) {
   message_and_line("  left_1: {length: l_left_1}\n", "parameter 'l_left_1' is free", "left_1: {length");
   message_and_line("  left_1: {lenght: 0.05}\n", "unknown key 'lenght'", "left_1: {lenght");
 }
+
+// An actuator force is a number or an expression of fixed parameters,
+// evaluated at load (an override reloads it); a free parameter is refused.
+TEST(DesignLoader, ActuatorForceTakesFixedParameters) {
+  EditedDesign d("flexor: {force: 1.0}", "flexor: {force: \"250*r\"}");
+  EXPECT_DOUBLE_EQ(model::load_design(d.yaml).actuators.at(0).force, 1.0);
+  EXPECT_DOUBLE_EQ(model::load_design(d.yaml, {{"r", 0.01}}).actuators.at(0).force, 2.5);
+  EditedDesign f("flexor: {force: 1.0}", "flexor: {force: l_left_1}");
+  const auto e = f.error();
+  EXPECT_NE(std::string(e.what()).find("parameter 'l_left_1' is free"), std::string::npos) << e.what();
+  EXPECT_EQ(e.line(), test::line_of(f.text, "flexor: {force: l_left_1}")) << e.what();
+  EditedDesign n("flexor: {force: 1.0}", "flexor: {force: \"-r\"}");
+  EXPECT_NE(std::string(n.error().what()).find("negative actuator force"), std::string::npos);
+}

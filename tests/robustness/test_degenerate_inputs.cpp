@@ -253,7 +253,7 @@ TEST(Degenerate, NonFiniteNumbersInADesignSpec) {
            {"grasp_force: 0.1 ", "grasp_force: .nan ", "grasp_force: expected a number, got '.nan'"},
            {"r: {value: 0.004}", "r: {value: .nan}", "parameters.r.value: expected a number, got '.nan'"},
            {"min: -0.005, max: 0.005}", "min: -.inf, max: 0.005}", "parameters.l_left_1.min: expected a number, got '-.inf'"},
-           {"flexor: {force: 1.0}", "flexor: {force: .inf}", "expected a number, got '.inf'"},
+           {"flexor: {force: 1.0}", "flexor: {force: .inf}", "actuators.flexor.force: bad number in '.inf'"},
            {"ratio: 1.0", "ratio: .nan", "tendons.left_flexor.ratio: expected a number, got '.nan'"},
            {point, "position: [\"-0.5*w + l_left_1\", \"nan\", 0]", "'nan' in 'nan' is not a finite number"},
            {point, "position: [\"-0.5*w + l_left_1\", \"-Inf*r\", 0]", "'Inf' in '-Inf*r' is not a finite number"},

@@ -200,6 +200,45 @@ TEST(ClosingSdm4f, LoadsOnTheFinalGraspAreHeldUpToWhatFrictionAndThePalmGive) {
   EXPECT_FALSE(none.IsValid(nullptr));
 }
 
+// The closing is homogeneous in the actuation: twice the tendon force on
+// twice as stiff springs gives every free posture, hence every contact event
+// and the final grasp, as before (theta = rest + delta a / k), with contact
+// forces and what friction carries doubled. So a design scaled this way is
+// the shipped one for the unloaded verdict and half the object's weight for
+// the loaded one (validate's 10 N hand, README "Dynamic validation").
+TEST(ClosingSdm4f, TwiceTheTendonForceOnTwiceAsStiffSpringsClosesAlikeAndCarriesTwice) {
+  Sdm h;
+  const model::HandModel strong =
+      model::load_design(EIGENHAND_DATA_DIR "/designs/sdm4f", {{"tendon_force", 10.0}, {"k_prox", 0.05}});
+  ASSERT_EQ(strong.actuators.at(0).force, 10.0);
+  ASSERT_EQ(h.m.actuators.at(0).force, 5.0);
+  const geometry::CollisionMesh cyl(geometry::load_mesh(EIGENHAND_DATA_DIR "/pools/objects/cylinder.obj"));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
+  pose.pretranslate(Eigen::Vector3d(0, 0, 0.035 + 5e-5));
+  ClosingSettings st;
+  st.capacity_loads = {ObjectLoad{Eigen::Vector3d(0, 1.0, 0), Eigen::Vector3d::Zero()}};
+  st.capacity_limit = 64;
+  st.capacity_tolerance = 1e-4;
+  const ClosingResult a = simulate_closing(h.m, h.m.parameter_values(), h.hand, cyl, pose, pose.translation(), st);
+  const ClosingResult b = simulate_closing(strong, strong.parameter_values(), h.hand, cyl, pose, pose.translation(), st);
+  ASSERT_EQ(a.status, ClosingStatus::stable) << a.message;
+  ASSERT_EQ(b.status, a.status) << b.message;
+  EXPECT_LT((a.q - b.q).cwiseAbs().maxCoeff(), 1e-9);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].link, b.events[i].link);
+    EXPECT_NEAR(a.events[i].actuation, b.events[i].actuation, 1e-12);
+  }
+  EXPECT_EQ(a.contacts.size(), b.contacts.size());
+  EXPECT_NEAR(a.epsilon, b.epsilon, 1e-9);
+  EXPECT_NEAR(b.final_qp.total_normal_force, 2 * a.final_qp.total_normal_force, 1e-6 * a.final_qp.total_normal_force);
+  ASSERT_EQ(a.load_capacity.size(), 1u);
+  ASSERT_EQ(b.load_capacity.size(), 1u);
+  EXPECT_GT(a.load_capacity[0].multiple, 0.0);
+  EXPECT_NEAR(b.load_capacity[0].multiple, 2 * a.load_capacity[0].multiple, 1e-3 * a.load_capacity[0].multiple);
+}
+
 // A wall just in front of the fingertips at rest (within the contact
 // tolerance): flexion curls the tips away from it, so no link stops on it and
 // every finger ends where a free finger does (README closed form: proximal
