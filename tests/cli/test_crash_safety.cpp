@@ -155,10 +155,14 @@ class CrashSafety : public ::testing::Test {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> when(0.02 * t, 1.0 * t);
     int killed = 0;
-    for (int k = 0; k < kills; ++k) {
+    // Kills are drawn over the reference run's duration; under load that run
+    // can take twice as long as the later ones, so when none of the planned
+    // kills lands mid-run, up to three more come early in the run.
+    std::uniform_real_distribution<double> early(0.02 * t, 0.3 * t);
+    for (int k = 0; k < kills || (killed == 0 && k < kills + 3); ++k) {
       if (k < (kills + 1) / 2)
         for (const auto& o : outputs) fs::remove_all(dir.path() / o);  // first half: no previous result
-      const double at = when(rng);
+      const double at = k < kills ? when(rng) : early(rng);
       killed += run_and_kill(args, at);
       for (const auto& o : outputs) {
         const fs::path p = dir.path() / o;
