@@ -4,6 +4,8 @@
 // where the quasistatic model puts a free hand; convex pieces of the objects.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 #include <filesystem>
 
@@ -151,24 +153,31 @@ TEST(MjcfExport, SpatialTendonTorquesAreJdTransposeDelta) {
 
 // At rest under the design's full force, a free sdm4f finger sits at the
 // README's closed form theta = theta0 + delta a / k, clamped at its limits
-// (proximal -25 deg + 1.6 rad; the distal joint on its 1.6 rad limit).
+// (proximal -25 deg + 1.6 rad; the distal joint on its 1.6 rad limit): the
+// shipped hand, and the optimized one of Table 6.1 (the sweep search's
+// ratios, twice the tendon force on twice as stiff springs; its MuJoCo
+// model has other stiffnesses, pulley radii and motor range).
 TEST(MjcfExport, Sdm4fSettlesAtTheQuasistaticRestPosture) {
-  const model::HandModel m = sdm();
-  const std::vector<double> values = m.parameter_values();
-  const MjcfExport e = export_mjcf(m, values, nullptr, {});
-  const model::ResolvedActuation act = model::resolve_actuation(m, values);
-  const Eigen::VectorXd q = settle_hand(e, 1.0, 6.0);
-  double worst = 0;
-  for (int i = 0; i < m.dofs(); ++i) {
-    const model::Joint& J = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])];
-    const double radius = J.name.back() == '1' ? 0.008 : 0.008 * 0.6;
-    const double theta = std::clamp(act.rest[i] + 5.0 * radius / act.stiffness[i], J.lower, J.upper);
-    EXPECT_NEAR(q[i], theta, 1e-4) << J.name;
-    worst = std::max(worst, std::abs(q[i] - theta));
+  const std::map<std::string, double> optimized = {
+      {"torque_ratio", 0.748}, {"stiffness_ratio", 0.65}, {"tendon_force", 10.0}, {"k_prox", 0.05}};
+  for (const auto& overrides : {std::map<std::string, double>{}, optimized}) {
+    const model::HandModel m = model::load_design(kData + "/designs/sdm4f", overrides);
+    const std::vector<double> values = m.parameter_values();
+    const MjcfExport e = export_mjcf(m, values, nullptr, {});
+    const model::ResolvedActuation act = model::resolve_actuation(m, values);
+    const Eigen::VectorXd q = settle_hand(e, 1.0, 6.0);
+    const double force = m.actuators.at(0).force, ratio = values[static_cast<std::size_t>(m.parameter_index.at("torque_ratio"))];
+    double worst = 0;
+    for (int i = 0; i < m.dofs(); ++i) {
+      const model::Joint& J = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])];
+      const double radius = J.name.back() == '1' ? 0.008 : 0.008 * ratio;
+      const double theta = std::clamp(act.rest[i] + force * radius / act.stiffness[i], J.lower, J.upper);
+      EXPECT_NEAR(q[i], theta, 1e-4) << J.name << " " << m.actuators.at(0).force << " N";
+      worst = std::max(worst, std::abs(q[i] - theta));
+    }
+    EXPECT_NEAR(q[m.joints[static_cast<std::size_t>(m.joint_index("f1_1"))].dof], -0.436332 + 1.6, 1e-4);
+    std::printf("sdm4f (%g N) rest posture: worst |q_mujoco - q_closed_form| = %.3g rad\n", force, worst);
   }
-  EXPECT_NEAR(q[m.joints[static_cast<std::size_t>(m.joint_index("f1_1"))].dof], -0.436332 + 1.6, 1e-4);
-  RecordProperty("worst_rest_error_rad", std::to_string(worst));
-  std::printf("sdm4f rest posture: worst |q_mujoco - q_closed_form| = %.3g rad\n", worst);
 }
 
 // gripper2f (routing points: spatial tendons) with per-joint stiffnesses and
