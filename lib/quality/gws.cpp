@@ -61,12 +61,27 @@ namespace {
 
 double coordinate_scale(const Eigen::MatrixXd& w) { return w.size() ? w.cwiseAbs().maxCoeff() : 0.0; }
 
+// gws_epsilon: a point counts as beyond a facet by more than this times the
+// coordinate scale (plus the facet's width); at most this many hulls of
+// growing subsets, each adding the farthest point beyond each of its this
+// many nearest facets, before the whole hull is taken instead.
+constexpr double kSupportTolerance = 1e-12;
+constexpr int kEpsilonRounds = 16;
+constexpr std::size_t kEpsilonFacetsPerRound = 32;
+
+// A hull facet's plane: unit outward normal, and the origin's signed
+// distance inside it (Qhull's -offset).
+struct FacetPlane {
+  Eigen::Matrix<double, 6, 1> normal;
+  double distance;
+};
+
 // Epsilon, volume, facets and width of the hull Qhull just built. qh_getarea
 // may stop on an error like any Qhull call: with NOerrexit set (as
 // qh_new_qhull leaves it) that would exit() the process, so errors come back
 // here through setjmp, as in Qhull's own user_eg_r.c. Only C frames are
 // skipped and nothing here needs a destructor.
-int measure_hull(qhT* q, bool volume, GwsQuality& r) {
+int measure_hull(qhT* q, bool volume, GwsQuality& r, std::vector<FacetPlane>* planes) {
   const int code = setjmp(q->errexit);
   if (code == 0) {
     q->NOerrexit = False;
@@ -78,6 +93,7 @@ int measure_hull(qhT* q, bool volume, GwsQuality& r) {
     for (facetT* facet = q->facet_list; facet && facet->next; facet = facet->next) {
       eps = std::min(eps, -facet->offset);
       ++facets;
+      if (planes) planes->push_back({Eigen::Map<const Eigen::Matrix<double, 6, 1>>(facet->normal), -facet->offset});
     }
     r.epsilon = eps;
     r.volume = volume ? q->totvol : 0.0;
@@ -94,7 +110,8 @@ int measure_hull(qhT* q, bool volume, GwsQuality& r) {
 // Runs Qhull once on the points with the given options; fills r (epsilon,
 // volume, facets) on success and returns Qhull's exit code (qh_ERRnone = 0),
 // with everything Qhull printed in *log.
-int run_qhull(const Eigen::MatrixXd& w, const char* options, bool volume, GwsQuality& r, std::string* log) {
+int run_qhull(const Eigen::MatrixXd& w, const char* options, bool volume, GwsQuality& r, std::string* log,
+              std::vector<FacetPlane>* planes = nullptr) {
   // Qhull reads point j at points + 6 j: the column-major 6 x N matrix as it is.
   // It wants a mutable array (and a mutable command string) but, with
   // ismalloc = False, neither changes nor frees them.
@@ -116,7 +133,7 @@ int run_qhull(const Eigen::MatrixXd& w, const char* options, bool volume, GwsQua
   // qh_new_qhull catches its own errors with setjmp/longjmp inside C code
   // only (no C++ frame is skipped) and returns the exit code.
   const int code = qh_new_qhull(qh.get(), 6, static_cast<int>(w.cols()), points.data(), False, cmd.data(), nullptr, err);
-  const int measured = code == qh_ERRnone ? measure_hull(qh.get(), volume, r) : code;
+  const int measured = code == qh_ERRnone ? measure_hull(qh.get(), volume, r, planes) : code;
   qh_freeqhull(qh.get(), !qh_ALL);
   int curlong = 0, totlong = 0;
   qh_memfreeshort(qh.get(), &curlong, &totlong);
@@ -151,17 +168,98 @@ int affine_rank(const Eigen::MatrixXd& points, double rel_tol) {
   return rank;
 }
 
-GwsQuality gws_quality(const Eigen::MatrixXd& w, bool volume) {
-  GwsQuality r;
+namespace {
+
+// The checks before any hull: false (with r set) for bad input.
+bool valid_points(const Eigen::MatrixXd& w, GwsQuality& r) {
   r.points = static_cast<int>(w.cols());
   if (w.rows() != 6) {
     r.message = "wrench points must have 6 rows, got " + std::to_string(w.rows());
-    return r;
+    return false;
   }
   if (!w.allFinite()) {
     r.message = "wrench points hold NaN or Inf";
-    return r;
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+GwsQuality gws_epsilon(const Eigen::MatrixXd& w) {
+  GwsQuality r;
+  if (!valid_points(w, r) || w.cols() < 7) return gws_quality(w, /*volume=*/false);
+  const double scale = coordinate_scale(w), tol = kSupportTolerance * scale;
+  // The first subset: the points extreme along the 12 axis directions and
+  // the 60 diagonals of pairs of axes.
+  std::vector<char> in(static_cast<std::size_t>(w.cols()), 0);
+  auto add_support = [&](const Eigen::Matrix<double, 6, 1>& u) {
+    Eigen::Index j = 0;
+    (u.transpose() * w).maxCoeff(&j);
+    in[static_cast<std::size_t>(j)] = 1;
+  };
+  for (int i = 0; i < 6; ++i)
+    for (int a = -1; a <= 1; a += 2) {
+      Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Zero();
+      u[i] = a;
+      add_support(u);
+      for (int j = i + 1; j < 6; ++j)
+        for (int b = -1; b <= 1; b += 2) {
+          Eigen::Matrix<double, 6, 1> v = u;
+          v[j] = b;
+          add_support(v / std::sqrt(2.0));
+        }
+    }
+  std::vector<FacetPlane> planes;
+  for (int round = 0; round < kEpsilonRounds; ++round) {
+    std::vector<Eigen::Index> subset;
+    for (Eigen::Index j = 0; j < w.cols(); ++j)
+      if (in[static_cast<std::size_t>(j)]) subset.push_back(j);
+    if (subset.size() == static_cast<std::size_t>(w.cols())) break;  // nothing left to save
+    const Eigen::MatrixXd sub = w(Eigen::all, subset);
+    if (affine_rank(sub) < 6) break;
+    GwsQuality rs;
+    std::string log;
+    planes.clear();
+    if (run_qhull(sub, "qhull Qx", false, rs, &log, &planes) != qh_ERRnone || rs.width > kEpsilonTolerance * scale ||
+        planes.empty())
+      break;
+    // The facets nearest the origin, nearest first.
+    const std::size_t near = std::min<std::size_t>(planes.size(), kEpsilonFacetsPerRound);
+    std::partial_sort(planes.begin(), planes.begin() + static_cast<std::ptrdiff_t>(near), planes.end(),
+                      [](const FacetPlane& a, const FacetPlane& b) { return a.distance < b.distance; });
+    // Points of the subset may lie outside its merged facets by up to their
+    // width: only what lies farther is new.
+    const double margin = tol + rs.width;
+    bool grew = false;
+    for (std::size_t f = 0; f < near; ++f) {
+      Eigen::Index j = 0;
+      const double beyond = (planes[f].normal.transpose() * w).maxCoeff(&j) - planes[f].distance;
+      if (beyond <= margin) {
+        if (f > 0) continue;
+        // The nearest facet supports every point: a facet of the whole hull,
+        // which contains this one, so no ball larger than its distance fits,
+        // and this hull's inscribed ball fits the whole one.
+        if (!(planes[0].distance > kEpsilonTolerance * scale)) break;  // not form-closed: the whole hull says by how much
+        r.epsilon = planes[0].distance;
+        r.volume = 0.0;
+        r.facets = rs.facets;
+        r.width = rs.width + margin;
+        r.rank = 6;
+        r.status = GwsStatus::ok;
+        return r;
+      }
+      grew |= !in[static_cast<std::size_t>(j)];
+      in[static_cast<std::size_t>(j)] = 1;
+    }
+    if (!grew) break;
+  }
+  return gws_quality(w, /*volume=*/false);
+}
+
+GwsQuality gws_quality(const Eigen::MatrixXd& w, bool volume) {
+  GwsQuality r;
+  if (!valid_points(w, r)) return r;
   // Degeneracy first, by linear algebra: points that do not span R^6 have a
   // hull of no volume, which cannot hold a ball, so epsilon = 0 whatever
   // Qhull would make of them (it stops with "initial simplex is flat").
@@ -227,6 +325,10 @@ GwsQuality gws_quality(const Eigen::MatrixXd& w, bool volume) {
 
 GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b, bool volume) {
   return gws_quality(gws_wrenches(b, gws_length_scale(m, g)), volume);
+}
+
+GwsQuality grasp_epsilon(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b) {
+  return gws_epsilon(gws_wrenches(b, gws_length_scale(m, g)));
 }
 
 }  // namespace eigenhand::quality

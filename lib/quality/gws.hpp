@@ -86,8 +86,22 @@ int affine_rank(const Eigen::MatrixXd& points, double rel_tol = kRankTolerance);
 // the planner's closings and its potential-quality energy need only epsilon).
 GwsQuality gws_quality(const Eigen::MatrixXd& wrenches, bool volume = true);
 
+// Epsilon alone, by an expanding hull: Qhull on a subset of the points (the
+// extremes along 72 fixed directions), then again with the farthest point
+// beyond each of the subset hull's nearest facets added, until the nearest
+// facet has no point beyond it (to 1e-12 times the coordinate scale plus the
+// facet's width). That facet is then a facet of the whole hull, whose
+// inscribed ball is at least the subset's, so epsilon is its distance: the
+// same epsilon and status as gws_quality(w, false), to `width`, from a hull
+// of a fifth of the points (the closing's stable grasps: 1-2 rounds on 35-45
+// of 105-225 points, 3.6x faster). `facets` counts the subset hull's facets;
+// volume is 0. Anything else (not form-closed, degenerate, a Qhull failure on
+// a subset, no progress) is gws_quality(w, false) itself.
+GwsQuality gws_epsilon(const Eigen::MatrixXd& wrenches);
+
 // Of a pool grasp whose blocks `b` were built from `g` (grasp::build_grasp_blocks).
 GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b,
                          bool volume = true);
+GwsQuality grasp_epsilon(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b);
 
 }  // namespace eigenhand::quality

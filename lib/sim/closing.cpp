@@ -524,7 +524,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
     case analysis::GraspStatus::unbalanced:
       if (st.epsilon_when_unbalanced) {
         if (st.gws_friction_edges != st.friction_edges) grasp::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
-        res.epsilon = quality::grasp_quality(m, grasp, blocks, /*volume=*/false).epsilon;
+        res.epsilon = quality::grasp_epsilon(m, grasp, blocks).epsilon;
       }
       return finish(ClosingStatus::unbalanced, "");
     case analysis::GraspStatus::solver_failure:
@@ -533,7 +533,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       break;
   }
   if (st.gws_friction_edges != st.friction_edges) grasp::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
-  const quality::GwsQuality gq = quality::grasp_quality(m, grasp, blocks, /*volume=*/false);  // only epsilon prunes
+  const quality::GwsQuality gq = quality::grasp_epsilon(m, grasp, blocks);  // only epsilon prunes
   res.epsilon = gq.epsilon;
   if (gq.epsilon < st.min_epsilon) return finish(ClosingStatus::low_epsilon, gq.message);
   return finish(ClosingStatus::stable, "");

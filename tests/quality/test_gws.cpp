@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 #include "lib/contact/wrench_samples.hpp"
 #include "lib/pool/random_grasps.hpp"
@@ -68,6 +69,45 @@ TEST(GwsPolytopes, HypercubeHasInscribedRadiusOne) {
   EXPECT_NEAR(q.epsilon, 1.0, 1e-12);
   EXPECT_NEAR(q.volume, 64.0, 1e-10);
   EXPECT_EQ(q.facets, 12);
+}
+
+// gws_epsilon (an expanding hull over subsets of the points) against the
+// whole hull: the hypercube's known radius, and seeded random clouds of 200
+// points in R^6 around shifted centres (form-closed with margins from large
+// to tiny, and not), whose epsilon it must match to the hulls' widths.
+TEST(GwsEpsilon, MatchesTheWholeHull) {
+  Eigen::MatrixXd cube(6, 64);
+  for (int v = 0; v < 64; ++v)
+    for (int i = 0; i < 6; ++i) cube(i, v) = (v >> i) & 1 ? 1.0 : -1.0;
+  const auto c = quality::gws_epsilon(cube);
+  ASSERT_EQ(c.status, GwsStatus::ok) << c.message;
+  EXPECT_NEAR(c.epsilon, 1.0, 1e-12);
+  EXPECT_EQ(c.volume, 0.0);
+  // Too few points to save anything, and the not-form-closed cross-polytope:
+  // the whole hull's own answers.
+  EXPECT_EQ(quality::gws_epsilon(cross_polytope()).epsilon, quality::gws_quality(cross_polytope(), false).epsilon);
+  const Eigen::MatrixXd shifted = cross_polytope(2 * Eigen::VectorXd::Unit(6, 0));
+  EXPECT_EQ(quality::gws_epsilon(shifted).status, GwsStatus::not_form_closed);
+  EXPECT_EQ(quality::gws_epsilon(shifted).epsilon, quality::gws_quality(shifted, false).epsilon);
+  std::mt19937_64 rng(20261224);
+  std::normal_distribution<double> n(0.0, 1.0);
+  int closed = 0, open = 0;
+  for (int k = 0; k < test::scaled(60, 12); ++k) {
+    Eigen::MatrixXd w(6, 200);
+    for (Eigen::Index j = 0; j < w.size(); ++j) w.data()[j] = n(rng);
+    // Squash some axes (GWS clouds are flat along torques) and shift the centre.
+    for (int i = 0; i < 6; ++i) w.row(i) *= 0.2 + 0.15 * ((k + i) % 6);
+    Eigen::VectorXd shift(6);
+    for (int i = 0; i < 6; ++i) shift[i] = 0.25 * (k % 8) * n(rng);
+    w.colwise() += shift;
+    const auto full = quality::gws_quality(w, false), lazy = quality::gws_epsilon(w);
+    ASSERT_EQ(lazy.status, full.status) << k;
+    EXPECT_NEAR(lazy.epsilon, full.epsilon, full.width + lazy.width + 1e-12) << k;
+    (full.form_closed() ? closed : open) += 1;
+    if (full.form_closed()) EXPECT_LT(lazy.facets, full.facets) << k;  // a hull of fewer points
+  }
+  EXPECT_GT(closed, 0);
+  EXPECT_GT(open, 0);
 }
 
 TEST(GwsPolytopes, OriginOutsideOrOnTheBoundaryIsNotFormClosed) {
@@ -323,6 +363,10 @@ TEST_P(HullLpAgreement, VerdictsAgree) {
       EXPECT_TRUE(lp.solved()) << g.id << ": " << lp.message;
       EXPECT_EQ(q.epsilon > 0, lp.t > 0) << g.id;  // the signs agree too, not only the verdicts
     }
+    // The expanding hull gives the same verdict and epsilon (closings use it).
+    const auto e = quality::gws_epsilon(w);
+    EXPECT_EQ(e.status, q.status) << g.id;
+    EXPECT_NEAR(e.epsilon, q.epsilon, e.width + q.width + 1e-12) << g.id;
     (q.form_closed() ? closed : open) += 1;
   }
   RecordProperty("form_closed", closed);
