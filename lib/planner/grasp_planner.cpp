@@ -235,8 +235,7 @@ PlannedGrasp close_pregrasp(const model::HandModel& model, const sim::HandGeomet
       const Eigen::Isometry3d& tl = poses[static_cast<std::size_t>(c.link)];
       gc.push_back(quality::GwsContact{tl * c.position, tl.linear() * c.normal, c.friction, c.model, c.torsion});
     }
-    g.gws = quality::gws_quality(quality::gws_wrenches(gc, origin, closing.friction_edges, model.length_scale),
-                                 /*volume=*/false);
+    g.gws = quality::gws_epsilon(quality::gws_wrenches(gc, origin, closing.friction_edges, model.length_scale));
     g.form_closed = usable && g.gws.form_closed();
   }
   return g;
