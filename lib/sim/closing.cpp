@@ -31,11 +31,27 @@ Eigen::VectorXd actuator_forces(const model::HandModel &m, double s) {
 }
 
 // Net joint torque of tendons and springs at q: J_d' f - k (q - q0).
+// True when no tendon segment joins two links (pulleys, or routing points
+// on one link): J_d is then the same at every posture.
+bool constant_tendon_jacobian(const model::ResolvedActuation &act) {
+  for (const auto &r : act.routes)
+    for (std::size_t k = 0; k + 1 < r.points.size(); ++k)
+      if (r.links[k] != r.links[k + 1]) return false;
+  return true;
+}
+
+// The free joints' torque residual at q. With a constant tendon Jacobian
+// (`constant`), J_d is formed on the first call (Jd empty) and reused, and
+// no forward kinematics is needed: the same numbers, without a kinematics
+// pass per Newton and difference step (a third of a closing on sdm4f).
 bool actuation_residual(const model::HandModel &m, const model::ResolvedActuation &act, const Eigen::VectorXd &forces,
                         const Eigen::VectorXd &q, std::vector<Eigen::Isometry3d> &poses, Eigen::MatrixXd &Jd,
-                        Eigen::VectorXd &r) {
-  model::forward_kinematics(m, q, poses);
-  const bool ok = model::tendon_jacobian(m, act, poses, Jd);
+                        Eigen::VectorXd &r, bool constant) {
+  bool ok = true;
+  if (!constant || Jd.rows() != act.actuators || Jd.cols() != m.dofs()) {
+    if (!constant) model::forward_kinematics(m, q, poses);
+    ok = model::tendon_jacobian(m, act, poses, Jd);  // with `constant`, no segment reads `poses`
+  }
   r = Jd.transpose() * forces - act.stiffness.cwiseProduct(q - act.rest);
   return ok;
 }
@@ -148,11 +164,12 @@ bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation 
   Eigen::MatrixXd J;
   Eigen::FullPivLU<Eigen::MatrixXd> lu;
   std::vector<int> jacobian_for;
+  const bool constant = constant_tendon_jacobian(act);
   for (int it = 0; it < max_iterations; ++it) {
     std::vector<int> free;
     for (int i = 0; i < n; ++i)
       if (!fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] == 0) free.push_back(i);
-    if (!actuation_residual(m, act, forces, q, poses, Jd, r)) return false;
+    if (!actuation_residual(m, act, forces, q, poses, Jd, r, constant)) return false;
     // Release a limit the torque no longer presses against.
     bool released = false;
     for (int i = 0; i < n; ++i) {
@@ -175,8 +192,8 @@ bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation 
         Eigen::VectorXd qp = q, qm = q;
         qp[i] += h;
         qm[i] -= h;
-        if (!actuation_residual(m, act, forces, qp, poses, Jd, rp) ||
-            !actuation_residual(m, act, forces, qm, poses, Jd, rm))
+        if (!actuation_residual(m, act, forces, qp, poses, Jd, rp, constant) ||
+            !actuation_residual(m, act, forces, qm, poses, Jd, rm, constant))
           return false;
         for (int a = 0; a < nf; ++a)
           J(a, b) = (rp[free[static_cast<std::size_t>(a)]] - rm[free[static_cast<std::size_t>(a)]]) / (2 * h);
@@ -203,7 +220,7 @@ bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation 
   if (at_limit) *at_limit = limit;
   // A last check: converged if the free residual is negligible against the
   // springs' scale.
-  if (!actuation_residual(m, act, forces, q, poses, Jd, r)) return false;
+  if (!actuation_residual(m, act, forces, q, poses, Jd, r, constant)) return false;
   for (int i = 0; i < n; ++i)
     if (!fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] == 0 &&
         std::abs(r[i]) > 1e-12 * std::max(1.0, act.stiffness[i]))
