@@ -45,7 +45,7 @@ double segment_segment_closest(const Eigen::Vector3d& p0, const Eigen::Vector3d&
 }
 
 BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                          const Eigen::Vector3d& c) {
+                                          const Eigen::Vector3d& c, double beyond) {
   BoxTriangleDistance out;
   // In the box's frame the box is [-h, h].
   const Eigen::Matrix3d rt = box.axes.transpose();
@@ -113,6 +113,26 @@ BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::V
     out.on_box = box.centre + box.axes * on_box;
     out.on_triangle = box.centre + box.axes * best_q;
     return out;
+  }
+  if (beyond < std::numeric_limits<double>::infinity()) {
+    // The gaps along the 9 axes box axis x triangle edge (unit), each a
+    // lower bound on the distance: past `beyond`, the features need not be
+    // compared.
+    const Eigen::Vector3d e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+    for (int k = 0; k < 3; ++k)
+      for (const Eigen::Vector3d& f : e) {
+        const Eigen::Vector3d axis = Eigen::Vector3d::Unit(k).cross(f);
+        const double len2 = axis.squaredNorm();
+        if (!(len2 > 1e-300)) continue;
+        const double p0 = axis.dot(v[0]), p1 = axis.dot(v[1]), p2 = axis.dot(v[2]);
+        const double r = h.dot(axis.cwiseAbs());
+        const double gap = std::max(std::min({p0, p1, p2}) - r, -r - std::max({p0, p1, p2})) / std::sqrt(len2);
+        if (gap > beyond) {
+          out.beyond = true;
+          out.distance = gap;
+          return out;
+        }
+      }
   }
   if (overlaps(box, a, b, c)) {
     out.overlapping = true;

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "lib/geometry/oriented_box.hpp"
 
@@ -30,12 +31,17 @@ namespace eigenhand::geometry {
 
 struct BoxTriangleDistance {
   bool overlapping = false;  // the solid box and the triangle share a point (distance 0, points unset)
+  bool beyond = false;       // farther than the caller's `beyond` bound: distance is then only a lower bound, points unset
   double distance = 0.0;     // >= 0
   Eigen::Vector3d on_box = Eigen::Vector3d::Zero(), on_triangle = Eigen::Vector3d::Zero();  // box's frame's parent
 };
 
+// `beyond`: a triangle that a separating axis (a box axis crossed with a
+// triangle edge) shows to be farther than this is not measured exactly (a
+// nearest-triangle search passes its best distance so far).
 BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                          const Eigen::Vector3d& c);
+                                          const Eigen::Vector3d& c,
+                                          double beyond = std::numeric_limits<double>::infinity());
 
 // Closest points of the segments p0-p1 and q0-q1 (either may be a point):
 // squared distance; s, t the parameters along them in [0, 1].

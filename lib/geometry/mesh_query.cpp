@@ -250,7 +250,8 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
     const Eigen::Vector3d lo = pa.cwiseMin(pb).cwiseMin(pc), hi = pa.cwiseMax(pb).cwiseMax(pc);
     const double axes_gap = (lo - box.half).cwiseMax(-box.half - hi).cwiseMax(0.0).norm();
     if (axes_gap > best * (1 + 1e-12)) return false;
-    const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i]);
+    const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i], best * (1 + 1e-12));
+    if (d.beyond) return false;  // farther than the best: not a tie either
     if (d.overlapping) {
       out.colliding = true;
       out.distance = 0.0;

@@ -91,6 +91,16 @@ TEST(BoxTriangleDistance, EdgeAgainstEdge) {
   EXPECT_NEAR(d.distance, g, 1e-14);
   EXPECT_LT((d.on_box - Eigen::Vector3d(0, 1, 1)).norm(), 1e-14);
   EXPECT_LT((d.on_triangle - m).norm(), 1e-14);
+  // A search whose best so far is nearer learns only that this triangle is
+  // farther (a lower bound above its bound, at most the distance); one
+  // whose best is farther gets the exact answer.
+  const BoxTriangleDistance far = box_triangle_distance(unit_box(), a, b, c, 0.2);
+  EXPECT_TRUE(far.beyond);
+  EXPECT_GT(far.distance, 0.2);
+  EXPECT_LE(far.distance, g + 1e-14);
+  const BoxTriangleDistance exact = box_triangle_distance(unit_box(), a, b, c, 0.5);
+  EXPECT_FALSE(exact.beyond);
+  EXPECT_EQ(exact.distance, d.distance);
 }
 
 TEST(BoxTriangleDistance, CornerAgainstAFaceOfARotatedBox) {
