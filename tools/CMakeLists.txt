@@ -5,6 +5,7 @@ add_executable(eigenhand
   eigenhand/bench_command.cpp
   eigenhand/bench_candidates.cpp
   eigenhand/bench_interactive.cpp
+  eigenhand/bench_validate.cpp
   eigenhand/pool_command.cpp
   eigenhand/optimize_command.cpp
   eigenhand/contact_command.cpp

@@ -207,11 +207,16 @@ Runner add_bench_command(CLI::App& app) {
                                    "interactive planner (seed ch. 5): time to the first form-closed grasp per approach "
                                    "on a shipped operator stream, human20 and the glass");
   const Runner interactive = add_bench_interactive_flags(*e);
-  return [o, oo, co, a, b, d, e, anneal, interactive] {
+  CLI::App* v = app.add_subcommand("validate",
+                                   "the quasistatic side of validate --table (seed Table 6.1): approach and analysis "
+                                   "time per touched candidate, no MuJoCo");
+  const Runner validate = add_bench_validate_flags(*v);
+  return [o, oo, co, a, b, d, e, v, anneal, interactive, validate] {
     if (a->parsed()) return run_bench(*o);
     if (b->parsed()) return run_bench_optimize(*oo);
     if (d->parsed()) return anneal();
     if (e->parsed()) return interactive();
+    if (v->parsed()) return validate();
     return run_bench_candidates(*co);
   };
 }

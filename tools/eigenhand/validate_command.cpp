@@ -23,6 +23,7 @@
 #include "lib/validate/mjcf_export.hpp"
 #include "lib/validate/mujoco_rollout.hpp"
 #include "lib/validate/placement.hpp"
+#include "lib/validate/weight_loads.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/json_number.hpp"
 #include "tools/eigenhand/closing_options.hpp"
@@ -93,12 +94,8 @@ nlohmann::ordered_json rollout_json(const validate::RolloutResult& r, bool timin
 }
 
 const char* axis_label(const Eigen::Vector3d& d) {
-  static const char* names[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
-  for (int k = 0; k < 6; ++k) {
-    Eigen::Vector3d e = Eigen::Vector3d::Zero();
-    e[k / 2] = k % 2 ? -1 : 1;
-    if ((d - e).norm() < 1e-12) return names[k];
-  }
+  for (int k = 0; k < 6; ++k)
+    if ((d - validate::gravity_direction(k)).norm() < 1e-12) return validate::gravity_direction_label(k);
   return "?";
 }
 
@@ -201,22 +198,15 @@ struct Row {
   bool top_loaded_six = false, top_loaded_lift = false;
 };
 
-// The six gravity directions of the rollout (+x, -x, +y, -y, +z, -z of the
-// hand's frame), in its order; +z (index 4) is the lift.
-Eigen::Vector3d gravity_direction(int k) {
-  Eigen::Vector3d e = Eigen::Vector3d::Zero();
-  e[k / 2] = k % 2 ? -1 : 1;
-  return e;
-}
-constexpr int kLift = 4;
+using validate::gravity_direction;
+using validate::kLoadFactors;
+constexpr int kLift = validate::kLiftDirection;
 
-// The quasistatic analysis with the object's weight (ClosingSettings::loads):
-// the weight times each factor along each direction, factor-major. Which
-// directions a stable grasp balances, the leftover wrench over the weight in
-// each (0 when balanced, +inf when the closing gave no loaded QP), and the
-// margin: the largest factor it still balances (0: not even the weight).
-constexpr std::array<double, 3> kLoadFactors = {1.0, 2.0, 4.0};
-constexpr double kCapacityLimit = 1024.0;
+// The quasistatic analysis with the object's weight (validate::
+// set_weight_loads): which directions a stable grasp balances, the leftover
+// wrench over the weight in each (0 when balanced, +inf when the closing gave
+// no loaded QP), and the margin: the largest factor it still balances (0: not
+// even the weight).
 struct Loaded {
   std::array<bool, 6> held{};
   std::array<double, 6> unbalance{};
@@ -312,16 +302,7 @@ int run_table(const ValidateOptions& o) {
     const double weight = proto.density * proto.pieces->mass.volume * o.rollout.gravity;
     weights[name] = weight;
     sim::CandidateSettings so = s;
-    so.closing.loads.clear();
-    for (const double f : kLoadFactors)
-      for (int k = 0; k < 6; ++k)
-        so.closing.loads.push_back(sim::ObjectLoad{f * weight * gravity_direction(k), proto.pieces->mass.centroid});
-    // And how many times its weight a stable grasp carries along +z, to 1%
-    // (the lift's ranking: the discrete margins above saturate at 4 for
-    // light objects, where the grasps that carry most are not told apart).
-    so.closing.capacity_loads = {sim::ObjectLoad{weight * gravity_direction(kLift), proto.pieces->mass.centroid}};
-    so.closing.capacity_limit = kCapacityLimit;
-    so.closing.capacity_tolerance = 1e-2;
+    validate::set_weight_loads(weight, proto.pieces->mass.centroid, so.closing);
     // The approach first, timed apart: it is where both methods start (the
     // rollout begins at its end), so the analysis is timed from there too.
     const auto ta = std::chrono::steady_clock::now();
