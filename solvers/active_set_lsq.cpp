@@ -138,8 +138,13 @@ struct Descent {
 // Passive-set descent on ||A y - f||^2 keeping E y = b (E may have no rows),
 // starting from a y >= 0 that satisfies the equalities. y is updated in place.
 // `stop_objective`: the descent ends as soon as the objective is at most this.
+// `settle`: first minimize over the start's own support. Pricing assumes y
+// is the minimum over its passive set; a start from phase 1 (a basic
+// solution of the equalities, unique on its support) is, but a warm start
+// from another problem's optimum is not.
 Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
-                            VectorXd& y, int max_iterations, double optimality_rel, double stop_objective) {
+                            VectorXd& y, int max_iterations, double optimality_rel, double stop_objective,
+                            bool settle = false) {
   const Eigen::Index n = A.cols();
   const Eigen::Index p = E.rows();
   Descent out;
@@ -155,10 +160,62 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   // columns and 4 equality rows, stuck at one objective until the cap). With
   // every candidate used up the descent stalls, which the caller resolves by
   // perturbing b.
-  double progress_objective = (A * y - f).squaredNorm();
   bool have_step_lambda = false;
   VectorXd step_lambda;
   const double col_scale = A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300;
+
+  // Inner loop: minimize over the passive set, stepping back to the first
+  // bound that the unconstrained subproblem solution would cross. `enter`
+  // (or -1 when settling) is the bound just released: when it is set back
+  // to zero the loop ends there (left).
+  enum class Inner { done, left, limit, nonfinite };
+  std::vector<int> free_set;
+  auto minimize_passive = [&](int enter) {
+    for (;;) {
+      ++out.iterations;
+      free_set.clear();
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (passive[static_cast<size_t>(j)]) free_set.push_back(static_cast<int>(j));
+      const auto k = static_cast<Eigen::Index>(free_set.size());
+      if (k == 0) return Inner::done;
+      VectorXd yF(k);
+      for (Eigen::Index i = 0; i < k; ++i) yF[i] = y[free_set[static_cast<size_t>(i)]];
+      VectorXd step(k);
+      subproblem_step(A, f, E, b, free_set, yF, step, step_lambda);
+      const VectorXd z = yF + step;
+      if (!z.allFinite()) return Inner::nonfinite;
+      double alpha = 1.0;
+      for (Eigen::Index i = 0; i < k; ++i)
+        if (z[i] <= 0.0) alpha = std::min(alpha, yF[i] / (yF[i] - z[i]));
+      const double y_max = std::max(z.cwiseAbs().maxCoeff(), 1e-300);
+      bool removed = false;
+      for (Eigen::Index i = 0; i < k; ++i) {
+        const int j = free_set[static_cast<size_t>(i)];
+        const double v = alpha >= 1.0 ? z[i] : yF[i] + alpha * (z[i] - yF[i]);
+        if (v <= 1e-15 * y_max) {
+          y[j] = 0.0;
+          passive[static_cast<size_t>(j)] = 0;
+          removed = true;
+        } else {
+          y[j] = v;
+        }
+      }
+      if (alpha >= 1.0 && !removed) {
+        have_step_lambda = p > 0;
+        return Inner::done;
+      }
+      if (enter >= 0 && !passive[static_cast<size_t>(enter)]) return Inner::left;  // the candidate left again at once
+      if (out.iterations >= max_iterations) return Inner::limit;
+    }
+  };
+  if (settle) {
+    const Inner e = minimize_passive(-1);
+    if (e == Inner::limit || e == Inner::nonfinite) {
+      out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
+      return out;
+    }
+  }
+  double progress_objective = (A * y - f).squaredNorm();
 
   for (;;) {
     const VectorXd r = A * y - f;
@@ -170,7 +227,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       return out;
     }
     const VectorXd g = 2.0 * A.transpose() * r;
-    std::vector<int> free_set;
+    free_set.clear();
     for (Eigen::Index j = 0; j < n; ++j)
       if (passive[static_cast<size_t>(j)]) free_set.push_back(static_cast<int>(j));
 
@@ -218,47 +275,10 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       return out;
     }
 
-    // Inner loop: minimize over the passive set, stepping back to the first
-    // bound that the unconstrained subproblem solution would cross.
     passive[static_cast<size_t>(enter)] = 1;
-    for (;;) {
-      ++out.iterations;
-      free_set.clear();
-      for (Eigen::Index j = 0; j < n; ++j)
-        if (passive[static_cast<size_t>(j)]) free_set.push_back(static_cast<int>(j));
-      const auto k = static_cast<Eigen::Index>(free_set.size());
-      VectorXd yF(k);
-      for (Eigen::Index i = 0; i < k; ++i) yF[i] = y[free_set[static_cast<size_t>(i)]];
-      VectorXd step(k);
-      subproblem_step(A, f, E, b, free_set, yF, step, step_lambda);
-      const VectorXd z = yF + step;
-      if (!z.allFinite()) {
-        out.outcome = Outcome::stalled;
-        return out;
-      }
-      double alpha = 1.0;
-      for (Eigen::Index i = 0; i < k; ++i)
-        if (z[i] <= 0.0) alpha = std::min(alpha, yF[i] / (yF[i] - z[i]));
-      const double y_max = std::max(z.cwiseAbs().maxCoeff(), 1e-300);
-      bool removed = false;
-      for (Eigen::Index i = 0; i < k; ++i) {
-        const int j = free_set[static_cast<size_t>(i)];
-        const double v = alpha >= 1.0 ? z[i] : yF[i] + alpha * (z[i] - yF[i]);
-        if (v <= 1e-15 * y_max) {
-          y[j] = 0.0;
-          passive[static_cast<size_t>(j)] = 0;
-          removed = true;
-        } else {
-          y[j] = v;
-        }
-      }
-      if (alpha >= 1.0 && !removed) {
-        have_step_lambda = p > 0;
-        break;
-      }
-      if (!passive[static_cast<size_t>(enter)]) break;  // the candidate left again at once
-      if (out.iterations >= max_iterations) {
-        out.outcome = Outcome::iteration_limit;
+    if (const Inner e = minimize_passive(enter); e != Inner::done) {
+      if (e == Inner::limit || e == Inner::nonfinite) {
+        out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
         return out;
       }
     }
@@ -318,7 +338,7 @@ void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, co
 
 }  // namespace
 
-QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings) {
+QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings, const Eigen::VectorXd* warm_start) {
   const auto start = std::chrono::steady_clock::now();
   QpResult res;
   res.backend = "active_set";
@@ -346,8 +366,18 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings) 
                                             : finish(QpStatus::optimal, "no unknowns");
   }
 
+  // A feasible warm start replaces phase 1.
+  bool warm = false;
+  if (warm_start && warm_start->size() == n && warm_start->allFinite() && warm_start->minCoeff() >= 0.0) {
+    const double resid = pr.E.rows() ? (pr.E * *warm_start - pr.b).cwiseAbs().maxCoeff() : 0.0;
+    if (resid <= feas_tol) {
+      res.y = *warm_start;
+      warm = true;
+    }
+  }
+
   // Phase 1: least equality residual over y >= 0.
-  if (pr.E.rows() > 0) {
+  if (pr.E.rows() > 0 && !warm) {
     const Descent p1 = passive_set_descent(pr.E, pr.b, MatrixXd(0, n), VectorXd(0), res.y, settings.max_iterations,
                                            settings.optimality_rel, 0.01 * feas_tol * feas_tol);
     res.iterations = p1.iterations;
@@ -362,7 +392,7 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings) 
 
   // Phase 2: optimality, keeping the equalities.
   const Descent p2 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, res.y, settings.max_iterations - res.iterations,
-                                         settings.optimality_rel, 0.0);
+                                         settings.optimality_rel, 0.0, /*settle=*/warm);
   res.iterations += p2.iterations;
   res.lambda = p2.lambda;
   res.objective = (pr.A * res.y - pr.f).squaredNorm();

@@ -29,6 +29,11 @@
 
 namespace eigenhand::solvers {
 
-QpResult solve_lsq_active_set(const LsqProblem& problem, const QpSettings& settings = {});
+// `warm_start`: a warm start, e.g. the solution of a problem with the same E and b
+// and another f (the closing's loaded QPs). Used only when it is feasible
+// (y >= 0, finite, E y = b within the settings' tolerance): phase 1 is then
+// skipped and phase 2 starts there. Otherwise, or when null, phase 1 runs.
+QpResult solve_lsq_active_set(const LsqProblem& problem, const QpSettings& settings = {},
+                              const Eigen::VectorXd* warm_start = nullptr);
 
 }  // namespace eigenhand::solvers

@@ -136,7 +136,7 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::Gr
     if (s.fallback_to_ipopt)
       as.max_iterations = static_cast<int>(
           std::min<long long>(as.max_iterations, 20LL * static_cast<long long>(p.A.cols()) + 1000));
-    q = solvers::solve_lsq_active_set(p, as);
+    q = solvers::solve_lsq_active_set(p, as, s.start.size() ? &s.start : nullptr);
     if (s.fallback_to_ipopt &&
         (q.status == solvers::QpStatus::numerical_error || q.status == solvers::QpStatus::iteration_limit)) {
       const std::string first = q.message;
@@ -197,6 +197,8 @@ LoadCapacity load_capacity(const model::HandModel &m, const grasp::GraspBlocks &
     const EquilibriumResult e = analyze_equilibrium(m, b, loaded);
     ++c.solves;
     if (e.status == GraspStatus::solver_failure) ++c.failures;
+    // Every solve shares E and b: the last solution starts the next one.
+    else if (e.status != GraspStatus::slip) loaded.start = e.y;
     return e.status == GraspStatus::stable;
   };
   double lo = 0.0, hi = std::min(1.0, max_multiple);

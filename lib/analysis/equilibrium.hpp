@@ -43,6 +43,11 @@ struct EquilibriumSettings {
   // Wrench the world applies to the object besides the contacts (N and N m,
   // base frame, about the grasp's object_origin as G's columns are).
   Eigen::Matrix<double, 6, 1> external_wrench = Eigen::Matrix<double, 6, 1>::Zero();
+  // Warm start for the active-set backend (empty: none): the y of a solve
+  // with the same blocks, tendon force, balanced dofs and stops, whatever its
+  // external wrench (the loaded QPs of a closing). The optimum is the same
+  // from any start; only the path to it is shorter. Ignored when infeasible.
+  Eigen::VectorXd start;
   bool IsValid(std::string* why) const;
 };
 

@@ -515,16 +515,19 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   res.final_qp = solve_qp(1.0, st.qp.external_wrench);
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
+  // The loaded QPs: the final grasp's blocks (just built by solve_qp, at the
+  // same posture) with another external wrench, warm-started from its optimum.
   if (e.status == analysis::GraspStatus::stable || e.status == analysis::GraspStatus::unbalanced)
     for (const ObjectLoad &l : st.loads) {
       Eigen::Matrix<double, 6, 1> w;
       w << l.force, (object_pose * l.point - object_origin).cross(l.force);
-      res.load_qp.push_back(solve_qp(1.0, w));
+      analysis::EquilibriumSettings qs = qp_settings(1.0, w);
+      qs.start = e.y;  // same constraints: the unloaded optimum is feasible
+      res.load_qp.push_back(analysis::analyze_equilibrium(m, blocks, qs));
     }
   if (e.status == analysis::GraspStatus::stable && !st.capacity_loads.empty()) {
-    grasp.q = q;
-    grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
-    const analysis::EquilibriumSettings qs = qp_settings(1.0, st.qp.external_wrench);
+    analysis::EquilibriumSettings qs = qp_settings(1.0, st.qp.external_wrench);
+    qs.start = e.y;
     for (const ObjectLoad &l : st.capacity_loads) {
       Eigen::Matrix<double, 6, 1> w;
       w << l.force, (object_pose * l.point - object_origin).cross(l.force);

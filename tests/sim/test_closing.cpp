@@ -156,7 +156,8 @@ TEST(ClosingSdm4f, LoadsOnTheFinalGraspAreHeldUpToWhatFrictionAndThePalmGive) {
   ASSERT_EQ(r.status, ClosingStatus::stable) << r.message;
   ASSERT_EQ(r.load_qp.size(), 4u);
   EXPECT_EQ(r.load_qp[0].status, r.final_qp.status);
-  EXPECT_EQ(r.load_qp[0].unbalanced, r.final_qp.unbalanced);
+  // (warm-started at the final QP's optimum: the same leftover up to rounding)
+  EXPECT_NEAR(r.load_qp[0].unbalanced, r.final_qp.unbalanced, 1e-12);
   EXPECT_EQ(r.load_qp[1].status, analysis::GraspStatus::stable) << r.load_qp[1].unbalanced;
   EXPECT_GT(r.load_qp[1].total_normal_force, 10.0);  // the palm pushes back
   const double friction = st.friction * r.final_qp.total_normal_force;

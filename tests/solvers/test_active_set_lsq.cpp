@@ -114,3 +114,81 @@ TEST(ActiveSetLsq, RandomRankDeficientFamilyMeetsKkt) {
   }
   EXPECT_EQ(optimal, 300);
 }
+
+// A warm start is not the minimum over its own support for the new target:
+// pricing alone would stop at once. By hand: minimize |y - (2, 0, 0)|^2 with
+// y1 + y2 = 2, y >= 0, from (1, 1, 0) (the optimum for target (1, 1, 0)).
+// There g = 2 (y - f) = (-2, 2, 0); the passive multiplier fitting (-2, 2)
+// is 0, so the one bound, y3, has reduced cost 0 and nothing enters. The
+// optimum is (2, 0, 0), objective 0 (the start's is 2).
+TEST(ActiveSetLsq, HandSolvedWarmStartSettlesOnItsSupportFirst) {
+  LsqProblem p;
+  p.A = Eigen::Matrix3d::Identity();
+  p.f = Eigen::Vector3d(2, 0, 0);
+  p.E = Eigen::RowVector3d(1, 1, 0);
+  p.b = Eigen::VectorXd::Constant(1, 2.0);
+  const Eigen::VectorXd start = Eigen::Vector3d(1, 1, 0);
+  const auto r = solve_lsq_active_set(p, {}, &start);
+  ASSERT_EQ(r.status, QpStatus::optimal) << r.message;
+  EXPECT_NEAR(r.y[0], 2.0, 1e-12);
+  EXPECT_NEAR(r.y[1], 0.0, 1e-12);
+  EXPECT_NEAR(r.y[2], 0.0, 1e-12);
+  EXPECT_LT(r.objective, 1e-20);
+}
+
+// A warm start from the optimum of the same constraints with another target
+// (the closing's loaded QPs) reaches the cold start's optimum, mostly in
+// fewer steps.
+TEST(ActiveSetLsq, WarmStartFromAnotherTargetReachesTheColdOptimum) {
+  std::mt19937 rng(777);
+  std::normal_distribution<double> nd;
+  int fewer = 0;
+  const int trials = 200;
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 20 + trial % 60;
+    LsqProblem p;
+    p.A = Eigen::MatrixXd::NullaryExpr(6, n, [&] { return nd(rng); });
+    p.f = Eigen::VectorXd::NullaryExpr(6, [&] { return nd(rng); });
+    p.E = Eigen::MatrixXd::NullaryExpr(4, n, [&] { return nd(rng); });
+    Eigen::VectorXd y0 = Eigen::VectorXd::NullaryExpr(n, [&] { return std::abs(nd(rng)); });
+    for (int j = 0; j < n; ++j)
+      if (j % 4) y0[j] = 0;
+    p.b = p.E * y0;
+    const auto first = solve_lsq_active_set(p);
+    ASSERT_EQ(first.status, QpStatus::optimal) << trial;
+    LsqProblem loaded = p;  // same E, b; another target
+    loaded.f += 3.0 * Eigen::VectorXd::NullaryExpr(6, [&] { return nd(rng); });
+    const auto cold = solve_lsq_active_set(loaded);
+    const auto warm = solve_lsq_active_set(loaded, {}, &first.y);
+    ASSERT_EQ(cold.status, QpStatus::optimal) << trial;
+    ASSERT_EQ(warm.status, QpStatus::optimal) << trial << ": " << warm.message;
+    // The optimum's objective is unique (y need not be).
+    EXPECT_NEAR(warm.objective, cold.objective, 1e-9 * (1 + cold.objective)) << trial;
+    const auto kkt = eigenhand::test::lsq_kkt(loaded, warm.y, warm.lambda);
+    EXPECT_LT(kkt.primal, 1e-9 * (1 + p.b.cwiseAbs().maxCoeff())) << trial;
+    EXPECT_GE(kkt.min_y, 0.0) << trial;
+    EXPECT_GT(kkt.min_mu, -1e-8 * kkt.grad_scale) << trial;
+    fewer += warm.iterations < cold.iterations;
+  }
+  // What the warm start is for: a shorter path, on most problems.
+  EXPECT_GT(fewer, trials / 2);
+}
+
+// A start that misses the equalities, or is negative, or has the wrong size,
+// is ignored: the answer is the cold one, bit for bit.
+TEST(ActiveSetLsq, InfeasibleWarmStartIsIgnored) {
+  LsqProblem p;
+  p.A = (Eigen::MatrixXd(2, 3) << 1, 0, 1, 0, 1, 1).finished();
+  p.f = Eigen::Vector2d(1, 2);
+  p.E = Eigen::RowVector3d(1, 1, 1);
+  p.b = Eigen::VectorXd::Constant(1, 1.0);
+  const auto cold = solve_lsq_active_set(p);
+  ASSERT_EQ(cold.status, QpStatus::optimal);
+  for (const Eigen::VectorXd& start : {Eigen::VectorXd(Eigen::Vector3d(1, 1, 1)), Eigen::VectorXd(Eigen::Vector3d(2, -1, 0)),
+                                       Eigen::VectorXd(Eigen::Vector2d(0.5, 0.5))}) {
+    const auto r = solve_lsq_active_set(p, {}, &start);
+    ASSERT_EQ(r.status, QpStatus::optimal);
+    EXPECT_EQ(r.y, cold.y);
+    EXPECT_EQ(r.iterations, cold.iterations);
+  }
+}
