@@ -156,6 +156,74 @@ std::string first_line(const std::string& text) {
   return text.substr(start, text.find('\n', start) - start);
 }
 
+// The hull of a growing subset of the columns of w, kept by Qhull between
+// additions (qh_addpoint, as in Qhull's user_eg2_r.c): adding the few points
+// a round of gws_epsilon finds costs a fraction of building the larger hull
+// again. Qhull holds pointers into `coords_` (all of w, which never moves)
+// and reports on a memory stream. Errors inside Qhull come back through
+// setjmp (see measure_hull); after one, the hull is not used again.
+class IncrementalHull {
+ public:
+  explicit IncrementalHull(const Eigen::MatrixXd& w) : coords_(w.data(), w.data() + w.size()), qh_(new qhT) {
+    err_ = open_memstream(&buf_, &len_);
+  }
+  ~IncrementalHull() {
+    if (started_) {
+      qh_freeqhull(qh_.get(), !qh_ALL);
+      int curlong = 0, totlong = 0;
+      qh_memfreeshort(qh_.get(), &curlong, &totlong);
+    }
+    if (err_) std::fclose(err_);
+    std::free(buf_);
+  }
+  IncrementalHull(const IncrementalHull&) = delete;
+  IncrementalHull& operator=(const IncrementalHull&) = delete;
+
+  // The hull of these columns (at least 7, spanning R^6), options "Qx" as
+  // for the whole hull. Qhull exit code.
+  int build(const std::vector<Eigen::Index>& subset) {
+    if (!err_) return qh_ERRmem;
+    first_.clear();
+    for (const Eigen::Index j : subset) first_.insert(first_.end(), point(j), point(j) + 6);
+    char cmd[] = "qhull Qx";
+    qh_zero(qh_.get(), err_);
+    started_ = true;
+    return qh_new_qhull(qh_.get(), 6, static_cast<int>(subset.size()), first_.data(), False, cmd, nullptr, err_);
+  }
+  // Adds column j when it lies outside the current hull (*added says).
+  int add(Eigen::Index j, bool* added) {
+    qhT* q = qh_.get();
+    *added = false;
+    const int code = setjmp(q->errexit);
+    if (code == 0) {
+      q->NOerrexit = False;
+      boolT outside = False;
+      realT dist = 0;
+      facetT* facet = qh_findbestfacet(q, point(j), !qh_ALL, &dist, &outside);
+      if (outside) {
+        qh_setappend(q, &q->other_points, point(j));  // so that qh_pointid knows it
+        qh_addpoint(q, point(j), facet, False);
+        *added = true;
+      }
+    }
+    q->NOerrexit = True;
+    return code;
+  }
+  int measure(GwsQuality& r, std::vector<FacetPlane>& planes) {
+    planes.clear();
+    return measure_hull(qh_.get(), false, r, &planes);
+  }
+
+ private:
+  coordT* point(Eigen::Index j) { return coords_.data() + 6 * j; }
+  std::vector<coordT> coords_, first_;
+  std::unique_ptr<qhT> qh_;
+  bool started_ = false;
+  char* buf_ = nullptr;
+  std::size_t len_ = 0;
+  FILE* err_ = nullptr;
+};
+
 }  // namespace
 
 int affine_rank(const Eigen::MatrixXd& points, double rel_tol) {
@@ -211,19 +279,17 @@ GwsQuality gws_epsilon(const Eigen::MatrixXd& w) {
         }
     }
   std::vector<FacetPlane> planes;
+  std::vector<Eigen::Index> subset;
+  for (Eigen::Index j = 0; j < w.cols(); ++j)
+    if (in[static_cast<std::size_t>(j)]) subset.push_back(j);
+  if (subset.size() == static_cast<std::size_t>(w.cols()) || affine_rank(w(Eigen::all, subset)) < 6)
+    return gws_quality(w, /*volume=*/false);  // nothing to save, or a flat start
+  IncrementalHull hull(w);
+  if (hull.build(subset) != qh_ERRnone) return gws_quality(w, /*volume=*/false);
+  std::vector<Eigen::Index> fresh;
   for (int round = 0; round < kEpsilonRounds; ++round) {
-    std::vector<Eigen::Index> subset;
-    for (Eigen::Index j = 0; j < w.cols(); ++j)
-      if (in[static_cast<std::size_t>(j)]) subset.push_back(j);
-    if (subset.size() == static_cast<std::size_t>(w.cols())) break;  // nothing left to save
-    const Eigen::MatrixXd sub = w(Eigen::all, subset);
-    if (affine_rank(sub) < 6) break;
     GwsQuality rs;
-    std::string log;
-    planes.clear();
-    if (run_qhull(sub, "qhull Qx", false, rs, &log, &planes) != qh_ERRnone || rs.width > kEpsilonTolerance * scale ||
-        planes.empty())
-      break;
+    if (hull.measure(rs, planes) != qh_ERRnone || rs.width > kEpsilonTolerance * scale || planes.empty()) break;
     // The facets nearest the origin, nearest first.
     const std::size_t near = std::min<std::size_t>(planes.size(), kEpsilonFacetsPerRound);
     std::partial_sort(planes.begin(), planes.begin() + static_cast<std::ptrdiff_t>(near), planes.end(),
@@ -249,10 +315,21 @@ GwsQuality gws_epsilon(const Eigen::MatrixXd& w) {
         r.status = GwsStatus::ok;
         return r;
       }
-      grew |= !in[static_cast<std::size_t>(j)];
+      if (!in[static_cast<std::size_t>(j)]) fresh.push_back(j);
       in[static_cast<std::size_t>(j)] = 1;
     }
-    if (!grew) break;
+    // The new points, in the order found (deterministic).
+    bool failed = false;
+    for (const Eigen::Index j : fresh) {
+      bool added = false;
+      if (hull.add(j, &added) != qh_ERRnone) {
+        failed = true;
+        break;
+      }
+      grew |= added;
+    }
+    fresh.clear();
+    if (failed || !grew) break;
   }
   return gws_quality(w, /*volume=*/false);
 }
