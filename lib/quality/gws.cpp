@@ -62,12 +62,16 @@ namespace {
 double coordinate_scale(const Eigen::MatrixXd& w) { return w.size() ? w.cwiseAbs().maxCoeff() : 0.0; }
 
 // gws_epsilon: a point counts as beyond a facet by more than this times the
-// coordinate scale (plus the facet's width); at most this many hulls of
-// growing subsets, each adding the farthest point beyond each of its this
-// many nearest facets, before the whole hull is taken instead.
+// coordinate scale (plus the facet's width); at most this many rounds of a
+// growing subset, each adding the farthest point beyond each of its this
+// many nearest facets, before the whole hull is taken instead. With the hull
+// kept between rounds (IncrementalHull), few points per round are cheapest:
+// on the 1,614 touched candidates of `bench validate`, 1, 2 or 4 facets per
+// round cost the same, 8 2% more, 32 (right when each round built its hull
+// anew) 6% more, 64 9% more.
 constexpr double kSupportTolerance = 1e-12;
-constexpr int kEpsilonRounds = 16;
-constexpr std::size_t kEpsilonFacetsPerRound = 32;
+constexpr int kEpsilonRounds = 64;
+constexpr std::size_t kEpsilonFacetsPerRound = 4;
 
 // A hull facet's plane: unit outward normal, and the origin's signed
 // distance inside it (Qhull's -offset).
@@ -258,8 +262,9 @@ GwsQuality gws_epsilon(const Eigen::MatrixXd& w) {
   GwsQuality r;
   if (!valid_points(w, r) || w.cols() < 7) return gws_quality(w, /*volume=*/false);
   const double scale = coordinate_scale(w), tol = kSupportTolerance * scale;
-  // The first subset: the points extreme along the 12 axis directions and
-  // the 60 diagonals of pairs of axes.
+  // The first subset: the points extreme along the 12 axis directions (the
+  // 60 diagonals of pairs of axes as well cost 4% more: a larger first hull
+  // with points the rounds do not need).
   std::vector<char> in(static_cast<std::size_t>(w.cols()), 0);
   auto add_support = [&](const Eigen::Matrix<double, 6, 1>& u) {
     Eigen::Index j = 0;
@@ -271,12 +276,6 @@ GwsQuality gws_epsilon(const Eigen::MatrixXd& w) {
       Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Zero();
       u[i] = a;
       add_support(u);
-      for (int j = i + 1; j < 6; ++j)
-        for (int b = -1; b <= 1; b += 2) {
-          Eigen::Matrix<double, 6, 1> v = u;
-          v[j] = b;
-          add_support(v / std::sqrt(2.0));
-        }
     }
   std::vector<FacetPlane> planes;
   std::vector<Eigen::Index> subset;
