@@ -45,8 +45,8 @@ CollisionMesh::CollisionMesh(const Mesh &mesh) : mesh_(mesh) {
 namespace {
 // b's triangles against the box a (b's side through its tree).
 Proximity box_proximity(const OrientedBox &box_a, const Eigen::Isometry3d &pose_a, const CollisionMesh &b,
-                        const Eigen::Isometry3d &pose_b) {
-  const MeshQuery::BoxNearest n = b.query()->nearest_to_box(transformed(box_a, pose_b.inverse() * pose_a));
+                        const Eigen::Isometry3d &pose_b, int hint) {
+  const MeshQuery::BoxNearest n = b.query()->nearest_to_box(transformed(box_a, pose_b.inverse() * pose_a), hint);
   Proximity p;
   p.colliding = n.colliding;
   if (n.colliding) return p;
@@ -59,11 +59,11 @@ Proximity box_proximity(const OrientedBox &box_a, const Eigen::Isometry3d &pose_
 }  // namespace
 
 Proximity proximity(const CollisionMesh &a, const Eigen::Isometry3d &pose_a, const CollisionMesh &b,
-                    const Eigen::Isometry3d &pose_b) {
+                    const Eigen::Isometry3d &pose_b, int hint) {
   if (!a.empty() && !b.empty()) {
-    if (a.box()) return box_proximity(*a.box(), pose_a, b, pose_b);
+    if (a.box()) return box_proximity(*a.box(), pose_a, b, pose_b, hint);
     if (b.box()) {
-      Proximity p = box_proximity(*b.box(), pose_b, a, pose_a);
+      Proximity p = box_proximity(*b.box(), pose_b, a, pose_a, hint);
       std::swap(p.point_a, p.point_b);
       std::swap(p.triangle_a, p.triangle_b);
       return p;

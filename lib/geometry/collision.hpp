@@ -61,8 +61,11 @@ struct Proximity {
 // tree (there `colliding` means the solid box meets a triangle; tied nearest
 // points, as between parallel faces, may be another pair of the same
 // distance than FCL's); anything else through FCL, as proximity_fcl.
+// `hint`: for a box against a mesh, a triangle of the mesh likely nearest
+// (the previous answer's triangle along a path): a faster search, the same
+// answer (MeshQuery::nearest_to_box); ignored otherwise.
 Proximity proximity(const CollisionMesh& a, const Eigen::Isometry3d& pose_a, const CollisionMesh& b,
-                    const Eigen::Isometry3d& pose_b);
+                    const Eigen::Isometry3d& pose_b, int hint = -1);
 // Always through FCL's mesh-mesh distance (the reference in tests).
 Proximity proximity_fcl(const CollisionMesh& a, const Eigen::Isometry3d& pose_a, const CollisionMesh& b,
                         const Eigen::Isometry3d& pose_b);

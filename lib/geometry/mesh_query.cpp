@@ -216,7 +216,7 @@ bool MeshQuery::touches_box(const geometry::OrientedBox& box) const {
   return false;
 }
 
-MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
+MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint) const {
   BoxNearest out;
   const Eigen::Matrix3d abs_axes = box.axes.cwiseAbs();
   const Eigen::Matrix3d axes_t = box.axes.transpose();
@@ -235,22 +235,27 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
   };
   double best = std::numeric_limits<double>::infinity();
   int best_t = std::numeric_limits<int>::max();
-  // Answer (least distance, then least original index): the order of the
-  // search only speeds it up. Returns true when the box meets the triangle.
+  // What may still tie with the best: bounds above this prune. The band
+  // (relative, plus an absolute 1e-15 m for distances near zero) is wider
+  // than the rounding of any bound, so every triangle whose computed
+  // distance equals the least is measured, and the answer (least distance,
+  // then least original index) does not depend on the order of the search.
+  auto band = [&] { return best * (1 + 1e-12) + 1e-15; };
+  // Returns true when the box meets the triangle.
   auto test = [&](std::size_t i) {
     // A lower bound first: the distance of the box from the triangle's plane.
     // (The box reaches half . |axes^T n| along the unit normal n.)
     const double plane =
         std::abs(normal_[i].dot(box.centre - a_[i])) - (axes_t * normal_[i]).cwiseAbs().dot(box.half);
-    if (plane > best * (1 + 1e-12)) return false;
+    if (plane > band()) return false;
     // Then the distance from the box to the triangle's bounds in the box's
     // frame (the norm of the gaps along the box's axes).
     const Eigen::Vector3d pa = axes_t * (a_[i] - box.centre), pb = axes_t * (b_[i] - box.centre),
                           pc = axes_t * (c_[i] - box.centre);
     const Eigen::Vector3d lo = pa.cwiseMin(pb).cwiseMin(pc), hi = pa.cwiseMax(pb).cwiseMax(pc);
     const double axes_gap = (lo - box.half).cwiseMax(-box.half - hi).cwiseMax(0.0).norm();
-    if (axes_gap > best * (1 + 1e-12)) return false;
-    const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i], best * (1 + 1e-12));
+    if (axes_gap > band()) return false;
+    const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i], band());
     if (d.beyond) return false;  // farther than the best: not a tie either
     if (d.overlapping) {
       out.colliding = true;
@@ -266,9 +271,8 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
     }
     return false;
   };
-  // A first bound from the triangle nearest the box's centre.
-  int hint = -1;
-  nearest(box.centre, nullptr, &hint);
+  // A first bound from the hint, or else the triangle nearest the box's centre.
+  if (hint < 0 || hint >= static_cast<int>(tree_index_.size())) nearest(box.centre, nullptr, &hint);
   if (test(static_cast<std::size_t>(tree_index_[static_cast<std::size_t>(hint)]))) return out;
   int stack[128];
   double stack_d[128];
@@ -277,7 +281,7 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
   stack_d[top++] = node_bound(nodes_[0]);
   while (top > 0) {
     --top;
-    if (stack_d[top] > best) continue;
+    if (stack_d[top] > band()) continue;
     const Node& nd = nodes_[static_cast<std::size_t>(stack[top])];
     if (nd.left < 0) {
       for (int t = nd.first; t < nd.first + nd.count; ++t)
@@ -289,11 +293,11 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box) const {
     const bool left_first = dl <= dr;
     const int first = left_first ? nd.left : nd.right, second = left_first ? nd.right : nd.left;
     const double d_first = left_first ? dl : dr, d_second = left_first ? dr : dl;
-    if (d_second <= best) {
+    if (d_second <= band()) {
       stack[top] = second;
       stack_d[top++] = d_second;
     }
-    if (d_first <= best) {
+    if (d_first <= band()) {
       stack[top] = first;
       stack_d[top++] = d_first;
     }

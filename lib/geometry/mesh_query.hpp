@@ -48,7 +48,12 @@ class MeshQuery {
     Eigen::Vector3d on_box = Eigen::Vector3d::Zero(), on_surface = Eigen::Vector3d::Zero();
     int triangle = -1;
   };
-  BoxNearest nearest_to_box(const OrientedBox& box) const;
+  // `hint`: a triangle (original index) likely near the box, e.g. the answer
+  // of the previous query along a path; its distance is the search's first
+  // bound (by default, the triangle nearest the box's centre, which costs a
+  // point query). The answer does not depend on it: every triangle within
+  // rounding of the least distance is measured, whatever the order.
+  BoxNearest nearest_to_box(const OrientedBox& box, int hint = -1) const;
 
   const Eigen::Vector3d& lower() const { return lower_; }
   const Eigen::Vector3d& upper() const { return upper_; }

@@ -153,11 +153,13 @@ Approach approach_candidate(const model::HandModel& m, const std::vector<double>
   const std::size_t nl = m.links.size();
   std::vector<double> bound(nl, std::numeric_limits<double>::infinity());
   std::vector<char> exact(nl, 0);
+  std::vector<int> hint(nl, -1);  // each link's last nearest triangle: the next query's first bound
   for (std::size_t l = 0; l < nl; ++l)
     if (!hand.links[l].empty()) {
       const geometry::Proximity p = geometry::proximity(hand.links[l], poses[l], object, pose);
       bound[l] = p.colliding ? -1.0 : p.distance;
       exact[l] = 1;
+      hint[l] = p.triangle_b;
     }
   for (int it = 0; it < 1000; ++it) {
     double dmin = std::numeric_limits<double>::infinity();
@@ -170,9 +172,10 @@ Approach approach_candidate(const model::HandModel& m, const std::vector<double>
         if (l < nl) dmin = bound[l], first = l;
         break;
       }
-      const geometry::Proximity p = geometry::proximity(hand.links[l], poses[l], object, pose);
+      const geometry::Proximity p = geometry::proximity(hand.links[l], poses[l], object, pose, hint[l]);
       bound[l] = p.colliding ? -1.0 : p.distance;
       exact[l] = 1;
+      if (!p.colliding) hint[l] = p.triangle_b;
     }
     if (dmin <= 2 * tol) {
       // The palm cannot move: if it is what the object meets, it touches

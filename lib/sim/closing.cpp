@@ -279,10 +279,15 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
                           std::numeric_limits<double>::infinity());  // lower bounds on distances
   std::vector<char> exact(static_cast<std::size_t>(nl), 0), touching(static_cast<std::size_t>(nl), 0);
   std::vector<geometry::Proximity> last(static_cast<std::size_t>(nl));
+  // Each link's last nearest triangle starts its next search (the same
+  // answer, sooner: MeshQuery::nearest_to_box).
+  std::vector<int> hint(static_cast<std::size_t>(nl), -1);
   auto query = [&](int l) {
     ++res.distance_queries;
-    const geometry::Proximity p = geometry::proximity(hand.links[static_cast<std::size_t>(l)],
-                                                      poses[static_cast<std::size_t>(l)], object, object_pose);
+    const geometry::Proximity p =
+        geometry::proximity(hand.links[static_cast<std::size_t>(l)], poses[static_cast<std::size_t>(l)], object,
+                            object_pose, hint[static_cast<std::size_t>(l)]);
+    if (!p.colliding) hint[static_cast<std::size_t>(l)] = p.triangle_b;
     gap[static_cast<std::size_t>(l)] = p.colliding ? -1.0 : p.distance;
     exact[static_cast<std::size_t>(l)] = 1;
     last[static_cast<std::size_t>(l)] = p;
@@ -462,8 +467,9 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
           const bool away = (moved - p.point_a).dot(contact_normal(p, object, object_pose)) < 0;
           if (away) {
             ++res.distance_queries;
-            const geometry::Proximity pn = geometry::proximity(
-                hand.links[static_cast<std::size_t>(l)], next_poses[static_cast<std::size_t>(l)], object, object_pose);
+            const geometry::Proximity pn =
+                geometry::proximity(hand.links[static_cast<std::size_t>(l)], next_poses[static_cast<std::size_t>(l)],
+                                    object, object_pose, hint[static_cast<std::size_t>(l)]);
             if (!pn.colliding && pn.distance >= p.distance) {
               leaving[static_cast<std::size_t>(l)] = 1;
               next_last[static_cast<std::size_t>(l)] = pn;

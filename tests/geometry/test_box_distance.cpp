@@ -197,6 +197,50 @@ TEST(BoxProximity, AgreesWithFclAroundTheShippedObjects) {
   }
 }
 
+// The hint (a triangle to measure first) changes only the order of the
+// search, never its answer, bit for bit: on random boxes around the mug and
+// on boxes whose face lies parallel to a face of the box mesh (one distance
+// tied across both triangles of that face and its neighbours' edges), from
+// every triangle as hint, and from the answer's own.
+TEST(BoxProximity, TheHintNeverChangesTheAnswer) {
+  auto same = [](const Proximity& a, const Proximity& b) {
+    return a.colliding == b.colliding && a.distance == b.distance && a.point_a == b.point_a &&
+           a.point_b == b.point_b && a.triangle_b == b.triangle_b;
+  };
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  {
+    const CollisionMesh body(load_mesh(test::data("pools/objects/mug.obj")));
+    const Eigen::Vector3d centre = 0.5 * (body.lower() + body.upper());
+    const int triangles = body.query()->triangle_count();
+    for (int i = 0; i < 100; ++i) {
+      const CollisionMesh link(box_mesh({0.02, 0.04, 0.02}));
+      Eigen::Isometry3d pose = random_pose(rng, 0.08);
+      pose.translation() += centre;
+      const Proximity ref = proximity(link, pose, body, Eigen::Isometry3d::Identity());
+      for (const int hint : {ref.triangle_b, 0, triangles - 1, static_cast<int>(u(rng) * triangles), triangles, -7})
+        EXPECT_TRUE(same(proximity(link, pose, body, Eigen::Isometry3d::Identity(), hint), ref)) << i << " " << hint;
+    }
+  }
+  // Ties: a 2 cm cube's +x face 1 mm beyond a 10 cm cube's +x face, shifted
+  // so that it covers parts of both triangles of that face. The answer is
+  // the lowest-numbered triangle at the least distance, whatever the hint.
+  const Mesh big = box_mesh({0.1, 0.1, 0.1});
+  const CollisionMesh body(big);
+  const CollisionMesh link(box_mesh({0.02, 0.02, 0.02}));
+  for (const Eigen::Vector3d& at : {Eigen::Vector3d(0.061, 0.0, 0.0), Eigen::Vector3d(0.061, 0.03, -0.02),
+                                    Eigen::Vector3d(0.061, 0.045, 0.045)}) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = at;
+    const Proximity ref = proximity(link, pose, body, Eigen::Isometry3d::Identity(), 0);
+    ASSERT_FALSE(ref.colliding);
+    EXPECT_NEAR(ref.distance, 0.001, 1e-15);
+    for (int hint = -1; hint < static_cast<int>(big.triangles.rows()); ++hint)
+      EXPECT_TRUE(same(proximity(link, pose, body, Eigen::Isometry3d::Identity(), hint), ref))
+          << at.transpose() << " hint " << hint << ": triangle " << ref.triangle_b;
+  }
+}
+
 TEST(BoxProximity, OnlyBoxesTakeTheBoxPath) {
   EXPECT_NE(CollisionMesh(box_mesh({0.01, 0.02, 0.03})).box(), nullptr);
   EXPECT_EQ(CollisionMesh(cylinder_mesh(0.01, 0.02, 16)).box(), nullptr);
