@@ -366,20 +366,21 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings, 
                                             : finish(QpStatus::optimal, "no unknowns");
   }
 
-  // A feasible warm start replaces phase 1.
-  bool warm = false;
+  // A warm start: feasible, it replaces phase 1; otherwise phase 1 starts
+  // there (then its answer is a feasible point near the start, not a basic
+  // one, and phase 2 settles on its support first too).
+  bool warm = false, feasible_start = false;
   if (warm_start && warm_start->size() == n && warm_start->allFinite() && warm_start->minCoeff() >= 0.0) {
     const double resid = pr.E.rows() ? (pr.E * *warm_start - pr.b).cwiseAbs().maxCoeff() : 0.0;
-    if (resid <= feas_tol) {
-      res.y = *warm_start;
-      warm = true;
-    }
+    res.y = *warm_start;
+    warm = true;
+    feasible_start = resid <= feas_tol;
   }
 
   // Phase 1: least equality residual over y >= 0.
-  if (pr.E.rows() > 0 && !warm) {
+  if (pr.E.rows() > 0 && !feasible_start) {
     const Descent p1 = passive_set_descent(pr.E, pr.b, MatrixXd(0, n), VectorXd(0), res.y, settings.max_iterations,
-                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol);
+                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol, /*settle=*/warm);
     res.iterations = p1.iterations;
     res.equality_residual = (pr.E * res.y - pr.b).cwiseAbs().maxCoeff();
     if (res.equality_residual > feas_tol) {

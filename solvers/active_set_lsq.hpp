@@ -29,10 +29,13 @@
 
 namespace eigenhand::solvers {
 
-// `warm_start`: a warm start, e.g. the solution of a problem with the same E and b
-// and another f (the closing's loaded QPs). Used only when it is feasible
-// (y >= 0, finite, E y = b within the settings' tolerance): phase 1 is then
-// skipped and phase 2 starts there. Otherwise, or when null, phase 1 runs.
+// `warm_start`: a start point (size n, finite, >= 0; otherwise ignored).
+// Feasible (E y = b within the settings' tolerance, e.g. the solution of a
+// problem with the same E and b and another f: the closing's loaded QPs), it
+// replaces phase 1 and phase 2 starts there. Infeasible (the forces of the
+// previous contact event, padded for the new contacts), phase 1 starts
+// there. The optimum's objective is the same from any start; y, when not
+// unique, may differ.
 QpResult solve_lsq_active_set(const LsqProblem& problem, const QpSettings& settings = {},
                               const Eigen::VectorXd* warm_start = nullptr);
 

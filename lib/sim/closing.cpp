@@ -311,10 +311,32 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       }
     return qs;
   };
+  // The QPs along the closing start from the previous one's forces: the
+  // contacts so far keep their columns (new ones are appended, at zero), and
+  // stops are matched by joint. Near the new solution, though not feasible
+  // for it (more joints balanced, another tension): phase 1 starts there.
+  Eigen::VectorXd prev_y;
+  Eigen::Index prev_ng = 0;
+  std::vector<std::pair<int, int>> prev_stops;
   auto solve_qp = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
     grasp.q = q;
     grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
-    return analysis::analyze_equilibrium(m, blocks, qp_settings(s, load));
+    analysis::EquilibriumSettings qs = qp_settings(s, load);
+    const Eigen::Index ng = blocks.generators(), ns = static_cast<Eigen::Index>(qs.stops.size());
+    if (prev_y.size() && ng >= prev_ng) {
+      qs.start = Eigen::VectorXd::Zero(ng + ns);  // (tensions are fixed: no columns)
+      qs.start.head(prev_ng) = prev_y.head(prev_ng);
+      for (Eigen::Index k = 0; k < ns; ++k)
+        for (std::size_t j = 0; j < prev_stops.size(); ++j)
+          if (prev_stops[j] == qs.stops[static_cast<std::size_t>(k)]) qs.start[ng + k] = prev_y[prev_ng + static_cast<Eigen::Index>(j)];
+    }
+    analysis::EquilibriumResult e = analysis::analyze_equilibrium(m, blocks, qs);
+    if (e.y.size() == ng + ns && e.y.allFinite()) {
+      prev_y = e.y;
+      prev_ng = ng;
+      prev_stops = qs.stops;
+    }
+    return e;
   };
   // Registers a touch on link l (nearest points p), stops the joints up to
   // the palm, solves the QP. Returns false when Algorithm 2 gives up.

@@ -174,9 +174,13 @@ TEST(ActiveSetLsq, WarmStartFromAnotherTargetReachesTheColdOptimum) {
   EXPECT_GT(fewer, trials / 2);
 }
 
-// A start that misses the equalities, or is negative, or has the wrong size,
-// is ignored: the answer is the cold one, bit for bit.
-TEST(ActiveSetLsq, InfeasibleWarmStartIsIgnored) {
+// A start that is negative or has the wrong size is ignored: the answer is
+// the cold one, bit for bit. One that misses the equalities starts phase 1
+// (the closing's next contact event from the last one's forces): the same
+// optimum, here unique. By hand: minimize (y1 + y3 - 1)^2 + (y2 + y3 - 2)^2
+// on y1 + y2 + y3 = 1, y >= 0; y2 = 1 - y1 - y3 leaves (y1 + y3 - 1)^2 +
+// (y1 + 1)^2, least at y1 = 0, y3 = 1: y = (0, 0, 1), objective 1.
+TEST(ActiveSetLsq, InvalidWarmStartIsIgnoredAndAnInfeasibleOneStartsPhaseOne) {
   LsqProblem p;
   p.A = (Eigen::MatrixXd(2, 3) << 1, 0, 1, 0, 1, 1).finished();
   p.f = Eigen::Vector2d(1, 2);
@@ -184,11 +188,57 @@ TEST(ActiveSetLsq, InfeasibleWarmStartIsIgnored) {
   p.b = Eigen::VectorXd::Constant(1, 1.0);
   const auto cold = solve_lsq_active_set(p);
   ASSERT_EQ(cold.status, QpStatus::optimal);
-  for (const Eigen::VectorXd& start : {Eigen::VectorXd(Eigen::Vector3d(1, 1, 1)), Eigen::VectorXd(Eigen::Vector3d(2, -1, 0)),
-                                       Eigen::VectorXd(Eigen::Vector2d(0.5, 0.5))}) {
+  EXPECT_NEAR(cold.objective, 1.0, 1e-12);
+  EXPECT_LT((cold.y - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12);
+  for (const Eigen::VectorXd& start : {Eigen::VectorXd(Eigen::Vector3d(2, -1, 0)), Eigen::VectorXd(Eigen::Vector2d(0.5, 0.5))}) {
     const auto r = solve_lsq_active_set(p, {}, &start);
     ASSERT_EQ(r.status, QpStatus::optimal);
     EXPECT_EQ(r.y, cold.y);
     EXPECT_EQ(r.iterations, cold.iterations);
+  }
+  for (const Eigen::VectorXd& start : {Eigen::VectorXd(Eigen::Vector3d(1, 1, 1)), Eigen::VectorXd(Eigen::Vector3d(0, 3, 0)),
+                                       Eigen::VectorXd(Eigen::Vector3d(0, 0, 0))}) {
+    const auto r = solve_lsq_active_set(p, {}, &start);
+    ASSERT_EQ(r.status, QpStatus::optimal) << start.transpose();
+    EXPECT_NEAR(r.objective, 1.0, 1e-12) << start.transpose();
+    EXPECT_LT((r.y - Eigen::Vector3d(0, 0, 1)).norm(), 1e-12) << start.transpose();
+  }
+  // Infeasible from any start: the least residual is the same.
+  LsqProblem q = p;
+  q.b[0] = -1.0;
+  const Eigen::VectorXd start = Eigen::Vector3d(1, 2, 3);
+  const auto a = solve_lsq_active_set(q), b = solve_lsq_active_set(q, {}, &start);
+  EXPECT_EQ(a.status, QpStatus::infeasible);
+  EXPECT_EQ(b.status, QpStatus::infeasible);
+  EXPECT_NEAR(a.equality_residual, 1.0, 1e-12);
+  EXPECT_NEAR(b.equality_residual, 1.0, 1e-12);
+}
+
+// Random problems from random infeasible starts: the cold optimum.
+TEST(ActiveSetLsq, InfeasibleWarmStartsReachTheColdOptimum) {
+  std::mt19937 rng(4242);
+  std::normal_distribution<double> nd;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 20 + trial % 60;
+    LsqProblem p;
+    p.A = Eigen::MatrixXd::NullaryExpr(6, n, [&] { return nd(rng); });
+    p.f = Eigen::VectorXd::NullaryExpr(6, [&] { return nd(rng); });
+    p.E = Eigen::MatrixXd::NullaryExpr(2 + trial % 5, n, [&] { return nd(rng); });
+    Eigen::VectorXd y0 = Eigen::VectorXd::NullaryExpr(n, [&] { return std::abs(nd(rng)); });
+    for (int j = 0; j < n; ++j)
+      if (j % 4) y0[j] = 0;
+    p.b = p.E * y0;
+    Eigen::VectorXd start = Eigen::VectorXd::NullaryExpr(n, [&] { return std::abs(nd(rng)); });
+    for (int j = 0; j < n; ++j)
+      if (j % 3) start[j] = 0;
+    const auto cold = solve_lsq_active_set(p);
+    const auto warm = solve_lsq_active_set(p, {}, &start);
+    ASSERT_EQ(cold.status, QpStatus::optimal) << trial;
+    ASSERT_EQ(warm.status, QpStatus::optimal) << trial << ": " << warm.message;
+    EXPECT_NEAR(warm.objective, cold.objective, 1e-9 * (1 + cold.objective)) << trial;
+    const auto kkt = eigenhand::test::lsq_kkt(p, warm.y, warm.lambda);
+    EXPECT_LT(kkt.primal, 1e-9 * (1 + p.b.cwiseAbs().maxCoeff())) << trial;
+    EXPECT_GE(kkt.min_y, 0.0) << trial;
+    EXPECT_GT(kkt.min_mu, -1e-8 * kkt.grad_scale) << trial;
   }
 }
