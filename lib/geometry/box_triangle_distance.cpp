@@ -134,7 +134,18 @@ BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::V
         }
       }
   }
-  if (overlaps(box, a, b, c)) {
+  // All three corners beyond one face's plane (nine in ten of the closings'
+  // calls that get here): the box point nearest any point beyond that plane
+  // (its clamp) lies on the face, so only the face's 4 corners and 4 edges
+  // can be nearest (each other corner or edge is farther than its mirror on
+  // the face), and the two cannot meet.
+  int face = -1;
+  double face_at = 0;  // the face's coordinate along its axis, +-h
+  for (int k = 0; k < 3 && face < 0; ++k) {
+    if (v[0][k] > h[k] && v[1][k] > h[k] && v[2][k] > h[k]) face = k, face_at = h[k];
+    else if (v[0][k] < -h[k] && v[1][k] < -h[k] && v[2][k] < -h[k]) face = k, face_at = -h[k];
+  }
+  if (face < 0 && overlaps(box, a, b, c)) {
     out.overlapping = true;
     return out;
   }
@@ -151,18 +162,21 @@ BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::V
   // Box corners to the triangle.
   for (int k = 0; k < 8; ++k) {
     const Eigen::Vector3d p((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y(), (k & 4) ? h.z() : -h.z());
+    if (face >= 0 && p[face] != face_at) continue;
     const Eigen::Vector3d q = closest_point_on_triangle(p, v[0], v[1], v[2]);
     offer((p - q).squaredNorm(), p, q);
   }
   // Box edges (along axis i, the other two coordinates at their signs) to
   // triangle edges.
   for (int i = 0; i < 3; ++i) {
+    if (i == face) continue;
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     for (int sgn = 0; sgn < 4; ++sgn) {
       Eigen::Vector3d p0;
       p0[i] = -h[i];
       p0[j] = (sgn & 1) ? h[j] : -h[j];
       p0[k] = (sgn & 2) ? h[k] : -h[k];
+      if (face >= 0 && p0[face] != face_at) continue;
       Eigen::Vector3d p1 = p0;
       p1[i] = h[i];
       for (int e = 0; e < 3; ++e) {

@@ -77,6 +77,35 @@ TEST(BoxTriangleDistance, TrianglesBeyondOneEdgeAndBeyondOneCorner) {
   EXPECT_LT((c.on_box - Eigen::Vector3d::Ones()).norm(), 1e-15);
 }
 
+TEST(BoxTriangleDistance, TrianglesBeyondOneFacePlaneAcrossRegions) {
+  // Corners in different outer regions, all beyond the plane z = 1 (the
+  // face-only path). Rising from (0.5, 0.5, 1.5), over the face: its
+  // nearest point is that corner, 0.5 above the face.
+  const BoxTriangleDistance d = box_triangle_distance(unit_box(), {0.5, 0.5, 1.5}, {3, 0, 2}, {0, 3, 2.5});
+  ASSERT_FALSE(d.overlapping);
+  EXPECT_NEAR(d.distance, 0.5, 1e-15);
+  EXPECT_LT((d.on_box - Eigen::Vector3d(0.5, 0.5, 1)).norm(), 1e-15);
+  EXPECT_LT((d.on_triangle - Eigen::Vector3d(0.5, 0.5, 1.5)).norm(), 1e-15);
+  // An edge at x = 1.5, z = 2 over the box's edge x = 1, z = 1, the third
+  // corner over the face at z = 5: the edges are nearest, sqrt(0.5^2 + 1^2)
+  // apart (the face under the triangle's part with x < 1 is 2.5 below it).
+  const BoxTriangleDistance e = box_triangle_distance(unit_box(), {1.5, -5, 2}, {1.5, 5, 2}, {0.5, 0, 5});
+  ASSERT_FALSE(e.overlapping);
+  EXPECT_NEAR(e.distance, std::sqrt(1.25), 1e-15);
+  EXPECT_NEAR((e.on_triangle - e.on_box).norm(), e.distance, 1e-15);
+  EXPECT_NEAR(e.on_box.x(), 1.0, 1e-15);
+  EXPECT_NEAR(e.on_box.z(), 1.0, 1e-15);
+  // The same below the -y face of a rotated, shifted box.
+  OrientedBox r = unit_box();
+  r.axes = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  r.centre << 0.3, -0.2, 0.9;
+  auto world = [&](double x, double y, double z) { return Eigen::Vector3d(r.centre + r.axes * Eigen::Vector3d(x, y, z)); };
+  const BoxTriangleDistance f = box_triangle_distance(r, world(0.5, -1.5, 0.5), world(3, -2, 0), world(0, -2.5, 3));
+  ASSERT_FALSE(f.overlapping);
+  EXPECT_NEAR(f.distance, 0.5, 1e-14);
+  EXPECT_LT((f.on_box - world(0.5, -1, 0.5)).norm(), 1e-14);
+}
+
 TEST(BoxTriangleDistance, EdgeAgainstEdge) {
   // The box edge along x at y = z = 1 and a triangle edge along (0, 1, -1)
   // (perpendicular to it) passing at distance g along (0, 1, 1)/sqrt 2, the
