@@ -236,8 +236,9 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     if (have_step_lambda) lambda = step_lambda;  // from the factorization of the step just taken
     else if (p > 0 && !free_set.empty()) passive_multipliers(E, g, free_set, lambda);
     have_step_lambda = false;
-    VectorXd mu = p > 0 ? VectorXd(g - E.transpose() * lambda) : g;
-    const double scale = std::max(g.cwiseAbs().maxCoeff(), p > 0 ? (E.transpose() * lambda).cwiseAbs().maxCoeff() : 0.0);
+    const VectorXd Etl = p > 0 ? VectorXd(E.transpose() * lambda) : VectorXd();
+    VectorXd mu = p > 0 ? VectorXd(g - Etl) : g;
+    const double scale = std::max(g.cwiseAbs().maxCoeff(), p > 0 ? Etl.cwiseAbs().maxCoeff() : 0.0);
     const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
     auto pick = [&](bool* any_negative) {
       int best = -1;
