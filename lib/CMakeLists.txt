@@ -1,7 +1,7 @@
 # eigenhand_io: strict YAML reading, CSV fields, XML text for TinyXML, atomic output files.
-add_library(eigenhand_io io/strict_yaml.cpp io/atomic_file.cpp io/xml_text.cpp io/csv_fields.cpp)
+add_library(eigenhand_io io/strict_yaml.cpp io/atomic_file.cpp io/output_plan.cpp io/run_cleanup.cpp io/xml_text.cpp io/csv_fields.cpp)
 target_include_directories(eigenhand_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 
 # eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL), oriented boxes and the Eigen curvature fit.
 add_library(eigenhand_mesh geometry/mesh.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)

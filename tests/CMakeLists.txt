@@ -94,6 +94,10 @@ add_dependencies(test_sweep_cli eigenhand)
 eigenhand_test(test_hardening_cli cli/test_determinism.cpp cli/test_crash_safety.cpp LIBS eigenhand_io)
 target_compile_definitions(test_hardening_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_hardening_cli eigenhand)
+# The output policy: inputs never overwritten, user files never deleted, symlinks written through, signals clean up.
+eigenhand_test(test_output_policy cli/test_output_policy.cpp LIBS eigenhand_io)
+target_compile_definitions(test_output_policy PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_output_policy eigenhand)
 # Inputs the fuzz targets (tests/fuzz, tools/ci/fuzz.sh) found, now input errors.
 eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/test_tinyxml_padding.cpp LIBS eigenhand_core eigenhand_mesh eigenhand_sweep eigenhand_planner ${TINYXML_LIBRARY})
 target_include_directories(test_fuzz_regressions PRIVATE ${TINYXML_INCLUDE_DIR})

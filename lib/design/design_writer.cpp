@@ -7,7 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "lib/io/atomic_file.hpp"
 
 namespace eigenhand::design {
 
@@ -35,14 +34,12 @@ std::string design_yaml_with_values(const model::HandModel& m, const std::vector
   return header + text;
 }
 
-void write_design_folder(const model::HandModel& m, const std::vector<double>& values, const std::string& header,
-                         const std::string& folder) {
-  namespace fs = std::filesystem;
-  io::write_file_atomically((fs::path(folder) / (m.name + ".yaml")).string(), design_yaml_with_values(m, values, header));
+std::string read_urdf_text(const model::HandModel& m) {
   std::ifstream urdf(m.urdf_file, std::ios::binary);
+  if (!urdf) throw std::runtime_error(m.urdf_file + ": cannot read the URDF again");
   std::stringstream ss;
   ss << urdf.rdbuf();
-  io::write_file_atomically((fs::path(folder) / fs::path(m.urdf_file).filename()).string(), ss.str());
+  return ss.str();
 }
 
 }  // namespace eigenhand::design

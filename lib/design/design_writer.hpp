@@ -14,8 +14,7 @@ namespace eigenhand::design {
 // `header` (comment lines, each starting with '#') put first.
 std::string design_yaml_with_values(const model::HandModel& m, const std::vector<double>& values, const std::string& header);
 
-// Writes folder/<name>.yaml and folder/<urdf file name>; the folder must exist.
-void write_design_folder(const model::HandModel& m, const std::vector<double>& values, const std::string& header,
-                         const std::string& folder);
+// The design's URDF text, to be copied beside the new YAML.
+std::string read_urdf_text(const model::HandModel& m);
 
 }  // namespace eigenhand::design

@@ -1,5 +1,8 @@
 // Output files appear whole or not at all: content goes to a temporary file
-// in the same folder, is flushed, and is renamed over the target.
+// in the target's folder, is flushed, and is renamed over the target. A
+// symlink is written through (its target is replaced, the link stays); an
+// existing target that is not a regular file (a device, a fifo, a folder) is
+// refused.
 #pragma once
 
 #include <string>
@@ -8,5 +11,19 @@ namespace eigenhand::io {
 
 // Throws std::runtime_error naming the file if it cannot be written.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+// The pieces, for callers that publish several files together (output_plan.hpp).
+// `target` must already be resolved (resolve_output_path).
+// A fresh hidden temporary beside `target` (".NAME.eh-<pid>-XXXXXX") holding
+// `content`, registered for removal on a signal; returns its path.
+std::string write_temporary(const std::string& target, const std::string& content);
+// Removes a temporary made by write_temporary and not renamed.
+void remove_temporary(const std::string& temporary);
+// Renames `temporary` over `target` and unregisters it; removes it on failure.
+void rename_into_place(const std::string& temporary, const std::string& target);
+// The prefix of every staging name of `target` (".NAME.eh-"), and the removal
+// of those left by processes that no longer run (a SIGKILLed earlier run).
+std::string staging_prefix(const std::string& target);
+void remove_stale_staging(const std::string& target);
 
 }  // namespace eigenhand::io

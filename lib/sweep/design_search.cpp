@@ -2,11 +2,20 @@
 
 #include <nlopt.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "lib/geometry/shapes.hpp"
+#include "lib/io/atomic_file.hpp"
+#include "lib/io/fnv1a.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/number_format.hpp"
 #include "lib/model/design_loader.hpp"
 
 namespace eigenhand::sweep {
@@ -25,7 +34,71 @@ struct Context {
   // Approaches per object, by sim::approach_fingerprint: points that leave
   // the hand's rest posture alone (the ratios) share them, as sweep cells do.
   std::map<std::uint64_t, std::vector<std::vector<sim::Approach>>> approaches;
+  std::string fingerprint;  // of the checkpoint's evaluations (empty: no checkpoint)
 };
+
+// The checkpoint: one file per evaluation, in the order NLopt asked for them.
+std::string evaluation_file(const std::string& dir, std::size_t index) {
+  char name[40];
+  std::snprintf(name, sizeof name, "evaluation-%06zu.txt", index);
+  return (std::filesystem::path(dir) / name).string();
+}
+
+void save_evaluation(const Context& c, std::size_t index, const SearchEvaluation& e) {
+  std::ostringstream o;
+  o << "eigenhand-search-evaluation/1\nfingerprint " << c.fingerprint << "\nindex " << index << "\nstage " << e.stage << "\nx";
+  for (double v : e.x) o << " " << io::format_shortest(v);
+  o << "\nobjective " << io::format_shortest(e.objective) << "\naverage " << io::format_shortest(e.average) << "\nstatus "
+    << (e.cell.ok ? "ok" : "failed") << "\nmessage " << e.cell.message << "\n";
+  for (std::size_t k = 0; k < e.cell.objects.size(); ++k) {
+    const ObjectCounts& n = e.cell.objects[k];
+    o << "object " << c.spec->objects[k].name << " " << n.candidates << " " << n.touched << " " << n.stable << " "
+      << n.solver_failures << "\n";
+  }
+  o << "end\n";
+  io::write_file_atomically(evaluation_file(c.settings->checkpoint_dir, index), o.str());
+}
+
+// The saved evaluation `index` if it is of this search and at exactly `x`.
+bool load_evaluation(const Context& c, std::size_t index, const std::vector<double>& x, SearchEvaluation& out) {
+  std::ifstream in(evaluation_file(c.settings->checkpoint_dir, index));
+  if (!in) return false;
+  std::string line, word;
+  const auto next = [&](const std::string& key, std::istringstream& ls) {
+    if (!std::getline(in, line)) return false;
+    ls = std::istringstream(line);
+    return static_cast<bool>(ls >> word) && word == key;
+  };
+  std::istringstream ls;
+  if (!std::getline(in, line) || line != "eigenhand-search-evaluation/1") return false;
+  if (!std::getline(in, line) || line != "fingerprint " + c.fingerprint) return false;
+  std::size_t i = 0;
+  if (!next("index", ls) || !(ls >> i) || i != index) return false;
+  SearchEvaluation e;
+  if (!next("stage", ls) || !(ls >> e.stage)) return false;
+  if (!next("x", ls)) return false;
+  for (std::string v; ls >> v;) e.x.push_back(std::strtod(v.c_str(), nullptr));
+  if (e.x != x) return false;
+  if (!next("objective", ls) || !(ls >> word)) return false;
+  e.objective = std::strtod(word.c_str(), nullptr);
+  if (!next("average", ls) || !(ls >> word)) return false;
+  e.average = std::strtod(word.c_str(), nullptr);
+  if (!next("status", ls) || !(ls >> word) || (word != "ok" && word != "failed")) return false;
+  e.cell.ok = word == "ok";
+  if (!std::getline(in, line) || line.rfind("message ", 0) != 0) return false;
+  e.cell.message = line.substr(8);
+  for (const auto& ob : c.spec->objects) {
+    ObjectCounts n;
+    std::string name;
+    if (!next("object", ls) || !(ls >> name >> n.candidates >> n.touched >> n.stable >> n.solver_failures) || name != ob.name)
+      return false;
+    e.cell.objects.push_back(n);
+  }
+  if (!std::getline(in, line) || line != "end") return false;
+  e.cell.values = e.x;
+  out = e;
+  return true;
+}
 
 double normalizer(const Context& c, std::size_t o) {
   const int r = (*c.reference)[o];
@@ -101,9 +174,13 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   if (const auto it = c.seen.find(p); it != c.seen.end()) {
     index = it->second;
   } else {
-    SearchEvaluation e = evaluate(c, p);
-    e.cell.cell = static_cast<int>(c.result->evaluations.size());
     index = c.result->evaluations.size();
+    SearchEvaluation e;
+    const bool saved = !c.fingerprint.empty() && load_evaluation(c, index, p, e);
+    if (!saved) e = evaluate(c, p);
+    e.stage = c.stage;
+    e.cell.cell = static_cast<int>(index);
+    if (!saved && !c.fingerprint.empty()) save_evaluation(c, index, e);
     c.result->evaluations.push_back(e);
     c.seen[p] = index;
     if (*c.report) (*c.report)(c.result->evaluations.back());
@@ -156,7 +233,22 @@ SearchResult search_design(const SweepSpec& spec, const std::vector<geometry::Me
   }
   std::vector<geometry::CollisionMesh> objects;
   for (const auto& m : meshes) objects.emplace_back(m);
-  Context c{&spec, &objects, &reference, &s, res.parameters, "", &res, {}, &on_evaluation, {}};
+  Context c{&spec, &objects, &reference, &s, res.parameters, "", &res, {}, &on_evaluation, {}, ""};
+  if (!s.checkpoint_dir.empty()) {
+    // The grid's cells' fingerprint (spec without search and output, design,
+    // meshes), the search section and the normalization.
+    io::Fnv1a f;
+    f.add(std::string("eigenhand-search-evaluation/1"));
+    f.add(sweep_fingerprint(spec, meshes));
+    YAML::Emitter section;
+    section << YAML::LoadFile(spec.file)["search"];
+    f.add(std::string(section.c_str()));
+    for (int r : reference) f.add(static_cast<double>(r));
+    char hex[20];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(f.h));
+    c.fingerprint = hex;
+    std::filesystem::create_directories(s.checkpoint_dir);
+  }
   auto run = [&](nlopt_algorithm alg, int evaluations, std::vector<double>& x, const char* stage) {
     c.stage = stage;
     nlopt_opt opt = nlopt_create(alg, static_cast<unsigned>(n));

@@ -122,6 +122,17 @@ bool read_cell(const std::string& path, const std::string& fingerprint, const Sw
   return true;
 }
 
+void remove_checkpoints(const std::string& dir, const std::string& prefix) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const bool ours = name.size() == prefix.size() + 10 && name.rfind(prefix, 0) == 0 &&
+                      name.compare(name.size() - 4, 4, ".txt") == 0 &&
+                      std::all_of(name.begin() + static_cast<long>(prefix.size()), name.end() - 4, [](char ch) { return ch >= '0' && ch <= '9'; });
+    if (ours && it->is_regular_file()) fs::remove(it->path());
+  }
+}
+
 std::string sweep_fingerprint(const SweepSpec& spec, const std::vector<geometry::Mesh>& meshes) {
   Fnv f;
   f.add(std::string("eigenhand-sweep-cell/1"));

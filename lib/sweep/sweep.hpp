@@ -72,4 +72,8 @@ std::string sweep_fingerprint(const SweepSpec& spec, const std::vector<geometry:
 std::string cell_file(const std::string& dir, int cell);
 bool read_cell(const std::string& path, const std::string& fingerprint, const SweepSpec& spec, CellResult& out);
 
+// Removes the checkpoint files ("<prefix>NNNNNN.txt") of folder `dir`, and
+// nothing else (a missing folder is no error).
+void remove_checkpoints(const std::string& dir, const std::string& prefix);
+
 }  // namespace eigenhand::sweep

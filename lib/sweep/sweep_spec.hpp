@@ -34,6 +34,10 @@ struct SearchSettings {
   std::string objective = "count";  // count (the grid's measure) or surrogate (smooth; see design_search.hpp)
   unsigned seed = 1;                               // CRS2's random seed (nlopt_srand)
   int threads = 1;
+  // Where each evaluation is saved as it ends (empty: nowhere). A search run
+  // again with the same checkpoint replays the saved evaluations (NLopt asks
+  // for the same points when it gets the same answers) and goes on from there.
+  std::string checkpoint_dir;
   bool IsValid(std::string* why) const;
 };
 

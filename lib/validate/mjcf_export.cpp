@@ -13,6 +13,7 @@
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/xml_text.hpp"
 #include "lib/pool/pool_writer.hpp"
@@ -360,6 +361,17 @@ void write_mjcf(const MjcfExport& e, const std::string& path) {
     io::write_file_atomically(p.string(), text);
   }
   io::write_file_atomically(path, e.xml);
+}
+
+void stage_mjcf(io::OutputPlan& plan, const MjcfExport& e, const std::string& path, const std::string& mesh_prefix) {
+  namespace fs = std::filesystem;
+  plan.put(path, e.xml);
+  if (e.files.empty()) return;
+  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : fs::path(".");
+  std::vector<std::string> files;
+  for (const auto& f : e.files) files.push_back(f.first.substr(mesh_prefix.size()));
+  plan.folder("the mesh folder", (dir / mesh_prefix).string(), files);
+  for (const auto& [file, text] : e.files) plan.put((dir / file).string(), text);
 }
 
 }  // namespace eigenhand::validate

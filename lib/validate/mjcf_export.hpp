@@ -60,6 +60,10 @@
 #include "lib/model/hand_model.hpp"
 #include "lib/validate/convex_decomposition.hpp"
 
+namespace eigenhand::io {
+class OutputPlan;
+}
+
 namespace eigenhand::validate {
 
 struct MjcfObject {
@@ -125,6 +129,11 @@ MjcfExport export_mjcf(const model::HandModel& model, const std::vector<double>&
 
 // Writes the mesh files (next to `path`) and then the MJCF, each atomically.
 void write_mjcf(const MjcfExport& e, const std::string& path);
+
+// Stages the MJCF (already declared to `plan` as an output file `path`) and its
+// mesh files, which go to the folder `path`'s folder / `mesh_prefix` (declared
+// here: the file names are known only now). publish() writes them together.
+void stage_mjcf(io::OutputPlan& plan, const MjcfExport& e, const std::string& path, const std::string& mesh_prefix);
 
 // An OBJ file's text for a mesh (vertices with round-trip precision).
 std::string obj_text(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles);

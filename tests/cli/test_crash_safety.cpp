@@ -12,9 +12,9 @@
 // empty folder, later ones from whatever the previous kill left, so both
 // "no result yet" and "overwriting a previous result" are exercised. After
 // every kill each output path must be absent or hold exactly the reference
-// bytes, and every other entry in the folder must be a temporary (hidden
-// ".NAME.tmpXXXXXX" files, "NAME.tmpXXXXXX" staging folders, "NAME.old") or
-// a folder that holds outputs. A last uninterrupted run must then succeed and
+// bytes, and every other entry in the folder must be a staging name (hidden
+// ".NAME.eh-PID-XXXXXX" files and folders, lib/io/output_plan.hpp) or a
+// folder that holds outputs. A last uninterrupted run must then succeed and
 // give the reference again. Under EIGENHAND_TEST_SCALE < 1 (sanitizer runs)
 // the inputs are smaller and there are fewer kills.
 #include <gtest/gtest.h>
@@ -116,14 +116,11 @@ bool starts_with(const std::string& s, const std::string& prefix) { return s.rfi
 // outputs, or lies inside one (a staging folder's contents).
 bool is_temporary(const fs::path& rel, const std::vector<std::string>& outputs) {
   for (fs::path a = rel; !a.empty(); a = a.parent_path())
-    for (const auto& o : outputs) {
-      const fs::path op(o);
-      if (a.parent_path() != op.parent_path()) continue;
-      const std::string name = a.filename().string(), base = op.filename().string();
-      if (starts_with(name, "." + base + ".tmp")) return true;  // io::write_file_atomically
-      if (starts_with(name, base + ".tmp")) return true;        // optimize's staging folder
-      if (name == base + ".old") return true;                   // optimize's previous result, being replaced
-    }
+    for (const auto& o : outputs)
+      for (fs::path op(o); !op.empty(); op = op.parent_path()) {  // the output, or the folder that holds it
+        if (a.parent_path() != op.parent_path()) continue;
+        if (starts_with(a.filename().string(), "." + op.filename().string() + ".eh-")) return true;  // staged, or a result being replaced
+      }
   return false;
 }
 

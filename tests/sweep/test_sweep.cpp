@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "lib/io/input_error.hpp"
@@ -344,6 +345,51 @@ TEST(SweepSearch, DirectLStartsAtTheCentreStaysInBoundsAndRepeats) {
   SearchSettings bad = s;
   bad.parameters = {"torque_ratio", "nope"};
   EXPECT_THROW(search_design(w.spec, w.meshes, {2}, bad), io::InputError);
+}
+
+// A search stopped part way resumes from its checkpoint: a second run with
+// the same checkpoint folder replays the saved evaluations (it does not
+// recompute them: an edited saved objective comes back as edited), asks
+// NLopt the same points, and gives the same result as the uninterrupted run;
+// a checkpoint of other settings is not reused; the files are one per
+// evaluation.
+TEST(SweepSearch, AStoppedSearchResumesFromItsCheckpoint) {
+  Sweep w("  torque_ratio: [0.6]\n  stiffness_ratio: [0.3]\n");
+  w.spec.objects.resize(1);
+  w.meshes.resize(1);
+  w.spec.objects[0].count = 3;
+  SearchSettings s;
+  s.global_evaluations = 5;
+  s.local = "none";
+  const SearchResult plain = search_design(w.spec, w.meshes, {2}, s);
+  s.checkpoint_dir = w.dir.file("search-checkpoint");
+  const SearchResult first = search_design(w.spec, w.meshes, {2}, s);
+  ASSERT_EQ(search_csv(w.spec, first), search_csv(w.spec, plain));
+  const std::size_t n = first.evaluations.size();
+  ASSERT_GE(n, 3u);
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(s.checkpoint_dir)) files.push_back(e.path().filename().string());
+  EXPECT_EQ(files.size(), n);
+  // As if stopped after two evaluations: the later files are gone.
+  char name[40];
+  for (std::size_t i = 2; i < n; ++i) {
+    std::snprintf(name, sizeof name, "evaluation-%06zu.txt", i);
+    ASSERT_TRUE(std::filesystem::remove(std::filesystem::path(s.checkpoint_dir) / name));
+  }
+  const SearchResult resumed = search_design(w.spec, w.meshes, {2}, s);
+  EXPECT_EQ(search_csv(w.spec, resumed), search_csv(w.spec, plain));
+  // Evaluation 0 is read back, not recomputed: edit its saved average.
+  const std::string f0 = (std::filesystem::path(s.checkpoint_dir) / "evaluation-000000.txt").string();
+  std::string text = test::read_text(f0);
+  const auto at = text.find("\naverage ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, text.find('\n', at + 1) - at, "\naverage 0.123");
+  std::ofstream(f0) << text;
+  const SearchResult replayed = search_design(w.spec, w.meshes, {2}, s);
+  EXPECT_DOUBLE_EQ(replayed.evaluations[0].average, 0.123);
+  // Other settings (another normalization) do not reuse it.
+  const SearchResult other = search_design(w.spec, w.meshes, {3}, s);
+  EXPECT_DOUBLE_EQ(other.evaluations[0].average, plain.evaluations[0].average * 2.0 / 3.0);
 }
 
 // The search over a kinematic parameter, sdm4f's proximal link length

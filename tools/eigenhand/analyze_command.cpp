@@ -5,7 +5,7 @@
 
 #include "lib/analysis/pool_analysis.hpp"
 #include "lib/analysis/report.hpp"
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
@@ -24,6 +24,11 @@ struct AnalyzeOptions {
 
 int run_analyze(const AnalyzeOptions& o) {
   const model::HandModel m = model::load_design(o.design);
+  io::OutputPlan plan("analyze");
+  plan_design_inputs(plan, o.design, m);
+  plan.input("--pool", o.pool);
+  plan.file("--json", o.json);
+  plan.file("--csv", o.csv);
   const pool::Pool p = pool::load_pool(o.pool, m);
   analysis::PoolAnalysisSettings s;
   s.threads = o.threads;
@@ -35,11 +40,9 @@ int run_analyze(const AnalyzeOptions& o) {
   progress.finish();
 
   analysis::ReportContext ctx{m.name, m.design_file, o.pool, &s.equilibrium};
-  // Render everything first, then write: a failure leaves no file behind.
-  const std::string json = o.json.empty() ? "" : analysis::render_json(ctx, p, results);
-  const std::string csv = o.csv.empty() ? "" : analysis::render_csv(p, results);
-  if (!o.json.empty()) io::write_file_atomically(o.json, json);
-  if (!o.csv.empty()) io::write_file_atomically(o.csv, csv);
+  if (!o.json.empty()) plan.put(o.json, analysis::render_json(ctx, p, results));
+  if (!o.csv.empty()) plan.put(o.csv, analysis::render_csv(p, results));
+  plan.publish();
   if (!o.quiet) std::cout << analysis::render_table(ctx, p, results);
   for (const auto& r : results)
     if (r.status == analysis::GraspStatus::solver_failure) return kInternal;

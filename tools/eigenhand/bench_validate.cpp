@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/sim/candidates.hpp"
 #include "lib/validate/convex_decomposition.hpp"
@@ -57,6 +57,10 @@ int run_bench_validate(const BenchValidateOptions& o) {
     for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
       objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
   const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  io::OutputPlan plan("bench validate");
+  plan_design_inputs(plan, o.common.design, m);
+  for (const auto& f : objects) plan.input("--object", f);
+  plan.file("--csv", o.csv);
   const std::vector<double> values = m.parameter_values();
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
   sim::CandidateSettings s;
@@ -116,7 +120,8 @@ int run_bench_validate(const BenchValidateOptions& o) {
   }
   std::printf("%-10s %6zu %6zu %9.3f %9.3f %9.3f %9.3f\n", "all", all_qs.size(), all_stable, mean(all_ap),
               mean(all_qs), percentile(all_qs, 0.5), percentile(all_qs, 0.9));
-  if (!o.csv.empty()) io::write_file_atomically(o.csv, csv.str());
+  if (!o.csv.empty()) plan.put(o.csv, csv.str());
+  plan.publish();
   return kOk;
 }
 

@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "lib/geometry/shapes.hpp"
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -30,7 +30,7 @@ struct CandidatesOptions {
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double margin = 0.01;
   std::vector<double> approach, closing_axis;
-  bool quiet = false;
+  bool quiet = false, force = false;
 };
 
 
@@ -97,6 +97,22 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   if (o.objects.size() > 1 && !o.output.empty() && fs::path(o.output).extension() == ".yaml")
     throw std::invalid_argument("with several --object, -o names a folder (one pool per object)");
   const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  io::OutputPlan plan("candidates", o.force);
+  plan_design_inputs(plan, o.common.design, m);
+  for (const auto& f : o.objects) plan.input("--object", f);
+  const bool one = o.objects.size() == 1;
+  std::string csv_path = o.csv;
+  if (csv_path.empty() && !o.output.empty())
+    csv_path = one ? fs::path(o.output).replace_extension(".candidates.csv").string() : (fs::path(o.output) / "candidates.csv").string();
+  if (one) {
+    plan.file("--output", o.output);
+  } else if (!o.output.empty()) {
+    std::vector<std::string> files;
+    for (const auto& f : o.objects) files.push_back(m.name + "-" + cli::object_name(f) + ".yaml");
+    if (o.csv.empty()) files.push_back("candidates.csv");
+    plan.folder("--output", o.output, files);
+  }
+  if (one || !o.csv.empty()) plan.file("--csv", csv_path);
   const std::vector<double> values = m.parameter_values();
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
   sim::CandidateSettings s;
@@ -147,14 +163,10 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
         pools.emplace_back(path, text);
     }
   }
-  // Everything rendered: now write (atomically, each file whole or not at all).
-  if (o.objects.size() > 1 && !o.output.empty()) fs::create_directories(o.output);
-  for (const auto& [path, text] : pools) io::write_file_atomically(path, text);
-  std::string csv_path = o.csv;
-  if (csv_path.empty() && !o.output.empty())
-    csv_path = o.objects.size() == 1 ? fs::path(o.output).replace_extension(".candidates.csv").string()
-                                     : (fs::path(o.output) / "candidates.csv").string();
-  if (!csv_path.empty()) io::write_file_atomically(csv_path, csv);
+  // Everything rendered: now publish, all files together.
+  for (const auto& [path, text] : pools) plan.put(path, text);
+  if (!csv_path.empty()) plan.put(csv_path, csv);
+  plan.publish();
   if (!o.quiet) {
     std::cout << table.str();
     for (const auto& pp : pools) std::cout << "wrote " << pp.first << "\n";
@@ -187,6 +199,7 @@ Runner add_candidates_command(CLI::App& app) {
   app.add_option("--approach", o->approach, "hand-frame approach axis x y z (default: inferred)")->expected(3);
   app.add_option("--closing-axis", o->closing_axis, "hand-frame axis along which fingers oppose (default: inferred)")
       ->expected(3);
+  app.add_flag("--force", o->force, "write into an existing -o folder that holds other files (only the files written are replaced)");
   app.add_flag("--quiet,-q", o->quiet, "no table, no progress");
   return [o] {
     std::string command = "eigenhand candidates";

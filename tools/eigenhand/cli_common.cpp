@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "lib/io/input_error.hpp"
+#include "lib/io/output_plan.hpp"
+#include "lib/model/hand_model.hpp"
 
 namespace eigenhand::cli {
 
@@ -66,6 +68,12 @@ CLI::Validator finite_non_negative() {
         return "";
       },
       "FINITE>=0");
+}
+
+void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const model::HandModel& m) {
+  plan.input("--design", given);
+  plan.input("--design", m.design_file);
+  plan.input("--design", m.urdf_file);
 }
 
 std::string object_name(const std::string& mesh_path) { return std::filesystem::path(mesh_path).stem().string(); }

@@ -8,6 +8,13 @@
 #include <string>
 #include <vector>
 
+namespace eigenhand::io {
+class OutputPlan;
+}
+namespace eigenhand::model {
+struct HandModel;
+}
+
 namespace eigenhand::cli {
 
 enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2 };
@@ -27,6 +34,10 @@ int refuse_nan_arguments(int argc, char** argv);
 // CLI11 check: a finite number >= 0 (CLI::NonNegativeNumber lets NaN through
 // and answers inf with its range printed in 309 digits).
 CLI::Validator finite_non_negative();
+
+// Declares a loaded design's files (the folder or YAML given, the YAML read,
+// the URDF) as inputs of the run, so that no output can overwrite them.
+void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const model::HandModel& m);
 
 // An object's name in reports: its mesh file's name without the extension.
 std::string object_name(const std::string& mesh_path);

@@ -6,7 +6,7 @@
 #include <memory>
 #include <sstream>
 
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/planner/posture_pca.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -31,6 +31,10 @@ std::string percent(double f) {
 
 int run_fit(const FitOptions& o) {
   const model::HandModel m = model::load_design(o.design);
+  io::OutputPlan plan("eigengrasps fit");
+  plan_design_inputs(plan, o.design, m);
+  plan.input("postures", o.postures);
+  plan.file("--output", o.output);
   const planner::PostureTable t = planner::read_postures_csv(o.postures, m);
   if (o.k < 1 || o.k > m.dofs())
     throw std::invalid_argument("-k must lie in [1, " + std::to_string(m.dofs()) + "] (design '" + m.name + "' has " +
@@ -63,7 +67,8 @@ int run_fit(const FitOptions& o) {
            << "range of their amplitudes). Variance explained:";
     for (int i = 0; i < o.k; ++i) header << " pc" << i + 1 << " " << percent(f.eigengrasps.variance[static_cast<std::size_t>(i)]);
     header << ".";
-    io::write_file_atomically(o.output, planner::render_eigengrasps(f.eigengrasps, m, header.str()));
+    plan.put(o.output, planner::render_eigengrasps(f.eigengrasps, m, header.str()));
+    plan.publish();
     report << "wrote " << o.output << "\n";
   }
   if (!o.quiet) std::cout << report.str();

@@ -7,6 +7,7 @@
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/model/design_loader.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/validate/mjcf_export.hpp"
 #include "lib/validate/placement.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -33,6 +34,10 @@ int run_export(const ExportOptions& o) {
   if (o.object.empty() && (o.candidate >= 0 || !o.position.empty() || !o.rpy.empty()))
     throw std::invalid_argument("--position, --rpy and --candidate need --object");
   const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  io::OutputPlan plan("export mjcf");
+  plan_design_inputs(plan, o.common.design, m);
+  plan.input("--object", o.object);
+  plan.file("--output", o.output);
   const std::vector<double> values = m.parameter_values();
   validate::MjcfSettings ms;
   validate::apply_closing_contacts(o.common.closing, ms);
@@ -63,7 +68,8 @@ int run_export(const ExportOptions& o) {
     }
   }
   const validate::MjcfExport e = validate::export_mjcf(m, values, object.get(), ms);
-  validate::write_mjcf(e, o.output);
+  validate::stage_mjcf(plan, e, o.output, ms.mesh_file_prefix);
+  plan.publish();
   if (!o.quiet) {
     std::cout << "wrote " << o.output;
     if (!e.files.empty()) std::cout << " and " << e.files.size() << " mesh file(s) in " << ms.mesh_file_prefix;

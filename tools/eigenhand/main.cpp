@@ -3,10 +3,13 @@
 #include <iostream>
 #include <map>
 
+#include "lib/io/run_cleanup.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
 
 int main(int argc, char** argv) {
+  // Before any thread starts: a stop signal removes the run's staged outputs and its child processes.
+  eigenhand::io::install_signal_cleanup();
   CLI::App app{"eigenhand: quasistatic analysis and design optimization of underactuated, compliant robotic hands.\n"
                "Run 'eigenhand COMMAND --help' for the flags of a command."};
   app.require_subcommand(0, 1);

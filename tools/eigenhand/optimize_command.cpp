@@ -1,6 +1,5 @@
 // eigenhand optimize SPEC.yaml: the global design QP over a pool (seed
 // §6.4.2-6.4.3) and the export of the optimized gripper.
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -9,6 +8,8 @@
 #include "lib/design/optimize_report.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/output_plan.hpp"
+#include "lib/io/run_cleanup.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/transpose.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -21,18 +22,8 @@ namespace fs = std::filesystem;
 struct OptimizeOptions {
   std::string spec = data_path("examples/gripper2f-household.yaml");
   std::string design, pool, output, backend;
-  bool transpose = false, no_transpose = false, strict = false, no_plot = false, quiet = false;
+  bool transpose = false, no_transpose = false, strict = false, no_plot = false, quiet = false, force = false;
 };
-
-// Replaces `folder` by the fully written `staging` folder in one rename (the
-// previous result, if any, is removed only once the new one is complete).
-void publish_folder(const fs::path& staging, const fs::path& folder) {
-  const fs::path old = folder.string() + ".old";
-  fs::remove_all(old);
-  if (fs::exists(folder)) fs::rename(folder, old);
-  fs::rename(staging, folder);
-  fs::remove_all(old);
-}
 
 int run_optimize(const OptimizeOptions& o) {
   design::OptimizeSpec spec = design::load_optimize_spec(o.spec);
@@ -45,6 +36,16 @@ int run_optimize(const OptimizeOptions& o) {
   if (o.strict) spec.strict = true;
 
   const model::HandModel m = model::load_design(spec.design);
+  // Every output is checked before the work, and published together after it.
+  io::OutputPlan plan("optimize", o.force);
+  plan.input("spec", spec.file);
+  plan_design_inputs(plan, spec.design, m);
+  plan.input("--pool", spec.pool);
+  const std::string design_dir = m.name + "/";
+  std::vector<std::string> files = {"params.yaml", "params.json", "per_grasp.csv", design_dir + m.name + ".yaml",
+                                    design_dir + fs::path(m.urdf_file).filename().string()};
+  if (!o.no_plot) files.insert(files.end(), {"per_grasp.png", "per_grasp.svg"});
+  const fs::path staging = plan.folder("--output", spec.output, files);
   pool::Pool p = pool::load_pool(spec.pool, m);
   if (spec.transpose) {  // the seed's pool went from 70 to 140 grasps this way
     const pool::TransposeMap map = pool::transpose_map(m);
@@ -84,33 +85,21 @@ int run_optimize(const OptimizeOptions& o) {
   std::vector<double> values = m.parameter_values();
   for (std::size_t k = 0; k < ds.free.size(); ++k) values[static_cast<std::size_t>(ds.free[k])] = sol.p[static_cast<Eigen::Index>(k)];
 
-  // Everything goes to a staging folder first; the output folder appears whole.
   const fs::path folder(spec.output);
-  if (folder.has_parent_path()) fs::create_directories(folder.parent_path());
-  std::string tmpl = folder.string() + ".tmpXXXXXX";
-  if (!mkdtemp(tmpl.data())) throw std::runtime_error(folder.string() + ": cannot create a staging folder");
-  const fs::path staging(tmpl);
-  // mkdtemp makes it 0700; the published folder is readable like the files in it (0644, io::write_file_atomically).
-  fs::permissions(staging, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
-                               fs::perms::others_exec);
-  try {
-    io::write_file_atomically((staging / "params.yaml").string(), design::render_params_yaml(out));
-    io::write_file_atomically((staging / "params.json").string(), design::render_params_json(out));
+  plan.put((folder / "params.yaml").string(), design::render_params_yaml(out));
+  plan.put((folder / "params.json").string(), design::render_params_json(out));
+  plan.put((folder / "per_grasp.csv").string(), design::render_per_grasp_csv(out));
+  plan.put((folder / files[3]).string(), design::design_yaml_with_values(m, values,
+                                         "# " + m.name + " with parameters from eigenhand optimize " + fs::path(spec.file).filename().string() + "\n"));
+  plan.put((folder / files[4]).string(), design::read_urdf_text(m));
+  if (!o.no_plot) {
+    // The plot reads the CSV, so it is written into the staging folder first.
     io::write_file_atomically((staging / "per_grasp.csv").string(), design::render_per_grasp_csv(out));
-    fs::create_directories(staging / m.name);
-    design::write_design_folder(m, values,
-                                "# " + m.name + " with parameters from eigenhand optimize " + fs::path(spec.file).filename().string() + "\n",
-                                (staging / m.name).string());
-    if (!o.no_plot) {
-      const std::string cmd = "/usr/bin/python3 '" + data_path("tools/plot_per_grasp.py") + "' '" +
-                              (staging / "per_grasp.csv").string() + "' '" + (staging / "per_grasp").string() + "'";
-      if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plotting failed (is python3-matplotlib installed? see tools/setup.sh)");
-    }
-    publish_folder(staging, folder);
-  } catch (...) {
-    fs::remove_all(staging);
-    throw;
+    if (io::run_child({"/usr/bin/python3", data_path("tools/plot_per_grasp.py"), (staging / "per_grasp.csv").string(),
+                       (staging / "per_grasp").string()}) != 0)
+      throw std::runtime_error("plotting failed (is python3-matplotlib installed? see tools/setup.sh); nothing written");
   }
+  plan.publish();
   if (!o.quiet) std::cout << design::render_params_yaml(out) << "written to " << folder.string() << "/\n";
   return kOk;
 }
@@ -132,6 +121,7 @@ Runner add_optimize_command(CLI::App& app) {
   app.add_flag("--no-transpose", o->no_transpose, "do not add transposes");
   app.add_flag("--strict", o->strict, "stop at the first grasp that is not form-closed");
   app.add_flag("--no-plot", o->no_plot, "skip per_grasp.png/.svg");
+  app.add_flag("--force", o->force, "write into an existing folder that holds other files (only optimize's files are replaced)");
   app.add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run_optimize(*o); };
 }

@@ -15,7 +15,7 @@
 #include <time.h>
 
 #include "lib/geometry/shapes.hpp"
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/planner/grasp_planner.hpp"
 #include "lib/pool/pool_writer.hpp"
@@ -36,6 +36,13 @@ int run_plan(PlanOptions o) {
   std::string why;
   if (!o.common.closing.IsValid(&why)) throw std::invalid_argument(why);
   const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions);
+  io::OutputPlan plan("plan");
+  plan_design_inputs(plan, o.common.design, in.model);
+  plan.input("--eigengrasps", o.eigengrasps);
+  plan.input("--object", o.object);
+  plan.file("--trace", o.trace);
+  plan.file("--csv", o.csv);
+  plan.file("--output", o.output);
   planner::PlannerSettings ps;
   ps.annealing.iterations = o.iterations;
   ps.annealing.best_count = o.best;
@@ -115,8 +122,8 @@ int run_plan(PlanOptions o) {
         << " over " << o.runs << " run(s) (the seed's Table 4.1); annealing " << fixed(anneal_seconds, 1)
         << " s, closing " << fixed(closing_seconds, 1) << " s in all\n";
 
-  if (!o.csv.empty()) io::write_file_atomically(o.csv, csv.str());
-  if (!o.trace.empty()) io::write_file_atomically(o.trace, trace.str());
+  if (!o.csv.empty()) plan.put(o.csv, csv.str());
+  if (!o.trace.empty()) plan.put(o.trace, trace.str());
   if (!o.output.empty()) {
     if (out.grasps.empty()) {
       if (!o.quiet) std::cout << table.str() << std::flush;
@@ -128,9 +135,10 @@ int run_plan(PlanOptions o) {
                 std::to_string(o.seed) + " --runs " + std::to_string(o.runs) + " -o " + o.output +
                 "\nthe form-closed grasps from closing the " + std::to_string(o.best) +
                 " best distinct pre-grasps of eigengrasp annealing (seed ch. 4) with the contact energy (4.5)-(4.6).";
-    pool::write_pool(o.output, out, in.model, wo);
+    plan.put(o.output, pool::render_pool(out, in.model, wo));
     table << "wrote " << o.output << " (" << out.grasps.size() << " grasps)\n";
   }
+  plan.publish();
   if (!o.quiet) std::cout << table.str();
   return kOk;
 }

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/planner/interactive_planner.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -20,6 +20,13 @@ int run_plan_interactive(const PlanOptions& o) {
   if (o.input.empty()) throw std::invalid_argument("--interactive needs --input STREAM.csv");
   if (o.approach.size() != 3) throw std::invalid_argument("--approach takes three numbers");
   const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions);
+  io::OutputPlan plan("plan --interactive");
+  plan_design_inputs(plan, o.common.design, in.model);
+  plan.input("--eigengrasps", o.eigengrasps);
+  plan.input("--object", o.object);
+  plan.input("--input", o.input);
+  plan.file("--csv", o.csv);
+  plan.file("--output", o.output);
   std::string why;
   if (!o.common.closing.IsValid(&why)) throw std::invalid_argument(why);
   const planner::OperatorStream stream = planner::read_operator_stream(o.input, in.eigengrasps.space);
@@ -93,7 +100,7 @@ int run_plan_interactive(const PlanOptions& o) {
           << " s of stream later; closed " << fixed(c.closed_wall - a.wall, 3) << " s of wall time after the approach\n";
   }
 
-  if (!o.csv.empty()) io::write_file_atomically(o.csv, csv.str());
+  if (!o.csv.empty()) plan.put(o.csv, csv.str());
   if (!o.output.empty()) {
     if (out.grasps.empty()) {
       if (!o.quiet) std::cout << table.str() << std::flush;
@@ -103,9 +110,10 @@ int run_plan_interactive(const PlanOptions& o) {
     wo.header = "GENERATED FILE, do not edit by hand: made by\n    eigenhand plan --interactive --input " + o.input +
                 " --design " + o.common.design + " --object " + o.object + " --seed " + std::to_string(o.seed) + " -o " +
                 o.output + "\nthe form-closed grasps of the interactive planner (seed ch. 5) replaying the stream.";
-    pool::write_pool(o.output, out, in.model, wo);
+    plan.put(o.output, pool::render_pool(out, in.model, wo));
     table << "wrote " << o.output << " (" << out.grasps.size() << " grasps)\n";
   }
+  plan.publish();
   if (!o.quiet) std::cout << table.str();
   return kOk;
 }

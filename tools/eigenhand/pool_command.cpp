@@ -11,6 +11,7 @@
 #include "lib/analysis/form_closure.hpp"
 #include "lib/grasp/grasp_blocks.hpp"
 #include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/planar_builder.hpp"
@@ -45,6 +46,10 @@ std::string residual_text(double r) {
 
 int run_build_planar(const BuildPlanarOptions& o) {
   const model::HandModel m = model::load_design(o.design);
+  io::OutputPlan plan("pool build-planar");
+  plan_design_inputs(plan, o.design, m);
+  plan.input("--objects", o.objects);
+  plan.file("--output", o.output);
   const pool::PlanarObjects objects = pool::load_planar_objects(o.objects);
   const std::vector<pool::PlanarGrasp> built = pool::build_planar_grasps(m, objects);
   const pool::TransposeMap tmap = o.transpose ? pool::transpose_map(m) : pool::TransposeMap{};
@@ -123,15 +128,18 @@ int run_build_planar(const BuildPlanarOptions& o) {
               (o.keep_all ? "" : ", all form-closed (lib/analysis/form_closure.hpp)") +
               (o.transpose ? ", plus their transposes" : "") + ".";
   const std::string text = pool::render_pool(out, m, wo);
-  io::write_file_atomically(o.output, text);
-  // The file must read back as it was meant: anything else is our bug.
+  // The file must read back as it was meant (anything else is our bug): checked on a temporary copy beside it.
+  const std::string check = io::write_temporary(io::resolve_output_path(o.output), text);
   try {
-    const pool::Pool back = pool::load_pool(o.output, m);
+    const pool::Pool back = pool::load_pool(check, m);
     if (back.grasps.size() != out.grasps.size()) throw std::runtime_error("grasp count differs");
   } catch (const std::exception& e) {
-    std::filesystem::remove(o.output);
-    throw std::runtime_error(std::string("the written pool does not read back (removed): ") + e.what());
+    io::remove_temporary(check);
+    throw std::runtime_error(std::string("the pool would not read back (nothing written): ") + e.what());
   }
+  io::remove_temporary(check);
+  plan.put(o.output, text);
+  plan.publish();
   if (!o.quiet) std::cout << report.str() << "wrote " << o.output << " (" << out.grasps.size() << " grasps)\n";
   return kOk;
 }

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <memory>
 
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/pool_writer.hpp"
@@ -36,6 +36,12 @@ int run_quality(const QualityOptions& o) {
   if (prune != !o.output.empty()) throw std::invalid_argument("--min-epsilon and -o/--output go together");
   if (prune && !std::isfinite(o.min_epsilon)) throw std::invalid_argument("--min-epsilon must be a finite number");
   const model::HandModel m = model::load_design(o.design);
+  io::OutputPlan plan("quality");
+  plan_design_inputs(plan, o.design, m);
+  plan.input("--pool", o.pool);
+  plan.file("--json", o.json);
+  plan.file("--csv", o.csv);
+  plan.file("--output", o.output);
   const pool::Pool p = pool::load_pool(o.pool, m);
   const std::vector<quality::GwsQuality> q = quality::pool_quality(m, p);
 
@@ -69,9 +75,10 @@ int run_quality(const QualityOptions& o) {
                 " (the seed, §6.3, prunes below 0.05).";
     pruned_text = pool::render_pool(out, m, wo);
   }
-  if (!o.json.empty()) io::write_file_atomically(o.json, json);
-  if (!o.csv.empty()) io::write_file_atomically(o.csv, csv);
-  if (prune) io::write_file_atomically(o.output, pruned_text);
+  if (!o.json.empty()) plan.put(o.json, json);
+  if (!o.csv.empty()) plan.put(o.csv, csv);
+  if (prune) plan.put(o.output, pruned_text);
+  plan.publish();
   if (!o.quiet) {
     std::cout << quality::render_quality_table(ctx, m, p, q);
     if (prune) std::cout << "wrote " << o.output << " (" << kept << " of " << p.grasps.size() << " grasps)\n";

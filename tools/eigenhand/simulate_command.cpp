@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "lib/geometry/shapes.hpp"
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/json_number.hpp"
@@ -30,6 +30,11 @@ struct SimulateOptions {
 
 int run_simulate(const SimulateOptions& o) {
   const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  io::OutputPlan plan("simulate");
+  plan_design_inputs(plan, o.common.design, m);
+  plan.input("--object", o.object);
+  plan.file("--json", o.json);
+  plan.file("--trace", o.trace);
   const std::vector<double> values = m.parameter_values();
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
   const geometry::CollisionMesh object(load_object(o.object));
@@ -116,8 +121,9 @@ int run_simulate(const SimulateOptions& o) {
     }
     trace_text = t.str();
   }
-  if (!o.json.empty()) io::write_file_atomically(o.json, json_text);
-  if (!o.trace.empty()) io::write_file_atomically(o.trace, trace_text);
+  if (!o.json.empty()) plan.put(o.json, json_text);
+  if (!o.trace.empty()) plan.put(o.trace, trace_text);
+  plan.publish();
   if (!o.quiet) {
     std::cout << "design " << m.name << ", object " << o.object << "\n";
     std::cout << "outcome " << (r.miss ? "miss" : to_string(c.status))

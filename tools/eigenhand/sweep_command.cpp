@@ -9,7 +9,8 @@
 #include <memory>
 #include <thread>
 
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
+#include "lib/io/run_cleanup.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/sweep/sweep_report.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -25,7 +26,7 @@ struct SweepOptions {
   std::string spec = data_path("examples/sweep-sdm4f.yaml");
   std::string output;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool fresh = false, no_plots = false, quiet = false, no_search = false;
+  bool fresh = false, no_plots = false, quiet = false, no_search = false, force = false;
 };
 
 std::string cell_text(const sweep::SweepSpec& spec, int cell) {
@@ -54,11 +55,32 @@ int run_sweep_command(const SweepOptions& o) {
     return kBadInput;
   }
   const std::string cells_dir = (fs::path(out) / "cells").string();
+  const std::string search_dir = (fs::path(out) / "search-checkpoint").string();
+  const std::string csv = (fs::path(out) / "sweep.csv").string(), json = (fs::path(out) / "sweep.json").string();
+  const std::string scsv = (fs::path(out) / "search.csv").string(), sjson = (fs::path(out) / "search.json").string();
+  // The output folder is the sweep's own: new, empty, or holding only what
+  // sweeps write (a stopped sweep resumes from its checkpoints in it).
+  io::OutputPlan plan("sweep", o.force);
   std::vector<geometry::Mesh> meshes;
   sweep::SweepRun run;
   try {
+    plan.input("spec", o.spec);
+    plan.input("design", spec.design);
+    for (const auto& ob : spec.objects) plan.input("object", ob.mesh);
+    plan.working_folder("--output", out,
+                        {"sweep.csv", "sweep.json", "search.csv", "search.json", "cells/", "search-checkpoint/", "plots/"});
+    plan.file("sweep.csv", csv);
+    plan.file("sweep.json", json);
+    if (spec.search && !o.no_search) {
+      plan.file("search.csv", scsv);
+      plan.file("search.json", sjson);
+    }
     for (const auto& ob : spec.objects) meshes.push_back(load_object(ob.mesh));
-    if (o.fresh && lead) fs::remove_all(cells_dir);
+    if (o.fresh && lead) {
+      // Only the checkpoints' own files: nothing else in the folder is touched.
+      sweep::remove_checkpoints(cells_dir, "cell-");
+      sweep::remove_checkpoints(search_dir, "evaluation-");
+    }
     mpi.barrier();
     sweep::SweepSettings st;
     st.threads = o.threads;
@@ -103,9 +125,8 @@ int run_sweep_command(const SweepOptions& o) {
       return kInternal;
     }
   const sweep::SweepSummary s = sweep::summarize(spec, cells);
-  const std::string csv = (fs::path(out) / "sweep.csv").string(), json = (fs::path(out) / "sweep.json").string();
-  io::write_file_atomically(csv, sweep::sweep_csv(spec, cells, s));
-  io::write_file_atomically(json, sweep::sweep_json(spec, cells, s));
+  plan.put(csv, sweep::sweep_csv(spec, cells, s));
+  plan.put(json, sweep::sweep_json(spec, cells, s));
   if (!o.quiet) {
     std::cout << "cells: " << spec.cells() << ", failed: " << s.failed << "\n";
     if (s.best >= 0)
@@ -118,8 +139,8 @@ int run_sweep_command(const SweepOptions& o) {
                 << cells[static_cast<std::size_t>(c)].objects[k].stable << " stable of "
                 << cells[static_cast<std::size_t>(c)].objects[k].candidates << "\n";
     }
-    std::cout << "wrote " << csv << "\nwrote " << json << "\n";
   }
+  std::string wrote = "wrote " + csv + "\nwrote " + json + "\n";
   if (!o.quiet && spec.axes.size() == 2 && spec.axes[0].parameter == "torque_ratio" &&
       spec.axes[1].parameter == "stiffness_ratio")
     std::cout << "the seed's best (§6.4.1): torque_ratio 0.6, stiffness_ratio 0.3\n";
@@ -130,30 +151,31 @@ int run_sweep_command(const SweepOptions& o) {
       if (s.best_per_object[k] >= 0) reference[k] = cells[static_cast<std::size_t>(s.best_per_object[k])].objects[k].stable;
     sweep::SearchSettings ss = *spec.search;
     ss.threads = o.threads;
+    ss.checkpoint_dir = search_dir;
     const sweep::SearchResult r = sweep::search_design(spec, meshes, reference, ss, [&](const sweep::SearchEvaluation& e) {
       if (o.quiet) return;
       std::cout << "search " << e.stage << " #" << e.cell.cell << ":";
       for (double v : e.x) std::cout << " " << num(v);
       std::cout << "  objective " << num(e.objective) << ", average " << num(e.average) << "\n" << std::flush;
     });
-    const std::string scsv = (fs::path(out) / "search.csv").string(), sjson = (fs::path(out) / "search.json").string();
-    io::write_file_atomically(scsv, sweep::search_csv(spec, r));
-    io::write_file_atomically(sjson, sweep::search_json(spec, r, s));
+    plan.put(scsv, sweep::search_csv(spec, r));
+    plan.put(sjson, sweep::search_json(spec, r, s));
     if (!o.quiet && r.best_average >= 0) {
       const auto& b = r.evaluations[static_cast<std::size_t>(r.best_average)];
       std::cout << "search (" << r.message << "): best average " << num(b.average) << " at";
       for (std::size_t k = 0; k < b.x.size(); ++k) std::cout << " " << r.parameters[k] << " " << num(b.x[k]);
       if (s.best >= 0) std::cout << "; the grid's best cell: " << num(s.average[static_cast<std::size_t>(s.best)]);
-      std::cout << "\nwrote " << scsv << "\nwrote " << sjson << "\n";
+      std::cout << "\n";
     }
+    wrote += "wrote " + scsv + "\nwrote " + sjson + "\n";
   }
+  plan.publish();
+  if (!o.quiet) std::cout << wrote;
   if (!o.no_plots && spec.axes.size() >= 1) {
     const fs::path plots = fs::path(out) / "plots";
     fs::create_directories(plots);
-    const std::string cmd = "/usr/bin/python3 '" + data_path("tools/plot-sweep") + "' '" + csv + "' '" +
-                            (plots / "sweep").string() + "'" + (o.quiet ? " > /dev/null" : "");
     std::cout << std::flush;
-    if (std::system(cmd.c_str()) != 0) {
+    if (io::run_child({"/usr/bin/python3", data_path("tools/plot-sweep"), csv, (plots / "sweep").string()}, o.quiet) != 0) {
       std::cerr << "plotting failed (is python3-matplotlib installed? see tools/setup.sh); the CSV and JSON are "
                    "written\n";
       return kInternal;
@@ -184,6 +206,7 @@ Runner add_sweep_command(CLI::App& app) {
   app.add_flag("--fresh", o->fresh, "discard the checkpoint of an earlier run and start over");
   app.add_flag("--no-plots", o->no_plots, "write the CSV and JSON only");
   app.add_flag("--no-search", o->no_search, "skip the spec's continuous search (search:)");
+  app.add_flag("--force", o->force, "use an output folder that holds other files too (they are kept)");
   app.add_flag("--quiet,-q", o->quiet, "no progress, no summary");
   return [o] { return run_sweep_command(*o); };
 }

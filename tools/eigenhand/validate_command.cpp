@@ -18,7 +18,7 @@
 #include <thread>
 
 #include "lib/geometry/shapes.hpp"
-#include "lib/io/atomic_file.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/validate/mjcf_export.hpp"
 #include "lib/validate/mujoco_rollout.hpp"
@@ -108,6 +108,12 @@ int run_single(const ValidateOptions& o) {
     throw std::invalid_argument("give --candidate or --position/--rpy, not both");
   const std::string object_path = o.objects.empty() ? data_path("pools/objects/cylinder.obj") : o.objects[0];
   const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  io::OutputPlan plan("validate");
+  plan_design_inputs(plan, o.common.design, m);
+  plan.input("--object", object_path);
+  plan.file("--json", o.json);
+  plan.file("--trace", o.trace);
+  plan.file("--mjcf", o.mjcf);
   const std::vector<double> values = m.parameter_values();
   const validate::MjcfSettings ms = mjcf_settings(o);
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
@@ -157,7 +163,7 @@ int run_single(const ValidateOptions& o) {
   if (!o.mjcf.empty()) {
     validate::MjcfSettings file_settings = ms;
     file_settings.mesh_file_prefix = fs::path(o.mjcf).stem().string() + ".meshes/";
-    validate::write_mjcf(validate::export_mjcf(m, values, &object, file_settings), o.mjcf);
+    validate::stage_mjcf(plan, validate::export_mjcf(m, values, &object, file_settings), o.mjcf, file_settings.mesh_file_prefix);
   }
   if (!o.trace.empty()) {
     std::ostringstream t;
@@ -165,9 +171,10 @@ int run_single(const ValidateOptions& o) {
     for (const auto& x : r.trace)
       t << x.phase << "," << num(x.time) << "," << num(x.displacement) << "," << num(x.rotation) << ","
         << num(x.actuation) << "," << x.contacts << "\n";
-    io::write_file_atomically(o.trace, t.str());
+    plan.put(o.trace, t.str());
   }
-  if (!o.json.empty()) io::write_file_atomically(o.json, json_text);
+  if (!o.json.empty()) plan.put(o.json, json_text);
+  plan.publish();
   if (!o.quiet) {
     std::cout << "design " << m.name << ", object " << object_path << " (" << e.object_pieces << " convex pieces, "
               << g4(e.object_mass) << " kg)\n";
@@ -269,6 +276,11 @@ int run_table(const ValidateOptions& o) {
     for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
       objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
   const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  io::OutputPlan plan("validate --table");
+  plan_design_inputs(plan, o.common.design, m);
+  for (const auto& f : objects) plan.input("--object", f);
+  plan.file("--csv", o.csv);
+  plan.file("--json", o.json);
   const std::vector<double> values = m.parameter_values();
   const validate::MjcfSettings ms = mjcf_settings(o);
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
@@ -604,7 +616,7 @@ int run_table(const ValidateOptions& o) {
         << (r.touched ? num(maxv) : "") << "," << (o.timings ? (r.touched ? num(r.r.seconds) : "") + "," : "") << "\""
         << pose_text(r.q.object_pose) << "\"\n";
   }
-  if (!o.csv.empty()) io::write_file_atomically(o.csv, csv.str());
+  if (!o.csv.empty()) plan.put(o.csv, csv.str());
   if (!o.json.empty()) {
     nlohmann::ordered_json j;
     j["design"] = m.name;
@@ -623,8 +635,9 @@ int run_table(const ValidateOptions& o) {
     }
     j["lift_by_margin"] = lift_by_margin;
     if (o.timings) j["table"] = t.str();  // the text holds the times
-    io::write_file_atomically(o.json, j.dump(2) + "\n");
+    plan.put(o.json, j.dump(2) + "\n");
   }
+  plan.publish();
   if (!o.quiet) {
     std::cout << t.str();
     for (const std::string& name : names)
