@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -184,135 +185,157 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
   if (!st.checkpoint_dir.empty()) fs::create_directories(st.checkpoint_dir);
 
   SweepRun run;
-  std::vector<std::unique_ptr<CellWork>> work;
   std::map<std::uint64_t, std::unique_ptr<ApproachCache>> approach_caches;
-  long items = 0;
-  for (int cell = st.rank; cell < spec.cells(); cell += st.ranks) {
-    CellResult done;
-    if (!st.checkpoint_dir.empty() && read_cell(cell_file(st.checkpoint_dir, cell), fingerprint, spec, done) &&
-        done.cell == cell) {
-      run.cells.push_back(done);
-      ++run.resumed;
-      continue;
-    }
-    auto w = std::make_unique<CellWork>();
-    w->result.cell = cell;
-    w->result.values = spec.cell_values(cell);
-    std::map<std::string, double> overrides;
-    for (std::size_t k = 0; k < spec.axes.size(); ++k) overrides[spec.axes[k].parameter] = w->result.values[k];
-    try {
-      w->model = std::make_unique<model::HandModel>(model::load_design(spec.design, overrides));
-      w->values = w->model->parameter_values();
-      w->hand = std::make_unique<sim::HandGeometry>(
-          sim::make_hand_geometry(*w->model, geometry::load_link_meshes(*w->model)));
-      w->axes = sim::infer_hand_axes(*w->model, w->values, *w->hand, spec.candidates);
-    } catch (const std::exception& e) {
-      w->result.ok = false;
-      w->result.message = e.what();
-      w->result.objects.assign(spec.objects.size(), ObjectCounts{});
-      if (!st.checkpoint_dir.empty()) save_cell(st.checkpoint_dir, fingerprint, spec, w->result);
-      run.cells.push_back(w->result);
-      ++run.computed;
-      continue;
-    }
-    w->first_item = items;
-    for (std::size_t o = 0; o < spec.objects.size(); ++o) {
-      sim::CandidateSettings cs = spec.candidates;
-      cs.count = spec.objects[o].count;
-      w->starts.push_back(sim::candidate_poses(meshes[o], w->axes, cs));
-      w->outcome.emplace_back(w->starts.back().size(), 0);
-      w->failed.emplace_back(w->starts.back().size(), 0);
-      w->items += static_cast<long>(w->starts.back().size());
-    }
-    auto& cache = approach_caches[sim::approach_fingerprint(*w->model, w->values, *w->hand, w->axes)];
-    if (!cache) {
-      cache = std::make_unique<ApproachCache>();
-      for (const auto& starts : w->starts) {
-        cache->approaches.emplace_back(starts.size());
-        cache->once.emplace_back(std::make_unique<std::once_flag[]>(starts.size()));
+  // Cells are prepared and closed a batch at a time, so that memory stays
+  // bounded by the batch (each pending cell holds its hand and start poses),
+  // not by the grid: a 20,000-cell sweep needs no more than a 64-cell one.
+  const int batch_cells = std::max(64, 8 * st.threads);
+  int next_cell = st.rank;
+  long per_cell = 0, base = 0;  // progress: candidates per cell, and those of cells already done
+  for (const auto& o : spec.objects) per_cell += o.count;
+  const long total = per_cell * ((spec.cells() - st.rank + st.ranks - 1) / st.ranks);
+  while (next_cell < spec.cells()) {
+    std::vector<std::unique_ptr<CellWork>> work;
+    long items = 0;
+    for (; next_cell < spec.cells() && static_cast<int>(work.size()) < batch_cells; next_cell += st.ranks) {
+      const int cell = next_cell;
+      CellResult done;
+      if (!st.checkpoint_dir.empty() && read_cell(cell_file(st.checkpoint_dir, cell), fingerprint, spec, done) &&
+          done.cell == cell) {
+        run.cells.push_back(done);
+        ++run.resumed;
+        base += per_cell;
+        continue;
       }
-    }
-    w->approaches = cache.get();
-    items += w->items;
-    w->remaining = w->items;
-    work.push_back(std::move(w));
-  }
-
-  // Candidates of all pending cells, shared by the threads in order.
-  std::atomic<long> next{0}, done{0};
-  std::mutex error_mutex;
-  std::string error;
-  std::vector<CellResult> finished(work.size());
-  auto finish_cell = [&](std::size_t k) {
-    CellWork& w = *work[k];
-    CellResult r = w.result;
-    r.ok = true;
-    int failures = 0;
-    for (std::size_t o = 0; o < spec.objects.size(); ++o) {
-      ObjectCounts n;
-      n.candidates = static_cast<int>(w.outcome[o].size());
-      for (std::size_t i = 0; i < w.outcome[o].size(); ++i) {
-        n.touched += w.outcome[o][i] >= 1;
-        n.stable += w.outcome[o][i] == 2;
-        n.solver_failures += w.failed[o][i];
-      }
-      failures += n.solver_failures;
-      r.objects.push_back(n);
-    }
-    if (failures) r.message = std::to_string(failures) + " closing(s) ended in solver_failure (not counted stable)";
-    if (!st.checkpoint_dir.empty()) save_cell(st.checkpoint_dir, fingerprint, spec, r);
-    finished[k] = r;
-    w.model.reset();  // free the cell's hand as soon as it is done
-    w.hand.reset();
-  };
-  auto worker = [&] {
-    std::size_t k = 0;
-    for (long i; (i = next++) < items;) {
-      while (i >= work[k]->first_item + work[k]->items) ++k;
-      CellWork& w = *work[k];
-      long j = i - w.first_item;
-      std::size_t o = 0;
-      while (j >= static_cast<long>(w.starts[o].size())) j -= static_cast<long>(w.starts[o].size()), ++o;
+      auto w = std::make_unique<CellWork>();
+      w->result.cell = cell;
+      w->result.values = spec.cell_values(cell);
+      std::map<std::string, double> overrides;
+      for (std::size_t k = 0; k < spec.axes.size(); ++k) overrides[spec.axes[k].parameter] = w->result.values[k];
       try {
-        sim::CandidateSettings cs = spec.candidates;
-        cs.threads = 1;
-        const auto c = static_cast<std::size_t>(j);
-        std::call_once(w.approaches->once[o][c], [&] {
-          w.approaches->approaches[o][c] =
-              sim::approach_candidate(*w.model, w.values, *w.hand, objects[o], w.axes, w.starts[o][c], cs);
-        });
-        const sim::CandidateResult r = sim::close_candidate(*w.model, w.values, *w.hand, objects[o], w.starts[o][c],
-                                                            w.approaches->approaches[o][c], cs);
-        w.outcome[o][static_cast<std::size_t>(j)] =
-            static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : sim::touched(r) ? 1 : 0);
-        w.failed[o][static_cast<std::size_t>(j)] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
+        w->model = std::make_unique<model::HandModel>(model::load_design(spec.design, overrides));
+        w->values = w->model->parameter_values();
+        w->hand = std::make_unique<sim::HandGeometry>(
+            sim::make_hand_geometry(*w->model, geometry::load_link_meshes(*w->model)));
+        w->axes = sim::infer_hand_axes(*w->model, w->values, *w->hand, spec.candidates);
       } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (error.empty()) error = e.what();
+        w->result.ok = false;
+        w->result.message = e.what();
+        w->result.objects.assign(spec.objects.size(), ObjectCounts{});
+        if (!st.checkpoint_dir.empty()) save_cell(st.checkpoint_dir, fingerprint, spec, w->result);
+        run.cells.push_back(w->result);
+        ++run.computed;
+        base += per_cell;
+        continue;
       }
-      ++done;
-      if (--w.remaining == 0) {
+      w->first_item = items;
+      for (std::size_t o = 0; o < spec.objects.size(); ++o) {
+        sim::CandidateSettings cs = spec.candidates;
+        cs.count = spec.objects[o].count;
+        w->starts.push_back(sim::candidate_poses(meshes[o], w->axes, cs));
+        w->outcome.emplace_back(w->starts.back().size(), 0);
+        w->failed.emplace_back(w->starts.back().size(), 0);
+        w->items += static_cast<long>(w->starts.back().size());
+      }
+      auto& cache = approach_caches[sim::approach_fingerprint(*w->model, w->values, *w->hand, w->axes)];
+      if (!cache) {
+        cache = std::make_unique<ApproachCache>();
+        for (const auto& starts : w->starts) {
+          cache->approaches.emplace_back(starts.size());
+          cache->once.emplace_back(std::make_unique<std::once_flag[]>(starts.size()));
+        }
+      }
+      w->approaches = cache.get();
+      items += w->items;
+      w->remaining = w->items;
+      work.push_back(std::move(w));
+    }
+
+    // Candidates of all pending cells, shared by the threads in order.
+    std::atomic<long> next{0}, done{0};
+    std::mutex error_mutex;
+    std::string error;
+    std::vector<CellResult> finished(work.size());
+    auto finish_cell = [&](std::size_t k) {
+      CellWork& w = *work[k];
+      CellResult r = w.result;
+      r.ok = true;
+      int failures = 0;
+      for (std::size_t o = 0; o < spec.objects.size(); ++o) {
+        ObjectCounts n;
+        n.candidates = static_cast<int>(w.outcome[o].size());
+        for (std::size_t i = 0; i < w.outcome[o].size(); ++i) {
+          n.touched += w.outcome[o][i] >= 1;
+          n.stable += w.outcome[o][i] == 2;
+          n.solver_failures += w.failed[o][i];
+        }
+        failures += n.solver_failures;
+        r.objects.push_back(n);
+      }
+      if (failures) r.message = std::to_string(failures) + " closing(s) ended in solver_failure (not counted stable)";
+      if (!st.checkpoint_dir.empty()) save_cell(st.checkpoint_dir, fingerprint, spec, r);
+      finished[k] = r;
+      w.model.reset();  // free the cell's hand as soon as it is done
+      w.hand.reset();
+    };
+    auto worker = [&] {
+      std::size_t k = 0;
+      for (long i; (i = next++) < items;) {
+        while (i >= work[k]->first_item + work[k]->items) ++k;
+        CellWork& w = *work[k];
+        long j = i - w.first_item;
+        std::size_t o = 0;
+        while (j >= static_cast<long>(w.starts[o].size())) j -= static_cast<long>(w.starts[o].size()), ++o;
         try {
-          finish_cell(k);
+          sim::CandidateSettings cs = spec.candidates;
+          cs.threads = 1;
+          const auto c = static_cast<std::size_t>(j);
+          std::call_once(w.approaches->once[o][c], [&] {
+            w.approaches->approaches[o][c] =
+                sim::approach_candidate(*w.model, w.values, *w.hand, objects[o], w.axes, w.starts[o][c], cs);
+          });
+          const sim::CandidateResult r = sim::close_candidate(*w.model, w.values, *w.hand, objects[o], w.starts[o][c],
+                                                              w.approaches->approaches[o][c], cs);
+          w.outcome[o][static_cast<std::size_t>(j)] =
+              static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : sim::touched(r) ? 1 : 0);
+          w.failed[o][static_cast<std::size_t>(j)] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
         } catch (const std::exception& e) {
           std::lock_guard<std::mutex> lock(error_mutex);
           if (error.empty()) error = e.what();
         }
+        ++done;
+        if (--w.remaining == 0) {
+          try {
+            finish_cell(k);
+          } catch (const std::exception& e) {
+            std::lock_guard<std::mutex> lock(error_mutex);
+            if (error.empty()) error = e.what();
+          }
+        }
       }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < st.threads && items > 0; ++t) pool.emplace_back(worker);
+    for (int tick = 0; done < items; ++tick) {  // progress every 200 ms; a finished batch is seen within 10 ms
+      if (st.progress && tick % 20 == 0)
+        st.progress(static_cast<std::size_t>(base + done.load()), static_cast<std::size_t>(total));
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < st.threads && items > 0; ++t) pool.emplace_back(worker);
-  while (done < items) {
-    if (st.progress) st.progress(static_cast<std::size_t>(done.load()), static_cast<std::size_t>(items));
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  for (auto& t : pool) t.join();
-  if (st.progress) st.progress(static_cast<std::size_t>(items), static_cast<std::size_t>(items));
-  if (!error.empty()) throw std::runtime_error("sweep: " + error);
-  for (auto& r : finished) {
-    run.cells.push_back(r);
-    ++run.computed;
+    for (auto& t : pool) t.join();
+    base += items;
+    if (st.progress) st.progress(static_cast<std::size_t>(base), static_cast<std::size_t>(total));
+    if (!error.empty()) throw std::runtime_error("sweep: " + error);
+    for (auto& r : finished) {
+      run.cells.push_back(r);
+      ++run.computed;
+    }
+    // Approaches no cell of this batch used are not kept for later batches
+    // (with kinematic parameters every cell has its own); they would only be
+    // recomputed, identically, if a later cell needed them.
+    std::set<const ApproachCache*> used;
+    for (const auto& w : work) used.insert(w->approaches);
+    for (auto it = approach_caches.begin(); it != approach_caches.end();)
+      it = used.count(it->second.get()) ? std::next(it) : approach_caches.erase(it);
   }
   std::sort(run.cells.begin(), run.cells.end(), [](const CellResult& a, const CellResult& b) { return a.cell < b.cell; });
   return run;
