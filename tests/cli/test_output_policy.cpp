@@ -173,6 +173,23 @@ TEST_F(OutputPolicy, EveryCommandsOutputFlagsRefuseTheSameBadPaths) {
     }
 }
 
+// A sweep's folder: refused when it holds the user's files; --fresh removes
+// only the sweep's own checkpoints, never a file the user put beside them.
+TEST_F(OutputPolicy, ASweepKeepsToItsOwnFiles) {
+  const std::string spec = dir.write("s.yaml", "format: eigenhand-sweep/1\ndesign: " + kData + "/designs/sdm4f\ncandidates: 1\nobjects:\n  - " +
+                                                   kData + "/pools/objects/glass.obj\ngrid:\n  torque_ratio: [0.4, 0.8]\nclosing: {}\n");
+  expect_refused("sweep " + spec + " -o " + d + "/keep --no-plots -q", "pass --force");
+  ASSERT_EQ(run("sweep " + spec + " -o " + d + "/sw --no-plots -q").code, 0);
+  EXPECT_TRUE(fs::is_regular_file(d + "/sw/cells/cell-000001.txt"));
+  dir.write("sw/cells/mine.txt", "mine\n");
+  const std::string csv = read_text(d + "/sw/sweep.csv");
+  const CommandRun r = run("sweep " + spec + " -o " + d + "/sw --no-plots --fresh");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("2 cells computed, 0 resumed"), std::string::npos) << r.output;
+  EXPECT_EQ(read_text(d + "/sw/cells/mine.txt"), "mine\n");
+  EXPECT_EQ(read_text(d + "/sw/sweep.csv"), csv);
+}
+
 // SIGTERM during optimize (plots on: a python child runs): the exit code
 // says the signal, no staging folder or temporary is left, and the plotting
 // child is gone.
