@@ -52,9 +52,12 @@ add_library(eigenhand_design
   design/optimize_spec.cpp
   design/design_writer.cpp
   design/optimize_report.cpp
+  design/design_objectives.cpp
+  design/pool_verdicts.cpp
+  design/optimize_pipeline.cpp
 )
 target_include_directories(eigenhand_design PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eigenhand_design PUBLIC eigenhand_core eigenhand_solvers PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(eigenhand_design PUBLIC eigenhand_core eigenhand_solvers eigenhand_analysis PRIVATE nlohmann_json::nlohmann_json)
 
 # eigenhand_quality: grasp wrench space epsilon and volume (Qhull), LP form-closure check.
 add_library(eigenhand_quality quality/gws.cpp quality/strict_closure.cpp quality/quality_report.cpp)

@@ -102,9 +102,17 @@ DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& 
       }
     }
     const LinearActuation la = linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, g.q, spec.tendon_force);
+    const double w = spec.grasp_weight.empty() ? 1.0 : spec.grasp_weight[gi];
+    if (!(w > 0) || !std::isfinite(w)) throw std::invalid_argument("grasp '" + g.id + "' has a weight that is not a positive number");
     blk.M = b.JcT_D / out.torque_scale;
     blk.B = la.B * out.p_scale.asDiagonal() / out.torque_scale;
     blk.a = la.a / out.torque_scale;
+    if (w != 1.0) {  // (no rounding at all for the unweighted problem)
+      blk.M *= std::sqrt(w);
+      blk.B *= std::sqrt(w);
+      blk.a *= std::sqrt(w);
+    }
+    out.block_weight.push_back(w);
     out.block_cols.emplace_back(col, n);
     col += n;
     out.block_rows.emplace_back(row, blk.Aeq.rows() + blk.M.rows());
@@ -159,7 +167,8 @@ DesignSolution solve_design(const DesignProblem& pr, DesignBackend backend) {
   if (s.solver.p.size() != pr.qp.shared()) return s;
   s.p = s.solver.p.cwiseProduct(pr.p_scale);
   s.objective = s.solver.objective * pr.torque_scale * pr.torque_scale;
-  for (double r : s.solver.block_residual) s.grasp_residual.push_back(r * pr.torque_scale);
+  for (std::size_t j = 0; j < s.solver.block_residual.size(); ++j)
+    s.grasp_residual.push_back(s.solver.block_residual[j] * pr.torque_scale / std::sqrt(pr.block_weight[j]));
   for (Eigen::Index k = 0; k < pr.qp.shared(); ++k) {
     const double span = pr.qp.p_upper[k] - pr.qp.p_lower[k];
     const double tol = 1e-6 * (std::isfinite(span) && span > 0 ? span : 1.0);
@@ -171,15 +180,31 @@ DesignSolution solve_design(const DesignProblem& pr, DesignBackend backend) {
 std::vector<double> fixed_design_residuals(const DesignProblem& pr, const Eigen::VectorXd& p) {
   const Eigen::VectorXd ps = p.cwiseQuotient(pr.p_scale);
   std::vector<double> out;
-  for (const auto& blk : pr.qp.blocks) {
+  for (std::size_t j = 0; j < pr.qp.blocks.size(); ++j) {
+    const auto& blk = pr.qp.blocks[j];
     solvers::LsqProblem lp;
     lp.A = blk.M;
     lp.f = blk.B * ps + blk.a;
     lp.E = blk.Aeq;
     lp.b = blk.beq;
     const auto r = solvers::solve_lsq_active_set(lp);
-    out.push_back(r.status == solvers::QpStatus::optimal ? std::sqrt(r.objective) * pr.torque_scale
+    out.push_back(r.status == solvers::QpStatus::optimal ? std::sqrt(r.objective) * pr.torque_scale / std::sqrt(pr.block_weight[j])
                                                          : std::numeric_limits<double>::quiet_NaN());
+  }
+  return out;
+}
+
+DesignProblem reweighted_problem(const DesignProblem& base, const std::vector<double>& w) {
+  if (w.size() != base.qp.blocks.size()) throw std::invalid_argument("one weight per block is needed");
+  DesignProblem out = base;
+  for (std::size_t j = 0; j < w.size(); ++j) {
+    if (!(w[j] > 0) || !std::isfinite(w[j])) throw std::invalid_argument("weights must be positive numbers");
+    const double sw = std::sqrt(w[j]);
+    auto& blk = out.qp.blocks[j];
+    blk.M *= sw;
+    blk.B *= sw;
+    blk.a *= sw;
+    out.block_weight[j] *= w[j];
   }
   return out;
 }

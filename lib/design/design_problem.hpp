@@ -34,6 +34,9 @@ struct DesignSpec {
   double tendon_force = 1.0;  // N, every actuator
   bool strict = false;        // a grasp that is not form-closed stops the build
   std::vector<double> values; // full parameter vector the linearization is taken around (design values)
+  // Weight of each pool grasp in the objective (its residual counts w times;
+  // empty: all 1). Integer weights equal duplicating the grasp.
+  std::vector<double> grasp_weight;
 };
 
 // Sets spec.lower/upper to the design's bounds of the parameters in spec.free.
@@ -58,7 +61,14 @@ struct DesignProblem {
   // order: x^1..x^g, r^1..r^g, p; rows: per block its equalities then its
   // residual rows, then C): first index and count.
   std::vector<std::pair<long, long>> block_cols, block_rows;
+  // Weight of each block in the objective: its residual rows are scaled by
+  // sqrt(w) in `qp`; reported residuals are unweighted (N m).
+  std::vector<double> block_weight;
 };
+
+// `base` with block j's objective weight multiplied by w[j] (its residual
+// rows scaled by sqrt(w[j])): what an iteratively reweighted solve changes.
+DesignProblem reweighted_problem(const DesignProblem& base, const std::vector<double>& w);
 
 // Throws std::invalid_argument (non-linear actuation, a non-form-closed grasp
 // with strict, no grasp left, inconsistent equalities).
@@ -67,7 +77,7 @@ DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& 
 struct DesignSolution {
   solvers::BlockQpResult solver;      // as the backend returned it (scaled units)
   Eigen::VectorXd p;                  // free parameter values, SI
-  double objective = 0.0;             // sum of squared joint-torque residuals, (N m)^2
+  double objective = 0.0;             // sum of weighted squared joint-torque residuals, (N m)^2
   std::vector<double> grasp_residual; // per block, N m
   std::vector<int> active;            // per free parameter: -1 at lower bound, +1 at upper, 0 inside
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +10,22 @@
 
 
 namespace eigenhand::design {
+namespace {
+constexpr const char* kWrittenFormat = "%.12g";
+}
+
+double written_value(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, kWrittenFormat, v);
+  return std::strtod(buf, nullptr);
+}
+
+std::vector<double> written_values(const model::HandModel& m, const std::vector<double>& values) {
+  std::vector<double> out = values;
+  for (std::size_t i = 0; i < out.size(); ++i)
+    if (out[i] != m.parameters[i].value) out[i] = written_value(out[i]);
+  return out;
+}
 
 std::string design_yaml_with_values(const model::HandModel& m, const std::vector<double>& values, const std::string& header) {
   std::ifstream in(m.design_file);
@@ -28,7 +45,7 @@ std::string design_yaml_with_values(const model::HandModel& m, const std::vector
     if (p.value_offset < 0 || static_cast<std::size_t>(p.value_offset + p.value_length) > text.size())
       throw std::runtime_error(m.design_file + ": cannot locate the value of parameter '" + p.name + "'");
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%.12g", values[i]);
+    std::snprintf(buf, sizeof buf, kWrittenFormat, values[i]);
     text.replace(static_cast<std::size_t>(p.value_offset), static_cast<std::size_t>(p.value_length), buf);
   }
   return header + text;

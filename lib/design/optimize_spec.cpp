@@ -25,14 +25,50 @@ int parameter_or_fail(const model::HandModel& m, const std::string& name, const 
 
 OptimizeSpec load_optimize_spec(const std::string& path) {
   const Node root = Node::load_file(path);
-  root.expect_map({"format", "design", "pool", "transpose", "free", "bounds", "equalities", "baseline", "grasp_force",
-                   "tendon_force", "backend", "output", "strict"});
+  root.expect_map({"format", "design", "pool", "pools", "object_weights", "objective", "rounds", "transpose", "free", "bounds",
+                   "equalities", "baseline", "grasp_force", "tendon_force", "backend", "output", "strict"});
   const Node fmt = root.at("format");
   if (fmt.as_string() != "eigenhand-optimize/1") fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-optimize/1)");
   OptimizeSpec s;
   s.file = path;
   s.design = relative_to(path, root.at("design").as_string());
-  s.pool = relative_to(path, root.at("pool").as_string());
+  const auto one = root.get("pool"), many = root.get("pools");
+  if (one && many) many->fail("give pool: or pools:, not both");
+  if (many) {
+    for (const Node& e : many->items()) {
+      WeightedPool wp;
+      if (e.is_scalar()) {
+        wp.path = relative_to(path, e.as_string());
+      } else {
+        e.expect_map({"pool", "weight"});
+        wp.path = relative_to(path, e.at("pool").as_string());
+        if (const auto w = e.get("weight")) {
+          wp.weight = w->as_double();
+          if (!(wp.weight > 0) || wp.weight > 1e6) w->fail("weight must lie in (0, 1e6]");
+        }
+      }
+      s.pools.push_back(wp);
+    }
+    if (s.pools.empty()) many->fail("pools: lists no pool");
+  } else {
+    s.pools.push_back({relative_to(path, root.at("pool").as_string()), 1.0});
+  }
+  s.pool = s.pools.front().path;
+  if (const auto ow = root.get("object_weights"))
+    for (const auto& [name, v] : ow->entries()) {
+      const double w = v.as_double();
+      if (!(w > 0) || w > 1e6) v.fail("weight must lie in (0, 1e6]");
+      s.object_weights[name] = w;
+    }
+  if (const auto ob = root.get("objective")) {
+    const auto o = objective_from_string(ob->as_string());
+    if (!o) ob->fail("expected squares, norms or reweighted, got '" + ob->as_string() + "'");
+    s.objective = *o;
+  }
+  if (const auto r = root.get("rounds")) {
+    s.objective_settings.rounds = r->as_int();
+    if (s.objective_settings.rounds < 1 || s.objective_settings.rounds > 50) r->fail("rounds must lie in [1, 50]");
+  }
   s.output = relative_to(path, root.at("output").as_string());
   if (const auto t = root.get("transpose")) s.transpose = t->as_bool();
   if (const auto t = root.get("strict")) s.strict = t->as_bool();

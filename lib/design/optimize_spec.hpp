@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lib/design/design_objectives.hpp"
 #include "lib/design/design_problem.hpp"
 
 namespace eigenhand::design {
@@ -18,9 +19,18 @@ struct LinearEquality {
   int line = 0;
 };
 
+struct WeightedPool {
+  std::string path;
+  double weight = 1.0;  // every grasp of this pool counts `weight` times in the objective
+};
+
 struct OptimizeSpec {
   std::string file;
-  std::string design, pool, output;
+  std::string design, pool, output;   // pool: the first of `pools`
+  std::vector<WeightedPool> pools;    // `pool:` is one pool of weight 1
+  std::map<std::string, double> object_weights;  // per object name (grasp.object), multiplies the pool's weight
+  DesignObjective objective = DesignObjective::squares;
+  ObjectiveSettings objective_settings;
   bool transpose = false;
   std::vector<std::string> free;                               // empty: the design's free parameters
   std::map<std::string, std::pair<double, double>> bounds;     // overrides of the design's bounds

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <sstream>
+#include <vector>
+#include <nlohmann/json.hpp>
 
 #include "tests/support/run_command.hpp"
 #include "tests/support/temp_files.hpp"
@@ -50,6 +54,55 @@ TEST_F(OptimizeCli, WritesEverythingAndTheDesignLoads) {
   ASSERT_EQ(run("optimize " + spec() + " -q --no-plot").code, 0);
   EXPECT_EQ(eigenhand::test::read_text(dir.file("out/per_grasp.csv")), csv);
   EXPECT_EQ(eigenhand::test::read_text(dir.file("out/params.json")), json);
+}
+
+// The counts optimize reports are those of `eigenhand analyze` on the design
+// it exports (and on the baseline design), with the tension free and at the
+// design's actuator force; per_grasp.csv's statuses are analyze's too.
+TEST_F(OptimizeCli, CountsAreThoseOfAnalyzeOnTheExportedDesign) {
+  const std::string pool = data + "/pools/household-2f.yaml";
+  const std::string s = dir.write("spec.yaml", "format: eigenhand-optimize/1\ndesign: " + data + "/designs/gripper2f\npool: " + pool +
+                                                   "\nbackend: ipm\noutput: out\n");
+  const auto r = run("optimize " + s + " -q --no-plot");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto params = nlohmann::json::parse(eigenhand::test::read_text(dir.file("out/params.json")));
+  const double force = params["counts"]["at_actuator_force"]["tendon_force"].get<double>();
+  const std::string csv = eigenhand::test::read_text(dir.file("out/per_grasp.csv"));
+  int checked = 0;
+  for (const char* design : {"baseline", "optimized"})
+    for (const char* mode : {"tension_free", "at_actuator_force"}) {
+      const std::string folder = std::string(design) == "baseline" ? data + "/designs/gripper2f" : dir.file("out/gripper2f");
+      const std::string json = dir.file(std::string(design) + "-" + mode + ".json");
+      const std::string flags = std::string(mode) == "tension_free" ? "" : " --tendon-force " + std::to_string(force);
+      const auto a = run("analyze --design " + folder + " --pool " + pool + flags + " --json " + json + " -q");
+      ASSERT_EQ(a.code, 0) << a.output;
+      std::map<std::string, int> counts;
+      std::map<std::string, std::string> status;
+      const auto result = nlohmann::json::parse(eigenhand::test::read_text(json));
+      for (const auto& g : result["grasps"]) {
+        ++counts[g["status"].get<std::string>()];
+        status[g["id"].get<std::string>()] = g["status"].get<std::string>();
+      }
+      const auto& c = params["counts"][mode][design];
+      EXPECT_EQ(c["stable"].get<int>(), counts["stable"]) << design << " " << mode;
+      EXPECT_EQ(c["unbalanced"].get<int>(), counts["unbalanced"]) << design << " " << mode;
+      EXPECT_EQ(c["slip"].get<int>(), counts["slip"]) << design << " " << mode;
+      // Each grasp's row names the same status (columns: ..., baseline/optimized x free/fixed, note).
+      const int column = (std::string(design) == "baseline" ? 6 : 7) + (std::string(mode) == "tension_free" ? 0 : 2);
+      std::istringstream rows(csv);
+      std::string row;
+      std::getline(rows, row);
+      while (std::getline(rows, row)) {
+        std::vector<std::string> cells;
+        std::istringstream cs(row);
+        for (std::string cell; std::getline(cs, cell, ',');) cells.push_back(cell);
+        ASSERT_GT(cells.size(), static_cast<std::size_t>(column)) << row;
+        EXPECT_EQ(cells[static_cast<std::size_t>(column)], status[cells[0]]) << cells[0] << " " << design << " " << mode;
+        ++checked;
+      }
+    }
+  EXPECT_EQ(checked, 4 * 70);
+  EXPECT_GT(params["counts"]["tension_free"]["optimized"]["stable"].get<int>(), params["counts"]["tension_free"]["baseline"]["stable"].get<int>());
 }
 
 TEST_F(OptimizeCli, CrossedBounds) {

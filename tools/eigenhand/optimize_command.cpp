@@ -3,15 +3,16 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "lib/design/design_writer.hpp"
+#include "lib/design/optimize_pipeline.hpp"
 #include "lib/design/optimize_report.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/io/run_cleanup.hpp"
 #include "lib/model/design_loader.hpp"
-#include "lib/pool/transpose.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -21,16 +22,19 @@ namespace fs = std::filesystem;
 
 struct OptimizeOptions {
   std::string spec = data_path("examples/gripper2f-household.yaml");
-  std::string design, pool, output, backend;
+  std::string design, pool, output, backend, objective;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool timings = false;
   bool transpose = false, no_transpose = false, strict = false, no_plot = false, quiet = false, force = false;
 };
 
 int run_optimize(const OptimizeOptions& o) {
   design::OptimizeSpec spec = design::load_optimize_spec(o.spec);
   if (!o.design.empty()) spec.design = o.design;
-  if (!o.pool.empty()) spec.pool = o.pool;
+  if (!o.pool.empty()) spec.pools = {{o.pool, 1.0}}, spec.pool = o.pool;
   if (!o.output.empty()) spec.output = o.output;
   if (!o.backend.empty()) spec.backend = o.backend == "ipm" ? design::DesignBackend::ipm : design::DesignBackend::ipopt;
+  if (!o.objective.empty()) spec.objective = *design::objective_from_string(o.objective);
   if (o.transpose) spec.transpose = true;
   if (o.no_transpose) spec.transpose = false;
   if (o.strict) spec.strict = true;
@@ -40,67 +44,42 @@ int run_optimize(const OptimizeOptions& o) {
   io::OutputPlan plan("optimize", o.force);
   plan.input("spec", spec.file);
   plan_design_inputs(plan, spec.design, m);
-  plan.input("--pool", spec.pool);
+  for (const auto& wp : spec.pools) plan.input("--pool", wp.path);
   const std::string design_dir = m.name + "/";
-  std::vector<std::string> files = {"params.yaml", "params.json", "per_grasp.csv", design_dir + m.name + ".yaml",
+  std::vector<std::string> files = {"params.yaml", "params.json", "per_grasp.csv", "rounds.csv", design_dir + m.name + ".yaml",
                                     design_dir + fs::path(m.urdf_file).filename().string()};
   if (!o.no_plot) files.insert(files.end(), {"per_grasp.png", "per_grasp.svg"});
   const fs::path staging = plan.folder("--output", spec.output, files);
-  pool::Pool p = pool::load_pool(spec.pool, m);
-  if (spec.transpose) {  // the seed's pool went from 70 to 140 grasps this way
-    const pool::TransposeMap map = pool::transpose_map(m);
-    const std::size_t n = p.grasps.size();
-    for (std::size_t i = 0; i < n; ++i) p.grasps.push_back(pool::transpose_grasp(map, p.grasps[i]));
-  }
-  const design::DesignSpec ds = design::resolve_design_spec(spec, m);
-  const std::vector<double> base = design::baseline_values(spec, m);
 
-  design::DesignProblem problem;
-  try {
-    problem = design::build_design_problem(m, p, ds);
-  } catch (const std::invalid_argument& e) {
-    throw io::InputError(spec.file, 0, e.what());
-  }
-  if (!o.quiet)
-    std::cerr << "optimize: " << problem.qp.blocks.size() << " grasps (" << problem.excluded.size() << " left out), "
-              << ds.free.size() << " free parameters, backend " << design::to_string(spec.backend) << "\n";
-  const design::DesignSolution sol = design::solve_design(problem, spec.backend);
-  if (sol.solver.status != solvers::QpStatus::optimal) {
-    std::cerr << "optimize: the solver did not reach an optimum: " << solvers::to_string(sol.solver.status) << " ("
-              << sol.solver.message << "); nothing written\n";
+  design::OptimizeSettings settings;
+  settings.threads = o.threads;
+  if (!o.quiet) settings.log = [](const std::string& line) { std::cerr << "optimize: " << line << "\n"; };
+  const design::OptimizeOutcome out = design::optimize(spec, m, settings);
+  if (!out.solved()) {
+    std::cerr << "optimize: the solver did not reach an optimum: " << solvers::to_string(out.solution.solver.status) << " ("
+              << out.solution.solver.message << "); nothing written\n";
     return kInternal;
   }
-  design::OptimizeOutcome out;
-  out.model = &m;
-  out.pool = &p;
-  out.spec = &ds;
-  out.problem = &problem;
-  out.solution = &sol;
-  out.backend = design::to_string(spec.backend);
-  out.baseline_p.resize(static_cast<Eigen::Index>(ds.free.size()));
-  for (std::size_t k = 0; k < ds.free.size(); ++k) out.baseline_p[static_cast<Eigen::Index>(k)] = base[static_cast<std::size_t>(ds.free[k])];
-  out.baseline_residual = design::fixed_design_residuals(problem, out.baseline_p);
-  out.optimized_residual = design::fixed_design_residuals(problem, sol.p);
-
-  std::vector<double> values = m.parameter_values();
-  for (std::size_t k = 0; k < ds.free.size(); ++k) values[static_cast<std::size_t>(ds.free[k])] = sol.p[static_cast<Eigen::Index>(k)];
+  for (const auto& w : out.warnings) std::cerr << "warning: " << w << "\n";
 
   const fs::path folder(spec.output);
+  const std::string per_grasp = design::render_per_grasp_csv(out);
   plan.put((folder / "params.yaml").string(), design::render_params_yaml(out));
   plan.put((folder / "params.json").string(), design::render_params_json(out));
-  plan.put((folder / "per_grasp.csv").string(), design::render_per_grasp_csv(out));
-  plan.put((folder / files[3]).string(), design::design_yaml_with_values(m, values,
+  plan.put((folder / "per_grasp.csv").string(), per_grasp);
+  plan.put((folder / "rounds.csv").string(), design::render_rounds_csv(out, o.timings));
+  plan.put((folder / files[4]).string(), design::design_yaml_with_values(m, out.optimized_values,
                                          "# " + m.name + " with parameters from eigenhand optimize " + fs::path(spec.file).filename().string() + "\n"));
-  plan.put((folder / files[4]).string(), design::read_urdf_text(m));
+  plan.put((folder / files[5]).string(), design::read_urdf_text(m));
   if (!o.no_plot) {
     // The plot reads the CSV, so it is written into the staging folder first.
-    io::write_file_atomically((staging / "per_grasp.csv").string(), design::render_per_grasp_csv(out));
+    io::write_file_atomically((staging / "per_grasp.csv").string(), per_grasp);
     if (io::run_child({"/usr/bin/python3", data_path("tools/plot_per_grasp.py"), (staging / "per_grasp.csv").string(),
-                       (staging / "per_grasp").string()}) != 0)
+                       (staging / "per_grasp").string(), m.name, design::to_string(out.objective)}) != 0)
       throw std::runtime_error("plotting failed (is python3-matplotlib installed? see tools/setup.sh); nothing written");
   }
   plan.publish();
-  if (!o.quiet) std::cout << design::render_params_yaml(out) << "written to " << folder.string() << "/\n";
+  if (!o.quiet) std::cout << design::render_params_yaml(out) << design::render_counts_table(out) << "written to " << folder.string() << "/\n";
   return kOk;
 }
 
@@ -117,6 +96,10 @@ Runner add_optimize_command(CLI::App& app) {
   app.add_option("--pool", o->pool, "grasp pool");
   app.add_option("--output,-o", o->output, "output folder");
   app.add_option("--backend", o->backend, "ipopt (reference) or ipm (structure-exploiting)")->check(CLI::IsMember({"ipopt", "ipm"}));
+  app.add_option("--objective", o->objective, "squares (the thesis's), norms (sum of residual norms) or reweighted (rounds toward the most balanced grasps)")
+      ->check(CLI::IsMember({"squares", "norms", "reweighted"}));
+  app.add_option("--threads", o->threads, "worker threads for the per-grasp verdicts")->check(CLI::Range(1, 1024))->capture_default_str();
+  app.add_flag("--timings", o->timings, "write each round's time into rounds.csv (files then differ between runs)");
   app.add_flag("--transpose", o->transpose, "add each grasp's transpose (fingers swapped)");
   app.add_flag("--no-transpose", o->no_transpose, "do not add transposes");
   app.add_flag("--strict", o->strict, "stop at the first grasp that is not form-closed");
