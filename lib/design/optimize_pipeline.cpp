@@ -43,7 +43,13 @@ void load_pools(const OptimizeSpec& spec, const model::HandModel& m, OptimizeOut
   for (const auto& [name, w] : spec.object_weights)
     if (!objects.count(name)) throw io::InputError(spec.file, 0, "object_weights: no grasp of the pools is of object '" + name + "'");
   if (spec.transpose) {  // the thesis's pool went from 70 to 140 grasps this way
-    const pool::TransposeMap map = pool::transpose_map(m);
+    pool::TransposeMap map;
+    try {
+      map = pool::transpose_map(m);
+    } catch (const std::invalid_argument& e) {
+      throw io::InputError(spec.file.empty() ? spec.design : spec.file, 0,
+                           std::string(e.what()) + "; transposes need mirrored left_*/right_* links and joints (drop --transpose, or set transpose: false)");
+    }
     const std::size_t n = o.pool.grasps.size();
     for (std::size_t i = 0; i < n; ++i) {
       o.pool.grasps.push_back(pool::transpose_grasp(map, o.pool.grasps[i]));

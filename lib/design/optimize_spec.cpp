@@ -1,6 +1,7 @@
 #include "lib/design/optimize_spec.hpp"
 
 #include <filesystem>
+#include <optional>
 
 #include "lib/io/strict_yaml.hpp"
 
@@ -108,11 +109,22 @@ OptimizeSpec load_optimize_spec(const std::string& path) {
   return s;
 }
 
+OptimizeSpec spec_from_flags(const std::string& design, const std::string& design_name, const std::string& pool) {
+  OptimizeSpec s;
+  s.design = design;
+  s.pool = pool;
+  s.pools = {{pool, 1.0}};
+  s.output = "optimize-" + design_name;
+  return s;
+}
+
 DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m) {
-  // Line numbers of the spec's entries, for errors on names and bounds.
-  const Node root = Node::load_file(s.file);
+  // Line numbers of the spec's entries, for errors on names and bounds (none
+  // without a spec file: flags only).
+  const std::optional<Node> root = s.file.empty() ? std::nullopt : std::optional<Node>(Node::load_file(s.file));
   auto line_of_key = [&](const char* section, const std::string& key) {
-    if (const auto sec = root.get(section)) {
+    if (!root) return 0;
+    if (const auto sec = root->get(section)) {
       if (sec->is_map())
         for (const auto& [k, v] : sec->entries())
           if (k == key) return v.line();
@@ -165,6 +177,7 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
 
 std::vector<double> baseline_values(const OptimizeSpec& s, const model::HandModel& m) {
   std::vector<double> v = m.parameter_values();
+  if (s.baseline.empty()) return v;
   const Node root = Node::load_file(s.file);
   for (const auto& [name, value] : s.baseline) {
     int line = 0;

@@ -45,6 +45,10 @@ struct OptimizeSpec {
 // Throws io::InputError (FILE:LINE).
 OptimizeSpec load_optimize_spec(const std::string& path);
 
+// No spec file: the design's own free parameters, bounds and baseline, one
+// pool, no transposes, output `optimize-<design name>` in the working folder.
+OptimizeSpec spec_from_flags(const std::string& design, const std::string& design_name, const std::string& pool);
+
 // Resolves names against the model: free indices, bounds, equalities, the
 // linearization point. Throws io::InputError at the spec line of the bad name
 // or crossed bound.

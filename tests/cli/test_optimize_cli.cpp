@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -103,6 +104,36 @@ TEST_F(OptimizeCli, CountsAreThoseOfAnalyzeOnTheExportedDesign) {
     }
   EXPECT_EQ(checked, 4 * 70);
   EXPECT_GT(params["counts"]["tension_free"]["optimized"]["stable"].get<int>(), params["counts"]["tension_free"]["baseline"]["stable"].get<int>());
+}
+
+// Without a spec, --design/--pool use no spec: the design's own parameters,
+// no transposes, output optimize-<design> in the working folder (the main
+// job's folder untouched); the export's header names the command.
+TEST_F(OptimizeCli, DesignAndPoolFlagsUseNoSpec) {
+  const std::string pool = data + "/pools/gripper2f-basics.yaml";
+  const auto r = run("optimize --pool " + pool + " --no-plot -q -o " + dir.file("o"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto params = nlohmann::json::parse(eigenhand::test::read_text(dir.file("o/params.json")));
+  // The basics pool's 15 grasps, no transposes (with them, 30).
+  EXPECT_EQ(params["grasps_used"].get<int>() + static_cast<int>(params["grasps_left_out"].size()), 15);
+  const std::string yaml = eigenhand::test::read_text(dir.file("o/gripper2f/gripper2f.yaml"));
+  EXPECT_EQ(yaml.rfind("# gripper2f with parameters from eigenhand optimize --design ", 0), 0u) << yaml.substr(0, 200);
+  // In the working folder by default.
+  FILE* p = popen(("cd " + dir.path().string() + " && " + EIGENHAND_BINARY + " optimize --pool " + pool + " --no-plot -q 2>&1").c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) {
+  }
+  EXPECT_EQ(WEXITSTATUS(pclose(p)), 0);
+  EXPECT_TRUE(fs::is_regular_file(dir.file("optimize-gripper2f/params.yaml")));
+  // --transpose on a design whose links are not mirrored (sdm4f) says what to do.
+  const std::string sdm = dir.file("sdm.yaml");
+  ASSERT_EQ(run("candidates -q -n 12 --object " + data + "/pools/objects/cylinder.obj -o " + sdm).code, 0);
+  const auto t = run("optimize --design " + data + "/designs/sdm4f --pool " + sdm + " --transpose --no-plot -q -o " + dir.file("t"));
+  EXPECT_EQ(t.code, 2) << t.output;
+  EXPECT_NE(t.output.find("cannot be transposed"), std::string::npos) << t.output;
+  EXPECT_NE(t.output.find("drop --transpose"), std::string::npos) << t.output;
+  EXPECT_FALSE(fs::exists(dir.file("t")));
 }
 
 TEST_F(OptimizeCli, CrossedBounds) {

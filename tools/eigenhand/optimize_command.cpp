@@ -21,17 +21,34 @@ namespace {
 namespace fs = std::filesystem;
 
 struct OptimizeOptions {
-  std::string spec = data_path("examples/gripper2f-household.yaml");
+  std::string spec;  // empty: the main job's spec, unless --design or --pool says otherwise
   std::string design, pool, output, backend, objective;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool timings = false;
   bool transpose = false, no_transpose = false, strict = false, no_plot = false, quiet = false, force = false;
 };
 
+// The spec: the one named; else, with --design or --pool, none (the design's
+// own parameters and bounds, output optimize-<design>); else the main job's.
+design::OptimizeSpec resolve_spec(const OptimizeOptions& o) {
+  if (!o.spec.empty() || (o.design.empty() && o.pool.empty())) {
+    design::OptimizeSpec spec = design::load_optimize_spec(o.spec.empty() ? data_path("examples/gripper2f-household.yaml") : o.spec);
+    if (!o.design.empty()) spec.design = o.design;
+    if (!o.pool.empty()) spec.pools = {{o.pool, 1.0}}, spec.pool = o.pool;
+    return spec;
+  }
+  if (o.pool.empty()) throw std::invalid_argument("give --pool (or an optimize spec) to optimize --design " + o.design);
+  const std::string design = o.design.empty() ? data_path("designs/gripper2f") : o.design;
+  return design::spec_from_flags(design, model::load_design(design).name, o.pool);
+}
+
+std::string command_line(const OptimizeOptions& o, const design::OptimizeSpec& spec) {
+  if (!o.spec.empty() || (o.design.empty() && o.pool.empty())) return "eigenhand optimize " + fs::path(spec.file).filename().string();
+  return "eigenhand optimize --design " + spec.design + " --pool " + spec.pool;
+}
+
 int run_optimize(const OptimizeOptions& o) {
-  design::OptimizeSpec spec = design::load_optimize_spec(o.spec);
-  if (!o.design.empty()) spec.design = o.design;
-  if (!o.pool.empty()) spec.pools = {{o.pool, 1.0}}, spec.pool = o.pool;
+  design::OptimizeSpec spec = resolve_spec(o);
   if (!o.output.empty()) spec.output = o.output;
   if (!o.backend.empty()) spec.backend = o.backend == "ipm" ? design::DesignBackend::ipm : design::DesignBackend::ipopt;
   if (!o.objective.empty()) spec.objective = *design::objective_from_string(o.objective);
@@ -69,7 +86,7 @@ int run_optimize(const OptimizeOptions& o) {
   plan.put((folder / "per_grasp.csv").string(), per_grasp);
   plan.put((folder / "rounds.csv").string(), design::render_rounds_csv(out, o.timings));
   plan.put((folder / files[4]).string(), design::design_yaml_with_values(m, out.optimized_values,
-                                         "# " + m.name + " with parameters from eigenhand optimize " + fs::path(spec.file).filename().string() + "\n"));
+                                         "# " + m.name + " with parameters from " + command_line(o, spec) + "\n"));
   plan.put((folder / files[5]).string(), design::read_urdf_text(m));
   if (!o.no_plot) {
     // The plot reads the CSV, so it is written into the staging folder first.
@@ -91,7 +108,9 @@ Runner add_optimize_command(CLI::App& app) {
       "Global design optimization (seed §6.4.2): tendon routes and joint stiffnesses that bring a whole pool closest to\n"
       "equilibrium, in one convex QP (a provable global optimum). Writes params.yaml/.json, per_grasp.csv, per_grasp.png/.svg\n"
       "and an optimized design folder that 'eigenhand analyze --design' loads. Flags override the spec.");
-  app.add_option("spec", o->spec, "optimize spec (eigenhand-optimize/1)")->capture_default_str();
+  app.add_option("spec", o->spec,
+                 "optimize spec (eigenhand-optimize/1); default: examples/gripper2f-household.yaml (the main job), or no spec at "
+                 "all when --design or --pool is given");
   app.add_option("--design", o->design, "design folder or YAML");
   app.add_option("--pool", o->pool, "grasp pool");
   app.add_option("--output,-o", o->output, "output folder");
