@@ -151,7 +151,8 @@ std::string sweep_fingerprint(const SweepSpec& spec, const std::vector<geometry:
     f.add(std::string(out.c_str()));
   }
   const fs::path design(spec.design);
-  const fs::path folder = fs::is_directory(design) ? design : design.parent_path();
+  // (a bare "hand.yaml" lies in the working folder: its parent path is empty)
+  const fs::path folder = fs::is_directory(design) ? design : design.has_parent_path() ? design.parent_path() : fs::path(".");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(folder))
     if (e.is_regular_file()) files.push_back(e.path());
