@@ -46,8 +46,17 @@ std::string object_name(const std::string& mesh_path);
 // message on stderr and exit code 2, any other exception into exit code 1.
 int guarded(const std::function<int()>& body);
 
-// "\r[analyze] 120/140 (86%) ETA 0.2s" on stderr when it is a terminal,
-// at most ten times a second; silent otherwise or when quiet.
+// How long runs report progress on stderr (--progress, a global flag):
+// auto = a bar on a terminal, else lines; bar = "\r[analyze] 120/140 (86%)
+// ETA 0.2s" redrawn at most ten times a second; lines = one line every 5 s
+// (the first after 2 s, so that short runs print nothing); none = silent.
+enum class ProgressMode { automatic, bar, lines, none };
+void set_progress_mode(ProgressMode mode);
+ProgressMode progress_mode_from_string(const std::string& s);  // throws std::invalid_argument
+
+// A task's progress, "done of total" items; the ETA comes from the items
+// finished so far ("ETA --" before the first). update() may be called from
+// any thread.
 class Progress {
  public:
   Progress(std::string label, bool quiet);
@@ -56,8 +65,11 @@ class Progress {
 
  private:
   std::string label_;
-  bool enabled_;
+  ProgressMode mode_;
+  bool drawn_ = false;
+  std::size_t done_ = 0, total_ = 0;
   std::chrono::steady_clock::time_point start_, last_;
+  std::string line(std::size_t done, std::size_t total, double elapsed) const;
 };
 
 }  // namespace eigenhand::cli

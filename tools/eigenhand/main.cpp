@@ -13,6 +13,11 @@ int main(int argc, char** argv) {
   CLI::App app{"eigenhand: quasistatic analysis and design optimization of underactuated, compliant robotic hands.\n"
                "Run 'eigenhand COMMAND --help' for the flags of a command."};
   app.require_subcommand(0, 1);
+  app.fallthrough();  // --progress may follow the command
+  std::string progress = "auto";
+  app.add_option("--progress", progress, "progress on stderr: auto (a bar on a terminal, else a line every 5 s), bar, lines or none")
+      ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
+      ->capture_default_str();
   std::map<CLI::App*, eigenhand::cli::Runner> runners;
   CLI::App* analyze = app.add_subcommand("analyze", "Which grasps of a pool this hand holds (per-grasp equilibrium QP, seed §6.3)");
   runners[analyze] = eigenhand::cli::add_analyze_command(*analyze);
@@ -37,6 +42,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : eigenhand::cli::kBadInput;
   }
+  eigenhand::cli::set_progress_mode(eigenhand::cli::progress_mode_from_string(progress));
   for (const auto& [sub, run] : runners)
     if (sub->parsed()) return eigenhand::cli::guarded(run);
   std::cout << app.help();
