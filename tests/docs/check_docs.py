@@ -25,7 +25,7 @@ import sys
 import tempfile
 import time
 
-MARKER = re.compile(r"^<!--\s*(run|run-with:|file:)\s*(.*?)\s*-->\s*$")
+MARKER = re.compile(r"^<!--\s*(run-with:|file:|run)\s*(.*?)\s*-->\s*$")
 FENCE = re.compile(r"^```(\w*)\s*$")
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 CODE = re.compile(r"`([^`\n]+)`")
@@ -86,12 +86,12 @@ def check_links(source, page, text, errors):
 
 def copy_tree(source, dest):
     for entry in os.listdir(source):
-        if entry in SKIP_COPY or entry.startswith("build-"):
+        if entry in SKIP_COPY or entry.startswith(("build-", "sweep-sdm4f")):  # builds and sweep outputs
             continue
         src = os.path.join(source, entry)
         if os.path.isdir(src):
             shutil.copytree(src, os.path.join(dest, entry), symlinks=True,
-                            ignore=shutil.ignore_patterns("__pycache__", "sweep-sdm4f*"))
+                            ignore=shutil.ignore_patterns("__pycache__"))
         else:
             shutil.copy2(src, os.path.join(dest, entry))
 
