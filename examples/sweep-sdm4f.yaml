@@ -1,10 +1,10 @@
-# The seed's design sweep (§6.4.1, Figure 6.4): the SDM hand over its two
+# The thesis' design sweep (§6.4.1, Figure 6.4): the SDM hand over its two
 # named ratios, every candidate grasp of the five test objects re-closed in
 # every cell. 5 x 10 = 50 cells x 2,000 candidates.
 #   eigenhand sweep examples/sweep-sdm4f.yaml             (or: mpirun -np N eigenhand sweep ...)
 format: eigenhand-sweep/1
 design: ../designs/sdm4f
-candidates: 400            # per object (the seed: 150-1000)
+candidates: 400            # per object (the thesis: 150-1000)
 objects:
   - ../pools/objects/glass.obj
   - ../pools/objects/flask.obj

@@ -72,26 +72,26 @@ find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 target_include_directories(eigenhand_geometry PRIVATE ${TINYXML_INCLUDE_DIR})
 target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PRIVATE fcl urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 
-# eigenhand_sim: quasistatic closing (seed Algorithm 2) and candidate grasps.
+# eigenhand_sim: quasistatic closing (thesis Algorithm 2) and candidate grasps.
 add_library(eigenhand_sim sim/closing.cpp sim/candidates.cpp)
 target_include_directories(eigenhand_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality)
 
-# eigenhand_sweep: design-parameter grid sweeps over candidate grasps (seed §6.4.1).
+# eigenhand_sweep: design-parameter grid sweeps over candidate grasps (thesis §6.4.1).
 add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp)
 target_include_directories(eigenhand_sweep PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(NLopt 2.7 REQUIRED CONFIG)
 target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt)
 
 # eigenhand_planner: eigengrasp subspaces and PCA fits, simulated annealing
-# after Ingber (1989), the contact-distance and potential-quality energies, planning with closing (seed ch. 3-5, App. A).
+# after Ingber (1989), the contact-distance and potential-quality energies, planning with closing (thesis ch. 3-5, App. A).
 add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
   planner/annealing.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp
   planner/interactive_planner.cpp)
 target_include_directories(eigenhand_planner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry eigenhand_sim eigenhand_quality)
 
-# eigenhand_validate: MJCF export (convex pieces of object meshes) and dynamic validation in MuJoCo 2.2 (issue 7).
+# eigenhand_validate: MJCF export (convex pieces of object meshes) and dynamic validation in MuJoCo 2.2.
 find_package(mujoco 2.2 REQUIRED CONFIG)
 add_library(eigenhand_validate validate/convex_decomposition.cpp validate/mjcf_export.cpp validate/mujoco_rollout.cpp
   validate/placement.cpp validate/weight_loads.cpp)

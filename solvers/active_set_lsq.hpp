@@ -6,7 +6,7 @@
 // unknowns and is solved by the million in sweeps. Ipopt (our reference, see
 // ipopt_qp.hpp) costs milliseconds of fixed overhead per solve, and Debian 12
 // packages no small dense QP library (qpOASES, OSQP, ProxSuite, quadprog are
-// absent; see shared/design/dependencies.md). Eigen 3.4 as packaged has no
+// absent; see docs/building.md). Eigen 3.4 as packaged has no
 // NNLS module either. The tests check this solver against Ipopt.
 //
 // Method: the passive-set method of Lawson and Hanson (Solving Least Squares

@@ -1,4 +1,4 @@
-// The block-diagonal least-squares QP of global design optimization (seed
+// The block-diagonal least-squares QP of global design optimization (thesis
 // §6.4.2): many small blocks, one per grasp, coupled only through a few
 // shared parameters p (tendon offsets, stiffnesses):
 //

@@ -70,7 +70,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME barrett3f_regenerate
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/hands/make_barrett3f.py --check ${CMAKE_SOURCE_DIR}/designs/barrett3f)
 endif()
-# tools/plot-sweep (issue 6): sweep CSV -> Figure 6.4 contours; deterministic SVG; malformed CSV: exit 2, nothing written.
+# tools/plot-sweep: sweep CSV -> Figure 6.4 contours; deterministic SVG; malformed CSV: exit 2, nothing written.
 # Debian's python3 (python3-matplotlib, tools/setup.sh), as `eigenhand optimize` runs its plot script.
 add_test(NAME plot_sweep COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_sweep.py ${CMAKE_SOURCE_DIR}/tools/plot-sweep)
 set_tests_properties(plot_sweep PROPERTIES TIMEOUT 120)
@@ -90,26 +90,26 @@ eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
 eigenhand_test(test_sweep_cli cli/test_sweep_cli.cpp LIBS eigenhand_io)
 target_compile_definitions(test_sweep_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_sweep_cli eigenhand)
-# Hardening (issue 9): byte-identical outputs over runs and threads; SIGKILL never leaves a partial output.
+# Hardening: byte-identical outputs over runs and threads; SIGKILL never leaves a partial output.
 eigenhand_test(test_hardening_cli cli/test_determinism.cpp cli/test_crash_safety.cpp LIBS eigenhand_io)
 target_compile_definitions(test_hardening_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_hardening_cli eigenhand)
 # Inputs the fuzz targets (tests/fuzz, tools/ci/fuzz.sh) found, now input errors.
 eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/test_tinyxml_padding.cpp LIBS eigenhand_core eigenhand_mesh eigenhand_sweep eigenhand_planner ${TINYXML_LIBRARY})
 target_include_directories(test_fuzz_regressions PRIVATE ${TINYXML_INCLUDE_DIR})
-# Eigengrasp planning (issue 8): subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6).
+# Eigengrasp planning: subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6).
 eigenhand_test(test_planner planner/test_eigengrasps.cpp planner/test_posture_pca.cpp planner/test_annealing.cpp
   planner/test_contact_energy.cpp planner/test_potential_quality.cpp planner/test_grasp_planner.cpp
   planner/test_interactive_planner.cpp planner/test_oriented_box.cpp LIBS eigenhand_planner)
 eigenhand_test(test_planner_cli planner/test_planner_cli.cpp LIBS eigenhand_planner)
 target_compile_definitions(test_planner_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_planner_cli eigenhand)
-# Dynamic validation in MuJoCo (issue 7): MJCF export, rest postures and tendon torques against the model, rollouts.
+# Dynamic validation in MuJoCo: MJCF export, rest postures and tendon torques against the model, rollouts.
 eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp LIBS eigenhand_validate)
 eigenhand_test(test_validate_cli validate/test_validate_cli.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)
 target_compile_definitions(test_validate_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_validate_cli eigenhand)
-# Numerical robustness (issue 9, item 5): every degenerate input a clear error or a reported status.
+# Numerical robustness: every degenerate input a clear error or a reported status.
 eigenhand_test(test_robustness robustness/test_degenerate_inputs.cpp LIBS eigenhand_sim eigenhand_design)
 target_compile_definitions(test_robustness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_robustness eigenhand)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots per_grasp.csv of `eigenhand optimize` as the seed's Figure 6.7:
+"""Plots per_grasp.csv of `eigenhand optimize` as the thesis' Figure 6.7:
 each grasp's unbalanced joint torque, optimized against baseline.
 
 usage: tools/plot_per_grasp.py PER_GRASP.csv OUT_STEM   (writes OUT_STEM.png and OUT_STEM.svg)
@@ -20,7 +20,7 @@ def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     rows = [r for r in csv.DictReader(open(sys.argv[1])) if r["used"] == "yes"]
-    # Sort by baseline residual so that the two curves read as in the seed.
+    # Sort by baseline residual so that the two curves read as in the thesis.
     rows.sort(key=lambda r: float(r["baseline_residual"]))
     x = range(len(rows))
     fig, ax = plt.subplots(figsize=(9, 4))

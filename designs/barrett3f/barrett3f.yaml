@@ -1,4 +1,4 @@
-# barrett3f: a three-finger, four-DOF hand after the Barrett hand, the seed's
+# barrett3f: a three-finger, four-DOF hand after the Barrett hand, the thesis'
 # first planning hand (Table 3.1). Kinematics in barrett3f.urdf; this file adds
 # a spring on every joint and one flexor tendon per finger over its proximal
 # and distal joints (pulleys), each on its own actuator: the distal joint keeps

@@ -1,5 +1,5 @@
 # Eigengrasps of barrett3f (format eigenhand-eigengrasps/1, README "Eigengrasp
-# file"), after the seed's Table 3.1 for the Barrett hand: 1 spread angle
+# file"), after the thesis' Table 3.1 for the Barrett hand: 1 spread angle
 # opening, 2 finger flexion. Origin: spread pi/4, proximal joints 0.3, distal
 # 0.1. Written by tools/hands/make_barrett3f.py.
 format: eigenhand-eigengrasps/1
@@ -14,7 +14,7 @@ eigengrasps:
     joints: {f1_prox: 1, f2_prox: 1, f3_prox: 1, f1_dist: 0.333333, f2_dist: 0.333333, f3_dist: 0.333333}
     min: -0.3
     max: 2
-# Desired contacts (seed Figure 4.1): the middle of every link's pad and
+# Desired contacts (thesis Figure 4.1): the middle of every link's pad and
 # three points on the palm's front face, each with the face's outward normal
 # (+z in the link frames), in the link frames.
 desired_contacts:

@@ -1,5 +1,5 @@
 # Eigengrasps of gripper2f (format eigenhand-eigengrasps/1, README "Eigengrasp
-# file"), defined after the seed's Table 3.1 (no recorded postures exist for
+# file"), defined after the thesis' Table 3.1 (no recorded postures exist for
 # this hand): eigengrasp 1 flexes every joint of both fingers together (the
 # "finger flexion" / "MCP flexion" of the Barrett and human hands), eigengrasp
 # 2 extends the proximal joints while it flexes the middle and distal ones
@@ -18,7 +18,7 @@ eigengrasps:
     joints: {left_1: -1, left_2: 1, left_3: 1, right_1: -1, right_2: 1, right_3: 1}
     min: -0.5
     max: 0.5
-# Desired contacts (seed Figure 4.1): two per finger link on its inner face
+# Desired contacts (thesis Figure 4.1): two per finger link on its inner face
 # (x = +0.006 on the left finger, -0.006 on the right; y = r + d/4 and
 # r + 3d/4 along the link), three on the palm's front face (y = 0), each with
 # the face's outward normal; all in the link frames (conventions.md).

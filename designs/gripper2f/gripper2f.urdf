@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
-<!-- gripper2f: the seed's two-finger tendon gripper (seed §6.4.2, Figure 6.5),
-     geometry as fixed by shared/design/conventions.md. Planar: fingers in the
+<!-- gripper2f: the thesis' two-finger tendon gripper (thesis §6.4.2, Figure 6.5),
+     geometry as fixed by docs/conventions.md. Planar: fingers in the
      base x-y plane, joints about z; left joints turn about -z, right about +z,
      so a positive angle is flexion toward the object on both fingers.
      r = 0.004 m joint radius, d = 0.032 m link length, palm width w = 0.06 m. -->

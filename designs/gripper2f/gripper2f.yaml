@@ -1,5 +1,5 @@
-# gripper2f: the seed's two-finger gripper (§6.4.2), exactly as
-# shared/design/conventions.md fixes it. Kinematics in gripper2f.urdf; this
+# gripper2f: the thesis' two-finger gripper (§6.4.2), exactly as
+# docs/conventions.md fixes it. Kinematics in gripper2f.urdf; this
 # file adds springs, the tendon and the design parameters.
 format: eigenhand-design/1
 name: gripper2f
@@ -14,8 +14,8 @@ parameters:
   r: {value: 0.004}       # joint radius, m
   d: {value: 0.032}       # link length, m
   w: {value: 0.06}        # palm width between the finger bases, m
-  # Tendon offsets l_i toward the inner side (seed Table 6.2), m; the ad-hoc
-  # baseline l = 0.005 within the seed's bounds.
+  # Tendon offsets l_i toward the inner side (thesis Table 6.2), m; the ad-hoc
+  # baseline l = 0.005 within the thesis' bounds.
   l_left_1: {value: 0.005, free: true, min: -0.005, max: 0.005}
   l_left_2: {value: 0.005, free: true, min: -0.005, max: 0.005}
   l_left_3: {value: 0.005, free: true, min: -0.005, max: 0.005}

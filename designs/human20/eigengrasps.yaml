@@ -1,5 +1,5 @@
 # Eigengrasps of human20 (format eigenhand-eigengrasps/1, README "Eigengrasp
-# file"). The first two after the seed's Table 3.1 for the human hand (the
+# file"). The first two after the thesis' Table 3.1 for the human hand (the
 # two dominant ones of Santello et al. 1998): 1 thumb rotation, thumb
 # flexion, MCP flexion, index abduction; 2 thumb flexion, MCP extension, PIP
 # flexion. 3-6 are ours, for subspaces of dimension up to 6 (Figure 4.4):
@@ -33,7 +33,7 @@ eigengrasps:
     joints: {index_mcp: -0.5, ring_mcp: 1, little_mcp: 1}
     min: -0.3
     max: 0.8
-# Desired contacts (seed Figure 4.1): the middle of the front face of every
+# Desired contacts (thesis Figure 4.1): the middle of the front face of every
 # phalanx and of the thumb's metacarpal, and three on the palm, each with the
 # face's outward normal (+z in the link frames at rest), in the link frames.
 desired_contacts:

@@ -1,4 +1,4 @@
-# human20: a twenty-DOF human-like hand, the seed's fourth planning hand
+# human20: a twenty-DOF human-like hand, the thesis' fourth planning hand
 # (Table 3.1). Kinematics in human20.urdf; this file adds a spring on every
 # joint and one flexor tendon per finger over its flexion joints (pulleys),
 # each on its own actuator: closing flexes every finger until contact stops

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- sdm4f: the SDM (Harvard) hand of Dollar and Howe, as modelled in the
-     seed (section 6.3-6.4.1): four fingers of two compliant revolute joints,
+     thesis (section 6.3-6.4.1): four fingers of two compliant revolute joints,
      in two opposing pairs that close toward each other across the palm.
      Base frame = palm frame; the fingers point along +z (approach direction
      +z); a positive joint angle is flexion toward the hand's centre axis

@@ -1,17 +1,17 @@
 # sdm4f: the SDM (Harvard) hand of Dollar and Howe (2007), the hand of the
-# seed's sections 6.3 and 6.4.1. Kinematics in sdm4f.urdf; this file adds the
+# thesis' sections 6.3 and 6.4.1. Kinematics in sdm4f.urdf; this file adds the
 # compliant joints, the one actuator with its differential, and the two named
 # design ratios. Where every number comes from: README.md.
 format: eigenhand-design/1
 name: sdm4f
 urdf: sdm4f.urdf
-length_scale: 0.05        # rho, m: about the size of the seed's objects (glass, mug, ...)
+length_scale: 0.05        # rho, m: about the size of the thesis' objects (glass, mug, ...)
 stable_tolerance: 1.0e-6  # relative to the total normal force
 grasp_force: 0.1          # N: contact torques ~0.1 N x 0.08 m match tendon torques 1 N x a_prox
 contact_model: soft
 
 parameters:
-  # The two ratios of the seed's section 6.4.1 sweep (torque ratio 0.2..1.0,
+  # The two ratios of the thesis' section 6.4.1 sweep (torque ratio 0.2..1.0,
   # stiffness ratio 0.1..1.0; its best 0.6 and 0.3, the defaults here). Both
   # are free for the design QP: each enters one product with a fixed factor,
   # so the actuation stays linear in them. Sweep them by reloading with

@@ -1,5 +1,5 @@
 # Eigengrasps of sdm4f (format eigenhand-eigengrasps/1, README "Eigengrasp
-# file"), defined after the seed's Table 3.1 (the hand has no recorded
+# file"), defined after the thesis' Table 3.1 (the hand has no recorded
 # postures): eigengrasp 1 flexes the four proximal joints together ("MCP
 # flexion"), eigengrasp 2 the four distal joints ("PIP flexion"). Origin: the
 # springs' rest (proximal 25 deg outward, distal 45 deg; designs/sdm4f).
@@ -18,7 +18,7 @@ eigengrasps:
     joints: {f1_2: 1, f2_2: 1, f3_2: 1, f4_2: 1}
     min: -0.78
     max: 0.8
-# Desired contacts (seed Figure 4.1): two per finger link on its inner face
+# Desired contacts (thesis Figure 4.1): two per finger link on its inner face
 # (x = +0.008 on f1, f2 and -0.008 on f3, f4; z a quarter and three quarters
 # along the link's 0.0706 m box from z = 0.005), three on the palm's top
 # face (z = 0), each with the face's outward normal, in the link frames.

@@ -1,10 +1,10 @@
-// Per-grasp quasistatic equilibrium (seed §6.3; conventions "Per-grasp
+// Per-grasp quasistatic equilibrium (thesis §6.3; conventions "Per-grasp
 // analysis"): with contact-force weights y >= 0 (edge form) and tendon
 // tensions delta >= 0,
 //     minimize ||W (G y + w_ext)||^2  subject to  J_c' D y - J_d' delta = tau_spring,
 // or with delta fixed (tendon_force set): J_c' D y = tau_spring + J_d' delta;
 // w_ext is an external wrench on the object (its weight, say; zero by
-// default: the seed's analysis, which knows nothing of the object's mass).
+// default: the thesis' analysis, which knows nothing of the object's mass).
 // Verdict: slip if infeasible; stable if ||W (G y + w_ext)|| <=
 // stable_tolerance * sum(nu); otherwise unbalanced. A solver failure is its
 // own status.

@@ -1,4 +1,4 @@
-// Form closure in the sense of the seed's pool (§6.4.2): the contacts can
+// Form closure in the sense of the thesis' pool (§6.4.2): the contacts can
 // apply a null resultant wrench to the object inside their friction
 // constraints, with a nonzero total normal force, disregarding kinematics
 // and actuation (GraspIt!'s Grasp Wrench Space test, Ferrari & Canny 1992,

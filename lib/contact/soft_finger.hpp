@@ -1,27 +1,27 @@
 // The soft-finger torsion coefficient e_z (max torsional moment / normal
 // force, m; conventions' pool key `torsion`) from the local geometry and the
-// materials of the two bodies in contact, after seed ch. 7.3 and App. C.
+// materials of the two bodies in contact, after thesis ch. 7.3 and App. C.
 //
 //   1. Relative principal radii R' >= R'' of the gap h = x^2/(2R') + y^2/(2R'')
 //      from each body's principal radii and the angle between them
 //      (Johnson, Contact Mechanics, 1985, §4.1).
 //   2. Contact ellipse semi-axes a >= b (a along the R' direction) under the
-//      load P: Winkler elastic foundation (seed App. C, eq. C.1) or Hertz
+//      load P: Winkler elastic foundation (thesis App. C, eq. C.1) or Hertz
 //      (Johnson §4.2, exact elliptic-integral solution; an approximate
 //      equivalent-radius form is given for comparison).
 //   3. e_z for frictional rotation about the centre of the ellipse
 //      (Howe & Cutkosky 1996): mu * (integral of r p) / (integral of p).
 //
-// The seed's closed forms, Winkler (8/15) mu sqrt(ab) (eq. 7.7, C.6) and
+// The thesis' closed forms, Winkler (8/15) mu sqrt(ab) (eq. 7.7, C.6) and
 // Hertz (3 pi/16) mu sqrt(ab) (eq. 7.8), are exact only for a circular
 // contact (a = b). For an ellipse the same integral gives exactly
 //   (8/15) mu rbar  and  (3 pi/16) mu rbar,   rbar = 2 a E(e) / pi,
 // where rbar is the ellipse's perimeter over 2 pi, e^2 = 1 - b^2/a^2 and E the
 // complete elliptic integral of the second kind: the moment arm sqrt(x^2+y^2)
 // averages to the ellipse's mean radius, not to sqrt(ab). Since
-// rbar >= sqrt(ab), the seed's value underestimates e_z (by 8 % at a/b = 2,
+// rbar >= sqrt(ab), the thesis' value underestimates e_z (by 8 % at a/b = 2,
 // by half at a/b = 11), which is conservative. Both are returned; `formula` picks the one reported
-// as `torsion` (default: the seed's, so that results compare with the thesis).
+// as `torsion` (default: the thesis', so that results compare with the thesis).
 //
 // e_z grows with the load (a, b ~ P^(1/4) Winkler, P^(1/3) Hertz), while the
 // linearized model takes it constant: give as load the normal force the
@@ -80,7 +80,7 @@ struct SoftFingerResult {
   double approach = 0;              // Winkler: compression delta at the centre; Hertz: approach of distant points, m
   double peak_pressure = 0;         // p0 at the centre, Pa
   double effective_modulus = 0;     // Hertz: E*, Pa (NaN for Winkler)
-  double torsion_seed = 0;          // e_z by the seed's eq. 7.7 / 7.8, m
+  double torsion_seed = 0;          // e_z by the thesis' eq. 7.7 / 7.8, m
   double torsion_exact = 0;         // e_z by the exact integral (ellipse mean radius), m
   double torsion = 0;               // the one `formula` picks, m
   bool ok() const { return status == SoftFingerStatus::ok; }
@@ -106,7 +106,7 @@ struct EllipticContact {
   double a = 0, b = 0, approach = 0, peak_pressure = 0;
 };
 
-// Seed App. C: delta = sqrt(P h / (K pi sqrt(R' R''))), a = sqrt(2 delta R'),
+// Thesis App. C: delta = sqrt(P h / (K pi sqrt(R' R''))), a = sqrt(2 delta R'),
 // b = sqrt(2 delta R''), p0 = K delta / h.
 EllipticContact winkler_contact(double r_major, double r_minor, double load, double depth, double modulus);
 
@@ -127,7 +127,7 @@ inline constexpr double kMaxHertzAspect = 1e6;
 // Exact for a circle; tests/contact/test_soft_finger.cpp states its error.
 EllipticContact hertz_contact_approx(double r_major, double r_minor, double load, double e_star);
 
-// e_z for a contact ellipse (a >= b): the seed's sqrt(ab) forms and the exact ones.
+// e_z for a contact ellipse (a >= b): the thesis' sqrt(ab) forms and the exact ones.
 double torsion_seed(SoftModel m, double friction, double a, double b);
 double torsion_exact(SoftModel m, double friction, double a, double b);
 

@@ -1,4 +1,4 @@
-// Linearized contact models (shared/design/conventions.md, seed §6.2.1 and
+// Linearized contact models (docs/conventions.md, thesis §6.2.1 and
 // ch. 7): tangent basis, frictional wrench samples, and the same friction
 // set written as nonnegative generators of unit normal force.
 #pragma once

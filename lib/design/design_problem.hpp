@@ -1,4 +1,4 @@
-// The global design QP over a grasp pool (seed §6.4.2; conventions "Global
+// The global design QP over a grasp pool (thesis §6.4.2; conventions "Global
 // design QP"): per-grasp blocks assembled into one block-diagonal problem
 // over the contact-force weights x^j of every grasp and the shared free
 // parameters p (tendon offsets, stiffnesses, ...):

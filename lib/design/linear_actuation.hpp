@@ -1,4 +1,4 @@
-// Actuation torques linear in the free design parameters (seed §6.4.2, App. B):
+// Actuation torques linear in the free design parameters (thesis §6.4.2, App. B):
 //     tau(q; p) = J_d(q; p)' delta + tau_spring(q; p) = B(q) p + a(q)
 // over the free parameters p. For gripper2f this is the closed form
 // tau_i = delta (l_i cos(q_i/2) + r sin(q_i/2)) - k_i q_i. Rather than a

@@ -30,7 +30,7 @@ std::string render_params_yaml(const OptimizeOutcome& o) {
   const auto& m = *o.model;
   const auto& s = *o.solution;
   std::ostringstream y;
-  y << "# eigenhand optimize: global design QP (seed 6.4.2) over the pool\n";
+  y << "# eigenhand optimize: global design QP (thesis 6.4.2) over the pool\n";
   y << "format: eigenhand-params/1\n";
   y << "design: " << m.name << "\n";
   y << "grasp_force: " << num(o.spec->grasp_force) << "   # N, total normal force per grasp\n";

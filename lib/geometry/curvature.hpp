@@ -1,6 +1,6 @@
 // Principal curvatures of a triangle mesh at a surface point: the local
-// surface of seed eq. 7.4, z = A x^2 + B y^2 + C x y in the tangent frame,
-// fitted by least squares to the mesh vertices around the point (seed §7.3),
+// surface of thesis eq. 7.4, z = A x^2 + B y^2 + C x y in the tangent frame,
+// fitted by least squares to the mesh vertices around the point (thesis §7.3),
 // then diagonalized into k1 >= k2 and their directions. lib/contact/
 // soft_finger takes the principal radii (principal_radii below).
 //
@@ -84,7 +84,7 @@ struct CurvatureResult {
   Eigen::Vector3d origin;  // the point of the fitted surface above `foot`, where k1, k2 hold
   Eigen::Vector3d foot;    // the point of the mesh nearest to the query point
   double distance = 0;     // from the query point to `foot`, m
-  // Fit quality as in seed §7.3: RMS over the patch vertices of the distance
+  // Fit quality as in thesis §7.3: RMS over the patch vertices of the distance
   // (along `normal`) to the osculating quadric z = -(k1 x^2 + k2 y^2)/2 in the
   // (d1, d2, normal) frame at `origin`, m. The same definition for both methods.
   double residual_std = 0;

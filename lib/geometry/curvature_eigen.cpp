@@ -26,7 +26,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // off by a factor of several on a noise-free ellipsoid.
 constexpr double kMinSingularRatio = 1e-2;
 
-// Conventions' tangent basis (shared/design/conventions.md, contact model).
+// Conventions' tangent basis (docs/conventions.md, contact model).
 void tangent_basis(const Eigen::Vector3d& n, Eigen::Vector3d& t1, Eigen::Vector3d& t2) {
   const Eigen::Vector3d e = std::abs(n.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   t1 = n.cross(e).normalized();
@@ -105,7 +105,7 @@ std::string not_determined(int n) {
          "ring); use a larger patch";
 }
 
-// The quadric fit, seed eq. 7.4 (+ c0 + c1 x + c2 y), in the frame (t1, t2, n0)
+// The quadric fit, thesis eq. 7.4 (+ c0 + c1 x + c2 y), in the frame (t1, t2, n0)
 // at the foot point. The principal curvatures of the graph z = f(x, y) at
 // (0, 0) are the eigenvalues of the shape operator I^-1 II, with
 // I = [[1+fx^2, fx fy], [fx fy, 1+fy^2]] and II = Hessian / sqrt(1 + fx^2 + fy^2)

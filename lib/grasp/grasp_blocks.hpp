@@ -1,4 +1,4 @@
-// Per-grasp model blocks (seed §6.2): contact frames in the base frame, the
+// Per-grasp model blocks (thesis §6.2): contact frames in the base frame, the
 // contact Jacobian J_c, the block-diagonal generator matrix D (edge form, see
 // lib/contact/wrench_samples.hpp), the grasp map G, the tendon Jacobian J_d
 // and the spring torques. GraspBlocks doubles as the per-thread workspace:

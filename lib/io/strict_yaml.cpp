@@ -98,7 +98,7 @@ double Node::as_double() const {
   const std::string s = node_.Scalar();
   // strtod, not std::stod: stod throws on underflow, so a subnormal such as
   // 3.335e-321 (which eigenhand's own writers can print, e.g. the mean of
-  // fitted postures; fuzz finding #20) was refused although it is a finite
+  // fitted postures; fuzz finding 20) was refused although it is a finite
   // number. Underflow gives the subnormal (or 0); overflow gives inf and is
   // refused below.
   char* end = nullptr;

@@ -17,7 +17,7 @@ std::string pad_for_tinyxml(std::string text) {
 std::string read_xml_text(const std::string& path) {
   // Checked here, not left to urdf::parseURDFFile: its stream throws
   // std::ios_base::failure on a folder, and fs::exists throws on a name too
-  // long (issue 9, hardening).
+  // long (hardening).
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, 0, "cannot open file");
   if (!fs::is_regular_file(path, ec)) throw InputError(path, 0, "not a regular file");

@@ -4,7 +4,7 @@
 // checks) reads UTF-8 in steps of the lead byte's length (TiXmlBase::GetChar
 // returns p + length even when a NUL comes first). A file whose last byte is
 // a lead byte of 2-4 bytes therefore steps over the terminator and goes on
-// reading whatever memory follows the string (fuzz finding #17, a
+// reading whatever memory follows the string (fuzz finding 17, a
 // heap-buffer-overflow read under ASan; tests/fuzz/README.md). Four NULs past
 // the last byte make any such step land on a NUL inside our own buffer, where
 // every TinyXML loop stops. The padding is invisible to the parser: it reads

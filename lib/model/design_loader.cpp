@@ -50,7 +50,7 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
   m.links.push_back(Link{root->name, -1});
   // urdfdom lets a joint whose parent is its own child (or a longer loop)
   // through; walking it would recurse until the stack overflows (fuzz finding
-  // #18). A hand is a tree: every link is reached once, and no chain is
+  // finding 18). A hand is a tree: every link is reached once, and no chain is
   // deeper than this.
   constexpr int kMaxDepth = 1000;
   std::set<std::string> reached = {root->name};

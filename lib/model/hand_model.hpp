@@ -64,7 +64,7 @@ struct RoutingPoint {
   LinearExpr x, y, z;  // in the link frame
 };
 
-// A constant moment arm (seed §6.4.1, App. B): a pulley of radius a on a
+// A constant moment arm (thesis §6.4.1, App. B): a pulley of radius a on a
 // revolute joint adds -a q to the tendon length, so tension delta gives the
 // joint the torque delta a (positive = flexion), linear in a.
 struct TendonPulley {

@@ -4,7 +4,7 @@
 // numbers and parameter names in which at most one factor is a free
 // parameter: the fixed factors are folded into the coefficient with their
 // values when the design loads, so the expression stays linear in the free
-// parameters, in the way the global design QP (seed App. B) needs. A lone
+// parameters, in the way the global design QP (thesis App. B) needs. A lone
 // fixed parameter name ("r") stays a term of its own (it is not folded).
 #pragma once
 

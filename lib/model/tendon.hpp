@@ -1,5 +1,5 @@
-// Tendons as routing points fixed in link frames (seed §6.2.2, Figure 6.1)
-// and pulleys (constant moment arms, seed §6.4.1): length = sum of straight
+// Tendons as routing points fixed in link frames (thesis §6.2.2, Figure 6.1)
+// and pulleys (constant moment arms, thesis §6.4.1): length = sum of straight
 // segments - sum over pulleys of radius * q_joint; tension delta gives joint
 // torques tau = -(dL/dq)' delta, so the tendon Jacobian is J_d = -dL/dq.
 #pragma once

@@ -1,4 +1,4 @@
-// Simulated annealing after Ingber (1989), as the seed uses it (§4.2,
+// Simulated annealing after Ingber (1989), as the thesis uses it (§4.2,
 // Algorithm 1; §5.5; appendix A), generic over a bounded state vector and an
 // energy callback (lower is better; the planner's energy is -Q).
 //
@@ -24,7 +24,7 @@
 // acceptance temperature; each c is set so that T reaches the given final
 // value at the last iteration (or at the restart period). Acceptance
 // (Metropolis): a state of lower or equal energy is always taken, a worse one
-// with probability exp(-(E' - E)/T_acc). (The seed's Algorithm 1 writes
+// with probability exp(-(E' - E)/T_acc). (The thesis' Algorithm 1 writes
 // "ProbabilityJump > 0.5"; with a uniform draw in its place this is the
 // standard rule Ingber uses.)
 //
@@ -58,7 +58,7 @@ double ingber_jump_inverse(double y, double temperature);
 double ingber_jump_pdf(double y, double temperature);
 // (A.3): density of y when u ~ N(u_t, 1 - sigma) truncated to [-1, 1]:
 //     n(y^-1(x)) / Z * |d y^-1 / dx| = n(y^-1(x)) / Z * 2 PDF_y(x),
-// Z = P(-1 <= u <= 1). (The seed writes n(y^-1(x)) PDF_y(x): the same shape,
+// Z = P(-1 <= u <= 1). (The thesis writes n(y^-1(x)) PDF_y(x): the same shape,
 // without the constant 2/Z that makes it integrate to one.) sigma < 1.
 double biased_jump_pdf(double y, double temperature, double u_target, double sigma);
 
@@ -77,15 +77,15 @@ struct JumpDraw {
 JumpDraw draw_jump(Random& rng, double temperature, std::optional<double> target_jump, double sigma, int max_bias_draws);
 
 struct AnnealSettings {
-  long iterations = 70000;  // the seed's (§4.2)
+  long iterations = 70000;  // the thesis' (§4.2)
   std::uint64_t seed = 1;
   double generating_t0 = 1.0;  // T of (A.1): jumps in units of each variable's range
   double generating_final = 1e-4;
   double acceptance_t0 = 1.0;  // in energy units
   double acceptance_final = 1e-4;
   int schedule_dimension = 0;  // D in k^(1/D); 0: the number of variables
-  long restart_every = 0;      // reset the temperatures every this many iterations (seed §5.3.3: 2000); 0: never
-  int best_count = 20;         // the seed's best list
+  long restart_every = 0;      // reset the temperatures every this many iterations (thesis §5.3.3: 2000); 0: never
+  int best_count = 20;         // the thesis' best list
   int max_illegal_draws = 100;   // neighbours tried per iteration before it counts as stuck
   int max_start_draws = 10000;   // uniform states tried for the start
   int max_bound_draws = 20;      // redraws of a jump that leaves the bounds, then clamp

@@ -1,10 +1,10 @@
-// The contact-distance quality of pre-grasps (seed §4.1, (4.5)-(4.6)). For
+// The contact-distance quality of pre-grasps (thesis §4.1, (4.5)-(4.6)). For
 // each desired contact i (a point on the hand with its outward surface
-// normal n_i, seed Figure 4.1) let o_i be the vector from the point to the
+// normal n_i, thesis Figure 4.1) let o_i be the vector from the point to the
 // nearest point of the object's surface. Then
 //     Delta_i = |o_i| / gamma + (1 - n_i . o_i / |o_i|)          (4.5)
 //     Q       = sum_i (1 - Delta_i)                              (4.6)
-// with gamma = 0.05 m (the seed's 50 mm): Q is largest when every desired
+// with gamma = 0.05 m (the thesis' 50 mm): Q is largest when every desired
 // contact sits on the object with its normal facing it. A desired contact on
 // the surface (|o_i| = 0) has no direction: its angular term is taken as 0.
 // The planner minimizes the energy -Q.

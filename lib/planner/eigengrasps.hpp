@@ -1,10 +1,10 @@
-// Eigengrasp subspaces (seed ch. 3, (4.2)-(4.4)): a hand posture
+// Eigengrasp subspaces (thesis ch. 3, (4.2)-(4.4)): a hand posture
 //     q = q_m + sum_i a_i e_i,    a_i in [a_min_i, a_max_i],
 // with q_m the origin ("mean") posture and e_i the eigengrasps, vectors over
 // the design's dofs. A subspace lives in its own file beside the design,
 // designs/<hand>/eigengrasps.yaml (format eigenhand-eigengrasps/1, README
 // "Eigengrasp file"), which may also list the hand's "desired contact"
-// locations (seed Figure 4.1) for the planner's energies. Every error is an
+// locations (thesis Figure 4.1) for the planner's energies. Every error is an
 // io::InputError naming the file and line.
 #pragma once
 
@@ -16,7 +16,7 @@
 
 namespace eigenhand::planner {
 
-// A virtual contact location fixed to a link (seed Figure 4.1): a point and
+// A virtual contact location fixed to a link (thesis Figure 4.1): a point and
 // the unit normal of the link's surface there, pointing away from the link
 // (toward where the object should be), both in the link frame.
 struct DesiredContact {

@@ -1,14 +1,14 @@
-// Eigengrasp grasp planning (seed ch. 4, Algorithm 1): simulated annealing
+// Eigengrasp grasp planning (thesis ch. 4, Algorithm 1): simulated annealing
 // over the wrist pose and the eigengrasp amplitudes with the contact-distance
 // energy -Q of (4.5)-(4.6), then the best distinct pre-grasps closed by the
 // quasistatic closing simulation (lib/sim/closing.hpp) and kept if the final
 // contacts are form-closed (GWS epsilon > 0, friction cones of the closing's
-// friction_edges), as the seed judges its closed pre-grasps (§4.3). A closing
+// friction_edges), as the thesis judges its closed pre-grasps (§4.3). A closing
 // that stops at an unstable contact event (closing_slip, closing_unbalanced:
 // an underactuated finger whose tendon the contact cannot balance) keeps the
 // contacts it had; its status goes with the grasp.
 //
-// State (8 variables for 2 eigengrasps, as in the seed): the palm (base
+// State (8 variables for 2 eigengrasps, as in the thesis): the palm (base
 // frame) in the object's frame, position p (3) inside the object's bounding
 // box grown by the hand's reach, and orientation as a rotation vector r (3),
 // each component in [-pi, pi] (every rotation has such a vector); then the
@@ -52,7 +52,7 @@ namespace eigenhand::planner {
 enum class PlannerEnergy { contact_distance, potential_quality };
 const char* to_string(PlannerEnergy e);
 
-// The interactive planner's palm pose (seed §5.3.1, Figure 5.2): from the
+// The interactive planner's palm pose (thesis §5.3.1, Figure 5.2): from the
 // operator's wrist pose W (the palm frame in the object's frame), the palm
 // moves |l| along a direction d inside a cone of half-angle max_angle around
 // the approach direction l (palm frame), and turns with it: palm =

@@ -73,7 +73,7 @@ OperatorStream read_operator_stream(const std::string& path, const EigengraspSpa
       throw InputError(path, lineno, "time: " + f[0] + " comes before the previous sample's");
     const Eigen::Vector3d r(v[4], v[5], v[6]);
     // stableNorm: |r|^2 overflows for components near 1e154 and more (fuzz
-    // finding #19: a NaN wrist). An angle beyond 1000 rad is no tracker's
+    // finding 19: a NaN wrist). An angle beyond 1000 rad is no tracker's
     // output and has lost its precision: refused.
     const double angle = r.stableNorm();
     if (!(angle <= 1000.0))

@@ -1,4 +1,4 @@
-// Interactive grasp planning (seed ch. 5): an operator's stream of wrist poses
+// Interactive grasp planning (thesis ch. 5): an operator's stream of wrist poses
 // and (optionally) eigengrasp amplitudes with confidences drives the search,
 // which runs in two stages (§5.3.3): simulated annealing in the calling
 // thread over the cone parameterization [|l|, theta, phi, amplitudes]
@@ -56,7 +56,7 @@ struct InteractiveSettings {
   int candidates_per_run = 3;    // best distinct pre-grasps of each run queued for closing
   InteractiveSettings() {
     planner.cone = ConeSearch{};
-    planner.annealing.restart_every = 2000;  // seed §5.3.3
+    planner.annealing.restart_every = 2000;  // thesis §5.3.3
     planner.annealing.best_count = 20;
   }
 };

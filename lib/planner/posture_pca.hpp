@@ -1,4 +1,4 @@
-// Eigengrasps by principal component analysis of recorded postures (seed
+// Eigengrasps by principal component analysis of recorded postures (thesis
 // ch. 3: the eigengrasps of Santello et al. are the principal components of
 // recorded hand postures). The covariance of the postures is decomposed by
 // Eigen's SelfAdjointEigenSolver; the k leading eigenvectors become the

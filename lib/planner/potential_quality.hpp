@@ -1,4 +1,4 @@
-// The potential quality of a pre-grasp (seed §5.3.2, (5.1)): a grasp wrench
+// The potential quality of a pre-grasp (thesis §5.3.2, (5.1)): a grasp wrench
 // space built as if every desired contact touched the object, each contact's
 // wrenches scaled by its closeness 1 - Delta_i (Delta_i of (4.5)), contacts
 // with 1 - Delta_i <= 0 left out:

@@ -1,6 +1,6 @@
 // Grasps of planar objects by a planar hand of serial fingers (such as
 // designs/gripper2f), built by closing the fingers on each placement of each
-// object the way an underactuated finger wraps (seed §6.4.2 builds its pool by
+// object the way an underactuated finger wraps (thesis §6.4.2 builds its pool by
 // hand in GraspIt!; this is the automatic counterpart).
 //
 // Closing model, per finger, from its start posture (all joints 0 unless the
@@ -15,7 +15,7 @@
 // The fingers close independently (a pulley lets one finger flex on while the
 // other is blocked).
 //
-// Geometry is exact and 2-D (shared/design/conventions.md): link boxes
+// Geometry is exact and 2-D (docs/conventions.md): link boxes
 // x in [-hw, hw], y in [r, r + d] in the link frame, with the inner face on
 // the side a positive joint angle moves the link toward; the palm box in the
 // base frame. For each turning joint the touch angle is the first root of the

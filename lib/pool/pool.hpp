@@ -1,4 +1,4 @@
-// Grasp pools (format eigenhand-pool/1, shared/design/conventions.md): the
+// Grasp pools (format eigenhand-pool/1, docs/conventions.md): the
 // purely geometric description of grasps that analysis and design consume.
 #pragma once
 

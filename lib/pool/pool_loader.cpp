@@ -13,7 +13,7 @@ using io::Node;
 namespace {
 
 // ---- soft_model: e_z derived from the contact's geometry and materials
-// (seed ch. 7.3, App. C; lib/contact/soft_finger.hpp) instead of given as `torsion`.
+// (thesis ch. 7.3, App. C; lib/contact/soft_finger.hpp) instead of given as `torsion`.
 
 // A radius of curvature (m, negative for concave) or a modulus (Pa) where
 // YAML's .inf means flat or rigid; as_double takes finite numbers only.
@@ -52,7 +52,7 @@ double read_poisson(const Node& map, const std::string& key) {
 }
 
 // The object's principal radii and the angle, from `object_radii` (+ `angle`)
-// or fitted to a mesh (seed §7.3; lib/geometry/curvature.hpp):
+// or fitted to a mesh (thesis §7.3; lib/geometry/curvature.hpp):
 //
 //   object_mesh: meshes/mug.off        # OFF, OBJ, STL, PLY, in metres; relative to the pool file's folder
 //   object_point: [0.01, 0.0, 0.035]  # the contact point, in the mesh file's own coordinates

@@ -1,4 +1,4 @@
-// Writes a Pool as eigenhand-pool/1 YAML (shared/design/conventions.md) that
+// Writes a Pool as eigenhand-pool/1 YAML (docs/conventions.md) that
 // load_pool() reads back identically: every number in the shortest decimal
 // form that parses back to the same double (std::to_chars, up to 17
 // significant digits, so never fewer digits than the value holds; -0 is

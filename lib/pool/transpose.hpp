@@ -1,4 +1,4 @@
-// A grasp's "transpose" (seed §6.4.2): the same grasp with the hand turned
+// A grasp's "transpose" (thesis §6.4.2): the same grasp with the hand turned
 // 180 degrees about the wrist roll axis (the base y axis), so that the left
 // and right fingers swap roles. For a design whose links and joints come in
 // mirror pairs left_X / right_X (such as designs/gripper2f):

@@ -1,8 +1,8 @@
-// Grasp wrench space quality (seed §2.1.3; Ferrari & Canny 1992): the norm-1
+// Grasp wrench space quality (thesis §2.1.3; Ferrari & Canny 1992): the norm-1
 // GWS is the convex hull of every contact's wrenches of unit normal force,
 // and its epsilon is the radius of the largest origin-centred ball inside it
 // (the worst-case disturbance the grasp resists per newton of total normal
-// force); the seed prunes grasps with epsilon below 0.05 (§6.3).
+// force); the thesis prunes grasps with epsilon below 0.05 (§6.3).
 //
 // The wrench points are the columns of grasp::GraspBlocks::G (the edge-form
 // generators of lib/contact/wrench_samples.hpp: [n;0] and [n;0] + w_j per

@@ -18,7 +18,7 @@ std::vector<GwsQuality> pool_quality(const model::HandModel& m, const pool::Pool
 
 struct QualityReportContext {
   std::string design_name, design_file, pool_file;
-  double threshold = 0.05;  // the count of grasps with epsilon >= threshold is reported (seed §6.3 prunes below 0.05)
+  double threshold = 0.05;  // the count of grasps with epsilon >= threshold is reported (thesis §6.3 prunes below 0.05)
 };
 
 std::string render_quality_table(const QualityReportContext& c, const model::HandModel& m, const pool::Pool& p,

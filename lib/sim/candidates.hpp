@@ -1,4 +1,4 @@
-// Candidate grasps after the seed (§6.3.2, Figure 6.2): the hand approaches
+// Candidate grasps after the thesis (§6.3.2, Figure 6.2): the hand approaches
 // along each axis of the object's bounding box, in both directions, with its
 // closing axis aligned with each of the two other axes, from offsets spread
 // over the face it approaches (a Halton sequence, so any count is evenly
@@ -95,7 +95,7 @@ CandidateResult run_candidate(const model::HandModel& m, const std::vector<doubl
                               const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,
                               const CandidateSettings& s);
 
-// The hand touched the object (the seed's #G counts these): it came near it
+// The hand touched the object (the thesis' #G counts these): it came near it
 // and the closing made at least one contact.
 bool touched(const CandidateResult& r);
 

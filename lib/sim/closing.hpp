@@ -1,4 +1,4 @@
-// Quasistatic grasp execution for underactuated compliant hands (seed §6.3,
+// Quasistatic grasp execution for underactuated compliant hands (thesis §6.3,
 // Algorithm 2). The hand's actuation rises from zero to the design's level,
 // every actuator at the same fraction s of its force. At each level, the
 // joints that still move freely sit at the equilibrium of tendon and springs,
@@ -57,7 +57,7 @@ struct ClosingSettings {
   // Largest unbalanced wrench ||(f, tau/rho)|| allowed at a contact event
   // during closing, as a fraction of the largest actuator force.
   double unbalance_limit = 0.2;
-  double min_epsilon = 0.05;  // GWS epsilon below which a final grasp is pruned (seed §6.3)
+  double min_epsilon = 0.05;  // GWS epsilon below which a final grasp is pruned (thesis §6.3)
   // Contacts the closing creates: friction, model (empty: the design's), e_z.
   double friction = 0.5;
   std::string contact_model;  // "", "pcwf" or "soft"
@@ -76,7 +76,7 @@ struct ClosingSettings {
   int max_steps = 20000;  // advancement steps before giving up (status step_limit)
   int max_newton_iterations = 50;
   bool trace = false;  // keep every accepted step in ClosingResult::trace
-  // The object is held in place while the hand closes, as the seed closes
+  // The object is held in place while the hand closes, as the thesis closes
   // its dexterous hands (GraspIt's "close all fingers"): a contact event
   // whose forces are infeasible or too unbalanced stops the touching link's
   // joints only, not the closing; the final grasp is judged as always. Off:

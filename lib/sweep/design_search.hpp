@@ -1,4 +1,4 @@
-// Continuous design search with NLopt (issue 6, item 4): past the grid, over
+// Continuous design search with NLopt: past the grid, over
 // the same ratios or any free design parameters within the design's bounds.
 // Each evaluation re-closes every candidate of every object at the point
 // (like one sweep cell). The default objective is the grid's own measure,

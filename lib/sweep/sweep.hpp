@@ -1,4 +1,4 @@
-// Design sweeps (seed §6.4.1, Figure 6.4): for every cell of a grid of design
+// Design sweeps (thesis §6.4.1, Figure 6.4): for every cell of a grid of design
 // parameters (e.g. torque ratio x stiffness ratio), reload the design with
 // the cell's values, re-run the closing analysis of every candidate grasp of
 // every object (both the pre-contact posture and the forces depend on the
@@ -29,7 +29,7 @@ namespace eigenhand::sweep {
 
 struct ObjectCounts {
   int candidates = 0;       // analysed
-  int touched = 0;          // the hand touched the object (seed's #G counts these)
+  int touched = 0;          // the hand touched the object (thesis' #G counts these)
   int stable = 0;           // closing status stable
   int solver_failures = 0;  // closings that ended in solver_failure (counted, not stable)
 };

@@ -1,5 +1,5 @@
 // What a sweep reports: per object, each cell's stable count normalized by
-// that object's best cell (seed §6.4.1: "normalized to a scale of 0 to 1
+// that object's best cell (thesis §6.4.1: "normalized to a scale of 0 to 1
 // through division by the maximum number of grasps found for that object"),
 // their mean over objects, and the best cells; as a tidy CSV (one row per
 // cell and object, then the cell's average; a failed cell is a row with

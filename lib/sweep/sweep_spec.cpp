@@ -17,7 +17,7 @@ namespace {
 
 // Every cell keeps each candidate's start pose (about 200 bytes) until it is
 // done, all pending cells at once: 100,000 per object is some 100 MB per
-// cell for five objects, and days of closing (the seed used 150-1,000).
+// cell for five objects, and days of closing (the thesis used 150-1,000).
 constexpr int kMaxCandidates = 100000;
 constexpr const char* kCandidatesRange = "candidates must be between 1 and 100000";
 

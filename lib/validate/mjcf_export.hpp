@@ -38,7 +38,7 @@
 //  - contacts: friction mu on every geom (MuJoCo takes the larger of two, so
 //    all pairs see mu); soft contacts -> condim 4 with torsional friction
 //    e_z (the torsion bound |tau_n| <= e_z f_n of conventions.md), pcwf ->
-//    condim 3; cone="elliptic" (the soft-finger ellipsoid of the seed is
+//    condim 3; cone="elliptic" (the soft-finger ellipsoid of the thesis is
 //    exactly MuJoCo's elliptic condim-4 cone). Hand geoms never collide with
 //    each other (contype/conaffinity), only with the object, as in the
 //    quasistatic model.

@@ -1,5 +1,5 @@
 // Dynamic validation of a grasp in MuJoCo (Debian's libmujoco 2.2.2), after
-// the seed's dynamic test behind its Table 6.1: the hand closes on the object
+// the thesis' dynamic test behind its Table 6.1: the hand closes on the object
 // in the exported model (mjcf_export.hpp), then gravity pulls the object along
 // each of the six axis directions of the hand's frame in turn, and the grasp
 // is held if the object stays within a tolerance of where the closing left it.
@@ -8,7 +8,7 @@
 // same result bit for bit):
 //  1. close: every motor's control ramps linearly from 0 to its actuator's
 //     force over `close_time`, then stays there for `settle_time`. As in the
-//     quasistatic closing (seed Algorithm 2), the object does not move while
+//     quasistatic closing (thesis Algorithm 2), the object does not move while
 //     the hand closes (`hold_object_while_closing`: its pose and velocity are
 //     put back after every step, so it is immovable, and it never flies off
 //     at a first touch). Gravity is off.

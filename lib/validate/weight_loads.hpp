@@ -1,5 +1,5 @@
 // The object's weight in the quasistatic analysis of `eigenhand validate`
-// (the counterpart of its MuJoCo rollouts, seed Table 6.1): the closing's
+// (the counterpart of its MuJoCo rollouts, thesis Table 6.1): the closing's
 // final QP is solved again with the weight at the centre of mass along each
 // of the rollout's six gravity directions, at 1, 2 and 4 times the weight,
 // and the lift's load capacity (how many times its weight a stable grasp

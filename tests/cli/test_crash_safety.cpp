@@ -1,4 +1,4 @@
-// Crash-safe outputs (issue 9, item 4): a command killed with SIGKILL at any
+// Crash-safe outputs: a command killed with SIGKILL at any
 // moment leaves each of its output files either absent or complete, never
 // partial. Every command writes through io::write_file_atomically (temporary
 // file in the same folder, fsync, rename) and optimize publishes its output

@@ -1,6 +1,6 @@
 // Every command that writes results gives byte-identical files when run twice
-// on the same input, and for 1 or 2 threads where it has --threads (issue 9,
-// item 3). Each run is small (the shipped pools, at most 140 grasps; a few
+// on the same input, and for 1 or 2 threads where it has --threads.
+// Each run is small (the shipped pools, at most 140 grasps; a few
 // candidates) so the whole file stays within a few seconds; optimize draws
 // its plots once. Under EIGENHAND_TEST_SCALE < 1 (sanitizer runs) some
 // variants are left out, never the comparison of 1 and 2 threads or of two runs.

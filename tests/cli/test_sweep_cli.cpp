@@ -1,4 +1,4 @@
-// `eigenhand sweep` end to end (issue 6): 1 thread, 2 threads and 2 MPI
+// `eigenhand sweep` end to end: 1 thread, 2 threads and 2 MPI
 // ranks give byte-identical CSV and JSON; a sweep killed with SIGKILL and run
 // again resumes from its checkpoint and gives the same files as an
 // uninterrupted run; bad input exits 2 naming file and line, writing nothing;

@@ -203,7 +203,7 @@ TEST(Hertz, IntegratedPressureGivesTheLoadAndTheSeedMomentForACircle) {
 
 // For an ellipse the moment arm sqrt(x^2 + y^2) averages to the mean radius
 // 2 a E(e) / pi, not to sqrt(ab): the integral matches torsion_exact to 1e-9,
-// and the seed's closed form falls short by exactly sqrt(ab) / (2 a E(e) / pi).
+// and the thesis' closed form falls short by exactly sqrt(ab) / (2 a E(e) / pi).
 TEST(SoftFinger, EllipticalContactsFollowTheMeanRadiusNotSqrtAb) {
   for (const SoftModel model : {SoftModel::winkler, SoftModel::hertz}) {
     for (const PrincipalRadii object : {PrincipalRadii{0.02, 0.02}, PrincipalRadii{0.05, kInf}, PrincipalRadii{0.004, -0.5}}) {
@@ -227,7 +227,7 @@ TEST(SoftFinger, EllipticalContactsFollowTheMeanRadiusNotSqrtAb) {
       EXPECT_EQ(soft_finger_model(in).torsion, r.torsion_exact);
     }
   }
-  // The size of the seed's shortfall at a/b = 2: 0.917.
+  // The size of the thesis' shortfall at a/b = 2: 0.917.
   EXPECT_NEAR(torsion_seed(SoftModel::winkler, 1, 2, 1) / torsion_exact(SoftModel::winkler, 1, 2, 1), 0.9172, 1e-4);
 }
 

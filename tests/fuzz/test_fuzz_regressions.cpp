@@ -104,8 +104,8 @@ TEST(FuzzRegressions, DesignNamesAnUnusableUrdf) {
 
 TEST(FuzzRegressions, Urdfs) {
   // URDFs, with the shipped spec naming them: urdfdom refuses most (and
-  // leaked memory on one: tools/ci/lsan.supp; TinyXML overread another, #17);
-  // the loader refuses the loop urdfdom let through (#18: the walk of the
+  // leaked memory on one: tools/ci/lsan.supp; TinyXML overread another, finding 17);
+  // the loader refuses the loop urdfdom let through (finding 18: the walk of the
   // tree recursed until the stack overflowed).
   const std::map<std::string, std::string> expected = {
       {"joint-loop-stack-overflow",
@@ -125,7 +125,7 @@ TEST(FuzzRegressions, Urdfs) {
   EXPECT_GT(seen, 2);
 }
 
-// #18's other half: a chain deeper than the loader walks (a tree, but 1,001
+// finding 18's other half: a chain deeper than the loader walks (a tree, but 1,001
 // joints from the root) is refused, not recursed into.
 TEST(FuzzRegressions, UrdfChainsDeeperThanAThousandJoints) {
   std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n  <link name=\"l0\"/>\n";
@@ -201,7 +201,7 @@ TEST(FuzzRegressions, PosturesCsv) {
       {"mean-an-ulp-beyond-joint-limit", ""},
       {"identical-postures-rounding-noise-fitted", "the postures are all the same: no variance to explain"},
       // A posture value of 1e-320 (subnormal): the fitted origin 3.335e-321
-      // was written, and the YAML reader (std::stod) refused it (#20).
+      // was written, and the YAML reader (std::stod) refused it (finding 20).
       {"subnormal-mean-refused-by-yaml", ""},
   };
   const model::HandModel sdm4f = model::load_design(data + "/designs/sdm4f");
@@ -239,7 +239,7 @@ TEST(FuzzRegressions, PosturesCsv) {
 
 TEST(FuzzRegressions, OperatorStreams) {
   // The interactive planner's stream (plan --interactive --input): a rotation
-  // vector with a component of 1e306 overflowed |r|^2 and made a NaN wrist (#19).
+  // vector with a component of 1e306 overflowed |r|^2 and made a NaN wrist (finding 19).
   const std::map<std::string, std::string> expected = {
       {"huge-rotation-vector-nan-wrist", "rx, ry, rz: a rotation vector of 1e+306 rad; at most 1000"},
   };

@@ -1,4 +1,4 @@
-// Fuzz finding #17 (tests/fuzz/README.md): TinyXML 2.6.2 steps over the
+// Fuzz finding 17 (tests/fuzz/README.md): TinyXML 2.6.2 steps over the
 // terminating NUL when the text ends in a UTF-8 lead byte, and reads on into
 // whatever follows the string. io::pad_for_tinyxml keeps that step inside the
 // buffer. Both halves are shown on text we own, so what TinyXML reads past the

@@ -1,6 +1,6 @@
 // Time to build one soft contact model from a mesh: load the file, fit the
 // object's principal curvatures at the contact, derive e_z (Winkler) — the
-// step the seed's FEA takes 1-3 minutes for (§7.2). A report, not a test:
+// step the thesis' FEA takes 1-3 minutes for (§7.2). A report, not a test:
 //
 //   build/tests/bench_curvature [repetitions]
 //

@@ -2,7 +2,7 @@
 // object_mesh, object_point, ...; lib/pool/pool_loader.cpp): the same torsion
 // as the same contact given the object's radii, and bad keys reported at their line.
 //
-// Tolerance: e_z goes as (R' R'')^(1/8) (Winkler, seed App. C), so the fit's
+// Tolerance: e_z goes as (R' R'')^(1/8) (Winkler, thesis App. C), so the fit's
 // curvature error (0.4 % on the sphere with the default 40-vertex patch, a
 // quadric's quartic bias) shows in the torsion at a quarter of that; 0.3 %
 // leaves room for it and fails at anything else.

@@ -41,7 +41,7 @@ TEST(ObjReader, ShippedObjFilesLoadAsAssimpLoadsThem) {
   for (const char* folder : {"pools", "designs"})
     for (const auto& e : fs::recursive_directory_iterator(fs::path(data) / folder))
       if (e.is_regular_file() && e.path().extension() == ".obj") files.push_back(e.path().string());
-  ASSERT_GE(files.size(), 8u);  // pools/objects: the seed's five test objects and three primitives
+  ASSERT_GE(files.size(), 8u);  // pools/objects: the thesis' five test objects and three primitives
   for (const std::string& f : files) {
     SCOPED_TRACE(f);
     const geometry::Mesh ours = geometry::load_mesh(f);

@@ -1,5 +1,5 @@
 // The shipped test-object meshes (pools/objects/, made by
-// tools/objects/make_objects.py; issue 5, item 4), as loaded through
+// tools/objects/make_objects.py), as loaded through
 // geometry::load_mesh: closed, oriented 2-manifolds wound outward, each shell a
 // topological sphere, bounding boxes of the documented sizes centred at the
 // origin (pools/objects/README.md), primitive volumes within the derived

@@ -1,4 +1,4 @@
-// Constant-moment-arm tendon elements (pulleys, seed §6.4.1 and App. B) and
+// Constant-moment-arm tendon elements (pulleys, thesis §6.4.1 and App. B) and
 // parameter products with at most one free factor, with load-time overrides.
 // Designs are built in a scratch folder from the shipped gripper2f files.
 #include <gtest/gtest.h>

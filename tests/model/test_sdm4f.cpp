@@ -116,7 +116,7 @@ void expect_ratios(const model::HandModel& m, double torque_ratio, double stiffn
 
 TEST(Sdm4f, TendonAndSpringRatios) {
   expect_ratios(sdm4f(), 0.6, 0.3);
-  // Reloading with overrides moves both ratios (issue 6's sweep).
+  // Reloading with overrides moves both ratios (the design sweep).
   const auto m = model::load_design(test::data("designs/sdm4f"), {{"torque_ratio", 0.4}, {"stiffness_ratio", 0.7}});
   expect_ratios(m, 0.4, 0.7);
   const auto m2 = model::load_design(test::data("designs/sdm4f"), {{"torque_ratio", 1.0}, {"stiffness_ratio", 0.1}});

@@ -1,4 +1,4 @@
-// Simulated annealing after Ingber (1989) (seed §4.2, §5.5, appendix A): the
+// Simulated annealing after Ingber (1989) (thesis §4.2, §5.5, appendix A): the
 // neighbour function (A.1) and its densities (A.2)/(A.3) by histograms, the
 // biased jump with sigma = 1, the schedule, reproducibility, the best list,
 // and illegal states.
@@ -113,7 +113,7 @@ TEST(Ingber, UnbiasedNeighbourDensityIsA2) {
 }
 
 // (A.3): u ~ N(u_t, 1 - sigma) on [-1, 1], with the target jump 0.5 of the
-// seed's Figure 5.8. Same bounds as above; the biased draws also fail the
+// thesis' Figure 5.8. Same bounds as above; the biased draws also fail the
 // unbiased density (A.2) by far, so the test tells the two apart.
 TEST(Ingber, BiasedNeighbourDensityIsA3) {
   for (const double t : {0.3, 0.02}) {

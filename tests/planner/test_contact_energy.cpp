@@ -1,4 +1,4 @@
-// The contact-distance quality (seed (4.5)-(4.6)) on a hand-computed case,
+// The contact-distance quality (thesis (4.5)-(4.6)) on a hand-computed case,
 // and the mesh queries behind it against FCL.
 #include <gtest/gtest.h>
 

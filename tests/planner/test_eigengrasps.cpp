@@ -1,4 +1,4 @@
-// Eigengrasp subspaces (seed (4.2)): projection onto the subspace and back,
+// Eigengrasp subspaces (thesis (4.2)): projection onto the subspace and back,
 // clamping to the joint limits, and the file format's checks (FILE:LINE).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The planner's problem (seed ch. 4): state layout, legality (joint limits,
+// The planner's problem (thesis ch. 4): state layout, legality (joint limits,
 // collision, a hand inside the object), the energy against the contact
 // quality computed by hand from the kinematics, distinctness, and a short
 // seeded plan on gripper2f that closes its best pre-grasps reproducibly.

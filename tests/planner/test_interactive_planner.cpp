@@ -1,4 +1,4 @@
-// The interactive planner (seed ch. 5, lib/planner/interactive_planner.hpp):
+// The interactive planner (thesis ch. 5, lib/planner/interactive_planner.hpp):
 // the cone parameterization, the operator stream reader's errors, a still
 // wrist that yields form-closed grasps, determinism whatever the thread
 // count, sigma = 1 targets that pin an amplitude, and a moved wrist that

@@ -169,7 +169,7 @@ TEST(PlanCli, DimensionsTakeTheFirstEigengrasps) {
   EXPECT_NE(bad.output.find("defines 6 eigengrasps"), std::string::npos) << bad.output;
 }
 
-// --trace: the annealing's progress (the seed's Figure 4.4): a row every
+// --trace: the annealing's progress (the thesis' Figure 4.4): a row every
 // --trace-every iterations per run, the best quality never falls, and the
 // last row's best is the quality of the run's best pre-grasp.
 TEST(PlanCli, TraceRecordsTheBestQualityAlongTheRun) {

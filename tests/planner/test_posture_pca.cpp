@@ -1,4 +1,4 @@
-// Eigengrasps by PCA (seed ch. 3): synthetic postures in a known 2-D
+// Eigengrasps by PCA (thesis ch. 3): synthetic postures in a known 2-D
 // subspace plus small noise give that subspace back, with nearly all the
 // variance in two components; the posture CSV's checks.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Numerical robustness (issue 9, item 5): each degenerate input gives a clear
+// Numerical robustness: each degenerate input gives a clear
 // error or a reported status, never a crash, a hang or a silent zero. One
 // test per case; where another suite already covers a case it is named here.
 //

@@ -113,7 +113,7 @@ struct Sdm {
 };
 
 // The shipped cylinder (r 35 mm) lying across the palm, centred: the four
-// fingers close on it and, with the palm, hold it (seed Figure 6.3, bottom row).
+// fingers close on it and, with the palm, hold it (thesis Figure 6.3, bottom row).
 TEST(ClosingSdm4f, CentredCylinderIsEnvelopedAndStable) {
   Sdm h;
   const geometry::CollisionMesh cyl(geometry::load_mesh(EIGENHAND_DATA_DIR "/pools/objects/cylinder.obj"));
@@ -273,7 +273,7 @@ TEST(ClosingSdm4f, FingertipsCurlingAwayFromAWallDoNotStop) {
 
 // The mug approached from its handle's side, not centred (3 cm off its axis
 // across the closing direction), with the handle inside the finger span
-// (seed Figure 6.3, top row): the grasp does not hold.
+// (thesis Figure 6.3, top row): the grasp does not hold.
 TEST(ClosingSdm4f, MugWithTheHandleInsideTheFingerSpanIsNotStable) {
   Sdm h;
   const geometry::CollisionMesh mug(geometry::load_mesh(EIGENHAND_DATA_DIR "/pools/objects/mug.obj"));

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Test of tools/plot-sweep (issue 6): re-plotting a sweep's tidy CSV.
+"""Test of tools/plot-sweep: re-plotting a sweep's tidy CSV.
 
 usage: /usr/bin/python3 tests/tools/test_plot_sweep.py TOOLS/plot-sweep
 

@@ -51,7 +51,7 @@ int run_analyze(const AnalyzeOptions& o) {
 Runner add_analyze_command(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   app.description(
-      "Solve the quasistatic equilibrium QP (seed §6.3) of every grasp of a pool and label it stable, unbalanced or slip.\n"
+      "Solve the quasistatic equilibrium QP (thesis §6.3) of every grasp of a pool and label it stable, unbalanced or slip.\n"
       "Defaults: the shipped gripper2f design and pools/gripper2f-basics.yaml.\n"
       "Exit 0 on success (whatever the verdicts), 2 on bad input, 1 if a solver failed on some grasp.");
   app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();

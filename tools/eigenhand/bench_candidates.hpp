@@ -1,6 +1,6 @@
 // eigenhand bench candidates: time per candidate grasp analysis (approach +
-// quasistatic closing, seed Algorithm 2) on the SDM hand and the shipped
-// objects, and candidates analysed per second on 1..N threads. The seed
+// quasistatic closing, thesis Algorithm 2) on the SDM hand and the shipped
+// objects, and candidates analysed per second on 1..N threads. The thesis
 // reports 100-200 ms for a stable grasp (§6.3.2). A benchmark, not a test.
 #pragma once
 
@@ -14,7 +14,7 @@ namespace eigenhand::cli {
 
 struct BenchCandidatesOptions {
   ClosingOptions common;
-  std::vector<std::string> objects;  // empty: the five seed objects in pools/objects
+  std::vector<std::string> objects;  // empty: the five thesis objects in pools/objects
   int count = 100;                   // candidates per object
   std::vector<int> threads = {1, 2};
 };

@@ -117,7 +117,7 @@ struct BenchOptimizeOptions {
 };
 
 // The shipped pool with transposes, replicated to `size` grasps with small
-// seeded posture perturbations (1e-3 rad), as the synthetic pools.
+// seeded posture perturbations (1e-3 rad): synthetic pools of any size.
 pool::Pool synthetic_pool(const model::HandModel& m, const pool::Pool& base, int size) {
   pool::Pool p = base;
   const auto map = pool::transpose_map(m);
@@ -201,14 +201,14 @@ Runner add_bench_command(CLI::App& app) {
                                    "time per candidate grasp analysis (approach + closing) and candidates per second, "
                                    "SDM hand on the shipped objects");
   add_bench_candidates_flags(*c, *co);
-  CLI::App* d = app.add_subcommand("anneal", "eigengrasp annealing iterations per second (contact energy, seed ch. 4)");
+  CLI::App* d = app.add_subcommand("anneal", "eigengrasp annealing iterations per second (contact energy, thesis ch. 4)");
   const Runner anneal = add_bench_anneal_flags(*d);
   CLI::App* e = app.add_subcommand("interactive",
-                                   "interactive planner (seed ch. 5): time to the first form-closed grasp per approach "
+                                   "interactive planner (thesis ch. 5): time to the first form-closed grasp per approach "
                                    "on a shipped operator stream, human20 and the glass");
   const Runner interactive = add_bench_interactive_flags(*e);
   CLI::App* v = app.add_subcommand("validate",
-                                   "the quasistatic side of validate --table (seed Table 6.1): approach and analysis "
+                                   "the quasistatic side of validate --table (thesis Table 6.1): approach and analysis "
                                    "time per touched candidate, no MuJoCo");
   const Runner validate = add_bench_validate_flags(*v);
   return [o, oo, co, a, b, d, e, v, anneal, interactive, validate] {

@@ -1,4 +1,4 @@
-// eigenhand bench interactive: the interactive planner's latency (seed ch. 5)
+// eigenhand bench interactive: the interactive planner's latency (thesis ch. 5)
 // on a shipped operator stream: per approach (a sample that moves the wrist),
 // the wall time from the annealing reaching it to the closing of its first
 // form-closed pre-grasp, over repeated replays; and the two stages' rates.
@@ -34,7 +34,7 @@ int run_bench_interactive(const BenchInteractiveOptions& o) {
   planner::InteractiveSettings s;
   s.planner.cone->max_distance = o.cone_distance;
   sim::ClosingSettings closing;
-  closing.hold_object = true;  // the seed's closing of dexterous hands, as Table 4.1 runs it
+  closing.hold_object = true;  // the thesis' closing of dexterous hands, as Table 4.1 runs it
   std::printf(
       "bench interactive: design %s, object %s, stream %s (%zu samples), %d eigengrasps, cone %.3g m, runs of %ld "
       "iterations, %d closing thread(s), %u hardware threads, %d replays\n",
@@ -73,7 +73,7 @@ int run_bench_interactive(const BenchInteractiveOptions& o) {
               *std::min_element(latency.begin(), latency.end()), percentile(latency, 0.5),
               *std::max_element(latency.begin(), latency.end()), latency.size());
   if (missed) std::printf(" (%d approaches without one)", missed);
-  std::printf("\n(the seed: 3.3-3.9 s; the issue's target: < 0.5 s)\n");
+  std::printf("\n(the thesis: 3.3-3.9 s)\n");
   return kOk;
 }
 
@@ -84,7 +84,7 @@ Runner add_bench_interactive_flags(CLI::App& app) {
   app.add_option("--design", o->design, "design (with eigengrasps.yaml beside it)")->capture_default_str();
   app.add_option("--object", o->object, "object mesh")->capture_default_str();
   app.add_option("--input", o->input, "operator stream CSV (plan --interactive --input)")->capture_default_str();
-  app.add_option("--dimensions", o->dimensions, "eigengrasps used (the file's first K; the seed: 2)")
+  app.add_option("--dimensions", o->dimensions, "eigengrasps used (the file's first K; the thesis: 2)")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--cone-distance", o->cone_distance, "m, largest |l| along the search direction")
       ->check(CLI::NonNegativeNumber)->capture_default_str();

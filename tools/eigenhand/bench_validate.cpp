@@ -1,4 +1,4 @@
-// eigenhand bench validate: the quasistatic side of `validate --table` (seed
+// eigenhand bench validate: the quasistatic side of `validate --table` (thesis
 // Table 6.1) alone, timed as the table times it: per touched candidate, the
 // approach, then the closing and analysis from the approach's end (final QP,
 // the weight along six directions at 1, 2 and 4 times, the lift's capacity,
@@ -32,7 +32,7 @@ namespace {
 
 struct BenchValidateOptions {
   ClosingOptions common;
-  std::vector<std::string> objects;  // empty: the five seed objects
+  std::vector<std::string> objects;  // empty: the five thesis objects
   int count = 400;                   // candidates per object, as validate --table
   double density = 500;              // kg/m^3, as validate --table
   int threads = 1;

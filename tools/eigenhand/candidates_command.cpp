@@ -1,8 +1,8 @@
-// eigenhand candidates: candidate grasps of one or more objects (seed §6.3.2,
+// eigenhand candidates: candidate grasps of one or more objects (thesis §6.3.2,
 // Figure 6.2), each closed quasistatically (Algorithm 2); writes the grasps
 // as eigenhand-pool/1 pools with each grasp's closing outcome as a comment,
 // a CSV of every candidate (misses included) and a per-object table in the
-// form of the seed's Table 6.1 (#G, %G, time).
+// form of the thesis' Table 6.1 (#G, %G, time).
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -86,7 +86,7 @@ std::string render_pool_text(const model::HandModel& m, const std::string& objec
   }
   if (p.grasps.empty()) return "";
   wo.header = "GENERATED FILE, do not edit by hand: made by\n    " + command + "\n" + "candidate grasps of " +
-              object_file + " closed quasistatically (seed Algorithm 2): every candidate\n" +
+              object_file + " closed quasistatically (thesis Algorithm 2): every candidate\n" +
               "that touched the object, at its final posture and contacts; the comment above each grasp gives\n" +
               "its closing outcome (the pool's own analysis, `eigenhand analyze`, re-solves the final QP).";
   return pool::render_pool(p, m, wo);
@@ -168,10 +168,10 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
 Runner add_candidates_command(CLI::App& app) {
   auto o = std::make_shared<CandidatesOptions>();
   app.description(
-      "Candidate grasps (seed §6.3.2, Figure 6.2): the hand approaches each object along each axis of its bounding\n"
+      "Candidate grasps (thesis §6.3.2, Figure 6.2): the hand approaches each object along each axis of its bounding\n"
       "box in both directions, its closing axis aligned with each other axis, from offsets spread over the face\n"
       "(Halton points); it advances until a link is within two contact tolerances, then closes quasistatically\n"
-      "(seed Algorithm 2: tension ramp, passive adaptation, QP at every contact event, final QP at the design's\n"
+      "(thesis Algorithm 2: tension ramp, passive adaptation, QP at every contact event, final QP at the design's\n"
       "actuator force, GWS epsilon pruning). Writes the touched candidates as an eigenhand-pool/1 pool (-o) with\n"
       "each grasp's outcome as a comment, every candidate to CSV (default: POOL with .candidates.csv), and prints\n"
       "a per-object table: #G candidates that touched the object, %G the fraction of them stable, and the time.\n"

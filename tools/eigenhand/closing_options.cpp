@@ -33,7 +33,7 @@ void add_closing_flags(CLI::App& app, ClosingOptions& o) {
       ->capture_default_str();
   app.add_option("--max-steps", c.max_steps, "advancement steps before giving up")->capture_default_str();
   app.add_flag("--hold-object", c.hold_object,
-               "hold the object in place while closing (the seed's closing of dexterous hands): a contact event with "
+               "hold the object in place while closing (the thesis' closing of dexterous hands): a contact event with "
                "infeasible or unbalanced forces stops only the touching link's joints");
 }
 

@@ -1,5 +1,5 @@
 // eigenhand contact: the soft-finger torsion coefficient e_z of one contact
-// from its geometry and materials (seed ch. 7.3, App. C; lib/contact/soft_finger.hpp).
+// from its geometry and materials (thesis ch. 7.3, App. C; lib/contact/soft_finger.hpp).
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -78,7 +78,7 @@ int run_contact(const ContactOptions& o) {
   const contact::SoftFingerResult r = contact::soft_finger_model(in);
   if (!r.ok()) throw std::invalid_argument(std::string("no soft-finger model (") + contact::to_string(r.status) + "): " + r.message);
 
-  const char* seed_form = winkler ? "(8/15) mu sqrt(ab), seed eq. 7.7" : "(3 pi/16) mu sqrt(ab), seed eq. 7.8";
+  const char* seed_form = winkler ? "(8/15) mu sqrt(ab), thesis eq. 7.7" : "(3 pi/16) mu sqrt(ab), thesis eq. 7.8";
   const char* exact_form = winkler ? "(8/15) mu * ellipse mean radius" : "(3 pi/16) mu * ellipse mean radius";
   if (o.json) {
     std::cout << "{\"model\": \"" << contact::to_string(in.model) << "\", \"formula\": \"" << contact::to_string(in.formula)
@@ -91,7 +91,7 @@ int run_contact(const ContactOptions& o) {
               << ", \"torsion\": " << json_text(r.torsion) << "}\n";
     return kOk;
   }
-  std::printf("soft-finger contact, %s model (seed ch. 7.3%s), SI units\n", contact::to_string(in.model),
+  std::printf("soft-finger contact, %s model (thesis ch. 7.3%s), SI units\n", contact::to_string(in.model),
               winkler ? ", App. C" : "; Johnson 1985 §4.2, exact elliptical solution");
   std::printf("  load P = %.6g N, friction mu = %.6g\n", in.load, in.friction);
   if (!winkler) std::printf("  effective modulus E* = %.6g Pa\n", r.effective_modulus);
@@ -111,7 +111,7 @@ Runner add_contact_command(CLI::App& app) {
   auto o = std::make_shared<ContactOptions>();
   app.description(
       "The soft-finger torsion coefficient e_z (max torsional moment / normal force, m) of one contact from the principal\n"
-      "radii of curvature of finger and object and their materials (seed ch. 7.3, App. C). SI units throughout.\n"
+      "radii of curvature of finger and object and their materials (thesis ch. 7.3, App. C). SI units throughout.\n"
       "A radius or modulus may be 'inf' (flat, rigid); a concave radius is negative.\n"
       "Exit 0 on success, 2 on bad or degenerate input (e.g. both surfaces flat).");
   app.add_option("--model", o->model, "winkler (thin elastic layer on a rigid base) or hertz (elastic half-spaces)")

@@ -74,7 +74,7 @@ int run_fit(const FitOptions& o) {
 
 Runner add_eigengrasps_command(CLI::App& app) {
   app.description(
-      "Eigengrasp subspaces (seed ch. 3). 'fit': principal components of recorded postures as eigengrasps.");
+      "Eigengrasp subspaces (thesis ch. 3). 'fit': principal components of recorded postures as eigengrasps.");
   app.require_subcommand(1);
   CLI::App* fit = app.add_subcommand(
       "fit",

@@ -1,4 +1,4 @@
-// eigenhand optimize SPEC.yaml: the global design QP over a pool (seed
+// eigenhand optimize SPEC.yaml: the global design QP over a pool (thesis
 // §6.4.2-6.4.3) and the export of the optimized gripper.
 #include <cstdlib>
 #include <filesystem>
@@ -46,7 +46,7 @@ int run_optimize(const OptimizeOptions& o) {
 
   const model::HandModel m = model::load_design(spec.design);
   pool::Pool p = pool::load_pool(spec.pool, m);
-  if (spec.transpose) {  // the seed's pool went from 70 to 140 grasps this way
+  if (spec.transpose) {  // the thesis' pool went from 70 to 140 grasps this way
     const pool::TransposeMap map = pool::transpose_map(m);
     const std::size_t n = p.grasps.size();
     for (std::size_t i = 0; i < n; ++i) p.grasps.push_back(pool::transpose_grasp(map, p.grasps[i]));
@@ -120,7 +120,7 @@ int run_optimize(const OptimizeOptions& o) {
 Runner add_optimize_command(CLI::App& app) {
   auto o = std::make_shared<OptimizeOptions>();
   app.description(
-      "Global design optimization (seed §6.4.2): tendon routes and joint stiffnesses that bring a whole pool closest to\n"
+      "Global design optimization (thesis §6.4.2): tendon routes and joint stiffnesses that bring a whole pool closest to\n"
       "equilibrium, in one convex QP (a provable global optimum). Writes params.yaml/.json, per_grasp.csv, per_grasp.png/.svg\n"
       "and an optimized design folder that 'eigenhand analyze --design' loads. Flags override the spec.");
   app.add_option("spec", o->spec, "optimize spec (eigenhand-optimize/1)")->capture_default_str();

@@ -1,4 +1,4 @@
-// eigenhand plan: eigengrasp grasp planning (seed ch. 4): simulated
+// eigenhand plan: eigengrasp grasp planning (thesis ch. 4): simulated
 // annealing over the palm pose and the eigengrasp amplitudes with the
 // contact-distance energy, the best distinct pre-grasps closed by the
 // quasistatic closing, the form-closed ones written as a pool.
@@ -112,7 +112,7 @@ int run_plan(PlanOptions o) {
   for (int c : counts) var += (c - mean) * (c - mean);
   const double sd = counts.size() > 1 ? std::sqrt(var / static_cast<double>(counts.size() - 1)) : 0.0;
   table << "form-closed grasps of the " << o.best << " best pre-grasps: mean " << fixed(mean, 1) << ", SD " << fixed(sd, 1)
-        << " over " << o.runs << " run(s) (the seed's Table 4.1); annealing " << fixed(anneal_seconds, 1)
+        << " over " << o.runs << " run(s) (the thesis' Table 4.1); annealing " << fixed(anneal_seconds, 1)
         << " s, closing " << fixed(closing_seconds, 1) << " s in all\n";
 
   if (!o.csv.empty()) io::write_file_atomically(o.csv, csv.str());
@@ -127,7 +127,7 @@ int run_plan(PlanOptions o) {
                 " --object " + o.object + " --iterations " + std::to_string(o.iterations) + " --seed " +
                 std::to_string(o.seed) + " --runs " + std::to_string(o.runs) + " -o " + o.output +
                 "\nthe form-closed grasps from closing the " + std::to_string(o.best) +
-                " best distinct pre-grasps of eigengrasp annealing (seed ch. 4) with the contact energy (4.5)-(4.6).";
+                " best distinct pre-grasps of eigengrasp annealing (thesis ch. 4) with the contact energy (4.5)-(4.6).";
     pool::write_pool(o.output, out, in.model, wo);
     table << "wrote " << o.output << " (" << out.grasps.size() << " grasps)\n";
   }
@@ -176,7 +176,7 @@ int run_bench_anneal(const BenchAnnealOptions& o) {
                 static_cast<double>(c.evaluations) / static_cast<double>(std::max<long>(1, c.iterations)),
                 100.0 * static_cast<double>(c.illegal) / static_cast<double>(std::max<long>(1, c.evaluations)));
   }
-  std::printf("(the seed: 2 ms per iteration; the issue's target: <= 50 us)\n");
+  std::printf("(the thesis: 2 ms per iteration)\n");
   return kOk;
 }
 
@@ -186,13 +186,13 @@ Runner add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
   o->common.design = data_path("designs/gripper2f");
   app.description(
-      "Eigengrasp grasp planning (seed ch. 4): simulated annealing after Ingber (1989) over the palm pose (position\n"
+      "Eigengrasp grasp planning (thesis ch. 4): simulated annealing after Ingber (1989) over the palm pose (position\n"
       "and rotation vector in the object's frame) and the eigengrasp amplitudes of the design's eigengrasps.yaml,\n"
       "with the contact-distance energy (4.5)-(4.6) (gamma = 0.05 m) over its desired contacts; then the best\n"
       "distinct pre-grasps (palm 20% of the object size or 20 degrees apart) are closed by the quasistatic closing\n"
       "(springs at rest in the pre-grasp posture) and the form-closed ones (GWS epsilon > 0 of the contacts where\n"
       "the closing ended, whatever its status) written as an eigenhand-pool/1 pool. --runs N repeats with seeds S..S+N-1 and reports the mean and\n"
-      "SD of the form-closed count (the seed's Table 4.1).\n"
+      "SD of the form-closed count (the thesis' Table 4.1).\n"
       "Exit 0 on success, 2 on bad input (FILE:LINE: reason, nothing written), 1 if -o was given and no grasp\n"
       "was form-closed (nothing written) or on an internal failure.");
   add_closing_flags(app, o->common);
@@ -213,13 +213,13 @@ Runner add_plan_command(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--trace", o->trace,
                  "write the annealing's progress as CSV to FILE: run, seed, iteration, best and current quality Q, the two "
-                 "temperatures, every --trace-every iterations and at the end (the seed's Figure 4.4)");
+                 "temperatures, every --trace-every iterations and at the end (the thesis' Figure 4.4)");
   app.add_option("--trace-every", o->trace_every, "iterations between --trace rows")->check(CLI::Range(1L, 100000000L))->capture_default_str();
   app.add_option("--dimensions", o->dimensions,
-                 "plan in the subspace of the file's first K eigengrasps (the seed's Table 4.1: 2; default: all)")
+                 "plan in the subspace of the file's first K eigengrasps (the thesis' Table 4.1: 2; default: all)")
       ->check(CLI::Range(1, 1000));
   app.add_flag("--interactive", o->interactive,
-               "the interactive planner (seed ch. 5): replay --input, an operator stream of wrist poses and eigengrasp "
+               "the interactive planner (thesis ch. 5): replay --input, an operator stream of wrist poses and eigengrasp "
                "targets; annealing over the cone [|l|, theta, phi] from the wrist plus the amplitudes, restarted every "
                "--restart-every iterations, each run's best --candidates-per-run queued and closed on --threads workers");
   app.add_option("--input", o->input,
@@ -248,7 +248,7 @@ std::function<int()> add_bench_anneal_flags(CLI::App& app) {
   auto o = std::make_shared<BenchAnnealOptions>();
   app.add_option("--design", o->design, "design (with eigengrasps.yaml beside it)")->capture_default_str();
   app.add_option("--eigengrasps", o->eigengrasps, "eigengrasp file (default: beside the design)");
-  app.add_option("--objects", o->objects, "object meshes (default: the five seed objects)");
+  app.add_option("--objects", o->objects, "object meshes (default: the five thesis objects)");
   app.add_option("--iterations", o->iterations, "annealing iterations per object")->check(CLI::Range(1L, 100000000L))->capture_default_str();
   app.add_option("--seed", o->seed, "seed")->capture_default_str();
   return [o] { return run_bench_anneal(*o); };

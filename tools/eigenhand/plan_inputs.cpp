@@ -42,7 +42,7 @@ Loaded load_inputs(const std::string& design, const std::vector<std::string>& se
                              ? (std::filesystem::path(in.model.design_file).parent_path() / "eigengrasps.yaml").string()
                              : eigengrasps;
   in.eigengrasps = planner::load_eigengrasps(eg, in.model);
-  if (dimensions > 0) {  // the subspace of the first K eigengrasps (the seed's Figure 4.4 varies K)
+  if (dimensions > 0) {  // the subspace of the first K eigengrasps (the thesis' Figure 4.4 varies K)
     const planner::EigengraspSpace& s = in.eigengrasps.space;
     if (dimensions > s.size())
       throw std::invalid_argument("--dimensions " + std::to_string(dimensions) + ": " + eg + " defines " +

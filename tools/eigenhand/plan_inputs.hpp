@@ -25,7 +25,7 @@ struct PlanOptions {
   int threads = 1;
   int dimensions = 0;  // the first K eigengrasps of the file; 0: all
   bool quiet = false;
-  // --interactive (seed ch. 5)
+  // --interactive (thesis ch. 5)
   bool interactive = false;
   std::string input;                 // operator stream CSV
   double iterations_per_second = 5000;

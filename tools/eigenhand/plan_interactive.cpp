@@ -1,4 +1,4 @@
-// eigenhand plan --interactive --input STREAM.csv: the seed's interactive
+// eigenhand plan --interactive --input STREAM.csv: the thesis' interactive
 // planner (ch. 5) replaying an operator stream (lib/planner/interactive_planner.hpp):
 // a table of the form-closed grasps with when they were found, per approach
 // the time to the first, and the pool and CSV of the candidates.
@@ -102,7 +102,7 @@ int run_plan_interactive(const PlanOptions& o) {
     }
     wo.header = "GENERATED FILE, do not edit by hand: made by\n    eigenhand plan --interactive --input " + o.input +
                 " --design " + o.common.design + " --object " + o.object + " --seed " + std::to_string(o.seed) + " -o " +
-                o.output + "\nthe form-closed grasps of the interactive planner (seed ch. 5) replaying the stream.";
+                o.output + "\nthe form-closed grasps of the interactive planner (thesis ch. 5) replaying the stream.";
     pool::write_pool(o.output, out, in.model, wo);
     table << "wrote " << o.output << " (" << out.grasps.size() << " grasps)\n";
   }

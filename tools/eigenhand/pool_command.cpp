@@ -151,7 +151,7 @@ Runner add_pool_command(CLI::App& app) {
       "underactuated finger wraps: the proximal joint turns first carrying the whole finger; a link that\n"
       "touches the object stops its joint and those proximal to it, the joints beyond keep closing until\n"
       "their links touch too or reach their limit; a fingertip touch stops the finger. Touches are found by\n"
-      "root finding on exact 2-D geometry (link boxes and palm of shared/design/conventions.md); contacts sit\n"
+      "root finding on exact 2-D geometry (link boxes and palm of docs/conventions.md); contacts sit\n"
       "on the links' inner faces (two at the ends of a flush flat edge) and on the palm's top face where the\n"
       "object rests on it. A closing that touches with a link's tip or corner, misses with a finger, or makes\n"
       "the fingers collide is dropped, and so is every grasp that is not form-closed (no null object wrench\n"

@@ -66,7 +66,7 @@ int run_quality(const QualityOptions& o) {
                 number(o.min_epsilon) + " -o " + o.output + "\n" +
                 "the grasps of " + o.pool + " whose norm-1 grasp wrench space epsilon (lib/quality/gws.hpp) is at\n" +
                 "least " + number(o.min_epsilon) + ": " + std::to_string(kept) + " of " + std::to_string(p.grasps.size()) +
-                " (the seed, §6.3, prunes below 0.05).";
+                " (the thesis, §6.3, prunes below 0.05).";
     pruned_text = pool::render_pool(out, m, wo);
   }
   if (!o.json.empty()) io::write_file_atomically(o.json, json);
@@ -86,11 +86,11 @@ int run_quality(const QualityOptions& o) {
 Runner add_quality_command(CLI::App& app) {
   auto o = std::make_shared<QualityOptions>();
   app.description(
-      "Grasp wrench space quality (seed §2.1.3): for every grasp of a pool, the epsilon (radius of the largest\n"
+      "Grasp wrench space quality (thesis §2.1.3): for every grasp of a pool, the epsilon (radius of the largest\n"
       "origin-centred ball inside the norm-1 GWS, wrenches (f, tau/rho) of unit normal force, rho = the grasp's\n"
       "object_radius or the design's length_scale) and the volume, by Qhull. Status: ok (form-closed),\n"
       "not_form_closed (epsilon <= 0), degenerate (the wrenches do not span 6-D: epsilon 0), error.\n"
-      "With --min-epsilon E -o POOL, also writes the grasps with epsilon >= E as a pool (the seed, §6.3, prunes below 0.05).\n"
+      "With --min-epsilon E -o POOL, also writes the grasps with epsilon >= E as a pool (the thesis, §6.3, prunes below 0.05).\n"
       "Defaults: the shipped gripper2f design and pools/household-2f.yaml.\n"
       "Exit 0 on success, 2 on bad input (FILE:LINE: reason, nothing written), 1 if Qhull failed on some grasp.");
   app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();

@@ -1,4 +1,4 @@
-// eigenhand simulate: one grasp execution (seed Algorithm 2) of a design on an
+// eigenhand simulate: one grasp execution (thesis Algorithm 2) of a design on an
 // object, from a given object pose or from one of the candidate starts; can
 // dump the posture along the tension ramp and the contact events for plotting.
 #include <iostream>
@@ -142,7 +142,7 @@ int run_simulate(const SimulateOptions& o) {
 Runner add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   app.description(
-      "One grasp execution (seed Algorithm 2): the actuation rises from zero to the design's force; free joints\n"
+      "One grasp execution (thesis Algorithm 2): the actuation rises from zero to the design's force; free joints\n"
       "follow the tendon-spring equilibrium, a link that touches the object stops with every joint up to the palm,\n"
       "the others keep closing; the per-grasp QP is solved at every contact event and at full force.\n"
       "Start from an object pose in the hand's base frame (--position, --rpy) or from a candidate start\n"

@@ -1,4 +1,4 @@
-// eigenhand sweep SPEC.yaml: the design-parameter grid sweep of seed §6.4.1
+// eigenhand sweep SPEC.yaml: the design-parameter grid sweep of thesis §6.4.1
 // (lib/sweep), with checkpoints, threads and MPI ranks; writes sweep.csv,
 // sweep.json and contour plots (tools/plot-sweep) into the output folder.
 #include <chrono>
@@ -122,7 +122,7 @@ int run_sweep_command(const SweepOptions& o) {
   }
   if (!o.quiet && spec.axes.size() == 2 && spec.axes[0].parameter == "torque_ratio" &&
       spec.axes[1].parameter == "stiffness_ratio")
-    std::cout << "the seed's best (§6.4.1): torque_ratio 0.6, stiffness_ratio 0.3\n";
+    std::cout << "the thesis' best (§6.4.1): torque_ratio 0.6, stiffness_ratio 0.3\n";
   if (spec.search && !o.no_search) {
     // The continuous search (rank 0 only), normalized by the grid's best.
     std::vector<int> reference(spec.objects.size(), 0);
@@ -167,7 +167,7 @@ int run_sweep_command(const SweepOptions& o) {
 Runner add_sweep_command(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
   app.description(
-      "Design sweep (seed §6.4.1, Figure 6.4): for every cell of the spec's grid of design parameters (e.g. torque\n"
+      "Design sweep (thesis §6.4.1, Figure 6.4): for every cell of the spec's grid of design parameters (e.g. torque\n"
       "ratio x stiffness ratio), reload the design with the cell's values and re-run the closing analysis of every\n"
       "candidate grasp of every object; count the stable grasps per object, normalize each object by its best cell\n"
       "and average over objects. Writes OUT/sweep.csv (one row per cell and object, then the cell's average; failed\n"

@@ -1,6 +1,6 @@
 // eigenhand validate: the quasistatic verdict of a grasp against a dynamic
 // test in MuJoCo (lib/validate/mujoco_rollout.hpp), for one grasp or, with
-// --table, for every candidate of the five test objects (the seed's Table
+// --table, for every candidate of the five test objects (the thesis' Table
 // 6.1: %G held over all candidates, %GA held among the best by analysis,
 // times of both methods, and a confusion table).
 #include <algorithm>
@@ -236,7 +236,7 @@ Loaded loaded_verdict(const sim::ClosingResult& c, double weight) {
 
 // Held when gravity pulls the object out of the palm, toward the fingertips
 // (+z of the hand's frame, its approach direction): the hand lifting the
-// object from above, the seed's "held in the hand against gravity".
+// object from above, the thesis' "held in the hand against gravity".
 bool held_lift(const validate::RolloutResult& r) {
   for (const auto& d : r.directions)
     if (d.direction.z() > 0.5) return d.held;
@@ -246,7 +246,7 @@ bool held_lift(const validate::RolloutResult& r) {
 
 bool balanced(sim::ClosingStatus s) { return s == sim::ClosingStatus::stable || s == sim::ClosingStatus::low_epsilon; }
 
-// Ordered by the analysis (seed §6.3.2): stable first; then by the final
+// Ordered by the analysis (thesis §6.3.2): stable first; then by the final
 // unbalanced wrench (balanced grasps count as 0); then by epsilon, larger first.
 bool better(const Row& a, const Row& b) {
   const auto& x = a.q.closing;
@@ -279,7 +279,7 @@ int run_table(const ValidateOptions& o) {
   std::string why;
   if (!s.IsValid(&why)) throw std::invalid_argument(why);
   if (o.top < 1) throw std::invalid_argument("--top must be >= 1");
-  // Seed Table 6.1 (its dynamic test; #GA is the number of best candidates it tested).
+  // The thesis' Table 6.1 (its dynamic test; #GA is the number of best candidates it tested).
   const std::map<std::string, std::vector<double>> seed = {{"flask", {542, 13, 8, 100, 45.18}},
                                                            {"airplane", {849, 9, 10, 90, 75.14}},
                                                            {"mug", {337, 14, 10, 90, 29.56}},
@@ -639,13 +639,13 @@ int run_table(const ValidateOptions& o) {
 Runner add_validate_command(CLI::App& app) {
   auto o = std::make_shared<ValidateOptions>();
   app.description(
-      "Dynamic validation in MuJoCo of the quasistatic verdict (seed Table 6.1). The design is exported as MJCF\n"
+      "Dynamic validation in MuJoCo of the quasistatic verdict (thesis Table 6.1). The design is exported as MJCF\n"
       "(see `eigenhand export mjcf`) with the object where the closing starts; the motors ramp to the actuator\n"
       "force while the object is held in place (as in the quasistatic closing); then the object is released and\n"
       "gravity pulls it along +x, -x, +y, -y, +z, -z of the hand's frame in turn (each from the released state):\n"
       "held if it stays within --position-tolerance and --angle-tolerance every time. Deterministic (fixed step,\n"
       "one thread per rollout). One grasp: --object with --position/--rpy or --candidate K -n N. --table: every\n"
-      "candidate of the objects (default the five test objects), the seed's Table 6.1 and a confusion table;\n"
+      "candidate of the objects (default the five test objects), the thesis' Table 6.1 and a confusion table;\n"
       "--csv writes one row per candidate.");
   add_closing_flags(app, o->common);
   app.add_option("--object", o->objects, "object mesh (repeatable with --table; default cylinder, or the five)");

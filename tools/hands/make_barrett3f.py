@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Generate designs/barrett3f/: a three-finger, four-DOF hand with an adaptive
-distal joint, after the Barrett hand (issue 8, item 2).
+distal joint, after the Barrett hand.
 
-The seed's first planning hand (thesis Table 3.1, "Barrett", 4 DOFs: the
+The thesis' first planning hand (thesis Table 3.1, "Barrett", 4 DOFs: the
 spread angle and the flexion of each finger; its distal joints keep closing
 when the proximal link is stopped, Ulrich's breakaway transmission). Our own
 model, sized after the published BH8 dimensions rounded to the millimetre:
@@ -116,7 +116,7 @@ def urdf():
 
 def design():
     lines = [
-        "# barrett3f: a three-finger, four-DOF hand after the Barrett hand, the seed's",
+        "# barrett3f: a three-finger, four-DOF hand after the Barrett hand, the thesis'",
         "# first planning hand (Table 3.1). Kinematics in barrett3f.urdf; this file adds",
         "# a spring on every joint and one flexor tendon per finger over its proximal",
         "# and distal joints (pulleys), each on its own actuator: the distal joint keeps",
@@ -159,7 +159,7 @@ def eigengrasps():
     ]
     lines = [
         "# Eigengrasps of barrett3f (format eigenhand-eigengrasps/1, README \"Eigengrasp",
-        "# file\"), after the seed's Table 3.1 for the Barrett hand: 1 spread angle",
+        "# file\"), after the thesis' Table 3.1 for the Barrett hand: 1 spread angle",
         "# opening, 2 finger flexion. Origin: spread pi/4, proximal joints 0.3, distal",
         "# 0.1. Written by tools/hands/make_barrett3f.py.",
         "format: eigenhand-eigengrasps/1",
@@ -170,7 +170,7 @@ def eigengrasps():
     for name, pairs, lo, hi in eg:
         lines += ["  - name: %s" % name, "    joints: " + comp(pairs), "    min: %s" % num(lo), "    max: %s" % num(hi)]
     lines += [
-        "# Desired contacts (seed Figure 4.1): the middle of every link's pad and",
+        "# Desired contacts (thesis Figure 4.1): the middle of every link's pad and",
         "# three points on the palm's front face, each with the face's outward normal",
         "# (+z in the link frames), in the link frames.",
         "desired_contacts:",

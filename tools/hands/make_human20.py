@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Generate designs/human20/: a twenty-DOF human-like hand (issue 8, item 2).
+"""Generate designs/human20/: a twenty-DOF human-like hand.
 
-The seed's fourth planning hand (thesis Table 3.1, "Human", 20 DOFs, after the
+The thesis' fourth planning hand (thesis Table 3.1, "Human", 20 DOFs, after the
 hand model of its GraspIt! work): four fingers of four joints (abduction at
 the metacarpophalangeal joint, then MCP, PIP and DIP flexion) and a thumb of
 four (rotation and flexion at the carpometacarpal joint, MCP and IP flexion).
@@ -125,7 +125,7 @@ def urdf():
 
 def design():
     lines = [
-        "# human20: a twenty-DOF human-like hand, the seed's fourth planning hand",
+        "# human20: a twenty-DOF human-like hand, the thesis' fourth planning hand",
         "# (Table 3.1). Kinematics in human20.urdf; this file adds a spring on every",
         "# joint and one flexor tendon per finger over its flexion joints (pulleys),",
         "# each on its own actuator: closing flexes every finger until contact stops",
@@ -172,7 +172,7 @@ def eigengrasps():
         ("mcp_extension_pip_flexion",
          [(f + "_mcp", -1) for f in finger_names] + [(f + "_pip", 1) for f in finger_names]
          + [(f + "_dip", 0.6) for f in finger_names] + [("thumb_mcp", 0.6), ("thumb_ip", 0.8)], -0.3, 0.5),
-        # 3-6: ours (the seed tabulates two), for subspaces of higher dimension
+        # 3-6: ours (the thesis tabulates two), for subspaces of higher dimension
         # (Figure 4.4): finger spread, thumb opposition, distal curl, ulnar flexion.
         ("finger_spread", [("index_ab", 1), ("middle_ab", 0.3), ("ring_ab", -0.5), ("little_ab", -1)], -0.3, 0.3),
         ("thumb_opposition", [("thumb_rot", 1), ("thumb_cmc", 1)], -0.4, 0.6),
@@ -181,7 +181,7 @@ def eigengrasps():
     ]
     lines = [
         "# Eigengrasps of human20 (format eigenhand-eigengrasps/1, README \"Eigengrasp",
-        "# file\"). The first two after the seed's Table 3.1 for the human hand (the",
+        "# file\"). The first two after the thesis' Table 3.1 for the human hand (the",
         "# two dominant ones of Santello et al. 1998): 1 thumb rotation, thumb",
         "# flexion, MCP flexion, index abduction; 2 thumb flexion, MCP extension, PIP",
         "# flexion. 3-6 are ours, for subspaces of dimension up to 6 (Figure 4.4):",
@@ -195,7 +195,7 @@ def eigengrasps():
     for name, pairs, lo, hi in eg:
         lines += ["  - name: %s" % name, "    joints: " + comp(pairs), "    min: %s" % num(lo), "    max: %s" % num(hi)]
     lines += [
-        "# Desired contacts (seed Figure 4.1): the middle of the front face of every",
+        "# Desired contacts (thesis Figure 4.1): the middle of the front face of every",
         "# phalanx and of the thumb's metacarpal, and three on the palm, each with the",
         "# face's outward normal (+z in the link frames at rest), in the link frames.",
         "desired_contacts:",

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The seed's Figure 4.4 for a hand: the best value of the quality function
+# The thesis' Figure 4.4 for a hand: the best value of the quality function
 # along the annealing, for eigengrasp subspaces of dimension 1 to 6, averaged
 # over objects and seeded runs. Writes OUT/trace-dK-OBJECT.csv (eigenhand plan
 # --trace) and OUT/figure_4_4.svg and .csv (tools/planning/plot_figure_4_4.py).

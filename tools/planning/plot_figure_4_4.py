@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plot the seed's Figure 4.4 from the traces tools/planning/figure_4_4.sh
+"""Plot the thesis' Figure 4.4 from the traces tools/planning/figure_4_4.sh
 writes: the best quality Q against iterations, one line per subspace
 dimension, averaged over every run of every object (OUT/trace-dK-OBJECT.csv).
 
@@ -55,7 +55,7 @@ def main():
     runs = {k: len(series[k][max(series[k])]) for k in dims}
     ax.set_xlabel("annealing iterations")
     ax.set_ylabel("best quality Q (mean over %s object-runs)" % "/".join(str(runs[k]) for k in dims))
-    ax.set_title("Best quality against iterations by subspace dimension (seed Figure 4.4)")
+    ax.set_title("Best quality against iterations by subspace dimension (thesis Figure 4.4)")
     ax.grid(True, alpha=0.3)
     ax.legend()
     fig.tight_layout()

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The seed's Table 4.1 for one hand: form-closed grasps of the 20 best
+# The thesis' Table 4.1 for one hand: form-closed grasps of the 20 best
 # pre-grasps found in a 2-D eigengrasp subspace, mean and SD over 5 seeded
 # runs of 70,000 iterations, per object; a Markdown row on stdout, progress
 # and each run's summary on stderr.

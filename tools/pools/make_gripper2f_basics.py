@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Generate pools/gripper2f-basics.yaml, the shipped hand-made grasp pool of
-designs/gripper2f (format eigenhand-pool/1, shared/design/conventions.md).
+designs/gripper2f (format eigenhand-pool/1, docs/conventions.md).
 
 Run from anywhere with the system Python (numpy; scipy for the LP check):
 
@@ -18,7 +18,7 @@ Each grasp is built so that every contact lies on the inner face of its link
 (or on the palm's top face) and on the object's surface, with the link's face
 normal, and so that no link, the palm or the other finger penetrates the
 object. Its expected verdict comes from an independent re-implementation of the
-per-grasp analysis of the conventions (seed 6.3) with the tendon tension delta a
+per-grasp analysis of the conventions (thesis 6.3) with the tendon tension delta a
 free unknown >= 0:
   * the full 3-D linearized contact model (friction edges, soft-finger
     samples, generators [n; 0] and [n; 0] + w_j with weights y >= 0),
