@@ -113,3 +113,14 @@ add_dependencies(test_validate_cli eigenhand)
 eigenhand_test(test_robustness robustness/test_degenerate_inputs.cpp LIBS eigenhand_sim eigenhand_design)
 target_compile_definitions(test_robustness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_robustness eigenhand)
+# The documentation (docs/writing-docs.md): README.md and docs/*.md, their links and repository paths, and every
+# block marked runnable, run against the built CLI in a copy of the repository. The sanitized tree checks the links
+# and paths only: its slower binary would add minutes to CI for what the Release tree already runs.
+if(EIGENHAND_FUZZ)
+  set(EIGENHAND_DOCS_RUN --no-run)
+endif()
+add_test(NAME docs_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${CMAKE_SOURCE_DIR}
+  $<TARGET_FILE:eigenhand> ${EIGENHAND_DOCS_RUN})
+set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+# No work-item numbers and no references to files outside the repository in any tracked file.
+add_test(NAME tracked_words COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_words.sh ${CMAKE_SOURCE_DIR})
