@@ -19,22 +19,22 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
       ->capture_default_str();
   std::map<CLI::App*, eigenhand::cli::Runner> runners;
-  CLI::App* analyze = app.add_subcommand("analyze", "Which grasps of a pool this hand holds (per-grasp equilibrium QP, seed §6.3)");
+  CLI::App* analyze = app.add_subcommand("analyze", "Which grasps of a pool this hand holds (per-grasp equilibrium QP, thesis §6.3)");
   runners[analyze] = eigenhand::cli::add_analyze_command(*analyze);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks on the shipped data (not tests); see 'bench --help'");
   runners[bench] = eigenhand::cli::add_bench_command(*bench);
-  CLI::App* optimize = app.add_subcommand("optimize", "Global design optimization of tendon routes and stiffnesses over a pool (seed §6.4.2)");
+  CLI::App* optimize = app.add_subcommand("optimize", "Global design optimization of tendon routes and stiffnesses over a pool (thesis §6.4.2)");
   runners[optimize] = eigenhand::cli::add_optimize_command(*optimize);
   if (CLI::App* pool = app.add_subcommand("pool", "Build grasp pools (build-planar: close the fingers on planar objects); see 'pool --help'")) runners[pool] = eigenhand::cli::add_pool_command(*pool);
-  if (CLI::App* quality = app.add_subcommand("quality", "Grasp wrench space epsilon and volume of every grasp of a pool (seed §2.1.3); prune below an epsilon")) runners[quality] = eigenhand::cli::add_quality_command(*quality);
-  if (CLI::App* simulate = app.add_subcommand("simulate", "Close the hand on an object quasistatically (seed Algorithm 2); dump the posture trace")) runners[simulate] = eigenhand::cli::add_simulate_command(*simulate);
-  if (CLI::App* candidates = app.add_subcommand("candidates", "Candidate grasps of objects (seed Figure 6.2), each closed and judged; pools + Table 6.1")) runners[candidates] = eigenhand::cli::add_candidates_command(*candidates);
-  if (CLI::App* sweep = app.add_subcommand("sweep", "Design sweep over a grid of design parameters, every candidate re-closed (seed §6.4.1, Fig. 6.4)")) runners[sweep] = eigenhand::cli::add_sweep_command(*sweep);
+  if (CLI::App* quality = app.add_subcommand("quality", "Grasp wrench space epsilon and volume of every grasp of a pool (thesis §2.1.3); prune below an epsilon")) runners[quality] = eigenhand::cli::add_quality_command(*quality);
+  if (CLI::App* simulate = app.add_subcommand("simulate", "Close the hand on an object quasistatically (thesis Algorithm 2); dump the posture trace")) runners[simulate] = eigenhand::cli::add_simulate_command(*simulate);
+  if (CLI::App* candidates = app.add_subcommand("candidates", "Candidate grasps of objects (thesis Figure 6.2), each closed and judged; pools + Table 6.1")) runners[candidates] = eigenhand::cli::add_candidates_command(*candidates);
+  if (CLI::App* sweep = app.add_subcommand("sweep", "Design sweep over a grid of design parameters, every candidate re-closed (thesis §6.4.1, Fig. 6.4)")) runners[sweep] = eigenhand::cli::add_sweep_command(*sweep);
   if (CLI::App* exp = app.add_subcommand("export", "Export a design (and an object) to other tools' formats; 'export mjcf': MuJoCo")) runners[exp] = eigenhand::cli::add_export_command(*exp);
-  if (CLI::App* validate = app.add_subcommand("validate", "Dynamic validation in MuJoCo of quasistatic verdicts: one grasp, or --table (seed Table 6.1)")) runners[validate] = eigenhand::cli::add_validate_command(*validate);
-  if (CLI::App* eg = app.add_subcommand("eigengrasps", "Eigengrasp subspaces (seed ch. 3): 'eigengrasps fit' = PCA of recorded postures")) runners[eg] = eigenhand::cli::add_eigengrasps_command(*eg);
-  if (CLI::App* plan = app.add_subcommand("plan", "Eigengrasp grasp planning (seed ch. 4): annealing over palm pose + amplitudes, close the best, pool the form-closed")) runners[plan] = eigenhand::cli::add_plan_command(*plan);
-  if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (seed ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
+  if (CLI::App* validate = app.add_subcommand("validate", "Dynamic validation in MuJoCo of quasistatic verdicts: one grasp, or --table (thesis Table 6.1)")) runners[validate] = eigenhand::cli::add_validate_command(*validate);
+  if (CLI::App* eg = app.add_subcommand("eigengrasps", "Eigengrasp subspaces (thesis ch. 3): 'eigengrasps fit' = PCA of recorded postures")) runners[eg] = eigenhand::cli::add_eigengrasps_command(*eg);
+  if (CLI::App* plan = app.add_subcommand("plan", "Eigengrasp grasp planning (thesis ch. 4): annealing over palm pose + amplitudes, close the best, pool the form-closed")) runners[plan] = eigenhand::cli::add_plan_command(*plan);
+  if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (thesis ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
   if (eigenhand::cli::refuse_nan_arguments(argc, argv) != eigenhand::cli::kOk) return eigenhand::cli::kBadInput;
   try {
     app.parse(argc, argv);

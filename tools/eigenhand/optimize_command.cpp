@@ -1,4 +1,4 @@
-// eigenhand optimize SPEC.yaml: the global design QP over a pool (seed
+// eigenhand optimize SPEC.yaml: the global design QP over a pool (thesis
 // §6.4.2-6.4.3) and the export of the optimized gripper.
 #include <filesystem>
 #include <iostream>
@@ -105,7 +105,7 @@ int run_optimize(const OptimizeOptions& o) {
 Runner add_optimize_command(CLI::App& app) {
   auto o = std::make_shared<OptimizeOptions>();
   app.description(
-      "Global design optimization (seed §6.4.2): tendon routes and joint stiffnesses that bring a whole pool closest to\n"
+      "Global design optimization (thesis §6.4.2): tendon routes and joint stiffnesses that bring a whole pool closest to\n"
       "equilibrium, in one convex QP (a provable global optimum). Writes params.yaml/.json, per_grasp.csv, per_grasp.png/.svg\n"
       "and an optimized design folder that 'eigenhand analyze --design' loads. Flags override the spec.");
   app.add_option("spec", o->spec,
