@@ -5,6 +5,7 @@ add_library(eigenhand_solvers
   ipopt_qp.cpp
   block_qp.cpp
   block_qp_ipm.cpp
+  solver_versions.cpp
 )
 target_include_directories(eigenhand_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

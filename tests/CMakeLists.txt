@@ -94,6 +94,10 @@ add_dependencies(test_sweep_cli eigenhand)
 eigenhand_test(test_hardening_cli cli/test_determinism.cpp cli/test_crash_safety.cpp LIBS eigenhand_io)
 target_compile_definitions(test_hardening_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_hardening_cli eigenhand)
+# --version and --progress, shared by every command.
+eigenhand_test(test_cli_basics cli/test_cli_basics.cpp LIBS eigenhand_io)
+target_compile_definitions(test_cli_basics PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_cli_basics eigenhand)
 # The output policy: inputs never overwritten, user files never deleted, symlinks written through, signals clean up.
 eigenhand_test(test_output_policy cli/test_output_policy.cpp LIBS eigenhand_io)
 target_compile_definitions(test_output_policy PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")

@@ -1,3 +1,6 @@
+# NLopt and Qhull for --version (their version strings); found here too: imported targets are per folder.
+find_package(NLopt 2.7 REQUIRED CONFIG)
+
 add_executable(eigenhand
   eigenhand/main.cpp
   eigenhand/cli_common.cpp
@@ -21,10 +24,19 @@ add_executable(eigenhand
   eigenhand/export_command.cpp
   eigenhand/validate_command.cpp
   eigenhand/mpi_session.cpp
+  eigenhand/version.cpp
 )
-target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner CLI11::CLI11
+target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner CLI11::CLI11 NLopt::nlopt Qhull::qhull_r yaml-cpp
   nlohmann_json::nlohmann_json)
 target_compile_definitions(eigenhand PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
+# --version: the project's version, the checkout (git describe, at configure time) and the build type.
+execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE EIGENHAND_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT EIGENHAND_GIT_DESCRIBE)
+  set(EIGENHAND_GIT_DESCRIBE "not a git checkout")
+endif()
+set_source_files_properties(eigenhand/version.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_DEFINITIONS
+  "EIGENHAND_VERSION=\"${PROJECT_VERSION}\";EIGENHAND_GIT_DESCRIBE=\"${EIGENHAND_GIT_DESCRIBE}\";EIGENHAND_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
 if(EIGENHAND_UNITY_BUILD)
   # Two batches, so that both cores compile the CLI.
   set_target_properties(eigenhand PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)

@@ -6,6 +6,7 @@
 #include "lib/io/run_cleanup.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
+#include "tools/eigenhand/version.hpp"
 
 int main(int argc, char** argv) {
   // Before any thread starts: a stop signal removes the run's staged outputs and its child processes.
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
                "Run 'eigenhand COMMAND --help' for the flags of a command."};
   app.require_subcommand(0, 1);
   app.fallthrough();  // --progress may follow the command
+  app.set_version_flag("--version", [] { return eigenhand::cli::version_text(); }, "print the version, the build and its libraries' versions");
   std::string progress = "auto";
   app.add_option("--progress", progress, "progress on stderr: auto (a bar on a terminal, else a line every 5 s), bar, lines or none")
       ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
