@@ -1,5 +1,7 @@
 #include "tools/eigenhand/closing_options.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -67,6 +69,16 @@ std::string num(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   return pool::format_number(v);
+}
+
+nlohmann::ordered_json pose_json(const Eigen::Isometry3d& T) {
+  Eigen::Quaterniond q(T.linear());
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  const Eigen::Vector3d p = T.translation();
+  nlohmann::ordered_json j;
+  j["position"] = {p.x(), p.y(), p.z()};
+  j["quaternion_wxyz"] = {q.w(), q.x(), q.y(), q.z()};
+  return j;
 }
 
 std::string pose_text(const Eigen::Isometry3d& T) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,5 +36,7 @@ std::string num(double v);
 
 // "x,y,z" or "x,y,z,qw,qx,qy,qz" poses for reports: position then unit quaternion.
 std::string pose_text(const Eigen::Isometry3d& T);
+// The same pose for JSON: {"position": [x, y, z] (m), "quaternion_wxyz": [w, x, y, z]}.
+nlohmann::ordered_json pose_json(const Eigen::Isometry3d& T);
 
 }  // namespace eigenhand::cli

@@ -75,7 +75,7 @@ int run_simulate(const SimulateOptions& o) {
     j["object"] = o.object;
     j["outcome"] = r.miss ? "miss" : to_string(c.status);
     j["message"] = c.message;
-    j["object_pose"] = pose_text(r.object_pose);
+    j["object_pose"] = pose_json(r.object_pose);
     j["max_unbalance"] = cli::json_number(c.max_unbalance);
     j["final_unbalance"] = cli::json_number(c.final_unbalance);
     j["epsilon"] = cli::json_number(c.epsilon);

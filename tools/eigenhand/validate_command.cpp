@@ -150,7 +150,7 @@ int run_single(const ValidateOptions& o) {
     nlohmann::ordered_json j;
     j["design"] = m.name;
     j["object"] = object_path;
-    j["object_pose"] = pose_text(q.object_pose);
+    j["object_pose"] = pose_json(q.object_pose);
     j["object_mass"] = e.object_mass;
     j["object_pieces"] = e.object_pieces;
     j["quasistatic"] = {{"outcome", qs},

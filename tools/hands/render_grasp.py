@@ -5,7 +5,7 @@ the posture where the closing ended, around the object, in the object's frame.
 Reads one row of the CSV `eigenhand plan --csv` writes (palm pose x, y, z,
 rx, ry, rz: the palm frame in the object's frame, rotation vector in rad;
 q_JOINT: the final posture), or the JSON of `eigenhand simulate --json`
-(object_pose: the object in the palm frame, x y z qw qx qy qz; joints), and
+(object_pose: the object in the palm frame, position and quaternion_wxyz; joints), and
 writes a PNG with three views (along -z, -y and -x of the object's frame,
 orthographic) and one oblique view. For looking
 at what the planner found, not for measuring: the numbers are in the CSV.
@@ -194,7 +194,9 @@ def main():
     else:
         d = json.load(open(a.json))
         posture = d["joints"] or {}  # none when the closing did not start (initial collision): the zero posture
-        x, y, z, qw, qx, qy, qz = (float(t) for t in d["object_pose"].split(","))
+        pose = d["object_pose"]
+        x, y, z = (float(t) for t in pose["position"])
+        qw, qx, qy, qz = (float(t) for t in pose["quaternion_wxyz"])
         q = np.array([qx, qy, qz])
         n = np.linalg.norm(q)
         rot = axis_angle(q / n, 2 * math.atan2(n, qw)) if n > 0 else np.eye(3)
