@@ -40,7 +40,7 @@ std::string render_table(const ReportContext& c, const pool::Pool& p, const std:
     << (c.settings && c.settings->tendon_force ? num(*c.settings->tendon_force) + " N" : std::string("free")) << "\n";
   char line[256];
   std::snprintf(line, sizeof line, "%-24s %-12s %-11s %12s %11s %11s %12s %5s\n", "grasp", "object", "status",
-                "unbalanced", "sum_nu[N]", "tendon[N]", "joint_res", "iters");
+                "unbalanced[N]", "sum_nu[N]", "tendon[N]", "joint_res[Nm]", "iters");
   o << line;
   std::map<std::string, int> counts;
   for (std::size_t i = 0; i < r.size(); ++i) {

@@ -56,7 +56,7 @@ std::string render_quality_table(const QualityReportContext& c, const model::Han
   o << "design " << c.design_name << " (" << c.design_file << "), pool " << c.pool_file << ", " << p.grasps.size()
     << " grasps, friction edges " << p.friction_edges << "; norm-1 GWS, torques over rho\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-24s %-12s %12s %12s %7s %8s  %s\n", "grasp", "object", "epsilon", "volume",
+  std::snprintf(line, sizeof line, "%-24s %-12s %12s %12s %7s %8s  %s\n", "grasp", "object", "epsilon[-]", "volume[-]",
                 "facets", "rho[m]", "status");
   o << line;
   for (std::size_t i = 0; i < q.size(); ++i) {
