@@ -9,5 +9,5 @@ transpose: true
 # [0.001, 0.002] N m/rad, the thesis' build); the baseline is the design's
 # ad-hoc values (l = 5 mm, k = 0.001 N m/rad).
 tendon_force: 1.0      # N (delta)
-backend: ipopt         # or ipm (structure-exploiting, for large pools)
+backend: ipm           # structure-exploiting interior point (fast); ipopt: the reference
 output: ../build/optimize-gripper2f-household

@@ -38,7 +38,7 @@ struct OptimizeSpec {
   std::map<std::string, double> baseline;                      // empty: the design's values
   std::optional<double> grasp_force;                           // default: the design's
   double tendon_force = 1.0;
-  DesignBackend backend = DesignBackend::ipopt;
+  DesignBackend backend = DesignBackend::ipm;  // ipopt: the reference (same optimum to ~1e-11 relative on the shipped pools, 20-50x slower)
   bool strict = false;
 };
 

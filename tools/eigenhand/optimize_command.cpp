@@ -114,7 +114,7 @@ Runner add_optimize_command(CLI::App& app) {
   app.add_option("--design", o->design, "design folder or YAML");
   app.add_option("--pool", o->pool, "grasp pool");
   app.add_option("--output,-o", o->output, "output folder");
-  app.add_option("--backend", o->backend, "ipopt (reference) or ipm (structure-exploiting)")->check(CLI::IsMember({"ipopt", "ipm"}));
+  app.add_option("--backend", o->backend, "ipm (structure-exploiting interior point; the default) or ipopt (the reference)")->check(CLI::IsMember({"ipopt", "ipm"}));
   app.add_option("--objective", o->objective, "squares (the thesis's), norms (sum of residual norms) or reweighted (rounds toward the most balanced grasps)")
       ->check(CLI::IsMember({"squares", "norms", "reweighted"}));
   app.add_option("--threads", o->threads, "worker threads for the per-grasp verdicts")->check(CLI::Range(1, 1024))->capture_default_str();
