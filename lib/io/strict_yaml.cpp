@@ -4,98 +4,139 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "lib/io/input_limits.hpp"
 
 namespace eigenhand::io {
 
-Node Node::load_file(const std::string& file) {
-  std::error_code ec;  // a folder opens as a stream and reads as an empty document: say what it is
-  if (std::filesystem::is_directory(file, ec)) throw InputError(file, 0, "is a folder, not a file");
-  std::ifstream in(file);
-  if (!in) throw InputError(file, 0, "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    YAML::Node root = YAML::Load(text.str());
-    if (!root.IsDefined() || root.IsNull()) throw InputError(file, 1, "empty document");
-    return Node(root, file, "");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
-}
-
-int Node::line() const {
-  const YAML::Mark m = node_.Mark();
-  return m.line >= 0 ? m.line + 1 : 0;
-}
-
-int Node::offset() const { return node_.Mark().pos; }
-
-void Node::fail(const std::string& reason) const {
-  throw InputError(file_, line(), (path_.empty() ? std::string() : path_ + ": ") + reason);
-}
-
-void Node::expect_map(std::initializer_list<const char*> allowed) const {
-  if (!node_.IsMap()) fail("expected a map");
-  for (const auto& kv : node_) {
-    const std::string key = kv.first.Scalar();
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || key == a;
-    if (!ok) {
-      std::string list;
-      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-      Node(kv.first, file_, path_).fail("unknown key '" + key + "' (allowed: " + list + ")");
-    }
-  }
-}
-
-bool Node::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+namespace {
 
 std::string child_path(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
+// Opens `file` for parse_yaml, refusing folders and files beyond the size cap.
+std::ifstream open_yaml(const std::string& file) {
+  std::error_code ec;  // a folder opens as a stream and reads as an empty document: say what it is
+  if (std::filesystem::is_directory(file, ec)) throw InputError(file, 0, "is a folder, not a file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, "cannot open file");
+  const auto bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > limits::kMaxYamlFileBytes)
+    throw InputError(file, 0, "the file holds " + std::to_string(bytes) + " bytes; at most " +
+                                  std::to_string(limits::kMaxYamlFileBytes) + " (256 MiB, the limit) are read (split it)");
+  return in;
+}
+
+Node root_of(const YamlTreePtr& tree) {
+  if (tree->root() == YamlTree::npos || tree->kind(tree->root()) == YamlKind::null)
+    throw InputError(tree->file(), 1, "empty document");
+  return Node(tree, tree->root(), "");
+}
+
+}  // namespace
+
+Node Node::load_file(const std::string& file) {
+  std::ifstream in = open_yaml(file);
+  return root_of(parse_yaml(file, in));
+}
+
+Node Node::load_file(const std::string& file, const Streamed& streamed) {
+  std::ifstream in = open_yaml(file);
+  YamlStream stream;
+  stream.key = streamed.key;
+  const std::string item_path = streamed.key + "[";
+  if (streamed.on_root_key)
+    stream.on_root_key = [&](const YamlTreePtr& t, std::uint32_t key) { streamed.on_root_key(Node(t, key, "")); };
+  if (streamed.on_root_value)
+    stream.on_root_value = [&](const YamlTreePtr& t, std::uint32_t key, std::uint32_t value) {
+      streamed.on_root_value(Node(t, key, ""), Node(t, value, std::string(t->scalar(key))));
+    };
+  stream.on_item = [&](const YamlTreePtr& t, std::uint32_t item, std::uint32_t index) {
+    streamed.on_item(Node(t, item, item_path + std::to_string(index) + "]"), index);
+  };
+  return root_of(parse_yaml(file, in, &stream));
+}
+
+int Node::line() const { return tree_->line(index_); }
+
+int Node::offset() const { return static_cast<int>(tree_->offset(index_)); }
+
+void Node::fail(const std::string& reason) const {
+  throw InputError(file(), line(), (path_.empty() ? std::string() : path_ + ": ") + reason);
+}
+
+void Node::expect_map(std::initializer_list<const char*> allowed) const {
+  if (!is_map()) fail("expected a map");
+  const YamlTree& t = *tree_;
+  for (std::uint32_t k = 0; k < t.size(index_); ++k) {
+    const std::uint32_t key_node = t.key(index_, k);
+    const std::string_view key = t.scalar(key_node);
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || key == a;
+    if (!ok) {
+      std::string list;
+      for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+      Node(tree_, key_node, path_).fail("unknown key '" + std::string(key) + "' (allowed: " + list + ")");
+    }
+  }
+}
+
+std::optional<Node> Node::find(const std::string& key) const {
+  const YamlTree& t = *tree_;
+  for (std::uint32_t k = 0; k < t.size(index_); ++k) {
+    const std::uint32_t key_node = t.key(index_, k);
+    if (t.kind(key_node) == YamlKind::scalar && t.scalar(key_node) == key)
+      return Node(tree_, t.value(index_, k), child_path(path_, key));
+  }
+  return std::nullopt;
+}
+
+bool Node::has(const std::string& key) const { return is_map() && find(key).has_value(); }
+
 Node Node::at(const std::string& key) const {
-  if (!node_.IsMap()) fail("expected a map");
-  const YAML::Node child = node_[key];
-  if (!child.IsDefined()) fail("missing required key '" + key + "'");
-  return Node(child, file_, child_path(path_, key));
+  if (!is_map()) fail("expected a map");
+  auto child = find(key);
+  if (!child) fail("missing required key '" + key + "'");
+  return std::move(*child);
 }
 
 std::optional<Node> Node::get(const std::string& key) const {
-  if (!node_.IsMap()) fail("expected a map");
-  const YAML::Node child = node_[key];
-  if (!child.IsDefined()) return std::nullopt;
-  return Node(child, file_, child_path(path_, key));
+  if (!is_map()) fail("expected a map");
+  return find(key);
 }
 
 std::vector<std::pair<std::string, Node>> Node::entries() const {
-  if (!node_.IsMap()) fail("expected a map");
+  if (!is_map()) fail("expected a map");
+  const YamlTree& t = *tree_;
   std::vector<std::pair<std::string, Node>> out;
-  for (const auto& kv : node_) {
-    const std::string key = kv.first.Scalar();
-    for (const auto& seen : out)
-      if (seen.first == key) Node(kv.first, file_, path_).fail("duplicate key '" + key + "'");
-    out.emplace_back(key, Node(kv.second, file_, child_path(path_, key)));
+  for (std::uint32_t k = 0; k < t.size(index_); ++k) {
+    // (a key given twice is refused when the document is read)
+    const std::string key(t.scalar(t.key(index_, k)));
+    out.emplace_back(key, Node(tree_, t.value(index_, k), child_path(path_, key)));
   }
   return out;
 }
 
 std::vector<Node> Node::items() const {
-  if (!node_.IsSequence()) fail("expected a list");
+  if (!is_sequence()) fail("expected a list");
+  const YamlTree& t = *tree_;
   std::vector<Node> out;
-  for (std::size_t i = 0; i < node_.size(); ++i) out.emplace_back(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  out.reserve(t.size(index_));
+  for (std::uint32_t i = 0; i < t.size(index_); ++i) out.emplace_back(tree_, t.item(index_, i), path_ + "[" + std::to_string(i) + "]");
   return out;
 }
 
+std::size_t Node::item_count() const { return is_sequence() ? tree_->size(index_) : 0; }
+
 std::string Node::as_string() const {
-  if (!node_.IsScalar()) fail("expected a string");
-  return node_.Scalar();
+  if (!is_scalar()) fail("expected a string");
+  return std::string(tree_->scalar(index_));
 }
 
 double Node::as_double() const {
-  if (!node_.IsScalar()) fail("expected a number");
-  const std::string s = node_.Scalar();
+  if (!is_scalar()) fail("expected a number");
+  const std::string s(tree_->scalar(index_));
   // strtod, not std::stod: stod throws on underflow, so a subnormal such as
   // 3.335e-321 (which eigenhand's own writers can print, e.g. the mean of
   // fitted postures; fuzz finding #20) was refused although it is a finite
@@ -110,8 +151,8 @@ double Node::as_double() const {
 }
 
 int Node::as_int() const {
-  if (!node_.IsScalar()) fail("expected an integer");
-  const std::string s = node_.Scalar();
+  if (!is_scalar()) fail("expected an integer");
+  const std::string s(tree_->scalar(index_));
   std::size_t used = 0;
   long v = 0;
   try {
@@ -124,15 +165,15 @@ int Node::as_int() const {
 }
 
 bool Node::as_bool() const {
-  if (!node_.IsScalar()) fail("expected true or false");
-  const std::string s = node_.Scalar();
+  if (!is_scalar()) fail("expected true or false");
+  const std::string s(tree_->scalar(index_));
   if (s == "true") return true;
   if (s == "false") return false;
   fail("expected true or false, got '" + s + "'");
 }
 
 Eigen::Vector3d Node::as_vector3() const {
-  if (!node_.IsSequence() || node_.size() != 3) fail("expected a list of 3 numbers");
+  if (!is_sequence() || item_count() != 3) fail("expected a list of 3 numbers");
   const auto xs = items();
   return Eigen::Vector3d(xs[0].as_double(), xs[1].as_double(), xs[2].as_double());
 }

@@ -1,36 +1,56 @@
 // Strict reading of YAML documents: every node remembers its file and line,
 // a map must name each of its keys in the schema (an unknown or misspelt key
-// is an error), and each typed read says which field was wrong and where.
+// is an error), a key given twice in any map is an error naming both lines,
+// and each typed read says which field was wrong and where. Files, nesting
+// and aliases are bounded (lib/io/input_limits.hpp, lib/io/yaml_tree.hpp).
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Core>
+#include <cstdint>
+#include <functional>
 #include <initializer_list>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "lib/io/input_error.hpp"
+#include "lib/io/yaml_tree.hpp"
 
 namespace eigenhand::io {
 
 class Node {
  public:
-  Node(YAML::Node node, std::string file, std::string path) : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  Node(std::shared_ptr<const YamlTree> tree, std::uint32_t index, std::string path)
+      : tree_(std::move(tree)), index_(index), path_(std::move(path)) {}
 
   // Loads a whole file; a missing file or a YAML syntax error is an InputError.
   static Node load_file(const std::string& file);
 
+  // Loads a file whose top-level map holds a long list under `key` (a pool's
+  // `grasps`), handing each item of that list to `on_item` as soon as it is
+  // read and dropping it after (only one item is held at a time). The other
+  // top-level entries go to `on_root_key` (the key, as it is read) and
+  // `on_root_value` (key and value) in file order, so that they can be
+  // checked before the items that follow them. Returns the root, where
+  // `key`'s list is left empty.
+  struct Streamed {
+    std::string key;
+    std::function<void(const Node& key)> on_root_key;
+    std::function<void(const Node& key, const Node& value)> on_root_value;
+    std::function<void(const Node& item, std::uint32_t index)> on_item;
+  };
+  static Node load_file(const std::string& file, const Streamed& streamed);
+
   int line() const;  // 1-based line of this node (0 if unknown)
   int offset() const;  // 0-based character offset of this node in its file (-1 if unknown)
-  const std::string& file() const { return file_; }
+  const std::string& file() const { return tree_->file(); }
   const std::string& path() const { return path_; }  // e.g. grasps[3].contacts[0].normal
   [[noreturn]] void fail(const std::string& reason) const;
 
-  bool is_map() const { return node_.IsMap(); }
-  bool is_sequence() const { return node_.IsSequence(); }
-  bool is_scalar() const { return node_.IsScalar(); }
+  bool is_map() const { return kind() == YamlKind::map; }
+  bool is_sequence() const { return kind() == YamlKind::sequence; }
+  bool is_scalar() const { return kind() == YamlKind::scalar; }
 
   // Map access. `expect_map` checks this is a map and that every key is one of `allowed`.
   void expect_map(std::initializer_list<const char*> allowed) const;
@@ -41,6 +61,7 @@ class Node {
 
   // Sequence access.
   std::vector<Node> items() const;
+  std::size_t item_count() const;  // 0 unless a list
 
   // Scalars.
   std::string as_string() const;
@@ -50,8 +71,11 @@ class Node {
   Eigen::Vector3d as_vector3() const;
 
  private:
-  YAML::Node node_;
-  std::string file_;
+  YamlKind kind() const { return tree_->kind(index_); }
+  std::optional<Node> find(const std::string& key) const;
+
+  std::shared_ptr<const YamlTree> tree_;
+  std::uint32_t index_;
   std::string path_;
 };
 
