@@ -1,9 +1,11 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <set>
+#include <unordered_set>
 
 #include "lib/geometry/curvature.hpp"
+#include "lib/io/input_limits.hpp"
+#include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
 #include "lib/pool/pool.hpp"
 
@@ -151,6 +153,22 @@ contact::SoftFingerInput read_soft_model(const Node& s, double friction, double*
   return in;
 }
 
+std::string range_text(double lo, double hi) {
+  return "[" + io::format_significant(lo) + ", " + io::format_significant(hi) + "]";
+}
+
+// A position in metres: three finite numbers, each within +-kMaxPositionMetres.
+Eigen::Vector3d read_position(const Node& n) {
+  const Eigen::Vector3d v = n.as_vector3();
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(v[i]) > io::limits::kMaxPositionMetres) {
+      const Node x = n.items()[static_cast<std::size_t>(i)];
+      x.fail("coordinate " + x.as_string() + " m is beyond the position bound: each must lie in " +
+             range_text(-io::limits::kMaxPositionMetres, io::limits::kMaxPositionMetres) + " m");
+    }
+  return v;
+}
+
 Contact read_contact(const Node& c, const model::HandModel& m) {
   c.expect_map({"link", "position", "normal", "friction", "model", "torsion", "soft_model"});
   Contact k;
@@ -158,13 +176,17 @@ Contact read_contact(const Node& c, const model::HandModel& m) {
   const Node ln = c.at("link");
   k.link = m.link_index(ln.as_string());
   if (k.link < 0) ln.fail("design '" + m.name + "' has no link '" + ln.as_string() + "'");
-  k.position = c.at("position").as_vector3();
+  k.position = read_position(c.at("position"));
   const Node nn = c.at("normal");
   k.normal = nn.as_vector3();
   if (std::abs(k.normal.norm() - 1.0) > 1e-6) nn.fail("normal is not a unit vector (norm " + std::to_string(k.normal.norm()) + ")");
   const Node fn = c.at("friction");
   k.friction = fn.as_double();
-  if (k.friction < 0) fn.fail("negative friction coefficient");
+  const std::string mu_range = "the coefficient must lie in " + range_text(0.0, io::limits::kMaxFriction);
+  if (k.friction < 0) fn.fail("negative friction coefficient " + fn.as_string() + " (" + mu_range + ")");
+  if (k.friction > io::limits::kMaxFriction)
+    fn.fail("friction coefficient " + fn.as_string() + " is above the bound (" + mu_range + "; at " +
+            io::format_significant(io::limits::kMaxFriction) + " the cone's half-angle is already 84.3 degrees)");
   k.model = m.contact_model;
   if (const auto mn = c.get("model"))
     if (!model::contact_model_from_string(mn->as_string(), &k.model)) mn->fail("expected pcwf or soft, got '" + mn->as_string() + "'");
@@ -179,7 +201,9 @@ Contact read_contact(const Node& c, const model::HandModel& m) {
       k.soft_model = read_soft_model(*sn, k.friction, &k.torsion);
     } else {
       k.torsion = tn->as_double();
-      if (k.torsion < 0) tn->fail("negative torsion");
+      const std::string ez_range = "e_z must lie in " + range_text(0.0, io::limits::kMaxTorsionMetres) + " m";
+      if (k.torsion < 0) tn->fail("negative torsion " + tn->as_string() + " (" + ez_range + ")");
+      if (k.torsion > io::limits::kMaxTorsionMetres) tn->fail("torsion " + tn->as_string() + " m is above the bound (" + ez_range + ")");
     }
   } else if (tn) {
     tn->fail("'torsion' applies to soft contacts only");
@@ -210,38 +234,72 @@ Grasp read_grasp(const Node& g, const model::HandModel& m) {
   }
   for (int d = 0; d < m.dofs(); ++d)
     if (std::isnan(out.q[d])) jn.fail("missing joint '" + m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(d)])].name + "'");
-  out.object_origin = g.at("object_origin").as_vector3();
+  out.object_origin = read_position(g.at("object_origin"));
   if (const auto r = g.get("object_radius")) {
     out.object_radius = r->as_double();
-    if (!(*out.object_radius > 0)) r->fail("object_radius must be positive");
+    if (!(*out.object_radius > 0) || *out.object_radius > io::limits::kMaxPositionMetres)
+      r->fail("object_radius must be positive and at most " + io::format_significant(io::limits::kMaxPositionMetres) + " m, got " + r->as_string());
   }
-  for (const Node& c : g.at("contacts").items()) out.contacts.push_back(read_contact(c, m));
+  const Node cn = g.at("contacts");
+  if (cn.item_count() > io::limits::kMaxContactsPerGrasp)
+    cn.fail("the grasp has " + std::to_string(cn.item_count()) + " contacts; at most " + std::to_string(io::limits::kMaxContactsPerGrasp) +
+            " (the limit) per grasp");
+  const auto contacts = cn.items();
+  out.contacts.reserve(contacts.size());
+  for (const Node& c : contacts) out.contacts.push_back(read_contact(c, m));
   return out;
+}
+
+const std::initializer_list<const char*> kPoolKeys = {"format", "design", "friction_edges", "grasps"};
+
+// The top-level entries other than `grasps`; each is checked as soon as it is
+// read (and again on the whole root: a key given only after the grasps).
+void read_root_value(const std::string& key, const Node& value, const model::HandModel& m, Pool& p) {
+  if (key == "format") {
+    if (value.as_string() != "eigenhand-pool/1")
+      value.fail("unsupported format '" + value.as_string() + "' (expected eigenhand-pool/1)");
+  } else if (key == "design") {
+    p.design = value.as_string();
+    if (p.design != m.name) value.fail("pool is for design '" + p.design + "', not '" + m.name + "'");
+  } else if (key == "friction_edges") {
+    p.friction_edges = value.as_int();
+    if (p.friction_edges < 3 || p.friction_edges > 64) value.fail("friction_edges must be between 3 and 64");
+  }
 }
 
 }  // namespace
 
+// The pool is read grasp by grasp (io::Node::load_file with a streamed
+// `grasps`): only one grasp's YAML is held at a time, next to the compact
+// structs already read.
 Pool load_pool(const std::string& path, const model::HandModel& m) {
-  const Node root = Node::load_file(path);
-  root.expect_map({"format", "design", "friction_edges", "grasps"});
-  const Node fmt = root.at("format");
-  if (fmt.as_string() != "eigenhand-pool/1") fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-pool/1)");
   Pool p;
   p.file = path;
-  const Node dn = root.at("design");
-  p.design = dn.as_string();
-  if (p.design != m.name) dn.fail("pool is for design '" + p.design + "', not '" + m.name + "'");
-  if (const auto fe = root.get("friction_edges")) {
-    p.friction_edges = fe->as_int();
-    if (p.friction_edges < 3 || p.friction_edges > 64) fe->fail("friction_edges must be between 3 and 64");
-  }
-  const Node gn = root.at("grasps");
-  std::set<std::string> ids;
-  for (const Node& g : gn.items()) {
+  std::unordered_set<std::string> ids;
+  Node::Streamed streamed;
+  streamed.key = "grasps";
+  streamed.on_root_key = [&](const Node& key) {
+    const std::string k = (key.is_scalar() ? key.as_string() : std::string());
+    for (const char* a : kPoolKeys)
+      if (k == a) return;
+    std::string list;
+    for (const char* a : kPoolKeys) list += std::string(list.empty() ? "" : ", ") + a;
+    key.fail("unknown key '" + k + "' (allowed: " + list + ")");
+  };
+  streamed.on_root_value = [&](const Node& key, const Node& value) { read_root_value((key.is_scalar() ? key.as_string() : std::string()), value, m, p); };
+  streamed.on_item = [&](const Node& g, std::uint32_t index) {
+    if (index >= io::limits::kMaxGraspsPerPool)
+      g.fail("the pool holds more than " + std::to_string(io::limits::kMaxGraspsPerPool) + " grasps (the limit; split it)");
     Grasp grasp = read_grasp(g, m);
     if (!ids.insert(grasp.id).second) g.at("id").fail("duplicate grasp id '" + grasp.id + "'");
     p.grasps.push_back(std::move(grasp));
-  }
+  };
+  const Node root = Node::load_file(path, streamed);
+  root.expect_map(kPoolKeys);
+  for (const char* key : {"format", "design"}) read_root_value(key, root.at(key), m, p);
+  if (const auto fe = root.get("friction_edges")) read_root_value("friction_edges", *fe, m, p);
+  const Node gn = root.at("grasps");
+  if (!gn.is_sequence()) gn.fail("expected a list");
   if (p.grasps.empty()) gn.fail("the pool holds no grasps");
   return p;
 }
