@@ -35,6 +35,8 @@ eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_f
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
   LIBS eigenhand_analysis)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
+# Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists.
+eigenhand_test(test_io io/test_strict_yaml.cpp io/test_duplicate_keys.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design)
 target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_cli eigenhand)
 eigenhand_test(test_design design/test_design_qp.cpp LIBS eigenhand_design)
@@ -44,7 +46,7 @@ add_dependencies(test_optimize_cli eigenhand)
 eigenhand_test(test_contact_cli cli/test_contact_cli.cpp LIBS eigenhand_core)
 target_compile_definitions(test_contact_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_contact_cli eigenhand)
-eigenhand_test(test_pool pool/test_planar_builder.cpp pool/test_pool_io.cpp LIBS eigenhand_analysis)
+eigenhand_test(test_pool pool/test_planar_builder.cpp pool/test_pool_io.cpp pool/test_pool_limits.cpp LIBS eigenhand_analysis)
 target_compile_definitions(test_pool PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_pool eigenhand)
 eigenhand_test(test_quality quality/test_gws.cpp quality/test_quality_cli.cpp LIBS eigenhand_quality)

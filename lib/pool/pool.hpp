@@ -3,11 +3,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "lib/contact/soft_finger.hpp"
+#include "lib/io/input_limits.hpp"
 #include "lib/model/hand_model.hpp"
 
 namespace eigenhand::pool {
@@ -39,7 +41,15 @@ struct Pool {
   std::vector<Grasp> grasps;
 };
 
-// Reads and checks a pool against `model`. Throws io::InputError (FILE:LINE).
-Pool load_pool(const std::string& path, const model::HandModel& model);
+// The caps load_pool enforces; the defaults are the documented ones
+// (lib/io/input_limits.hpp). Tests lower them to reach them with small files.
+struct PoolCaps {
+  std::uint64_t grasps = io::limits::kMaxGraspsPerPool;
+  std::uint64_t contacts_per_grasp = io::limits::kMaxContactsPerGrasp;
+};
+
+// Reads and checks a pool against `model`, grasp by grasp (only one grasp's
+// YAML is held at a time). Throws io::InputError (FILE:LINE).
+Pool load_pool(const std::string& path, const model::HandModel& model, const PoolCaps& caps = {});
 
 }  // namespace eigenhand::pool

@@ -213,7 +213,7 @@ Contact read_contact(const Node& c, const model::HandModel& m) {
   return k;
 }
 
-Grasp read_grasp(const Node& g, const model::HandModel& m) {
+Grasp read_grasp(const Node& g, const model::HandModel& m, std::uint64_t max_contacts) {
   g.expect_map({"id", "object", "joints", "object_origin", "object_radius", "contacts"});
   Grasp out;
   out.line = g.line();
@@ -241,8 +241,8 @@ Grasp read_grasp(const Node& g, const model::HandModel& m) {
       r->fail("object_radius must be positive and at most " + io::format_significant(io::limits::kMaxPositionMetres) + " m, got " + r->as_string());
   }
   const Node cn = g.at("contacts");
-  if (cn.item_count() > io::limits::kMaxContactsPerGrasp)
-    cn.fail("the grasp has " + std::to_string(cn.item_count()) + " contacts; at most " + std::to_string(io::limits::kMaxContactsPerGrasp) +
+  if (cn.item_count() > max_contacts)
+    cn.fail("the grasp has " + std::to_string(cn.item_count()) + " contacts; at most " + std::to_string(max_contacts) +
             " (the limit) per grasp");
   const auto contacts = cn.items();
   out.contacts.reserve(contacts.size());
@@ -272,7 +272,7 @@ void read_root_value(const std::string& key, const Node& value, const model::Han
 // The pool is read grasp by grasp (io::Node::load_file with a streamed
 // `grasps`): only one grasp's YAML is held at a time, next to the compact
 // structs already read.
-Pool load_pool(const std::string& path, const model::HandModel& m) {
+Pool load_pool(const std::string& path, const model::HandModel& m, const PoolCaps& caps) {
   Pool p;
   p.file = path;
   std::unordered_set<std::string> ids;
@@ -288,9 +288,8 @@ Pool load_pool(const std::string& path, const model::HandModel& m) {
   };
   streamed.on_root_value = [&](const Node& key, const Node& value) { read_root_value((key.is_scalar() ? key.as_string() : std::string()), value, m, p); };
   streamed.on_item = [&](const Node& g, std::uint32_t index) {
-    if (index >= io::limits::kMaxGraspsPerPool)
-      g.fail("the pool holds more than " + std::to_string(io::limits::kMaxGraspsPerPool) + " grasps (the limit; split it)");
-    Grasp grasp = read_grasp(g, m);
+    if (index >= caps.grasps) g.fail("the pool holds more than " + std::to_string(caps.grasps) + " grasps (the limit; split it)");
+    Grasp grasp = read_grasp(g, m, caps.contacts_per_grasp);
     if (!ids.insert(grasp.id).second) g.at("id").fail("duplicate grasp id '" + grasp.id + "'");
     p.grasps.push_back(std::move(grasp));
   };
