@@ -6,6 +6,7 @@ add_executable(eigenhand
   eigenhand/bench_candidates.cpp
   eigenhand/bench_interactive.cpp
   eigenhand/bench_validate.cpp
+  eigenhand/bench_pool_load.cpp
   eigenhand/pool_command.cpp
   eigenhand/optimize_command.cpp
   eigenhand/contact_command.cpp

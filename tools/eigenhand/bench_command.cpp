@@ -211,12 +211,15 @@ Runner add_bench_command(CLI::App& app) {
                                    "the quasistatic side of validate --table (seed Table 6.1): approach and analysis "
                                    "time per touched candidate, no MuJoCo");
   const Runner validate = add_bench_validate_flags(*v);
-  return [o, oo, co, a, b, d, e, v, anneal, interactive, validate] {
+  CLI::App* l = app.add_subcommand("pool-load", "pool loading: MB/s and peak RSS on a large pool (a shipped pool's grasps repeated)");
+  const Runner pool_load = add_bench_pool_load_flags(*l);
+  return [o, oo, co, a, b, d, e, v, l, anneal, interactive, validate, pool_load] {
     if (a->parsed()) return run_bench(*o);
     if (b->parsed()) return run_bench_optimize(*oo);
     if (d->parsed()) return anneal();
     if (e->parsed()) return interactive();
     if (v->parsed()) return validate();
+    if (l->parsed()) return pool_load();
     return run_bench_candidates(*co);
   };
 }

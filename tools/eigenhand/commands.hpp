@@ -24,6 +24,7 @@ Runner add_bench_anneal_flags(CLI::App& app);
 // `bench interactive` (bench_interactive.cpp): the same.
 Runner add_bench_interactive_flags(CLI::App& app);
 Runner add_bench_validate_flags(CLI::App& app);
+Runner add_bench_pool_load_flags(CLI::App& app);  // tools/eigenhand/bench_pool_load.cpp
 Runner add_export_command(CLI::App& app);
 Runner add_validate_command(CLI::App& app);
 
