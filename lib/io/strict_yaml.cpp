@@ -55,6 +55,7 @@ Node Node::load_file(const std::string& file, const Streamed& streamed) {
   stream.on_item = [&](const YamlTreePtr& t, std::uint32_t item, std::uint32_t index) {
     streamed.on_item(Node(t, item, item_path + std::to_string(index) + "]"), index);
   };
+  stream.on_restart = streamed.on_restart;
   return root_of(parse_yaml(file, in, &stream));
 }
 

@@ -39,6 +39,7 @@ class Node {
     std::function<void(const Node& key)> on_root_key;
     std::function<void(const Node& key, const Node& value)> on_root_value;
     std::function<void(const Node& item, std::uint32_t index)> on_item;
+    std::function<void()> on_restart;  // the file is read again from its start: forget what was given so far
   };
   static Node load_file(const std::string& file, const Streamed& streamed);
 

@@ -9,6 +9,7 @@
 
 #include "lib/io/input_error.hpp"
 #include "lib/io/input_limits.hpp"
+#include "lib/io/yaml_fast_scanner.hpp"
 
 namespace eigenhand::io {
 
@@ -238,7 +239,15 @@ class YamlTreeBuilder : public YAML::EventHandler {
   bool item_has_anchor_ = false;
 };
 
-std::shared_ptr<YamlTree> parse_yaml(const std::string& file, std::istream& in, const YamlStream* stream) {
+namespace {
+
+// An istream over text held in memory (no copy).
+class TextBuffer : public std::streambuf {
+ public:
+  explicit TextBuffer(std::string& text) { setg(text.data(), text.data(), text.data() + text.size()); }
+};
+
+std::shared_ptr<YamlTree> parse_with_yaml_cpp(const std::string& file, std::istream& in, const YamlStream* stream) {
   auto tree = std::make_shared<YamlTree>(file);
   YamlTreeBuilder builder(tree, stream);
   try {
@@ -248,6 +257,32 @@ std::shared_ptr<YamlTree> parse_yaml(const std::string& file, std::istream& in, 
     throw InputError(file, e.mark.line + 1, "YAML syntax error: " + e.msg);
   }
   return tree;
+}
+
+}  // namespace
+
+std::shared_ptr<YamlTree> parse_yaml(const std::string& file, std::istream& in, const YamlStream* stream) {
+  if (!stream) return parse_with_yaml_cpp(file, in, stream);
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size > 0) {
+    text.resize(static_cast<std::size_t>(size));
+    in.read(text.data(), size);
+    text.resize(static_cast<std::size_t>(in.gcount()));
+  }
+  try {
+    auto tree = std::make_shared<YamlTree>(file);
+    YamlTreeBuilder builder(tree, stream);
+    scan_fast_yaml(text, builder);
+    return tree;
+  } catch (const FastYamlUnsupported&) {
+    if (stream->on_restart) stream->on_restart();
+  }
+  TextBuffer buffer(text);
+  std::istream again(&buffer);
+  return parse_with_yaml_cpp(file, again, stream);
 }
 
 }  // namespace eigenhand::io

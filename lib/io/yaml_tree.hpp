@@ -65,10 +65,15 @@ struct YamlStream {
   std::function<void(const YamlTreePtr&, std::uint32_t key)> on_root_key;  // each top-level key, as it is read
   std::function<void(const YamlTreePtr&, std::uint32_t key, std::uint32_t value)> on_root_value;  // each top-level value, complete
   std::function<void(const YamlTreePtr&, std::uint32_t item, std::uint32_t index)> on_item;  // each item of `key`'s list
+  // The text is read again from its start (the fast reader, lib/io/yaml_fast_scanner.hpp,
+  // met something outside its subset): forget what the callbacks were given.
+  std::function<void()> on_restart;
 };
 
 // Parses the first document of `in` (the contents of the tree's file).
 // Throws InputError: YAML syntax, duplicate keys, depth, alias expansion.
+// A streamed read takes the fast reader first and yaml-cpp's parser for a text
+// outside its subset; others take yaml-cpp's parser (the same events).
 std::shared_ptr<YamlTree> parse_yaml(const std::string& file, std::istream& in, const YamlStream* stream = nullptr);
 
 }  // namespace eigenhand::io

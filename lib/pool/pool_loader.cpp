@@ -293,6 +293,10 @@ Pool load_pool(const std::string& path, const model::HandModel& m, const PoolCap
     if (!ids.insert(grasp.id).second) g.at("id").fail("duplicate grasp id '" + grasp.id + "'");
     p.grasps.push_back(std::move(grasp));
   };
+  streamed.on_restart = [&] {
+    p.grasps.clear();
+    ids.clear();
+  };
   const Node root = Node::load_file(path, streamed);
   root.expect_map(kPoolKeys);
   for (const char* key : {"format", "design"}) read_root_value(key, root.at(key), m, p);

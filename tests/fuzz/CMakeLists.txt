@@ -4,7 +4,7 @@
 # Coverage instrumentation for the code that reads input (flags.cmake): the
 # strict YAML layer, the loaders and what they check the loaded objects with.
 set(eigenhand_fuzzed_sources
-  io/strict_yaml.cpp io/yaml_tree.cpp
+  io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanner.cpp
   model/linear_expr.cpp model/hand_model.cpp model/design_loader.cpp model/kinematics.cpp model/tendon.cpp
   pool/pool_loader.cpp pool/planar_objects.cpp contact/soft_finger.cpp
   design/optimize_spec.cpp sweep/sweep_spec.cpp planner/eigengrasps.cpp planner/posture_pca.cpp

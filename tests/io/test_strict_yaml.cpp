@@ -134,8 +134,12 @@ TEST_F(StrictYaml, StreamedListGoesItemByItemInFileOrder) {
     log.push_back("item " + std::to_string(i) + " " + item.at("id").as_string() + " " + item.path() + " line " +
                   std::to_string(item.line()) + " n " + std::to_string(item.at("v").item_count()));
   };
+  s.on_restart = [&] { log.push_back("restart"); };
   const Node root = Node::load_file(f, s);
+  // The anchor is outside the fast reader's subset: it stops there and yaml-cpp reads the file again.
   const std::vector<std::string> expected = {"key head",          "value head line 1",
+                                             "key items",         "restart",
+                                             "key head",          "value head line 1",
                                              "key items",         "item 0 a items[0] line 3 n 2",
                                              "item 1 b items[1] line 4 n 1",  // the second item was dropped, the anchored first kept
                                              "item 2 a items[2] line 3 n 2", "value items line 3",
