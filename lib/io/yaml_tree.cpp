@@ -266,11 +266,20 @@ std::shared_ptr<YamlTree> parse_yaml(const std::string& file, std::istream& in, 
   std::string text;
   in.seekg(0, std::ios::end);
   const auto size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  if (size > 0) {
+  if (size >= 0) {
+    in.seekg(0, std::ios::beg);
     text.resize(static_cast<std::size_t>(size));
     in.read(text.data(), size);
     text.resize(static_cast<std::size_t>(in.gcount()));
+  } else {  // not seekable (a pipe): read to the end, within the size cap
+    in.clear();
+    char chunk[65536];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+      text.append(chunk, static_cast<std::size_t>(in.gcount()));
+      if (text.size() > limits::kMaxYamlFileBytes)
+        throw InputError(file, 0, "the file holds more than " + std::to_string(limits::kMaxYamlFileBytes) +
+                                      " bytes (256 MiB, the limit; split it)");
+    }
   }
   try {
     auto tree = std::make_shared<YamlTree>(file);
