@@ -6,7 +6,10 @@
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 
+#include <yaml-cpp/exceptions.h>
+
 #include <filesystem>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -100,6 +103,46 @@ TEST(FastYamlScanner, BlockAndFlowFormsGiveYamlCppsEvents) {
       "key_with-dash.and/slash: v\n",
   };
   for (const auto& t : texts) EXPECT_TRUE(fast_takes(t)) << t;
+}
+
+// Seeded random edits (a character deleted, inserted or replaced, one to
+// three a text) of the start of the household pool: every edited text the
+// fast reader takes, yaml-cpp reads without error and to the same events.
+TEST(FastYamlScanner, RandomEditsItTakesGiveYamlCppsEvents) {
+  const std::string full = eigenhand::test::read_text(kShippedDir + "/pools/household-2f.yaml");
+  const std::string head = full.substr(0, full.find("\n  - id:", 3000) + 1);  // whole grasps
+  const std::string chars = " :-[]{},#\n0a.";
+  std::mt19937 rng(20261224);
+  int taken = 0;
+  for (int it = 0; it < 1500; ++it) {
+    std::string t = head;
+    const int edits = 1 + static_cast<int>(rng() % 3);
+    for (int k = 0; k < edits; ++k) {
+      const std::size_t p = rng() % t.size();
+      const char c = chars[rng() % chars.size()];
+      switch (rng() % 3) {
+        case 0: t.erase(p, 1); break;
+        case 1: t.insert(t.begin() + static_cast<std::ptrdiff_t>(p), c); break;
+        default: t[p] = c;
+      }
+    }
+    Recorder r;
+    try {
+      scan_fast_yaml(t, r);
+    } catch (const FastYamlUnsupported&) {
+      continue;
+    }
+    ++taken;
+    std::vector<std::string> expected;
+    try {
+      expected = yaml_cpp_events(t);
+    } catch (const YAML::Exception& e) {
+      ADD_FAILURE() << "the fast reader took a text yaml-cpp refuses (" << e.what() << "):\n" << t;
+      continue;
+    }
+    EXPECT_EQ(r.events, expected) << t;
+  }
+  EXPECT_GE(taken, 300);  // a third to a half of the edited texts stay inside the subset
 }
 
 TEST(FastYamlScanner, LeavesEverythingElseToYamlCpp) {
