@@ -160,6 +160,7 @@ TEST_F(OutputPolicy, EveryCommandsOutputFlagsRefuseTheSameBadPaths) {
       "validate -q --candidate 0 -n 4 --json OUT",
       "plan -q --design " + design + " --object " + obj + " --iterations 10 --csv OUT",
       "bench validate -n 2 --object " + obj + " --csv OUT",
+      "bench pool-load --megabytes 1 --from " + pool + " --write OUT",
   };
   const std::vector<std::pair<std::string, std::string>> bad = {
       {d + "/nodir/x", "does not exist"}, {d + "/keep", "is a folder"}, {"/dev/null", "is a device"}, {pool, "would overwrite an input"}};
