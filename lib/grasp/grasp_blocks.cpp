@@ -41,8 +41,8 @@ void build_grasp_blocks(const model::HandModel& m, const model::ResolvedActuatio
   }
 
   out.Jc.setZero(rows, n);
-  out.D.setZero(rows, cols);
   out.G.setZero(6, cols);
+  out.JcT_D.resize(n, cols);
   Eigen::MatrixXd Jv(3, n), Jw(3, n);
   for (std::size_t i = 0; i < g.contacts.size(); ++i) {
     const pool::Contact& c = g.contacts[i];
@@ -51,11 +51,12 @@ void build_grasp_blocks(const model::HandModel& m, const model::ResolvedActuatio
     out.Jc.middleRows(f.row0, 3) = Jv;
     if (f.rows == 4) out.Jc.row(f.row0 + 3) = f.normal.transpose() * Jw;
     const Eigen::MatrixXd gen = contact::unit_normal_generators(c.model, f.normal, c.friction, c.torsion, friction_edges);
-    out.D.block(f.row0, f.col0, f.rows, f.cols) = gen;
+    // J_c' D one contact at a time: D is block diagonal, and a dense D would
+    // take memory quadratic in the contacts (1,000 soft contacts: 864 MB).
+    out.JcT_D.middleCols(f.col0, f.cols).noalias() = out.Jc.middleRows(f.row0, f.rows).transpose() * gen;
     for (int j = 0; j < f.cols; ++j)
       out.G.col(f.col0 + j) = object_wrench(f.point, f.normal, g.object_origin, gen.col(j).head<3>(), f.rows == 4 ? gen(3, j) : 0.0);
   }
-  out.JcT_D.noalias() = out.Jc.transpose() * out.D;
   out.tendons_defined = model::tendon_jacobian(m, act, out.poses, out.Jd);
   out.tau_spring = -act.stiffness.cwiseProduct(g.q - act.rest);
 }

@@ -27,9 +27,8 @@ struct GraspBlocks {
   std::vector<Eigen::Isometry3d> poses;  // link poses, base frame
   std::vector<ContactFrame> contacts;
   Eigen::MatrixXd Jc;          // sum(rows) x dofs: linear rows, plus n' J_w for soft
-  Eigen::MatrixXd D;           // sum(rows) x generators, block diagonal
   Eigen::MatrixXd G;           // 6 x generators: object wrench about object_origin (torque unscaled)
-  Eigen::MatrixXd JcT_D;       // dofs x generators = J_c' D
+  Eigen::MatrixXd JcT_D;       // dofs x generators = J_c' D (D, block diagonal, is never formed)
   Eigen::MatrixXd Jd;          // actuators x dofs, J_d = -dL/dq
   Eigen::VectorXd tau_spring;  // -k (q - q0)
   Eigen::Vector3d object_origin = Eigen::Vector3d::Zero();
