@@ -113,3 +113,7 @@ add_dependencies(test_validate_cli eigenhand)
 eigenhand_test(test_robustness robustness/test_degenerate_inputs.cpp LIBS eigenhand_sim eigenhand_design)
 target_compile_definitions(test_robustness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_robustness eigenhand)
+# Numeric command-line options: finite and within their stated physical ranges.
+eigenhand_test(test_numeric_options robustness/test_numeric_options.cpp)
+target_compile_definitions(test_numeric_options PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_numeric_options eigenhand)

@@ -1,6 +1,7 @@
 add_executable(eigenhand
   eigenhand/main.cpp
   eigenhand/cli_common.cpp
+  eigenhand/option_checks.cpp
   eigenhand/analyze_command.cpp
   eigenhand/bench_command.cpp
   eigenhand/bench_candidates.cpp

@@ -157,12 +157,12 @@ TEST_F(BadInput, MissingFile) {
 
 TEST_F(BadInput, BadFlagsExitTwo) {
   EXPECT_EQ(run("analyze --tendon-force -3").code, 2);
-  // Not a finite number >= 0: NaN (CLI::NonNegativeNumber let it through, and analyze went on with free tensions) and inf.
+  // Not a finite number in [0, 1e4] N: NaN (CLI::NonNegativeNumber let it through, and analyze went on with free tensions) and inf.
   for (const char* f : {"nan", "inf", "-0.5", "1e400"}) {
     const CommandRun r = run(std::string("analyze -q --tendon-force ") + f + " --json " + dir.file("o.json"));
     EXPECT_EQ(r.code, 2) << f << ": " << r.output;
     EXPECT_NE(r.output.find(std::string(f) == "nan" ? "--tendon-force 'nan': NaN is not a number any option accepts"
-                                                    : "must be a finite number >= 0, got '" + std::string(f) + "'"),
+                                                    : "must be a finite number in [0, 10000] N, got '" + std::string(f) + "'"),
               std::string::npos)
         << r.output;
     EXPECT_FALSE(std::filesystem::exists(dir.file("o.json")));

@@ -74,7 +74,7 @@ TEST(ContactCli, BadOrDegenerateInputExitsTwo) {
   expect_bad("contact --model winkler --load 0.1 --friction 0.8 --finger-radii 0.01 inf --object-radii inf inf --depth 0.002 --modulus 1e6",
              "line contact");
   expect_bad("contact --model winkler --load -0.1 --friction 0.8 --finger-radii 0.01 inf --object-radii 0.02 0.02 --depth 0.002 --modulus 1e6",
-             "load must be");
+             "--load: must be a finite number in (0, 10000] N, got '-0.1'");
   expect_bad("contact --model winkler --load 0.1 --friction 0.8 --finger-radii 0.01 inf --object-radii 0.02 0.02 --depth 0.002",
              "needs --depth H (m) and --modulus K (Pa)");
   expect_bad(kWinkler + " --finger-poisson 0.5", "not the Hertz material flags");
@@ -89,5 +89,5 @@ TEST(ContactCli, BadOrDegenerateInputExitsTwo) {
              "--finger-radii");
   std::string poisson = kHertz;
   poisson.replace(poisson.find("--finger-poisson 0.49"), 21, "--finger-poisson 0.7");
-  expect_bad(poisson, "finger_poisson must lie in (-1, 0.5]");
+  expect_bad(poisson, "--finger-poisson: must be a finite number in (-1, 0.5], got '0.7'");
 }

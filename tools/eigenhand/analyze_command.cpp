@@ -8,6 +8,7 @@
 #include "lib/io/atomic_file.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/commands.hpp"
 
 namespace eigenhand::cli {
@@ -57,13 +58,13 @@ Runner add_analyze_command(CLI::App& app) {
   app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();
   app.add_option("--pool", o->pool, "grasp pool (eigenhand-pool/1)")->capture_default_str();
   app.add_option("--tendon-force", o->tendon_force, "fix every tendon tension to F newtons (default: tensions are unknowns)")
-      ->check(finite_non_negative());
+      ->check(finite_in(0, 1e4, "N"));
   app.add_option("--json", o->json, "write the full results as JSON to FILE");
   app.add_option("--csv", o->csv, "write one row per grasp as CSV to FILE");
   app.add_option("--backend", o->backend, "QP solver: active_set (fast) or ipopt (reference)")
       ->check(CLI::IsMember({"active_set", "ipopt"}))
       ->capture_default_str();
-  app.add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1, 1024))->capture_default_str();
+  app.add_option("--threads", o->threads, "worker threads")->check(finite_in(1, 1024, ""))->capture_default_str();
   app.add_flag("--quiet,-q", o->quiet, "no table, no progress");
   return [o] { return run_analyze(*o); };
 }

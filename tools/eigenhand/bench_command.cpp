@@ -24,6 +24,7 @@
 #include "solvers/active_set_lsq.hpp"
 #include "tools/eigenhand/bench_candidates.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/commands.hpp"
 
 namespace eigenhand::cli {
@@ -188,14 +189,14 @@ Runner add_bench_command(CLI::App& app) {
   a->add_option("--friction-edges", o->friction_edges, "k")->check(CLI::Range(3, 64))->capture_default_str();
   a->add_option("--seconds", o->seconds, "time per measurement")->check(CLI::Range(0.01, 3600.0))->capture_default_str();
   a->add_option("--threads", o->threads, "thread counts to measure")->check(CLI::Range(1, 1024))->capture_default_str();
-  a->add_option("--tendon-force", o->tendon_force, "fix tendon tensions (default: free)")->check(CLI::NonNegativeNumber);
+  a->add_option("--tendon-force", o->tendon_force, "fix tendon tensions (default: free)")->check(finite_in(0, 1e4, "N"));
   auto oo = std::make_shared<BenchOptimizeOptions>();
   CLI::App* b = app.add_subcommand("optimize", "global design QP solve time and peak memory over synthetic pool sizes");
   b->add_option("--design", oo->design, "design")->capture_default_str();
   b->add_option("--pool", oo->pool, "pool to replicate (with its transposes)")->capture_default_str();
   b->add_option("--sizes", oo->sizes, "pool sizes")->check(CLI::Range(1, 10000000))->capture_default_str();
   b->add_option("--backends", oo->backends, "ipopt and/or ipm")->check(CLI::IsMember({"ipopt", "ipm"}))->capture_default_str();
-  b->add_option("--skip-ipopt-above", oo->skip_ipopt_above, "do not run Ipopt on pools larger than this");
+  b->add_option("--skip-ipopt-above", oo->skip_ipopt_above, "do not run Ipopt on pools larger than this")->check(finite_in(0, 1e9, ""));
   auto co = std::make_shared<BenchCandidatesOptions>();
   CLI::App* c = app.add_subcommand("candidates",
                                    "time per candidate grasp analysis (approach + closing) and candidates per second, "

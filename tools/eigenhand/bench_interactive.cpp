@@ -11,6 +11,7 @@
 
 #include "lib/planner/interactive_planner.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/commands.hpp"
 #include "tools/eigenhand/plan_inputs.hpp"
 
@@ -87,7 +88,7 @@ Runner add_bench_interactive_flags(CLI::App& app) {
   app.add_option("--dimensions", o->dimensions, "eigengrasps used (the file's first K; the seed: 2)")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--cone-distance", o->cone_distance, "m, largest |l| along the search direction")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(finite_in(0, 10, "m"))->capture_default_str();
   app.add_option("--repeats", o->repeats, "replays of the stream")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--threads", o->threads, "threads closing pre-grasps")->check(CLI::Range(1, 256))->capture_default_str();
   return [o] { return run_bench_interactive(*o); };

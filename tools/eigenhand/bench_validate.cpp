@@ -24,6 +24,7 @@
 #include "lib/validate/mujoco_rollout.hpp"
 #include "lib/validate/weight_loads.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -127,7 +128,7 @@ Runner add_bench_validate_flags(CLI::App& app) {
   add_closing_flags(app, o->common);
   app.add_option("--object", o->objects, "object mesh, repeatable (default: glass, flask, mug, phone, airplane)");
   app.add_option("-n,--count", o->count, "candidates per object")->check(CLI::Range(1, 100000))->capture_default_str();
-  app.add_option("--density", o->density, "object density, kg/m^3")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--density", o->density, "object density, kg/m^3")->check(finite_above(0, 1e5, "kg/m^3"))->capture_default_str();
   app.add_option("--threads", o->threads, "closings in parallel (validate --table's --threads)")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();

@@ -15,6 +15,7 @@
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -179,13 +180,14 @@ Runner add_candidates_command(CLI::App& app) {
       "Deterministic: identical files for any thread count. Exit 0, or 2 on bad input (nothing written).");
   add_closing_flags(app, o->common);
   app.add_option("--object", o->objects, "object mesh (OBJ, OFF, STL, PLY; metres), repeatable")->required();
-  app.add_option("-n,--count", o->count, "candidates per object")->capture_default_str();
+  app.add_option("-n,--count", o->count, "candidates per object")->check(finite_in(1, 100000, ""))->capture_default_str();
   app.add_option("-o,--output", o->output, "pool to write (one object) or folder (several)");
   app.add_option("--csv", o->csv, "candidate table (CSV) to write");
-  app.add_option("--threads", o->threads, "worker threads")->capture_default_str();
-  app.add_option("--margin", o->margin, "m between the hand and the box face at the start")->capture_default_str();
-  app.add_option("--approach", o->approach, "hand-frame approach axis x y z (default: inferred)")->expected(3);
+  app.add_option("--threads", o->threads, "worker threads")->check(finite_in(1, 1024, ""))->capture_default_str();
+  app.add_option("--margin", o->margin, "m between the hand and the box face at the start")->check(finite_above(0, 1, "m"))->capture_default_str();
+  app.add_option("--approach", o->approach, "hand-frame approach axis x y z (default: inferred)")->check(finite_in(-1e3, 1e3, ""))->expected(3);
   app.add_option("--closing-axis", o->closing_axis, "hand-frame axis along which fingers oppose (default: inferred)")
+      ->check(finite_in(-1e3, 1e3, ""))
       ->expected(3);
   app.add_flag("--quiet,-q", o->quiet, "no table, no progress");
   return [o] {

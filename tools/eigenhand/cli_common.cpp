@@ -57,17 +57,6 @@ int refuse_nan_arguments(int argc, char** argv) {
   return kOk;
 }
 
-CLI::Validator finite_non_negative() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < 0) return "must be a finite number >= 0, got '" + text + "'";
-        return "";
-      },
-      "FINITE>=0");
-}
-
 std::string object_name(const std::string& mesh_path) { return std::filesystem::path(mesh_path).stem().string(); }
 
 int guarded(const std::function<int()>& body) {

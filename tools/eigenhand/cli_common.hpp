@@ -24,10 +24,6 @@ double percentile(std::vector<double> v, double p);
 // the value of a --flag=value word) spells NaN; kOk otherwise.
 int refuse_nan_arguments(int argc, char** argv);
 
-// CLI11 check: a finite number >= 0 (CLI::NonNegativeNumber lets NaN through
-// and answers inf with its range printed in 309 digits).
-CLI::Validator finite_non_negative();
-
 // An object's name in reports: its mesh file's name without the extension.
 std::string object_name(const std::string& mesh_path);
 

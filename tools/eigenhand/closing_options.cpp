@@ -6,6 +6,7 @@
 #include "lib/io/input_error.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 
 namespace eigenhand::cli {
 
@@ -16,22 +17,27 @@ void add_closing_flags(CLI::App& app, ClosingOptions& o) {
   app.add_option("--set", o.set, "override a design parameter, NAME=VALUE (repeatable), e.g. --set torque_ratio=0.4");
   sim::ClosingSettings& c = o.closing;
   app.add_option("--contact-tolerance", c.contact_tolerance, "m: a link this close to the object touches it")
+      ->check(finite_above(0, 0.1, "m"))
       ->capture_default_str();
-  app.add_option("--max-joint-step", c.max_joint_step, "rad between equilibrium samples")->capture_default_str();
+  app.add_option("--max-joint-step", c.max_joint_step, "rad between equilibrium samples")->check(finite_above(0, 3.2, "rad"))->capture_default_str();
   app.add_option("--unbalance-limit", c.unbalance_limit,
                  "largest unbalanced wrench at a contact event during closing, fraction of the actuator force")
+      ->check(finite_in(0, 1e6, ""))
       ->capture_default_str();
   app.add_option("--min-epsilon", c.min_epsilon, "GWS epsilon below which a balanced grasp is pruned (seed: 0.05)")
+      ->check(finite_in(0, 1e3, ""))
       ->capture_default_str();
   app.add_option("--friction", c.friction, "friction coefficient of the contacts the closing makes")
+      ->check(finite_in(0, 10, ""))
       ->capture_default_str();
   app.add_option("--contact-model", c.contact_model, "pcwf or soft (default: the design's)");
-  app.add_option("--torsion", c.torsion, "m, soft contacts' e_z")->capture_default_str();
-  app.add_option("--friction-edges", c.friction_edges, "edges of the linearized friction cones")->capture_default_str();
+  app.add_option("--torsion", c.torsion, "m, soft contacts' e_z")->check(finite_in(0, 0.1, "m"))->capture_default_str();
+  app.add_option("--friction-edges", c.friction_edges, "edges of the linearized friction cones")->check(finite_in(3, 64, ""))->capture_default_str();
   app.add_option("--gws-friction-edges", c.gws_friction_edges,
                  "edges of the cones in the GWS epsilon that prunes final grasps (fewer: faster, a lower bound)")
+      ->check(finite_in(3, 64, ""))
       ->capture_default_str();
-  app.add_option("--max-steps", c.max_steps, "advancement steps before giving up")->capture_default_str();
+  app.add_option("--max-steps", c.max_steps, "advancement steps before giving up")->check(finite_in(1, 1e7, ""))->capture_default_str();
   app.add_flag("--hold-object", c.hold_object,
                "hold the object in place while closing (the seed's closing of dexterous hands): a contact event with "
                "infeasible or unbalanced forces stops only the touching link's joints");

@@ -12,6 +12,7 @@
 
 #include "lib/contact/soft_finger.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/commands.hpp"
 
 namespace eigenhand::cli {
@@ -117,18 +118,19 @@ Runner add_contact_command(CLI::App& app) {
   app.add_option("--model", o->model, "winkler (thin elastic layer on a rigid base) or hertz (elastic half-spaces)")
       ->required()
       ->check(CLI::IsMember({"winkler", "hertz"}));
-  app.add_option("--load", o->load, "normal force P the contact carries, N")->required();
-  app.add_option("--friction", o->friction, "friction coefficient mu")->required();
+  app.add_option("--load", o->load, "normal force P the contact carries, N")->check(finite_above(0, 1e4, "N"))->required();
+  app.add_option("--friction", o->friction, "friction coefficient mu")->check(finite_in(0, 10, ""))->required();
   app.add_option("--finger-radii", o->finger_radii, "the finger's principal radii of curvature R1 R2, m")->required()->expected(2);
   app.add_option("--object-radii", o->object_radii, "the object's principal radii of curvature R1 R2, m")->required()->expected(2);
   app.add_option("--angle", o->angle, "angle between the directions of the first finger and first object radius, rad")
+      ->check(finite_in(-10, 10, "rad"))
       ->capture_default_str();
-  app.add_option("--depth", o->depth, "winkler: layer thickness h, m");
-  app.add_option("--modulus", o->modulus, "winkler: foundation modulus K, Pa");
+  app.add_option("--depth", o->depth, "winkler: layer thickness h, m")->check(finite_above(0, 1, "m"));
+  app.add_option("--modulus", o->modulus, "winkler: foundation modulus K, Pa")->check(finite_above(0, 1e15, "Pa"));
   app.add_option("--finger-modulus", o->finger_modulus, "hertz: finger Young's modulus E1, Pa (inf = rigid)");
-  app.add_option("--finger-poisson", o->finger_poisson, "hertz: finger Poisson's ratio nu1");
+  app.add_option("--finger-poisson", o->finger_poisson, "hertz: finger Poisson's ratio nu1")->check(finite_above(-1, 0.5, ""));
   app.add_option("--object-modulus", o->object_modulus, "hertz: object Young's modulus E2, Pa (inf = rigid)");
-  app.add_option("--object-poisson", o->object_poisson, "hertz: object Poisson's ratio nu2");
+  app.add_option("--object-poisson", o->object_poisson, "hertz: object Poisson's ratio nu2")->check(finite_above(-1, 0.5, ""));
   app.add_option("--formula", o->formula, "which e_z to report as the result: seed (eq. 7.7/7.8, sqrt(ab)) or exact (mean radius)")
       ->check(CLI::IsMember({"seed", "exact"}))
       ->capture_default_str();

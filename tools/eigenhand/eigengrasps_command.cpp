@@ -10,6 +10,7 @@
 #include "lib/model/design_loader.hpp"
 #include "lib/planner/posture_pca.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/commands.hpp"
 
 namespace eigenhand::cli {
@@ -85,7 +86,7 @@ Runner add_eigengrasps_command(CLI::App& app) {
   auto o = std::make_shared<FitOptions>();
   fit->add_option("postures", o->postures, "posture CSV")->required();
   fit->add_option("--design", o->design, "design folder or YAML file (joint names and limits)")->capture_default_str();
-  fit->add_option("-k", o->k, "number of eigengrasps to keep")->capture_default_str();
+  fit->add_option("-k", o->k, "number of eigengrasps to keep")->check(finite_in(1, 1000, ""))->capture_default_str();
   fit->add_option("-o,--output", o->output, "eigengrasp file to write");
   fit->add_flag("--quiet,-q", o->quiet, "no report");
   return [o, fit]() -> int {

@@ -10,6 +10,7 @@
 #include "lib/validate/mjcf_export.hpp"
 #include "lib/validate/placement.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -101,12 +102,12 @@ Runner add_export_command(CLI::App& app) {
       "with --inline-meshes. Gravity is off unless --gravity. Every file is written atomically.");
   add_closing_flags(*mj, o->common);
   mj->add_option("--object", o->object, "object mesh (OBJ, OFF, STL, PLY; metres)");
-  mj->add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->expected(3);
-  mj->add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->expected(3);
-  mj->add_option("--candidate", o->candidate, "place the object where candidate K (0-based) starts closing");
-  mj->add_option("-n,--count", o->count, "number of candidate starts --candidate refers to")->capture_default_str();
-  mj->add_option("--density", o->density, "object density, kg/m^3")->capture_default_str();
-  mj->add_option("--gravity", o->gravity, "gravity in the hand's base frame, x y z (m/s^2; default off)")->expected(3);
+  mj->add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->check(finite_in(-10, 10, "m"))->expected(3);
+  mj->add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->check(finite_in(-10, 10, "rad"))->expected(3);
+  mj->add_option("--candidate", o->candidate, "place the object where candidate K (0-based) starts closing")->check(finite_in(0, 99999, ""));
+  mj->add_option("-n,--count", o->count, "number of candidate starts --candidate refers to")->check(finite_in(1, 100000, ""))->capture_default_str();
+  mj->add_option("--density", o->density, "object density, kg/m^3")->check(finite_above(0, 1e5, "kg/m^3"))->capture_default_str();
+  mj->add_option("--gravity", o->gravity, "gravity in the hand's base frame, x y z (m/s^2; default off)")->check(finite_in(-1e3, 1e3, "m/s^2"))->expected(3);
   mj->add_flag("--inline-meshes", o->inline_meshes, "write mesh vertices into the MJCF (one self-contained file)");
   mj->add_option("-o,--output", o->output, "MJCF file to write")->required();
   mj->add_flag("--quiet,-q", o->quiet, "no summary");

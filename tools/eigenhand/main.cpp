@@ -5,6 +5,7 @@
 
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"eigenhand: quasistatic analysis and design optimization of underactuated, compliant robotic hands.\n"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   if (CLI::App* eg = app.add_subcommand("eigengrasps", "Eigengrasp subspaces (seed ch. 3): 'eigengrasps fit' = PCA of recorded postures")) runners[eg] = eigenhand::cli::add_eigengrasps_command(*eg);
   if (CLI::App* plan = app.add_subcommand("plan", "Eigengrasp grasp planning (seed ch. 4): annealing over palm pose + amplitudes, close the best, pool the form-closed")) runners[plan] = eigenhand::cli::add_plan_command(*plan);
   if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (seed ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
+  eigenhand::cli::require_finite_numbers(app);  // after every command registered its options
   if (eigenhand::cli::refuse_nan_arguments(argc, argv) != eigenhand::cli::kOk) return eigenhand::cli::kBadInput;
   try {
     app.parse(argc, argv);

@@ -20,6 +20,7 @@
 #include "lib/planner/grasp_planner.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
 #include "tools/eigenhand/plan_inputs.hpp"
@@ -200,7 +201,7 @@ Runner add_plan_command(CLI::App& app) {
   app.add_option("-o,--output", o->output, "pool of the form-closed grasps to write");
   app.add_option("--eigengrasps", o->eigengrasps, "eigengrasp file (default: eigengrasps.yaml beside the design)");
   app.add_option("--iterations", o->iterations, "annealing iterations per run")->check(CLI::Range(0L, 100000000L))->capture_default_str();
-  app.add_option("--seed", o->seed, "seed of the first run")->capture_default_str();
+  app.add_option("--seed", o->seed, "seed of the first run")->check(finite_in(0, 1e18, ""))->capture_default_str();
   app.add_option("--runs", o->runs, "runs with seeds seed, seed+1, ...")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--best", o->best, "distinct pre-grasps kept and closed per run")->check(CLI::Range(1, 10000))->capture_default_str();
   app.add_option("--threads", o->threads, "threads closing pre-grasps")->check(CLI::Range(1, 256))->capture_default_str();
@@ -228,16 +229,17 @@ Runner add_plan_command(CLI::App& app) {
                  "confidence in [0, 1], empty: none), times non-decreasing from 0 s");
   app.add_option("--iterations-per-second", o->iterations_per_second,
                  "--interactive: stream seconds advance by 1/this per iteration (a deterministic replay)")
-      ->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--duration", o->duration, "--interactive: stream seconds to replay (default: the last sample + 2 s)");
+      ->check(finite_above(0, 1e9, "1/s"))->capture_default_str();
+  app.add_option("--duration", o->duration, "--interactive: stream seconds to replay (default: the last sample + 2 s)")->check(finite_above(0, 1e5, "s"));
   app.add_option("--candidates-per-run", o->candidates_per_run, "--interactive: best distinct pre-grasps of each run closed")
       ->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--restart-every", o->restart_every, "--interactive: iterations per annealing run (seed: 2000)")
       ->check(CLI::Range(1L, 100000000L))->capture_default_str();
   app.add_option("--approach", o->approach, "--interactive: the search direction l in the palm frame (default 0 0 1, the palm normal)")
+      ->check(finite_in(-1e3, 1e3, ""))
       ->expected(3);
   app.add_option("--cone-distance", o->cone_distance, "--interactive: m, largest |l| along the search direction")
-      ->check(CLI::NonNegativeNumber)->capture_default_str();
+      ->check(finite_in(0, 10, "m"))->capture_default_str();
   app.add_option("--cone-angle", o->cone_angle_deg, "--interactive: degrees, half-angle of the search cone")
       ->check(CLI::Range(0.0, 180.0))->capture_default_str();
   app.add_flag("--quiet,-q", o->quiet, "no table");
@@ -250,7 +252,7 @@ std::function<int()> add_bench_anneal_flags(CLI::App& app) {
   app.add_option("--eigengrasps", o->eigengrasps, "eigengrasp file (default: beside the design)");
   app.add_option("--objects", o->objects, "object meshes (default: the five seed objects)");
   app.add_option("--iterations", o->iterations, "annealing iterations per object")->check(CLI::Range(1L, 100000000L))->capture_default_str();
-  app.add_option("--seed", o->seed, "seed")->capture_default_str();
+  app.add_option("--seed", o->seed, "seed")->check(finite_in(0, 1e18, ""))->capture_default_str();
   return [o] { return run_bench_anneal(*o); };
 }
 

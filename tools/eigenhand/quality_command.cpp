@@ -11,6 +11,7 @@
 #include "lib/pool/pool_writer.hpp"
 #include "lib/quality/quality_report.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/commands.hpp"
 
 namespace eigenhand::cli {
@@ -98,7 +99,7 @@ Runner add_quality_command(CLI::App& app) {
   app.add_option("--csv", o->csv, "write one row per grasp as CSV to FILE");
   app.add_option("--json", o->json, "write the results as JSON to FILE");
   CLI::Option* min_epsilon =
-      app.add_option("--min-epsilon", o->min_epsilon, "keep grasps with epsilon >= E in the pool written by -o");
+      app.add_option("--min-epsilon", o->min_epsilon, "keep grasps with epsilon >= E in the pool written by -o")->check(finite_in(0, 1e3, ""));
   app.add_option("-o,--output", o->output, "pruned pool to write (with --min-epsilon)");
   app.add_flag("--quiet,-q", o->quiet, "no table");
   return [o, min_epsilon] {

@@ -10,6 +10,7 @@
 #include "lib/io/atomic_file.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/json_number.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
@@ -150,10 +151,10 @@ Runner add_simulate_command(CLI::App& app) {
       "ramp as CSV, --json the outcome, contacts and events. Defaults: designs/sdm4f, pools/objects/cylinder.obj.");
   add_closing_flags(app, o->common);
   app.add_option("--object", o->object, "object mesh (metres)")->capture_default_str();
-  app.add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->expected(3);
-  app.add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->expected(3);
-  app.add_option("--candidate", o->candidate, "run candidate K (0-based) of the -n candidate starts");
-  app.add_option("-n,--count", o->count, "number of candidate starts --candidate refers to")->capture_default_str();
+  app.add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->check(finite_in(-10, 10, "m"))->expected(3);
+  app.add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->check(finite_in(-10, 10, "rad"))->expected(3);
+  app.add_option("--candidate", o->candidate, "run candidate K (0-based) of the -n candidate starts")->check(finite_in(0, 99999, ""));
+  app.add_option("-n,--count", o->count, "number of candidate starts --candidate refers to")->check(finite_in(1, 100000, ""))->capture_default_str();
   app.add_option("--json", o->json, "write the outcome as JSON to FILE");
   app.add_option("--trace", o->trace, "write the posture along the ramp as CSV to FILE");
   app.add_flag("--quiet,-q", o->quiet, "no summary");

@@ -25,6 +25,7 @@
 #include "lib/validate/placement.hpp"
 #include "lib/validate/weight_loads.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/json_number.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
@@ -649,33 +650,35 @@ Runner add_validate_command(CLI::App& app) {
       "--csv writes one row per candidate.");
   add_closing_flags(app, o->common);
   app.add_option("--object", o->objects, "object mesh (repeatable with --table; default cylinder, or the five)");
-  app.add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->expected(3);
-  app.add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->expected(3);
-  app.add_option("--candidate", o->candidate, "validate candidate K (0-based) of the -n candidate starts");
-  app.add_option("-n,--count", o->count, "candidates per object")->capture_default_str();
-  app.add_option("--density", o->density, "object density, kg/m^3")->capture_default_str();
+  app.add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->check(finite_in(-10, 10, "m"))->expected(3);
+  app.add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->check(finite_in(-10, 10, "rad"))->expected(3);
+  app.add_option("--candidate", o->candidate, "validate candidate K (0-based) of the -n candidate starts")->check(finite_in(0, 99999, ""));
+  app.add_option("-n,--count", o->count, "candidates per object")->check(finite_in(1, 100000, ""))->capture_default_str();
+  app.add_option("--density", o->density, "object density, kg/m^3")->check(finite_above(0, 1e5, "kg/m^3"))->capture_default_str();
   app.add_flag("--table", o->table, "every candidate of the objects: Table 6.1 and a confusion table");
   app.add_option("--top", o->top, "#GA: best candidates by analysis tested (stable ones, at most this many)")
+      ->check(finite_in(1, 1e6, ""))
       ->capture_default_str();
-  app.add_option("--threads", o->threads, "rollouts (and closings) in parallel with --table")->capture_default_str();
+  app.add_option("--threads", o->threads, "rollouts (and closings) in parallel with --table")->check(finite_in(1, 1024, ""))->capture_default_str();
   auto& r = o->rollout;
-  app.add_option("--close-time", r.close_time, "s, motor ramp")->capture_default_str();
-  app.add_option("--settle-time", r.settle_time, "s at full force before release")->capture_default_str();
+  app.add_option("--close-time", r.close_time, "s, motor ramp")->check(finite_above(0, 1e3, "s"))->capture_default_str();
+  app.add_option("--settle-time", r.settle_time, "s at full force before release")->check(finite_in(0, 1e3, "s"))->capture_default_str();
   app.add_option("--hold-mass", r.hold_mass,
                  "kg the object weighs while held during closing, its own restored at the release (0: its own all along; "
                  "MuJoCo's contacts are softer on lighter bodies)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--release-time", r.release_time, "s free without gravity")->capture_default_str();
-  app.add_option("--hold-time", r.hold_time, "s under gravity per direction, after the ramp")->capture_default_str();
-  app.add_option("--gravity-ramp", r.gravity_ramp, "s")->capture_default_str();
-  app.add_option("--position-tolerance", r.position_tolerance, "m")->capture_default_str();
-  app.add_option("--angle-tolerance", r.angle_tolerance, "rad")->capture_default_str();
+      ->check(finite_in(0, 1e3, "kg"));
+  app.add_option("--release-time", r.release_time, "s free without gravity")->check(finite_in(0, 1e3, "s"))->capture_default_str();
+  app.add_option("--hold-time", r.hold_time, "s under gravity per direction, after the ramp")->check(finite_in(0, 1e3, "s"))->capture_default_str();
+  app.add_option("--gravity-ramp", r.gravity_ramp, "s")->check(finite_in(0, 1e3, "s"))->capture_default_str();
+  app.add_option("--position-tolerance", r.position_tolerance, "m")->check(finite_above(0, 10, "m"))->capture_default_str();
+  app.add_option("--angle-tolerance", r.angle_tolerance, "rad")->check(finite_above(0, 7, "rad"))->capture_default_str();
   app.add_option("--max-drift", r.max_drift_velocity, "m/s over the last half of a hold: above it the object still slides")
+      ->check(finite_above(0, 100, "m/s"))
       ->capture_default_str();
-  app.add_option("--timestep", o->timestep, "s, MuJoCo timestep")->capture_default_str();
-  app.add_option("--impratio", o->impratio, "MuJoCo impratio (friction stiffness; less creep)")->capture_default_str();
-  app.add_option("--noslip-iterations", o->noslip, "MuJoCo noslip post-pass iterations (0: off)")->capture_default_str();
+  app.add_option("--timestep", o->timestep, "s, MuJoCo timestep")->check(finite_above(0, 0.1, "s"))->capture_default_str();
+  app.add_option("--impratio", o->impratio, "MuJoCo impratio (friction stiffness; less creep)")->check(finite_above(0, 1e6, ""))->capture_default_str();
+  app.add_option("--noslip-iterations", o->noslip, "MuJoCo noslip post-pass iterations (0: off)")->check(finite_in(0, 100000, ""))->capture_default_str();
   app.add_option("--mjcf", o->mjcf, "also write the exported model (one grasp)");
   app.add_option("--json", o->json, "write the result as JSON");
   app.add_option("--csv", o->csv, "--table: one row per candidate");
