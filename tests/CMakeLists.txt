@@ -117,3 +117,7 @@ add_dependencies(test_robustness eigenhand)
 eigenhand_test(test_numeric_options robustness/test_numeric_options.cpp)
 target_compile_definitions(test_numeric_options PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_numeric_options eigenhand)
+# Spec values outside the design's ranges or outside physics: refused at load with the line.
+eigenhand_test(test_spec_ranges robustness/test_spec_ranges.cpp)
+target_compile_definitions(test_spec_ranges PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_spec_ranges eigenhand)

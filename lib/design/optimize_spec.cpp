@@ -1,8 +1,12 @@
 #include "lib/design/optimize_spec.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
+#include <sstream>
 
 #include "lib/io/strict_yaml.hpp"
+#include "solvers/active_set_lsq.hpp"
 
 namespace eigenhand::design {
 using io::InputError;
@@ -19,6 +23,47 @@ int parameter_or_fail(const model::HandModel& m, const std::string& name, const 
   const auto it = m.parameter_index.find(name);
   if (it == m.parameter_index.end()) throw InputError(file, line, "design '" + m.name + "' has no parameter '" + name + "'");
   return it->second;
+}
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string interval_text(double lo, double hi) { return "[" + number_text(lo) + ", " + number_text(hi) + "]"; }
+
+// Whether C p = d has a solution with lower <= p <= upper (finite bounds):
+// p = lower + s, 0 <= s <= upper - lower, as a nonnegative least-squares
+// feasibility problem [C 0; I I] [s; t] = [d - C lower; upper - lower].
+bool equalities_admit_a_point(const Eigen::MatrixXd& C, const Eigen::VectorXd& d, const Eigen::VectorXd& lower,
+                              const Eigen::VectorXd& upper) {
+  const Eigen::Index P = C.cols(), E = C.rows();
+  solvers::LsqProblem fe;
+  fe.A.resize(0, 2 * P);
+  fe.f.resize(0);
+  fe.E.setZero(E + P, 2 * P);
+  fe.E.topLeftCorner(E, P) = C;
+  fe.E.bottomLeftCorner(P, P).setIdentity();
+  fe.E.bottomRightCorner(P, P).setIdentity();
+  fe.b.resize(E + P);
+  fe.b.head(E) = d - C * lower;
+  fe.b.tail(P) = upper - lower;
+  return solvers::solve_lsq_active_set(fe).status == solvers::QpStatus::optimal;
+}
+
+// The smallest value a linear expression takes with the free parameters
+// (index free[k]) anywhere in [lower[k], upper[k]] and the others at their
+// values.
+double smallest_value(const model::LinearExpr& e, const model::HandModel& m, const DesignSpec& d) {
+  double v = e.constant;
+  for (const auto& [i, c] : e.terms) {
+    double x = m.parameters[static_cast<std::size_t>(i)].value;
+    for (std::size_t k = 0; k < d.free.size(); ++k)
+      if (d.free[k] == i) x = c > 0 ? d.lower[static_cast<Eigen::Index>(k)] : d.upper[static_cast<Eigen::Index>(k)];
+    v += c * x;
+  }
+  return v;
 }
 
 }  // namespace
@@ -103,8 +148,43 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
       if (d.free[static_cast<std::size_t>(i)] == idx) k = i;
     if (k < 0) throw InputError(s.file, line, "parameter '" + name + "' has bounds but is not free");
     if (lh.first > lh.second) throw InputError(s.file, line, "crossed bounds for '" + name + "': min " + std::to_string(lh.first) + " > max " + std::to_string(lh.second));
+    // An optimized design must load again: its values must lie in the range
+    // the design declares for them.
+    const model::Parameter& par = m.parameters[static_cast<std::size_t>(idx)];
+    if (lh.first < par.min || lh.second > par.max)
+      throw InputError(s.file, line, "bounds: " + name + ": " + interval_text(lh.first, lh.second) +
+                                         " reaches outside the design's range " + interval_text(par.min, par.max) +
+                                         " for it (narrow the bounds to that range, or widen min/max in " +
+                                         m.design_file + ")");
     d.lower[k] = lh.first;
     d.upper[k] = lh.second;
+  }
+  for (Eigen::Index k = 0; k < P; ++k) {
+    // Equal bounds leave nothing to vary (and no finite-difference step).
+    if (d.lower[k] != d.upper[k]) continue;
+    const std::string& name = m.parameters[static_cast<std::size_t>(d.free[static_cast<std::size_t>(k)])].name;
+    throw InputError(s.file, s.bounds.count(name) ? line_of_key("bounds", name) : line_of_key("free", name),
+                     "bounds: " + name + ": min == max == " + number_text(d.lower[k]) +
+                         " fixes it (drop it from free, and set its value under baseline, or give min < max)");
+  }
+  // A joint stiffness below zero is not a spring: every stiffness must stay
+  // >= 0 anywhere within the bounds.
+  for (std::size_t dof = 0; dof < m.springs.size(); ++dof) {
+    const model::LinearExpr& k = m.springs[dof].stiffness;
+    const double lowest = smallest_value(k, m, d);
+    if (lowest >= 0) continue;
+    std::string names;
+    int line = 0;
+    for (const auto& [i, c] : k.terms) {
+      const std::string& name = m.parameters[static_cast<std::size_t>(i)].name;
+      names += (names.empty() ? "" : ", ") + name;
+      if (!line && s.bounds.count(name)) line = line_of_key("bounds", name);
+    }
+    const std::string& joint = m.joints[static_cast<std::size_t>(m.dof_joints[dof])].name;
+    const std::string reason = "the stiffness of joint '" + joint + "' (" + names + ") reaches " + number_text(lowest) +
+                               " N m/rad within the bounds; a stiffness must be >= 0 (raise the lower bound)";
+    if (line) throw InputError(s.file, line, "bounds: " + reason);
+    throw InputError(m.design_file, 0, "parameters: " + reason + " in the design's min/max");
   }
   d.C.setZero(static_cast<Eigen::Index>(s.equalities.size()), P);
   d.d.resize(static_cast<Eigen::Index>(s.equalities.size()));
@@ -120,6 +200,15 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
       else rhs -= c * m.parameters[static_cast<std::size_t>(idx)].value;  // a fixed parameter moves to the right side
     }
     d.d[static_cast<Eigen::Index>(e)] = rhs;
+  }
+  if (!s.equalities.empty()) {
+    const int line = s.equalities.front().line;
+    if (!d.lower.allFinite() || !d.upper.allFinite())
+      throw InputError(s.file, line, "equalities: the parameters they constrain need finite bounds (give min and max)");
+    if (!equalities_admit_a_point(d.C, d.d, d.lower, d.upper))
+      throw InputError(s.file, line,
+                       "equalities: the parameter equalities cannot hold within the parameters' bounds (relax a value "
+                       "or widen the bounds)");
   }
   d.grasp_force = s.grasp_force.value_or(m.grasp_force);
   d.tendon_force = s.tendon_force;
