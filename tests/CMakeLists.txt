@@ -121,3 +121,7 @@ add_dependencies(test_numeric_options eigenhand)
 eigenhand_test(test_spec_ranges robustness/test_spec_ranges.cpp)
 target_compile_definitions(test_spec_ranges PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_spec_ranges eigenhand)
+# Extreme but finite values: the limit's answer or a refusal with the range, never a NaN verdict.
+eigenhand_test(test_extreme_values robustness/test_extreme_values.cpp LIBS eigenhand_analysis)
+target_compile_definitions(test_extreme_values PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_extreme_values eigenhand)

@@ -183,6 +183,12 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::Gr
   Eigen::Matrix<double, 6, 1> w = r.object_wrench + s.external_wrench;
   w.tail<3>() /= m.length_scale;
   r.unbalanced = w.norm();
+  if (!std::isfinite(r.unbalanced) || !std::isfinite(r.total_normal_force) || !r.tendon_forces.allFinite()) {
+    // An "optimal" point with non-finite forces is no verdict.
+    r.status = GraspStatus::solver_failure;
+    r.message = "the solver's forces are not finite";
+    return r;
+  }
   r.status = r.unbalanced <= m.stable_tolerance * r.total_normal_force ? GraspStatus::stable : GraspStatus::unbalanced;
   return r;
 }

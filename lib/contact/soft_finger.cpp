@@ -283,6 +283,14 @@ SoftFingerResult soft_finger_model(const SoftFingerInput& in) {
   r.torsion_seed = torsion_seed(in.model, in.friction, c.a, c.b);
   r.torsion_exact = torsion_exact(in.model, in.friction, c.a, c.b);
   r.torsion = in.formula == TorsionFormula::seed ? r.torsion_seed : r.torsion_exact;
+  // Inputs each in their domain but far apart in scale (a load of 1e308 N)
+  // overflow the formulas: a NaN or infinite e_z is no answer.
+  for (const double v : {r.a, r.b, r.approach, r.peak_pressure, r.torsion_seed, r.torsion_exact})
+    if (!std::isfinite(v))
+      return with_radii(fail(SoftFingerStatus::out_of_range,
+                             "the contact's size overflows (load " + num(in.load) +
+                                 " N against the materials' moduli): no finite e_z; give a load and materials of "
+                                 "physical size"));
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "lib/contact/wrench_samples.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace eigenhand::contact {
@@ -12,7 +13,8 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> tangent_basis(const Eigen::Vector3d&
 
 int sample_count(model::ContactModel m, int k) { return m == model::ContactModel::soft ? 3 * k + 2 : k; }
 
-Eigen::MatrixXd wrench_samples(model::ContactModel m, const Eigen::Vector3d& n, double mu, double torsion, int k) {
+Eigen::MatrixXd wrench_samples(model::ContactModel m, const Eigen::Vector3d& n, double friction, double torsion, int k) {
+  const double mu = std::min(friction, kMaxFriction);
   const auto [t1, t2] = tangent_basis(n);
   Eigen::MatrixXd w = Eigen::MatrixXd::Zero(6, sample_count(m, k));
   for (int j = 0; j < k; ++j) {

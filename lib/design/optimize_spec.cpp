@@ -3,9 +3,10 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <sstream>
 
+#include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
+#include "lib/model/physical_ranges.hpp"
 #include "solvers/active_set_lsq.hpp"
 
 namespace eigenhand::design {
@@ -25,13 +26,7 @@ int parameter_or_fail(const model::HandModel& m, const std::string& name, const 
   return it->second;
 }
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-std::string interval_text(double lo, double hi) { return "[" + number_text(lo) + ", " + number_text(hi) + "]"; }
+std::string interval_text(double lo, double hi) { return "[" + io::format_shortest(lo) + ", " + io::format_shortest(hi) + "]"; }
 
 // Whether C p = d has a solution with lower <= p <= upper (finite bounds):
 // p = lower + s, 0 <= s <= upper - lower, as a nonnegative least-squares
@@ -102,11 +97,14 @@ OptimizeSpec load_optimize_spec(const std::string& path) {
     for (const auto& [name, v] : b->entries()) s.baseline[name] = v.as_double();
   if (const auto g = root.get("grasp_force")) {
     s.grasp_force = g->as_double();
-    if (!(*s.grasp_force > 0)) g->fail("grasp_force must be positive");
+    if (!(*s.grasp_force > 0 && *s.grasp_force <= model::kMaxForce))
+      g->fail("must be in (0, " + io::format_shortest(model::kMaxForce) + "] N, got " + io::format_shortest(*s.grasp_force) +
+              " (the total normal force per grasp)");
   }
   if (const auto t = root.get("tendon_force")) {
     s.tendon_force = t->as_double();
-    if (!(s.tendon_force > 0)) t->fail("tendon_force must be positive");
+    if (!(s.tendon_force > 0 && s.tendon_force <= model::kMaxForce))
+      t->fail("must be in (0, " + io::format_shortest(model::kMaxForce) + "] N, got " + io::format_shortest(s.tendon_force));
   }
   if (const auto b = root.get("backend")) {
     const std::string v = b->as_string();
@@ -164,7 +162,7 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
     if (d.lower[k] != d.upper[k]) continue;
     const std::string& name = m.parameters[static_cast<std::size_t>(d.free[static_cast<std::size_t>(k)])].name;
     throw InputError(s.file, s.bounds.count(name) ? line_of_key("bounds", name) : line_of_key("free", name),
-                     "bounds: " + name + ": min == max == " + number_text(d.lower[k]) +
+                     "bounds: " + name + ": min == max == " + io::format_shortest(d.lower[k]) +
                          " fixes it (drop it from free, and set its value under baseline, or give min < max)");
   }
   // A joint stiffness below zero is not a spring: every stiffness must stay
@@ -181,7 +179,7 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
       if (!line && s.bounds.count(name)) line = line_of_key("bounds", name);
     }
     const std::string& joint = m.joints[static_cast<std::size_t>(m.dof_joints[dof])].name;
-    const std::string reason = "the stiffness of joint '" + joint + "' (" + names + ") reaches " + number_text(lowest) +
+    const std::string reason = "the stiffness of joint '" + joint + "' (" + names + ") reaches " + io::format_shortest(lowest) +
                                " N m/rad within the bounds; a stiffness must be >= 0 (raise the lower bound)";
     if (line) throw InputError(s.file, line, "bounds: " + reason);
     throw InputError(m.design_file, 0, "parameters: " + reason + " in the design's min/max");

@@ -8,8 +8,10 @@
 #include <functional>
 #include <set>
 
+#include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
 #include "lib/io/xml_text.hpp"
+#include "lib/model/physical_ranges.hpp"
 
 namespace eigenhand::model {
 namespace fs = std::filesystem;
@@ -219,7 +221,11 @@ void load_actuation(const Node& root, HandModel& m) {
       s.expect_map({"stiffness", "rest"});
       Spring sp{read_expr(s.at("stiffness"), m), LinearExpr::number(0)};
       if (const auto r = s.get("rest")) sp.rest = read_expr(*r, m);
-      if (sp.stiffness.evaluate(m.parameter_values()) < 0) s.fail("negative stiffness");
+      const double k = sp.stiffness.evaluate(m.parameter_values());
+      if (k < 0) s.fail("negative stiffness " + io::format_shortest(k) + " (a spring's stiffness must be >= 0)");
+      if (!(k <= kMaxStiffness))
+        s.fail("stiffness " + io::format_shortest(k) + " is outside [0, " + io::format_shortest(kMaxStiffness) +
+               "] N m/rad (N/m for a prismatic joint): give a physical stiffness");
       m.springs[static_cast<std::size_t>(m.joints[static_cast<std::size_t>(j)].dof)] = sp;
     }
   }
@@ -241,6 +247,9 @@ void load_actuation(const Node& root, HandModel& m) {
         if (!std::isfinite(act.force)) f->fail("actuator force is not finite");
       }
       if (act.force < 0) a.fail("negative actuator force");
+      if (act.force > kMaxForce)
+        a.fail("actuator force " + io::format_shortest(act.force) + " N is outside [0, " + io::format_shortest(kMaxForce) +
+               "] N: give a physical tension");
       m.actuators.push_back(act);
     }
   }
@@ -326,10 +335,16 @@ HandModel load_design(const std::string& path, const std::map<std::string, doubl
   }
   m.length_scale = io::get_double(root, "length_scale", m.length_scale);
   if (!(m.length_scale > 0)) root.at("length_scale").fail("must be positive");
+  if (m.length_scale > kMaxLengthScale)
+    root.at("length_scale").fail("must be in (0, " + io::format_shortest(kMaxLengthScale) + "] m, got " + io::format_shortest(m.length_scale));
   m.stable_tolerance = io::get_double(root, "stable_tolerance", m.stable_tolerance);
   if (!(m.stable_tolerance >= 0)) root.at("stable_tolerance").fail("must be >= 0");
+  if (m.stable_tolerance > kMaxStableTolerance)
+    root.at("stable_tolerance").fail("must be in [0, " + io::format_shortest(kMaxStableTolerance) + "], got " + io::format_shortest(m.stable_tolerance));
   m.grasp_force = io::get_double(root, "grasp_force", m.grasp_force);
   if (!(m.grasp_force > 0)) root.at("grasp_force").fail("must be positive");
+  if (m.grasp_force > kMaxForce)
+    root.at("grasp_force").fail("must be in (0, " + io::format_shortest(kMaxForce) + "] N, got " + io::format_shortest(m.grasp_force));
   if (const auto cm = root.get("contact_model"))
     if (!contact_model_from_string(cm->as_string(), &m.contact_model)) cm->fail("expected pcwf or soft");
   load_parameters(root, m);
