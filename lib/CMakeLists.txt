@@ -23,6 +23,7 @@ add_library(eigenhand_core
   model/design_loader.cpp
   model/kinematics.cpp
   model/tendon.cpp
+  model/urdf_structure.cpp
   pool/pool_loader.cpp
   contact/wrench_samples.cpp
   contact/soft_finger.cpp
@@ -70,6 +71,9 @@ target_include_directories(eigenhand_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 target_include_directories(eigenhand_geometry PRIVATE ${TINYXML_INCLUDE_DIR})
+# ... and model/urdf_structure.cpp reads the link-joint tree with its line numbers.
+target_include_directories(eigenhand_core PRIVATE ${TINYXML_INCLUDE_DIR})
+target_link_libraries(eigenhand_core PRIVATE ${TINYXML_LIBRARY})
 target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PRIVATE fcl urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 
 # eigenhand_sim: quasistatic closing (seed Algorithm 2) and candidate grasps.

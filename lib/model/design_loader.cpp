@@ -12,6 +12,7 @@
 #include "lib/io/strict_yaml.hpp"
 #include "lib/io/xml_text.hpp"
 #include "lib/model/physical_ranges.hpp"
+#include "lib/model/urdf_structure.hpp"
 
 namespace eigenhand::model {
 namespace fs = std::filesystem;
@@ -45,7 +46,13 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 }
 
 void load_kinematics(const std::string& urdf_file, HandModel& m) {
-  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(io::read_xml_text(urdf_file));
+  const std::string text = io::read_xml_text(urdf_file);
+  const UrdfLines lines = check_urdf_structure(urdf_file, text);
+  auto joint_line = [&](const std::string& name) {
+    const auto it = lines.joints.find(name);
+    return it == lines.joints.end() ? 0 : it->second;
+  };
+  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(text);
   if (!u) throw InputError(urdf_file, 0, "not a valid URDF (urdfdom could not parse it)");
   const urdf::LinkConstSharedPtr root = u->getRoot();
   if (!root) throw InputError(urdf_file, 0, "URDF has no root link");
@@ -73,11 +80,11 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
         case urdf::Joint::CONTINUOUS: j.type = JointType::revolute; break;
         case urdf::Joint::PRISMATIC: j.type = JointType::prismatic; break;
         case urdf::Joint::FIXED: j.type = JointType::fixed; break;
-        default: throw InputError(urdf_file, 0, "joint '" + uj->name + "': only revolute, continuous, prismatic and fixed joints are supported");
+        default: throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': only revolute, continuous, prismatic and fixed joints are supported");
       }
       if (j.type != JointType::fixed) {
         Eigen::Vector3d a(uj->axis.x, uj->axis.y, uj->axis.z);
-        if (!(a.norm() > 1e-12)) throw InputError(urdf_file, 0, "joint '" + uj->name + "': zero axis");
+        if (!(a.norm() > 1e-12)) throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': zero axis");
         j.axis = a.normalized();
         if (uj->type == urdf::Joint::CONTINUOUS || !uj->limits) {
           j.lower = -1e300;
@@ -85,15 +92,15 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
         } else {
           j.lower = uj->limits->lower;
           j.upper = uj->limits->upper;
-          if (j.lower > j.upper) throw InputError(urdf_file, 0, "joint '" + uj->name + "': lower limit above upper limit");
+          if (j.lower > j.upper) throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': lower limit above upper limit");
         }
         j.dof = static_cast<int>(m.dof_joints.size());
         m.dof_joints.push_back(static_cast<int>(m.joints.size()));
       }
       const urdf::LinkConstSharedPtr child = u->getLink(uj->child_link_name);
-      if (!child) throw InputError(urdf_file, 0, "joint '" + uj->name + "': child link '" + uj->child_link_name + "' does not exist");
+      if (!child) throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': child link '" + uj->child_link_name + "' does not exist");
       if (!reached.insert(child->name).second)
-        throw InputError(urdf_file, 0,
+        throw InputError(urdf_file, joint_line(uj->name),
                          "joint '" + uj->name + "' leads back to link '" + child->name +
                              "', already reached from the root: the links must form a tree, without loops");
       j.child_link = static_cast<int>(m.links.size());

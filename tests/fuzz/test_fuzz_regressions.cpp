@@ -103,13 +103,15 @@ TEST(FuzzRegressions, DesignNamesAnUnusableUrdf) {
 }
 
 TEST(FuzzRegressions, Urdfs) {
-  // URDFs, with the shipped spec naming them: urdfdom refuses most (and
-  // leaked memory on one: tools/ci/lsan.supp; TinyXML overread another, #17);
-  // the loader refuses the loop urdfdom let through (#18: the walk of the
-  // tree recursed until the stack overflowed).
+  // URDFs, with the shipped spec naming them: the loader's own structure
+  // check refuses them at their line before urdfdom sees them (urdfdom leaked
+  // memory on one: tools/ci/lsan.supp; TinyXML overread another, #17; the
+  // loop urdfdom let through made the walk of the tree recurse until the
+  // stack overflowed, #18).
   const std::map<std::string, std::string> expected = {
-      {"joint-loop-stack-overflow",
-       "joint 'left_2' leads back to link 'left_2', already reached from the root: the links must form a tree, without loops"},
+      {"joint-loop-stack-overflow", "gripper2f.urdf:39: joint 'left_2': link 'left_2' is its own parent"},
+      {"link-with-two-parents-urdfdom-leak", "gripper2f.urdf:39: joint 'left_2': link 'left_1' is its own parent"},
+      {"tinyxml-utf8-step-over-terminator", "gripper2f.urdf:41: not well-formed XML: "},
   };
   test::TempDir dir;
   dir.write("gripper2f.yaml", test::read_text(data + "/designs/gripper2f/gripper2f.yaml"));
