@@ -52,7 +52,7 @@ target_compile_definitions(test_quality PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:
 add_dependencies(test_quality eigenhand)
 # Geometry: mesh loading, curvature (both methods when CGAL is built), mesh-fitted pool contacts.
 eigenhand_test(test_geometry geometry/test_curvature.cpp geometry/test_mesh_io.cpp geometry/test_mesh_pool.cpp geometry/test_obj_reader.cpp
-  geometry/test_ply_reader.cpp LIBS eigenhand_mesh eigenhand_core)
+  geometry/test_ply_reader.cpp geometry/test_mesh_closure.cpp LIBS eigenhand_mesh eigenhand_core)
 if(TARGET eigenhand_curvature_cgal)
   target_link_libraries(test_geometry PRIVATE eigenhand_curvature_cgal)
   target_compile_definitions(test_geometry PRIVATE EIGENHAND_HAVE_CGAL=1)
@@ -125,3 +125,7 @@ add_dependencies(test_spec_ranges eigenhand)
 eigenhand_test(test_extreme_values robustness/test_extreme_values.cpp LIBS eigenhand_analysis)
 target_compile_definitions(test_extreme_values PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_extreme_values eigenhand)
+# Input files that do not describe what they claim: open or inside-out meshes, URDFs that are not one tree.
+eigenhand_test(test_input_files_cli robustness/test_input_files_cli.cpp)
+target_compile_definitions(test_input_files_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_input_files_cli eigenhand)

@@ -111,7 +111,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   std::string why;
   if (!s.IsValid(&why)) throw std::invalid_argument(why);
   std::vector<geometry::Mesh> meshes;
-  for (const auto& f : o.objects) meshes.push_back(load_object(f));
+  for (const auto& f : o.objects) meshes.push_back(load_object(f, o.common.allow_open_mesh));
 
   std::ostringstream table;
   table << "design " << m.name << ", " << o.count << " candidates per object, " << s.threads << " thread(s)\n";

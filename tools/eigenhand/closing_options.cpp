@@ -1,8 +1,10 @@
 #include "tools/eigenhand/closing_options.hpp"
 
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
+#include "lib/geometry/mesh_closure.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -37,6 +39,7 @@ void add_closing_flags(CLI::App& app, ClosingOptions& o) {
                  "edges of the cones in the GWS epsilon that prunes final grasps (fewer: faster, a lower bound)")
       ->check(finite_in(3, 64, ""))
       ->capture_default_str();
+  add_allow_open_mesh_flag(app, o.allow_open_mesh);
   app.add_option("--max-steps", c.max_steps, "advancement steps before giving up")->check(finite_in(1, 1e7, ""))->capture_default_str();
   app.add_flag("--hold-object", c.hold_object,
                "hold the object in place while closing (the seed's closing of dexterous hands): a contact event with "
@@ -62,11 +65,30 @@ std::map<std::string, double> parse_overrides(const std::vector<std::string>& it
   return out;
 }
 
-geometry::Mesh load_object(const std::string& path) {
+geometry::Mesh load_object(const std::string& path, bool allow_open) {
   geometry::Mesh m = geometry::load_mesh(path);
   const Eigen::Vector3d size = m.vertices.colwise().maxCoeff() - m.vertices.colwise().minCoeff();
   if (!(size.minCoeff() > 0)) throw io::InputError(path, 0, "the object mesh is flat (its bounding box has no volume)");
+  const geometry::MeshClosure closure = geometry::mesh_closure(m);
+  const std::string problem = geometry::closure_problem(closure);
+  if (problem.empty()) return m;
+  if (!allow_open)
+    throw io::InputError(path, 0, "object mesh: " + problem +
+                                      ": it does not bound a solid the right way round (close and orient it, or pass "
+                                      "--allow-open-mesh to use it as it is)");
+  // The closing's distance queries need only triangles; what needs a solid does not hold.
+  std::cerr << "warning: " << path << ": object mesh: " << problem << "; used as it is (--allow-open-mesh): "
+            << (closure.closed() ? "contact normals taken from it point into the object"
+                                 : "the closing still runs on its triangles, but its volume, and what depends on it "
+                                   "(the object's mass and centre in validation), is not defined")
+            << "\n";
   return m;
+}
+
+void add_allow_open_mesh_flag(CLI::App& app, bool& allow_open) {
+  app.add_flag("--allow-open-mesh", allow_open,
+               "accept an object mesh that is open (boundary edges) or wound inside out, with a warning, instead of "
+               "refusing it");
 }
 
 std::string num(double v) {

@@ -18,6 +18,7 @@ struct ClosingOptions {
   std::string design = data_path_sdm4f();
   std::vector<std::string> set;  // NAME=VALUE parameter overrides
   sim::ClosingSettings closing;
+  bool allow_open_mesh = false;  // an open or inside-out object mesh: a warning, not an error
   static std::string data_path_sdm4f();
 };
 
@@ -27,8 +28,13 @@ void add_closing_flags(CLI::App& app, ClosingOptions& o);
 std::map<std::string, double> parse_overrides(const std::vector<std::string>& items);
 
 // Loads an object mesh (io::InputError naming the file) and refuses one with
-// no volume-enclosing triangles.
-geometry::Mesh load_object(const std::string& path);
+// no volume-enclosing triangles, and one that is open or wound inside out
+// (lib/geometry/mesh_closure.hpp) unless allow_open, which prints a warning
+// on stderr instead.
+geometry::Mesh load_object(const std::string& path, bool allow_open = false);
+
+// The --allow-open-mesh flag, for commands that read object meshes.
+void add_allow_open_mesh_flag(CLI::App& app, bool& allow_open);
 
 // A number in the shortest form that reads back exactly (pool_writer's).
 std::string num(double v);

@@ -46,7 +46,7 @@ int run_export(const ExportOptions& o) {
   std::string note;
   if (!o.object.empty()) {
     object = std::make_unique<validate::MjcfObject>();
-    object->mesh = load_object(o.object);
+    object->mesh = load_object(o.object, o.common.allow_open_mesh);
     object->density = o.density;
     if (o.candidate >= 0) {
       const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));

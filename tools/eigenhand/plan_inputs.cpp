@@ -36,7 +36,7 @@ std::string general(double v) {
 
 
 Loaded load_inputs(const std::string& design, const std::vector<std::string>& set, const std::string& eigengrasps,
-                   const std::string& object, int dimensions) {
+                   const std::string& object, int dimensions, bool allow_open_mesh) {
   Loaded in{model::load_design(design, parse_overrides(set)), {}, {}, {}, {}};
   const std::string eg = eigengrasps.empty()
                              ? (std::filesystem::path(in.model.design_file).parent_path() / "eigengrasps.yaml").string()
@@ -53,7 +53,7 @@ Loaded load_inputs(const std::string& design, const std::vector<std::string>& se
     if (!in.eigengrasps.variance.empty()) in.eigengrasps.variance.resize(static_cast<std::size_t>(dimensions));
   }
   in.hand = sim::make_hand_geometry(in.model, geometry::load_link_meshes(in.model));
-  in.object = load_object(object);
+  in.object = load_object(object, allow_open_mesh);
   in.object_name = std::filesystem::path(object).stem().string();
   return in;
 }

@@ -45,9 +45,10 @@ struct Loaded {
 };
 
 // The design (with --set overrides), its eigengrasps (default: beside the
-// design; the first `dimensions` of them when > 0), its link geometry and the object.
+// design; the first `dimensions` of them when > 0), its link geometry and the
+// object (an open or inside-out one only with allow_open_mesh: load_object).
 Loaded load_inputs(const std::string& design, const std::vector<std::string>& set, const std::string& eigengrasps,
-                   const std::string& object, int dimensions = 0);
+                   const std::string& object, int dimensions = 0, bool allow_open_mesh = false);
 
 // The links that touch, each once, in the model's link order, space-separated
 // (one CSV cell: link names hold no spaces or commas, the design loader's rule).

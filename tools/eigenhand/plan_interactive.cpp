@@ -19,7 +19,7 @@ int run_plan_interactive(const PlanOptions& o) {
   if (o.object.empty()) throw std::invalid_argument("--object is required");
   if (o.input.empty()) throw std::invalid_argument("--interactive needs --input STREAM.csv");
   if (o.approach.size() != 3) throw std::invalid_argument("--approach takes three numbers");
-  const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions);
+  const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions, o.common.allow_open_mesh);
   std::string why;
   if (!o.common.closing.IsValid(&why)) throw std::invalid_argument(why);
   const planner::OperatorStream stream = planner::read_operator_stream(o.input, in.eigengrasps.space);

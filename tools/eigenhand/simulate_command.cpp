@@ -33,7 +33,7 @@ int run_simulate(const SimulateOptions& o) {
   const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
   const std::vector<double> values = m.parameter_values();
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
-  const geometry::CollisionMesh object(load_object(o.object));
+  const geometry::CollisionMesh object(load_object(o.object, o.common.allow_open_mesh));
   sim::CandidateSettings s;
   s.count = std::max(o.count, o.candidate + 1);
   s.closing = o.common.closing;

@@ -25,7 +25,7 @@ struct SweepOptions {
   std::string spec = data_path("examples/sweep-sdm4f.yaml");
   std::string output;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool fresh = false, no_plots = false, quiet = false, no_search = false;
+  bool fresh = false, no_plots = false, quiet = false, no_search = false, allow_open_mesh = false;
 };
 
 std::string cell_text(const sweep::SweepSpec& spec, int cell) {
@@ -57,7 +57,7 @@ int run_sweep_command(const SweepOptions& o) {
   std::vector<geometry::Mesh> meshes;
   sweep::SweepRun run;
   try {
-    for (const auto& ob : spec.objects) meshes.push_back(load_object(ob.mesh));
+    for (const auto& ob : spec.objects) meshes.push_back(load_object(ob.mesh, o.allow_open_mesh));
     if (o.fresh && lead) fs::remove_all(cells_dir);
     mpi.barrier();
     sweep::SweepSettings st;
@@ -181,6 +181,7 @@ Runner add_sweep_command(CLI::App& app) {
   app.add_option("spec", o->spec, "sweep spec (eigenhand-sweep/1 YAML)")->capture_default_str();
   app.add_option("-o,--output", o->output, "output folder (default: the spec's output)");
   app.add_option("--threads", o->threads, "worker threads per process")->check(CLI::Range(1, 1024))->capture_default_str();
+  add_allow_open_mesh_flag(app, o->allow_open_mesh);
   app.add_flag("--fresh", o->fresh, "discard the checkpoint of an earlier run and start over");
   app.add_flag("--no-plots", o->no_plots, "write the CSV and JSON only");
   app.add_flag("--no-search", o->no_search, "skip the spec's continuous search (search:)");

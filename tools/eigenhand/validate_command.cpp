@@ -113,7 +113,7 @@ int run_single(const ValidateOptions& o) {
   const validate::MjcfSettings ms = mjcf_settings(o);
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
   validate::MjcfObject object;
-  object.mesh = load_object(object_path);
+  object.mesh = load_object(object_path, o.common.allow_open_mesh);
   object.density = o.density;
   const geometry::CollisionMesh cm(object.mesh);
   sim::CandidateSettings s;
@@ -294,7 +294,7 @@ int run_table(const ValidateOptions& o) {
   for (const std::string& path : objects) {
     const std::string name = cli::object_name(path);
     validate::MjcfObject proto;
-    proto.mesh = load_object(path);
+    proto.mesh = load_object(path, o.common.allow_open_mesh);
     proto.density = o.density;
     proto.pieces = std::make_shared<validate::Decomposition>(validate::decompose(proto.mesh, ms.decomposition));
     const geometry::CollisionMesh cm(proto.mesh);
