@@ -38,6 +38,8 @@ PostureTable read_postures_csv(const std::string& path, const model::HandModel& 
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    // A UTF-8 byte order mark (spreadsheets write one) is not part of the first column's name.
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::string s = csv_trim(line);
     if (s.empty() || s[0] == '#') continue;
     const std::vector<std::string> fields = csv_split(s);
@@ -80,6 +82,11 @@ PostureTable read_postures_csv(const std::string& path, const model::HandModel& 
   }
   if (column_dof.empty()) throw InputError(path, 0, "empty file: expected a header naming the joints");
   if (rows.size() < 2) throw InputError(path, lineno, "needs at least 2 postures, found " + std::to_string(rows.size()));
+  if (std::all_of(rows.begin(), rows.end(), [&](const std::vector<double>& r) { return r == rows.front(); }))
+    throw InputError(path, t.lines.front(),
+                     "postures: all " + std::to_string(rows.size()) + " postures (lines " + std::to_string(t.lines.front()) +
+                         "-" + std::to_string(t.lines.back()) +
+                         ") are the same: no variance to fit eigengrasps to (record postures that differ)");
   t.postures.resize(static_cast<Eigen::Index>(rows.size()), m.dofs());
   for (std::size_t r = 0; r < rows.size(); ++r)
     for (int c = 0; c < m.dofs(); ++c) t.postures(static_cast<Eigen::Index>(r), c) = rows[r][static_cast<std::size_t>(c)];

@@ -161,12 +161,7 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
   if (meshes.size() != spec.objects.size()) throw std::invalid_argument("run_sweep: one mesh per object");
   if (st.ranks < 1 || st.rank < 0 || st.rank >= st.ranks || st.threads < 1)
     throw std::invalid_argument("run_sweep: bad rank or thread count");
-  {  // Every grid parameter must be the design's.
-    const model::HandModel base = model::load_design(spec.design);
-    for (const auto& a : spec.axes)
-      if (!base.parameter_index.count(a.parameter))
-        throw io::InputError(spec.file, 0, "grid: design '" + base.name + "' has no parameter '" + a.parameter + "'");
-  }
+  check_grid_against_design(spec, model::load_design(spec.design));  // before any cell or checkpoint
   std::vector<geometry::CollisionMesh> objects;
   for (const auto& m : meshes) objects.emplace_back(m);
   const std::string fingerprint = st.checkpoint_dir.empty() ? "" : sweep_fingerprint(spec, meshes);

@@ -100,6 +100,26 @@ std::vector<double> SweepSpec::cell_values(int cell) const {
   return v;
 }
 
+void check_grid_against_design(const SweepSpec& spec, const model::HandModel& design) {
+  for (const GridAxis& a : spec.axes) {
+    const auto it = design.parameter_index.find(a.parameter);
+    if (it == design.parameter_index.end()) {
+      std::string names;
+      for (const model::Parameter& p : design.parameters) names += (names.empty() ? "" : ", ") + p.name;
+      throw io::InputError(spec.file, a.line,
+                           "grid: " + a.parameter + ": design '" + design.name + "' has no parameter '" + a.parameter +
+                               "' (its parameters: " + names + ")");
+    }
+    const model::Parameter& p = design.parameters[static_cast<std::size_t>(it->second)];
+    for (std::size_t i = 0; i < a.values.size(); ++i)
+      if (a.values[i] < p.min || a.values[i] > p.max)
+        throw io::InputError(spec.file, a.value_lines.empty() ? a.line : a.value_lines[i],
+                             "grid: " + a.parameter + ": value " + format_value(a.values[i]) +
+                                 " lies outside the design's range [" + format_value(p.min) + ", " + format_value(p.max) +
+                                 "] for it (keep the grid within it, or widen min/max in " + design.design_file + ")");
+  }
+}
+
 SweepSpec load_sweep_spec(const std::string& path) {
   const Node root = Node::load_file(path);
   root.expect_map({"format", "design", "objects", "candidates", "grid", "closing", "margin", "output", "search"});
@@ -148,6 +168,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
   for (const auto& [name, v] : grid.entries()) {
     GridAxis a;
     a.parameter = name;
+    a.line = v.line();
     if (v.is_map()) {
       v.expect_map({"from", "to", "step"});
       const double from = v.at("from").as_double(), to = v.at("to").as_double(), step = v.at("step").as_double();
@@ -169,6 +190,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
         const double value = x.as_double();
         if (!seen.insert(value).second) x.fail("value " + format_value(value) + " is given twice");
         a.values.push_back(value);
+        a.value_lines.push_back(x.line());
       }
       if (a.values.empty()) v.fail("give at least one value");
     }

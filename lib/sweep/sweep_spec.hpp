@@ -21,6 +21,8 @@ struct SweepObject {
 struct GridAxis {
   std::string parameter;      // a design parameter
   std::vector<double> values; // in order
+  int line = 0;               // the spec line of its entry under grid:
+  std::vector<int> value_lines;  // a list's values: the line of each; a range's: empty
 };
 
 // The continuous search after the grid (lib/sweep/design_search.hpp).
@@ -48,6 +50,12 @@ struct SweepSpec {
   int cells() const;
   std::vector<double> cell_values(int cell) const;  // one per axis
 };
+
+// Checks the grid against the design (at the spec's lines): every axis names
+// one of its parameters, and every value lies within that parameter's
+// declared [min, max] (a value outside would fail its cell only, the error
+// left in the CSV rows). Throws io::InputError.
+void check_grid_against_design(const SweepSpec& spec, const model::HandModel& design);
 
 // Throws io::InputError (file, line, reason) on any malformed or unknown entry.
 SweepSpec load_sweep_spec(const std::string& path);

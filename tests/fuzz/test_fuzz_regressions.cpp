@@ -201,7 +201,8 @@ TEST(FuzzRegressions, PosturesCsv) {
   // for every k its data allow and the rendered fit loads back.
   const std::map<std::string, std::string> expected = {
       {"mean-an-ulp-beyond-joint-limit", ""},
-      {"identical-postures-rounding-noise-fitted", "the postures are all the same: no variance to explain"},
+      // Now refused when read, at the first posture's line.
+      {"identical-postures-rounding-noise-fitted", "are the same: no variance to fit eigengrasps to (record postures that differ)"},
       // A posture value of 1e-320 (subnormal): the fitted origin 3.335e-321
       // was written, and the YAML reader (std::stod) refused it (#20).
       {"subnormal-mean-refused-by-yaml", ""},
@@ -213,8 +214,14 @@ TEST(FuzzRegressions, PosturesCsv) {
     const std::string name = e.path().filename().string();
     ASSERT_TRUE(expected.count(name)) << "no expected message for " << name;
     planner::PostureTable t;
-    EXPECT_EQ(input_error_of([&] { t = planner::read_postures_csv(dir.write("postures.csv", test::read_text(e.path().string())), sdm4f); }), "")
-        << name;
+    const std::string read_error =
+        input_error_of([&] { t = planner::read_postures_csv(dir.write("postures.csv", test::read_text(e.path().string())), sdm4f); });
+    if (!read_error.empty()) {
+      EXPECT_FALSE(expected.at(name).empty()) << name << ": " << read_error;
+      EXPECT_NE(read_error.find(expected.at(name)), std::string::npos) << name << ": " << read_error;
+      ++seen;
+      continue;
+    }
     int fitted = 0;
     std::string refused;
     for (int k = 1; k <= sdm4f.dofs(); ++k) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -97,4 +98,76 @@ TEST(UrdfTrees, ADetachedCycleIsRefusedAtTheUrdfLine) {
                      ": links 'left_1', 'left_2' and 'left_3' hang in a cycle of joints ('left_1', 'left_2' and 'left_3') "
                      "detached from the root 'palm': the links must form one tree from the root (give the cycle's first "
                      "link a parent on the hand)");
+}
+
+namespace {
+
+// Four distinct gripper2f postures (joint values in rad, within the limits).
+const std::string kPostures =
+    "left_1,left_2,left_3,right_1,right_2,right_3\n"
+    "0.1,0.2,0.3,0.1,0.2,0.3\n"
+    "0.4,0.3,0.2,0.4,0.3,0.2\n"
+    "0.2,0.5,0.1,0.3,0.5,0.1\n"
+    "0.6,0.1,0.4,0.5,0.2,0.4\n";
+
+}  // namespace
+
+TEST(PostureCsv, AByteOrderMarkIsNotPartOfTheFirstColumnsName) {
+  // Before: "column '\xEF\xBB\xBFleft_1' is not a joint". The fit with the
+  // mark is the fit without it, byte for byte.
+  const eigenhand::test::TempDir dir;
+  const std::string plain = dir.write("plain.csv", kPostures), bom = dir.write("bom.csv", "\xEF\xBB\xBF" + kPostures);
+  const CommandRun a = run("eigengrasps fit -q " + plain + " -k 2 -o " + dir.file("plain.yaml"));
+  const CommandRun b = run("eigengrasps fit -q " + bom + " -k 2 -o " + dir.file("bom.yaml"));
+  ASSERT_EQ(a.code, 0) << a.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  // The files differ only in the comment naming the command that made them.
+  auto body = [](const std::string& text) { return text.substr(std::min(text.find("\nformat:"), text.size())); };
+  const std::string fitted = body(read_text(dir.file("plain.yaml")));
+  EXPECT_NE(fitted.find("origin: {left_1: 0.325,"), std::string::npos) << fitted;  // the mean of 0.1, 0.4, 0.2, 0.6
+  EXPECT_EQ(body(read_text(dir.file("bom.yaml"))), fitted);
+}
+
+TEST(PostureCsv, IdenticalPosturesAreRefusedAtTheirLines) {
+  const eigenhand::test::TempDir dir;
+  const std::string csv = dir.write("same.csv", std::string("left_1,left_2,left_3,right_1,right_2,right_3\n") +
+                                                    "0.1,0.2,0.3,0.1,0.2,0.3\n0.1,0.2,0.3,0.1,0.2,0.3\n0.1,0.2,0.3,0.1,0.2,0.3\n");
+  const CommandRun r = run("eigengrasps fit " + csv + " -k 1 -o " + dir.file("fit.yaml"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(csv + ":2: postures: all 3 postures (lines 2-4) are the same: no variance to fit eigengrasps to "
+                                "(record postures that differ)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir.file("fit.yaml")));
+}
+
+namespace {
+
+// A one-cell sdm4f sweep spec over `grid` (lines from 7 on), output "out" beside it.
+std::string sweep_spec(const eigenhand::test::TempDir& dir, const std::string& grid) {
+  return dir.write("sweep.yaml", "format: eigenhand-sweep/1\ndesign: " + data + "/designs/sdm4f\ncandidates: 1\nobjects:\n  - " + data +
+                                     "/pools/objects/glass.obj\ngrid:\n" + grid + "output: out\n");
+}
+
+void expect_sweep_refused(const eigenhand::test::TempDir& dir, const std::string& spec, const std::string& message) {
+  const CommandRun r = run("sweep -q --no-plots --no-search --threads 1 " + spec);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << "expected '" << message << "' in: " << r.output;
+  EXPECT_FALSE(fs::exists(dir.file("out"))) << "written despite the refusal";
+}
+
+}  // namespace
+
+TEST(SweepGrid, UnknownParametersAndValuesOutsideTheDesignsRangeAreRefusedAtTheirLine) {
+  const eigenhand::test::TempDir dir;
+  std::string spec = sweep_spec(dir, "  torque_ratoi: [0.4]\n");
+  expect_sweep_refused(dir, spec,
+                       spec + ":7: grid: torque_ratoi: design 'sdm4f' has no parameter 'torque_ratoi' (its parameters: ");
+  // sdm4f declares torque_ratio in [0.2, 1.0] and stiffness_ratio in [0.1, 1.0].
+  spec = sweep_spec(dir, "  torque_ratio:\n    - 0.4\n    - 1.5\n");
+  expect_sweep_refused(dir, spec,
+                       spec + ":9: grid: torque_ratio: value 1.5 lies outside the design's range [0.2, 1] for it (keep the "
+                              "grid within it, or widen min/max in ");
+  spec = sweep_spec(dir, "  stiffness_ratio: {from: 0.5, to: 1.3, step: 0.4}\n");
+  expect_sweep_refused(dir, spec, spec + ":7: grid: stiffness_ratio: value 1.3 lies outside the design's range [0.1, 1]");
 }
