@@ -26,7 +26,7 @@ int parameter_or_fail(const model::HandModel& m, const std::string& name, const 
   return it->second;
 }
 
-std::string interval_text(double lo, double hi) { return "[" + io::format_shortest(lo) + ", " + io::format_shortest(hi) + "]"; }
+std::string interval_text(double lo, double hi) { return "[" + io::format_significant(lo) + ", " + io::format_significant(hi) + "]"; }
 
 // Whether C p = d has a solution with lower <= p <= upper (finite bounds):
 // p = lower + s, 0 <= s <= upper - lower, as a nonnegative least-squares
@@ -98,13 +98,13 @@ OptimizeSpec load_optimize_spec(const std::string& path) {
   if (const auto g = root.get("grasp_force")) {
     s.grasp_force = g->as_double();
     if (!(*s.grasp_force > 0 && *s.grasp_force <= model::kMaxForce))
-      g->fail("must be in (0, " + io::format_shortest(model::kMaxForce) + "] N, got " + io::format_shortest(*s.grasp_force) +
+      g->fail("must be in (0, " + io::format_significant(model::kMaxForce) + "] N, got " + io::format_significant(*s.grasp_force) +
               " (the total normal force per grasp)");
   }
   if (const auto t = root.get("tendon_force")) {
     s.tendon_force = t->as_double();
     if (!(s.tendon_force > 0 && s.tendon_force <= model::kMaxForce))
-      t->fail("must be in (0, " + io::format_shortest(model::kMaxForce) + "] N, got " + io::format_shortest(s.tendon_force));
+      t->fail("must be in (0, " + io::format_significant(model::kMaxForce) + "] N, got " + io::format_significant(s.tendon_force));
   }
   if (const auto b = root.get("backend")) {
     const std::string v = b->as_string();
@@ -162,7 +162,7 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
     if (d.lower[k] != d.upper[k]) continue;
     const std::string& name = m.parameters[static_cast<std::size_t>(d.free[static_cast<std::size_t>(k)])].name;
     throw InputError(s.file, s.bounds.count(name) ? line_of_key("bounds", name) : line_of_key("free", name),
-                     "bounds: " + name + ": min == max == " + io::format_shortest(d.lower[k]) +
+                     "bounds: " + name + ": min == max == " + io::format_significant(d.lower[k]) +
                          " fixes it (drop it from free, and set its value under baseline, or give min < max)");
   }
   // A joint stiffness below zero is not a spring: every stiffness must stay
@@ -179,7 +179,7 @@ DesignSpec resolve_design_spec(const OptimizeSpec& s, const model::HandModel& m)
       if (!line && s.bounds.count(name)) line = line_of_key("bounds", name);
     }
     const std::string& joint = m.joints[static_cast<std::size_t>(m.dof_joints[dof])].name;
-    const std::string reason = "the stiffness of joint '" + joint + "' (" + names + ") reaches " + io::format_shortest(lowest) +
+    const std::string reason = "the stiffness of joint '" + joint + "' (" + names + ") reaches " + io::format_significant(lowest) +
                                " N m/rad within the bounds; a stiffness must be >= 0 (raise the lower bound)";
     if (line) throw InputError(s.file, line, "bounds: " + reason);
     throw InputError(m.design_file, 0, "parameters: " + reason + " in the design's min/max");

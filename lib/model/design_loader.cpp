@@ -229,9 +229,9 @@ void load_actuation(const Node& root, HandModel& m) {
       Spring sp{read_expr(s.at("stiffness"), m), LinearExpr::number(0)};
       if (const auto r = s.get("rest")) sp.rest = read_expr(*r, m);
       const double k = sp.stiffness.evaluate(m.parameter_values());
-      if (k < 0) s.fail("negative stiffness " + io::format_shortest(k) + " (a spring's stiffness must be >= 0)");
+      if (k < 0) s.fail("negative stiffness " + io::format_significant(k) + " (a spring's stiffness must be >= 0)");
       if (!(k <= kMaxStiffness))
-        s.fail("stiffness " + io::format_shortest(k) + " is outside [0, " + io::format_shortest(kMaxStiffness) +
+        s.fail("stiffness " + io::format_significant(k) + " is outside [0, " + io::format_significant(kMaxStiffness) +
                "] N m/rad (N/m for a prismatic joint): give a physical stiffness");
       m.springs[static_cast<std::size_t>(m.joints[static_cast<std::size_t>(j)].dof)] = sp;
     }
@@ -255,7 +255,7 @@ void load_actuation(const Node& root, HandModel& m) {
       }
       if (act.force < 0) a.fail("negative actuator force");
       if (act.force > kMaxForce)
-        a.fail("actuator force " + io::format_shortest(act.force) + " N is outside [0, " + io::format_shortest(kMaxForce) +
+        a.fail("actuator force " + io::format_significant(act.force) + " N is outside [0, " + io::format_significant(kMaxForce) +
                "] N: give a physical tension");
       m.actuators.push_back(act);
     }
@@ -343,15 +343,15 @@ HandModel load_design(const std::string& path, const std::map<std::string, doubl
   m.length_scale = io::get_double(root, "length_scale", m.length_scale);
   if (!(m.length_scale > 0)) root.at("length_scale").fail("must be positive");
   if (m.length_scale > kMaxLengthScale)
-    root.at("length_scale").fail("must be in (0, " + io::format_shortest(kMaxLengthScale) + "] m, got " + io::format_shortest(m.length_scale));
+    root.at("length_scale").fail("must be in (0, " + io::format_significant(kMaxLengthScale) + "] m, got " + io::format_significant(m.length_scale));
   m.stable_tolerance = io::get_double(root, "stable_tolerance", m.stable_tolerance);
   if (!(m.stable_tolerance >= 0)) root.at("stable_tolerance").fail("must be >= 0");
   if (m.stable_tolerance > kMaxStableTolerance)
-    root.at("stable_tolerance").fail("must be in [0, " + io::format_shortest(kMaxStableTolerance) + "], got " + io::format_shortest(m.stable_tolerance));
+    root.at("stable_tolerance").fail("must be in [0, " + io::format_significant(kMaxStableTolerance) + "], got " + io::format_significant(m.stable_tolerance));
   m.grasp_force = io::get_double(root, "grasp_force", m.grasp_force);
   if (!(m.grasp_force > 0)) root.at("grasp_force").fail("must be positive");
   if (m.grasp_force > kMaxForce)
-    root.at("grasp_force").fail("must be in (0, " + io::format_shortest(kMaxForce) + "] N, got " + io::format_shortest(m.grasp_force));
+    root.at("grasp_force").fail("must be in (0, " + io::format_significant(kMaxForce) + "] N, got " + io::format_significant(m.grasp_force));
   if (const auto cm = root.get("contact_model"))
     if (!contact_model_from_string(cm->as_string(), &m.contact_model)) cm->fail("expected pcwf or soft");
   load_parameters(root, m);

@@ -22,7 +22,7 @@ struct GridAxis {
   std::string parameter;      // a design parameter
   std::vector<double> values; // in order
   int line = 0;               // the spec line of its entry under grid:
-  std::vector<int> value_lines;  // a list's values: the line of each; a range's: empty
+  std::vector<int> value_lines = {};  // a list's values: the line of each; a range's: empty
 };
 
 // The continuous search after the grid (lib/sweep/design_search.hpp).

@@ -231,14 +231,14 @@ TEST_F(BadClosingInput, Simulate) {
   expect_refused("simulate --set nosuch=1" + o, "sdm4f.yaml:", {"bad.obj", "flat.obj"});
   expect_refused("simulate --set nosuch=1" + o, "override of unknown parameter 'nosuch' (design 'sdm4f' has no such parameter)", {"bad.obj", "flat.obj"});
   expect_refused("simulate --set torque_ratio=9" + o, "override torque_ratio = 9.000000 lies outside [", {"bad.obj", "flat.obj"});
-  expect_refused("simulate --friction -1" + o, "friction must be finite and >= 0", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --friction -1" + o, "--friction: must be a finite number in [0, 10], got '-1'", {"bad.obj", "flat.obj"});
   // NaN on the command line is refused before any option reads it (CLI11 would let it through range checks).
   expect_refused("simulate --friction nan" + o, "error: --friction 'nan': NaN is not a number any option accepts", {"bad.obj", "flat.obj"});
   expect_refused("simulate --position 0 -nan 0.1" + o, "error: --position '-nan': NaN is not a number any option accepts", {"bad.obj", "flat.obj"});
   expect_refused("simulate --rpy=0,NaN,0" + o, "error: --rpy '0,NaN,0': NaN is not a number any option accepts", {"bad.obj", "flat.obj"});
-  expect_refused("simulate --max-joint-step 0" + o, "max_joint_step must be > 0", {"bad.obj", "flat.obj"});
-  expect_refused("simulate --contact-tolerance inf" + o, "contact_tolerance must be > 0", {"bad.obj", "flat.obj"});
-  expect_refused("simulate --position 0 0 x" + o, "Could not convert: --position = 0,0,x", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --max-joint-step 0" + o, "--max-joint-step: must be a finite number in (0, 3.2] rad, got '0'", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --contact-tolerance inf" + o, "--contact-tolerance: must be a finite number in (0, 0.1] m, got 'inf'", {"bad.obj", "flat.obj"});
+  expect_refused("simulate --position 0 0 x" + o, "--position: must be a finite number in [-10, 10] m, got 'x'", {"bad.obj", "flat.obj"});
   expect_refused("simulate --position 0 0" + o, "--position: At least 3 required but received 2", {"bad.obj", "flat.obj"});
   expect_refused("simulate --candidate 9 -n 4" + o, "--candidate must be < -n", {"bad.obj", "flat.obj"});
   expect_refused("simulate --design " + dir.file("nodesign") + o, dir.file("nodesign") + ": cannot open file", {"bad.obj", "flat.obj"});
@@ -253,17 +253,17 @@ TEST_F(BadClosingInput, Candidates) {
   expect_refused("candidates" + cylinder + " --object " + bad + " -n 2 -o " + dir.file("pools"), bad + ":2: v: y 'nan' is not a finite number",
                  {"bad.obj"});
   expect_refused("candidates" + o, "--object is required", {"bad.obj"});
-  expect_refused("candidates" + cylinder + " -n 0" + o, "count must be >= 1", {"bad.obj"});
-  expect_refused("candidates" + cylinder + " -n -3" + o, "count must be >= 1", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " -n 0" + o, "--count: must be a finite number in [1, 100000], got '0'", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " -n -3" + o, "--count: must be a finite number in [1, 100000], got '-3'", {"bad.obj"});
   expect_refused("candidates" + cylinder + " -n 2.5" + o, "Could not convert: --count = 2.5", {"bad.obj"});
-  expect_refused("candidates" + cylinder + " --threads 0" + o, "threads must be >= 1", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --threads 0" + o, "--threads: must be a finite number in [1, 1024], got '0'", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --margin nan" + o, "error: --margin 'nan': NaN is not a number any option accepts", {"bad.obj"});
-  expect_refused("candidates" + cylinder + " --margin -1" + o, "margin must be > 0", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --margin -1" + o, "--margin: must be a finite number in (0, 1] m, got '-1'", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --approach 0 0 0" + o, "approach must be a nonzero vector", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --approach nan 0 1" + o, "error: --approach 'nan': NaN is not a number any option accepts", {"bad.obj"});
-  expect_refused("candidates" + cylinder + " --friction-edges 2" + o, "friction_edges and gws_friction_edges must be between 3 and 64", {"bad.obj"});
-  expect_refused("candidates" + cylinder + " --gws-friction-edges 65" + o, "friction_edges and gws_friction_edges must be between 3 and 64", {"bad.obj"});
-  expect_refused("candidates" + cylinder + " --min-epsilon -1" + o, "min_epsilon must be finite and >= 0", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --friction-edges 2" + o, "--friction-edges: must be a finite number in [3, 64], got '2'", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --gws-friction-edges 65" + o, "--gws-friction-edges: must be a finite number in [3, 64], got '65'", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --min-epsilon -1" + o, "--min-epsilon: must be a finite number in [0, 1000], got '-1'", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --set k=1" + o, "override of unknown parameter 'k'", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --set torque_ratio=inf" + o, "--set torque_ratio=inf: the value is not a finite number", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --object " + objects + "box.obj" + o, "with several --object, -o names a folder (one pool per object)",

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "lib/analysis/pool_analysis.hpp"
+#include "lib/io/input_error.hpp"
 #include "lib/contact/soft_finger.hpp"
 #include "lib/contact/wrench_samples.hpp"
 #include "support/fixtures.hpp"
@@ -119,7 +120,7 @@ TEST(ExtremeDesignValues, StiffnessAndForcesOutsideTheirRangesAreRefusedAtTheirL
   text = test::read_text(file);
   expect_refused("analyze -q --design " + file,
                  file + ":" + std::to_string(test::line_of(text, "left_1: {stiffness: 1e300")) +
-                     ": springs.left_1: stiffness 1e+300 is outside [0, 1e+06] N m/rad",
+                     ": springs.left_1: stiffness 1e+300 is outside [0, 1000000] N m/rad",
                  dir);
   file = gripper_with(dir, "grasp_force: 0.1 ", "grasp_force: 1e300 ");
   text = test::read_text(file);
@@ -147,4 +148,30 @@ TEST(ExtremeSpecValues, GraspForceOutsideItsRangeIsRefused) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(spec + ":5: grasp_force: must be in (0, 10000] N, got 1e+300"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir.file("out")));
+}
+
+TEST(ExtremeSoftFinger, APoolSoftModelThatOverflowsIsRefusedAtItsLine) {
+  // The shipped pool's first grasp with its first contact's torsion derived
+  // from a Hertz model: at a load of 0.5 N it loads, at 1e308 N it is refused
+  // (before, the NaN torsion was accepted).
+  const test::TempDir dir;
+  std::string text = test::read_text(test::data("pools/gripper2f-basics.yaml"));
+  text = text.substr(0, text.find("  # pinch-cyl-r030"));
+  const std::string soft = "soft_model: {model: hertz, load: LOAD, finger_radii: [0.01, 0.015], object_radii: [0.04, 0.04], "
+                           "finger_modulus: 2e6, finger_poisson: 0.49, object_modulus: .inf, object_poisson: 0.3}}";
+  text = test::replace_once(text, "model: soft, torsion: 0.002}", "model: soft, " + soft);
+  const std::string ok = dir.write("ok.yaml", test::replace_once(text, "LOAD", "0.5"));
+  const pool::Pool p = pool::load_pool(ok, test::gripper2f());
+  EXPECT_TRUE(std::isfinite(p.grasps.at(0).contacts.at(0).torsion));
+  EXPECT_GT(p.grasps.at(0).contacts.at(0).torsion, 0);
+  const std::string bad = dir.write("bad.yaml", test::replace_once(text, "LOAD", "1e308"));
+  try {
+    pool::load_pool(bad, test::gripper2f());
+    ADD_FAILURE() << "a soft_model that overflows was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.line(), test::line_of(text, "soft_model:"));
+    EXPECT_NE(std::string(e.what()).find("soft_model: cannot derive the torsion (out_of_range): the contact's size overflows"),
+              std::string::npos)
+        << e.what();
+  }
 }

@@ -297,20 +297,23 @@ TEST(SweepSdm4f, SharedApproachesGiveTheCountsOfCandidatesRunAlone) {
             prints[0]);
 }
 
-TEST(SweepSdm4f, ACellTheDesignRefusesIsReportedFailed) {
-  Sweep w("  torque_ratio: [0.6, 1.5]\n");  // the design bounds torque_ratio to [0.2, 1.0]
-  const SweepRun r = run_sweep(w.spec, w.meshes, SweepSettings{});
-  ASSERT_EQ(r.cells.size(), 2u);
-  EXPECT_TRUE(r.cells[0].ok);
-  EXPECT_FALSE(r.cells[1].ok);
-  EXPECT_NE(r.cells[1].message.find("torque_ratio"), std::string::npos) << r.cells[1].message;
-  const std::string csv = w.csv(r);
-  EXPECT_NE(csv.find("1,1.5,cylinder,,,,,failed,"), std::string::npos) << csv;
+TEST(SweepSdm4f, GridValuesOutsideTheDesignsRangeAreBadInputBeforeAnyCell) {
+  // The design bounds torque_ratio to [0.2, 1.0]: 1.5 would fail its cell
+  // only, the error left in the CSV rows; it is refused, at its line, before
+  // any cell runs.
+  Sweep w("  torque_ratio: [0.6, 1.5]\n");
+  try {
+    run_sweep(w.spec, w.meshes, SweepSettings{});
+    ADD_FAILURE() << "a grid value outside the design's range ran";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.line(), w.spec.axes.at(0).line);
+    EXPECT_NE(std::string(e.what()).find("grid: torque_ratio: value 1.5 lies outside the design's range [0.2, 1]"), std::string::npos)
+        << e.what();
+  }
   // A parameter the design does not have is bad input, before any work.
   Sweep bad("  torque_ratoi: [0.6]\n");
   EXPECT_THROW(run_sweep(bad.spec, bad.meshes, SweepSettings{}), io::InputError);
 }
-
 
 // NLopt's DIRECT-L starts at the centre of the box (the design's bounds:
 // torque_ratio [0.2, 1.0], stiffness_ratio [0.1, 1.0]), stays inside it,
