@@ -4,7 +4,7 @@ target_include_directories(eigenhand_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 
 # eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL), oriented boxes and the Eigen curvature fit.
-add_library(eigenhand_mesh geometry/mesh.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
+add_library(eigenhand_mesh geometry/mesh.cpp geometry/mesh_closure.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
 target_include_directories(eigenhand_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_mesh PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
 
@@ -23,6 +23,7 @@ add_library(eigenhand_core
   model/design_loader.cpp
   model/kinematics.cpp
   model/tendon.cpp
+  model/urdf_structure.cpp
   pool/pool_loader.cpp
   contact/wrench_samples.cpp
   contact/soft_finger.cpp
@@ -73,6 +74,9 @@ target_include_directories(eigenhand_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 target_include_directories(eigenhand_geometry PRIVATE ${TINYXML_INCLUDE_DIR})
+# ... and model/urdf_structure.cpp reads the link-joint tree with its line numbers.
+target_include_directories(eigenhand_core PRIVATE ${TINYXML_INCLUDE_DIR})
+target_link_libraries(eigenhand_core PRIVATE ${TINYXML_LIBRARY})
 target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PRIVATE fcl urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 
 # eigenhand_sim: quasistatic closing (thesis Algorithm 2) and candidate grasps.

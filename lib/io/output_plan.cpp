@@ -92,6 +92,7 @@ void OutputPlan::check_not_input(const std::string& what, const std::string& sho
 void OutputPlan::check_parent(const std::string& what, const std::string& shown, const std::string& resolved) const {
   const fs::path parent = fs::path(resolved).parent_path();
   if (!fs::path(resolved).has_filename() || parent.empty()) throw InputError(shown, 0, what + ": not a usable output path");
+  if (working_.count(parent.string())) return;  // a working folder: checked as a folder already
   struct stat st {};
   if (::stat(parent.c_str(), &st) != 0)
     throw InputError(shown, 0, what + ": folder '" + parent.string() + "' does not exist (create it first)");
@@ -181,9 +182,7 @@ void OutputPlan::working_folder(const std::string& what, const std::string& path
   const std::string resolved = resolve_output_path(path);
   check_folder(what, path, resolved, owned);
   claimed_.erase(resolved);  // its files are claimed one by one
-  std::error_code ec;
-  fs::create_directory(resolved, ec);
-  if (ec) throw std::runtime_error(resolved + ": cannot create the folder: " + ec.message());
+  working_.insert(resolved);  // made by the run once its inputs are checked, not here
 }
 
 void OutputPlan::put(const std::string& path, std::string content) {

@@ -59,8 +59,9 @@ class OutputPlan {
 
   // A folder that the run fills as it goes (a sweep's checkpoints): checked
   // like folder() — `owned` are the files and subfolders (ending in '/') this
-  // command writes — and created at once if missing; nothing is staged. Its
-  // files are then declared with file() like any other.
+  // command writes — but not created (the run makes it when it starts
+  // writing, after its own checks); nothing is staged. Its files are then
+  // declared with file() like any other.
   void working_folder(const std::string& what, const std::string& path, const std::vector<std::string>& owned);
 
   // Content for a declared output file, or for a file of a declared folder
@@ -99,6 +100,7 @@ class OutputPlan {
   std::vector<std::pair<std::string, std::string>> contents_;  // resolved path -> content, in put() order
   std::vector<Folder> folders_;
   std::vector<std::string> temporaries_;  // staged files not yet renamed
+  std::set<std::string> working_;         // resolved working folders
 };
 
 }  // namespace eigenhand::io

@@ -8,8 +8,11 @@
 #include <functional>
 #include <set>
 
+#include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
 #include "lib/io/xml_text.hpp"
+#include "lib/model/physical_ranges.hpp"
+#include "lib/model/urdf_structure.hpp"
 
 namespace eigenhand::model {
 namespace fs = std::filesystem;
@@ -43,7 +46,13 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
 }
 
 void load_kinematics(const std::string& urdf_file, HandModel& m) {
-  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(io::read_xml_text(urdf_file));
+  const std::string text = io::read_xml_text(urdf_file);
+  const UrdfLines lines = check_urdf_structure(urdf_file, text);
+  auto joint_line = [&](const std::string& name) {
+    const auto it = lines.joints.find(name);
+    return it == lines.joints.end() ? 0 : it->second;
+  };
+  const urdf::ModelInterfaceSharedPtr u = urdf::parseURDF(text);
   if (!u) throw InputError(urdf_file, 0, "not a valid URDF (urdfdom could not parse it)");
   const urdf::LinkConstSharedPtr root = u->getRoot();
   if (!root) throw InputError(urdf_file, 0, "URDF has no root link");
@@ -71,11 +80,11 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
         case urdf::Joint::CONTINUOUS: j.type = JointType::revolute; break;
         case urdf::Joint::PRISMATIC: j.type = JointType::prismatic; break;
         case urdf::Joint::FIXED: j.type = JointType::fixed; break;
-        default: throw InputError(urdf_file, 0, "joint '" + uj->name + "': only revolute, continuous, prismatic and fixed joints are supported");
+        default: throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': only revolute, continuous, prismatic and fixed joints are supported");
       }
       if (j.type != JointType::fixed) {
         Eigen::Vector3d a(uj->axis.x, uj->axis.y, uj->axis.z);
-        if (!(a.norm() > 1e-12)) throw InputError(urdf_file, 0, "joint '" + uj->name + "': zero axis");
+        if (!(a.norm() > 1e-12)) throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': zero axis");
         j.axis = a.normalized();
         if (uj->type == urdf::Joint::CONTINUOUS || !uj->limits) {
           j.lower = -1e300;
@@ -83,15 +92,15 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
         } else {
           j.lower = uj->limits->lower;
           j.upper = uj->limits->upper;
-          if (j.lower > j.upper) throw InputError(urdf_file, 0, "joint '" + uj->name + "': lower limit above upper limit");
+          if (j.lower > j.upper) throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': lower limit above upper limit");
         }
         j.dof = static_cast<int>(m.dof_joints.size());
         m.dof_joints.push_back(static_cast<int>(m.joints.size()));
       }
       const urdf::LinkConstSharedPtr child = u->getLink(uj->child_link_name);
-      if (!child) throw InputError(urdf_file, 0, "joint '" + uj->name + "': child link '" + uj->child_link_name + "' does not exist");
+      if (!child) throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': child link '" + uj->child_link_name + "' does not exist");
       if (!reached.insert(child->name).second)
-        throw InputError(urdf_file, 0,
+        throw InputError(urdf_file, joint_line(uj->name),
                          "joint '" + uj->name + "' leads back to link '" + child->name +
                              "', already reached from the root: the links must form a tree, without loops");
       j.child_link = static_cast<int>(m.links.size());
@@ -219,7 +228,11 @@ void load_actuation(const Node& root, HandModel& m) {
       s.expect_map({"stiffness", "rest"});
       Spring sp{read_expr(s.at("stiffness"), m), LinearExpr::number(0)};
       if (const auto r = s.get("rest")) sp.rest = read_expr(*r, m);
-      if (sp.stiffness.evaluate(m.parameter_values()) < 0) s.fail("negative stiffness");
+      const double k = sp.stiffness.evaluate(m.parameter_values());
+      if (k < 0) s.fail("negative stiffness " + io::format_significant(k) + " (a spring's stiffness must be >= 0)");
+      if (!(k <= kMaxStiffness))
+        s.fail("stiffness " + io::format_significant(k) + " is outside [0, " + io::format_significant(kMaxStiffness) +
+               "] N m/rad (N/m for a prismatic joint): give a physical stiffness");
       m.springs[static_cast<std::size_t>(m.joints[static_cast<std::size_t>(j)].dof)] = sp;
     }
   }
@@ -241,6 +254,9 @@ void load_actuation(const Node& root, HandModel& m) {
         if (!std::isfinite(act.force)) f->fail("actuator force is not finite");
       }
       if (act.force < 0) a.fail("negative actuator force");
+      if (act.force > kMaxForce)
+        a.fail("actuator force " + io::format_significant(act.force) + " N is outside [0, " + io::format_significant(kMaxForce) +
+               "] N: give a physical tension");
       m.actuators.push_back(act);
     }
   }
@@ -326,10 +342,16 @@ HandModel load_design(const std::string& path, const std::map<std::string, doubl
   }
   m.length_scale = io::get_double(root, "length_scale", m.length_scale);
   if (!(m.length_scale > 0)) root.at("length_scale").fail("must be positive");
+  if (m.length_scale > kMaxLengthScale)
+    root.at("length_scale").fail("must be in (0, " + io::format_significant(kMaxLengthScale) + "] m, got " + io::format_significant(m.length_scale));
   m.stable_tolerance = io::get_double(root, "stable_tolerance", m.stable_tolerance);
   if (!(m.stable_tolerance >= 0)) root.at("stable_tolerance").fail("must be >= 0");
+  if (m.stable_tolerance > kMaxStableTolerance)
+    root.at("stable_tolerance").fail("must be in [0, " + io::format_significant(kMaxStableTolerance) + "], got " + io::format_significant(m.stable_tolerance));
   m.grasp_force = io::get_double(root, "grasp_force", m.grasp_force);
   if (!(m.grasp_force > 0)) root.at("grasp_force").fail("must be positive");
+  if (m.grasp_force > kMaxForce)
+    root.at("grasp_force").fail("must be in (0, " + io::format_significant(kMaxForce) + "] N, got " + io::format_significant(m.grasp_force));
   if (const auto cm = root.get("contact_model"))
     if (!contact_model_from_string(cm->as_string(), &m.contact_model)) cm->fail("expected pcwf or soft");
   load_parameters(root, m);

@@ -103,13 +103,15 @@ TEST(FuzzRegressions, DesignNamesAnUnusableUrdf) {
 }
 
 TEST(FuzzRegressions, Urdfs) {
-  // URDFs, with the shipped spec naming them: urdfdom refuses most (and
-  // leaked memory on one: tools/ci/lsan.supp; TinyXML overread another, finding 17);
-  // the loader refuses the loop urdfdom let through (finding 18: the walk of the
-  // tree recursed until the stack overflowed).
+  // URDFs, with the shipped spec naming them: the loader's own structure
+  // check refuses them at their line before urdfdom sees them (urdfdom leaked
+  // memory on one: tools/ci/lsan.supp; TinyXML overread another, finding 17; the
+  // loop urdfdom let through made the walk of the tree recurse until the
+  // stack overflowed, finding 18).
   const std::map<std::string, std::string> expected = {
-      {"joint-loop-stack-overflow",
-       "joint 'left_2' leads back to link 'left_2', already reached from the root: the links must form a tree, without loops"},
+      {"joint-loop-stack-overflow", "gripper2f.urdf:39: joint 'left_2': link 'left_2' is its own parent"},
+      {"link-with-two-parents-urdfdom-leak", "gripper2f.urdf:39: joint 'left_2': link 'left_1' is its own parent"},
+      {"tinyxml-utf8-step-over-terminator", "gripper2f.urdf:41: not well-formed XML: "},
   };
   test::TempDir dir;
   dir.write("gripper2f.yaml", test::read_text(data + "/designs/gripper2f/gripper2f.yaml"));
@@ -199,7 +201,8 @@ TEST(FuzzRegressions, PosturesCsv) {
   // for every k its data allow and the rendered fit loads back.
   const std::map<std::string, std::string> expected = {
       {"mean-an-ulp-beyond-joint-limit", ""},
-      {"identical-postures-rounding-noise-fitted", "the postures are all the same: no variance to explain"},
+      // Now refused when read, at the first posture's line.
+      {"identical-postures-rounding-noise-fitted", "are the same: no variance to fit eigengrasps to (record postures that differ)"},
       // A posture value of 1e-320 (subnormal): the fitted origin 3.335e-321
       // was written, and the YAML reader (std::stod) refused it (finding 20).
       {"subnormal-mean-refused-by-yaml", ""},
@@ -211,8 +214,14 @@ TEST(FuzzRegressions, PosturesCsv) {
     const std::string name = e.path().filename().string();
     ASSERT_TRUE(expected.count(name)) << "no expected message for " << name;
     planner::PostureTable t;
-    EXPECT_EQ(input_error_of([&] { t = planner::read_postures_csv(dir.write("postures.csv", test::read_text(e.path().string())), sdm4f); }), "")
-        << name;
+    const std::string read_error =
+        input_error_of([&] { t = planner::read_postures_csv(dir.write("postures.csv", test::read_text(e.path().string())), sdm4f); });
+    if (!read_error.empty()) {
+      EXPECT_FALSE(expected.at(name).empty()) << name << ": " << read_error;
+      EXPECT_NE(read_error.find(expected.at(name)), std::string::npos) << name << ": " << read_error;
+      ++seen;
+      continue;
+    }
     int fitted = 0;
     std::string refused;
     for (int k = 1; k <= sdm4f.dofs(); ++k) {

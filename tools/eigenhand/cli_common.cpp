@@ -59,17 +59,6 @@ int refuse_nan_arguments(int argc, char** argv) {
   return kOk;
 }
 
-CLI::Validator finite_non_negative() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < 0) return "must be a finite number >= 0, got '" + text + "'";
-        return "";
-      },
-      "FINITE>=0");
-}
-
 void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const model::HandModel& m) {
   plan.input("--design", given);
   plan.input("--design", m.design_file);

@@ -31,10 +31,6 @@ double percentile(std::vector<double> v, double p);
 // the value of a --flag=value word) spells NaN; kOk otherwise.
 int refuse_nan_arguments(int argc, char** argv);
 
-// CLI11 check: a finite number >= 0 (CLI::NonNegativeNumber lets NaN through
-// and answers inf with its range printed in 309 digits).
-CLI::Validator finite_non_negative();
-
 // Declares a loaded design's files (the folder or YAML given, the YAML read,
 // the URDF) as inputs of the run, so that no output can overwrite them.
 void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const model::HandModel& m);

@@ -3,11 +3,14 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 
+#include "lib/geometry/mesh_closure.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 
 namespace eigenhand::cli {
 
@@ -18,22 +21,28 @@ void add_closing_flags(CLI::App& app, ClosingOptions& o) {
   app.add_option("--set", o.set, "override a design parameter, NAME=VALUE (repeatable), e.g. --set torque_ratio=0.4");
   sim::ClosingSettings& c = o.closing;
   app.add_option("--contact-tolerance", c.contact_tolerance, "m: a link this close to the object touches it")
+      ->check(finite_above(0, 0.1, "m"))
       ->capture_default_str();
-  app.add_option("--max-joint-step", c.max_joint_step, "rad between equilibrium samples")->capture_default_str();
+  app.add_option("--max-joint-step", c.max_joint_step, "rad between equilibrium samples")->check(finite_above(0, 3.2, "rad"))->capture_default_str();
   app.add_option("--unbalance-limit", c.unbalance_limit,
                  "largest unbalanced wrench at a contact event during closing, fraction of the actuator force")
+      ->check(finite_in(0, 1e6, ""))
       ->capture_default_str();
   app.add_option("--min-epsilon", c.min_epsilon, "GWS epsilon below which a balanced grasp is pruned (seed: 0.05)")
+      ->check(finite_in(0, 1e3, ""))
       ->capture_default_str();
   app.add_option("--friction", c.friction, "friction coefficient of the contacts the closing makes")
+      ->check(finite_in(0, 10, ""))
       ->capture_default_str();
   app.add_option("--contact-model", c.contact_model, "pcwf or soft (default: the design's)");
-  app.add_option("--torsion", c.torsion, "m, soft contacts' e_z")->capture_default_str();
-  app.add_option("--friction-edges", c.friction_edges, "edges of the linearized friction cones")->capture_default_str();
+  app.add_option("--torsion", c.torsion, "m, soft contacts' e_z")->check(finite_in(0, 0.1, "m"))->capture_default_str();
+  app.add_option("--friction-edges", c.friction_edges, "edges of the linearized friction cones")->check(finite_in(3, 64, ""))->capture_default_str();
   app.add_option("--gws-friction-edges", c.gws_friction_edges,
                  "edges of the cones in the GWS epsilon that prunes final grasps (fewer: faster, a lower bound)")
+      ->check(finite_in(3, 64, ""))
       ->capture_default_str();
-  app.add_option("--max-steps", c.max_steps, "advancement steps before giving up")->capture_default_str();
+  add_allow_open_mesh_flag(app, o.allow_open_mesh);
+  app.add_option("--max-steps", c.max_steps, "advancement steps before giving up")->check(finite_in(1, 1e7, ""))->capture_default_str();
   app.add_flag("--hold-object", c.hold_object,
                "hold the object in place while closing (the thesis' closing of dexterous hands): a contact event with "
                "infeasible or unbalanced forces stops only the touching link's joints");
@@ -58,11 +67,30 @@ std::map<std::string, double> parse_overrides(const std::vector<std::string>& it
   return out;
 }
 
-geometry::Mesh load_object(const std::string& path) {
+geometry::Mesh load_object(const std::string& path, bool allow_open) {
   geometry::Mesh m = geometry::load_mesh(path);
   const Eigen::Vector3d size = m.vertices.colwise().maxCoeff() - m.vertices.colwise().minCoeff();
   if (!(size.minCoeff() > 0)) throw io::InputError(path, 0, "the object mesh is flat (its bounding box has no volume)");
+  const geometry::MeshClosure closure = geometry::mesh_closure(m);
+  const std::string problem = geometry::closure_problem(closure);
+  if (problem.empty()) return m;
+  if (!allow_open)
+    throw io::InputError(path, 0, "object mesh: " + problem +
+                                      ": it does not bound a solid the right way round (close and orient it, or pass "
+                                      "--allow-open-mesh to use it as it is)");
+  // The closing's distance queries need only triangles; what needs a solid does not hold.
+  std::cerr << "warning: " << path << ": object mesh: " << problem << "; used as it is (--allow-open-mesh): "
+            << (closure.closed() ? "contact normals taken from it point into the object"
+                                 : "the closing still runs on its triangles, but its volume, and what depends on it "
+                                   "(the object's mass and centre in validation), is not defined")
+            << "\n";
   return m;
+}
+
+void add_allow_open_mesh_flag(CLI::App& app, bool& allow_open) {
+  app.add_flag("--allow-open-mesh", allow_open,
+               "accept an object mesh that is open (boundary edges) or wound inside out, with a warning, instead of "
+               "refusing it");
 }
 
 std::string num(double v) {

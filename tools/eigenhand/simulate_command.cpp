@@ -10,6 +10,7 @@
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/json_number.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
@@ -37,7 +38,7 @@ int run_simulate(const SimulateOptions& o) {
   plan.file("--trace", o.trace);
   const std::vector<double> values = m.parameter_values();
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
-  const geometry::CollisionMesh object(load_object(o.object));
+  const geometry::CollisionMesh object(load_object(o.object, o.common.allow_open_mesh));
   sim::CandidateSettings s;
   s.count = std::max(o.count, o.candidate + 1);
   s.closing = o.common.closing;
@@ -156,10 +157,10 @@ Runner add_simulate_command(CLI::App& app) {
       "ramp as CSV, --json the outcome, contacts and events. Defaults: designs/sdm4f, pools/objects/cylinder.obj.");
   add_closing_flags(app, o->common);
   app.add_option("--object", o->object, "object mesh (metres)")->capture_default_str();
-  app.add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->expected(3);
-  app.add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->expected(3);
-  app.add_option("--candidate", o->candidate, "run candidate K (0-based) of the -n candidate starts");
-  app.add_option("-n,--count", o->count, "number of candidate starts --candidate refers to")->capture_default_str();
+  app.add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->check(finite_in(-10, 10, "m"))->expected(3);
+  app.add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->check(finite_in(-10, 10, "rad"))->expected(3);
+  app.add_option("--candidate", o->candidate, "run candidate K (0-based) of the -n candidate starts")->check(finite_in(0, 99999, ""));
+  app.add_option("-n,--count", o->count, "number of candidate starts --candidate refers to")->check(finite_in(1, 100000, ""))->capture_default_str();
   app.add_option("--json", o->json, "write the outcome as JSON to FILE");
   app.add_option("--trace", o->trace, "write the posture along the ramp as CSV to FILE");
   app.add_flag("--quiet,-q", o->quiet, "no summary");
