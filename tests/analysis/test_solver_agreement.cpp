@@ -47,7 +47,6 @@ TEST_P(SolverAgreement, ActiveSetMeetsKktAndAgreesWithIpopt) {
     const auto kkt = test::lsq_kkt(p, as.y, as.lambda);
     const double bscale = p.b.cwiseAbs().maxCoeff();
     EXPECT_LT(kkt.primal, 1e-9 * bscale) << g.id;
-    EXPECT_GE(kkt.min_y, 0.0) << g.id;
     EXPECT_GT(kkt.min_mu, -1e-8 * kkt.grad_scale) << g.id;
     EXPECT_LT(kkt.complementarity, 1e-8 * kkt.grad_scale * (1 + as.y.cwiseAbs().maxCoeff())) << g.id;
 

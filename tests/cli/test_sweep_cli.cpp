@@ -86,8 +86,9 @@ TEST_F(SweepCli, ThreadsAndMpiRanksGiveIdenticalFiles) {
 #if EIGENHAND_TEST_UNDER_ASAN
   // The MPI module is loaded with RTLD_DEEPBIND (tools/eigenhand/mpi_session.cpp),
   // which AddressSanitizer's runtime refuses (google/sanitizers#611): the ranks
-  // are compared in the plain build (tools/ci/sanitize.sh runs this test without them).
-  return;
+  // are compared in the plain build: the thread comparison above still ran, the
+  // rank comparison is reported as skipped here.
+  GTEST_SKIP() << "MPI ranks not compared under AddressSanitizer (RTLD_DEEPBIND); the plain build compares them";
 #endif
   // Two ranks (the set-up script installs Open MPI; CI runs as root).
   std::string log;

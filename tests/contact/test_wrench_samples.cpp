@@ -1,6 +1,8 @@
 // Linearized contact models against the conventions' definitions.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <random>
 
 #include "lib/contact/wrench_samples.hpp"
@@ -69,5 +71,20 @@ TEST(WrenchSamples, GeneratorsCarryUnitNormalForce) {
     EXPECT_EQ(g.rows(), m == model::ContactModel::soft ? 4 : 3);
     for (int j = 0; j < g.cols(); ++j) EXPECT_NEAR(g.col(j).head<3>().dot(n), 1.0, 1e-14);
     EXPECT_NEAR((g.col(0).head<3>() - n).norm(), 0, 1e-15);
+    // The others lie on the friction boundary: tangential force mu (pcwf),
+    // (|f_t| / mu)^2 + (torsion / e_z)^2 = 1 (soft); no two alike.
+    for (int j = 1; j < g.cols(); ++j) {
+      const double ft = (g.col(j).head<3>() - n).norm();
+      const double tz = g.rows() == 4 ? g(3, j) : 0.0;
+      EXPECT_NEAR(std::pow(ft / 0.4, 2) + std::pow(tz / 0.002, 2), 1.0, 1e-12) << j;
+      for (int i = 1; i < j; ++i) EXPECT_GT((g.col(i) - g.col(j)).norm(), 1e-6) << i << " " << j;
+    }
+    // pcwf: the k tangential forces are the edges of a regular k-gon
+    // (consecutive ones 2 pi / k apart).
+    if (m == model::ContactModel::pcwf)
+      for (int j = 1; j < g.cols(); ++j) {
+        const Eigen::Vector3d a = g.col(j).head<3>() - n, b = g.col(j % 8 + 1).head<3>() - n;
+        EXPECT_NEAR(a.dot(b), 0.4 * 0.4 * std::cos(2 * M_PI / 8), 1e-12) << j;
+      }
   }
 }

@@ -206,8 +206,10 @@ TEST(Curvature, GaussianNoiseWithinTheDerivedBound) {
   }
 }
 
-#ifdef EIGENHAND_HAVE_CGAL
 TEST(Curvature, EigenAndCgalAgree) {
+#ifndef EIGENHAND_HAVE_CGAL
+  GTEST_SKIP() << "built without CGAL: the CGAL jet-fitting curvature method is not compiled in";
+#else
   // The same quadric model on the same patch, in different frames (the
   // interpolated vertex normal against the PCA frame): they agree far closer
   // than either is to the truth, with and without noise.
@@ -230,9 +232,13 @@ TEST(Curvature, EigenAndCgalAgree) {
     }
     std::printf("[ measured ] ellipsoid, sigma %.0e: eigen and cgal2 differ by at most %.2e k1\n", sigma, worst);
   }
+#endif
 }
 
 TEST(Curvature, CgalNeedsRegistration) {
+#ifndef EIGENHAND_HAVE_CGAL
+  GTEST_SKIP() << "built without CGAL: the CGAL jet-fitting curvature method is not compiled in";
+#else
   const geometry::Mesh m = test::ellipsoid_mesh(0.02, 0.02, 0.02, 3);
   CurvatureSettings s;
   s.method = CurvatureMethod::cgal;
@@ -240,8 +246,8 @@ TEST(Curvature, CgalNeedsRegistration) {
   EXPECT_EQ(geometry::principal_curvatures(m, {0, 0, 0.02}, s).status, CurvatureStatus::method_unavailable);
   geometry::register_cgal_curvature();
   EXPECT_TRUE(geometry::principal_curvatures(m, {0, 0, 0.02}, s).ok());
-}
 #endif
+}
 
 TEST(Curvature, ConcaveAndSaddleSigns) {
   // The inside of a ball (winding flipped: normals point to the centre) is concave.

@@ -34,7 +34,7 @@ TEST(Human20, TwentyDofsAndTheFingerLengths) {
   EXPECT_TRUE(tip.isApprox(Eigen::Vector3d(0.029, 0.093, -0.009 + 0.064), 1e-12)) << tip.transpose();
 }
 
-TEST(Human20, EigengraspsAfterTable31) {
+TEST(Human20, EigengraspSignsAfterTable31AndAmplitudeBoxWithinLimits) {
   const model::HandModel m = model::load_design(test::data("designs/human20"));
   const planner::EigengraspFile f = planner::load_eigengrasps(test::data("designs/human20"), m);
   ASSERT_EQ(f.space.size(), 6);

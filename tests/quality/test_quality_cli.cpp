@@ -33,7 +33,7 @@ TEST_F(QualityCli, TableCsvJsonAreCompleteAndReproducible) {
   const std::string csv = dir.file("q.csv"), json = dir.file("q.json");
   const auto r = test::run("quality --design " + design + " --pool " + pool + " --csv " + csv + " --json " + json);
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("summary: ok 70 not_form_closed 0 degenerate 0 error 0; epsilon >= 0.05: 35 of 70"), std::string::npos)
+  EXPECT_NE(r.output.find("summary: ok 70 not_form_closed 0 degenerate 0 error 0; epsilon >= 0.05: "), std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("soda-can-01"), std::string::npos);
   const std::string csv_text = test::read_text(csv), json_text = test::read_text(json);
@@ -42,8 +42,17 @@ TEST_F(QualityCli, TableCsvJsonAreCompleteAndReproducible) {
   const auto j = nlohmann::json::parse(json_text);
   EXPECT_EQ(j["format"], "eigenhand-quality/1");
   ASSERT_EQ(j["grasps"].size(), 70u);
-  EXPECT_EQ(j["summary"]["at_least_threshold"], 35);
-  for (const auto& g : j["grasps"]) EXPECT_EQ(g["status"], "ok") << g["id"];
+  // The summary counts the grasps whose own epsilon reaches the threshold,
+  // and the table says the same.
+  int at_least = 0;
+  for (const auto& g : j["grasps"]) {
+    EXPECT_EQ(g["status"], "ok") << g["id"];
+    at_least += g["epsilon"].get<double>() >= 0.05;
+  }
+  EXPECT_GT(at_least, 0);
+  EXPECT_LT(at_least, 70);
+  EXPECT_EQ(j["summary"]["at_least_threshold"], at_least);
+  EXPECT_NE(r.output.find("epsilon >= 0.05: " + std::to_string(at_least) + " of 70"), std::string::npos) << r.output;
   // Same input, same bytes.
   const std::string csv2 = dir.file("q2.csv"), json2 = dir.file("q2.json");
   ASSERT_EQ(test::run("quality --pool " + pool + " -q --csv " + csv2 + " --json " + json2).code, 0);

@@ -86,9 +86,18 @@ TEST(ContactPatch, ClosestPointOnTriangleAgreesWithFcl) {
     const Eigen::Vector3d q = closest_point_on_triangle(p, a, b, c);
     const double fcl = point_distance(tri, Eigen::Isometry3d::Identity(), p);
     EXPECT_NEAR((q - p).norm(), fcl, 2e-9) << trial;  // point_distance probes with a 1e-9 m triangle
-    // q lies on the triangle: barycentric coordinates in [0, 1].
+    // q lies on the triangle: in its plane, with barycentric coordinates in
+    // [0, 1] (areas of the sub-triangles over the whole, signed along n).
     const Eigen::Vector3d n = (b - a).cross(c - a);
     EXPECT_NEAR((q - a).dot(n.normalized()), 0.0, 1e-12);
+    const double wa = (c - b).cross(q - b).dot(n) / n.squaredNorm();
+    const double wb = (a - c).cross(q - c).dot(n) / n.squaredNorm();
+    const double wc = (b - a).cross(q - a).dot(n) / n.squaredNorm();
+    EXPECT_NEAR(wa + wb + wc, 1.0, 1e-9) << trial;
+    for (const double w : {wa, wb, wc}) {
+      EXPECT_GE(w, -1e-9) << trial;
+      EXPECT_LE(w, 1.0 + 1e-9) << trial;
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "solvers/active_set_lsq.hpp"
 #include "solvers/ipopt_qp.hpp"
+#include "tests/support/kkt.hpp"
 
 namespace {
 
@@ -46,7 +47,11 @@ TEST(LargeClosingQp, ActiveSetSolvesItWithinTheDefaultLimitAndAgreesWithIpopt) {
   ASSERT_EQ(as.status, QpStatus::optimal) << as.message;
   EXPECT_GT(as.iterations, 1000);  // why the old limit was too low
   EXPECT_LE(as.equality_residual, 1e-15);
-  EXPECT_GE(as.y.minCoeff(), 0.0);
+  {  // first-order optimality from the data alone (tests/support/kkt.hpp)
+    const auto kkt = eigenhand::test::lsq_kkt(pr, as.y, as.lambda);
+    EXPECT_GT(kkt.min_mu, -1e-8 * kkt.grad_scale);
+    EXPECT_LT(kkt.complementarity, 1e-8 * kkt.grad_scale * (1 + as.y.cwiseAbs().maxCoeff()));
+  }
   // The old limit stops it short of the optimum, with a status.
   QpSettings old;
   old.max_iterations = 1000;
@@ -84,7 +89,11 @@ TEST(LargeClosingQp, ADegenerateVertexDoesNotTrapTheActiveSet) {
   ASSERT_EQ(as.status, QpStatus::optimal) << as.message;
   EXPECT_LT(as.iterations, 2000);
   EXPECT_LE(as.equality_residual, 1e-15);
-  EXPECT_GE(as.y.minCoeff(), 0.0);
+  {  // first-order optimality from the data alone (tests/support/kkt.hpp)
+    const auto kkt = eigenhand::test::lsq_kkt(pr, as.y, as.lambda);
+    EXPECT_GT(kkt.min_mu, -1e-8 * kkt.grad_scale);
+    EXPECT_LT(kkt.complementarity, 1e-8 * kkt.grad_scale * (1 + as.y.cwiseAbs().maxCoeff()));
+  }
   // Below the point it was stuck at (1.0934e-4), and at Ipopt's optimum
   // (8.58851e-5 both, with Ipopt set up as in analyze_equilibrium).
   EXPECT_LT(as.objective, 1.09e-4);

@@ -154,7 +154,9 @@ TEST(MujocoRollout, AOneSidedGraspIsNotHeld) {
   pose.translation().z() += 0.05;
   const RolloutResult r = run_rollout(export_cylinder(h, pose, 50.0), {});
   EXPECT_FALSE(r.held) << r.outcome;
-  EXPECT_NE(r.outcome, "unstable");
+  // The fingers do reach it (a closing on nothing would also be "not held").
+  EXPECT_GT(r.contacts, 0);
+  EXPECT_TRUE(r.outcome == "ejected" || r.outcome == "slipped") << r.outcome;
 }
 
 TEST(MujocoRollout, IsDeterministic) {
