@@ -2,13 +2,16 @@
 // the closed form, and the optimum from three independent methods.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "lib/design/design_problem.hpp"
 #include "lib/design/linear_actuation.hpp"
 #include "lib/pool/transpose.hpp"
 #include "solvers/active_set_lsq.hpp"
+#include "solvers/block_qp_ipm.hpp"
 #include "tests/support/fixtures.hpp"
+#include "tests/support/planar_design_qp.hpp"
 
 using namespace eigenhand;
 
@@ -173,4 +176,165 @@ TEST(DesignQp, ExcludesGraspsThatAreNotFormClosed) {
   EXPECT_EQ(pr.qp.blocks.size(), 2u);
   spec.strict = true;
   EXPECT_THROW(design::build_design_problem(m, p, spec), std::invalid_argument);
+}
+
+namespace {
+
+// The pool's grasps as the hand-built planar fixtures take them: posture by
+// joint name, contacts in link frames (or the base frame on the palm),
+// fingers 0 (left) and 1 (right), links 0..2 proximal to distal.
+std::vector<test::PlanarGrasp> planar_grasps(const model::HandModel& m, const pool::Pool& p) {
+  std::vector<test::PlanarGrasp> out;
+  const char* joints[6] = {"left_1", "left_2", "left_3", "right_1", "right_2", "right_3"};
+  for (const pool::Grasp& g : p.grasps) {
+    test::PlanarGrasp pg{};
+    for (int i = 0; i < 6; ++i) pg.q[i] = g.q[m.joints[static_cast<std::size_t>(m.joint_index(joints[i]))].dof];
+    pg.ox = g.object_origin.x(), pg.oy = g.object_origin.y();
+    EXPECT_EQ(g.object_origin.z(), 0.0) << g.id;
+    for (const pool::Contact& c : g.contacts) {
+      const std::string& link = m.links[static_cast<std::size_t>(c.link)].name;
+      test::PlanarContact pc{};
+      if (link == "palm") {
+        pc.finger = -1, pc.link = 0;
+      } else {
+        pc.finger = link.rfind("left_", 0) == 0 ? 0 : 1;
+        pc.link = link.back() - '1';
+      }
+      EXPECT_EQ(c.position.z(), 0.0) << g.id;
+      EXPECT_EQ(c.normal.z(), 0.0) << g.id;
+      pc.px = c.position.x(), pc.py = c.position.y(), pc.nx = c.normal.x(), pc.ny = c.normal.y();
+      pc.mu = c.friction;
+      pc.soft = c.model == model::ContactModel::soft;
+      if (pc.soft) EXPECT_EQ(c.torsion, 0.002) << g.id;  // the fixture's torsion
+      pg.contacts.push_back(pc);
+    }
+    out.push_back(pg);
+  }
+  return out;
+}
+
+// Squared residual of one hand-built block at the scaled design ps: the block
+// QP with p fixed, min ||M x - (B ps + a)||^2, Aeq x = beq, x >= 0.
+double hand_block_objective(const solvers::QpBlock& b, const Eigen::VectorXd& ps) {
+  solvers::LsqProblem lp;
+  lp.A = b.M;
+  lp.f = b.B * ps + b.a;
+  lp.E = b.Aeq;
+  lp.b = b.beq;
+  solvers::QpSettings s;
+  s.max_iterations = 20000;
+  const auto r = solvers::solve_lsq_active_set(lp, s);
+  EXPECT_EQ(r.status, solvers::QpStatus::optimal) << r.message;
+  return r.objective;
+}
+
+}  // namespace
+
+// The assembled design QP against the same problem written by hand from the
+// planar kinematics of the gripper (tests/support/planar_design_qp.hpp), on
+// every grasp of the basics pool: the parameter terms B p + a entry by entry
+// (SI units, parameters matched by name), and each grasp's least residual at
+// random designs in the bounds, which depends on the contact-force terms
+// (M, the friction generators, the wrench balance) whatever their column
+// order or the equality rows the assembly drops as dependent.
+TEST(DesignQp, AssemblyMatchesTheHandBuiltPlanarProblem) {
+  const auto& m = test::gripper2f();
+  const auto spec = gripper_spec();
+  ASSERT_EQ(m.length_scale, 0.05);
+  ASSERT_EQ(spec.tendon_force, 1.0);
+  ASSERT_EQ(spec.free.size(), 12u);
+  const double rho = 0.05, torque_scale = spec.tendon_force * rho;  // the fixture's scales
+  // Hand-built parameter order: l_left_1..3, l_right_1..3, k_left_1..3, k_right_1..3.
+  std::vector<int> hand_index;
+  std::vector<double> hand_scale;
+  for (const int f : spec.free) {
+    const std::string& name = m.parameters[static_cast<std::size_t>(f)].name;
+    const int side = name.find("right") != std::string::npos ? 3 : 0;
+    const int j = name.back() - '1';
+    ASSERT_TRUE(name.rfind("l_", 0) == 0 || name.rfind("k_", 0) == 0) << name;
+    hand_index.push_back((name[0] == 'k' ? 6 : 0) + side + j);
+    hand_scale.push_back(name[0] == 'k' ? 0.002 : 0.005);
+  }
+  const pool::Pool& p = basics();
+  const auto pr = design::build_design_problem(m, p, spec);
+  const solvers::BlockQp hand = test::planar_design_qp(planar_grasps(m, p), spec.grasp_force);
+  ASSERT_EQ(pr.grasp_of_block.size() + pr.excluded.size(), p.grasps.size());
+  ASSERT_GE(pr.grasp_of_block.size(), 12u);
+  const Eigen::Index P = 12;
+  std::mt19937 rng(30);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::vector<Eigen::VectorXd> designs;  // SI, in spec.free order
+  for (int t = 0; t < 6; ++t) {
+    Eigen::VectorXd d(P);
+    for (Eigen::Index k = 0; k < P; ++k) d[k] = spec.lower[k] + u01(rng) * (spec.upper[k] - spec.lower[k]);
+    designs.push_back(d);
+  }
+  std::vector<std::vector<double>> lib_res;
+  for (const auto& d : designs) lib_res.push_back(design::fixed_design_residuals(pr, d));
+  double worst_b = 0, worst_r = 0;
+  for (std::size_t blk = 0; blk < pr.grasp_of_block.size(); ++blk) {
+    const int g = pr.grasp_of_block[blk];
+    SCOPED_TRACE(p.grasps[static_cast<std::size_t>(g)].id);
+    const solvers::QpBlock& L = pr.qp.blocks[blk];
+    const solvers::QpBlock& H = hand.blocks[static_cast<std::size_t>(g)];
+    ASSERT_EQ(L.B.rows(), 6);
+    for (Eigen::Index i = 0; i < 6; ++i) {
+      worst_b = std::max(worst_b, std::abs(L.a[i] * pr.torque_scale - H.a[i] * torque_scale));
+      for (Eigen::Index k = 0; k < P; ++k) {
+        const double lib = L.B(i, k) * pr.torque_scale / pr.p_scale[k];
+        const double own = H.B(i, hand_index[static_cast<std::size_t>(k)]) * torque_scale / hand_scale[static_cast<std::size_t>(k)];
+        worst_b = std::max(worst_b, std::abs(lib - own));
+      }
+    }
+    for (std::size_t t = 0; t < designs.size(); ++t) {
+      Eigen::VectorXd ps(P);
+      for (Eigen::Index k = 0; k < P; ++k)
+        ps[hand_index[static_cast<std::size_t>(k)]] = designs[t][k] / hand_scale[static_cast<std::size_t>(k)];
+      const double own = hand_block_objective(H, ps) * torque_scale * torque_scale;  // (N m)^2
+      const double lib = lib_res[t][blk] * lib_res[t][blk];
+      worst_r = std::max(worst_r, std::abs(lib - own) / (1e-6 + own) * 1e-6);
+      EXPECT_NEAR(lib, own, 1e-8 * own + 1e-14) << "design " << t;
+    }
+  }
+  EXPECT_LT(worst_b, 1e-8);
+  std::printf("[ measured ] %zu grasps, B p + a worst %.2e N m, residual^2 worst relative %.2e\n",
+              pr.grasp_of_block.size(), worst_b, worst_r * 1e6);
+  // The optimum over every grasp, both ways (same IPM, different assembly).
+  const auto sol = design::solve_design(pr, design::DesignBackend::ipm);
+  ASSERT_EQ(sol.solver.status, solvers::QpStatus::optimal) << sol.solver.message;
+  solvers::BlockQp hand_used;
+  hand_used.p_lower = hand.p_lower, hand_used.p_upper = hand.p_upper, hand_used.C = hand.C, hand_used.d = hand.d;
+  for (const int g : pr.grasp_of_block) hand_used.blocks.push_back(hand.blocks[static_cast<std::size_t>(g)]);
+  const auto own = solvers::solve_block_qp_ipm(hand_used);
+  ASSERT_EQ(own.status, solvers::QpStatus::optimal) << own.message;
+  EXPECT_NEAR(sol.objective, own.objective * torque_scale * torque_scale, 1e-6 * sol.objective);
+}
+
+// The two wraps (envelop-cyl-r040 with its palm contact, envelop-box-w078-h025)
+// are each balanced exactly by some design within the bounds, so the design
+// QP of the pair has a zero optimum; a sign error in the torque balance or in
+// the tendon terms would leave a residual.
+TEST(DesignQp, TheTwoWrapsAreBalancedExactly) {
+  const auto& m = test::gripper2f();
+  pool::Pool wraps = basics();
+  wraps.grasps.clear();
+  for (const auto& g : basics().grasps)
+    if (g.id == "envelop-cyl-r040" || g.id == "envelop-box-w078-h025") wraps.grasps.push_back(g);
+  ASSERT_EQ(wraps.grasps.size(), 2u);
+  const auto pr = design::build_design_problem(m, wraps, gripper_spec());
+  ASSERT_EQ(pr.grasp_of_block.size(), 2u);
+  for (const auto backend : {design::DesignBackend::ipopt, design::DesignBackend::ipm}) {
+    const auto sol = design::solve_design(pr, backend);
+    ASSERT_EQ(sol.solver.status, solvers::QpStatus::optimal) << sol.solver.message;
+    // (N m)^2; the baseline design leaves about 1e-6 (checked below).
+    EXPECT_LT(sol.objective, 1e-14) << design::to_string(backend);
+    const auto res = design::fixed_design_residuals(pr, sol.p);
+    for (const double r : res) EXPECT_LT(r, 1e-7) << design::to_string(backend);
+  }
+  const auto spec = gripper_spec();
+  Eigen::VectorXd base(static_cast<Eigen::Index>(spec.free.size()));
+  for (std::size_t k = 0; k < spec.free.size(); ++k) base[static_cast<Eigen::Index>(k)] = spec.values[static_cast<std::size_t>(spec.free[k])];
+  double ob = 0;
+  for (const double r : design::fixed_design_residuals(pr, base)) ob += r * r;
+  EXPECT_GT(ob, 1e-10);
 }

@@ -4,7 +4,10 @@
 // and illegal states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "lib/planner/annealing.hpp"
 
@@ -32,6 +35,21 @@ double simpson(const F& f, double a, double b, int n = 200) {
   return s * h / 3;
 }
 
+// Written out from the thesis (appendix A), independently of lib/planner:
+// (A.1), its inverse, and the density (A.3) of y when u is normal of mean
+// u_t and variance 1 - sigma (the thesis's words, §5.5 and appendix A)
+// truncated to [-1, 1]: n(u(y)) |du/dy| / Z, with |du/dy| = 2 PDF_y(y) of
+// (A.2) = 1 / ((|y| + T) ln(1 + 1/T)) and Z the normal's mass on [-1, 1].
+double thesis_y(double u, double t) { return (u < 0 ? -1.0 : 1.0) * t * (std::pow(1.0 + 1.0 / t, std::abs(u)) - 1.0); }
+double thesis_u(double y, double t) { return (y < 0 ? -1.0 : 1.0) * std::log1p(std::abs(y) / t) / std::log1p(1.0 / t); }
+double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+double thesis_biased_pdf(double y, double t, double ut, double sigma) {
+  const double v = 1.0 - sigma, u = thesis_u(y, t);
+  const double z = normal_cdf((1.0 - ut) / std::sqrt(v)) - normal_cdf((-1.0 - ut) / std::sqrt(v));
+  const double n = std::exp(-(u - ut) * (u - ut) / (2 * v)) / std::sqrt(2 * M_PI * v);
+  return n / z / ((std::abs(y) + t) * std::log1p(1.0 / t));
+}
+
 struct Histogram {
   double chi2 = 0;          // Pearson's statistic against the expected masses
   double max_z = 0;         // largest |observed - expected| in binomial standard deviations
@@ -45,7 +63,7 @@ struct Histogram {
 template <typename Draw, typename Pdf>
 Histogram histogram(double t, int bins, long n, const Draw& draw, const Pdf& pdf) {
   std::vector<double> edges(static_cast<std::size_t>(bins + 1));
-  for (int j = 0; j <= bins; ++j) edges[static_cast<std::size_t>(j)] = planner::ingber_jump(-1.0 + 2.0 * j / bins, t);
+  for (int j = 0; j <= bins; ++j) edges[static_cast<std::size_t>(j)] = thesis_y(-1.0 + 2.0 * j / bins, t);
   std::vector<long> count(static_cast<std::size_t>(bins), 0);
   for (long i = 0; i < n; ++i) {
     const double y = draw();
@@ -113,13 +131,14 @@ TEST(Ingber, UnbiasedNeighbourDensityIsA2) {
 }
 
 // (A.3): u ~ N(u_t, 1 - sigma) on [-1, 1], with the target jump 0.5 of the
-// seed's Figure 5.8. Same bounds as above; the biased draws also fail the
-// unbiased density (A.2) by far, so the test tells the two apart.
+// thesis's Figure 5.8, against the density written out above. Same bounds
+// as above; the biased draws also fail the unbiased density (A.2) by far,
+// so the test tells the two apart.
 TEST(Ingber, BiasedNeighbourDensityIsA3) {
   for (const double t : {0.3, 0.02}) {
     for (const double sigma : {0.0, 0.5, 0.95}) {
       const double target_jump = 0.5;
-      const double ut = planner::ingber_jump_inverse(target_jump, t);
+      const double ut = thesis_u(target_jump, t);
       long fallbacks = 0;
       planner::Random rng(202);
       auto draw = [&] {
@@ -128,7 +147,7 @@ TEST(Ingber, BiasedNeighbourDensityIsA3) {
         return d.y;
       };
       const Histogram h =
-          histogram(t, 40, 400000, draw, [&](double y) { return planner::biased_jump_pdf(y, t, ut, sigma); });
+          histogram(t, 40, 400000, draw, [&](double y) { return thesis_biased_pdf(y, t, ut, sigma); });
       EXPECT_EQ(fallbacks, 0);
       EXPECT_NEAR(h.total_mass, 1.0, 1e-6) << "T " << t << " sigma " << sigma;
       EXPECT_LT(h.chi2, chi2_quantile(h.bins - 1, 4.753)) << "T " << t << " sigma " << sigma;
@@ -140,6 +159,66 @@ TEST(Ingber, BiasedNeighbourDensityIsA3) {
       EXPECT_GT(wrong.chi2, 100 * chi2_quantile(wrong.bins - 1, 4.753));
     }
   }
+}
+
+// A biased neighbour of a bounded variable (Annealer::neighbour), from the
+// thesis: the target jump (5.5) y_t = (x_t - x) / (x_max - x_min) gives
+// u_t = y^-1(y_t) (5.6); u is normal (mean u_t, variance 1 - sigma), y = y(u)
+// (A.1) and x' = x + y (x_max - x_min) (5.4). A draw that leaves the bounds
+// is drawn again (Ingber), so x' follows the same normal truncated to the u
+// whose x' stays inside, [y^-1((x_min - x) / range), y^-1((x_max - x) / range)]
+// (a part of [-1, 1], so truncating to [-1, 1] first changes nothing):
+//     P(x' in [a, b]) = [Phi(u(a)) - Phi(u(b))] / (mass of the in-bounds u),
+// with Phi the standardized normal CDF. The chance that all 20 draws leave
+// (then x' is clamped) is below 1e-7 here (checked).
+// 200,000 draws in 40 equal bins of x'; Pearson's chi-square below its
+// 1 - 1e-6 quantile and no bin off by more than 5 standard deviations.
+TEST(Annealing, BiasedNeighbourOfABoundedVariableIsTheTruncatedNormalThroughA1) {
+  const double lo = -1.0, hi = 2.0, range = hi - lo, target = 1.7;
+  for (const double x : {0.5, 1.6})
+    for (const double sigma : {0.3, 0.8}) {
+      SCOPED_TRACE(::testing::Message() << "x " << x << " sigma " << sigma);
+      AnnealProblem p;
+      p.lower = Eigen::VectorXd::Constant(1, lo);
+      p.upper = Eigen::VectorXd::Constant(1, hi);
+      p.energy = [](const Eigen::VectorXd&) { return std::optional<double>(0.0); };
+      AnnealSettings s;
+      s.seed = 303;
+      s.generating_t0 = 0.3;
+      Annealer a(p, s);
+      a.set_target(0, planner::Target{target, sigma});
+      const double t = a.generating_temperature();
+      const double ut = thesis_u((target - x) / range, t), sd = std::sqrt(1.0 - sigma);
+      auto cdf = [&](double xp) { return normal_cdf((thesis_u((xp - x) / range, t) - ut) / sd); };
+      const double inside = cdf(hi) - cdf(lo);
+      // A draw keeps u in [-1, 1] with probability z, then x' in the bounds
+      // with inside / z: all 20 draws leave (a clamp) with (1 - inside / z)^20.
+      const double z = normal_cdf((1.0 - ut) / sd) - normal_cdf((-1.0 - ut) / sd);
+      ASSERT_LT(std::pow(1.0 - inside / z, 20) * 200000, 0.05) << inside / z;
+      const int bins = 40;
+      const long n = 200000;
+      std::vector<long> count(bins, 0);
+      const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(1, x);
+      for (long i = 0; i < n; ++i) {
+        const double xp = a.neighbour(x0)[0];
+        ASSERT_TRUE(xp >= lo && xp <= hi) << xp;
+        ++count[static_cast<std::size_t>(std::min(bins - 1, static_cast<int>((xp - lo) / range * bins)))];
+      }
+      double chi2 = 0, max_z = 0, total = 0;
+      for (int b = 0; b < bins; ++b) {
+        const double pb = (cdf(lo + range * (b + 1) / bins) - cdf(lo + range * b / bins)) / inside;
+        total += pb;
+        const double e = pb * n, o = static_cast<double>(count[static_cast<std::size_t>(b)]);
+        ASSERT_GT(e, 5.0) << b;
+        chi2 += (o - e) * (o - e) / e;
+        max_z = std::max(max_z, std::abs(o - e) / std::sqrt(e * (1 - pb)));
+      }
+      EXPECT_NEAR(total, 1.0, 1e-12);
+      EXPECT_LT(chi2, chi2_quantile(bins - 1, 4.753)) << "T " << t;
+      EXPECT_LT(max_z, 5.0);
+      EXPECT_EQ(a.counters().bound_clamps, 0);
+      EXPECT_EQ(a.counters().bias_fallbacks, 0);
+    }
 }
 
 namespace {

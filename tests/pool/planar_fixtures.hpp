@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "lib/analysis/form_closure.hpp"
+#include "lib/quality/gws.hpp"
 #include "lib/grasp/grasp_blocks.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/kinematics.hpp"
@@ -63,11 +64,27 @@ int dof(const char* joint) { return M().joints[static_cast<std::size_t>(M().join
   return pool::close_planar(M(), o, p, 1, "objects.yaml");
 }
 
-[[maybe_unused]] bool form_closed(const pool::Grasp& g, double* residual = nullptr) {
+// Equilibrium feasibility (the pool's test, lib/analysis/form_closure.hpp):
+// the contacts can hold the object with zero net wrench and a nonzero total
+// normal force. Weaker than form closure: a frictionless antipodal pinch
+// balances, yet resists no sideways push.
+[[maybe_unused]] bool equilibrium_feasible(const pool::Grasp& g, double* residual = nullptr) {
   const auto act = model::resolve_actuation(M(), M().parameter_values());
   grasp::GraspBlocks b;
   grasp::build_grasp_blocks(M(), act, g, 8, b);
   return analysis::form_closed(M(), b, residual);
+}
+
+// Form closure in the GWS sense (lib/quality/gws.hpp): the origin lies
+// strictly inside the hull of the contacts' wrenches, so any wrench on the
+// object can be resisted; `epsilon` (optional) receives the hull's epsilon.
+[[maybe_unused]] bool gws_form_closed(const pool::Grasp& g, double* epsilon = nullptr) {
+  const auto act = model::resolve_actuation(M(), M().parameter_values());
+  grasp::GraspBlocks b;
+  grasp::build_grasp_blocks(M(), act, g, 8, b);
+  const quality::GwsQuality q = quality::grasp_epsilon(M(), g, b);
+  if (epsilon) *epsilon = q.epsilon;
+  return q.form_closed();
 }
 
 // Every contact on its link's inner face (or the palm's top face) and on the

@@ -70,7 +70,7 @@ TEST(PlanarBuilder, FreeClosingOnACircleHitsTheClosedFormAngle) {
   EXPECT_EQ(g.grasp.contacts[0].model, model::ContactModel::soft);
   EXPECT_DOUBLE_EQ(g.grasp.contacts[0].torsion, 0.002);
   expect_contacts_on_face_and_boundary(o, at(0.0, yc), g);
-  EXPECT_TRUE(form_closed(g.grasp));
+  EXPECT_TRUE(equilibrium_feasible(g.grasp));
 }
 
 TEST(PlanarBuilder, EnvelopeWrapsLinkByLink) {
@@ -96,7 +96,7 @@ TEST(PlanarBuilder, EnvelopeWrapsLinkByLink) {
   for (const auto& c : g.grasp.contacts) links.push_back(M().links[static_cast<std::size_t>(c.link)].name);
   EXPECT_EQ(links, (std::vector<std::string>{"left_2", "left_3", "right_2", "right_3"}));
   expect_contacts_on_face_and_boundary(o, p, g);
-  EXPECT_TRUE(form_closed(g.grasp));
+  EXPECT_TRUE(equilibrium_feasible(g.grasp));
 }
 
 TEST(PlanarBuilder, ContactsLieOnTheBoundaryAndTheFaceForEveryShape) {
@@ -141,7 +141,7 @@ TEST(PlanarBuilder, ContactsLieOnTheBoundaryAndTheFaceForEveryShape) {
     ASSERT_TRUE(g.closed) << c.o.name << ": " << g.reason;
     expect_contacts_on_face_and_boundary(c.o, c.p, g);
     double residual = 0;
-    EXPECT_TRUE(form_closed(g.grasp, &residual)) << c.o.name << " residual " << residual;
+    EXPECT_TRUE(equilibrium_feasible(g.grasp, &residual)) << c.o.name << " residual " << residual;
     for (int d = 0; d < M().dofs(); ++d) {
       EXPECT_GE(g.grasp.q[d], -1.0);
       EXPECT_LE(g.grasp.q[d], 1.3);
@@ -184,7 +184,7 @@ TEST(PlanarBuilder, FlatEdgeFlushOnAFaceGivesTwoContactsAtTheOverlapEnds) {
   EXPECT_NEAR(g.grasp.contacts[1].position.y(), 0.03, 1e-9);
   EXPECT_EQ(g.grasp.contacts[2].link, link("right_3"));
   expect_contacts_on_face_and_boundary(wedge, p, g);
-  EXPECT_TRUE(form_closed(g.grasp));  // friction 0.8 > tan(0.1) holds the wedge up
+  EXPECT_TRUE(equilibrium_feasible(g.grasp));  // friction 0.8 > tan(0.1) holds the wedge up
 }
 
 TEST(PlanarBuilder, BadClosingsAreRejectedWithTheReason) {
@@ -275,7 +275,7 @@ TEST(PlanarObjects, ReadsEveryShapeAndTheContactDefaults) {
   ASSERT_EQ(built.size(), 6u);
   for (const auto& g : built) {
     ASSERT_TRUE(g.closed) << g.grasp.id << ": " << g.reason;
-    EXPECT_TRUE(form_closed(g.grasp)) << g.grasp.id;
+    EXPECT_TRUE(equilibrium_feasible(g.grasp)) << g.grasp.id;
   }
   EXPECT_EQ(built[1].grasp.id, "cork-02");
   EXPECT_EQ(built[3].grasp.contacts[0].model, model::ContactModel::pcwf);

@@ -93,8 +93,8 @@ TEST(Transpose, TwiceIsTheOriginalAndASymmetricGraspIsItsOwnTranspose) {
   }
   EXPECT_EQ(t.object_origin, Eigen::Vector3d(0.0, 0.07, 0.0));
   double r0 = 0, r1 = 0;
-  EXPECT_TRUE(form_closed(g.grasp, &r0));
-  EXPECT_TRUE(form_closed(t, &r1));
+  EXPECT_TRUE(equilibrium_feasible(g.grasp, &r0));
+  EXPECT_TRUE(equilibrium_feasible(t, &r1));
 
   // Symmetric: a cork centred between the fingers, with a palm contact too.
   for (const auto& [o, pl] : {std::pair{circle(0.0115, "cork"), at(0.0, 0.1)}, std::pair{circle(0.04, "mug"), [] {
@@ -214,32 +214,52 @@ pool::Grasp two_tip_contacts(double y_left, double y_right, double mu, model::Co
 
 }  // namespace
 
-TEST(FormClosure, AntipodalPinchIsClosedAndAnOffsetFrictionlessOneIsNot) {
+TEST(EquilibriumFeasibility, AntipodalPinchBalancesAndAnOffsetFrictionlessOneDoesNot) {
   double r = -1;
   // Symmetric pinch along the line between the contacts, friction 0.8: the
   // two normal forces cancel.
-  EXPECT_TRUE(form_closed(two_tip_contacts(0.02, 0.02, 0.8, model::ContactModel::soft), &r));
+  EXPECT_TRUE(equilibrium_feasible(two_tip_contacts(0.02, 0.02, 0.8, model::ContactModel::soft), &r));
   EXPECT_LE(r, analysis::kFormClosureTolerance);
-  EXPECT_TRUE(form_closed(two_tip_contacts(0.02, 0.02, 0.0, model::ContactModel::pcwf), &r));
+  EXPECT_TRUE(equilibrium_feasible(two_tip_contacts(0.02, 0.02, 0.0, model::ContactModel::pcwf), &r));
   EXPECT_LE(r, 1e-12);
   // Friction 0, contacts 10 mm apart in height: equal and opposite normal
   // forces leave a couple about z, unequal ones a net force: never zero.
-  EXPECT_FALSE(form_closed(two_tip_contacts(0.02, 0.03, 0.0, model::ContactModel::soft), &r));
+  EXPECT_FALSE(equilibrium_feasible(two_tip_contacts(0.02, 0.03, 0.0, model::ContactModel::soft), &r));
   EXPECT_GT(r, 1e-3);
-  EXPECT_FALSE(form_closed(two_tip_contacts(0.02, 0.03, 0.0, model::ContactModel::pcwf), &r));
+  EXPECT_FALSE(equilibrium_feasible(two_tip_contacts(0.02, 0.03, 0.0, model::ContactModel::pcwf), &r));
   EXPECT_GT(r, 1e-3);
   // With friction the same offset pinch closes again once the line between
   // the contacts (48 mm apart across, 10 mm in height: atan(10/48) = 11.8
   // degrees off the normals) lies inside the friction cones: mu >= 0.208.
-  EXPECT_FALSE(form_closed(two_tip_contacts(0.02, 0.03, 0.15, model::ContactModel::pcwf), &r));
+  EXPECT_FALSE(equilibrium_feasible(two_tip_contacts(0.02, 0.03, 0.15, model::ContactModel::pcwf), &r));
   EXPECT_GT(r, 1e-4);
-  EXPECT_TRUE(form_closed(two_tip_contacts(0.02, 0.03, 0.25, model::ContactModel::pcwf), &r));
+  EXPECT_TRUE(equilibrium_feasible(two_tip_contacts(0.02, 0.03, 0.25, model::ContactModel::pcwf), &r));
   EXPECT_LE(r, analysis::kFormClosureTolerance);
-  EXPECT_TRUE(form_closed(two_tip_contacts(0.02, 0.03, 0.8, model::ContactModel::soft), &r));
+  EXPECT_TRUE(equilibrium_feasible(two_tip_contacts(0.02, 0.03, 0.8, model::ContactModel::soft), &r));
   // No contacts at all: nothing to close.
   pool::Grasp none = two_tip_contacts(0.02, 0.02, 0.8, model::ContactModel::pcwf);
   none.contacts.clear();
-  EXPECT_FALSE(form_closed(none, &r));
+  EXPECT_FALSE(equilibrium_feasible(none, &r));
+}
+
+// Form closure proper (GWS: every wrench on the object resisted) is
+// stronger. Two antipodal contacts balance each other whatever the contact
+// model, but: without friction nothing resists a push across the pinch
+// line; point contacts with friction resist no torque about that line (the
+// wrench set spans 5 of 6 dimensions); soft fingers add torsion about the
+// line, which closes the pinch.
+TEST(FormClosure, OnlyTheSoftFrictionalAntipodalPinchIsFormClosedInTheGwsSense) {
+  const pool::Grasp frictionless = two_tip_contacts(0.02, 0.02, 0.0, model::ContactModel::pcwf);
+  const pool::Grasp point = two_tip_contacts(0.02, 0.02, 0.8, model::ContactModel::pcwf);
+  const pool::Grasp soft = two_tip_contacts(0.02, 0.02, 0.8, model::ContactModel::soft);
+  for (const pool::Grasp* g : {&frictionless, &point, &soft}) EXPECT_TRUE(equilibrium_feasible(*g));
+  double eps = -1;
+  EXPECT_FALSE(gws_form_closed(frictionless, &eps));
+  EXPECT_LE(eps, 0.0);
+  EXPECT_FALSE(gws_form_closed(point, &eps));
+  EXPECT_LE(eps, 0.0);
+  EXPECT_TRUE(gws_form_closed(soft, &eps));
+  EXPECT_GT(eps, 0.0);
 }
 
 // ---------------------------------------------------------------------------
@@ -253,13 +273,16 @@ TEST(ShippedPool, HouseholdPoolIsUpToDateAndFormClosed) {
   const auto built = pool::build_planar_grasps(M(), objects);
   std::vector<pool::Grasp> kept;
   for (const auto& g : built)
-    if (g.closed && form_closed(g.grasp)) kept.push_back(g.grasp);
+    if (g.closed && equilibrium_feasible(g.grasp)) kept.push_back(g.grasp);
   ASSERT_EQ(kept.size(), shipped.grasps.size()) << "regenerate pools/household-2f.yaml (see pools/README.md)";
   EXPECT_GE(shipped.grasps.size(), 70u);
   int pinch = 0, envelope = 0, palm = 0;
   std::set<std::string> names;
   for (std::size_t i = 0; i < kept.size(); ++i) {
     expect_same_grasp(shipped.grasps[i], kept[i], 0.0);
+    // Kept for balancing, and form-closed in the GWS sense as well.
+    double eps = 0;
+    EXPECT_TRUE(gws_form_closed(shipped.grasps[i], &eps)) << shipped.grasps[i].id << " epsilon " << eps;
     bool only_tips = true, on_palm = false;
     for (const auto& c : shipped.grasps[i].contacts) {
       const std::string& n = M().links[static_cast<std::size_t>(c.link)].name;

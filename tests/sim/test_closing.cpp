@@ -2,7 +2,9 @@
 // posture, no penetration, and enveloping grasps on the shipped gripper.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "lib/geometry/contact_patch.hpp"
@@ -92,6 +94,111 @@ TEST(Closing, FreeFingerFollowsTheAnalyticPostureAlongTheRamp) {
       worst = std::max(worst, std::abs(step.q[g.m.joint_index("right_" + std::to_string(i + 1))] - th));
     }
   EXPECT_LT(worst, 1e-9);
+}
+
+// The first contact event, found here without the closing: until a link
+// touches, every joint follows its closed form (clamped to its limit), so the
+// first actuation at which some link comes within the contact tolerance of
+// the cylinder is a root of (smallest link distance at the analytic posture)
+// - tolerance, bracketed on a grid along the ramp and bisected. The closing's
+// conservative advancement reports the event at or after that root and
+// before any link reaches the object (distance 0); the event's link is one
+// that reaches the tolerance first, and its point lies on that link within
+// the tolerance of the (true, round) cylinder. No link is inside the object
+// at any accepted step of the closing.
+TEST(Closing, FirstContactEventIsWhereTheAnalyticPostureFirstReachesTheTolerance) {
+  Gripper g;
+  const double k[3] = {0.010, 0.014, 0.020}, l[3] = {0.005, 0.003, -0.002};
+  for (int i = 0; i < 3; ++i)
+    for (const char* side : {"left", "right"}) {
+      g.set(std::string("k_") + side + "_" + std::to_string(i + 1), k[i]);
+      g.set(std::string("l_") + side + "_" + std::to_string(i + 1), l[i]);
+    }
+  const double radius = 0.02, cx = 0.0, cy = 0.06;
+  const geometry::CollisionMesh cyl(geometry::cylinder_mesh(radius, 0.04, 64));
+  const Eigen::Isometry3d pose = at(cx, cy, 0);
+  ClosingSettings st;
+  st.trace = true;
+  const double tol = st.contact_tolerance;
+  const double upper = 1.3;  // every joint's limit in the URDF
+  auto posture = [&](double s) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(g.m.dofs());
+    for (int i = 0; i < 3; ++i)
+      for (const char* side : {"left_", "right_"})
+        q[g.m.joint_index(side + std::to_string(i + 1))] = std::min(upper, analytic_angle(s, 1.0, k[i], l[i], 0.004));
+    return q;
+  };
+  // Per link: distance to the object (0 when intersecting) at the analytic posture.
+  auto distances = [&](double s) {
+    std::vector<Eigen::Isometry3d> poses;
+    model::forward_kinematics(g.m, posture(s), poses);
+    std::vector<double> d(g.m.links.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (g.hand.links[i].empty()) continue;
+      const geometry::Proximity p = geometry::proximity(g.hand.links[i], poses[i], cyl, pose);
+      d[i] = p.colliding ? 0.0 : p.distance;
+    }
+    return d;
+  };
+  auto smallest = [&](double s) {
+    const auto d = distances(s);
+    return *std::min_element(d.begin(), d.end());
+  };
+  // First s in [0, 1] with smallest(s) <= level: grid, then bisection.
+  auto first_at = [&](double level) {
+    double lo = 0, hi = -1;
+    for (int i = 1; i <= 512 && hi < 0; ++i) {
+      const double s = i / 512.0;
+      if (smallest(s) <= level) hi = s; else lo = s;
+    }
+    EXPECT_GT(hi, 0) << "no link reaches " << level;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (smallest(mid) <= level ? hi : lo) = mid;
+    }
+    return hi;
+  };
+  ASSERT_GT(smallest(0.0), tol);
+  const double s_tol = first_at(tol), s_touch = first_at(0.0);
+  ASSERT_LT(s_tol, s_touch);
+  const ClosingResult r = simulate_closing(g.m, g.values, g.hand, cyl, pose, {cx, cy, 0}, st);
+  ASSERT_FALSE(r.events.empty()) << to_string(r.status) << " " << r.message;
+  const ContactEvent& e = r.events.front();
+  std::printf("[ measured ] first event at s = %.9f on %s; tolerance reached at %.9f, object at %.9f\n", e.actuation,
+              g.m.links[static_cast<std::size_t>(e.link)].name.c_str(), s_tol, s_touch);
+  EXPECT_GE(e.actuation, s_tol - 1e-9);
+  EXPECT_LT(e.actuation, s_touch);
+  // The event's link is within the tolerance there, and it is one of the
+  // links that reach the tolerance first (the two fingers are mirror images).
+  const std::vector<double> at_event = distances(e.actuation);
+  EXPECT_LE(at_event[static_cast<std::size_t>(e.link)], tol + 1e-12);
+  EXPECT_GT(at_event[static_cast<std::size_t>(e.link)], 0.0);
+  const std::vector<double> at_root = distances(s_tol + 1e-9);
+  EXPECT_LE(at_root[static_cast<std::size_t>(e.link)], tol + 1e-9);
+  // Its point: on the link at the analytic posture, within the tolerance of
+  // the round cylinder (plus the 64-gon's sag r (1 - cos(pi / 64))), and
+  // within both bodies' extent along the axis.
+  std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(g.m, posture(e.actuation), poses);
+  EXPECT_LE(geometry::point_distance(g.hand.links[static_cast<std::size_t>(e.link)], poses[static_cast<std::size_t>(e.link)], e.point), 1e-9);
+  const double radial = std::hypot(e.point.x() - cx, e.point.y() - cy);
+  EXPECT_LE(std::abs(radial - radius), tol + radius * (1 - std::cos(M_PI / 64)) + 1e-12) << radial;
+  EXPECT_LE(std::abs(e.point.z()), 0.02 + 1e-12);
+  // The closing's posture at the event is the analytic one.
+  bool found = false;
+  for (const ClosingStep& step : r.trace) {
+    if (step.actuation == e.actuation) {
+      found = true;
+      EXPECT_LT((step.q - posture(e.actuation)).cwiseAbs().maxCoeff(), 1e-9);
+    }
+    // No penetration at any accepted step, every link checked.
+    SCOPED_TRACE(::testing::Message() << "step at s = " << step.actuation);
+    expect_no_link_inside_cylinder(g.m, g.hand, step.q, cyl, pose, radius, 0.02, 64);
+  }
+  EXPECT_TRUE(found) << "no accepted step at the first event's actuation";
+  for (const ContactEvent& ev : r.events)
+    EXPECT_TRUE(std::any_of(r.trace.begin(), r.trace.end(), [&](const ClosingStep& s) { return s.actuation == ev.actuation; }))
+        << ev.actuation;
 }
 
 // Over a grid of cylinder sizes and placements between the fingers: the

@@ -7,7 +7,9 @@
 #include <map>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <random>
 
 #include "lib/geometry/mesh.hpp"
 #include "lib/model/design_loader.hpp"
@@ -74,6 +76,55 @@ TEST(MjcfExport, Sdm4fLoadsWithTheModelsStructure) {
     const int b = sim.id(mjOBJ_BODY, m.links[l].name);
     ASSERT_GE(b, 0);
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(d->xpos[3 * b + k], poses[l].translation()[k], 1e-12) << m.links[l].name;
+  }
+}
+
+// Cartesian geometry of every shipped hand: at random postures inside the
+// joint limits (every joint away from 0), MuJoCo's body frames (xpos, and
+// the rotation of xquat) are our forward kinematics' link frames. Joint-space
+// checks (stiffness, springs, tendon torques) cannot see an axis flipped or
+// a joint origin misplaced in the export; these do.
+TEST(MjcfExport, BodyFramesAtRandomPosturesAreTheForwardKinematics) {
+  for (const char* design : {"designs/gripper2f/gripper2f.yaml", "designs/sdm4f", "designs/human20", "designs/barrett3f"}) {
+    SCOPED_TRACE(design);
+    const model::HandModel m = model::load_design(kData + "/" + design);
+    const MjcfExport e = export_mjcf(m, m.parameter_values(), nullptr, {});
+    const MujocoSim sim(e);
+    const mjModel* mm = sim.model();
+    mjData* d = sim.data();
+    ASSERT_EQ(mm->nq, m.dofs());
+    std::mt19937 rng(44);
+    double worst_p = 0, worst_r = 0;
+    for (int trial = 0; trial < 8; ++trial) {
+      Eigen::VectorXd q(m.dofs());
+      for (int i = 0; i < m.dofs(); ++i) {
+        const model::Joint& J = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])];
+        const double lo = std::isfinite(J.lower) ? J.lower : -1.0, hi = std::isfinite(J.upper) ? J.upper : 1.0;
+        // Uniform in the range, kept at least a tenth of it away from 0.
+        std::uniform_real_distribution<double> u(lo, hi);
+        do q[i] = u(rng);
+        while (std::abs(q[i]) < 0.1 * (hi - lo));
+        const int j = sim.id(mjOBJ_JOINT, J.name);
+        ASSERT_GE(j, 0) << J.name;
+        d->qpos[mm->jnt_qposadr[j]] = q[i];
+      }
+      mj_kinematics(mm, d);
+      std::vector<Eigen::Isometry3d> poses;
+      model::forward_kinematics(m, q, poses);
+      for (std::size_t l = 0; l < m.links.size(); ++l) {
+        const int b = sim.id(mjOBJ_BODY, m.links[l].name);
+        ASSERT_GE(b, 0) << m.links[l].name;
+        const Eigen::Vector3d x(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+        const Eigen::Quaterniond xq(d->xquat[4 * b], d->xquat[4 * b + 1], d->xquat[4 * b + 2], d->xquat[4 * b + 3]);
+        const double dp = (x - poses[l].translation()).norm();
+        const double dr = (xq.toRotationMatrix() - poses[l].linear()).cwiseAbs().maxCoeff();
+        EXPECT_LT(dp, 1e-12) << m.links[l].name << " trial " << trial;
+        EXPECT_LT(dr, 1e-12) << m.links[l].name << " trial " << trial;
+        worst_p = std::max(worst_p, dp), worst_r = std::max(worst_r, dr);
+      }
+    }
+    std::printf("[ measured ] %s: %zu bodies, position within %.1e m, rotation within %.1e\n", design, m.links.size(), worst_p,
+                worst_r);
   }
 }
 
