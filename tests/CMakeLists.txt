@@ -88,7 +88,7 @@ if(EIGENHAND_BUILD_BENCHMARKS)
   endif()
 endif()
 # Quasistatic closing (Algorithm 2), geometry queries, candidates.
-eigenhand_test(test_sim sim/test_closing.cpp sim/test_collision.cpp geometry/test_box_distance.cpp LIBS eigenhand_sim)
+eigenhand_test(test_sim sim/test_closing.cpp sim/test_candidates.cpp sim/test_collision.cpp geometry/test_box_distance.cpp LIBS eigenhand_sim)
 eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
 eigenhand_test(test_sweep_cli cli/test_sweep_cli.cpp LIBS eigenhand_io)
 target_compile_definitions(test_sweep_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")

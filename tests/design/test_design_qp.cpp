@@ -149,7 +149,19 @@ TEST(DesignQp, BeatsTheBaselineAndIsSymmetricWithTransposes) {
     better += ro[j] < rb[j];
   }
   EXPECT_NEAR(oo, sol.objective, 1e-6 * sol.objective);  // per-grasp re-solves add up to the global optimum
-  EXPECT_LE(sol.objective, ob);
+  // The baseline is not optimal (strictly worse), and no design drawn in the
+  // bounds does better than the optimum (each one's objective from per-grasp
+  // re-solves, independent of the global solve).
+  EXPECT_LT(sol.objective, ob * (1 - 1e-3));
+  std::mt19937 rng(149);
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (int t = 0; t < 20; ++t) {
+    Eigen::VectorXd d(base.size());
+    for (Eigen::Index k = 0; k < d.size(); ++k) d[k] = spec.lower[k] + u01(rng) * (spec.upper[k] - spec.lower[k]);
+    double od = 0;
+    for (const double r : design::fixed_design_residuals(pr, d)) od += r * r;
+    EXPECT_GE(od, sol.objective * (1 - 1e-6)) << "design " << t;
+  }
   EXPECT_GT(better, static_cast<int>(rb.size()) / 2);
   // Left/right symmetry: parameter k of the left finger equals its right twin.
   for (std::size_t k = 0; k < spec.free.size(); ++k) {

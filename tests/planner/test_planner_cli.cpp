@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -213,25 +214,32 @@ TEST(PlanCli, TraceRecordsTheBestQualityAlongTheRun) {
 }
 
 // --energy potential-quality plans on the GWS epsilon of (5.1): the best
-// pre-grasp's quality is an epsilon (|Q| < 1 here, where the contact-distance
+// pre-grasp's quality is an epsilon (0 < Q < 1 here, where the contact-distance
 // Q of 15 desired contacts reaches several units), and an unknown energy is
 // bad input.
 TEST(PlanCli, PotentialQualityEnergy) {
   test::TempDir dir;
   const std::string csv = dir.file("plan.csv");
   const auto r = test::run("plan --object " + test::data("pools/objects/cylinder.obj") +
-                           " --iterations 400 --best 2 --energy potential-quality --csv " + csv);
+                           " --iterations 1000 --best 2 --energy potential-quality --csv " + csv);
   ASSERT_TRUE(r.code == 0 || r.code == 1) << r.output;
   EXPECT_NE(r.output.find("potential-quality energy"), std::string::npos) << r.output;
   std::istringstream rows(test::read_text(csv));
   std::string line;
   std::getline(rows, line);
+  // The run finds potential form closure (Q > 0: an epsilon, not the 0 of
+  // a degenerate hull), best first.
   int n = 0;
+  double previous = std::numeric_limits<double>::infinity();
   while (std::getline(rows, line)) {
     std::istringstream cs(line);
     std::string cell;
     for (int k = 0; k < 4; ++k) std::getline(cs, cell, ',');
-    EXPECT_LT(std::fabs(std::stod(cell)), 1.0) << line;
+    const double q = std::stod(cell);
+    EXPECT_GT(q, 0.0) << line;
+    EXPECT_LT(q, 1.0) << line;
+    EXPECT_LE(q, previous) << line;
+    previous = q;
     ++n;
   }
   EXPECT_EQ(n, 2);

@@ -149,10 +149,15 @@ TEST(Degenerate, CollinearContacts) {
   std::string contacts = with_friction(kRight, "0.7");
   for (const char* y : {"0.01", "0.02", "0.03"})
     contacts += "      - {link: left_3, position: [0.006, " + std::string(y) + ", 0.0], normal: [1.0, 0.0, 0.0], friction: 0.7, model: pcwf}\n";
+  // Forces and joint torques are linear in the contact point along the
+  // link, so the contacts at y = 0.02 and 0.03 together can act exactly as
+  // one at the stable pinch's point (y = 0.020038): the grasp is stable too.
+  // The opposed contact is off the line, so the wrench space is 6-D again.
   const auto a = analyze(dir, pool_text(grasp_text("collinear", contacts)));
-  EXPECT_NE(a.equilibrium[0].status, GraspStatus::solver_failure) << a.equilibrium[0].message;
+  EXPECT_EQ(a.equilibrium[0].status, GraspStatus::stable) << a.equilibrium[0].message;
   EXPECT_TRUE(std::isfinite(a.equilibrium[0].total_normal_force));
-  EXPECT_NE(a.quality[0].status, GwsStatus::error) << a.quality[0].message;  // the opposed contact is off the line
+  EXPECT_NE(a.quality[0].status, GwsStatus::error) << a.quality[0].message;
+  EXPECT_EQ(a.quality[0].rank, 6) << a.quality[0].message;
 }
 
 TEST(Degenerate, ContactOnALinkNoJointMoves) {
@@ -203,6 +208,12 @@ TEST(Degenerate, JointsAtAndPastTheirLimits) {
   const std::string limits = "left_1: 1.3, left_2: 1.3, left_3: 1.3, right_1: -1.0, right_2: -1.0, right_3: -1.0";
   const std::string l = with_friction(kLeft, "0.7"), r = with_friction(kRight, "0.7");
   const auto a = analyze(dir, pool_text(grasp_text("at-limits", l + r, limits)));
+  // Loaded as written (not nudged inside), and analyzed.
+  const auto& m = gripper();
+  for (int i = 1; i <= 3; ++i) {
+    EXPECT_EQ(a.pool.grasps[0].q[m.joints[static_cast<std::size_t>(m.joint_index("left_" + std::to_string(i)))].dof], 1.3);
+    EXPECT_EQ(a.pool.grasps[0].q[m.joints[static_cast<std::size_t>(m.joint_index("right_" + std::to_string(i)))].dof], -1.0);
+  }
   EXPECT_NE(a.equilibrium[0].status, GraspStatus::solver_failure) << a.equilibrium[0].message;
   EXPECT_TRUE(std::isfinite(a.equilibrium[0].joint_residual));
   const std::string past = test::replace_once(pool_text(grasp_text("past", l + r, limits)), "left_2: 1.3", "left_2: 1.300001");
