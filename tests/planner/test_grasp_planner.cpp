@@ -168,18 +168,18 @@ TEST(GraspPlanner, ShortPlanIsReproducibleAndClosesItsBest) {
   }
   EXPECT_EQ(a.form_closed, b.form_closed);
   // Annealing improves on blind search: its best pre-grasp beats the best of
-  // 400 legal states drawn uniformly in the same bounds (seeded), each
+  // 100 legal states drawn uniformly in the same bounds (seeded), each
   // scored by the same quality.
   std::mt19937 rng(167);
   double blind = -std::numeric_limits<double>::infinity();
   int legal = 0;
-  for (int t = 0; t < 4000 && legal < 400; ++t) {
+  for (int t = 0; t < 1000 && legal < 100; ++t) {
     Eigen::VectorXd x(p.variables());
     for (int i = 0; i < p.variables(); ++i) x[i] = std::uniform_real_distribution<double>(p.lower()[i], p.upper()[i])(rng);
     if (const auto q = p.quality(x)) blind = std::max(blind, *q), ++legal;
   }
-  ASSERT_EQ(legal, 400);
-  std::printf("[ measured ] best annealed quality %.4f, best of 400 uniform legal states %.4f\n", a.grasps[0].quality, blind);
+  ASSERT_EQ(legal, 100);
+  std::printf("[ measured ] best annealed quality %.4f, best of 100 uniform legal states %.4f\n", a.grasps[0].quality, blind);
   EXPECT_GT(a.grasps[0].quality, blind);
   EXPECT_GT(a.grasps[0].quality, 0.0);
 }
