@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -57,6 +58,44 @@ int refuse_nan_arguments(int argc, char** argv) {
     }
   }
   return kOk;
+}
+
+void show_shipped_defaults(CLI::App& app) {
+  const std::string prefix = std::string(EIGENHAND_DATA_DIR) + "/";
+  for (CLI::Option* opt : app.get_options()) {
+    const std::string d = opt->get_default_str();
+    if (d.rfind(prefix, 0) == 0) opt->default_str(d.substr(prefix.size()) + " (shipped)");
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) show_shipped_defaults(*sub);
+}
+
+void add_help_examples(CLI::App& app) {
+  // command -> examples (run from the top of the repository)
+  static const std::map<std::string, std::string> examples = {
+      {"analyze", "  eigenhand analyze\n"
+                  "  eigenhand analyze --design designs/gripper2f --pool pools/household-2f.yaml --csv verdicts.csv\n"
+                  "  eigenhand analyze --pool my-pool.yaml --tendon-force 1 --json verdicts.json"},
+      {"optimize", "  eigenhand optimize                      (the main job: examples/gripper2f-household.yaml)\n"
+                   "  eigenhand optimize my-spec.yaml -o out\n"
+                   "  eigenhand optimize --design my-hand --pool my-pool.yaml --objective reweighted"},
+      {"quality", "  eigenhand quality --pool pools/household-2f.yaml --csv quality.csv\n"
+                  "  eigenhand quality --pool my-pool.yaml --min-epsilon 0.05 -o pruned.yaml"},
+      {"simulate", "  eigenhand simulate --object pools/objects/mug.obj --candidate 0 -n 20 --json grasp.json\n"
+                   "  eigenhand simulate --object my-object.obj --position 0 0.1 0.05 --rpy 0 0 0 --trace trace.csv"},
+      {"candidates", "  eigenhand candidates --object pools/objects/mug.obj -n 100 -o mug-pool.yaml\n"
+                     "  eigenhand candidates --object pools/objects/glass.obj --object pools/objects/mug.obj -o pools-folder"},
+      {"sweep", "  eigenhand sweep examples/sweep-sdm4f-small.yaml -o sweep-small\n"
+                "  eigenhand sweep my-sweep.yaml --threads 2 --no-search"},
+      {"validate", "  eigenhand validate --object pools/objects/mug.obj --candidate 3 -n 20 --json mug.json\n"
+                   "  eigenhand validate --table -n 40 --csv table.csv"},
+      {"plan", "  eigenhand plan --object pools/objects/glass.obj --iterations 2000 -o planned.yaml"},
+      {"bench", "  eigenhand bench analyze --seconds 1\n"
+                "  eigenhand bench optimize --sizes 140 2000"},
+  };
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    const auto it = examples.find(sub->get_name());
+    if (it != examples.end()) sub->footer("Examples:\n" + it->second);
+  }
 }
 
 void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const model::HandModel& m) {

@@ -31,6 +31,14 @@ double percentile(std::vector<double> v, double p);
 // the value of a --flag=value word) spells NaN; kOk otherwise.
 int refuse_nan_arguments(int argc, char** argv);
 
+// --help shows defaults inside the shipped data as they are named in the
+// docs ("designs/gripper2f (shipped)"), not as this machine's absolute path;
+// the values themselves are unchanged. Call once every command is registered.
+void show_shipped_defaults(CLI::App& app);
+
+// Examples of use, as the footer of each command's --help.
+void add_help_examples(CLI::App& app);
+
 // Declares a loaded design's files (the folder or YAML given, the YAML read,
 // the URDF) as inputs of the run, so that no output can overwrite them.
 void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const model::HandModel& m);

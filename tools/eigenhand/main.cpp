@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   if (CLI::App* plan = app.add_subcommand("plan", "Eigengrasp grasp planning (thesis ch. 4): annealing over palm pose + amplitudes, close the best, pool the form-closed")) runners[plan] = eigenhand::cli::add_plan_command(*plan);
   if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (thesis ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
   eigenhand::cli::require_finite_numbers(app);  // after every command registered its options
+  eigenhand::cli::show_shipped_defaults(app);
+  eigenhand::cli::add_help_examples(app);
   if (eigenhand::cli::refuse_nan_arguments(argc, argv) != eigenhand::cli::kOk) return eigenhand::cli::kBadInput;
   try {
     app.parse(argc, argv);
