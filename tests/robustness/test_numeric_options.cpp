@@ -44,6 +44,7 @@ std::vector<std::string> subcommands(const std::string& help) {
       in_list = true;
       continue;
     }
+    if (line.empty()) in_list = false;  // the list ends at a blank line (a footer may follow)
     std::smatch m;
     if (in_list && std::regex_search(line, m, entry)) out.push_back(m[1]);
   }
