@@ -119,12 +119,7 @@ TEST_F(OptimizeCli, DesignAndPoolFlagsUseNoSpec) {
   const std::string yaml = eigenhand::test::read_text(dir.file("o/gripper2f/gripper2f.yaml"));
   EXPECT_EQ(yaml.rfind("# gripper2f with parameters from eigenhand optimize --design ", 0), 0u) << yaml.substr(0, 200);
   // In the working folder by default.
-  FILE* p = popen(("cd " + dir.path().string() + " && " + EIGENHAND_BINARY + " optimize --pool " + pool + " --no-plot -q 2>&1").c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) {
-  }
-  EXPECT_EQ(WEXITSTATUS(pclose(p)), 0);
+  EXPECT_EQ(eigenhand::test::run_in(dir.path().string(), "optimize --pool " + pool + " --no-plot -q").code, 0);
   EXPECT_TRUE(fs::is_regular_file(dir.file("optimize-gripper2f/params.yaml")));
   // --transpose on a design whose links are not mirrored (sdm4f) says what to do.
   const std::string sdm = dir.file("sdm.yaml");

@@ -24,6 +24,7 @@ namespace {
 
 using eigenhand::test::CommandRun;
 using eigenhand::test::run;
+using eigenhand::test::run_in;
 
 struct NumericOption {
   std::string command;  // "simulate", "bench analyze", ...
@@ -71,19 +72,6 @@ std::vector<NumericOption> numeric_options(const std::string& command, const std
     out.push_back(o);
   }
   return out;
-}
-
-// Runs the binary with `args` in the folder `cwd`.
-CommandRun run_in(const std::string& cwd, const std::string& args) {
-  const std::string cmd = "cd '" + cwd + "' && " + std::string(EIGENHAND_BINARY) + " " + args + " 2>&1";
-  CommandRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;  // -1: killed by a signal (a crash)
-  return r;
 }
 
 // Every numeric option of every command and subcommand.

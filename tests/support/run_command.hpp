@@ -15,8 +15,8 @@ struct CommandRun {
   std::string output;
 };
 
-inline CommandRun run(const std::string& args) {
-  const std::string cmd = std::string(EIGENHAND_BINARY) + " " + args + " 2>&1";
+// Runs `cmd` through the shell: its exit code (-1 if a signal ended it) and output.
+inline CommandRun run_shell(const std::string& cmd) {
   CommandRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -25,6 +25,13 @@ inline CommandRun run(const std::string& args) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline CommandRun run(const std::string& args) { return run_shell(std::string(EIGENHAND_BINARY) + " " + args + " 2>&1"); }
+
+// The same with the working folder `cwd`.
+inline CommandRun run_in(const std::string& cwd, const std::string& args) {
+  return run_shell("cd '" + cwd + "' && " + std::string(EIGENHAND_BINARY) + " " + args + " 2>&1");
 }
 
 }  // namespace eigenhand::test

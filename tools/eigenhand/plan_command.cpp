@@ -38,12 +38,7 @@ int run_plan(PlanOptions o) {
   if (!o.common.closing.IsValid(&why)) throw std::invalid_argument(why);
   const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions, o.common.allow_open_mesh);
   io::OutputPlan plan("plan");
-  plan_design_inputs(plan, o.common.design, in.model);
-  plan.input("--eigengrasps", o.eigengrasps);
-  plan.input("--object", o.object);
-  plan.file("--trace", o.trace);
-  plan.file("--csv", o.csv);
-  plan.file("--output", o.output);
+  declare_plan_files(plan, o, in);
   planner::PlannerSettings ps;
   ps.annealing.iterations = o.iterations;
   ps.annealing.best_count = o.best;

@@ -58,4 +58,14 @@ Loaded load_inputs(const std::string& design, const std::vector<std::string>& se
   return in;
 }
 
+void declare_plan_files(io::OutputPlan& plan, const PlanOptions& o, const Loaded& in) {
+  plan_design_inputs(plan, o.common.design, in.model);
+  plan.input("--eigengrasps", o.eigengrasps);
+  plan.input("--object", o.object);
+  if (o.interactive) plan.input("--input", o.input);
+  if (!o.interactive) plan.file("--trace", o.trace);
+  plan.file("--csv", o.csv);
+  plan.file("--output", o.output);
+}
+
 }  // namespace eigenhand::cli

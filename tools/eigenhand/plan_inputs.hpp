@@ -10,6 +10,7 @@
 #include "lib/planner/eigengrasps.hpp"
 #include "lib/pool/pool.hpp"
 #include "lib/sim/closing.hpp"
+#include "lib/io/output_plan.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 
 namespace eigenhand::cli {
@@ -59,5 +60,10 @@ std::string general(double v);               // %.6g
 
 // `plan --interactive --input STREAM.csv` (plan_interactive.cpp).
 int run_plan_interactive(const PlanOptions& o);
+
+// Declares the run's inputs (design, eigengrasps, object, the operator
+// stream of --interactive) and its outputs (--csv, --output, and --trace
+// without --interactive) to `plan`, before any work.
+void declare_plan_files(io::OutputPlan& plan, const PlanOptions& o, const Loaded& in);
 
 }  // namespace eigenhand::cli

@@ -21,12 +21,7 @@ int run_plan_interactive(const PlanOptions& o) {
   if (o.approach.size() != 3) throw std::invalid_argument("--approach takes three numbers");
   const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions, o.common.allow_open_mesh);
   io::OutputPlan plan("plan --interactive");
-  plan_design_inputs(plan, o.common.design, in.model);
-  plan.input("--eigengrasps", o.eigengrasps);
-  plan.input("--object", o.object);
-  plan.input("--input", o.input);
-  plan.file("--csv", o.csv);
-  plan.file("--output", o.output);
+  declare_plan_files(plan, o, in);
   std::string why;
   if (!o.common.closing.IsValid(&why)) throw std::invalid_argument(why);
   const planner::OperatorStream stream = planner::read_operator_stream(o.input, in.eigengrasps.space);
