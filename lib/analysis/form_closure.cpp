@@ -9,7 +9,7 @@
 
 namespace eigenhand::analysis {
 
-bool form_closed(const model::HandModel& m, const grasp::GraspBlocks& b, double* residual) {
+bool equilibrium_feasible(const model::HandModel& m, const grasp::GraspBlocks& b, double* residual) {
   const int ng = b.generators();
   if (ng == 0) {
     if (residual) *residual = std::numeric_limits<double>::infinity();
@@ -33,7 +33,7 @@ bool form_closed(const model::HandModel& m, const grasp::GraspBlocks& b, double*
   }
   const double norm = (p.A * r.y - p.f).norm();
   if (residual) *residual = norm;
-  return norm <= kFormClosureTolerance;
+  return norm <= kEquilibriumFeasibilityTolerance;
 }
 
 }  // namespace eigenhand::analysis

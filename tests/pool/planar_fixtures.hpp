@@ -72,7 +72,7 @@ int dof(const char* joint) { return M().joints[static_cast<std::size_t>(M().join
   const auto act = model::resolve_actuation(M(), M().parameter_values());
   grasp::GraspBlocks b;
   grasp::build_grasp_blocks(M(), act, g, 8, b);
-  return analysis::form_closed(M(), b, residual);
+  return analysis::equilibrium_feasible(M(), b, residual);
 }
 
 // Form closure in the GWS sense (lib/quality/gws.hpp): the origin lies

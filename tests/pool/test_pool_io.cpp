@@ -219,7 +219,7 @@ TEST(EquilibriumFeasibility, AntipodalPinchBalancesAndAnOffsetFrictionlessOneDoe
   // Symmetric pinch along the line between the contacts, friction 0.8: the
   // two normal forces cancel.
   EXPECT_TRUE(equilibrium_feasible(two_tip_contacts(0.02, 0.02, 0.8, model::ContactModel::soft), &r));
-  EXPECT_LE(r, analysis::kFormClosureTolerance);
+  EXPECT_LE(r, analysis::kEquilibriumFeasibilityTolerance);
   EXPECT_TRUE(equilibrium_feasible(two_tip_contacts(0.02, 0.02, 0.0, model::ContactModel::pcwf), &r));
   EXPECT_LE(r, 1e-12);
   // Friction 0, contacts 10 mm apart in height: equal and opposite normal
@@ -234,7 +234,7 @@ TEST(EquilibriumFeasibility, AntipodalPinchBalancesAndAnOffsetFrictionlessOneDoe
   EXPECT_FALSE(equilibrium_feasible(two_tip_contacts(0.02, 0.03, 0.15, model::ContactModel::pcwf), &r));
   EXPECT_GT(r, 1e-4);
   EXPECT_TRUE(equilibrium_feasible(two_tip_contacts(0.02, 0.03, 0.25, model::ContactModel::pcwf), &r));
-  EXPECT_LE(r, analysis::kFormClosureTolerance);
+  EXPECT_LE(r, analysis::kEquilibriumFeasibilityTolerance);
   EXPECT_TRUE(equilibrium_feasible(two_tip_contacts(0.02, 0.03, 0.8, model::ContactModel::soft), &r));
   // No contacts at all: nothing to close.
   pool::Grasp none = two_tip_contacts(0.02, 0.02, 0.8, model::ContactModel::pcwf);

@@ -72,7 +72,7 @@ int run_build_planar(const BuildPlanarOptions& o) {
     }
     grasp::build_grasp_blocks(m, act, g.grasp, o.friction_edges, blocks);
     double residual = 0;
-    const bool closed = analysis::form_closed(m, blocks, &residual);
+    const bool closed = analysis::equilibrium_feasible(m, blocks, &residual);
     if (!closed) {
       ++n_open;
       open << "  " << where << ": " << describe(g) << "; least ||W G y|| with sum(nu) = 1 is " << residual_text(residual) << "\n";
@@ -96,7 +96,7 @@ int run_build_planar(const BuildPlanarOptions& o) {
         throw io::InputError(objects.file, out.grasps[i].line, "the transpose of '" + out.grasps[i].id + "' would reuse the id '" + t.id + "'");
       grasp::build_grasp_blocks(m, act, t, o.friction_edges, blocks);
       double residual = 0;
-      if (!analysis::form_closed(m, blocks, &residual)) ++n_transposed_open;
+      if (!analysis::equilibrium_feasible(m, blocks, &residual)) ++n_transposed_open;
       wo.grasp_comments.push_back(t.id + ": transpose of " + out.grasps[i].id + " (residual " + residual_text(residual) + ")");
       out.grasps.push_back(std::move(t));
     }
