@@ -1,5 +1,6 @@
 #include "lib/io/number_format.hpp"
 #include "lib/analysis/report.hpp"
+#include "lib/io/json_numbers.hpp"
 
 #include <cstdio>
 #include <map>
@@ -90,7 +91,7 @@ std::string render_json(const ReportContext& c, const pool::Pool& p, const std::
   j["summary"] = {{"stable", counts["stable"]}, {"unbalanced", counts["unbalanced"]}, {"slip", counts["slip"]},
                   {"solver_failure", counts["solver_failure"]}};
   j["grasps"] = grasps;
-  return j.dump(2) + "\n";
+  return io::shortest_json_numbers(j.dump(2)) + "\n";
 }
 
 std::string render_csv(const pool::Pool& p, const std::vector<EquilibriumResult>& r) {

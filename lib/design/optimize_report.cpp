@@ -1,5 +1,6 @@
 #include "lib/io/number_format.hpp"
 #include "lib/design/optimize_report.hpp"
+#include "lib/io/json_numbers.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -161,7 +162,7 @@ std::string render_params_json(const OptimizeOutcome& o) {
                  {"primal_residual", jnum(s.solver.primal_residual)},
                  {"dual_residual", jnum(s.solver.dual_residual)},
                  {"complementarity", jnum(s.solver.complementarity)}};
-  return j.dump(2) + "\n";
+  return io::shortest_json_numbers(j.dump(2)) + "\n";
 }
 
 std::string render_per_grasp_csv(const OptimizeOutcome& o) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "lib/grasp/grasp_blocks.hpp"
+#include "lib/io/json_numbers.hpp"
 
 namespace eigenhand::quality {
 namespace {
@@ -118,7 +119,7 @@ std::string render_quality_json(const QualityReportContext& c, const model::Hand
     grasps.push_back(g);
   }
   j["grasps"] = grasps;
-  return j.dump(2) + "\n";
+  return io::shortest_json_numbers(j.dump(2)) + "\n";
 }
 
 }  // namespace eigenhand::quality

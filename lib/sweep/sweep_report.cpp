@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "lib/io/number_format.hpp"
+#include "lib/io/json_numbers.hpp"
 
 namespace eigenhand::sweep {
 namespace {
@@ -119,7 +120,7 @@ std::string sweep_json(const SweepSpec& spec, const std::vector<CellResult>& cel
                                  {"candidates", r.objects[o].candidates}};
   }
   j["best_per_object"] = per;
-  return j.dump(2) + "\n";
+  return io::shortest_json_numbers(j.dump(2)) + "\n";
 }
 
 std::string search_csv(const SweepSpec& spec, const SearchResult& r) {
@@ -166,7 +167,7 @@ std::string search_json(const SweepSpec& spec, const SearchResult& r, const Swee
   } else {
     j["grid_best"] = nullptr;
   }
-  return j.dump(2) + "\n";
+  return io::shortest_json_numbers(j.dump(2)) + "\n";
 }
 
 }  // namespace eigenhand::sweep

@@ -105,9 +105,17 @@ TEST_F(SweepCli, KilledAndResumedGivesTheUninterruptedResult) {
   ASSERT_EQ(shell(sweep(spec, dir.file("ref"), "--threads 1")), 0);
   const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string csv = read_text(dir.file("ref/sweep.csv"));
-  // Kill at 30% and 70% of the run (the second run resumes the first's cells).
+  // Kill once the first cell is saved (so that there is something to resume,
+  // however the run's time splits between setting up and closing), then at
+  // 70% of a whole run's time (the second run resumes the first's cells).
   int resumed_cells = 0;
-  for (const double at : {0.3, 0.7}) {
+  const auto saved_cells = [&] {
+    int n = 0;
+    if (fs::exists(dir.file("run/cells")))
+      for (const auto& e : fs::directory_iterator(dir.file("run/cells"))) n += e.path().filename().string().rfind("cell-", 0) == 0;
+    return n;
+  };
+  for (const double at : {-1.0, 0.7}) {
     const pid_t pid = fork();
     if (pid == 0) {
       setpgid(0, 0);
@@ -115,7 +123,13 @@ TEST_F(SweepCli, KilledAndResumedGivesTheUninterruptedResult) {
       _exit(127);
     }
     setpgid(pid, pid);
-    std::this_thread::sleep_for(std::chrono::duration<double>(at * full));
+    if (at < 0) {
+      const auto start = std::chrono::steady_clock::now();
+      while (saved_cells() == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60) && waitpid(pid, nullptr, WNOHANG) == 0)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    } else {
+      std::this_thread::sleep_for(std::chrono::duration<double>(at * full));
+    }
     kill(-pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);

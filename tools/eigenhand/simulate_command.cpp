@@ -9,6 +9,7 @@
 #include "lib/geometry/shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
+#include "lib/io/json_numbers.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/json_number.hpp"
@@ -105,7 +106,7 @@ int run_simulate(const SimulateOptions& o) {
                              {"normal", {ev.normal.x(), ev.normal.y(), ev.normal.z()}},
                              {"qp", analysis::to_string(ev.qp)},
                              {"unbalance", cli::json_number(ev.unbalance)}});
-    json_text = j.dump(2) + "\n";
+    json_text = io::shortest_json_numbers(j.dump(2)) + "\n";
   }
   if (!o.trace.empty()) {
     std::ostringstream t;

@@ -24,6 +24,7 @@
 #include "lib/validate/mujoco_rollout.hpp"
 #include "lib/validate/placement.hpp"
 #include "lib/validate/weight_loads.hpp"
+#include "lib/io/json_numbers.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/json_number.hpp"
@@ -159,7 +160,7 @@ int run_single(const ValidateOptions& o) {
                         {"epsilon", cli::json_number(q.closing.epsilon)}};
     if (o.timings) j["quasistatic"]["seconds"] = q.seconds;
     j["mujoco"] = rollout_json(r, o.timings);
-    json_text = j.dump(2) + "\n";
+    json_text = io::shortest_json_numbers(j.dump(2)) + "\n";
   }
   if (!o.mjcf.empty()) {
     validate::MjcfSettings file_settings = ms;
@@ -636,7 +637,7 @@ int run_table(const ValidateOptions& o) {
     }
     j["lift_by_margin"] = lift_by_margin;
     if (o.timings) j["table"] = t.str();  // the text holds the times
-    plan.put(o.json, j.dump(2) + "\n");
+    plan.put(o.json, io::shortest_json_numbers(j.dump(2)) + "\n");
   }
   plan.publish();
   if (!o.quiet) {
