@@ -227,17 +227,19 @@ TEST_F(OutputPolicy, ATerminatedRunLeavesNoStagingAndNoChild) {
     }
     return static_cast<pid_t>(0);
   };
+  // The plot runs last and takes about a second (python and matplotlib
+  // starting): the signal comes while it runs.
   pid_t child = 0;
-  for (int i = 0; i < 5000 && child == 0; ++i) {
+  const auto start = std::chrono::steady_clock::now();
+  while (child == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60) && waitpid(pid, nullptr, WNOHANG) == 0) {
     child = child_of(pid);
     if (child == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  if (child == 0) GTEST_SKIP() << "the plotting child was not seen";
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_NE(child, 0) << "the plotting child was not seen";
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run ended before the signal";
+  ASSERT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the run ended before the signal";
   ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of handling it";
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   for (const auto& e : fs::directory_iterator(d)) {

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Keeps two kinds of words out of every tracked file (docs/writing-docs.md):
-#   - references to work items: "issue 7", "issues 3 and 4", "#17" used as an
-#     item number (a '#' then digits, not a colour or an anchor);
-#   - references to files outside the repository: "../shared", "shared/design".
+#   - numbered references to a tracker's items (the word and a number, or a
+#     '#' then digits: not a colour or an anchor; the patterns are below);
+#   - paths to folders beside the checkout, which a user's clone does not have
+#     (the patterns are below).
 # Usage: check_words.sh SOURCE_DIR. Lists every hit as FILE:LINE: text; exit 1 if any.
 set -euo pipefail
 cd "${1:?usage: check_words.sh SOURCE_DIR}"
