@@ -21,7 +21,7 @@ void measure(ObjectiveRound& r) {
 // The weighted-norms problem sum_j v_j ||r_j|| with fixed v (relative to the
 // base problem's weights), by majorization steps from `start`'s residuals.
 ObjectiveRound norms_from(const DesignProblem& base, const std::vector<double>& v, const DesignSolution& start,
-                          DesignBackend backend, const ObjectiveSettings& s) {
+                          DesignBackend backend, const ObjectiveSettings& s, int max_steps) {
   const double eps = s.epsilon * base.torque_scale;
   const std::size_t n = base.qp.blocks.size();
   ObjectiveRound out;
@@ -32,7 +32,7 @@ ObjectiveRound norms_from(const DesignProblem& base, const std::vector<double>& 
     return f;
   };
   double f = smoothed(start.grasp_residual);
-  for (int step = 0; step < s.max_steps; ++step) {
+  for (int step = 0; step < max_steps; ++step) {
     std::vector<double> w(n);
     for (std::size_t j = 0; j < n; ++j) {
       const double r = out.solution.grasp_residual[j];
@@ -86,7 +86,7 @@ ObjectiveRound solve_norms(const DesignProblem& problem, DesignBackend backend, 
     r.solution = start;
     r.steps = 1;
   } else {
-    r = norms_from(problem, std::vector<double>(problem.qp.blocks.size(), 1.0), start, backend, s);
+    r = norms_from(problem, std::vector<double>(problem.qp.blocks.size(), 1.0), start, backend, s, s.max_steps);
     ++r.steps;
   }
   measure(r);
@@ -111,7 +111,7 @@ std::vector<ObjectiveRound> solve_reweighted(const DesignProblem& problem, Desig
     const DesignSolution& prev = rounds.back().solution;
     std::vector<double> v(prev.grasp_residual.size());
     for (std::size_t j = 0; j < v.size(); ++j) v[j] = problem.torque_scale / (prev.grasp_residual[j] + eps);
-    ObjectiveRound r = norms_from(problem, v, prev, backend, s);
+    ObjectiveRound r = norms_from(problem, v, prev, backend, s, s.round_steps);
     r.round = k;
     measure(r);
     r.seconds = seconds_since(t0);

@@ -66,7 +66,7 @@ double smallest_value(const model::LinearExpr& e, const model::HandModel& m, con
 
 OptimizeSpec load_optimize_spec(const std::string& path) {
   const Node root = Node::load_file(path);
-  root.expect_map({"format", "design", "pool", "pools", "object_weights", "objective", "rounds", "transpose", "free", "bounds",
+  root.expect_map({"format", "design", "pool", "pools", "object_weights", "objective", "rounds", "round_steps", "transpose", "free", "bounds",
                    "equalities", "baseline", "grasp_force", "tendon_force", "backend", "output", "strict"});
   const Node fmt = root.at("format");
   if (fmt.as_string() != "eigenhand-optimize/1") fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-optimize/1)");
@@ -109,6 +109,11 @@ OptimizeSpec load_optimize_spec(const std::string& path) {
   if (const auto r = root.get("rounds")) {
     s.objective_settings.rounds = r->as_int();
     if (s.objective_settings.rounds < 1 || s.objective_settings.rounds > 50) r->fail("rounds must lie in [1, 50]");
+  }
+  if (const auto r = root.get("round_steps")) {
+    s.objective_settings.round_steps = r->as_int();
+    if (s.objective_settings.round_steps < 1 || s.objective_settings.round_steps > 60)
+      r->fail("round_steps must lie in [1, 60]");
   }
   s.output = relative_to(path, root.at("output").as_string());
   if (const auto t = root.get("transpose")) s.transpose = t->as_bool();

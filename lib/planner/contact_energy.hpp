@@ -17,7 +17,7 @@
 
 namespace eigenhand::planner {
 
-constexpr double kContactGamma = 0.05;  // m (seed: gamma = 50 with distances in mm)
+constexpr double kContactGamma = 0.05;  // m (the thesis: gamma = 50 with distances in mm)
 
 // (4.5) for one desired contact: o from the point to the object, n unit.
 double contact_delta(const Eigen::Vector3d& o, const Eigen::Vector3d& n, double gamma = kContactGamma);

@@ -28,7 +28,7 @@ void add_closing_flags(CLI::App& app, ClosingOptions& o) {
                  "largest unbalanced wrench at a contact event during closing, fraction of the actuator force")
       ->check(finite_in(0, 1e6, ""))
       ->capture_default_str();
-  app.add_option("--min-epsilon", c.min_epsilon, "GWS epsilon below which a balanced grasp is pruned (seed: 0.05)")
+  app.add_option("--min-epsilon", c.min_epsilon, "GWS epsilon below which a balanced grasp is pruned (the thesis: 0.05)")
       ->check(finite_in(0, 1e3, ""))
       ->capture_default_str();
   app.add_option("--friction", c.friction, "friction coefficient of the contacts the closing makes")
