@@ -12,7 +12,9 @@
      <!-- file: PATH -->     the next fenced block is written to PATH;
      <!-- run -->            the next fenced sh block runs with bash -eo pipefail;
      <!-- run-with: CMD -->  CMD runs in place of the next fenced block (a
-                             smaller version of a long command).
+                             smaller version of a long command);
+     <!-- check: CMD -->     CMD runs where it stands (no block follows): an
+                             assertion on what the blocks before it wrote.
    A block that exits non-zero or runs longer than 120 s fails the check.
 Exit code 0 when everything holds, 1 otherwise (each failure on stderr).
 """
@@ -25,7 +27,7 @@ import sys
 import tempfile
 import time
 
-MARKER = re.compile(r"^<!--\s*(run-with:|file:|run)\s*(.*?)\s*-->\s*$")
+MARKER = re.compile(r"^<!--\s*(run-with:|file:|check:|run)\s*(.*?)\s*-->\s*$")
 FENCE = re.compile(r"^```(\w*)\s*$")
 LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 CODE = re.compile(r"`([^`\n]+)`")
@@ -106,6 +108,10 @@ def blocks(text):
             i += 1
             continue
         kind, arg, start = m.group(1).rstrip(":"), m.group(2), i + 1
+        if kind == "check":
+            out.append((start, kind, arg, "", ""))
+            i += 1
+            continue
         j = i + 1
         while j < len(lines) and not FENCE.match(lines[j]):
             j += 1
@@ -126,7 +132,7 @@ def run_blocks(source, binary, page, text, work, errors):
             with open(path, "w", encoding="utf-8") as f:
                 f.write(body)
             continue
-        script = arg if kind == "run-with" else body
+        script = arg if kind in ("run-with", "check") else body
         if kind == "run" and lang not in ("sh", "bash"):
             errors.append(f"{where}: a run marker must precede a sh block, not '{lang}'")
             continue
@@ -139,7 +145,9 @@ def run_blocks(source, binary, page, text, work, errors):
             continue
         took = time.monotonic() - t0
         print(f"{where}: exit {p.returncode} in {took:.1f} s", flush=True)
-        if p.returncode != 0:
+        if p.returncode != 0 and kind == "check":
+            errors.append(f"{where}: check failed: {script.strip()}\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
+        elif p.returncode != 0:
             errors.append(f"{where}: exit code {p.returncode}: {script.strip()}\n{p.stdout[-2000:]}{p.stderr[-2000:]}")
 
 
@@ -148,11 +156,12 @@ def main():
     ap.add_argument("source")
     ap.add_argument("binary")
     ap.add_argument("--only", nargs="*", help="pages to check (default: README.md and docs/*.md)")
+    ap.add_argument("--skip", nargs="*", default=[], help="pages to leave out (checked by a test of their own)")
     ap.add_argument("--no-run", action="store_true", help="check links and paths only")
     a = ap.parse_args()
     source = os.path.abspath(a.source)
     errors = []
-    todo = a.only or pages(source)
+    todo = [p for p in (a.only or pages(source)) if p not in a.skip]
     work = tempfile.mkdtemp(prefix="eigenhand-docs-")
     try:
         if not a.no_run:
