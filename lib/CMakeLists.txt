@@ -24,6 +24,7 @@ add_library(eigenhand_core
   model/kinematics.cpp
   model/tendon.cpp
   model/urdf_structure.cpp
+  model/package_path.cpp
   pool/pool_loader.cpp
   contact/wrench_samples.cpp
   contact/soft_finger.cpp

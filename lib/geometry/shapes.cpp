@@ -13,6 +13,7 @@
 
 #include "lib/io/input_error.hpp"
 #include "lib/io/xml_text.hpp"
+#include "lib/model/package_path.hpp"
 
 namespace eigenhand::geometry {
 namespace fs = std::filesystem;
@@ -108,8 +109,8 @@ Eigen::Isometry3d to_isometry(const urdf::Pose &p) {
   return T;
 }
 
-Mesh shape_mesh(const urdf::Geometry &g, const std::string &urdf_file, const std::string &link,
-                const Tessellation &tess) {
+Mesh shape_mesh(const urdf::Geometry &g, const std::string &urdf_file, const std::vector<std::string> &package_path,
+                const std::string &link, const Tessellation &tess) {
   const std::string where = "link '" + link + "' <collision>: ";
   switch (g.type) {
     case urdf::Geometry::BOX: {
@@ -124,12 +125,14 @@ Mesh shape_mesh(const urdf::Geometry &g, const std::string &urdf_file, const std
       return sphere_mesh(static_cast<const urdf::Sphere &>(g).radius, tess.sphere_subdivisions);
     case urdf::Geometry::MESH: {
       const auto &m = static_cast<const urdf::Mesh &>(g);
-      if (m.filename.rfind("package://", 0) == 0)
-        throw io::InputError(urdf_file, 0,
-                             where +
-                                 "package:// mesh paths are not supported; "
-                                 "give a path relative to the URDF");
       fs::path p = m.filename;
+      if (model::is_package_uri(m.filename)) {
+        try {
+          p = model::resolve_package_uri(m.filename, package_path);
+        } catch (const std::invalid_argument &e) {
+          throw io::InputError(urdf_file, 0, where + e.what());
+        }
+      }
       if (m.filename.rfind("file://", 0) == 0) p = m.filename.substr(7);
       if (p.is_relative()) p = fs::path(urdf_file).parent_path() / p;
       Mesh mesh = load_mesh(p.string());
@@ -230,10 +233,10 @@ std::vector<Mesh> load_link_meshes(const model::HandModel &model, const Tessella
     if (!link) throw io::InputError(model.urdf_file, 0, "link '" + model.links[l].name + "' missing");
     for (const auto &c : link->collision_array) {
       if (!c || !c->geometry) continue;
-      append_mesh(meshes[l], shape_mesh(*c->geometry, model.urdf_file, link->name, tess), to_isometry(c->origin));
+      append_mesh(meshes[l], shape_mesh(*c->geometry, model.urdf_file, model.package_path, link->name, tess), to_isometry(c->origin));
     }
     if (link->collision_array.empty() && link->collision && link->collision->geometry)
-      append_mesh(meshes[l], shape_mesh(*link->collision->geometry, model.urdf_file, link->name, tess),
+      append_mesh(meshes[l], shape_mesh(*link->collision->geometry, model.urdf_file, model.package_path, link->name, tess),
                   to_isometry(link->collision->origin));
     const std::size_t kept = link->collision_array.empty() ? (link->collision ? 1 : 0) : link->collision_array.size();
     const auto declared = collisions.find(link->name);

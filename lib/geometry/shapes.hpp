@@ -30,7 +30,8 @@ void append_mesh(Mesh& into, const Mesh& part, const Eigen::Isometry3d& pose);
 
 // The collision geometry of every link of `model` (indexed like model.links),
 // read from the model's URDF: a link without <collision> gets an empty mesh.
-// Mesh filenames are relative to the URDF's folder (package:// is refused);
+// Mesh filenames are relative to the URDF's folder, or package://NAME/...
+// resolved through model.package_path (model::resolve_package_uri);
 // <mesh scale> is applied. Throws io::InputError (URDF path, 0, what).
 std::vector<Mesh> load_link_meshes(const model::HandModel& model, const Tessellation& tessellation = {});
 

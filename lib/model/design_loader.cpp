@@ -4,13 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <set>
 
 #include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
 #include "lib/io/xml_text.hpp"
+#include "lib/model/package_path.hpp"
 #include "lib/model/physical_ranges.hpp"
 #include "lib/model/urdf_structure.hpp"
 
@@ -19,21 +22,51 @@ namespace fs = std::filesystem;
 using io::InputError;
 using io::Node;
 
+namespace {
+
+// Whether a YAML file's top level holds `format: eigenhand-design/1`: a
+// line scan, so that a broken neighbour (or a pool or spec) beside the design
+// neither counts nor stops the load.
+bool is_design_yaml(const fs::path& f) {
+  std::ifstream in(f);
+  std::string line;
+  for (int n = 0; n < 200 && std::getline(in, line); ++n) {
+    if (line.rfind("format:", 0) != 0) continue;
+    std::string v = line.substr(7);
+    if (const auto hash = v.find('#'); hash != std::string::npos) v.erase(hash);
+    v.erase(0, v.find_first_not_of(" \t\"'"));
+    v.erase(v.find_last_not_of(" \t\r\"'") + 1);
+    return v == "eigenhand-design/1";
+  }
+  return false;
+}
+
+}  // namespace
+
 std::string resolve_design_file(const std::string& path) {
   // error_code forms throughout: a name too long or a folder that cannot be
   // searched is bad input (the caller's "cannot open"), not an internal error.
   std::error_code ec;
   const fs::path p(path);
   if (!fs::is_directory(p, ec)) return path;
-  const fs::path named = p / (p.filename().string() + ".yaml");
-  if (fs::exists(named, ec)) return named.string();
-  const fs::path plain = p / "design.yaml";
-  if (fs::exists(plain, ec)) return plain.string();
-  // A trailing slash leaves filename() empty: use the folder's own name.
-  const fs::path canon = fs::weakly_canonical(p, ec);
-  const fs::path named2 = canon / (canon.filename().string() + ".yaml");
-  if (!ec && fs::exists(named2, ec)) return named2.string();
-  throw InputError(path, 0, "folder holds neither " + named.filename().string() + " nor design.yaml");
+  // The folder's one design YAML, whatever its name: a .yaml or .yml file
+  // whose top level says format: eigenhand-design/1.
+  std::vector<std::string> designs;
+  for (fs::directory_iterator it(p, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path f = it->path();
+    if (f.extension() != ".yaml" && f.extension() != ".yml") continue;
+    std::error_code fec;
+    if (fs::is_regular_file(f, fec) && is_design_yaml(f)) designs.push_back(f.string());
+  }
+  if (ec) throw InputError(path, 0, "cannot list the folder: " + ec.message());
+  std::sort(designs.begin(), designs.end());
+  if (designs.size() == 1) return designs[0];
+  if (designs.empty())
+    throw InputError(path, 0, "folder holds no design YAML (a .yaml file with format: eigenhand-design/1)");
+  std::string list;
+  for (const auto& d : designs) list += (list.empty() ? "" : ", ") + fs::path(d).filename().string();
+  throw InputError(path, 0, "folder holds " + std::to_string(designs.size()) + " design YAMLs (" + list +
+                                "): name one (--design " + (p / fs::path(designs[0]).filename()).string() + ")");
 }
 
 namespace {
@@ -43,6 +76,44 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
   t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
   return t;
+}
+
+// A <mimic> joint follows its master, q = multiplier q_master + offset. The
+// master must be a moving joint that mimics none (no chains). The mimic
+// joint's own limits narrow its master's range to the postures that keep it
+// inside them, so every check of the master's limits keeps both in range.
+void resolve_mimics(const std::string& urdf_file, const std::function<int(const std::string&)>& joint_line,
+                    const std::map<std::string, std::string>& mimics, HandModel& m) {
+  for (const auto& [name, master_name] : mimics) {
+    Joint& j = m.joints[static_cast<std::size_t>(m.joint_index(name))];
+    const int line = joint_line(name);
+    const int mi = m.joint_index(master_name);
+    if (mi < 0) throw InputError(urdf_file, line, "joint '" + name + "': mimics unknown joint '" + master_name + "'");
+    Joint& master = m.joints[static_cast<std::size_t>(mi)];
+    if (master.type == JointType::fixed)
+      throw InputError(urdf_file, line, "joint '" + name + "': mimics fixed joint '" + master_name + "' (mimic a moving joint)");
+    if (mimics.count(master_name))
+      throw InputError(urdf_file, line,
+                       "joint '" + name + "': mimics '" + master_name + "', itself a mimic joint (name its master '" +
+                           mimics.at(master_name) + "' instead, with the multipliers and offsets composed)");
+    j.mimic = mi;
+    j.mimic_dof = master.dof;
+    if (j.lower <= -1e300 && j.upper >= 1e300) continue;  // continuous: no limits to keep
+    if (j.multiplier == 0.0) {
+      if (j.offset < j.lower || j.offset > j.upper)
+        throw InputError(urdf_file, line, "joint '" + name + "': mimic offset " + io::format_significant(j.offset) +
+                                              " with multiplier 0 lies outside its limits");
+      continue;
+    }
+    double lo = (j.lower - j.offset) / j.multiplier, hi = (j.upper - j.offset) / j.multiplier;
+    if (lo > hi) std::swap(lo, hi);
+    master.lower = std::max(master.lower, lo);
+    master.upper = std::min(master.upper, hi);
+    if (master.lower > master.upper)
+      throw InputError(urdf_file, line,
+                       "joint '" + name + "': no posture of its master '" + master_name +
+                           "' keeps both joints inside their limits (widen the limits, or change the mimic offset)");
+  }
 }
 
 void load_kinematics(const std::string& urdf_file, HandModel& m) {
@@ -63,6 +134,7 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
   // deeper than this.
   constexpr int kMaxDepth = 1000;
   std::set<std::string> reached = {root->name};
+  std::map<std::string, std::string> mimics;  // mimic joint -> its master's name
   // Depth first, children in joint-name order: a stable order for postures.
   std::function<void(const urdf::LinkConstSharedPtr&, int, int)> visit = [&](const urdf::LinkConstSharedPtr& link, int li,
                                                                              int depth) {
@@ -94,8 +166,17 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
           j.upper = uj->limits->upper;
           if (j.lower > j.upper) throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': lower limit above upper limit");
         }
-        j.dof = static_cast<int>(m.dof_joints.size());
-        m.dof_joints.push_back(static_cast<int>(m.joints.size()));
+        if (uj->mimic) {
+          // Resolved once every joint is known (the master may come later).
+          mimics[j.name] = uj->mimic->joint_name;
+          j.multiplier = uj->mimic->multiplier;
+          j.offset = uj->mimic->offset;
+          if (!std::isfinite(j.multiplier) || !std::isfinite(j.offset))
+            throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': mimic multiplier and offset must be finite");
+        } else {
+          j.dof = static_cast<int>(m.dof_joints.size());
+          m.dof_joints.push_back(static_cast<int>(m.joints.size()));
+        }
       }
       const urdf::LinkConstSharedPtr child = u->getLink(uj->child_link_name);
       if (!child) throw InputError(urdf_file, joint_line(uj->name), "joint '" + uj->name + "': child link '" + uj->child_link_name + "' does not exist");
@@ -110,6 +191,7 @@ void load_kinematics(const std::string& urdf_file, HandModel& m) {
     }
   };
   visit(root, 0, 0);
+  resolve_mimics(urdf_file, joint_line, mimics, m);
 }
 
 LinearExpr read_expr(const Node& n, HandModel& m) {
@@ -121,6 +203,8 @@ LinearExpr read_expr(const Node& n, HandModel& m) {
   for (const auto& p : m.parameters) free.push_back(p.free);
   if (!parse_linear_expr(n.as_string(), m.parameter_index, m.parameter_values(), free, &e, &why)) n.fail(why);
   for (int p : e.folded) m.parameters[static_cast<std::size_t>(p)].folded = true;
+  for (int p : e.folded) m.parameters[static_cast<std::size_t>(p)].used = true;
+  for (const auto& [p, c] : e.terms) m.parameters[static_cast<std::size_t>(p)].used = true;
   return e;
 }
 
@@ -220,11 +304,20 @@ LinearExpr stretched(const Link& link, const LinearExpr* xyz[3], int k) {
 
 void load_actuation(const Node& root, HandModel& m) {
   m.springs.assign(static_cast<std::size_t>(m.dofs()), Spring{LinearExpr::number(0), LinearExpr::number(0)});
-  if (const auto springs = root.get("springs")) {
+  std::vector<bool> sprung(static_cast<std::size_t>(m.dofs()), false);
+  const auto springs = root.get("springs");
+  if (springs) {
     for (const auto& [name, s] : springs->entries()) {
       const int j = m.joint_index(name);
       if (j < 0) s.fail("unknown joint '" + name + "'");
-      if (m.joints[static_cast<std::size_t>(j)].dof < 0) s.fail("joint '" + name + "' is fixed and takes no spring");
+      const Joint& joint = m.joints[static_cast<std::size_t>(j)];
+      if (joint.mimic >= 0)
+        s.fail("joint '" + name + "' mimics '" + m.joints[static_cast<std::size_t>(joint.mimic)].name +
+               "' and has no dof of its own: give the spring to '" + m.joints[static_cast<std::size_t>(joint.mimic)].name +
+               "' (a spring k, rest r on the mimic joint acts on its master as stiffness multiplier^2 k, rest (r - offset) / multiplier)");
+      if (joint.dof < 0) s.fail("joint '" + name + "' is fixed and takes no spring");
+      if (sprung[static_cast<std::size_t>(joint.dof)]) s.fail("joint '" + name + "' has two springs");
+      sprung[static_cast<std::size_t>(joint.dof)] = true;
       s.expect_map({"stiffness", "rest"});
       Spring sp{read_expr(s.at("stiffness"), m), LinearExpr::number(0)};
       if (const auto r = s.get("rest")) sp.rest = read_expr(*r, m);
@@ -236,6 +329,15 @@ void load_actuation(const Node& root, HandModel& m) {
       m.springs[static_cast<std::size_t>(m.joints[static_cast<std::size_t>(j)].dof)] = sp;
     }
   }
+  // Every dof names its spring, even a zero one: a joint left out would
+  // otherwise get no stiffness without a word.
+  for (int d = 0; d < m.dofs(); ++d)
+    if (!sprung[static_cast<std::size_t>(d)]) {
+      const std::string& joint = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(d)])].name;
+      throw InputError(m.design_file, springs ? springs->line() : 1,
+                       "springs: joint '" + joint + "' has no spring (give one; for none, say so: springs: " + joint +
+                           ": {stiffness: 0, rest: 0})");
+    }
   if (const auto acts = root.get("actuators")) {
     for (const auto& [name, a] : acts->entries()) {
       a.expect_map({"force"});
@@ -306,7 +408,7 @@ void load_actuation(const Node& root, HandModel& m) {
           const Joint& j = m.joints[static_cast<std::size_t>(tp.joint)];
           if (j.type != JointType::revolute)
             jn.fail("joint '" + jn.as_string() + "' is not revolute: a pulley needs a revolute joint");
-          tp.dof = j.dof;
+          tp.dof = j.driving_dof();  // a mimic joint's pulley acts on its master's dof
           tp.radius = read_expr(pn.at("radius"), m);
           td.pulleys.push_back(tp);
         }
@@ -319,9 +421,27 @@ void load_actuation(const Node& root, HandModel& m) {
   }
 }
 
+// A free parameter that no expression names would still get an "optimal"
+// value from the design QP, meaning nothing: an error. A fixed one is only
+// dead text: a warning.
+void check_parameters_used(const Node& root, HandModel& m) {
+  const auto params = root.get("parameters");
+  if (!params) return;
+  for (const auto& [name, p] : params->entries()) {
+    const Parameter& par = m.parameters[static_cast<std::size_t>(m.parameter_index.at(name))];
+    if (par.used) continue;
+    if (par.free)
+      p.fail("free parameter '" + name +
+             "' is used by no spring, tendon, link length or actuator (drop it, or make it fixed: free: false)");
+    m.warnings.push_back(m.design_file + ":" + std::to_string(p.line()) + ": parameters: fixed parameter '" + name +
+                         "' is used by nothing (drop it)");
+  }
+}
+
 }  // namespace
 
-HandModel load_design(const std::string& path, const std::map<std::string, double>& overrides) {
+HandModel load_design(const std::string& path, const std::map<std::string, double>& overrides,
+                      const DesignSettings& settings) {
   const std::string file = resolve_design_file(path);
   const Node root = Node::load_file(file);
   root.expect_map({"format", "name", "urdf", "length_scale", "stable_tolerance", "grasp_force", "contact_model",
@@ -331,6 +451,8 @@ HandModel load_design(const std::string& path, const std::map<std::string, doubl
   HandModel m;
   m.name = root.at("name").as_string();
   m.design_file = file;
+  m.package_path = package_search_path(settings.package_path,
+                                       settings.use_ros_package_path ? std::getenv("ROS_PACKAGE_PATH") : nullptr);
   const Node un = root.at("urdf");
   const fs::path urdf = fs::path(file).parent_path() / un.as_string();
   m.urdf_file = urdf.string();
@@ -358,6 +480,7 @@ HandModel load_design(const std::string& path, const std::map<std::string, doubl
   apply_overrides(root, overrides, m);
   load_link_lengths(root, m);
   load_actuation(root, m);
+  check_parameters_used(root, m);
   return m;
 }
 

@@ -46,7 +46,12 @@ ResolvedActuation resolve_actuation(const HandModel& m, const std::vector<double
       route.links.push_back(p.link);
       route.points.emplace_back(p.x.evaluate(pv), p.y.evaluate(pv), p.z.evaluate(pv));
     }
-    for (const auto& p : t.pulleys) route.pulleys.push_back({p.dof, p.radius.evaluate(pv)});
+    for (const auto& p : t.pulleys) {
+      // On a mimic joint, -r q_joint = -(r multiplier) q_master - r offset.
+      const Joint& j = m.joints[static_cast<std::size_t>(p.joint)];
+      const double r = p.radius.evaluate(pv);
+      route.pulleys.push_back({p.dof, r * j.dof_factor(), -r * (j.dof >= 0 ? 0.0 : j.offset)});
+    }
     r.routes.push_back(std::move(route));
   }
   return r;

@@ -39,7 +39,23 @@ struct Joint {
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // child frame at q = 0, in the parent frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the child frame
   double lower = 0.0, upper = 0.0;
-  int dof = -1;  // index into the posture vector; -1 for fixed joints
+  int dof = -1;  // index into the posture vector; -1 for fixed and mimic joints
+  // A URDF <mimic> joint moves with its master: q = multiplier * q_master +
+  // offset. It has no dof of its own (dof = -1); mimic_dof is the master's.
+  int mimic = -1;      // index into joints of the master; -1 if not a mimic joint
+  int mimic_dof = -1;  // the master's dof
+  double multiplier = 1.0, offset = 0.0;
+
+  // The dof that drives this joint and d q_joint / d q_dof: (dof, 1), the
+  // master's (mimic_dof, multiplier), or (-1, 0) for a fixed joint.
+  int driving_dof() const { return dof >= 0 ? dof : mimic_dof; }
+  double dof_factor() const { return dof >= 0 ? 1.0 : (mimic >= 0 ? multiplier : 0.0); }
+  // The joint's position for posture q (0 for a fixed joint).
+  template <class Vec>
+  double position(const Vec& q) const {
+    if (dof >= 0) return q[dof];
+    return mimic >= 0 ? multiplier * q[mimic_dof] + offset : 0.0;
+  }
 };
 
 struct Parameter {
@@ -49,6 +65,7 @@ struct Parameter {
   double min = -std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
   int value_offset = -1;  // where its value is written in the design file, so
   int value_length = 0;   // that an optimized copy changes only that text
+  bool used = false;      // named by some expression of the design
   bool folded = false;    // a fixed factor of a product: its load-time value is folded into
                           // coefficients, so it cannot vary (free it in the design, or reload
                           // with an override, instead)
@@ -69,7 +86,7 @@ struct RoutingPoint {
 // joint the torque delta a (positive = flexion), linear in a.
 struct TendonPulley {
   int joint = -1;  // index into joints (revolute)
-  int dof = -1;    // that joint's dof
+  int dof = -1;    // the dof that drives that joint (a mimic joint's master's)
   LinearExpr radius;
 };
 
@@ -102,6 +119,10 @@ struct HandModel {
   double stable_tolerance = 1e-6;  // relative to the total normal force
   double grasp_force = 0.1;        // total normal force per grasp in the design QP, N
   ContactModel contact_model = ContactModel::soft;  // for pool contacts that name none
+  // Folders that package://NAME/... mesh paths resolve through
+  // (model::resolve_package_uri), in search order.
+  std::vector<std::string> package_path;
+  std::vector<std::string> warnings;  // "FILE:LINE: what" for the caller to report (stderr, JSON warnings)
 
   int dofs() const { return static_cast<int>(dof_joints.size()); }
   int link_index(const std::string& name) const;   // -1 if absent
@@ -119,7 +140,8 @@ struct ResolvedActuation {
     std::vector<Eigen::Vector3d> points;  // in link frames
     struct Pulley {
       int dof;
-      double radius;  // length contribution -radius * q[dof]
+      double radius;  // length contribution -radius * q[dof] + constant
+      double constant = 0.0;  // -r * offset for a pulley of radius r on a mimic joint (radius = r * multiplier)
     };
     std::vector<Pulley> pulleys;
   };

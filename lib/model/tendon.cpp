@@ -14,7 +14,7 @@ Eigen::VectorXd tendon_lengths(const ResolvedActuation& act, const std::vector<E
       const Eigen::Vector3d b = poses[static_cast<std::size_t>(r.links[k + 1])] * r.points[k + 1];
       L[static_cast<Eigen::Index>(t)] += (b - a).norm();
     }
-    for (const auto& p : r.pulleys) L[static_cast<Eigen::Index>(t)] -= p.radius * q[p.dof];
+    for (const auto& p : r.pulleys) L[static_cast<Eigen::Index>(t)] += p.constant - p.radius * q[p.dof];
   }
   return L;
 }

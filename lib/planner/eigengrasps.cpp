@@ -106,6 +106,8 @@ int dof_of(const model::HandModel& m, const std::string& name, const Node& where
   const int j = m.joint_index(name);
   if (j < 0) where.fail("unknown joint '" + name + "' (design '" + m.name + "' has no such joint)");
   const int dof = m.joints[static_cast<std::size_t>(j)].dof;
+  if (dof < 0 && m.joints[static_cast<std::size_t>(j)].mimic >= 0)
+    where.fail("joint '" + name + "' mimics another joint: it has no posture value of its own (name its master)");
   if (dof < 0) where.fail("joint '" + name + "' is fixed: it has no posture value");
   return dof;
 }

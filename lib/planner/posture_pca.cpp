@@ -49,6 +49,8 @@ PostureTable read_postures_csv(const std::string& path, const model::HandModel& 
         const int j = m.joint_index(name);
         if (j < 0) throw InputError(path, lineno, "column '" + name + "' is not a joint of design '" + m.name + "'");
         const int dof = m.joints[static_cast<std::size_t>(j)].dof;
+        if (dof < 0 && m.joints[static_cast<std::size_t>(j)].mimic >= 0)
+          throw InputError(path, lineno, "column '" + name + "' is a mimic joint: list its master only");
         if (dof < 0) throw InputError(path, lineno, "column '" + name + "' is a fixed joint");
         if (seen[static_cast<std::size_t>(dof)]++) throw InputError(path, lineno, "column '" + name + "' appears twice");
         column_dof.push_back(dof);

@@ -46,6 +46,7 @@ std::vector<PlanarFinger> planar_fingers(const model::HandModel& m) {
           std::abs(joint.origin.translation().z()) > 1e-12 || std::abs(r(2, 2) - 1.0) > 1e-12)
         throw std::invalid_argument("design '" + m.name + "': joint '" + joint.name +
                                     "' is not a revolute joint about z in the x-y plane; the planar builder needs a planar hand");
+      if (joint.mimic >= 0) throw std::invalid_argument("design '" + m.name + "': joint '" + joint.name + "' is a mimic joint, which the planar builder does not support");
       const double sign = -a.z();
       if (f.dofs.empty()) f.inner_sign = sign;
       else if (sign != f.inner_sign)

@@ -225,6 +225,9 @@ Grasp read_grasp(const Node& g, const model::HandModel& m, std::uint64_t max_con
     const int j = m.joint_index(name);
     if (j < 0) v.fail("design '" + m.name + "' has no joint '" + name + "'");
     const auto& joint = m.joints[static_cast<std::size_t>(j)];
+    if (joint.mimic >= 0)  // a pool lists dofs only
+      v.fail("joint '" + name + "' mimics '" + m.joints[static_cast<std::size_t>(joint.mimic)].name +
+             "': a pool lists dofs only (drop it; its value follows its master's)");
     if (joint.dof < 0) v.fail("joint '" + name + "' is fixed");
     const double q = v.as_double();
     if (q < joint.lower - 1e-9 || q > joint.upper + 1e-9)

@@ -1,6 +1,7 @@
 #include "lib/sim/closing.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -143,8 +144,9 @@ HandGeometry make_hand_geometry(const model::HandModel &m, std::vector<geometry:
     double reach = h.links.back().radius();
     for (const int j : joints_to_root(m, static_cast<int>(l))) {
       const model::Joint &joint = m.joints[static_cast<std::size_t>(j)];
-      if (joint.dof >= 0)
-        h.reach(joint.dof, static_cast<Eigen::Index>(l)) = joint.type == model::JointType::prismatic ? 1.0 : reach;
+      if (const int d = joint.driving_dof(); d >= 0)  // a mimic joint moves l by |multiplier| times as much
+        h.reach(d, static_cast<Eigen::Index>(l)) +=
+            std::abs(joint.dof_factor()) * (joint.type == model::JointType::prismatic ? 1.0 : reach);
       reach += joint.origin.translation().norm();
       if (joint.type == model::JointType::prismatic) reach += std::max(std::abs(joint.lower), std::abs(joint.upper));
     }
@@ -260,8 +262,10 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   std::vector<std::vector<int>> link_dofs(static_cast<std::size_t>(nl));  // dofs that move each link
   for (int l = 0; l < nl; ++l)
     for (const int j : joints_to_root(m, l))
-      if (m.joints[static_cast<std::size_t>(j)].dof >= 0)
-        link_dofs[static_cast<std::size_t>(l)].push_back(m.joints[static_cast<std::size_t>(j)].dof);
+      if (const int d = m.joints[static_cast<std::size_t>(j)].driving_dof(); d >= 0)  // a mimic joint: its master's
+        if (std::find(link_dofs[static_cast<std::size_t>(l)].begin(), link_dofs[static_cast<std::size_t>(l)].end(), d) ==
+            link_dofs[static_cast<std::size_t>(l)].end())
+          link_dofs[static_cast<std::size_t>(l)].push_back(d);
 
   // Start at the springs' rest, inside the limits.
   Eigen::VectorXd q = act.rest;

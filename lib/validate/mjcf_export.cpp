@@ -90,7 +90,7 @@ struct Writer {
   model::ResolvedActuation act;
   std::vector<geometry::Mesh> link_meshes;  // loaded only if a link needs them
   urdf::ModelInterfaceSharedPtr urdf;
-  std::ostringstream assets, body;
+  std::ostringstream assets, body, equality;  // equality: mimic joints
   MjcfExport out;
   std::vector<std::string> joint_order;  // MJCF joints with qpos, in tree order
   std::map<int, std::vector<std::string>> sites;  // link -> site elements
@@ -172,10 +172,17 @@ struct Writer {
            << vec(J.origin.translation()) << "\" quat=\"" << quat(J.origin.linear()) << "\">\n";
       const std::string in = indent + "  ";
       if (J.type != model::JointType::fixed) {
+        // A mimic joint takes no spring (the design gives its master one)
+        // and follows its master through an <equality><joint>.
         const int dof = J.dof;
         body << in << "<joint name=\"" << esc(J.name) << "\" type=\""
              << (J.type == model::JointType::revolute ? "hinge" : "slide") << "\" axis=\"" << vec(J.axis.normalized())
-             << "\" stiffness=\"" << num(act.stiffness[dof]) << "\" springref=\"" << num(act.rest[dof]) << "\"";
+             << "\" stiffness=\"" << num(dof >= 0 ? act.stiffness[dof] : 0.0) << "\" springref=\""
+             << num(dof >= 0 ? act.rest[dof] : 0.0) << "\"";
+        if (J.mimic >= 0)
+          equality << "    <joint joint1=\"" << esc(J.name) << "\" joint2=\""
+                   << esc(m.joints[static_cast<std::size_t>(J.mimic)].name) << "\" polycoef=\"" << num(J.offset) << " "
+                   << num(J.multiplier) << " 0 0 0\"/>\n";
         if (J.lower < J.upper)
           body << " limited=\"true\" range=\"" << num(J.lower) << " " << num(J.upper) << "\"";
         else
@@ -312,7 +319,7 @@ MjcfExport export_mjcf(const model::HandModel& m, const std::vector<double>& val
   std::ostringstream key;
   for (std::size_t k = 0; k < w.joint_order.size(); ++k) {
     const int j = m.joint_index(w.joint_order[k]);
-    key << (k ? " " : "") << num(out.start_q[m.joints[static_cast<std::size_t>(j)].dof]);
+    key << (k ? " " : "") << num(m.joints[static_cast<std::size_t>(j)].position(out.start_q));
   }
   std::string qpos = key.str() + key_object;
   if (!qpos.empty() && qpos[0] == ' ') qpos.erase(0, 1);
@@ -345,6 +352,7 @@ MjcfExport export_mjcf(const model::HandModel& m, const std::vector<double>& val
   if (!w.assets.str().empty()) x << "  <asset>\n" << w.assets.str() << "  </asset>\n";
   x << "  <worldbody>\n" << w.body.str() << "  </worldbody>\n";
   if (!tendons.str().empty()) x << "  <tendon>\n" << tendons.str() << "  </tendon>\n";
+  if (!w.equality.str().empty()) x << "  <equality>\n" << w.equality.str() << "  </equality>\n";
   if (!motors.str().empty()) x << "  <actuator>\n" << motors.str() << "  </actuator>\n";
   if (!qpos.empty()) x << "  <keyframe>\n    <key name=\"start\" qpos=\"" << qpos << "\"/>\n  </keyframe>\n";
   x << "</mujoco>\n";
