@@ -295,4 +295,26 @@ void write_off(const Mesh& mesh, const std::string& path) {
   if (!out) throw std::runtime_error("write_off: failed writing '" + path + "'");
 }
 
+bool length_unit_metres(const std::string& unit, double* metres) {
+  double f = 0;
+  if (unit == "m") f = 1.0;
+  else if (unit == "cm") f = 0.01;
+  else if (unit == "mm") f = 0.001;
+  else if (unit == "in") f = 0.0254;
+  else return false;
+  *metres = f;
+  return true;
+}
+
+void scale_mesh(Mesh& mesh, double s) {
+  if (!(s > 0) || !std::isfinite(s)) throw std::invalid_argument("mesh scale must be positive and finite");
+  if (s == 1.0) return;
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const double v = static_cast<double>(static_cast<float>(s * mesh.vertices(i, k)));
+      if (!std::isfinite(v)) throw std::invalid_argument("mesh scale " + std::to_string(s) + " makes a coordinate overflow");
+      mesh.vertices(i, k) = v;
+    }
+}
+
 }  // namespace eigenhand::geometry

@@ -1,7 +1,8 @@
 // Triangle meshes as plain data: what the curvature fit (curvature.hpp) and
 // collision queries read. Files are OBJ or PLY (own readers), OFF or STL
 // (assimp); coordinates are taken as metres
-// (conventions: SI everywhere; a mesh in millimetres must be rescaled first).
+// (conventions: SI everywhere; a mesh in other units is rescaled with
+// scale_mesh, e.g. by length_unit_metres("mm")).
 #pragma once
 
 #include <Eigen/Core>
@@ -51,6 +52,16 @@ Mesh make_mesh(Eigen::MatrixX3d vertices, Eigen::MatrixX3i triangles);
 // each triangle adds its un-normalized cross product, twice its area times its
 // unit normal, so slivers count for little).
 void compute_vertex_normals(Mesh& mesh);
+
+// Metres per unit for a mesh's length unit: m 1, cm 0.01, mm 0.001, in
+// 0.0254. False (and *metres untouched) for any other word.
+bool length_unit_metres(const std::string& unit, double* metres);
+
+// Multiplies every vertex by s (> 0, finite), rounded to single precision as
+// the readers round, so that a mesh in millimetres scaled by 0.001 gives the
+// vertices the same mesh written in metres reads as. Normals are unit and
+// stay as they are.
+void scale_mesh(Mesh& mesh, double s);
 
 // Area of triangle t, m^2.
 double triangle_area(const Mesh& mesh, int t);

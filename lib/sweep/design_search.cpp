@@ -113,7 +113,7 @@ SearchEvaluation evaluate(Context& c, const std::vector<double>& x) {
   std::map<std::string, double> overrides;
   for (std::size_t k = 0; k < x.size(); ++k) overrides[c.parameters[k]] = x[k];
   try {
-    const model::HandModel m = model::load_design(c.spec->design, overrides);
+    const model::HandModel m = model::load_design(c.spec->design, overrides, model::DesignSettings{c.spec->package_path});
     const std::vector<double> values = m.parameter_values();
     const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
     double surrogate = 0, average = 0;
@@ -217,7 +217,7 @@ SearchResult search_design(const SweepSpec& spec, const std::vector<geometry::Me
   res.parameters = s.parameters;
   if (res.parameters.empty())
     for (const auto& a : spec.axes) res.parameters.push_back(a.parameter);
-  const model::HandModel base = model::load_design(spec.design);
+  const model::HandModel base = model::load_design(spec.design, {}, model::DesignSettings{spec.package_path});
   const std::size_t n = res.parameters.size();
   std::vector<double> lo(n), hi(n), x0(n);
   for (std::size_t k = 0; k < n; ++k) {

@@ -174,7 +174,7 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
   if (meshes.size() != spec.objects.size()) throw std::invalid_argument("run_sweep: one mesh per object");
   if (st.ranks < 1 || st.rank < 0 || st.rank >= st.ranks || st.threads < 1)
     throw std::invalid_argument("run_sweep: bad rank or thread count");
-  check_grid_against_design(spec, model::load_design(spec.design));  // before any cell or checkpoint
+  check_grid_against_design(spec, model::load_design(spec.design, {}, model::DesignSettings{spec.package_path}));  // before any cell or checkpoint
   std::vector<geometry::CollisionMesh> objects;
   for (const auto& m : meshes) objects.emplace_back(m);
   const std::string fingerprint = st.checkpoint_dir.empty() ? "" : sweep_fingerprint(spec, meshes);
@@ -209,7 +209,7 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
       std::map<std::string, double> overrides;
       for (std::size_t k = 0; k < spec.axes.size(); ++k) overrides[spec.axes[k].parameter] = w->result.values[k];
       try {
-        w->model = std::make_unique<model::HandModel>(model::load_design(spec.design, overrides));
+        w->model = std::make_unique<model::HandModel>(model::load_design(spec.design, overrides, model::DesignSettings{spec.package_path}));
         w->values = w->model->parameter_values();
         w->hand = std::make_unique<sim::HandGeometry>(
             sim::make_hand_geometry(*w->model, geometry::load_link_meshes(*w->model)));

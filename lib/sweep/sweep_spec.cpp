@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "lib/geometry/mesh.hpp"
 #include "lib/io/strict_yaml.hpp"
 
 namespace eigenhand::sweep {
@@ -122,7 +123,7 @@ void check_grid_against_design(const SweepSpec& spec, const model::HandModel& de
 
 SweepSpec load_sweep_spec(const std::string& path) {
   const Node root = Node::load_file(path);
-  root.expect_map({"format", "design", "objects", "candidates", "grid", "closing", "margin", "output", "search"});
+  root.expect_map({"format", "design", "objects", "units", "candidates", "grid", "closing", "margin", "output", "search"});
   const Node fmt = root.at("format");
   if (fmt.as_string() != "eigenhand-sweep/1")
     fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-sweep/1)");
@@ -134,9 +135,19 @@ SweepSpec load_sweep_spec(const std::string& path) {
     count = c->as_int();
     if (count < 1 || count > kMaxCandidates) c->fail(kCandidatesRange);
   }
+  // units: the objects' mesh unit (m, mm, cm or in; default m), for all of
+  // them or, in an object's own entry, for that one.
+  auto units_of = [](const Node& n) {
+    double f = 1.0;
+    if (!geometry::length_unit_metres(n.as_string(), &f)) n.fail("units: '" + n.as_string() + "' is not m, mm, cm or in");
+    return f;
+  };
+  const auto top_units = root.get("units");
+  const double scale = top_units ? units_of(*top_units) : 1.0;
   const Node objects = root.at("objects");
   for (const Node& o : objects.items()) {
     SweepObject so;
+    so.scale = scale;
     // A path without a file name ("", "dir/", "a/..") names a folder: no mesh, and no name from its stem.
     auto mesh_of = [&](const Node& n) {
       const std::string m = relative_to(path, n.as_string());
@@ -146,8 +157,9 @@ SweepSpec load_sweep_spec(const std::string& path) {
     if (o.is_scalar()) {
       so.mesh = mesh_of(o);
     } else {
-      o.expect_map({"mesh", "name", "candidates"});
+      o.expect_map({"mesh", "name", "candidates", "units"});
       so.mesh = mesh_of(o.at("mesh"));
+      if (const auto u = o.get("units")) so.scale = units_of(*u);
       if (const auto c = o.get("candidates")) {
         so.count = c->as_int();
         if (so.count < 1 || so.count > kMaxCandidates) c->fail(kCandidatesRange);

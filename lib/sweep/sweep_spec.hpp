@@ -16,6 +16,7 @@ struct SweepObject {
   std::string name;  // default: the mesh file's stem
   std::string mesh;
   int count = 400;   // candidates
+  double scale = 1.0;  // metres per mesh unit (units: m, mm, cm or in)
 };
 
 struct GridAxis {
@@ -46,6 +47,7 @@ struct SearchSettings {
 struct SweepSpec {
   std::string file;  // the spec itself
   std::string design;
+  std::vector<std::string> package_path;  // for the design's package:// meshes: set by the caller (--package-path)
   std::vector<SweepObject> objects;
   std::vector<GridAxis> axes;  // 1 or 2; cell k: axis 0 index k / n1, axis 1 index k % n1
   sim::CandidateSettings candidates;  // count unused (per object), threads set by the caller

@@ -16,6 +16,7 @@ namespace {
 
 struct AnalyzeOptions {
   std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
   std::string pool = data_path("pools/gripper2f-basics.yaml");
   double tendon_force = -1;
   std::string json, csv, backend = "active_set";
@@ -24,7 +25,7 @@ struct AnalyzeOptions {
 };
 
 int run_analyze(const AnalyzeOptions& o) {
-  const model::HandModel m = model::load_design(o.design);
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
   io::OutputPlan plan("analyze");
   plan_design_inputs(plan, o.design, m);
   plan.input("--pool", o.pool);
@@ -59,6 +60,7 @@ Runner add_analyze_command(CLI::App& app) {
       "Defaults: the shipped gripper2f design and pools/gripper2f-basics.yaml.\n"
       "Exit 0 on success (whatever the verdicts), 2 on bad input, 1 if a solver failed on some grasp.");
   app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();
+  add_package_path_flag(app, o->package_path);
   app.add_option("--pool", o->pool, "grasp pool (eigenhand-pool/1)")->capture_default_str();
   app.add_option("--tendon-force", o->tendon_force, "fix every tendon tension to F newtons (default: tensions are unknowns)")
       ->check(finite_in(0, 1e4, "N"));

@@ -23,7 +23,7 @@ int run_bench_candidates(const BenchCandidatesOptions& o) {
   if (objects.empty())
     for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
       objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   const std::vector<double> values = m.parameter_values();
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
   std::printf("bench candidates: design %s, %d candidates per object, %u hardware threads\n", m.name.c_str(), o.count,
@@ -32,7 +32,7 @@ int run_bench_candidates(const BenchCandidatesOptions& o) {
   std::printf("%-10s %6s %6s %9s %9s %9s %9s %9s\n", "object", "cands", "stable", "mean", "median", "p90",
               "stable", "other");
   std::vector<geometry::CollisionMesh> meshes;
-  for (const auto& f : objects) meshes.emplace_back(load_object(f));
+  for (const auto& f : objects) meshes.emplace_back(load_object(f, false, o.common.units.metres()));
   sim::CandidateSettings s;
   s.count = o.count;
   s.closing = o.common.closing;

@@ -57,7 +57,7 @@ int run_bench_validate(const BenchValidateOptions& o) {
   if (objects.empty())
     for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
       objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("bench validate");
   plan_design_inputs(plan, o.common.design, m);
   for (const auto& f : objects) plan.input("--object", f);
@@ -83,7 +83,7 @@ int run_bench_validate(const BenchValidateOptions& o) {
   const double gravity = validate::RolloutSettings{}.gravity;
   for (const std::string& path : objects) {
     const std::string name = object_name(path);
-    const geometry::Mesh mesh = load_object(path);
+    const geometry::Mesh mesh = load_object(path, false, o.common.units.metres());
     // Untimed, as in the table: the pieces give the weight and its centre.
     const validate::Decomposition pieces = validate::decompose(mesh, validate::DecompositionSettings{});
     const geometry::CollisionMesh cm(mesh);

@@ -97,7 +97,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   if (o.objects.empty()) throw std::invalid_argument("give at least one --object");
   if (o.objects.size() > 1 && !o.output.empty() && fs::path(o.output).extension() == ".yaml")
     throw std::invalid_argument("with several --object, -o names a folder (one pool per object)");
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("candidates", o.force);
   plan_design_inputs(plan, o.common.design, m);
   for (const auto& f : o.objects) plan.input("--object", f);
@@ -127,7 +127,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   std::string why;
   if (!s.IsValid(&why)) throw std::invalid_argument(why);
   std::vector<geometry::Mesh> meshes;
-  for (const auto& f : o.objects) meshes.push_back(load_object(f, o.common.allow_open_mesh));
+  for (const auto& f : o.objects) meshes.push_back(load_object(f, o.common.allow_open_mesh, o.common.units.metres()));
 
   std::ostringstream table;
   table << "design " << m.name << ", " << o.count << " candidates per object, " << s.threads << " thread(s)\n";

@@ -16,6 +16,7 @@
 
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
+#include "lib/model/design_loader.hpp"
 #include "lib/model/hand_model.hpp"
 
 namespace eigenhand::cli {
@@ -102,6 +103,25 @@ void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const mo
   plan.input("--design", given);
   plan.input("--design", m.design_file);
   plan.input("--design", m.urdf_file);
+}
+
+void add_package_path_flag(CLI::App& app, std::vector<std::string>& dirs) {
+  app.add_option("--package-path", dirs,
+                 "folder holding ROS packages (or a package itself), for package://NAME/... mesh paths in the URDF; "
+                 "repeatable, searched in order before ROS_PACKAGE_PATH");
+}
+
+model::DesignSettings design_settings(const std::vector<std::string>& package_path) {
+  model::DesignSettings s;
+  s.package_path = package_path;
+  return s;
+}
+
+model::HandModel load_hand(const std::string& path, const std::map<std::string, double>& overrides,
+                           const std::vector<std::string>& package_path) {
+  model::HandModel m = model::load_design(path, overrides, design_settings(package_path));
+  for (const auto& w : m.warnings) std::cerr << "warning: " << w << "\n";
+  return m;
 }
 
 std::string object_name(const std::string& mesh_path) { return std::filesystem::path(mesh_path).stem().string(); }

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@ class OutputPlan;
 }
 namespace eigenhand::model {
 struct HandModel;
+struct DesignSettings;
 }
 
 namespace eigenhand::cli {
@@ -42,6 +44,16 @@ void add_help_examples(CLI::App& app);
 // Declares a loaded design's files (the folder or YAML given, the YAML read,
 // the URDF) as inputs of the run, so that no output can overwrite them.
 void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const model::HandModel& m);
+
+// --package-path DIR (repeatable): folders that package://NAME/... mesh
+// paths of a design's URDF resolve through, before ROS_PACKAGE_PATH.
+void add_package_path_flag(CLI::App& app, std::vector<std::string>& dirs);
+model::DesignSettings design_settings(const std::vector<std::string>& package_path);
+
+// model::load_design with those settings, printing the design's warnings
+// on stderr ("warning: FILE:LINE: ..."); they stay in m.warnings for JSON.
+model::HandModel load_hand(const std::string& path, const std::map<std::string, double>& overrides = {},
+                           const std::vector<std::string>& package_path = {});
 
 // An object's name in reports: its mesh file's name without the extension.
 std::string object_name(const std::string& mesh_path);

@@ -16,8 +16,26 @@ namespace eigenhand::cli {
 
 std::string ClosingOptions::data_path_sdm4f() { return data_path("designs/sdm4f"); }
 
+double ObjectUnits::metres() const {
+  if (scale > 0) return scale;
+  double f = 1.0;
+  if (!units.empty() && !geometry::length_unit_metres(units, &f))
+    throw std::invalid_argument("--mesh-units: '" + units + "' is not m, mm, cm or in");
+  return f;
+}
+
+void add_object_units_flags(CLI::App& app, ObjectUnits& u) {
+  auto* units = app.add_option("--mesh-units", u.units, "unit of the object mesh's coordinates: m (default), mm, cm or in")
+                    ->check(CLI::IsMember({"m", "mm", "cm", "in"}));
+  auto* scale = app.add_option("--mesh-scale", u.scale, "multiply the object mesh's coordinates by S to give metres (instead of --mesh-units)")
+                    ->check(finite_above(0, 1e6, ""));
+  units->excludes(scale);
+}
+
 void add_closing_flags(CLI::App& app, ClosingOptions& o) {
   app.add_option("--design", o.design, "design folder or YAML file")->capture_default_str();
+  add_package_path_flag(app, o.package_path);
+  add_object_units_flags(app, o.units);
   app.add_option("--set", o.set, "override a design parameter, NAME=VALUE (repeatable), e.g. --set torque_ratio=0.4");
   sim::ClosingSettings& c = o.closing;
   app.add_option("--contact-tolerance", c.contact_tolerance, "m: a link this close to the object touches it")
@@ -67,8 +85,9 @@ std::map<std::string, double> parse_overrides(const std::vector<std::string>& it
   return out;
 }
 
-geometry::Mesh load_object(const std::string& path, bool allow_open) {
+geometry::Mesh load_object(const std::string& path, bool allow_open, double scale) {
   geometry::Mesh m = geometry::load_mesh(path);
+  geometry::scale_mesh(m, scale);
   const Eigen::Vector3d size = m.vertices.colwise().maxCoeff() - m.vertices.colwise().minCoeff();
   if (!(size.minCoeff() > 0)) throw io::InputError(path, 0, "the object mesh is flat (its bounding box has no volume)");
   const geometry::MeshClosure closure = geometry::mesh_closure(m);

@@ -15,8 +15,19 @@
 
 namespace eigenhand::cli {
 
+// --mesh-units m|mm|cm|in or --mesh-scale S (one of them): what an object
+// mesh's coordinates are multiplied by to give metres.
+struct ObjectUnits {
+  std::string units;   // empty: not given
+  double scale = 0.0;  // 0: not given
+  double metres() const;  // metres per mesh unit: 1 when neither is given
+};
+void add_object_units_flags(CLI::App& app, ObjectUnits& u);
+
 struct ClosingOptions {
   std::string design = data_path_sdm4f();
+  std::vector<std::string> package_path;  // --package-path, repeatable
+  ObjectUnits units;
   std::vector<std::string> set;  // NAME=VALUE parameter overrides
   sim::ClosingSettings closing;
   bool allow_open_mesh = false;  // an open or inside-out object mesh: a warning, not an error
@@ -32,7 +43,8 @@ std::map<std::string, double> parse_overrides(const std::vector<std::string>& it
 // no volume-enclosing triangles, and one that is open or wound inside out
 // (lib/geometry/mesh_closure.hpp) unless allow_open, which prints a warning
 // on stderr instead.
-geometry::Mesh load_object(const std::string& path, bool allow_open = false);
+// `scale` (metres per mesh unit, ObjectUnits::metres) is applied first.
+geometry::Mesh load_object(const std::string& path, bool allow_open = false, double scale = 1.0);
 
 // The --allow-open-mesh flag, for commands that read object meshes.
 void add_allow_open_mesh_flag(CLI::App& app, bool& allow_open);

@@ -19,6 +19,7 @@ namespace {
 struct FitOptions {
   std::string postures;
   std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
   int k = 2;
   std::string output;
   bool quiet = false;
@@ -31,7 +32,7 @@ std::string percent(double f) {
 }
 
 int run_fit(const FitOptions& o) {
-  const model::HandModel m = model::load_design(o.design);
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
   io::OutputPlan plan("eigengrasps fit");
   plan_design_inputs(plan, o.design, m);
   plan.input("postures", o.postures);
@@ -91,6 +92,7 @@ Runner add_eigengrasps_command(CLI::App& app) {
   auto o = std::make_shared<FitOptions>();
   fit->add_option("postures", o->postures, "posture CSV")->required();
   fit->add_option("--design", o->design, "design folder or YAML file (joint names and limits)")->capture_default_str();
+  add_package_path_flag(*fit, o->package_path);
   fit->add_option("-k", o->k, "number of eigengrasps to keep")->check(finite_in(1, 1000, ""))->capture_default_str();
   fit->add_option("-o,--output", o->output, "eigengrasp file to write");
   fit->add_flag("--quiet,-q", o->quiet, "no report");

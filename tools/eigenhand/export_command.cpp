@@ -34,7 +34,7 @@ int run_export(const ExportOptions& o) {
     throw std::invalid_argument("give --candidate or --position/--rpy, not both");
   if (o.object.empty() && (o.candidate >= 0 || !o.position.empty() || !o.rpy.empty()))
     throw std::invalid_argument("--position, --rpy and --candidate need --object");
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("export mjcf");
   plan_design_inputs(plan, o.common.design, m);
   plan.input("--object", o.object);
@@ -51,7 +51,7 @@ int run_export(const ExportOptions& o) {
   std::string note;
   if (!o.object.empty()) {
     object = std::make_unique<validate::MjcfObject>();
-    object->mesh = load_object(o.object, o.common.allow_open_mesh);
+    object->mesh = load_object(o.object, o.common.allow_open_mesh, o.common.units.metres());
     object->density = o.density;
     if (o.candidate >= 0) {
       const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));

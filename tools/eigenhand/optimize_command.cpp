@@ -23,6 +23,7 @@ namespace fs = std::filesystem;
 struct OptimizeOptions {
   std::string spec;  // empty: the main job's spec, unless --design or --pool says otherwise
   std::string design, pool, output, backend, objective;
+  std::vector<std::string> package_path;  // --package-path
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool timings = false;
   bool transpose = false, no_transpose = false, strict = false, no_plot = false, quiet = false, force = false;
@@ -39,7 +40,7 @@ design::OptimizeSpec resolve_spec(const OptimizeOptions& o) {
   }
   if (o.pool.empty()) throw std::invalid_argument("give --pool (or an optimize spec) to optimize --design " + o.design);
   const std::string design = o.design.empty() ? data_path("designs/gripper2f") : o.design;
-  return design::spec_from_flags(design, model::load_design(design).name, o.pool);
+  return design::spec_from_flags(design, load_hand(design, {}, o.package_path).name, o.pool);
 }
 
 std::string command_line(const OptimizeOptions& o, const design::OptimizeSpec& spec) {
@@ -56,7 +57,7 @@ int run_optimize(const OptimizeOptions& o) {
   if (o.no_transpose) spec.transpose = false;
   if (o.strict) spec.strict = true;
 
-  const model::HandModel m = model::load_design(spec.design);
+  const model::HandModel m = load_hand(spec.design, {}, o.package_path);
   // Every output is checked before the work, and published together after it.
   io::OutputPlan plan("optimize", o.force);
   plan.input("spec", spec.file);
@@ -112,6 +113,7 @@ Runner add_optimize_command(CLI::App& app) {
                  "optimize spec (eigenhand-optimize/1); default: examples/gripper2f-household.yaml (the main job), or no spec at "
                  "all when --design or --pool is given");
   app.add_option("--design", o->design, "design folder or YAML");
+  add_package_path_flag(app, o->package_path);
   app.add_option("--pool", o->pool, "grasp pool");
   app.add_option("--output,-o", o->output, "output folder");
   app.add_option("--backend", o->backend, "ipm (structure-exploiting interior point; the default) or ipopt (the reference)")->check(CLI::IsMember({"ipopt", "ipm"}));

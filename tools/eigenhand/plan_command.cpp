@@ -36,7 +36,8 @@ int run_plan(PlanOptions o) {
   if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
   std::string why;
   if (!o.common.closing.IsValid(&why)) throw std::invalid_argument(why);
-  const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions, o.common.allow_open_mesh);
+  const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions, o.common.allow_open_mesh,
+                                o.common.package_path, o.common.units.metres());
   io::OutputPlan plan("plan");
   declare_plan_files(plan, o, in);
   planner::PlannerSettings ps;

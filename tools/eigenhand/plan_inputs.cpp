@@ -36,8 +36,9 @@ std::string general(double v) {
 
 
 Loaded load_inputs(const std::string& design, const std::vector<std::string>& set, const std::string& eigengrasps,
-                   const std::string& object, int dimensions, bool allow_open_mesh) {
-  Loaded in{model::load_design(design, parse_overrides(set)), {}, {}, {}, {}};
+                   const std::string& object, int dimensions, bool allow_open_mesh,
+                   const std::vector<std::string>& package_path, double mesh_scale) {
+  Loaded in{load_hand(design, parse_overrides(set), package_path), {}, {}, {}, {}};
   const std::string eg = eigengrasps.empty()
                              ? (std::filesystem::path(in.model.design_file).parent_path() / "eigengrasps.yaml").string()
                              : eigengrasps;
@@ -53,7 +54,7 @@ Loaded load_inputs(const std::string& design, const std::vector<std::string>& se
     if (!in.eigengrasps.variance.empty()) in.eigengrasps.variance.resize(static_cast<std::size_t>(dimensions));
   }
   in.hand = sim::make_hand_geometry(in.model, geometry::load_link_meshes(in.model));
-  in.object = load_object(object, allow_open_mesh);
+  in.object = load_object(object, allow_open_mesh, mesh_scale);
   in.object_name = std::filesystem::path(object).stem().string();
   return in;
 }

@@ -47,9 +47,12 @@ struct Loaded {
 
 // The design (with --set overrides), its eigengrasps (default: beside the
 // design; the first `dimensions` of them when > 0), its link geometry and the
-// object (an open or inside-out one only with allow_open_mesh: load_object).
+// object (an open or inside-out one only with allow_open_mesh: load_object;
+// its coordinates times mesh_scale give metres). package:// mesh paths of the
+// design resolve through package_path (--package-path).
 Loaded load_inputs(const std::string& design, const std::vector<std::string>& set, const std::string& eigengrasps,
-                   const std::string& object, int dimensions = 0, bool allow_open_mesh = false);
+                   const std::string& object, int dimensions = 0, bool allow_open_mesh = false,
+                   const std::vector<std::string>& package_path = {}, double mesh_scale = 1.0);
 
 // The links that touch, each once, in the model's link order, space-separated
 // (one CSV cell: link names hold no spaces or commas, the design loader's rule).

@@ -19,7 +19,8 @@ int run_plan_interactive(const PlanOptions& o) {
   if (o.object.empty()) throw std::invalid_argument("--object is required");
   if (o.input.empty()) throw std::invalid_argument("--interactive needs --input STREAM.csv");
   if (o.approach.size() != 3) throw std::invalid_argument("--approach takes three numbers");
-  const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions, o.common.allow_open_mesh);
+  const Loaded in = load_inputs(o.common.design, o.common.set, o.eigengrasps, o.object, o.dimensions, o.common.allow_open_mesh,
+                                o.common.package_path, o.common.units.metres());
   io::OutputPlan plan("plan --interactive");
   declare_plan_files(plan, o, in);
   std::string why;

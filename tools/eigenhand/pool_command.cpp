@@ -25,6 +25,7 @@ namespace {
 
 struct BuildPlanarOptions {
   std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
   std::string objects, output;
   bool transpose = false, keep_all = false, quiet = false;
   int friction_edges = 8;
@@ -45,7 +46,7 @@ std::string residual_text(double r) {
 }
 
 int run_build_planar(const BuildPlanarOptions& o) {
-  const model::HandModel m = model::load_design(o.design);
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
   io::OutputPlan plan("pool build-planar");
   plan_design_inputs(plan, o.design, m);
   plan.input("--objects", o.objects);
@@ -167,6 +168,7 @@ Runner add_pool_command(CLI::App& app) {
       "The pool is written atomically. Exit 0 on success, 2 on bad input (FILE:LINE: reason, nothing\n"
       "written), 1 on an internal failure.");
   build->add_option("--design", o->design, "design folder or YAML file")->capture_default_str();
+  add_package_path_flag(*build, o->package_path);
   build->add_option("--objects", o->objects, "planar objects file (eigenhand-objects/1)")->required();
   build->add_option("-o,--output", o->output, "pool file to write (eigenhand-pool/1)")->required();
   build->add_flag("--transpose", o->transpose,

@@ -19,6 +19,7 @@ namespace {
 
 struct QualityOptions {
   std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
   std::string pool = data_path("pools/household-2f.yaml");
   std::string csv, json, output;
   double min_epsilon = 0.05;
@@ -36,7 +37,7 @@ int run_quality(const QualityOptions& o) {
   const bool prune = o.prune;
   if (prune != !o.output.empty()) throw std::invalid_argument("--min-epsilon and -o/--output go together");
   if (prune && !std::isfinite(o.min_epsilon)) throw std::invalid_argument("--min-epsilon must be a finite number");
-  const model::HandModel m = model::load_design(o.design);
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
   io::OutputPlan plan("quality");
   plan_design_inputs(plan, o.design, m);
   plan.input("--pool", o.pool);
@@ -102,6 +103,7 @@ Runner add_quality_command(CLI::App& app) {
       "Defaults: the shipped gripper2f design and pools/household-2f.yaml.\n"
       "Exit 0 on success, 2 on bad input (FILE:LINE: reason, nothing written), 1 if Qhull failed on some grasp.");
   app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();
+  add_package_path_flag(app, o->package_path);
   app.add_option("--pool", o->pool, "grasp pool (eigenhand-pool/1)")->capture_default_str();
   app.add_option("--csv", o->csv, "write one row per grasp as CSV to FILE");
   app.add_option("--json", o->json, "write the results as JSON to FILE");

@@ -31,7 +31,7 @@ struct SimulateOptions {
 // JSON numbers: non-finite values become null.
 
 int run_simulate(const SimulateOptions& o) {
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("simulate");
   plan_design_inputs(plan, o.common.design, m);
   plan.input("--object", o.object);
@@ -39,7 +39,7 @@ int run_simulate(const SimulateOptions& o) {
   plan.file("--trace", o.trace);
   const std::vector<double> values = m.parameter_values();
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
-  const geometry::CollisionMesh object(load_object(o.object, o.common.allow_open_mesh));
+  const geometry::CollisionMesh object(load_object(o.object, o.common.allow_open_mesh, o.common.units.metres()));
   sim::CandidateSettings s;
   s.count = std::max(o.count, o.candidate + 1);
   s.closing = o.common.closing;

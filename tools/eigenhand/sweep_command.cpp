@@ -27,6 +27,8 @@ struct SweepOptions {
   std::string output;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool fresh = false, no_plots = false, quiet = false, no_search = false, force = false, allow_open_mesh = false;
+  std::vector<std::string> package_path;  // --package-path
+  ObjectUnits units;                      // --mesh-units/--mesh-scale: every object's, over the spec's units:
 };
 
 std::string cell_text(const sweep::SweepSpec& spec, int cell) {
@@ -45,6 +47,9 @@ int run_sweep_command(const SweepOptions& o) {
   std::string out;
   try {
     spec = sweep::load_sweep_spec(o.spec);
+    spec.package_path = o.package_path;
+    if (!o.units.units.empty() || o.units.scale > 0)
+      for (auto& ob : spec.objects) ob.scale = o.units.metres();
     out = o.output.empty() ? spec.output : o.output;
     if (out.empty()) throw std::invalid_argument("give an output folder (-o, or output: in the spec)");
   } catch (const io::InputError& e) {
@@ -75,7 +80,7 @@ int run_sweep_command(const SweepOptions& o) {
       plan.file("search.csv", scsv);
       plan.file("search.json", sjson);
     }
-    for (const auto& ob : spec.objects) meshes.push_back(load_object(ob.mesh, o.allow_open_mesh));
+    for (const auto& ob : spec.objects) meshes.push_back(load_object(ob.mesh, o.allow_open_mesh, ob.scale));
     if (o.fresh && lead) {
       // Only the checkpoints' own files: nothing else in the folder is touched.
       sweep::remove_checkpoints(cells_dir, "cell-");
@@ -204,6 +209,8 @@ Runner add_sweep_command(CLI::App& app) {
   app.add_option("-o,--output", o->output, "output folder (default: the spec's output)");
   app.add_option("--threads", o->threads, "worker threads per process")->check(CLI::Range(1, 1024))->capture_default_str();
   add_allow_open_mesh_flag(app, o->allow_open_mesh);
+  add_package_path_flag(app, o->package_path);
+  add_object_units_flags(app, o->units);
   app.add_flag("--fresh", o->fresh, "discard the checkpoint of an earlier run and start over");
   app.add_flag("--no-plots", o->no_plots, "write the CSV and JSON only");
   app.add_flag("--no-search", o->no_search, "skip the spec's continuous search (search:)");

@@ -109,7 +109,7 @@ int run_single(const ValidateOptions& o) {
   if (o.candidate >= 0 && (!o.position.empty() || !o.rpy.empty()))
     throw std::invalid_argument("give --candidate or --position/--rpy, not both");
   const std::string object_path = o.objects.empty() ? data_path("pools/objects/cylinder.obj") : o.objects[0];
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("validate");
   plan_design_inputs(plan, o.common.design, m);
   plan.input("--object", object_path);
@@ -120,7 +120,7 @@ int run_single(const ValidateOptions& o) {
   const validate::MjcfSettings ms = mjcf_settings(o);
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
   validate::MjcfObject object;
-  object.mesh = load_object(object_path, o.common.allow_open_mesh);
+  object.mesh = load_object(object_path, o.common.allow_open_mesh, o.common.units.metres());
   object.density = o.density;
   const geometry::CollisionMesh cm(object.mesh);
   sim::CandidateSettings s;
@@ -277,7 +277,7 @@ int run_table(const ValidateOptions& o) {
   if (objects.empty())
     for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
       objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("validate --table");
   plan_design_inputs(plan, o.common.design, m);
   for (const auto& f : objects) plan.input("--object", f);
@@ -307,7 +307,7 @@ int run_table(const ValidateOptions& o) {
   for (const std::string& path : objects) {
     const std::string name = cli::object_name(path);
     validate::MjcfObject proto;
-    proto.mesh = load_object(path, o.common.allow_open_mesh);
+    proto.mesh = load_object(path, o.common.allow_open_mesh, o.common.units.metres());
     proto.density = o.density;
     proto.pieces = std::make_shared<validate::Decomposition>(validate::decompose(proto.mesh, ms.decomposition));
     const geometry::CollisionMesh cm(proto.mesh);
