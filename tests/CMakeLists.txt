@@ -45,6 +45,10 @@ eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectiv
 eigenhand_test(test_optimize_cli cli/test_optimize_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_optimize_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_optimize_cli eigenhand)
+# package:// through --package-path and ROS_PACKAGE_PATH, --mesh-units, a spec's relative paths from three folders.
+eigenhand_test(test_user_hands_cli cli/test_user_hands_cli.cpp LIBS eigenhand_io)
+target_compile_definitions(test_user_hands_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_user_hands_cli eigenhand)
 eigenhand_test(test_contact_cli cli/test_contact_cli.cpp LIBS eigenhand_core)
 target_compile_definitions(test_contact_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_contact_cli eigenhand)

@@ -64,6 +64,10 @@ struct PulleyDesign {
     std::string y = test::read_text(src + "gripper2f.yaml");
     y = test::replace_once(y, "parameters:\n", kExtraParameters);
     y = y.substr(0, y.find("tendons:\n")) + kTendons;
+    // These tendons leave the gripper's offsets l_left_3, l_right_* unused: a
+    // free parameter nothing uses is refused, so they are fixed here.
+    for (const std::string p : {"l_left_3", "l_right_1", "l_right_2", "l_right_3"})
+      y = test::replace_once(y, p + ": {value: 0.005, free: true", p + ": {value: 0.005, free: false");
     if (!from.empty()) y = test::replace_once(y, from, to);
     text = y;
     yaml = dir.write("gripper2f.yaml", y);

@@ -136,6 +136,10 @@ TEST(ExtremeDesignValues, StiffnessAndForcesOutsideTheirRangesAreRefusedAtTheirL
                  dir);
   // At the top of the range the design loads and analyzes.
   file = gripper_with(dir, "left_1: {stiffness: k_left_1, rest: 0}", "left_1: {stiffness: 1e6, rest: 0}");
+  // k_left_1, now used by nothing, cannot stay free (a free parameter nothing uses is refused).
+  const std::string fixed_k =
+      test::replace_once(test::read_text(file), "k_left_1: {value: 0.001, free: true", "k_left_1: {value: 0.001, free: false");
+  std::ofstream(file) << fixed_k;
   EXPECT_EQ(test::run("analyze -q --design " + file).code, 0);
 }
 

@@ -208,6 +208,9 @@ Runner add_candidates_command(CLI::App& app) {
     for (const auto& x : o->objects) command += " --object " + x;
     command += " --design " + o->common.design + " -n " + std::to_string(o->count);
     for (const auto& x : o->common.set) command += " --set " + x;
+    for (const auto& x : o->common.package_path) command += " --package-path " + x;
+    if (!o->common.units.units.empty()) command += " --mesh-units " + o->common.units.units;
+    if (o->common.units.scale > 0) command += " --mesh-scale " + num(o->common.units.scale);
     if (!o->output.empty()) command += " -o " + o->output;
     return run_candidates(*o, command);
   };

@@ -72,13 +72,15 @@ int run_optimize(const OptimizeOptions& o) {
   design::OptimizeSettings settings;
   settings.threads = o.threads;
   if (!o.quiet) settings.log = [](const std::string& line) { std::cerr << "optimize: " << line << "\n"; };
-  const design::OptimizeOutcome out = design::optimize(spec, m, settings);
+  design::OptimizeOutcome out = design::optimize(spec, m, settings);
   if (!out.solved()) {
     std::cerr << "optimize: the solver did not reach an optimum: " << solvers::to_string(out.solution.solver.status) << " ("
               << out.solution.solver.message << "); nothing written\n";
     return kInternal;
   }
   for (const auto& w : out.warnings) std::cerr << "warning: " << w << "\n";
+  // The design's own warnings (on stderr when it loaded) go into params.yaml/.json too.
+  out.warnings.insert(out.warnings.begin(), m.warnings.begin(), m.warnings.end());
 
   const fs::path folder(spec.output);
   const std::string per_grasp = design::render_per_grasp_csv(out);
