@@ -30,7 +30,7 @@ eigenhand_test(test_human20 model/test_human20.cpp LIBS eigenhand_planner)
 eigenhand_test(test_barrett3f model/test_barrett3f.cpp LIBS eigenhand_planner eigenhand_sim)
 eigenhand_test(test_model_pulleys model/test_pulleys.cpp LIBS eigenhand_design eigenhand_core)
 # Hands written by their users: mimic joints, package:// meshes, mesh scale, the springs, parameters and folder rules.
-eigenhand_test(test_user_hands model/test_user_hands.cpp LIBS eigenhand_validate eigenhand_geometry eigenhand_core)
+eigenhand_test(test_user_hands model/test_user_hands.cpp LIBS eigenhand_validate eigenhand_sweep eigenhand_geometry eigenhand_core)
 eigenhand_test(test_sdm4f model/test_sdm4f.cpp LIBS eigenhand_core urdfdom::urdfdom_model)
 eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_core)
 eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_finger_pool.cpp LIBS eigenhand_core)

@@ -66,7 +66,60 @@ std::string pool_body(const std::string& path) {
   return at == std::string::npos ? "" : t.substr(at + 1);
 }
 
+// The shipped gripper with each distal joint coupled to the middle one
+// (q3 = 0.8 q2 + 0.05): 4 dofs. The distal springs go (mimic joints take
+// none) and their stiffnesses become fixed (a free parameter nothing uses
+// is refused).
+std::string write_mimic_gripper(const test::TempDir& dir) {
+  const std::string src = std::string(EIGENHAND_DATA_DIR) + "/designs/gripper2f/";
+  std::string urdf = test::read_text(src + "gripper2f.urdf");
+  for (const auto& [joint, master] : {std::pair<std::string, std::string>{"left_3", "left_2"}, {"right_3", "right_2"}}) {
+    const auto at = urdf.find("</joint>", urdf.find("<joint name=\"" + joint + "\""));
+    urdf.insert(at, "<mimic joint=\"" + master + "\" multiplier=\"0.8\" offset=\"0.05\"/>\n  ");
+  }
+  fs::create_directories(dir.path() / "mimic");
+  dir.write("mimic/gripper2f.urdf", urdf);
+  std::string y = test::read_text(src + "gripper2f.yaml");
+  for (const std::string side : {"left", "right"}) {
+    y = test::replace_once(y, "  " + side + "_3: {stiffness: k_" + side + "_3, rest: 0}\n", "");
+    y = test::replace_once(y, "k_" + side + "_3: {value: 0.001, free: true", "k_" + side + "_3: {value: 0.001, free: false");
+  }
+  dir.write("mimic/coupled.yaml", y);
+  return (dir.path() / "mimic").string();
+}
+
 }  // namespace
+
+TEST(UserHandsCli, AHandWithMimicJointsClosesAnalyzesAndExports) {
+  test::TempDir dir;
+  const std::string design = write_mimic_gripper(dir), pool = dir.file("pool.yaml");
+  auto r = test::run("candidates --design " + design + " --object " + std::string(EIGENHAND_DATA_DIR) +
+                     "/pools/objects/cylinder.obj -n 6 -q -o " + pool);
+  ASSERT_EQ(r.code, 0) << r.output;
+  // The unused fixed stiffnesses: warnings at their lines.
+  EXPECT_NE(r.output.find("coupled.yaml:28: parameters: fixed parameter 'k_left_3' is used by nothing (drop it)"),
+            std::string::npos)
+      << r.output;
+  const std::string text = test::read_text(pool);
+  // The pool lists the 4 dofs, masters only.
+  EXPECT_NE(text.find("joints: {left_1: "), std::string::npos) << text;
+  EXPECT_EQ(text.find("left_3:"), std::string::npos) << text;
+  r = test::run("analyze -q --design " + design + " --pool " + pool);
+  EXPECT_EQ(r.code, 0) << r.output;
+  // A pool that lists a mimic joint is refused at its line.
+  const std::string bad = dir.write("bad.yaml", test::replace_once(text, "joints: {left_1: ", "joints: {left_3: 0.1, left_1: "));
+  r = test::run("analyze -q --design " + design + " --pool " + bad);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(bad + ":" + std::to_string(test::line_of(test::read_text(bad), "left_3: 0.1")) +
+                          ": grasps[0].joints.left_3: joint 'left_3' mimics 'left_2': a pool lists dofs only (drop it; its "
+                          "value follows its master's)"),
+            std::string::npos)
+      << r.output;
+  r = test::run("export mjcf --design " + design + " -o " + dir.file("g.xml"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(test::read_text(dir.file("g.xml")).find("<joint joint1=\"left_3\" joint2=\"left_2\" polycoef=\"0.05 0.8 0 0 0\"/>"),
+            std::string::npos);
+}
 
 TEST(UserHandsCli, PackageMeshesResolveThroughTheFlagAndRosPackagePath) {
   test::TempDir dir;

@@ -13,6 +13,7 @@
 #include "lib/model/kinematics.hpp"
 #include "lib/model/package_path.hpp"
 #include "lib/model/tendon.hpp"
+#include "lib/sweep/sweep_spec.hpp"
 #include "lib/validate/mjcf_export.hpp"
 #include "tests/support/temp_files.hpp"
 
@@ -308,5 +309,25 @@ TEST(LinkMeshes, PackageUriAndMeshScale) {
                                          "package 'chain_meshes' not found (searched: " + dir.path().string() + ")"),
               std::string::npos)
         << e.what();
+  }
+}
+
+TEST(SweepSpecUnits, TopLevelAndPerObjectUnitsScaleTheMeshes) {
+  test::TempDir dir;
+  const std::string head = "format: eigenhand-sweep/1\ndesign: d\ngrid: {k: [1]}\n";
+  const std::string spec = dir.write("s.yaml", head + "units: mm\nobjects:\n  - a.obj\n  - {mesh: b.obj, units: in}\n  - {mesh: c.obj, units: m}\n");
+  const sweep::SweepSpec s = sweep::load_sweep_spec(spec);
+  ASSERT_EQ(s.objects.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.objects[0].scale, 0.001);
+  EXPECT_DOUBLE_EQ(s.objects[1].scale, 0.0254);
+  EXPECT_DOUBLE_EQ(s.objects[2].scale, 1.0);
+  const std::string text = head + "objects:\n  - {mesh: a.obj, units: feet}\n";
+  const std::string bad = dir.write("s.yaml", text);
+  try {
+    sweep::load_sweep_spec(bad);
+    FAIL() << "expected an error";
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), bad + ":" + std::to_string(test::line_of(text, "{mesh")) +
+                                         ": objects[0].units: units: 'feet' is not m, mm, cm or in");
   }
 }

@@ -191,7 +191,7 @@ Runner add_candidates_command(CLI::App& app) {
       "Outcomes: stable, unbalanced, slip, closing_slip, closing_unbalanced, low_epsilon, no_contact, miss, ...\n"
       "Deterministic: identical files for any thread count. Exit 0, or 2 on bad input (nothing written).");
   add_closing_flags(app, o->common);
-  app.add_option("--object", o->objects, "object mesh (OBJ, OFF, STL, PLY; metres), repeatable")->required();
+  app.add_option("--object", o->objects, "object mesh (OBJ, OFF, STL, PLY; metres unless --mesh-units/--mesh-scale), repeatable")->required();
   app.add_option("-n,--count", o->count, "candidates per object")->check(finite_in(1, 100000, ""))->capture_default_str();
   app.add_option("-o,--output", o->output, "pool to write (one object) or folder (several)");
   app.add_option("--csv", o->csv, "candidate table (CSV) to write");

@@ -107,7 +107,7 @@ Runner add_export_command(CLI::App& app) {
       "-n N, as `eigenhand candidates` numbers them). Meshes go to OUT.meshes/ next to OUT.xml (OBJ), or inline\n"
       "with --inline-meshes. Gravity is off unless --gravity. Every file is written atomically.");
   add_closing_flags(*mj, o->common);
-  mj->add_option("--object", o->object, "object mesh (OBJ, OFF, STL, PLY; metres)");
+  mj->add_option("--object", o->object, "object mesh (OBJ, OFF, STL, PLY; metres unless --mesh-units/--mesh-scale)");
   mj->add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->check(finite_in(-10, 10, "m"))->expected(3);
   mj->add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->check(finite_in(-10, 10, "rad"))->expected(3);
   mj->add_option("--candidate", o->candidate, "place the object where candidate K (0-based) starts closing")->check(finite_in(0, 99999, ""));
