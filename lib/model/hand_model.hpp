@@ -38,7 +38,7 @@ struct Joint {
   int child_link = -1;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // child frame at q = 0, in the parent frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in the child frame
-  double lower = 0.0, upper = 0.0;
+  double lower = 0.0, upper = 0.0;  // a master's range is narrowed by its mimic joints' limits (load_design)
   int dof = -1;  // index into the posture vector; -1 for fixed and mimic joints
   // A URDF <mimic> joint moves with its master: q = multiplier * q_master +
   // offset. It has no dof of its own (dof = -1); mimic_dof is the master's.

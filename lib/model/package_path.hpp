@@ -17,7 +17,8 @@ std::vector<std::string> package_search_path(const std::vector<std::string>& giv
 bool is_package_uri(const std::string& uri);
 
 // The file `uri` (package://NAME/REST) names. For each folder D in order:
-// D itself if its name is NAME or its package.xml names NAME, else D/NAME,
+// D itself if its package.xml names NAME (without one: if D is named NAME),
+// else D/NAME,
 // else a direct subfolder of D whose package.xml names NAME; the first found
 // wins and REST is taken inside it. Throws std::invalid_argument naming the
 // URI, the folders searched and the fix when none holds the package.
