@@ -32,6 +32,7 @@ namespace {
 
 struct BenchOptions {
   std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
   int grasps = 2000;
   int friction_edges = 8;
   double seconds = 2.0;
@@ -66,7 +67,7 @@ Rate measure(int threads, double seconds, std::size_t items, const Work& work) {
 }
 
 int run_bench(const BenchOptions& o) {
-  const model::HandModel m = model::load_design(o.design);
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
   if (m.name != "gripper2f") throw std::invalid_argument("bench analyze draws gripper2f grasps; --design must be a gripper2f");
   const auto act = model::resolve_actuation(m, m.parameter_values());
   analysis::EquilibriumSettings es;
@@ -111,6 +112,7 @@ int run_bench(const BenchOptions& o) {
 
 struct BenchOptimizeOptions {
   std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
   std::string pool = data_path("pools/household-2f.yaml");
   std::vector<int> sizes = {140, 2000, 20000};
   std::vector<std::string> backends = {"ipopt", "ipm"};
@@ -139,7 +141,7 @@ pool::Pool synthetic_pool(const model::HandModel& m, const pool::Pool& base, int
 }
 
 int run_bench_optimize(const BenchOptimizeOptions& o) {
-  const model::HandModel m = model::load_design(o.design);
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
   const pool::Pool base = pool::load_pool(o.pool, m);
   const design::DesignSpec spec = design::default_design_spec(m);
   const auto P = static_cast<Eigen::Index>(spec.free.size());
@@ -185,6 +187,7 @@ Runner add_bench_command(CLI::App& app) {
   app.require_subcommand(1, 1);
   CLI::App* a = app.add_subcommand("analyze", "per-grasp equilibrium QPs per second, pcwf and soft, 4 contacts");
   a->add_option("--design", o->design, "a gripper2f design")->capture_default_str();
+  add_package_path_flag(*a, o->package_path);
   a->add_option("--grasps", o->grasps, "random grasps per contact model")->check(CLI::Range(1, 10000000))->capture_default_str();
   a->add_option("--friction-edges", o->friction_edges, "k")->check(CLI::Range(3, 64))->capture_default_str();
   a->add_option("--seconds", o->seconds, "time per measurement")->check(CLI::Range(0.01, 3600.0))->capture_default_str();
@@ -193,6 +196,7 @@ Runner add_bench_command(CLI::App& app) {
   auto oo = std::make_shared<BenchOptimizeOptions>();
   CLI::App* b = app.add_subcommand("optimize", "global design QP solve time and peak memory over synthetic pool sizes");
   b->add_option("--design", oo->design, "design")->capture_default_str();
+  add_package_path_flag(*b, oo->package_path);
   b->add_option("--pool", oo->pool, "pool to replicate (with its transposes)")->capture_default_str();
   b->add_option("--sizes", oo->sizes, "pool sizes")->check(CLI::Range(1, 10000000))->capture_default_str();
   b->add_option("--backends", oo->backends, "ipopt and/or ipm")->check(CLI::IsMember({"ipopt", "ipm"}))->capture_default_str();

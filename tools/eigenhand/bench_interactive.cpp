@@ -21,6 +21,7 @@ namespace {
 
 struct BenchInteractiveOptions {
   std::string design = data_path("designs/human20");
+  std::vector<std::string> package_path;  // --package-path
   std::string object = data_path("pools/objects/glass.obj");
   std::string input = data_path("examples/interactive/human20-glass.csv");
   int dimensions = 2;
@@ -30,7 +31,7 @@ struct BenchInteractiveOptions {
 };
 
 int run_bench_interactive(const BenchInteractiveOptions& o) {
-  const Loaded in = load_inputs(o.design, {}, "", o.object, o.dimensions);
+  const Loaded in = load_inputs(o.design, {}, "", o.object, o.dimensions, false, o.package_path);
   const planner::OperatorStream stream = planner::read_operator_stream(o.input, in.eigengrasps.space);
   planner::InteractiveSettings s;
   s.planner.cone->max_distance = o.cone_distance;
@@ -83,6 +84,7 @@ int run_bench_interactive(const BenchInteractiveOptions& o) {
 Runner add_bench_interactive_flags(CLI::App& app) {
   auto o = std::make_shared<BenchInteractiveOptions>();
   app.add_option("--design", o->design, "design (with eigengrasps.yaml beside it)")->capture_default_str();
+  add_package_path_flag(app, o->package_path);
   app.add_option("--object", o->object, "object mesh")->capture_default_str();
   app.add_option("--input", o->input, "operator stream CSV (plan --interactive --input)")->capture_default_str();
   app.add_option("--dimensions", o->dimensions, "eigengrasps used (the file's first K; the thesis: 2)")

@@ -28,6 +28,7 @@ namespace {
 
 struct PoolLoadOptions {
   std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
   std::string from = data_path("pools/household-2f.yaml");
   std::string pool;   // measure this file instead of a generated one
   std::string write;  // only write the generated pool here
@@ -102,7 +103,7 @@ int run_pool_load(const PoolLoadOptions& o) {
     std::printf("%s: %llu bytes\n", o.write.c_str(), static_cast<unsigned long long>(n));
     return kOk;
   }
-  const model::HandModel m = model::load_design(o.design);
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
   std::string file = o.pool;
   std::filesystem::path scratch;
   if (file.empty()) {
@@ -150,6 +151,7 @@ int run_pool_load(const PoolLoadOptions& o) {
 Runner add_bench_pool_load_flags(CLI::App& app) {
   auto o = std::make_shared<PoolLoadOptions>();
   app.add_option("--design", o->design, "the design the pool is read against")->capture_default_str();
+  add_package_path_flag(app, o->package_path);
   app.add_option("--from", o->from, "pool whose grasps are repeated (the writer's layout)")->capture_default_str();
   app.add_option("--megabytes", o->megabytes, "size of the generated pool (10^6 bytes)")->check(CLI::Range(0.001, 250.0))->capture_default_str();
   app.add_option("--pool", o->pool, "measure this pool file instead of a generated one");

@@ -142,6 +142,7 @@ int run_plan(PlanOptions o) {
 
 struct BenchAnnealOptions {
   std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
   std::string eigengrasps;
   std::vector<std::string> objects;
   long iterations = 20000;
@@ -165,7 +166,7 @@ int run_bench_anneal(const BenchAnnealOptions& o) {
   std::printf("%-10s %9s %9s %12s %14s %12s %9s\n", "object", "wall [s]", "CPU [s]", "iter/s (CPU)",
               "us/iter (CPU)", "evals/iter", "illegal");
   for (const std::string& path : objects) {
-    const Loaded in = load_inputs(o.design, {}, o.eigengrasps, path);
+    const Loaded in = load_inputs(o.design, {}, o.eigengrasps, path, 0, false, o.package_path);
     planner::PlannerSettings ps;
     ps.annealing.iterations = o.iterations;
     ps.annealing.seed = o.seed;
@@ -253,6 +254,7 @@ Runner add_plan_command(CLI::App& app) {
 std::function<int()> add_bench_anneal_flags(CLI::App& app) {
   auto o = std::make_shared<BenchAnnealOptions>();
   app.add_option("--design", o->design, "design (with eigengrasps.yaml beside it)")->capture_default_str();
+  add_package_path_flag(app, o->package_path);
   app.add_option("--eigengrasps", o->eigengrasps, "eigengrasp file (default: beside the design)");
   app.add_option("--objects", o->objects, "object meshes (default: the five thesis objects)");
   app.add_option("--iterations", o->iterations, "annealing iterations per object")->check(CLI::Range(1L, 100000000L))->capture_default_str();
