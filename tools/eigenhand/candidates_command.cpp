@@ -97,7 +97,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   if (o.objects.empty()) throw std::invalid_argument("give at least one --object");
   if (o.objects.size() > 1 && !o.output.empty() && fs::path(o.output).extension() == ".yaml")
     throw std::invalid_argument("with several --object, -o names a folder (one pool per object)");
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("candidates", o.force);
   plan_design_inputs(plan, o.common.design, m);
   for (const auto& f : o.objects) plan.input("--object", f);
@@ -127,7 +127,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   std::string why;
   if (!s.IsValid(&why)) throw std::invalid_argument(why);
   std::vector<geometry::Mesh> meshes;
-  for (const auto& f : o.objects) meshes.push_back(load_object(f, o.common.allow_open_mesh));
+  for (const auto& f : o.objects) meshes.push_back(load_object(f, o.common.allow_open_mesh, o.common.units.metres()));
 
   std::ostringstream table;
   table << "design " << m.name << ", " << o.count << " candidates per object, " << s.threads << " thread(s)\n";
@@ -191,7 +191,7 @@ Runner add_candidates_command(CLI::App& app) {
       "Outcomes: stable, unbalanced, slip, closing_slip, closing_unbalanced, low_epsilon, no_contact, miss, ...\n"
       "Deterministic: identical files for any thread count. Exit 0, or 2 on bad input (nothing written).");
   add_closing_flags(app, o->common);
-  app.add_option("--object", o->objects, "object mesh (OBJ, OFF, STL, PLY; metres), repeatable")->required();
+  app.add_option("--object", o->objects, "object mesh (OBJ, OFF, STL, PLY; metres unless --mesh-units/--mesh-scale), repeatable")->required();
   app.add_option("-n,--count", o->count, "candidates per object")->check(finite_in(1, 100000, ""))->capture_default_str();
   app.add_option("-o,--output", o->output, "pool to write (one object) or folder (several)");
   app.add_option("--csv", o->csv, "candidate table (CSV) to write");
@@ -208,6 +208,9 @@ Runner add_candidates_command(CLI::App& app) {
     for (const auto& x : o->objects) command += " --object " + x;
     command += " --design " + o->common.design + " -n " + std::to_string(o->count);
     for (const auto& x : o->common.set) command += " --set " + x;
+    for (const auto& x : o->common.package_path) command += " --package-path " + x;
+    if (!o->common.units.units.empty()) command += " --mesh-units " + o->common.units.units;
+    if (o->common.units.scale > 0) command += " --mesh-scale " + num(o->common.units.scale);
     if (!o->output.empty()) command += " -o " + o->output;
     return run_candidates(*o, command);
   };

@@ -34,7 +34,7 @@ int run_export(const ExportOptions& o) {
     throw std::invalid_argument("give --candidate or --position/--rpy, not both");
   if (o.object.empty() && (o.candidate >= 0 || !o.position.empty() || !o.rpy.empty()))
     throw std::invalid_argument("--position, --rpy and --candidate need --object");
-  const model::HandModel m = model::load_design(o.common.design, parse_overrides(o.common.set));
+  const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("export mjcf");
   plan_design_inputs(plan, o.common.design, m);
   plan.input("--object", o.object);
@@ -51,7 +51,7 @@ int run_export(const ExportOptions& o) {
   std::string note;
   if (!o.object.empty()) {
     object = std::make_unique<validate::MjcfObject>();
-    object->mesh = load_object(o.object, o.common.allow_open_mesh);
+    object->mesh = load_object(o.object, o.common.allow_open_mesh, o.common.units.metres());
     object->density = o.density;
     if (o.candidate >= 0) {
       const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
@@ -107,7 +107,7 @@ Runner add_export_command(CLI::App& app) {
       "-n N, as `eigenhand candidates` numbers them). Meshes go to OUT.meshes/ next to OUT.xml (OBJ), or inline\n"
       "with --inline-meshes. Gravity is off unless --gravity. Every file is written atomically.");
   add_closing_flags(*mj, o->common);
-  mj->add_option("--object", o->object, "object mesh (OBJ, OFF, STL, PLY; metres)");
+  mj->add_option("--object", o->object, "object mesh (OBJ, OFF, STL, PLY; metres unless --mesh-units/--mesh-scale)");
   mj->add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->check(finite_in(-10, 10, "m"))->expected(3);
   mj->add_option("--rpy", o->rpy, "object orientation, roll pitch yaw (rad, about fixed x, y, z)")->check(finite_in(-10, 10, "rad"))->expected(3);
   mj->add_option("--candidate", o->candidate, "place the object where candidate K (0-based) starts closing")->check(finite_in(0, 99999, ""));
