@@ -30,7 +30,8 @@ add_library(eigenhand_core
   pool/random_grasps.cpp
   grasp/grasp_blocks.cpp
   grasp/feasible_grasps.cpp
-  pool/planar_objects.cpp pool/planar_builder.cpp pool/transpose.cpp pool/pool_writer.cpp
+  pool/planar_objects.cpp pool/planar_builder.cpp pool/planar_outline.cpp pool/transpose.cpp pool/pool_writer.cpp
+  geometry/shapes.cpp  # link collision meshes: the planar builder and the pool loader's geometry check read them
 )
 target_include_directories(eigenhand_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model eigenhand_mesh)
@@ -65,11 +66,11 @@ add_library(eigenhand_quality quality/gws.cpp quality/strict_closure.cpp quality
 target_include_directories(eigenhand_quality PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_quality PUBLIC eigenhand_core eigenhand_solvers PRIVATE Qhull::qhull_r nlohmann_json::nlohmann_json)
 
-# eigenhand_geometry: link collision meshes from the URDF, FCL distance queries.
+# eigenhand_geometry: FCL distance queries on the link collision meshes (geometry/shapes.cpp, in eigenhand_core).
 find_package(fcl 0.7 REQUIRED CONFIG)
-add_library(eigenhand_geometry geometry/shapes.cpp geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/box_triangle_distance.cpp)
+add_library(eigenhand_geometry geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/box_triangle_distance.cpp)
 target_include_directories(eigenhand_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-# TinyXML (zlib licence; liburdfdom-dev depends on it): shapes.cpp re-reads the
+# TinyXML (zlib licence; liburdfdom-dev depends on it): shapes.cpp (in eigenhand_core) re-reads the
 # URDF's <collision> elements, which urdfdom drops silently when it cannot parse them.
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)

@@ -3,27 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
+#include "lib/geometry/shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/kinematics.hpp"
+#include "lib/pool/planar_outline.hpp"
 
 namespace eigenhand::pool {
-
-PlanarGeometry planar_geometry(const model::HandModel& m) {
-  PlanarGeometry g;
-  auto param = [&](const char* name, double fallback) {
-    const auto it = m.parameter_index.find(name);
-    return it == m.parameter_index.end() ? fallback : m.parameters[static_cast<std::size_t>(it->second)].value;
-  };
-  const double r = param("r", 0.004), d = param("d", 0.032), w = param("w", 0.06);
-  g.link_y0 = r;
-  g.link_y1 = r + d;
-  g.palm_x0 = -0.5 * w - g.link_half_width;
-  g.palm_x1 = 0.5 * w + g.link_half_width;
-  return g;
-}
 
 std::vector<PlanarFinger> planar_fingers(const model::HandModel& m) {
   std::vector<PlanarFinger> fingers;
@@ -65,6 +54,128 @@ std::vector<PlanarFinger> planar_fingers(const model::HandModel& m) {
   return fingers;
 }
 
+Eigen::Vector2d PlanarFace::at(double s) const {
+  const int other = 1 - along;
+  Eigen::Vector2d p;
+  p[along] = s;
+  p[other] = normal[along] == 0.0 ? a[other] : a[other] - normal[along] * (s - a[along]) / normal[other];
+  return p;
+}
+
+namespace {
+
+// The line of link `name`'s <link> element in the URDF (0 if not found), for errors.
+int link_line(const std::string& urdf_file, const std::string& name) {
+  std::ifstream in(urdf_file);
+  int n = 0;
+  const std::string key = "name=\"" + name + "\"";
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    const auto at = line.find("<link");
+    if (at != std::string::npos && line.find(key, at) != std::string::npos) return n;
+  }
+  return 0;
+}
+
+// The outward normal of edge a -> b of a counterclockwise polygon, exact
+// when the edge is axis-aligned.
+Eigen::Vector2d edge_normal(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d e = b - a;
+  if (e.x() == 0.0) return {e.y() > 0 ? 1.0 : -1.0, 0.0};
+  if (e.y() == 0.0) return {0.0, e.x() > 0 ? -1.0 : 1.0};
+  return Eigen::Vector2d(e.y(), -e.x()).normalized();
+}
+
+PlanarFace make_face(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  PlanarFace f;
+  f.a = a;
+  f.b = b;
+  f.normal = edge_normal(a, b);
+  f.along = std::abs(b.x() - a.x()) > std::abs(b.y() - a.y()) ? 0 : 1;
+  f.lo = std::min(a[f.along], b[f.along]);
+  f.hi = std::max(a[f.along], b[f.along]);
+  const Eigen::Vector2d& hi_end = a[f.along] >= b[f.along] ? a : b;
+  const Eigen::Vector2d& lo_end = a[f.along] >= b[f.along] ? b : a;
+  f.tip_at_hi = hi_end.norm() >= lo_end.norm();
+  return f;
+}
+
+// The edge of `outline` whose outward normal is nearest `direction` (unit).
+int best_edge(const Polygon2& outline, const Eigen::Vector2d& direction, double* dot) {
+  int best = -1;
+  *dot = -2;
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const double d = edge_normal(outline[i], outline[(i + 1) % outline.size()]).dot(direction);
+    if (d > *dot) {
+      *dot = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+PlanarGeometry planar_geometry(const model::HandModel& m, const std::vector<PlanarFinger>& fingers) {
+  const std::vector<geometry::Mesh> meshes = geometry::load_link_meshes(m);
+  PlanarGeometry g;
+  g.outlines.resize(m.links.size());
+  g.inner.resize(m.links.size());
+  auto outline_of = [&](int link, const char* role) {
+    const std::string& name = m.links[static_cast<std::size_t>(link)].name;
+    const geometry::Mesh& mesh = meshes[static_cast<std::size_t>(link)];
+    if (mesh.triangles.rows() == 0)
+      throw io::InputError(m.urdf_file, link_line(m.urdf_file, name),
+                           "link '" + name + "' (" + role + ") has no collision geometry: the planar builder closes the hand on its "
+                           "collision shapes (add a <collision> with a box, cylinder, sphere or mesh to the link)");
+    Polygon2 o = section_outline(mesh);
+    if (o.empty())
+      throw io::InputError(m.urdf_file, link_line(m.urdf_file, name),
+                           "link '" + name + "' (" + role + "): its collision geometry does not meet the hand's plane z = 0 in an "
+                           "area (move its <collision> <origin> so that it spans z = 0)");
+    return o;
+  };
+  for (const PlanarFinger& f : fingers)
+    for (const int l : f.links) {
+      const std::string& name = m.links[static_cast<std::size_t>(l)].name;
+      Polygon2 o = outline_of(l, "a finger link");
+      Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+      for (const auto& v : o) centroid += v;
+      centroid /= static_cast<double>(o.size());
+      if (!(centroid.norm() > 1e-9))
+        throw io::InputError(m.urdf_file, link_line(m.urdf_file, name),
+                             "link '" + name + "': its collision outline is centred on its joint, so it has no inner side to "
+                             "close with (the outline must extend from the joint along the finger)");
+      const Eigen::Vector2d u = centroid.normalized();
+      // a_z z x u, with a_z = -inner_sign: the way a positive angle moves the link.
+      const Eigen::Vector2d inward = -f.inner_sign * Eigen::Vector2d(-u.y(), u.x());
+      double dot = 0;
+      const int e = best_edge(o, inward, &dot);
+      if (!(dot > 0.5))
+        throw io::InputError(m.urdf_file, link_line(m.urdf_file, name),
+                             "link '" + name + "': its collision outline has no flat face toward its inner side (within 60 degrees "
+                             "of the direction a positive joint angle moves it); give it a box or a flat-sided mesh");
+      g.inner[static_cast<std::size_t>(l)] = make_face(o[static_cast<std::size_t>(e)], o[(static_cast<std::size_t>(e) + 1) % o.size()]);
+      g.outlines[static_cast<std::size_t>(l)] = std::move(o);
+    }
+  Polygon2 palm = outline_of(0, "the palm, the root link");
+  double dot = 0;
+  const int e = best_edge(palm, Eigen::Vector2d(0.0, 1.0), &dot);
+  const Eigen::Vector2d& a = palm[static_cast<std::size_t>(e)];
+  const Eigen::Vector2d& b = palm[(static_cast<std::size_t>(e) + 1) % palm.size()];
+  if (a.y() != b.y() || dot != 1.0)
+    throw io::InputError(m.urdf_file, link_line(m.urdf_file, m.links[0].name),
+                         "link '" + m.links[0].name + "' (the palm): its collision outline has no flat face toward +y for objects "
+                         "to rest on (give it a box with faces along x and y)");
+  g.palm_x0 = std::min(a.x(), b.x());
+  g.palm_x1 = std::max(a.x(), b.x());
+  g.palm_y1 = a.y();
+  g.outlines[0] = std::move(palm);
+  return g;
+}
+
+PlanarGeometry planar_geometry(const model::HandModel& m) { return planar_geometry(m, planar_fingers(m)); }
+
 PlacedShape place_object(const PlanarObject& obj, const PlanarPlacement& p, const PlanarGeometry& g) {
   if (!p.on_palm) return PlacedShape(obj.shape, Eigen::Vector2d(p.x, *p.y), p.rotation);
   // Lowest point of the object placed at y = 0, lifted to the palm's top face.
@@ -84,14 +195,11 @@ Pose2 pose2(const Eigen::Isometry3d& T) { return {T.linear().topLeftCorner<2, 2>
 
 }  // namespace
 
-Polygon2 link_box(const std::vector<Eigen::Isometry3d>& poses, int link, const PlanarGeometry& g) {
+Polygon2 link_outline(const std::vector<Eigen::Isometry3d>& poses, int link, const PlanarGeometry& g) {
   const Pose2 p = pose2(poses[static_cast<std::size_t>(link)]);
-  const double h = g.link_half_width;
-  Polygon2 box;
-  for (const Eigen::Vector2d& c : {Eigen::Vector2d(-h, g.link_y0), Eigen::Vector2d(h, g.link_y0), Eigen::Vector2d(h, g.link_y1),
-                                   Eigen::Vector2d(-h, g.link_y1)})
-    box.push_back(p.t + p.R * c);
-  return box;
+  Polygon2 out;
+  for (const Eigen::Vector2d& c : g.outlines[static_cast<std::size_t>(link)]) out.push_back(p.t + p.R * c);
+  return out;
 }
 
 namespace {
@@ -99,27 +207,29 @@ namespace {
 // Contacts of `link` with the object, if its inner face is what touches;
 // otherwise an empty list and `why`.
 std::vector<Contact> face_contacts(const model::HandModel& m, const std::vector<Eigen::Isometry3d>& poses, int link,
-                                   double inner_sign, const PlacedShape& shape, const PlanarObject& obj,
-                                   const PlanarGeometry& g, double tol, std::string* why) {
+                                   const PlacedShape& shape, const PlanarObject& obj, const PlanarGeometry& g, double tol,
+                                   std::string* why) {
   const Pose2 p = pose2(poses[static_cast<std::size_t>(link)]);
-  const Eigen::Vector2d n = p.R * Eigen::Vector2d(inner_sign, 0.0);  // face normal, into the object
-  const double face_x = inner_sign * g.link_half_width;
+  const PlanarFace& face = g.inner[static_cast<std::size_t>(link)];
+  const Eigen::Vector2d n = p.R * face.normal;  // face normal, into the object
   const std::string& name = m.links[static_cast<std::size_t>(link)].name;
   const std::vector<Eigen::Vector2d> sup = shape.support_points(-n);
-  std::vector<double> ys, gaps;
+  std::vector<double> ss, gaps;
   for (const auto& s : sup) {
     const Eigen::Vector2d local = p.R.transpose() * (s - p.t);
-    gaps.push_back(inner_sign * (local.x() - face_x));
-    ys.push_back(local.y());
+    gaps.push_back(face.normal.dot(local - face.a));
+    ss.push_back(local[face.along]);
   }
-  std::sort(ys.begin(), ys.end());
-  if (ys.front() > g.link_y1 + tol || ys.back() < g.link_y0 - tol) {
-    const bool tip = ys.front() > g.link_y1;
-    char buf[200];
+  std::sort(ss.begin(), ss.end());
+  if (ss.front() > face.hi + tol || ss.back() < face.lo - tol) {
+    const bool beyond_hi = ss.front() > face.hi;
+    const bool tip = beyond_hi == face.tip_at_hi;
+    char buf[240];
     std::snprintf(buf, sizeof buf,
                   "link %s touches the object with the %s corner of its inner face (the object's tangent point on the face line is at "
-                  "y = %.4f m, the face spans [%.4f, %.4f])",
-                  name.c_str(), tip ? "tip" : "base", tip ? ys.front() : ys.back(), g.link_y0, g.link_y1);
+                  "%c = %.4f m, the face spans [%.4f, %.4f])",
+                  name.c_str(), tip ? "tip" : "base", face.along == 0 ? 'x' : 'y', beyond_hi ? ss.front() : ss.back(), face.lo,
+                  face.hi);
     *why = buf;
     return {};
   }
@@ -128,16 +238,17 @@ std::vector<Contact> face_contacts(const model::HandModel& m, const std::vector<
       *why = "link " + name + " first touches the object with its tip, base or outer side, not its inner face";
       return {};
     }
-  const double lo = std::max(ys.front(), g.link_y0), hi = std::min(ys.back(), g.link_y1);
+  const double lo = std::max(ss.front(), face.lo), hi = std::min(ss.back(), face.hi);
   std::vector<double> at;
   if (hi - lo > tol) at = {lo, hi};
-  else at = {std::clamp(0.5 * (lo + hi), g.link_y0, g.link_y1)};
+  else at = {std::clamp(0.5 * (lo + hi), face.lo, face.hi)};
   std::vector<Contact> out;
-  for (const double y : at) {
+  for (const double s : at) {
     Contact c;
     c.link = link;
-    c.position = Eigen::Vector3d(face_x, y, 0.0);
-    c.normal = Eigen::Vector3d(inner_sign, 0.0, 0.0);
+    const Eigen::Vector2d q = face.at(s);
+    c.position = Eigen::Vector3d(q.x(), q.y(), 0.0);
+    c.normal = Eigen::Vector3d(face.normal.x(), face.normal.y(), 0.0);
     c.friction = obj.friction;
     c.model = obj.model;
     c.torsion = obj.model == model::ContactModel::soft ? obj.torsion : 0.0;
@@ -154,10 +265,9 @@ std::string fmt_angle(double v) {
 
 }  // namespace
 
-PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, const PlanarPlacement& p, int index,
-                         const std::string& file, const PlanarBuildSettings& s) {
-  const PlanarGeometry g = planar_geometry(m);
-  const std::vector<PlanarFinger> fingers = planar_fingers(m);
+PlanarGrasp close_planar(const model::HandModel& m, const std::vector<PlanarFinger>& fingers, const PlanarGeometry& g,
+                         const PlanarObject& obj, const PlanarPlacement& p, int index, const std::string& file,
+                         const PlanarBuildSettings& s) {
   const PlacedShape shape = place_object(obj, p, g);
   const double tol = s.contact_tolerance;
   auto bad = [&](const std::string& why) { throw io::InputError(file, p.line, obj.name + ": " + why); };
@@ -204,7 +314,7 @@ PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, con
   model::forward_kinematics(m, q, poses);
   for (const PlanarFinger& f : fingers)
     for (const int l : f.links)
-      if (shape.separation(link_box(poses, l, g)) <= tol)
+      if (shape.separation(link_outline(poses, l, g)) <= tol)
         bad("at the start posture link " + m.links[static_cast<std::size_t>(l)].name +
             " already touches or overlaps the object; move the object or open the finger with 'start'");
 
@@ -253,7 +363,7 @@ PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, con
         q[dof] = t;
         model::forward_kinematics(m, q, poses);
         double sep = std::numeric_limits<double>::infinity();
-        for (std::size_t k = j; k < n; ++k) sep = std::min(sep, shape.separation(link_box(poses, f.links[k], g)));
+        for (std::size_t k = j; k < n; ++k) sep = std::min(sep, shape.separation(link_outline(poses, f.links[k], g)));
         return sep;
       };
       double t = q[dof], lo = 0, hi = 0;
@@ -282,12 +392,12 @@ PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, con
       min_sep(hi);
       std::vector<std::size_t> touching;
       for (std::size_t k = j; k < n; ++k)
-        if (shape.separation(link_box(poses, f.links[k], g)) <= 0) touching.push_back(k);
+        if (shape.separation(link_outline(poses, f.links[k], g)) <= 0) touching.push_back(k);
       min_sep(lo);
       if (touching.empty()) touching.push_back(n - 1);  // cannot happen: min_sep(hi) <= 0
       for (const std::size_t k : touching) {
         std::string why;
-        const std::vector<Contact> c = face_contacts(m, poses, f.links[k], f.inner_sign, shape, obj, g, tol, &why);
+        const std::vector<Contact> c = face_contacts(m, poses, f.links[k], shape, obj, g, tol, &why);
         if (c.empty()) return reject(why);
         contacts.insert(contacts.end(), c.begin(), c.end());
         if (k + 1 != n) pinch = false;
@@ -303,13 +413,13 @@ PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, con
   model::forward_kinematics(m, q, poses);
   for (const PlanarFinger& f : fingers)
     for (const int l : f.links)
-      if (shape.separation(link_box(poses, l, g)) < -tol)
+      if (shape.separation(link_outline(poses, l, g)) < -tol)
         return reject("link " + m.links[static_cast<std::size_t>(l)].name + " passes through the object");
   for (std::size_t a = 0; a < fingers.size(); ++a)
     for (std::size_t b = a + 1; b < fingers.size(); ++b)
       for (const int la : fingers[a].links)
         for (const int lb : fingers[b].links)
-          if (convex_separation(link_box(poses, la, g), link_box(poses, lb, g)) < -tol)
+          if (convex_separation(link_outline(poses, la, g), link_outline(poses, lb, g)) < -tol)
             return reject("the fingers collide (links " + m.links[static_cast<std::size_t>(la)].name + " and " +
                           m.links[static_cast<std::size_t>(lb)].name + " overlap)");
 
@@ -319,13 +429,21 @@ PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, con
   return out;
 }
 
+PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, const PlanarPlacement& p, int index,
+                         const std::string& file, const PlanarBuildSettings& s) {
+  const std::vector<PlanarFinger> fingers = planar_fingers(m);
+  return close_planar(m, fingers, planar_geometry(m, fingers), obj, p, index, file, s);
+}
+
 std::vector<PlanarGrasp> build_planar_grasps(const model::HandModel& m, const PlanarObjects& objects, const PlanarBuildSettings& s) {
   if (objects.design && *objects.design != m.name)
     throw io::InputError(objects.file, objects.design_line, "objects are meant for design '" + *objects.design + "', not '" + m.name + "'");
+  const std::vector<PlanarFinger> fingers = planar_fingers(m);
+  const PlanarGeometry g = planar_geometry(m, fingers);
   std::vector<PlanarGrasp> out;
   for (const PlanarObject& obj : objects.objects) {
     int index = 0;
-    for (const PlanarPlacement& p : obj.placements) out.push_back(close_planar(m, obj, p, ++index, objects.file, s));
+    for (const PlanarPlacement& p : obj.placements) out.push_back(close_planar(m, fingers, g, obj, p, ++index, objects.file, s));
   }
   return out;
 }

@@ -15,11 +15,19 @@
 // The fingers close independently (a pulley lets one finger flex on while the
 // other is blocked).
 //
-// Geometry is exact and 2-D (docs/conventions.md): link boxes
-// x in [-hw, hw], y in [r, r + d] in the link frame, with the inner face on
-// the side a positive joint angle moves the link toward; the palm box in the
-// base frame. For each turning joint the touch angle is the first root of the
-// separation between the object and the boxes of the links it carries
+// Geometry is exact and 2-D, read from the design's URDF (docs/conventions.md,
+// "Planar pools"): each link's shape is the outline of its collision geometry
+// in the plane z = 0 (planar_outline.hpp: for boxes exactly the box; for
+// cylinders, spheres and meshes the convex hull of their tessellated
+// section), with the design's `links: {length:}` stretch applied
+// (geometry::load_link_meshes); the palm's is the root link's. A link's inner
+// face is the edge of its outline whose outward normal is nearest the inner
+// direction: the way a positive joint angle moves the link, a_z z x u with
+// a_z the joint axis's z and u the unit vector from the joint to the
+// outline's centroid (for gripper2f's left finger, axis -z and u = +y: the
+// face x = +w/2). The palm's top face is the edge of its outline facing +y.
+// For each turning joint the touch angle is the first root of the
+// separation between the object and the outlines of the links it carries
 // (PlacedShape::separation, which has the sign of the signed distance): a
 // scan in steps of `scan_step` brackets the first sign change, bisection
 // narrows it to `angle_tolerance` (1e-12 rad; at the fingertip's 0.12 m reach
@@ -28,13 +36,13 @@
 // on the face line (within `contact_tolerance`) and inside the face's extent;
 // a touch by a link's tip, outer side or a face-end corner rejects the
 // closing, as does a finger that closes fully without touching, a link
-// passing through the object, or the two fingers overlapping.
+// passing through the object, or two fingers overlapping.
 //
 // Contacts: at the touching point of the inner face, normal = the face normal
 // (into the object), both in the link frame, z = 0; a flat object edge lying
 // flush on a face gives two contacts at the ends of the overlapping segment.
 // A palm contact (normal +y) wherever the object rests on the palm's top face
-// y = 0 (choose it by placement: on_palm: true). object_origin = the object's
+// (choose it by placement: on_palm: true). object_origin = the object's
 // centre. Contact friction, model and torsion come from the object.
 #pragma once
 
@@ -48,27 +56,43 @@
 
 namespace eigenhand::pool {
 
-struct PlanarGeometry {
-  double link_half_width = 0.006;             // box x in [-hw, hw] in the link frame
-  double link_y0 = 0.004, link_y1 = 0.036;    // box y in [r, r + d]
-  double palm_x0 = -0.036, palm_x1 = 0.036;   // palm box in the base frame
-  double palm_y0 = -0.02, palm_y1 = 0.0;      // top face y = palm_y1
-};
-
-// The conventions' geometry, with r, d and w taken from the design's
-// parameters of those names when it has them.
-PlanarGeometry planar_geometry(const model::HandModel& m);
-
 struct PlanarFinger {
   std::string name;       // prefix of its joints' names ("left" for left_1..left_3)
   std::vector<int> dofs;  // proximal to distal
   std::vector<int> links;  // the child link of each of those joints
-  double inner_sign = 1;  // inner face at x = inner_sign * hw, normal (inner_sign, 0, 0), link frame
+  double inner_sign = 1;  // -z component of its joints' axes: +1 when a positive angle turns them clockwise
 };
 
 // The serial fingers of a planar hand: chains of revolute joints about +-z
 // starting at the root. Throws std::invalid_argument otherwise.
 std::vector<PlanarFinger> planar_fingers(const model::HandModel& m);
+
+// A flat face of a link's outline, in the link frame.
+struct PlanarFace {
+  Eigen::Vector2d a, b;       // its ends
+  Eigen::Vector2d normal;     // unit, out of the link (exact for axis-aligned faces)
+  int along = 1;              // the coordinate that runs along it (0: x, 1: y): the larger of |b - a|'s
+  double lo = 0, hi = 0;      // that coordinate's range on the face
+  bool tip_at_hi = true;      // the end at `hi` is the one farther from the link's origin (its joint)
+  // The point of the face's line whose `along` coordinate is s (the other
+  // coordinate taken from the line, exactly a's when the face is axis-aligned).
+  Eigen::Vector2d at(double s) const;
+};
+
+struct PlanarGeometry {
+  std::vector<Polygon2> outlines;  // per link (model.links), in its frame, counterclockwise; empty if not used
+  std::vector<PlanarFace> inner;   // per link: a finger link's inner face
+  double palm_x0 = 0, palm_x1 = 0;  // the palm's top face in the base frame: x in [palm_x0, palm_x1]
+  double palm_y1 = 0;               // at y = palm_y1, normal +y
+};
+
+// The outlines and faces of the design's collision geometry. Throws
+// io::InputError (the URDF, the link's line) for a finger link or palm
+// without collision geometry, one that does not meet the plane z = 0, a link
+// whose outline has no face on its inner side, or a palm without a flat face
+// toward +y.
+PlanarGeometry planar_geometry(const model::HandModel& m, const std::vector<PlanarFinger>& fingers);
+PlanarGeometry planar_geometry(const model::HandModel& m);
 
 struct PlanarBuildSettings {
   double scan_step = 0.002;          // rad: sweep step that brackets the first touch
@@ -85,16 +109,20 @@ struct PlanarGrasp {
   bool palm = false;    // the object rests on the palm (palm contacts)
 };
 
-// The object placed in the base frame (on_palm resolved: bottom at y = 0).
+// The object placed in the base frame (on_palm resolved: its bottom on the palm's top face).
 PlacedShape place_object(const PlanarObject& obj, const PlanarPlacement& p, const PlanarGeometry& g);
 
-// A link's collision box in the base frame (counterclockwise corners).
-Polygon2 link_box(const std::vector<Eigen::Isometry3d>& poses, int link, const PlanarGeometry& g);
+// A link's outline in the base frame (counterclockwise corners).
+Polygon2 link_outline(const std::vector<Eigen::Isometry3d>& poses, int link, const PlanarGeometry& g);
 
 // Closes the fingers on one placement. Throws io::InputError (file, the
 // placement's line) if the start posture is invalid or already overlaps the
 // object, or if the object reaches below the palm's top face; a closing that
-// goes wrong is returned with closed = false and the reason.
+// goes wrong is returned with closed = false and the reason. The first form
+// reads the geometry from the design's URDF on every call.
+PlanarGrasp close_planar(const model::HandModel& m, const std::vector<PlanarFinger>& fingers, const PlanarGeometry& g,
+                         const PlanarObject& obj, const PlanarPlacement& p, int index, const std::string& file,
+                         const PlanarBuildSettings& s = {});
 PlanarGrasp close_planar(const model::HandModel& m, const PlanarObject& obj, const PlanarPlacement& p, int index,
                          const std::string& file, const PlanarBuildSettings& s = {});
 

@@ -120,7 +120,7 @@ int dof(const char* joint) { return M().joints[static_cast<std::size_t>(M().join
     EXPECT_NEAR(nb.dot(pb.head<2>()), -shape.support_value(-nb), 1e-9) << name;
   }
   for (std::size_t l = 1; l < M().links.size(); ++l)
-    EXPECT_GE(shape.separation(pool::link_box(poses, static_cast<int>(l), geo)), -1e-9) << M().links[l].name;
+    EXPECT_GE(shape.separation(pool::link_outline(poses, static_cast<int>(l), geo)), -1e-9) << M().links[l].name;
 }
 
 
