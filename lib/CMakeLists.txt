@@ -24,7 +24,7 @@ add_library(eigenhand_core
   model/kinematics.cpp
   model/tendon.cpp
   model/urdf_structure.cpp
-  pool/pool_loader.cpp
+  pool/pool_loader.cpp pool/contact_geometry_check.cpp
   contact/wrench_samples.cpp
   contact/soft_finger.cpp
   pool/random_grasps.cpp

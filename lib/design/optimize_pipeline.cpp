@@ -22,7 +22,9 @@ void load_pools(const OptimizeSpec& spec, const model::HandModel& m, OptimizeOut
   std::map<std::string, std::string> first_file;  // grasp id -> pool file
   std::set<std::string> objects;
   for (const WeightedPool& wp : spec.pools) {
-    pool::Pool p = pool::load_pool(wp.path, m);
+    pool::PoolLoadOptions load;
+    load.check_geometry = spec.geometry_check;
+    pool::Pool p = pool::load_pool(wp.path, m, load);
     if (o.pool.grasps.empty() && o.pool.file.empty()) {
       o.pool.file = p.file;
       o.pool.design = p.design;

@@ -67,7 +67,7 @@ double smallest_value(const model::LinearExpr& e, const model::HandModel& m, con
 OptimizeSpec load_optimize_spec(const std::string& path) {
   const Node root = Node::load_file(path);
   root.expect_map({"format", "design", "pool", "pools", "object_weights", "objective", "rounds", "transpose", "free", "bounds",
-                   "equalities", "baseline", "grasp_force", "tendon_force", "backend", "output", "strict"});
+                   "equalities", "baseline", "grasp_force", "tendon_force", "backend", "output", "strict", "geometry_check"});
   const Node fmt = root.at("format");
   if (fmt.as_string() != "eigenhand-optimize/1") fmt.fail("unsupported format '" + fmt.as_string() + "' (expected eigenhand-optimize/1)");
   OptimizeSpec s;
@@ -113,6 +113,7 @@ OptimizeSpec load_optimize_spec(const std::string& path) {
   s.output = relative_to(path, root.at("output").as_string());
   if (const auto t = root.get("transpose")) s.transpose = t->as_bool();
   if (const auto t = root.get("strict")) s.strict = t->as_bool();
+  if (const auto t = root.get("geometry_check")) s.geometry_check = t->as_bool();
   if (const auto f = root.get("free"))
     for (const Node& n : f->items()) s.free.push_back(n.as_string());
   if (const auto b = root.get("bounds"))

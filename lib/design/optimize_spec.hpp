@@ -40,6 +40,7 @@ struct OptimizeSpec {
   double tendon_force = 1.0;
   DesignBackend backend = DesignBackend::ipm;  // ipopt: the reference (same optimum to ~1e-11 relative on the shipped pools, 20-50x slower)
   bool strict = false;
+  bool geometry_check = true;  // check every pool contact against its link's collision geometry (lib/pool/contact_geometry_check.hpp)
 };
 
 // Throws io::InputError (FILE:LINE).

@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <map>
 #include <limits>
 #include <stdexcept>
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/xml_text.hpp"
 #include "lib/model/kinematics.hpp"
+#include "lib/model/urdf_structure.hpp"
 #include "lib/pool/planar_outline.hpp"
 
 namespace eigenhand::pool {
@@ -64,17 +66,9 @@ Eigen::Vector2d PlanarFace::at(double s) const {
 
 namespace {
 
-// The line of link `name`'s <link> element in the URDF (0 if not found), for errors.
-int link_line(const std::string& urdf_file, const std::string& name) {
-  std::ifstream in(urdf_file);
-  int n = 0;
-  const std::string key = "name=\"" + name + "\"";
-  for (std::string line; std::getline(in, line);) {
-    ++n;
-    const auto at = line.find("<link");
-    if (at != std::string::npos && line.find(key, at) != std::string::npos) return n;
-  }
-  return 0;
+// The line of each <link> element in the URDF, for errors.
+std::map<std::string, int> link_lines(const model::HandModel& m) {
+  return model::check_urdf_structure(m.urdf_file, io::read_xml_text(m.urdf_file)).links;
 }
 
 // The outward normal of edge a -> b of a counterclockwise polygon, exact
@@ -118,6 +112,11 @@ int best_edge(const Polygon2& outline, const Eigen::Vector2d& direction, double*
 
 PlanarGeometry planar_geometry(const model::HandModel& m, const std::vector<PlanarFinger>& fingers) {
   const std::vector<geometry::Mesh> meshes = geometry::load_link_meshes(m);
+  const std::map<std::string, int> lines = link_lines(m);
+  auto line_of = [&](const std::string& name) {
+    const auto it = lines.find(name);
+    return it == lines.end() ? 0 : it->second;
+  };
   PlanarGeometry g;
   g.outlines.resize(m.links.size());
   g.inner.resize(m.links.size());
@@ -125,12 +124,12 @@ PlanarGeometry planar_geometry(const model::HandModel& m, const std::vector<Plan
     const std::string& name = m.links[static_cast<std::size_t>(link)].name;
     const geometry::Mesh& mesh = meshes[static_cast<std::size_t>(link)];
     if (mesh.triangles.rows() == 0)
-      throw io::InputError(m.urdf_file, link_line(m.urdf_file, name),
+      throw io::InputError(m.urdf_file, line_of(name),
                            "link '" + name + "' (" + role + ") has no collision geometry: the planar builder closes the hand on its "
                            "collision shapes (add a <collision> with a box, cylinder, sphere or mesh to the link)");
     Polygon2 o = section_outline(mesh);
     if (o.empty())
-      throw io::InputError(m.urdf_file, link_line(m.urdf_file, name),
+      throw io::InputError(m.urdf_file, line_of(name),
                            "link '" + name + "' (" + role + "): its collision geometry does not meet the hand's plane z = 0 in an "
                            "area (move its <collision> <origin> so that it spans z = 0)");
     return o;
@@ -143,7 +142,7 @@ PlanarGeometry planar_geometry(const model::HandModel& m, const std::vector<Plan
       for (const auto& v : o) centroid += v;
       centroid /= static_cast<double>(o.size());
       if (!(centroid.norm() > 1e-9))
-        throw io::InputError(m.urdf_file, link_line(m.urdf_file, name),
+        throw io::InputError(m.urdf_file, line_of(name),
                              "link '" + name + "': its collision outline is centred on its joint, so it has no inner side to "
                              "close with (the outline must extend from the joint along the finger)");
       const Eigen::Vector2d u = centroid.normalized();
@@ -152,7 +151,7 @@ PlanarGeometry planar_geometry(const model::HandModel& m, const std::vector<Plan
       double dot = 0;
       const int e = best_edge(o, inward, &dot);
       if (!(dot > 0.5))
-        throw io::InputError(m.urdf_file, link_line(m.urdf_file, name),
+        throw io::InputError(m.urdf_file, line_of(name),
                              "link '" + name + "': its collision outline has no flat face toward its inner side (within 60 degrees "
                              "of the direction a positive joint angle moves it); give it a box or a flat-sided mesh");
       g.inner[static_cast<std::size_t>(l)] = make_face(o[static_cast<std::size_t>(e)], o[(static_cast<std::size_t>(e) + 1) % o.size()]);
@@ -164,7 +163,7 @@ PlanarGeometry planar_geometry(const model::HandModel& m, const std::vector<Plan
   const Eigen::Vector2d& a = palm[static_cast<std::size_t>(e)];
   const Eigen::Vector2d& b = palm[(static_cast<std::size_t>(e) + 1) % palm.size()];
   if (a.y() != b.y() || dot != 1.0)
-    throw io::InputError(m.urdf_file, link_line(m.urdf_file, m.links[0].name),
+    throw io::InputError(m.urdf_file, line_of(m.links[0].name),
                          "link '" + m.links[0].name + "' (the palm): its collision outline has no flat face toward +y for objects "
                          "to rest on (give it a box with faces along x and y)");
   g.palm_x0 = std::min(a.x(), b.x());

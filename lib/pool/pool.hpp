@@ -41,15 +41,20 @@ struct Pool {
   std::vector<Grasp> grasps;
 };
 
-// The caps load_pool enforces; the defaults are the documented ones
-// (lib/io/input_limits.hpp). Tests lower them to reach them with small files.
-struct PoolCaps {
+// How load_pool reads a pool: the caps it enforces (the defaults are the
+// documented ones, lib/io/input_limits.hpp; tests lower them to reach them
+// with small files) and whether it checks every contact against its link's
+// collision geometry (lib/pool/contact_geometry_check.hpp; on by default,
+// `--no-geometry-check` in the commands turns it off).
+struct PoolLoadOptions {
   std::uint64_t grasps = io::limits::kMaxGraspsPerPool;
   std::uint64_t contacts_per_grasp = io::limits::kMaxContactsPerGrasp;
+  bool check_geometry = true;
 };
+using PoolCaps = PoolLoadOptions;
 
 // Reads and checks a pool against `model`, grasp by grasp (only one grasp's
 // YAML is held at a time). Throws io::InputError (FILE:LINE).
-Pool load_pool(const std::string& path, const model::HandModel& model, const PoolCaps& caps = {});
+Pool load_pool(const std::string& path, const model::HandModel& model, const PoolLoadOptions& options = {});
 
 }  // namespace eigenhand::pool

@@ -7,6 +7,7 @@
 #include "lib/io/input_limits.hpp"
 #include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
+#include "lib/pool/contact_geometry_check.hpp"
 #include "lib/pool/pool.hpp"
 
 namespace eigenhand::pool {
@@ -272,8 +273,9 @@ void read_root_value(const std::string& key, const Node& value, const model::Han
 // The pool is read grasp by grasp (io::Node::load_file with a streamed
 // `grasps`): only one grasp's YAML is held at a time, next to the compact
 // structs already read.
-Pool load_pool(const std::string& path, const model::HandModel& m, const PoolCaps& caps) {
+Pool load_pool(const std::string& path, const model::HandModel& m, const PoolLoadOptions& caps) {
   Pool p;
+  ContactGeometryCheck geometry(m, caps.check_geometry);
   p.file = path;
   std::unordered_set<std::string> ids;
   Node::Streamed streamed;
@@ -291,6 +293,7 @@ Pool load_pool(const std::string& path, const model::HandModel& m, const PoolCap
     if (index >= caps.grasps) g.fail("the pool holds more than " + std::to_string(caps.grasps) + " grasps (the limit; split it)");
     Grasp grasp = read_grasp(g, m, caps.contacts_per_grasp);
     if (!ids.insert(grasp.id).second) g.at("id").fail("duplicate grasp id '" + grasp.id + "'");
+    geometry.check(path, grasp);
     p.grasps.push_back(std::move(grasp));
   };
   streamed.on_restart = [&] {

@@ -21,6 +21,7 @@ struct AnalyzeOptions {
   std::string json, csv, backend = "active_set";
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool quiet = false;
+  bool no_geometry_check = false;
 };
 
 int run_analyze(const AnalyzeOptions& o) {
@@ -30,7 +31,9 @@ int run_analyze(const AnalyzeOptions& o) {
   plan.input("--pool", o.pool);
   plan.file("--json", o.json);
   plan.file("--csv", o.csv);
-  const pool::Pool p = pool::load_pool(o.pool, m);
+  pool::PoolLoadOptions load;
+  load.check_geometry = !o.no_geometry_check;
+  const pool::Pool p = pool::load_pool(o.pool, m, load);
   analysis::PoolAnalysisSettings s;
   s.threads = o.threads;
   if (o.tendon_force >= 0) s.equilibrium.tendon_force = o.tendon_force;
@@ -68,6 +71,7 @@ Runner add_analyze_command(CLI::App& app) {
       ->check(CLI::IsMember({"active_set", "ipopt"}))
       ->capture_default_str();
   app.add_option("--threads", o->threads, "worker threads")->check(finite_in(1, 1024, ""))->capture_default_str();
+  add_no_geometry_check_flag(app, o->no_geometry_check);
   app.add_flag("--quiet,-q", o->quiet, "no table, no progress");
   return [o] { return run_analyze(*o); };
 }

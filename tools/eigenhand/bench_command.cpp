@@ -115,6 +115,7 @@ struct BenchOptimizeOptions {
   std::vector<int> sizes = {140, 2000, 20000};
   std::vector<std::string> backends = {"ipopt", "ipm"};
   double skip_ipopt_above = 1e9;
+  bool no_geometry_check = false;
 };
 
 // The shipped pool with transposes, replicated to `size` grasps with small
@@ -140,7 +141,9 @@ pool::Pool synthetic_pool(const model::HandModel& m, const pool::Pool& base, int
 
 int run_bench_optimize(const BenchOptimizeOptions& o) {
   const model::HandModel m = model::load_design(o.design);
-  const pool::Pool base = pool::load_pool(o.pool, m);
+  pool::PoolLoadOptions load;
+  load.check_geometry = !o.no_geometry_check;
+  const pool::Pool base = pool::load_pool(o.pool, m, load);
   const design::DesignSpec spec = design::default_design_spec(m);
   const auto P = static_cast<Eigen::Index>(spec.free.size());
   std::printf("bench optimize: %s replicated with perturbations, %ld free parameters, %u hardware threads\n",
@@ -197,6 +200,7 @@ Runner add_bench_command(CLI::App& app) {
   b->add_option("--sizes", oo->sizes, "pool sizes")->check(CLI::Range(1, 10000000))->capture_default_str();
   b->add_option("--backends", oo->backends, "ipopt and/or ipm")->check(CLI::IsMember({"ipopt", "ipm"}))->capture_default_str();
   b->add_option("--skip-ipopt-above", oo->skip_ipopt_above, "do not run Ipopt on pools larger than this")->check(finite_in(0, 1e9, ""));
+  add_no_geometry_check_flag(*b, oo->no_geometry_check);
   auto co = std::make_shared<BenchCandidatesOptions>();
   CLI::App* c = app.add_subcommand("candidates",
                                    "time per candidate grasp analysis (approach + closing) and candidates per second, "

@@ -32,6 +32,7 @@ struct PoolLoadOptions {
   std::string pool;   // measure this file instead of a generated one
   std::string write;  // only write the generated pool here
   double megabytes = 50;
+  bool no_geometry_check = false;
 };
 
 // Writes `from` with its grasps repeated until `bytes`: the lines up to
@@ -121,7 +122,9 @@ int run_pool_load(const PoolLoadOptions& o) {
     try {
       const double before = peak_rss_mb();
       const auto t0 = std::chrono::steady_clock::now();
-      const pool::Pool p = pool::load_pool(file, m);
+      pool::PoolLoadOptions load;
+      load.check_geometry = !o.no_geometry_check;
+      const pool::Pool p = pool::load_pool(file, m, load);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::size_t contacts = 0;
       for (const auto& g : p.grasps) contacts += g.contacts.size();
@@ -154,6 +157,7 @@ Runner add_bench_pool_load_flags(CLI::App& app) {
   app.add_option("--megabytes", o->megabytes, "size of the generated pool (10^6 bytes)")->check(CLI::Range(0.001, 250.0))->capture_default_str();
   app.add_option("--pool", o->pool, "measure this pool file instead of a generated one");
   app.add_option("--write", o->write, "only write the generated pool to this file (for /usr/bin/time -v runs)");
+  add_no_geometry_check_flag(app, o->no_geometry_check);
   return [o] { return run_pool_load(*o); };
 }
 

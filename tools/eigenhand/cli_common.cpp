@@ -106,6 +106,12 @@ void plan_design_inputs(io::OutputPlan& plan, const std::string& given, const mo
 
 std::string object_name(const std::string& mesh_path) { return std::filesystem::path(mesh_path).stem().string(); }
 
+void add_no_geometry_check_flag(CLI::App& app, bool& off) {
+  app.add_flag("--no-geometry-check", off,
+               "accept pool contacts that are off their link's collision geometry or whose normal points into the link "
+               "(checked by default, to 0.1 mm)");
+}
+
 int guarded(const std::function<int()>& body) {
   try {
     return body();

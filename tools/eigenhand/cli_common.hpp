@@ -50,6 +50,10 @@ std::string object_name(const std::string& mesh_path);
 // message on stderr and exit code 2, any other exception into exit code 1.
 int guarded(const std::function<int()>& body);
 
+// --no-geometry-check: the pool loader then skips its contact-on-the-link check
+// (lib/pool/contact_geometry_check.hpp). For every command that loads a pool.
+void add_no_geometry_check_flag(CLI::App& app, bool& off);
+
 // How long runs report progress on stderr (--progress, a global flag):
 // auto = a bar on a terminal, else lines; bar = "\r[analyze] 120/140 (86%)
 // ETA 0.2s" redrawn at most ten times a second; lines = one line every 5 s

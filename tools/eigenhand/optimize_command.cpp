@@ -26,6 +26,7 @@ struct OptimizeOptions {
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool timings = false;
   bool transpose = false, no_transpose = false, strict = false, no_plot = false, quiet = false, force = false;
+  bool no_geometry_check = false;
 };
 
 // The spec: the one named; else, with --design or --pool, none (the design's
@@ -55,6 +56,7 @@ int run_optimize(const OptimizeOptions& o) {
   if (o.transpose) spec.transpose = true;
   if (o.no_transpose) spec.transpose = false;
   if (o.strict) spec.strict = true;
+  if (o.no_geometry_check) spec.geometry_check = false;
 
   const model::HandModel m = model::load_design(spec.design);
   // Every output is checked before the work, and published together after it.
@@ -123,6 +125,7 @@ Runner add_optimize_command(CLI::App& app) {
   app.add_flag("--no-transpose", o->no_transpose, "do not add transposes");
   app.add_flag("--strict", o->strict, "stop at the first grasp that is not form-closed");
   app.add_flag("--no-plot", o->no_plot, "skip per_grasp.png/.svg");
+  add_no_geometry_check_flag(app, o->no_geometry_check);
   app.add_flag("--force", o->force, "write into an existing folder that holds other files (only optimize's files are replaced)");
   app.add_flag("--quiet,-q", o->quiet, "print nothing on success");
   return [o] { return run_optimize(*o); };

@@ -26,7 +26,7 @@ namespace {
 struct BuildPlanarOptions {
   std::string design = data_path("designs/gripper2f");
   std::string objects, output;
-  bool transpose = false, keep_all = false, quiet = false;
+  bool transpose = false, keep_all = false, quiet = false, no_geometry_check = false;
   int friction_edges = 8;
 };
 
@@ -131,7 +131,9 @@ int run_build_planar(const BuildPlanarOptions& o) {
   // The file must read back as it was meant (anything else is our bug): checked on a temporary copy beside it.
   const std::string check = io::write_temporary(io::resolve_output_path(o.output), text);
   try {
-    const pool::Pool back = pool::load_pool(check, m);
+    pool::PoolLoadOptions load;
+    load.check_geometry = !o.no_geometry_check;
+    const pool::Pool back = pool::load_pool(check, m, load);
     if (back.grasps.size() != out.grasps.size()) throw std::runtime_error("grasp count differs");
   } catch (const std::exception& e) {
     io::remove_temporary(check);
@@ -175,6 +177,7 @@ Runner add_pool_command(CLI::App& app) {
   build->add_option("--friction-edges", o->friction_edges, "friction edges k of the pool (and of the form-closure test)")
       ->check(CLI::Range(3, 64))
       ->capture_default_str();
+  add_no_geometry_check_flag(*build, o->no_geometry_check);
   build->add_flag("--quiet,-q", o->quiet, "no report on stdout");
   return [o, build]() -> int {
     if (build->parsed()) return run_build_planar(*o);

@@ -24,6 +24,7 @@ struct QualityOptions {
   double min_epsilon = 0.05;
   bool prune = false;  // --min-epsilon given
   bool quiet = false;
+  bool no_geometry_check = false;
 };
 
 std::string number(double v) {
@@ -43,7 +44,9 @@ int run_quality(const QualityOptions& o) {
   plan.file("--json", o.json);
   plan.file("--csv", o.csv);
   plan.file("--output", o.output);
-  const pool::Pool p = pool::load_pool(o.pool, m);
+  pool::PoolLoadOptions load;
+  load.check_geometry = !o.no_geometry_check;
+  const pool::Pool p = pool::load_pool(o.pool, m, load);
   const std::vector<quality::GwsQuality> q = quality::pool_quality(m, p);
 
   quality::QualityReportContext ctx{m.name, m.design_file, o.pool};
@@ -108,6 +111,7 @@ Runner add_quality_command(CLI::App& app) {
   CLI::Option* min_epsilon =
       app.add_option("--min-epsilon", o->min_epsilon, "keep grasps with epsilon >= E in the pool written by -o")->check(finite_in(0, 1e3, ""));
   app.add_option("-o,--output", o->output, "pruned pool to write (with --min-epsilon)");
+  add_no_geometry_check_flag(app, o->no_geometry_check);
   app.add_flag("--quiet,-q", o->quiet, "no table");
   return [o, min_epsilon] {
     o->prune = min_epsilon->count() > 0;
