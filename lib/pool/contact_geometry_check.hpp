@@ -10,7 +10,7 @@
 // mesh is the surface exactly; a cylinder or a sphere is its inscribed
 // tessellation (32 sides; an icosahedron subdivided twice), so its link's
 // tolerance grows by the tessellation's largest gap to the true surface:
-// r (1 - cos(pi / 32)) = 0.0048 r for a cylinder, 0.0125 r for the sphere
+// r (1 - cos(pi / 32)) = 0.0048 r for a cylinder, 0.0178 r for the sphere
 // (times the link's stretch when it lengthens the link).
 //
 // Position: the distance from the contact to the nearest point of the mesh's

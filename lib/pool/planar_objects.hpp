@@ -22,8 +22,8 @@
 // height)/2; polygon {vertices: [[x, y], ...]} about the object's centre,
 // convex, counterclockwise or clockwise, the centre strictly inside.
 // placement: x, y of the centre in the base frame (or on_palm: true instead
-// of y: the centre is raised until the object rests on the palm's top face
-// y = 0), rotation about +z in radians (default 0), and optionally the
+// of y: the centre is raised until the object rests on the palm's top face,
+// y = 0 on gripper2f), rotation about +z in radians (default 0), and optionally the
 // fingers' start posture: a list of joint values for every finger, or a map
 // finger -> list (fingers named by their joints' prefix: left, right).
 // Every error is an io::InputError naming the file and line.
