@@ -161,12 +161,12 @@ TEST(Degenerate, CollinearContacts) {
 }
 
 TEST(Degenerate, ContactOnALinkNoJointMoves) {
-  // A contact on the palm, which no joint moves (its contact Jacobian is
+  // A contact on the palm's top face, which no joint moves (its contact Jacobian is
   // zero: the posture cannot press it onto the object): it may carry a
   // reaction, never an actuated force. Alongside the pinch it changes
   // nothing; alone, the fingers stay unbalanced (slip) and the hull is flat.
   const test::TempDir dir;
-  const std::string palm = "      - {link: palm, position: [0.0, 0.05, 0.0], normal: [0.0, 1.0, 0.0], friction: 0.5, model: pcwf}\n";
+  const std::string palm = "      - {link: palm, position: [0.0, 0.0, 0.0], normal: [0.0, 1.0, 0.0], friction: 0.5, model: pcwf}\n";
   const std::string l = with_friction(kLeft, "0.7"), r = with_friction(kRight, "0.7");
   const auto a = analyze(dir, pool_text(grasp_text("pinch", l + r) + grasp_text("pinch-and-palm", l + r + palm) + grasp_text("palm-only", palm)));
   EXPECT_EQ(a.equilibrium[1].status, GraspStatus::stable) << a.equilibrium[1].message;
