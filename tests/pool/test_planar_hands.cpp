@@ -12,7 +12,6 @@
 #include "lib/model/design_loader.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/pool/planar_builder.hpp"
-#include "lib/pool/pool_writer.hpp"
 #include "tests/pool/planar_hands.hpp"
 #include "tests/support/temp_files.hpp"
 
@@ -94,9 +93,9 @@ int dof(const model::HandModel& m, const std::string& joint) {
 // h = 6 mm); the disc touches it when 0.03 cos t - yc sin t = R + h, i.e.
 // t* = acos((R + h) / rho) - psi (rho = |c - b|, psi = atan2(yc, 0.03)), at
 // s* = 0.03 sin t* + yc cos t* along the finger: on the distal box (s* - 0.058
-// in [0.004, 0.034]), a fingertip pinch. With every link taken as 32 mm (the
-// old fallback), the distal joint would sit at 0.040 and the contact 18 mm
-// further along that link.
+// in [0.004, 0.034]), a fingertip pinch. Were every link taken as gripper2f's
+// 32 mm, the distal joint would sit at 0.040 and the contact 18 mm further
+// along that link.
 TEST(PlanarHands, UnequalLinksPinchAtTheClosedFormAngleOnTheRealDistalFace) {
   test::TempDir dir;
   const std::vector<FingerSpec> fingers = mirrored({0.05, 0.03});
