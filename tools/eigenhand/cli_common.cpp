@@ -126,6 +126,12 @@ model::HandModel load_hand(const std::string& path, const std::map<std::string, 
 
 std::string object_name(const std::string& mesh_path) { return std::filesystem::path(mesh_path).stem().string(); }
 
+void add_no_geometry_check_flag(CLI::App& app, bool& off) {
+  app.add_flag("--no-geometry-check", off,
+               "accept pool contacts that are off their link's collision geometry or whose normal points into the link "
+               "(checked by default, to 0.1 mm)");
+}
+
 int guarded(const std::function<int()>& body) {
   try {
     return body();

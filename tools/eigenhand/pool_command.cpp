@@ -27,7 +27,7 @@ struct BuildPlanarOptions {
   std::string design = data_path("designs/gripper2f");
   std::vector<std::string> package_path;  // --package-path
   std::string objects, output;
-  bool transpose = false, keep_all = false, quiet = false;
+  bool transpose = false, keep_all = false, quiet = false, no_geometry_check = false;
   int friction_edges = 8;
 };
 
@@ -132,7 +132,9 @@ int run_build_planar(const BuildPlanarOptions& o) {
   // The file must read back as it was meant (anything else is our bug): checked on a temporary copy beside it.
   const std::string check = io::write_temporary(io::resolve_output_path(o.output), text);
   try {
-    const pool::Pool back = pool::load_pool(check, m);
+    pool::PoolLoadOptions load;
+    load.check_geometry = !o.no_geometry_check;
+    const pool::Pool back = pool::load_pool(check, m, load);
     if (back.grasps.size() != out.grasps.size()) throw std::runtime_error("grasp count differs");
   } catch (const std::exception& e) {
     io::remove_temporary(check);
@@ -160,7 +162,8 @@ Runner add_pool_command(CLI::App& app) {
       "underactuated finger wraps: the proximal joint turns first carrying the whole finger; a link that\n"
       "touches the object stops its joint and those proximal to it, the joints beyond keep closing until\n"
       "their links touch too or reach their limit; a fingertip touch stops the finger. Touches are found by\n"
-      "root finding on exact 2-D geometry (link boxes and palm of docs/conventions.md); contacts sit\n"
+      "root finding on exact 2-D geometry (the outlines of the links' and the palm's URDF collision geometry in\n"
+      "the plane z = 0, docs/conventions.md); contacts sit\n"
       "on the links' inner faces (two at the ends of a flush flat edge) and on the palm's top face where the\n"
       "object rests on it. A closing that touches with a link's tip or corner, misses with a finger, or makes\n"
       "the fingers collide is dropped, and so is every grasp that is not form-closed (no null object wrench\n"
@@ -177,6 +180,7 @@ Runner add_pool_command(CLI::App& app) {
   build->add_option("--friction-edges", o->friction_edges, "friction edges k of the pool (and of the form-closure test)")
       ->check(CLI::Range(3, 64))
       ->capture_default_str();
+  add_no_geometry_check_flag(*build, o->no_geometry_check);
   build->add_flag("--quiet,-q", o->quiet, "no report on stdout");
   return [o, build]() -> int {
     if (build->parsed()) return run_build_planar(*o);
