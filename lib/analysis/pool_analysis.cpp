@@ -12,9 +12,13 @@ std::vector<EquilibriumResult> analyze_pool(const model::HandModel& m, const poo
   std::atomic<std::size_t> next{0}, done{0};
   auto worker = [&] {
     grasp::GraspBlocks ws;  // per-thread workspace
+    EquilibriumSettings es = s.equilibrium;
     for (std::size_t i = next++; i < p.grasps.size(); i = next++) {
       grasp::build_grasp_blocks(m, act, p.grasps[i], p.friction_edges, ws);
-      out[i] = analyze_equilibrium(m, ws, s.equilibrium);
+      // The grasp's own stops (pool key `stops`) join any the settings give.
+      es.stops = s.equilibrium.stops;
+      es.stops.insert(es.stops.end(), p.grasps[i].stops.begin(), p.grasps[i].stops.end());
+      out[i] = analyze_equilibrium(m, ws, es);
       const std::size_t d = ++done;
       if (s.progress) s.progress(d, p.grasps.size());
     }

@@ -104,7 +104,25 @@ DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& 
     const LinearActuation la = linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, g.q, spec.tendon_force);
     const double w = spec.grasp_weight.empty() ? 1.0 : spec.grasp_weight[gi];
     if (!(w > 0) || !std::isfinite(w)) throw std::invalid_argument("grasp '" + g.id + "' has a weight that is not a positive number");
-    blk.M = b.JcT_D / out.torque_scale;
+    // Joints resting on a stop (pool key `stops`): one more nonnegative
+    // unknown each, after the contact weights, the stop's torque t in units
+    // of torque_scale. It enters the joint's residual row as in the
+    // per-grasp QP (J_c' c = tau_tendon + tau_spring - side t, so
+    // M x + side t - (B p + a)) and no equality row (it acts on the hand,
+    // not on the object, and carries no normal force).
+    const auto ns = static_cast<Eigen::Index>(g.stops.size());
+    blk.M.setZero(b.dofs, n + ns);
+    blk.M.leftCols(n) = b.JcT_D / out.torque_scale;
+    for (Eigen::Index k = 0; k < ns; ++k) {
+      const auto [dof, side] = g.stops[static_cast<std::size_t>(k)];
+      if (dof < 0 || dof >= b.dofs || (side != 1 && side != -1))
+        throw std::invalid_argument("grasp '" + g.id + "' has a stop on an unknown dof or side");
+      blk.M(dof, n + k) = side;
+    }
+    if (ns > 0) {
+      blk.Aeq.conservativeResize(Eigen::NoChange, n + ns);
+      blk.Aeq.rightCols(ns).setZero();
+    }
     blk.B = la.B * out.p_scale.asDiagonal() / out.torque_scale;
     blk.a = la.a / out.torque_scale;
     if (w != 1.0) {  // (no rounding at all for the unweighted problem)
@@ -113,8 +131,9 @@ DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& 
       blk.a *= std::sqrt(w);
     }
     out.block_weight.push_back(w);
-    out.block_cols.emplace_back(col, n);
-    col += n;
+    out.block_cols.emplace_back(col, n + ns);
+    out.block_stops.push_back(ns);
+    col += n + ns;
     out.block_rows.emplace_back(row, blk.Aeq.rows() + blk.M.rows());
     row += blk.Aeq.rows() + blk.M.rows();
     out.qp.blocks.push_back(std::move(blk));
@@ -169,6 +188,11 @@ DesignSolution solve_design(const DesignProblem& pr, DesignBackend backend) {
   s.objective = s.solver.objective * pr.torque_scale * pr.torque_scale;
   for (std::size_t j = 0; j < s.solver.block_residual.size(); ++j)
     s.grasp_residual.push_back(s.solver.block_residual[j] * pr.torque_scale / std::sqrt(pr.block_weight[j]));
+  for (std::size_t j = 0; j < s.solver.x.size() && j < pr.block_stops.size(); ++j) {
+    const Eigen::Index ns = pr.block_stops[j];
+    s.stop_torque.push_back(ns > 0 && s.solver.x[j].size() >= ns ? Eigen::VectorXd(s.solver.x[j].tail(ns) * pr.torque_scale)
+                                                                 : Eigen::VectorXd());
+  }
   for (Eigen::Index k = 0; k < pr.qp.shared(); ++k) {
     const double span = pr.qp.p_upper[k] - pr.qp.p_lower[k];
     const double tol = 1e-6 * (std::isfinite(span) && span > 0 ? span : 1.0);

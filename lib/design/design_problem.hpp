@@ -3,10 +3,12 @@
 // over the contact-force weights x^j of every grasp and the shared free
 // parameters p (tendon offsets, stiffnesses, ...):
 //
-//   minimize  sum_j || J_c^j' D^j x^j - (B^j p + a^j) ||^2
-//   s.t.      G^j x^j = 0,  sum(nu^j) = F,  x^j >= 0   (edge form: friction inside)
+//   minimize  sum_j || J_c^j' D^j x^j + S^j t^j - (B^j p + a^j) ||^2
+//   s.t.      G^j x^j = 0,  sum(nu^j) = F,  x^j >= 0   (edge form: friction inside),  t^j >= 0
 //             p_min <= p <= p_max,  C p = d
 //
+// where t^j are the torques of the joints grasp j rests on a stop (S^j: the
+// stop's side, +1 upper, -1 lower, in the joint's row; pool::Grasp::stops),
 // with the tendon tension fixed (delta, default 1 N) and each grasp's total
 // normal force fixed at F (the design's grasp_force). Grasps that cannot meet
 // G x = 0 with sum(nu) = F (not form-closed under their contact model) are
@@ -61,6 +63,9 @@ struct DesignProblem {
   // order: x^1..x^g, r^1..r^g, p; rows: per block its equalities then its
   // residual rows, then C): first index and count.
   std::vector<std::pair<long, long>> block_cols, block_rows;
+  // Per block: how many of its x are stop torques (the last ones, one per
+  // stop of its grasp, in the grasp's order; pool::Grasp::stops).
+  std::vector<Eigen::Index> block_stops;
   // Weight of each block in the objective: its residual rows are scaled by
   // sqrt(w) in `qp`; reported residuals are unweighted (N m).
   std::vector<double> block_weight;
@@ -80,6 +85,7 @@ struct DesignSolution {
   double objective = 0.0;             // sum of weighted squared joint-torque residuals, (N m)^2
   std::vector<double> grasp_residual; // per block, N m
   std::vector<int> active;            // per free parameter: -1 at lower bound, +1 at upper, 0 inside
+  std::vector<Eigen::VectorXd> stop_torque;  // per block: the magnitude t >= 0 of each stop's torque, N m
 };
 
 enum class DesignBackend { ipopt, ipm };

@@ -221,6 +221,7 @@ PlannedGrasp close_pregrasp(const model::HandModel& model, const sim::HandGeomet
   g.grasp.q = g.closing.q;
   g.grasp.object_origin = origin;
   g.grasp.contacts = g.closing.contacts;
+  g.grasp.stops = g.closing.stops;
   // Contacts from a closing that ended early (closing_slip, closing_unbalanced)
   // are where the fingers stopped; they count like any other. A closing that
   // failed (solver, step limit) or never started gives none.

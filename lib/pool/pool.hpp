@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lib/contact/soft_finger.hpp"
@@ -31,6 +32,11 @@ struct Grasp {
   Eigen::Vector3d object_origin = Eigen::Vector3d::Zero();
   std::optional<double> object_radius;
   std::vector<Contact> contacts;
+  // Joints resting on a mechanical limit (pool key `stops`): (dof, +1) at the
+  // joint's upper limit, (dof, -1) at its lower, in the model's dof order.
+  // Each adds a one-sided stop torque to the grasp's balance (as
+  // analysis::EquilibriumSettings::stops).
+  std::vector<std::pair<int, int>> stops;
   int line = 0;
 };
 
@@ -39,6 +45,9 @@ struct Pool {
   std::string design;
   int friction_edges = 8;
   std::vector<Grasp> grasps;
+  // What the loader noticed but accepted (a joint exactly at a limit with no
+  // stop stated, say): FILE:LINE: text, in file order. Commands print them.
+  std::vector<std::string> warnings;
 };
 
 // The caps load_pool enforces; the defaults are the documented ones

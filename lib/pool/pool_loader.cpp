@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -8,6 +9,7 @@
 #include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
 #include "lib/pool/pool.hpp"
+#include "lib/pool/pool_writer.hpp"
 
 namespace eigenhand::pool {
 using io::Node;
@@ -213,8 +215,39 @@ Contact read_contact(const Node& c, const model::HandModel& m) {
   return k;
 }
 
-Grasp read_grasp(const Node& g, const model::HandModel& m, std::uint64_t max_contacts) {
-  g.expect_map({"id", "object", "joints", "object_origin", "object_radius", "contacts"});
+// A posture this close to a limit (rad or m) is at it: a stop may be stated
+// there, and a joint there with no stop stated is warned about.
+constexpr double kAtLimit = 1e-9;
+
+const char* side_name(int side) { return side > 0 ? "upper" : "lower"; }
+
+// `stops: {JOINT: upper|lower}`: joints resting on a mechanical limit. Each
+// must be a moving joint whose posture (already read into out.q) is that
+// limit within kAtLimit. Kept in dof order.
+void read_stops(const Node& sn, const model::HandModel& m, Grasp& out) {
+  if (!sn.is_map()) sn.fail("expected a map of joint names to upper or lower, e.g. {JOINT: upper}");
+  for (const auto& [name, v] : sn.entries()) {
+    const int j = m.joint_index(name);
+    if (j < 0) v.fail("design '" + m.name + "' has no joint '" + name + "'");
+    const auto& joint = m.joints[static_cast<std::size_t>(j)];
+    if (joint.dof < 0) v.fail("joint '" + name + "' is fixed: only a moving joint rests on a stop");
+    const std::string side_text = v.is_scalar() ? v.as_string() : std::string();
+    if (side_text != "upper" && side_text != "lower")
+      v.fail("joint '" + name + "': expected upper or lower (the limit it rests on), got '" + (v.is_scalar() ? side_text : std::string("a non-scalar")) + "'");
+    const int side = side_text == "upper" ? 1 : -1;
+    const double limit = side > 0 ? joint.upper : joint.lower;
+    const double q = out.q[joint.dof];
+    if (!(std::abs(q - limit) <= kAtLimit))
+      v.fail("grasp '" + out.id + "': joint '" + name + "' rests on its " + side_text + " stop, but its posture " + format_number(q) +
+             " is not its " + side_text + " limit " + format_number(limit) + " (within 1e-9; set the joint to " + format_number(limit) +
+             " or drop the stop)");
+    out.stops.emplace_back(joint.dof, side);
+  }
+  std::sort(out.stops.begin(), out.stops.end());
+}
+
+Grasp read_grasp(const Node& g, const model::HandModel& m, std::uint64_t max_contacts, std::vector<std::string>& warnings) {
+  g.expect_map({"id", "object", "joints", "object_origin", "object_radius", "contacts", "stops"});
   Grasp out;
   out.line = g.line();
   out.id = g.at("id").as_string();
@@ -234,6 +267,24 @@ Grasp read_grasp(const Node& g, const model::HandModel& m, std::uint64_t max_con
   }
   for (int d = 0; d < m.dofs(); ++d)
     if (std::isnan(out.q[d])) jn.fail("missing joint '" + m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(d)])].name + "'");
+  if (const auto sn = g.get("stops")) read_stops(*sn, m, out);
+  // A joint exactly at a limit with no stop stated is analysed as free;
+  // the reader is told, and no stop is added.
+  for (const auto& [name, v] : jn.entries()) {
+    const auto& joint = m.joints[static_cast<std::size_t>(m.joint_index(name))];
+    const double q = out.q[joint.dof];
+    for (const int side : {1, -1}) {
+      const double limit = side > 0 ? joint.upper : joint.lower;
+      if (!(std::abs(q - limit) <= kAtLimit)) continue;
+      if (std::find(out.stops.begin(), out.stops.end(), std::make_pair(joint.dof, side)) != out.stops.end()) continue;
+      warnings.push_back(io::InputError(v.file(), v.line(),
+                                        v.path() + ": grasp '" + out.id + "': joint '" + name + "' sits at its " + side_name(side) +
+                                            " limit " + format_number(limit) + " with no stop stated: analysed as a free joint (add `stops: {" +
+                                            name + ": " + side_name(side) + "}` if it rests on the stop)")
+                             .what());
+      break;
+    }
+  }
   out.object_origin = read_position(g.at("object_origin"));
   if (const auto r = g.get("object_radius")) {
     out.object_radius = r->as_double();
@@ -289,12 +340,13 @@ Pool load_pool(const std::string& path, const model::HandModel& m, const PoolCap
   streamed.on_root_value = [&](const Node& key, const Node& value) { read_root_value((key.is_scalar() ? key.as_string() : std::string()), value, m, p); };
   streamed.on_item = [&](const Node& g, std::uint32_t index) {
     if (index >= caps.grasps) g.fail("the pool holds more than " + std::to_string(caps.grasps) + " grasps (the limit; split it)");
-    Grasp grasp = read_grasp(g, m, caps.contacts_per_grasp);
+    Grasp grasp = read_grasp(g, m, caps.contacts_per_grasp, p.warnings);
     if (!ids.insert(grasp.id).second) g.at("id").fail("duplicate grasp id '" + grasp.id + "'");
     p.grasps.push_back(std::move(grasp));
   };
   streamed.on_restart = [&] {
     p.grasps.clear();
+    p.warnings.clear();
     ids.clear();
   };
   const Node root = Node::load_file(path, streamed);

@@ -1,5 +1,6 @@
 #include "lib/pool/pool_writer.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -78,6 +79,19 @@ std::string render_pool(const Pool& pool, const model::HandModel& m, const PoolW
       o << (d ? ", " : "") << yaml_string(j.name) << ": " << format_number(g.q[d]);
     }
     o << "}\n";
+    if (!g.stops.empty()) {
+      std::vector<std::pair<int, int>> stops = g.stops;  // dof order, as the loader keeps them
+      std::sort(stops.begin(), stops.end());
+      o << "    stops: {";
+      for (std::size_t k = 0; k < stops.size(); ++k) {
+        const auto [dof, side] = stops[k];
+        if (dof < 0 || dof >= m.dofs() || (side != 1 && side != -1))
+          throw std::invalid_argument("pool writer: grasp '" + g.id + "' has a stop on an unknown dof or side");
+        o << (k ? ", " : "") << yaml_string(m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(dof)])].name)
+          << ": " << (side > 0 ? "upper" : "lower");
+      }
+      o << "}\n";
+    }
     o << "    object_origin: " << vec3(g.object_origin) << "\n";
     if (g.object_radius) o << "    object_radius: " << format_number(*g.object_radius) << "\n";
     if (g.contacts.empty()) {

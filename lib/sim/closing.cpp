@@ -63,6 +63,15 @@ double upper_limit(const model::HandModel &m, int dof) {
   return m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(dof)])].upper;
 }
 
+// +1 if dof's posture is its upper limit, -1 if its lower, 0 otherwise
+// (within 1e-9, the pool format's test: a limit the closing clamped a joint
+// to is met exactly).
+int limit_side(const model::HandModel &m, int dof, double q) {
+  if (std::abs(q - upper_limit(m, dof)) <= 1e-9) return 1;
+  if (std::abs(q - lower_limit(m, dof)) <= 1e-9) return -1;
+  return 0;
+}
+
 // The contact normal at nearest points p (link a, object b), base frame,
 // pointing from the link into the object.
 Eigen::Vector3d contact_normal(const geometry::Proximity &p, const geometry::CollisionMesh &object,
@@ -298,6 +307,10 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   grasp.id = "closing";
   grasp.object_origin = object_origin;
   grasp::GraspBlocks blocks;
+  // At a contact event: the joints that carry contact forces (stopped by a
+  // contact), each on its stop if it rests on a limit (the `limit` flags
+  // follow only the free joints: a stopped joint's stop is read from its
+  // posture).
   auto qp_settings = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
     analysis::EquilibriumSettings qs = st.qp;
     qs.external_wrench = load;
@@ -307,8 +320,22 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
     for (int i = 0; i < n; ++i)
       if (fixed[static_cast<std::size_t>(i)]) {
         qs.balanced_dofs->push_back(i);
-        if (limit[static_cast<std::size_t>(i)] != 0) qs.stops.emplace_back(i, limit[static_cast<std::size_t>(i)]);
+        if (const int side = limit_side(m, i, q[i])) qs.stops.emplace_back(i, side);
       }
+    return qs;
+  };
+  // The final grasp is judged as the analysis of a pool judges it (the
+  // pool the commands write, with ClosingResult::stops): every joint
+  // balanced, every joint at a limit on its stop. A joint still moving
+  // freely has no contact beyond it and sits at its tendon-spring
+  // equilibrium (its row holds 0 = Newton's residual, far below the
+  // solver's feasibility tolerance).
+  auto final_settings = [&](const Eigen::Matrix<double, 6, 1>& load) {
+    analysis::EquilibriumSettings qs = st.qp;
+    qs.external_wrench = load;
+    qs.tendon_force = force;
+    qs.balanced_dofs.reset();
+    qs.stops = res.stops;
     return qs;
   };
   // The QPs along the closing start from the previous one's forces: the
@@ -392,6 +419,9 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
     for (int i = 0; i < n; ++i)
       if (!fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] != 0)
         res.stopped[static_cast<std::size_t>(i)] = 2;
+    res.stops.clear();
+    for (int i = 0; i < n; ++i)
+      if (const int side = limit_side(m, i, q[i])) res.stops.emplace_back(i, side);
     res.min_distance = std::numeric_limits<double>::infinity();
     for (int l = 0; l < nl; ++l)
       if (!hand.links[static_cast<std::size_t>(l)].empty())
@@ -538,9 +568,13 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   if (grasp.contacts.empty()) return finish(ClosingStatus::no_contact, "the hand closed without touching the object");
 
   // The grasp: actuation set to the design's level with the posture frozen.
-  // (A joint resting on its limit with no contact beyond it carries no
-  // contact force: like a free joint, it stays out of the QP.)
-  res.final_qp = solve_qp(1.0, st.qp.external_wrench);
+  grasp.q = q;
+  grasp.stops = res.stops;
+  grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
+  // No warm start: the optimal forces of these degenerate QPs are not unique
+  // and the verdict compares the residual with their sum; solved from the
+  // same start as a pool's analysis solves it, the verdict is the same.
+  res.final_qp = analysis::analyze_equilibrium(m, blocks, final_settings(st.qp.external_wrench));
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
   // The loaded QPs: the final grasp's blocks (just built by solve_qp, at the
@@ -549,12 +583,12 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
     for (const ObjectLoad &l : st.loads) {
       Eigen::Matrix<double, 6, 1> w;
       w << l.force, (object_pose * l.point - object_origin).cross(l.force);
-      analysis::EquilibriumSettings qs = qp_settings(1.0, w);
+      analysis::EquilibriumSettings qs = final_settings(w);
       qs.start = e.y;  // same constraints: the unloaded optimum is feasible
       res.load_qp.push_back(analysis::analyze_equilibrium(m, blocks, qs));
     }
   if (e.status == analysis::GraspStatus::stable && !st.capacity_loads.empty()) {
-    analysis::EquilibriumSettings qs = qp_settings(1.0, st.qp.external_wrench);
+    analysis::EquilibriumSettings qs = final_settings(st.qp.external_wrench);
     qs.start = e.y;
     for (const ObjectLoad &l : st.capacity_loads) {
       Eigen::Matrix<double, 6, 1> w;

@@ -18,8 +18,10 @@
 // the joints that carry contact forces; as in Algorithm 2, slip or an
 // unbalanced wrench above `unbalance_limit` ends the closing as unstable.
 // Closing ends when every joint has stopped or the actuation reaches its
-// level; the final QP is solved at the design's actuator force, and the GWS
-// epsilon of the final contacts prunes grasps below `min_epsilon`.
+// level; the final QP is solved at the design's actuator force over every
+// joint, those at a limit on their stops (as `eigenhand analyze` solves the
+// written pool), and the GWS epsilon of the final contacts prunes grasps
+// below `min_epsilon`.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -139,6 +141,12 @@ struct ClosingResult {
   Eigen::VectorXd q;                    // final posture
   std::vector<pool::Contact> contacts;  // final contacts, link frames (pool convention)
   std::vector<int> stopped;             // per dof: 0 free, 1 stopped by contact, 2 at a limit
+  // The joints resting on a limit at the end (dof, +1 upper / -1 lower, dof
+  // order; pool::Grasp::stops): every joint whose posture is a limit, stopped
+  // by a contact or not. The final QP is the pool analysis's QP of the final
+  // posture, contacts and these stops, so a pool written with them
+  // re-analyzes (at the design's actuator force) to the same verdict.
+  std::vector<std::pair<int, int>> stops;
   double actuation = 0.0;               // s where closing ended
   double max_unbalance = 0.0;           // largest over the contact events, N
   double final_unbalance = 0.0;         // N; NaN if the final QP is infeasible

@@ -66,9 +66,10 @@ std::string csv_rows(const std::string& object, const std::vector<sim::Candidate
 }
 
 std::string render_pool_text(const model::HandModel& m, const std::string& object, const std::string& object_file,
-                             const std::vector<sim::CandidateResult>& rs, const std::string& command) {
+                             const std::vector<sim::CandidateResult>& rs, const std::string& command, int friction_edges) {
   pool::Pool p;
   p.design = m.name;
+  p.friction_edges = friction_edges;  // the cones the closing's QPs used
   pool::PoolWriteOptions wo;
   for (const auto& r : rs) {
     if (!sim::touched(r)) continue;
@@ -78,6 +79,7 @@ std::string render_pool_text(const model::HandModel& m, const std::string& objec
     g.q = r.closing.q;
     g.object_origin = r.object_origin;
     g.contacts = r.closing.contacts;
+    g.stops = r.closing.stops;  // the joints the closing left on a limit
     p.grasps.push_back(g);
     wo.grasp_comments.push_back(g.id + ": closing " + outcome_text(r) + "; max unbalance " +
                                 num(r.closing.max_unbalance) + " N, final " + num(r.closing.final_unbalance) +
@@ -157,7 +159,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
     if (!o.output.empty()) {
       const std::string path =
           o.objects.size() == 1 ? o.output : (fs::path(o.output) / (m.name + "-" + name + ".yaml")).string();
-      const std::string text = render_pool_text(m, name, o.objects[k], rs, command);
+      const std::string text = render_pool_text(m, name, o.objects[k], rs, command, s.closing.friction_edges);
       if (text.empty())
         std::cerr << "candidates: no candidate touched " << o.objects[k] << "; no pool written for it\n";
       else

@@ -68,6 +68,7 @@ int run_plan(PlanOptions o) {
         << o.runs << " run(s)\n";
   pool::Pool out;
   out.design = in.model.name;
+  out.friction_edges = o.common.closing.friction_edges;  // the cones the closing's QPs used
   out.file = o.output;
   pool::PoolWriteOptions wo;
   std::vector<int> counts;

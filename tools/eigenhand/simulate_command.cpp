@@ -87,6 +87,11 @@ int run_simulate(const SimulateOptions& o) {
     for (int i = 0; i < m.dofs() && i < c.q.size(); ++i)
       q[m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])].name] = c.q[i];
     j["joints"] = q;
+    // The joints resting on a limit at the end, as a pool's `stops` names them.
+    nlohmann::ordered_json stops = nlohmann::ordered_json::object();
+    for (const auto& [dof, side] : c.stops)
+      stops[m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(dof)])].name] = side > 0 ? "upper" : "lower";
+    j["stops"] = stops;
     j["contacts"] = nlohmann::json::array();
     for (std::size_t k = 0; k < c.contacts.size(); ++k) {
       const auto& ct = c.contacts[k];
