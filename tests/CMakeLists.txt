@@ -40,6 +40,12 @@ eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/
 target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_cli eigenhand)
 eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp LIBS eigenhand_design)
+# Joint-limit stops: the pool key, the per-grasp and design QPs on a hand-derived pinch, and the
+# closing's final verdicts against the analysis of the pools written from them.
+eigenhand_test(test_stops analysis/test_stops.cpp pool/test_pool_stops.cpp sim/test_closing_pool_agreement.cpp
+  LIBS eigenhand_sim eigenhand_design)
+target_compile_definitions(test_stops PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_stops eigenhand)
 eigenhand_test(test_optimize_cli cli/test_optimize_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_optimize_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_optimize_cli eigenhand)

@@ -88,6 +88,7 @@ std::string render_json(const ReportContext& c, const pool::Pool& p, const std::
                    {"message", e.message}};
     grasps.push_back(g);
   }
+  j["warnings"] = p.warnings;  // the loader's (a joint at a limit with no stop stated)
   j["summary"] = {{"stable", counts["stable"]}, {"unbalanced", counts["unbalanced"]}, {"slip", counts["slip"]},
                   {"solver_failure", counts["solver_failure"]}};
   j["grasps"] = grasps;

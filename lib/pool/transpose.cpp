@@ -1,5 +1,6 @@
 #include "lib/pool/transpose.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "lib/model/kinematics.hpp"
@@ -79,6 +80,9 @@ Grasp transpose_grasp(const TransposeMap& map, const Grasp& g) {
   t.id = transposed_id(g.id);
   for (Eigen::Index d = 0; d < g.q.size(); ++d) t.q[map.dof[static_cast<std::size_t>(d)]] = g.q[d];
   t.object_origin = flip(g.object_origin);
+  // A mirror joint has the same limits and the same angle: the same side.
+  for (auto& st : t.stops) st.first = map.dof[static_cast<std::size_t>(st.first)];
+  std::sort(t.stops.begin(), t.stops.end());
   for (Contact& c : t.contacts) {
     c.link = map.link[static_cast<std::size_t>(c.link)];
     c.position = flip(c.position);

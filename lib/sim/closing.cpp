@@ -116,6 +116,17 @@ const char *to_string(ClosingStatus s) {
 
 bool is_stable(ClosingStatus s) { return s == ClosingStatus::stable; }
 
+pool::Grasp closing_grasp(const ClosingResult &c, const Eigen::Vector3d &object_origin, std::string id, std::string object) {
+  pool::Grasp g;
+  g.id = std::move(id);
+  g.object = std::move(object);
+  g.q = c.q;
+  g.object_origin = object_origin;
+  g.contacts = c.contacts;
+  g.stops = c.stops;
+  return g;
+}
+
 bool ClosingSettings::IsValid(std::string *why) const {
   auto bad = [&](const char *w) {
     if (why) *why = w;

@@ -176,6 +176,14 @@ ClosingResult simulate_closing(const model::HandModel& model, const std::vector<
                                const Eigen::Isometry3d& object_pose, const Eigen::Vector3d& object_origin,
                                const ClosingSettings& settings);
 
+// The final grasp of a closing as a pool holds it: posture, contacts and
+// stops as the closing ended, wrenches about `object_origin` (the one the
+// closing was given). A pool of such grasps with friction_edges set to the
+// closing's re-analyzes (pool analysis at the design's actuator force) to
+// the closing's final QP verdict.
+pool::Grasp closing_grasp(const ClosingResult& closing, const Eigen::Vector3d& object_origin, std::string id,
+                          std::string object);
+
 // The free-joint equilibrium alone: posture of the hand at actuation s with
 // the dofs in `fixed` held at q_start's values (tests; the closing uses it).
 // Returns false if Newton's method does not converge.

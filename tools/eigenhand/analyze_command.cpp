@@ -31,6 +31,7 @@ int run_analyze(const AnalyzeOptions& o) {
   plan.file("--json", o.json);
   plan.file("--csv", o.csv);
   const pool::Pool p = pool::load_pool(o.pool, m);
+  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
   analysis::PoolAnalysisSettings s;
   s.threads = o.threads;
   if (o.tendon_force >= 0) s.equilibrium.tendon_force = o.tendon_force;

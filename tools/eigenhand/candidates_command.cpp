@@ -73,13 +73,7 @@ std::string render_pool_text(const model::HandModel& m, const std::string& objec
   pool::PoolWriteOptions wo;
   for (const auto& r : rs) {
     if (!sim::touched(r)) continue;
-    pool::Grasp g;
-    g.id = object + "-" + std::to_string(r.start.index);
-    g.object = object;
-    g.q = r.closing.q;
-    g.object_origin = r.object_origin;
-    g.contacts = r.closing.contacts;
-    g.stops = r.closing.stops;  // the joints the closing left on a limit
+    const pool::Grasp g = sim::closing_grasp(r.closing, r.object_origin, object + "-" + std::to_string(r.start.index), object);
     p.grasps.push_back(g);
     wo.grasp_comments.push_back(g.id + ": closing " + outcome_text(r) + "; max unbalance " +
                                 num(r.closing.max_unbalance) + " N, final " + num(r.closing.final_unbalance) +

@@ -44,6 +44,7 @@ int run_quality(const QualityOptions& o) {
   plan.file("--csv", o.csv);
   plan.file("--output", o.output);
   const pool::Pool p = pool::load_pool(o.pool, m);
+  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
   const std::vector<quality::GwsQuality> q = quality::pool_quality(m, p);
 
   quality::QualityReportContext ctx{m.name, m.design_file, o.pool};
