@@ -23,7 +23,7 @@ void load_pools(const OptimizeSpec& spec, const model::HandModel& m, OptimizeOut
   std::set<std::string> objects;
   for (const WeightedPool& wp : spec.pools) {
     pool::Pool p = pool::load_pool(wp.path, m);
-    o.warnings.insert(o.warnings.end(), p.warnings.begin(), p.warnings.end());
+    o.pool_warnings.insert(o.pool_warnings.end(), p.warnings.begin(), p.warnings.end());
     if (o.pool.grasps.empty() && o.pool.file.empty()) {
       o.pool.file = p.file;
       o.pool.design = p.design;

@@ -47,6 +47,9 @@ struct OptimizeOutcome {
   PoolVerdicts verdicts[2][2];             // [VerdictDesign][VerdictMode]
   std::vector<std::vector<StatusCounts>> round_counts;  // per round: [mode] totals of that round's design
   std::vector<std::string> warnings;
+  // The pools' loader warnings (pool::Pool::warnings, FILE:LINE: text): on
+  // stderr only, so that the result files of a pool do not change with them.
+  std::vector<std::string> pool_warnings;
   bool solved() const { return solution.solver.status == solvers::QpStatus::optimal; }
 };
 

@@ -588,7 +588,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   res.final_qp = analysis::analyze_equilibrium(m, blocks, final_settings(st.qp.external_wrench));
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
-  // The loaded QPs: the final grasp's blocks (just built by solve_qp, at the
+  // The loaded QPs: the final grasp's blocks (just built above, at the
   // same posture) with another external wrench, warm-started from its optimum.
   if (e.status == analysis::GraspStatus::stable || e.status == analysis::GraspStatus::unbalanced)
     for (const ObjectLoad &l : st.loads) {

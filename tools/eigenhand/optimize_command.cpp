@@ -72,6 +72,7 @@ int run_optimize(const OptimizeOptions& o) {
   settings.threads = o.threads;
   if (!o.quiet) settings.log = [](const std::string& line) { std::cerr << "optimize: " << line << "\n"; };
   const design::OptimizeOutcome out = design::optimize(spec, m, settings);
+  for (const auto& w : out.pool_warnings) std::cerr << "warning: " << w << "\n";
   if (!out.solved()) {
     std::cerr << "optimize: the solver did not reach an optimum: " << solvers::to_string(out.solution.solver.status) << " ("
               << out.solution.solver.message << "); nothing written\n";
