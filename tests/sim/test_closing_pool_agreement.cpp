@@ -18,6 +18,7 @@
 #include "lib/sim/candidates.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/temp_files.hpp"
+#include "tests/support/test_scale.hpp"
 
 using namespace eigenhand;
 
@@ -56,7 +57,7 @@ TEST(ClosingPoolAgreement, EveryFinalVerdictIsWhatAnalyzeOfTheWrittenPoolSays) {
     const std::vector<double> values = m.parameter_values();
     const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
     sim::CandidateSettings s;
-    s.count = 6;
+    s.count = test::scaled(6, 3);  // (3 under the sanitizers: still every kind of verdict)
     for (const std::string& file : objects) {
       SCOPED_TRACE(file);
       const geometry::CollisionMesh object(geometry::load_mesh(file));
