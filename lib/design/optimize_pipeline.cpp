@@ -25,6 +25,7 @@ void load_pools(const OptimizeSpec& spec, const model::HandModel& m, OptimizeOut
     pool::PoolLoadOptions load;
     load.check_geometry = spec.geometry_check;
     pool::Pool p = pool::load_pool(wp.path, m, load);
+    o.pool_warnings.insert(o.pool_warnings.end(), p.warnings.begin(), p.warnings.end());
     if (o.pool.grasps.empty() && o.pool.file.empty()) {
       o.pool.file = p.file;
       o.pool.design = p.design;

@@ -35,6 +35,7 @@ int run_analyze(const AnalyzeOptions& o) {
   pool::PoolLoadOptions load;
   load.check_geometry = !o.no_geometry_check;
   const pool::Pool p = pool::load_pool(o.pool, m, load);
+  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
   analysis::PoolAnalysisSettings s;
   s.threads = o.threads;
   if (o.tendon_force >= 0) s.equilibrium.tendon_force = o.tendon_force;

@@ -48,6 +48,7 @@ int run_quality(const QualityOptions& o) {
   pool::PoolLoadOptions load;
   load.check_geometry = !o.no_geometry_check;
   const pool::Pool p = pool::load_pool(o.pool, m, load);
+  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
   const std::vector<quality::GwsQuality> q = quality::pool_quality(m, p);
 
   quality::QualityReportContext ctx{m.name, m.design_file, o.pool};
