@@ -146,8 +146,12 @@ if(EIGENHAND_FUZZ)
   set(EIGENHAND_DOCS_RUN --no-run)
 endif()
 add_test(NAME docs_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${CMAKE_SOURCE_DIR}
-  $<TARGET_FILE:eigenhand> ${EIGENHAND_DOCS_RUN})
+  $<TARGET_FILE:eigenhand> ${EIGENHAND_DOCS_RUN} --skip docs/tutorial-own-hand.md)
 set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+# The own-hand tutorial apart, so that the two run side by side.
+add_test(NAME docs_tutorial_own_hand COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${CMAKE_SOURCE_DIR}
+  $<TARGET_FILE:eigenhand> ${EIGENHAND_DOCS_RUN} --only docs/tutorial-own-hand.md)
+set_tests_properties(docs_tutorial_own_hand PROPERTIES TIMEOUT 300)
 # No work-item numbers and no references to files outside the repository in any tracked file.
 add_test(NAME tracked_words COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_words.sh ${CMAKE_SOURCE_DIR})
 # Numeric command-line options: finite and within their stated physical ranges.

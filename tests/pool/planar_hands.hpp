@@ -58,12 +58,16 @@ inline std::string urdf(const std::string& name, const std::vector<FingerSpec>& 
   return s.str();
 }
 
-// Writes NAME.urdf and NAME.yaml (the design, with `extra` appended) into
-// `dir`; returns the design file.
+// Writes NAME.urdf and NAME.yaml (the design: a spring of 1e-3 N m/rad on
+// every joint, with `extra` appended) into `dir`; returns the design file.
 inline std::string write_hand(const TempDir& dir, const std::string& name, const std::vector<FingerSpec>& fingers,
                               const std::string& extra = "", double palm = 0.072, bool palm_collision = true) {
   dir.write(name + ".urdf", urdf(name, fingers, palm, palm_collision));
-  return dir.write(name + ".yaml", "format: eigenhand-design/1\nname: " + name + "\nurdf: " + name + ".urdf\n" + extra);
+  std::string springs = "springs:\n";
+  for (const FingerSpec& f : fingers)
+    for (std::size_t i = 0; i < f.boxes.size(); ++i)
+      springs += "  " + f.name + "_" + std::to_string(i + 1) + ": {stiffness: 0.001, rest: 0}\n";
+  return dir.write(name + ".yaml", "format: eigenhand-design/1\nname: " + name + "\nurdf: " + name + ".urdf\n" + springs + extra);
 }
 
 // Left and right fingers mirrored about x = 0, bases at -+0.03.
