@@ -266,6 +266,7 @@ grasps:
   - id: lemon-01
     object: lemon
     joints: {left_1: -0.17180450995266414, left_2: 0.0, left_3: 1.3, right_1: -0.17180450995266414, right_2: 0.0, right_3: 1.3}
+    stops: {left_3: upper, right_3: upper}
     object_origin: [0.0, 0.06, 0.0]
     contacts:
       - {link: left_2, position: [0.006, 0.016114821948705685, 0.0], normal: [1.0, 0.0, 0.0], friction: 0.8, model: soft, torsion: 0.002}
@@ -294,6 +295,7 @@ grasps:
   - id: apple-01
     object: apple
     joints: {left_1: -0.11279616565164155, left_2: 0.0, left_3: 1.3, right_1: -0.11279616565164155, right_2: 0.0, right_3: 1.3}
+    stops: {left_3: upper, right_3: upper}
     object_origin: [0.0, 0.055, 0.0]
     contacts:
       - {link: left_2, position: [0.006, 0.011273774973175539, 0.0], normal: [1.0, 0.0, 0.0], friction: 0.8, model: soft, torsion: 0.002}
@@ -302,6 +304,7 @@ grasps:
   - id: apple-02
     object: apple
     joints: {left_1: -0.21172881854232384, left_2: 0.0, left_3: 1.3, right_1: -0.018289265757426305, right_2: 0.0, right_3: 1.238105836839416}
+    stops: {left_3: upper}
     object_origin: [-0.005, 0.055, 0.0]
     contacts:
       - {link: left_2, position: [0.006, 0.008518037882821189, 0.0], normal: [1.0, 0.0, 0.0], friction: 0.8, model: soft, torsion: 0.002}
@@ -476,6 +479,7 @@ grasps:
   - id: orange-02
     object: orange
     joints: {left_1: -0.2792996441675345, left_2: 0.0, left_3: 1.3, right_1: -0.2792996441675345, right_2: 0.0, right_3: 1.3}
+    stops: {left_3: upper, right_3: upper}
     object_origin: [0.0, 0.055, 0.0]
     contacts:
       - {link: left_2, position: [0.006, 0.004598206241949855, 0.0], normal: [1.0, 0.0, 0.0], friction: 0.8, model: soft, torsion: 0.002}
@@ -494,6 +498,7 @@ grasps:
   - id: orange-04
     object: orange
     joints: {left_1: -0.2063221046486864, left_2: 0.46359694138914376, left_3: 1.1848172040823859, right_1: -0.8891419663839044, right_2: 1.3, right_3: 0.3550105680665004}
+    stops: {right_2: upper}
     object_origin: [0.007, 0.038, 0.0]
     contacts:
       - {link: palm, position: [0.007, 0.0, 0.0], normal: [0.0, 1.0, 0.0], friction: 0.8, model: soft, torsion: 0.002}
@@ -592,6 +597,7 @@ grasps:
   - id: soap-02
     object: soap
     joints: {left_1: -0.09127920505776985, left_2: 0.0, left_3: 1.3, right_1: -0.08933799356315265, right_2: 0.0, right_3: 0.7383820643983787}
+    stops: {left_3: upper}
     object_origin: [0.0, 0.07, 0.0]
     contacts:
       - {link: left_2, position: [0.006, 0.028174704568895915, 0.0], normal: [1.0, 0.0, 0.0], friction: 0.05, model: soft, torsion: 0.002}
@@ -611,6 +617,7 @@ grasps:
   - id: mango-01
     object: mango
     joints: {left_1: -0.7559124153209849, left_2: 1.3, left_3: 0.765936219441705, right_1: -0.7559124153209849, right_2: 1.3, right_3: 0.765936219441705}
+    stops: {left_2: upper, right_2: upper}
     object_origin: [0.0, 0.0325, 0.0]
     contacts:
       - {link: palm, position: [0.0, 0.0, 0.0], normal: [0.0, 1.0, 0.0], friction: 0.8, model: soft, torsion: 0.002}
@@ -622,6 +629,7 @@ grasps:
   - id: mango-02
     object: mango
     joints: {left_1: -0.8365788530651478, left_2: 1.3, left_3: 0.8779160828199244, right_1: -0.6830735879167912, right_2: 1.209768171611243, right_3: 0.8356951773827901}
+    stops: {left_2: upper}
     object_origin: [0.0, 0.03261479776588435, 0.0]
     contacts:
       - {link: palm, position: [-0.002284269845330064, 0.0, 0.0], normal: [0.0, 1.0, 0.0], friction: 0.8, model: soft, torsion: 0.002}
@@ -634,6 +642,7 @@ grasps:
   - id: mango-03
     object: mango
     joints: {left_1: -0.6494880465725434, left_2: 1.2674036051118756, left_3: 0.6994164498616015, right_1: -0.8798583413111044, right_2: 1.3, right_3: 0.897578864409589}
+    stops: {right_2: upper}
     object_origin: [0.002, 0.0325, 0.0]
     contacts:
       - {link: palm, position: [0.002, 0.0, 0.0], normal: [0.0, 1.0, 0.0], friction: 0.8, model: soft, torsion: 0.002}

@@ -378,8 +378,9 @@ PlanarGrasp close_planar(const model::HandModel& m, const std::vector<PlanarFing
         }
         t = tn;
       }
-      if (!found) {  // the joint reaches its limit untouched: the next one turns
+      if (!found) {  // the joint reaches its limit untouched and rests on its stop; the next one turns
         q[dof] = upper;
+        out.grasp.stops.emplace_back(dof, +1);
         ++j;
         continue;
       }
@@ -425,6 +426,7 @@ PlanarGrasp close_planar(const model::HandModel& m, const std::vector<PlanarFing
 
   out.closed = true;
   out.grasp.q = q;
+  std::sort(out.grasp.stops.begin(), out.grasp.stops.end());  // dof order, as the pool format keeps them
   out.grasp.contacts = std::move(contacts);
   return out;
 }

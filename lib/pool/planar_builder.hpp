@@ -9,7 +9,8 @@
 //     carrying the whole finger rigidly;
 //   * when a link touches the object, its joint and every joint proximal to it
 //     stop; the joint just distal to it then turns, carrying the links beyond;
-//   * a joint that reaches its upper limit without a touch stops there and the
+//   * a joint that reaches its upper limit without a touch stops there (it
+//     rests on its stop, and the grasp says so: pool key `stops`) and the
 //     next joint turns;
 //   * so a fingertip touch (the distal link first) ends the closing at once.
 // The fingers close independently (a pulley lets one finger flex on while the
