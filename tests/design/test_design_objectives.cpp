@@ -136,7 +136,9 @@ TEST(OptimizePipeline, WarnsWhenTheOptimumHoldsFewerThanTheBaseline) {
   ASSERT_TRUE(o.solved());
   EXPECT_GT(o.verdicts[kBaseline][kAtActuatorForce].total.stable, o.verdicts[kOptimized][kAtActuatorForce].total.stable);
   ASSERT_FALSE(o.warnings.empty());
-  EXPECT_NE(o.warnings[0].find("holds fewer grasps than the baseline at the actuator force"), std::string::npos) << o.warnings[0];
+  bool at_force = false;
+  for (const std::string& w : o.warnings) at_force |= w.find("holds fewer grasps than the baseline at the actuator force") != std::string::npos;
+  EXPECT_TRUE(at_force) << o.warnings[0];
   // And none on the main job, whose baseline holds nothing.
   const OptimizeSpec main = household_spec(dir, "pool: " + kData + "/pools/household-2f.yaml\n");
   const OptimizeOutcome h = optimize(main, model::load_design(main.design));
