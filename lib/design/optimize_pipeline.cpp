@@ -196,6 +196,7 @@ OptimizeOutcome optimize(const OptimizeSpec& spec, const model::HandModel& m, co
     say(settings, std::string(d == kBaseline ? "baseline" : "optimum") + ": " + counts_text(o.verdicts[d][kTensionFree].total) +
                       " with the tension free" +
                       (o.verdicts[d][kAtActuatorForce].ran ? "; " + counts_text(o.verdicts[d][kAtActuatorForce].total) + " at the actuator force" : ""));
+  o.warnings = o.pool_warnings;
   add_warnings(o);
   return o;
 }

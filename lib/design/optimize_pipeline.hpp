@@ -47,8 +47,8 @@ struct OptimizeOutcome {
   PoolVerdicts verdicts[2][2];             // [VerdictDesign][VerdictMode]
   std::vector<std::vector<StatusCounts>> round_counts;  // per round: [mode] totals of that round's design
   std::vector<std::string> warnings;
-  // The pools' loader warnings (pool::Pool::warnings, FILE:LINE: text): on
-  // stderr only, so that the result files of a pool do not change with them.
+  // The pools' loader warnings (pool::Pool::warnings, FILE:LINE: text);
+  // also the first entries of `warnings`, which the result files list.
   std::vector<std::string> pool_warnings;
   bool solved() const { return solution.solver.status == solvers::QpStatus::optimal; }
 };

@@ -6,11 +6,20 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <yaml-cpp/yaml.h>
 
 namespace eigenhand::design {
 namespace {
 
 std::string num(double v) { return io::format_significant(v, 10); }
+
+// A string as one double-quoted YAML scalar (quotes, backslashes and control
+// characters escaped by yaml-cpp's emitter).
+std::string yaml_quoted(const std::string& text) {
+  YAML::Emitter e;
+  e << YAML::DoubleQuoted << text;
+  return e.c_str();
+}
 
 nlohmann::ordered_json jnum(double v) {
   if (!std::isfinite(v)) return nullptr;
@@ -99,7 +108,7 @@ std::string render_params_yaml(const OptimizeOutcome& o) {
     }
   }
   y << "warnings:" << (o.warnings.empty() ? " []" : "") << "\n";
-  for (const auto& w : o.warnings) y << "  - \"" << w << "\"\n";
+  for (const auto& w : o.warnings) y << "  - " << yaml_quoted(w) << "\n";
   y << "solver: {backend: " << o.backend << ", iterations: " << s.solver.iterations
     << ", primal_residual: " << num(s.solver.primal_residual) << ", dual_residual: " << num(s.solver.dual_residual)
     << ", complementarity: " << num(s.solver.complementarity) << "}\n";

@@ -5,12 +5,14 @@
 // fewer grasps than the baseline.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <string>
 
 #include "lib/design/design_objectives.hpp"
 #include "lib/design/optimize_pipeline.hpp"
+#include "lib/design/optimize_report.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tests/support/temp_files.hpp"
 
@@ -179,3 +181,27 @@ TEST(OptimizePipeline, PoolWeightsEqualRepeatedGrasps) {
 }
 
 }  // namespace
+
+// A pool whose joint sits on its limit with no stop stated: the loader's
+// warning (file and line) leads optimize's warnings, which params.yaml and
+// params.json list.
+TEST(OptimizePipeline, ThePoolsWarningsLeadTheWarnings) {
+  test::TempDir dir;
+  std::string pool = test::read_text(kData + "/pools/household-2f.yaml");
+  const std::string stop = "    stops: {left_3: upper, right_3: upper}\n";
+  const auto at = pool.find(stop);
+  ASSERT_NE(at, std::string::npos);
+  const long line = std::count(pool.begin(), pool.begin() + static_cast<long>(at), '\n');  // the joints line above it
+  pool.erase(at, stop.size());
+  const std::string file = dir.write("pool.yaml", pool);
+  const OptimizeSpec spec = household_spec(dir, "pool: " + file + "\n");
+  const OptimizeOutcome o = optimize(spec, model::load_design(spec.design));
+  ASSERT_TRUE(o.solved());
+  ASSERT_EQ(o.pool_warnings.size(), 2u);
+  ASSERT_GE(o.warnings.size(), 2u);
+  EXPECT_EQ(o.warnings[0], o.pool_warnings[0]);
+  EXPECT_EQ(o.warnings[0].rfind(file + ":" + std::to_string(line) + ": ", 0), 0u) << o.warnings[0];
+  EXPECT_NE(o.warnings[0].find("joint 'left_3' sits at its upper limit 1.3 with no stop stated"), std::string::npos) << o.warnings[0];
+  EXPECT_NE(render_params_yaml(o).find("  - \"" + o.warnings[0] + "\"\n"), std::string::npos);
+  EXPECT_NE(render_params_json(o).find(o.warnings[1]), std::string::npos);
+}

@@ -75,8 +75,8 @@ int run_optimize(const OptimizeOptions& o) {
   settings.threads = o.threads;
   if (!o.quiet) settings.log = [](const std::string& line) { std::cerr << "optimize: " << line << "\n"; };
   design::OptimizeOutcome out = design::optimize(spec, m, settings);
-  for (const auto& w : out.pool_warnings) std::cerr << "warning: " << w << "\n";
   if (!out.solved()) {
+    for (const auto& w : out.pool_warnings) std::cerr << "warning: " << w << "\n";
     std::cerr << "optimize: the solver did not reach an optimum: " << solvers::to_string(out.solution.solver.status) << " ("
               << out.solution.solver.message << "); nothing written\n";
     return kInternal;
