@@ -65,7 +65,9 @@ DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& 
     blk.Aeq.middleRows(3, 3) = b.G.bottomRows(3) / m.length_scale;
     blk.Aeq.row(6).setOnes();
     blk.beq = Eigen::VectorXd::Zero(7);
-    blk.beq[6] = spec.grasp_force;
+    blk.beq[6] = spec.grasp_forces.empty() ? spec.grasp_force : spec.grasp_forces.at(gi);
+    if (!(blk.beq[6] > 0) || !std::isfinite(blk.beq[6]))
+      throw std::invalid_argument("grasp '" + g.id + "' has a grasp force that is not a positive number");
     // Form closure under the contact model: is {G x = 0, sum nu = F, x >= 0} non-empty?
     solvers::LsqProblem feas;
     feas.A.resize(0, n);

@@ -33,6 +33,7 @@ struct DesignSpec {
   Eigen::MatrixXd C;             // equalities among free parameters: C p = d
   Eigen::VectorXd d;
   double grasp_force = 0.1;   // N, per grasp
+  std::vector<double> grasp_forces;  // N, per pool grasp when they differ (empty: grasp_force for every grasp)
   double tendon_force = 1.0;  // N, every actuator
   bool strict = false;        // a grasp that is not form-closed stops the build
   std::vector<double> values; // full parameter vector the linearization is taken around (design values)

@@ -97,6 +97,22 @@ std::string counts_text(const StatusCounts& c) {
          (c.failed ? ", " + std::to_string(c.failed) + " solver failures" : "");
 }
 
+// grasp_force: {per_weight: K}: F_j = K m_j g for the grasps whose pool
+// gives the object's mass, the design's F for the others (said in a warning).
+void set_forces_from_weight(double k, OptimizeOutcome& o) {
+  constexpr double kGravity = 9.80665;  // m/s^2, standard gravity
+  int without = 0;
+  o.spec.grasp_forces.clear();
+  for (const pool::Grasp& g : o.pool.grasps) {
+    if (!g.object_mass) ++without;
+    o.spec.grasp_forces.push_back(g.object_mass ? k * *g.object_mass * kGravity : o.spec.grasp_force);
+  }
+  if (without > 0)
+    o.pool_warnings.push_back(std::to_string(without) + " of " + std::to_string(o.pool.grasps.size()) +
+                              " grasps give no object_mass: their total normal force is the design's grasp_force, " +
+                              io::format_significant(o.spec.grasp_force) + " N");
+}
+
 void add_warnings(OptimizeOutcome& o) {
   const char* names[2] = {"with the tension free", "at the actuator force"};
   for (int mode = 0; mode < 2; ++mode) {
@@ -135,6 +151,10 @@ OptimizeOutcome optimize(const OptimizeSpec& spec, const model::HandModel& m, co
   load_pools(spec, m, o);
   o.spec = resolve_design_spec(spec, m);
   o.spec.grasp_weight = o.weight;
+  if (spec.grasp_force_per_weight) {
+    o.grasp_force_per_weight = *spec.grasp_force_per_weight;
+    set_forces_from_weight(*spec.grasp_force_per_weight, o);
+  }
   const std::vector<double> base = baseline_values(spec, m);
   try {
     o.problem = build_design_problem(m, o.pool, o.spec);

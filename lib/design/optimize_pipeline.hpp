@@ -50,6 +50,7 @@ struct OptimizeOutcome {
   // The pools' loader warnings (pool::Pool::warnings, FILE:LINE: text);
   // also the first entries of `warnings`, which the result files list.
   std::vector<std::string> pool_warnings;
+  double grasp_force_per_weight = 0.0;  // K of grasp_force: {per_weight: K}; 0: unused
   bool solved() const { return solution.solver.status == solvers::QpStatus::optimal; }
 };
 

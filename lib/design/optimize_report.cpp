@@ -72,6 +72,8 @@ std::string render_params_yaml(const OptimizeOutcome& o) {
   y << "format: eigenhand-params/1\n";
   y << "design: " << m.name << "\n";
   y << "grasp_force: " << num(o.spec.grasp_force) << "   # N, total normal force per grasp\n";
+  if (!o.spec.grasp_forces.empty())
+    y << "grasp_force_per_weight: " << num(o.grasp_force_per_weight) << "   # each grasp with an object_mass: this times its weight\n";
   y << "tendon_force: " << num(o.spec.tendon_force) << "  # N\n";
   y << "status: " << solvers::to_string(s.solver.status) << "\n";
   y << "objective_kind: " << to_string(o.objective) << (o.objective == DesignObjective::reweighted ? "   # round " + std::to_string(o.chosen_round) + " kept" : "") << "\n";
@@ -122,6 +124,7 @@ std::string render_params_json(const OptimizeOutcome& o) {
   j["format"] = "eigenhand-params/1";
   j["design"] = m.name;
   j["grasp_force"] = jnum(o.spec.grasp_force);
+  if (!o.spec.grasp_forces.empty()) j["grasp_force_per_weight"] = jnum(o.grasp_force_per_weight);
   j["tendon_force"] = jnum(o.spec.tendon_force);
   j["status"] = solvers::to_string(s.solver.status);
   j["objective_kind"] = to_string(o.objective);

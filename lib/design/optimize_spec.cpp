@@ -138,7 +138,14 @@ OptimizeSpec load_optimize_spec(const std::string& path) {
     }
   if (const auto b = root.get("baseline"))
     for (const auto& [name, v] : b->entries()) s.baseline[name] = v.as_double();
-  if (const auto g = root.get("grasp_force")) {
+  if (const auto g = root.get("grasp_force"); g && g->is_map()) {
+    g->expect_map({"per_weight"});
+    const Node k = g->at("per_weight");
+    s.grasp_force_per_weight = k.as_double();
+    if (!(*s.grasp_force_per_weight > 0 && *s.grasp_force_per_weight <= 1e3))
+      k.fail("must be in (0, 1000], got " + io::format_significant(*s.grasp_force_per_weight) +
+             " (total normal force per grasp over the object's weight)");
+  } else if (g) {
     s.grasp_force = g->as_double();
     if (!(*s.grasp_force > 0 && *s.grasp_force <= model::kMaxForce))
       g->fail("must be in (0, " + io::format_significant(model::kMaxForce) + "] N, got " + io::format_significant(*s.grasp_force) +

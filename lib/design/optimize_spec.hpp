@@ -37,6 +37,10 @@ struct OptimizeSpec {
   std::vector<LinearEquality> equalities;
   std::map<std::string, double> baseline;                      // empty: the design's values
   std::optional<double> grasp_force;                           // default: the design's
+  // grasp_force: {per_weight: K}: each grasp's total normal force is K times
+  // its object's weight (pool key object_mass, g = 9.80665 m/s^2); grasps
+  // without a mass keep the design's grasp_force.
+  std::optional<double> grasp_force_per_weight;
   double tendon_force = 1.0;
   DesignBackend backend = DesignBackend::ipm;  // ipopt: the reference (same optimum to ~1e-11 relative on the shipped pools, 20-50x slower)
   bool strict = false;

@@ -31,6 +31,7 @@ struct Grasp {
   Eigen::VectorXd q;  // posture in the model's dof order
   Eigen::Vector3d object_origin = Eigen::Vector3d::Zero();
   std::optional<double> object_radius;
+  std::optional<double> object_mass;  // kg (pool key object_mass): the object's mass, when the pool knows it
   std::vector<Contact> contacts;
   // Joints resting on a mechanical limit (pool key `stops`): (dof, +1) at the
   // joint's upper limit, (dof, -1) at its lower, in the model's dof order.

@@ -8,6 +8,7 @@
 #include "lib/io/input_limits.hpp"
 #include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
+#include "lib/model/physical_ranges.hpp"
 #include "lib/pool/contact_geometry_check.hpp"
 #include "lib/pool/pool.hpp"
 #include "lib/pool/pool_writer.hpp"
@@ -248,7 +249,7 @@ void read_stops(const Node& sn, const model::HandModel& m, Grasp& out) {
 }
 
 Grasp read_grasp(const Node& g, const model::HandModel& m, std::uint64_t max_contacts, std::vector<std::string>& warnings) {
-  g.expect_map({"id", "object", "joints", "object_origin", "object_radius", "contacts", "stops"});
+  g.expect_map({"id", "object", "joints", "object_origin", "object_radius", "object_mass", "contacts", "stops"});
   Grasp out;
   out.line = g.line();
   out.id = g.at("id").as_string();
@@ -294,6 +295,11 @@ Grasp read_grasp(const Node& g, const model::HandModel& m, std::uint64_t max_con
     out.object_radius = r->as_double();
     if (!(*out.object_radius > 0) || *out.object_radius > io::limits::kMaxPositionMetres)
       r->fail("object_radius must be positive and at most " + io::format_significant(io::limits::kMaxPositionMetres) + " m, got " + r->as_string());
+  }
+  if (const auto w = g.get("object_mass")) {
+    out.object_mass = w->as_double();
+    if (!(*out.object_mass > 0) || *out.object_mass > model::kMaxObjectMass)
+      w->fail("object_mass must be positive and at most " + io::format_significant(model::kMaxObjectMass) + " kg, got " + w->as_string());
   }
   const Node cn = g.at("contacts");
   if (cn.item_count() > max_contacts)

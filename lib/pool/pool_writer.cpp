@@ -94,6 +94,7 @@ std::string render_pool(const Pool& pool, const model::HandModel& m, const PoolW
     }
     o << "    object_origin: " << vec3(g.object_origin) << "\n";
     if (g.object_radius) o << "    object_radius: " << format_number(*g.object_radius) << "\n";
+    if (g.object_mass) o << "    object_mass: " << format_number(*g.object_mass) << "\n";
     if (g.contacts.empty()) {
       o << "    contacts: []\n";
       continue;

@@ -13,6 +13,7 @@
 #include "lib/design/design_objectives.hpp"
 #include "lib/design/optimize_pipeline.hpp"
 #include "lib/design/optimize_report.hpp"
+#include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tests/support/temp_files.hpp"
 
@@ -204,4 +205,52 @@ TEST(OptimizePipeline, ThePoolsWarningsLeadTheWarnings) {
   EXPECT_NE(o.warnings[0].find("joint 'left_3' sits at its upper limit 1.3 with no stop stated"), std::string::npos) << o.warnings[0];
   EXPECT_NE(render_params_yaml(o).find("  - \"" + o.warnings[0] + "\"\n"), std::string::npos);
   EXPECT_NE(render_params_json(o).find(o.warnings[1]), std::string::npos);
+}
+
+// grasp_force: {per_weight: K} gives grasp j the total normal force K m_j g:
+// with every object of mass m it is the problem with grasp_force K m g; a
+// grasp without object_mass keeps the design's force, with a warning.
+TEST(OptimizePipeline, GraspForceFromTheObjectsWeight) {
+  test::TempDir dir;
+  const std::string basics = test::read_text(kData + "/pools/gripper2f-basics.yaml");
+  const std::string with_mass = std::regex_replace(basics, std::regex("(\n    object_origin: [^\n]*\n)"), "$1    object_mass: 0.02\n");
+  ASSERT_NE(with_mass, basics);
+  const std::string pool = dir.write("mass.yaml", with_mass);
+  const std::string design = "format: eigenhand-optimize/1\ndesign: " + kData + "/designs/gripper2f\npool: " + pool +
+                             "\nbackend: ipm\noutput: out\n";
+  const OptimizeSpec by_weight = load_optimize_spec(dir.write("w.yaml", design + "grasp_force: {per_weight: 0.5}\n"));
+  const OptimizeSpec fixed = load_optimize_spec(dir.write("f.yaml", design + "grasp_force: 0.0980665\n"));  // 0.5 * 0.02 kg * g
+  const model::HandModel m = model::load_design(by_weight.design);
+  const OptimizeOutcome a = optimize(by_weight, m), b = optimize(fixed, m);
+  ASSERT_TRUE(a.solved() && b.solved());
+  ASSERT_EQ(a.spec.grasp_forces.size(), a.pool.grasps.size());
+  for (double f : a.spec.grasp_forces) EXPECT_NEAR(f, 0.0980665, 1e-15);
+  EXPECT_NEAR(a.solution.objective, b.solution.objective, 1e-12 * b.solution.objective);
+  EXPECT_LT((a.solution.p - b.solution.p).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NE(render_params_yaml(a).find("grasp_force_per_weight: 0.5"), std::string::npos);
+  EXPECT_TRUE(a.pool_warnings.empty());
+
+  // One grasp without its mass: the design's 0.1 N for it, and a warning.
+  const auto first = with_mass.find("    object_mass: 0.02\n");
+  std::string one_missing = with_mass;
+  one_missing.erase(first, std::string("    object_mass: 0.02\n").size());
+  const std::string pool2 = dir.write("mass2.yaml", one_missing);
+  const OptimizeSpec spec2 = load_optimize_spec(dir.write(
+      "w2.yaml", "format: eigenhand-optimize/1\ndesign: " + kData + "/designs/gripper2f\npool: " + pool2 +
+                     "\nbackend: ipm\noutput: out\ngrasp_force: {per_weight: 0.5}\n"));
+  const OptimizeOutcome c = optimize(spec2, m);
+  ASSERT_TRUE(c.solved());
+  EXPECT_DOUBLE_EQ(c.spec.grasp_forces[0], m.grasp_force);
+  EXPECT_NEAR(c.spec.grasp_forces[1], 0.0980665, 1e-15);
+  ASSERT_FALSE(c.warnings.empty());
+  EXPECT_EQ(c.warnings[0], "1 of 15 grasps give no object_mass: their total normal force is the design's grasp_force, 0.1 N");
+
+  // The key's range, at its line.
+  try {
+    load_optimize_spec(dir.write("bad.yaml", design + "grasp_force: {per_weight: -1}\n"));
+    ADD_FAILURE() << "a negative per_weight was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:6:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must be in (0, 1000], got -1"), std::string::npos) << e.what();
+  }
 }

@@ -141,6 +141,7 @@ TEST(PoolWriter, RoundTripsExactlyAndDeterministically) {
   odd.q << 1.0 / 3.0, -0.0, 1e-7, 1.3, -1.0, 0.1 + 0.2;
   odd.object_origin = Eigen::Vector3d(-1e-300, 0.07, 2.5e-17);
   odd.object_radius = 0.0123456789012345;
+  odd.object_mass = 0.1 + 0.2;  // kg, not a short decimal
   pool::Contact c;
   c.link = 0;
   c.position = Eigen::Vector3d(std::nextafter(0.01, 1.0), 0.0, 0.0);
@@ -171,6 +172,7 @@ TEST(PoolWriter, RoundTripsExactlyAndDeterministically) {
     EXPECT_EQ(x.q, y.q) << x.id;  // bit for bit
     EXPECT_EQ(x.object_origin, y.object_origin);
     EXPECT_EQ(x.object_radius, y.object_radius);
+    EXPECT_EQ(x.object_mass, y.object_mass);
     ASSERT_EQ(x.contacts.size(), y.contacts.size());
     for (std::size_t j = 0; j < x.contacts.size(); ++j) {
       EXPECT_EQ(x.contacts[j].link, y.contacts[j].link);

@@ -157,6 +157,10 @@ TEST_F(PoolLimits, NumbersOutsideTheirPhysicalRange) {
                   "object_origin[1]: expected a number, got '.nan'");
   expect_rejected(edit("    contacts:", "    object_radius: 50\n    contacts:"), 9,
                   "object_radius: object_radius must be positive and at most 10 m, got 50");
+  expect_rejected(edit("    contacts:", "    object_mass: 0\n    contacts:"), 9,
+                  "object_mass: object_mass must be positive and at most 1000 kg, got 0");
+  expect_rejected(edit("    contacts:", "    object_mass: 2e3\n    contacts:"), 9,
+                  "object_mass: object_mass must be positive and at most 1000 kg, got 2e3");
   expect_rejected(edit("left_2: 0.2,", "left_2: .inf,"), 7, "expected a number, got '.inf'");
 }
 
