@@ -38,7 +38,7 @@ struct ObjectiveSettings {
   double tolerance = 1e-7;  // norms: stop when f_eps decreases by less than this, relative
   int max_steps = 60;       // norms: majorization steps at most
   int rounds = 5;           // reweighted: rounds, round 0 (squares) included
-  int round_steps = 2;      // reweighted: majorization steps per round at most (from the last round's optimum)
+  int round_steps = 1;      // reweighted: majorization steps per round at most (from the last round's optimum)
 };
 
 struct ObjectiveRound {
