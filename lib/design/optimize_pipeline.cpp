@@ -69,7 +69,10 @@ model::HandModel design_at(const OptimizeSpec& spec, const model::HandModel& m, 
     const auto& par = m.parameters[static_cast<std::size_t>(k)];
     if (values[static_cast<std::size_t>(k)] != par.value) overrides[par.name] = values[static_cast<std::size_t>(k)];
   }
-  return model::load_design(spec.design, overrides);
+  model::DesignSettings settings;  // the same package search path as `m` was loaded with
+  settings.package_path = m.package_path;
+  settings.use_ros_package_path = false;  // already in m.package_path, if it was used
+  return model::load_design(spec.design, overrides, settings);
 }
 
 std::vector<double> values_of(const model::HandModel& m, const DesignSpec& ds, const Eigen::VectorXd& p) {
