@@ -131,7 +131,7 @@ eigenhand_test(test_planner_cli planner/test_planner_cli.cpp LIBS eigenhand_plan
 target_compile_definitions(test_planner_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_planner_cli eigenhand)
 # Dynamic validation in MuJoCo: MJCF export, rest postures and tendon torques against the model, rollouts.
-eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp LIBS eigenhand_validate)
+eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp validate/test_validation_table.cpp LIBS eigenhand_validate)
 eigenhand_test(test_validate_cli validate/test_validate_cli.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)
 target_compile_definitions(test_validate_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_validate_cli eigenhand)

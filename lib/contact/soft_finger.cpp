@@ -103,7 +103,7 @@ SoftFingerResult fail(SoftFingerStatus s, std::string message) {
   r.status = s;
   r.message = std::move(message);
   r.r_major = r.r_minor = r.a = r.b = r.approach = r.peak_pressure = r.effective_modulus = kNaN;
-  r.torsion_seed = r.torsion_exact = r.torsion = kNaN;
+  r.torsion_thesis = r.torsion_exact = r.torsion = kNaN;
   return r;
 }
 
@@ -133,7 +133,7 @@ std::string invalid_value(const SoftFingerInput& in) {
 }  // namespace
 
 const char* to_string(SoftModel m) { return m == SoftModel::winkler ? "winkler" : "hertz"; }
-const char* to_string(TorsionFormula f) { return f == TorsionFormula::seed ? "seed" : "exact"; }
+const char* to_string(TorsionFormula f) { return f == TorsionFormula::thesis ? "thesis" : "exact"; }
 const char* to_string(SoftFingerStatus s) {
   switch (s) {
     case SoftFingerStatus::ok: return "ok";
@@ -154,7 +154,7 @@ bool soft_model_from_string(const std::string& s, SoftModel* out) {
 }
 
 bool torsion_formula_from_string(const std::string& s, TorsionFormula* out) {
-  if (s == "seed") *out = TorsionFormula::seed;
+  if (s == "thesis") *out = TorsionFormula::thesis;
   else if (s == "exact") *out = TorsionFormula::exact;
   else return false;
   return true;
@@ -213,7 +213,7 @@ EllipticContact hertz_contact_approx(double r_major, double r_minor, double load
   return c;
 }
 
-double torsion_seed(SoftModel m, double friction, double a, double b) {
+double torsion_thesis(SoftModel m, double friction, double a, double b) {
   return (m == SoftModel::winkler ? 8.0 / 15.0 : 3.0 * kPi / 16.0) * friction * std::sqrt(a * b);
 }
 
@@ -280,12 +280,12 @@ SoftFingerResult soft_finger_model(const SoftFingerInput& in) {
   r.b = c.b;
   r.approach = c.approach;
   r.peak_pressure = c.peak_pressure;
-  r.torsion_seed = torsion_seed(in.model, in.friction, c.a, c.b);
+  r.torsion_thesis = torsion_thesis(in.model, in.friction, c.a, c.b);
   r.torsion_exact = torsion_exact(in.model, in.friction, c.a, c.b);
-  r.torsion = in.formula == TorsionFormula::seed ? r.torsion_seed : r.torsion_exact;
+  r.torsion = in.formula == TorsionFormula::thesis ? r.torsion_thesis : r.torsion_exact;
   // Inputs each in their domain but far apart in scale (a load of 1e308 N)
   // overflow the formulas: a NaN or infinite e_z is no answer.
-  for (const double v : {r.a, r.b, r.approach, r.peak_pressure, r.torsion_seed, r.torsion_exact})
+  for (const double v : {r.a, r.b, r.approach, r.peak_pressure, r.torsion_thesis, r.torsion_exact})
     if (!std::isfinite(v))
       return with_radii(fail(SoftFingerStatus::out_of_range,
                              "the contact's size overflows (load " + num(in.load) +

@@ -34,7 +34,7 @@
 namespace eigenhand::contact {
 
 enum class SoftModel { winkler, hertz };
-enum class TorsionFormula { seed, exact };
+enum class TorsionFormula { thesis, exact };
 enum class SoftFingerStatus {
   ok,
   invalid_input,   // a value out of its domain (load <= 0, modulus <= 0, radius 0, NaN, ...)
@@ -56,7 +56,7 @@ using PrincipalRadii = std::array<double, 2>;
 
 struct SoftFingerInput {
   SoftModel model = SoftModel::winkler;
-  TorsionFormula formula = TorsionFormula::seed;
+  TorsionFormula formula = TorsionFormula::thesis;
   double load = 0;          // P, normal force, N (> 0)
   double friction = 0;      // mu (>= 0)
   PrincipalRadii finger_radii{};
@@ -80,7 +80,7 @@ struct SoftFingerResult {
   double approach = 0;              // Winkler: compression delta at the centre; Hertz: approach of distant points, m
   double peak_pressure = 0;         // p0 at the centre, Pa
   double effective_modulus = 0;     // Hertz: E*, Pa (NaN for Winkler)
-  double torsion_seed = 0;          // e_z by the thesis' eq. 7.7 / 7.8, m
+  double torsion_thesis = 0;          // e_z by the thesis' eq. 7.7 / 7.8, m
   double torsion_exact = 0;         // e_z by the exact integral (ellipse mean radius), m
   double torsion = 0;               // the one `formula` picks, m
   bool ok() const { return status == SoftFingerStatus::ok; }
@@ -128,7 +128,7 @@ inline constexpr double kMaxHertzAspect = 1e6;
 EllipticContact hertz_contact_approx(double r_major, double r_minor, double load, double e_star);
 
 // e_z for a contact ellipse (a >= b): the thesis' sqrt(ab) forms and the exact ones.
-double torsion_seed(SoftModel m, double friction, double a, double b);
+double torsion_thesis(SoftModel m, double friction, double a, double b);
 double torsion_exact(SoftModel m, double friction, double a, double b);
 
 }  // namespace eigenhand::contact

@@ -131,7 +131,7 @@ contact::SoftFingerInput read_soft_model(const Node& s, double friction, double*
   const Node mn = s.at("model");
   if (!contact::soft_model_from_string(mn.as_string(), &in.model)) mn.fail("expected winkler or hertz, got '" + mn.as_string() + "'");
   if (const auto fn = s.get("formula"))
-    if (!contact::torsion_formula_from_string(fn->as_string(), &in.formula)) fn->fail("expected seed or exact, got '" + fn->as_string() + "'");
+    if (!contact::torsion_formula_from_string(fn->as_string(), &in.formula)) fn->fail("expected thesis or exact, got '" + fn->as_string() + "'");
   in.friction = friction;
   in.load = read_positive(s, "load", "load (the contact's normal force, N)");
   in.finger_radii = read_radii(s.at("finger_radii"));

@@ -38,7 +38,7 @@ TEST(ContactCli, WinklerTablePrintsTheRadiiAxesAndTorsionInSI) {
   const auto r = run(kWinkler);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* needle : {"SI units", "R' = 0.02 m, R'' = 0.00666667 m", "a = 0.00172339 m, b = 0.000994998 m",
-                             "e_z = 0.000558716 m (formula seed"})
+                             "e_z = 0.000558716 m (formula thesis"})
     EXPECT_NE(r.output.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.output;
 }
 
@@ -64,7 +64,7 @@ TEST(ContactCli, JsonCarriesTheLibrarysValuesExactly) {
   EXPECT_EQ(json_value(r.output, "a"), lib.a);
   EXPECT_EQ(json_value(r.output, "b"), lib.b);
   EXPECT_EQ(json_value(r.output, "torsion"), lib.torsion_exact);
-  EXPECT_EQ(json_value(r.output, "torsion_seed"), lib.torsion_seed);
+  EXPECT_EQ(json_value(r.output, "torsion_thesis"), lib.torsion_thesis);
   EXPECT_NE(r.output.find("\"units\": \"SI (m, N, Pa)\""), std::string::npos);
 }
 

@@ -184,9 +184,9 @@ TEST(Winkler, IntegratedPressureGivesTheLoadAndTheSeedMomentForACircle) {
   EXPECT_NEAR(load / in.load, 1, 1e-12);
   EXPECT_NEAR(load, kPi * in.modulus * r.a * r.b * r.approach / (2 * in.depth), 1e-12 * in.load);  // C.3
   EXPECT_NEAR(moment / load / (8.0 / 15.0 * in.friction * r.a), 1, 1e-9);
-  EXPECT_NEAR(r.torsion_seed / (moment / load), 1, 1e-9);
+  EXPECT_NEAR(r.torsion_thesis / (moment / load), 1, 1e-9);
   EXPECT_NEAR(r.torsion_exact / (moment / load), 1, 1e-9);
-  EXPECT_EQ(r.torsion, r.torsion_seed);  // the default formula
+  EXPECT_EQ(r.torsion, r.torsion_thesis);  // the default formula
 }
 
 TEST(Hertz, IntegratedPressureGivesTheLoadAndTheSeedMomentForACircle) {
@@ -197,7 +197,7 @@ TEST(Hertz, IntegratedPressureGivesTheLoadAndTheSeedMomentForACircle) {
   const double moment = in.friction * r.peak_pressure * over_ellipse(r.a, r.b, 1, hertz_q);
   EXPECT_NEAR(load / in.load, 1, 1e-12);
   EXPECT_NEAR(moment / load / (3 * kPi / 16 * in.friction * r.a), 1, 1e-9);
-  EXPECT_NEAR(r.torsion_seed / (moment / load), 1, 1e-9);
+  EXPECT_NEAR(r.torsion_thesis / (moment / load), 1, 1e-9);
   EXPECT_NEAR(r.torsion_exact / (moment / load), 1, 1e-9);
 }
 
@@ -219,16 +219,16 @@ TEST(SoftFinger, EllipticalContactsFollowTheMeanRadiusNotSqrtAb) {
       EXPECT_NEAR(r.torsion_exact / ratio, 1, 1e-9) << to_string(model) << " a/b " << r.a / r.b;
       const double e = std::sqrt(1 - r.b * r.b / (r.a * r.a));
       const double shortfall = std::sqrt(r.a * r.b) / (2 * r.a * std::comp_ellint_2(e) / kPi);
-      EXPECT_NEAR(r.torsion_seed / ratio, shortfall, 1e-9);
-      EXPECT_LT(r.torsion_seed, ratio);
-      EXPECT_NEAR(r.torsion_seed,
+      EXPECT_NEAR(r.torsion_thesis / ratio, shortfall, 1e-9);
+      EXPECT_LT(r.torsion_thesis, ratio);
+      EXPECT_NEAR(r.torsion_thesis,
                   (model == SoftModel::winkler ? 8.0 / 15.0 : 3 * kPi / 16) * in.friction * std::sqrt(r.a * r.b), 1e-18);
       in.formula = TorsionFormula::exact;
       EXPECT_EQ(soft_finger_model(in).torsion, r.torsion_exact);
     }
   }
   // The size of the thesis' shortfall at a/b = 2: 0.917.
-  EXPECT_NEAR(torsion_seed(SoftModel::winkler, 1, 2, 1) / torsion_exact(SoftModel::winkler, 1, 2, 1), 0.9172, 1e-4);
+  EXPECT_NEAR(torsion_thesis(SoftModel::winkler, 1, 2, 1) / torsion_exact(SoftModel::winkler, 1, 2, 1), 0.9172, 1e-4);
 }
 
 TEST(Winkler, EllipseFollowsAppendixC) {

@@ -19,7 +19,7 @@ namespace eigenhand::cli {
 namespace {
 
 struct ContactOptions {
-  std::string model, formula = "seed";
+  std::string model, formula = "thesis";
   double load = 0, friction = 0, angle = 0;
   std::vector<std::string> finger_radii, object_radii;
   std::optional<double> depth, modulus, finger_poisson, object_poisson;
@@ -79,7 +79,7 @@ int run_contact(const ContactOptions& o) {
   const contact::SoftFingerResult r = contact::soft_finger_model(in);
   if (!r.ok()) throw std::invalid_argument(std::string("no soft-finger model (") + contact::to_string(r.status) + "): " + r.message);
 
-  const char* seed_form = winkler ? "(8/15) mu sqrt(ab), thesis eq. 7.7" : "(3 pi/16) mu sqrt(ab), thesis eq. 7.8";
+  const char* thesis_form = winkler ? "(8/15) mu sqrt(ab), thesis eq. 7.7" : "(3 pi/16) mu sqrt(ab), thesis eq. 7.8";
   const char* exact_form = winkler ? "(8/15) mu * ellipse mean radius" : "(3 pi/16) mu * ellipse mean radius";
   if (o.json) {
     std::cout << "{\"model\": \"" << contact::to_string(in.model) << "\", \"formula\": \"" << contact::to_string(in.formula)
@@ -87,8 +87,8 @@ int run_contact(const ContactOptions& o) {
               << json_text(in.friction) << ",\n \"r_major\": " << json_text(r.r_major) << ", \"r_minor\": "
               << json_text(r.r_minor) << ", \"a\": " << json_text(r.a) << ", \"b\": " << json_text(r.b)
               << ",\n \"approach\": " << json_text(r.approach) << ", \"peak_pressure\": " << json_text(r.peak_pressure)
-              << ", \"effective_modulus\": " << json_text(r.effective_modulus) << ",\n \"torsion_seed\": "
-              << json_text(r.torsion_seed) << ", \"torsion_exact\": " << json_text(r.torsion_exact)
+              << ", \"effective_modulus\": " << json_text(r.effective_modulus) << ",\n \"torsion_thesis\": "
+              << json_text(r.torsion_thesis) << ", \"torsion_exact\": " << json_text(r.torsion_exact)
               << ", \"torsion\": " << json_text(r.torsion) << "}\n";
     return kOk;
   }
@@ -100,7 +100,7 @@ int run_contact(const ContactOptions& o) {
   std::printf("  contact ellipse semi-axes    a = %.6g m, b = %.6g m (a along R')\n", r.a, r.b);
   std::printf("  %-28s %.6g m\n", winkler ? "layer compression delta" : "approach delta", r.approach);
   std::printf("  peak pressure p0             %.6g Pa\n", r.peak_pressure);
-  std::printf("  e_z, seed   %-36s %.6g m\n", seed_form, r.torsion_seed);
+  std::printf("  e_z, thesis %-36s %.6g m\n", thesis_form, r.torsion_thesis);
   std::printf("  e_z, exact  %-36s %.6g m\n", exact_form, r.torsion_exact);
   std::printf("e_z = %.6g m (formula %s; the pool's `torsion`)\n", r.torsion, contact::to_string(in.formula));
   return kOk;
@@ -131,8 +131,8 @@ Runner add_contact_command(CLI::App& app) {
   app.add_option("--finger-poisson", o->finger_poisson, "hertz: finger Poisson's ratio nu1")->check(finite_above(-1, 0.5, ""));
   app.add_option("--object-modulus", o->object_modulus, "hertz: object Young's modulus E2, Pa (inf = rigid)");
   app.add_option("--object-poisson", o->object_poisson, "hertz: object Poisson's ratio nu2")->check(finite_above(-1, 0.5, ""));
-  app.add_option("--formula", o->formula, "which e_z to report as the result: seed (eq. 7.7/7.8, sqrt(ab)) or exact (mean radius)")
-      ->check(CLI::IsMember({"seed", "exact"}))
+  app.add_option("--formula", o->formula, "which e_z to report as the result: thesis (eq. 7.7/7.8, sqrt(ab)) or exact (mean radius)")
+      ->check(CLI::IsMember({"thesis", "exact"}))
       ->capture_default_str();
   app.add_flag("--json", o->json, "print the result as JSON on stdout");
   return [o] { return run_contact(*o); };

@@ -30,6 +30,8 @@
 #include "tools/eigenhand/json_number.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
+#include "tools/eigenhand/validate_table.hpp"
+#include "lib/validate/validation_table.hpp"
 
 namespace eigenhand::cli {
 namespace {
@@ -93,12 +95,6 @@ nlohmann::ordered_json rollout_json(const validate::RolloutResult& r, bool timin
   j["simulated_seconds"] = r.simulated;
   if (timings) j["seconds"] = r.seconds;
   return j;
-}
-
-const char* axis_label(const Eigen::Vector3d& d) {
-  for (int k = 0; k < 6; ++k)
-    if ((d - validate::gravity_direction(k)).norm() < 1e-12) return validate::gravity_direction_label(k);
-  return "?";
 }
 
 // ---------------------------------------------------------------------------
@@ -195,82 +191,7 @@ int run_single(const ValidateOptions& o) {
 }
 
 // ---------------------------------------------------------------------------
-// Table 6.1.
-
-struct Row {
-  std::string object;
-  sim::CandidateResult q;  // q.seconds: closing and analysis from the approach's end
-  double approach_seconds = 0;
-  bool touched = false;
-  validate::RolloutResult r;
-  bool top = false;
-  bool top_loaded_six = false, top_loaded_lift = false;
-};
-
-using validate::gravity_direction;
-using validate::kLoadFactors;
-constexpr int kLift = validate::kLiftDirection;
-
-// The quasistatic analysis with the object's weight (validate::
-// set_weight_loads): which directions a stable grasp balances, the leftover
-// wrench over the weight in each (0 when balanced, +inf when the closing gave
-// no loaded QP), and the margin: the largest factor it still balances (0: not
-// even the weight).
-struct Loaded {
-  std::array<bool, 6> held{};
-  std::array<double, 6> unbalance{};
-  std::array<double, 6> margin{};
-  int count = 0;
-  double margins = 0;  // sum over the directions
-  double lift_capacity = 0;  // the largest multiple of the weight balanced along +z (ClosingSettings::capacity_loads)
-};
-Loaded loaded_verdict(const sim::ClosingResult& c, double weight) {
-  Loaded l;
-  l.unbalance.fill(std::numeric_limits<double>::infinity());
-  if (!sim::is_stable(c.status) || c.load_qp.size() != 6 * kLoadFactors.size()) return l;
-  for (std::size_t f = 0; f < kLoadFactors.size(); ++f)
-    for (std::size_t k = 0; k < 6; ++k) {
-      const analysis::EquilibriumResult& e = c.load_qp[6 * f + k];
-      const bool ok = e.status == analysis::GraspStatus::stable;
-      if (ok) l.margin[k] = std::max(l.margin[k], kLoadFactors[f]);
-      if (f > 0) continue;
-      l.held[k] = ok;
-      l.unbalance[k] = ok ? 0.0 : (std::isfinite(e.unbalanced) ? e.unbalanced / weight : l.unbalance[k]);
-      l.count += ok;
-    }
-  for (double m : l.margin) l.margins += m;
-  if (c.load_capacity.size() == 1) l.lift_capacity = c.load_capacity[0].multiple;
-  return l;
-}
-
-// Held when gravity pulls the object out of the palm, toward the fingertips
-// (+z of the hand's frame, its approach direction): the hand lifting the
-// object from above, the thesis' "held in the hand against gravity".
-bool held_lift(const validate::RolloutResult& r) {
-  for (const auto& d : r.directions)
-    if (d.direction.z() > 0.5) return d.held;
-  return false;
-}
-
-
-bool balanced(sim::ClosingStatus s) { return s == sim::ClosingStatus::stable || s == sim::ClosingStatus::low_epsilon; }
-
-// Ordered by the analysis (thesis §6.3.2): stable first; then by the final
-// unbalanced wrench (balanced grasps count as 0); then by epsilon, larger first.
-bool better(const Row& a, const Row& b) {
-  const auto& x = a.q.closing;
-  const auto& y = b.q.closing;
-  const bool sx = sim::is_stable(x.status), sy = sim::is_stable(y.status);
-  if (sx != sy) return sx;
-  auto unb = [](const sim::ClosingResult& c) {
-    if (balanced(c.status)) return 0.0;
-    return std::isfinite(c.final_unbalance) ? c.final_unbalance : std::numeric_limits<double>::infinity();
-  };
-  if (unb(x) != unb(y)) return unb(x) < unb(y);
-  const double ex = std::isfinite(x.epsilon) ? x.epsilon : -1.0, ey = std::isfinite(y.epsilon) ? y.epsilon : -1.0;
-  if (ex != ey) return ex > ey;
-  return a.q.start.index < b.q.start.index;
-}
+// Table 6.1 (lib/validate/validation_table.hpp; reporter validate_table.hpp).
 
 int run_table(const ValidateOptions& o) {
   std::vector<std::string> objects = o.objects;
@@ -283,368 +204,48 @@ int run_table(const ValidateOptions& o) {
   for (const auto& f : objects) plan.input("--object", f);
   plan.file("--csv", o.csv);
   plan.file("--json", o.json);
-  const std::vector<double> values = m.parameter_values();
-  const validate::MjcfSettings ms = mjcf_settings(o);
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
-  sim::CandidateSettings s;
-  s.count = o.count;
-  s.threads = o.threads;
-  s.closing = o.common.closing;
-  std::string why;
-  if (!s.IsValid(&why)) throw std::invalid_argument(why);
   if (o.top < 1) throw std::invalid_argument("--top must be >= 1");
-  // The thesis' Table 6.1 (its dynamic test; #GA is the number of best candidates it tested).
-  const std::map<std::string, std::vector<double>> seed = {{"flask", {542, 13, 8, 100, 45.18}},
-                                                           {"airplane", {849, 9, 10, 90, 75.14}},
-                                                           {"mug", {337, 14, 10, 90, 29.56}},
-                                                           {"phone", {177, 44, 10, 100, 16.17}},
-                                                           {"glass", {220, 39, 10, 80, 36.9}}};
-
-  std::vector<Row> rows;
-  std::map<std::string, double> ap_time, qs_time, mj_time;
-  std::map<std::string, int> pieces;
-  std::map<std::string, double> weights;  // N
-  for (const std::string& path : objects) {
-    const std::string name = cli::object_name(path);
-    validate::MjcfObject proto;
-    proto.mesh = load_object(path, o.common.allow_open_mesh, o.common.units.metres());
-    proto.density = o.density;
-    proto.pieces = std::make_shared<validate::Decomposition>(validate::decompose(proto.mesh, ms.decomposition));
-    const geometry::CollisionMesh cm(proto.mesh);
-    // The weight along each rollout direction, at the centre of mass, for
-    // the loaded analysis (the quasistatic counterpart of the rollout).
-    const double weight = proto.density * proto.pieces->mass.volume * o.rollout.gravity;
-    weights[name] = weight;
-    sim::CandidateSettings so = s;
-    validate::set_weight_loads(weight, proto.pieces->mass.centroid, so.closing);
-    // The approach first, timed apart: it is where both methods start (the
-    // rollout begins at its end), so the analysis is timed from there too.
-    const auto ta = std::chrono::steady_clock::now();
-    const std::vector<sim::Approach> approaches = sim::approach_candidates(m, values, hand, cm, so);
-    ap_time[name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count();
-    Progress qp("quasistatic " + name, o.quiet);
-    const auto t0 = std::chrono::steady_clock::now();
-    auto rs = sim::run_candidates(m, values, hand, cm, so, [&](std::size_t d, std::size_t t) { qp.update(d, t); },
-                                  &approaches);
-    qs_time[name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    qp.finish();
-    const std::size_t first = rows.size();
-    for (std::size_t i = 0; i < rs.size(); ++i) {
-      Row row;
-      row.object = name;
-      row.touched = touched(rs[i]);
-      row.approach_seconds = approaches[i].seconds;
-      row.q = std::move(rs[i]);
-      rows.push_back(std::move(row));
+  validate::TableSettings s;
+  s.candidates.count = o.count;
+  s.candidates.threads = o.threads;
+  s.candidates.closing = o.common.closing;
+  std::string why;
+  if (!s.candidates.IsValid(&why)) throw std::invalid_argument(why);
+  s.mjcf = mjcf_settings(o);
+  s.rollout = o.rollout;
+  s.density = o.density;
+  std::vector<validate::TableObject> inputs;
+  for (const std::string& path : objects)
+    inputs.push_back({cli::object_name(path), load_object(path, o.common.allow_open_mesh, o.common.units.metres())});
+  // One progress line per phase, ended when the phase reports its total.
+  std::unique_ptr<Progress> bar;
+  std::string phase;
+  s.progress = [&](const std::string& p, std::size_t done, std::size_t total) {
+    if (p != phase || !bar) {
+      bar = std::make_unique<Progress>(p, o.quiet);
+      phase = p;
     }
-    // MuJoCo rollouts of the touched candidates, on o.threads threads (each
-    // rollout is single-threaded and deterministic, so the order of work does
-    // not change any result).
-    std::vector<std::size_t> work;
-    for (std::size_t k = first; k < rows.size(); ++k)
-      if (rows[k].touched) work.push_back(k);
-    Progress mp("mujoco " + name, o.quiet);
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex err_mutex;
-    std::string error;
-    const auto t1 = std::chrono::steady_clock::now();
-    auto worker = [&] {
-      for (;;) {
-        const std::size_t i = next++;
-        if (i >= work.size()) return;
-        Row& row = rows[work[i]];
-        try {
-          validate::MjcfObject obj;
-          obj.pieces = proto.pieces;
-          obj.density = proto.density;
-          obj.mesh = geometry::Mesh{};  // the pieces carry the geometry
-          obj.pose = row.q.object_pose;
-          const validate::MjcfExport e = validate::export_mjcf(m, values, &obj, ms);
-          if (pieces.find(name) == pieces.end()) {
-            std::lock_guard<std::mutex> l(err_mutex);
-            pieces[name] = e.object_pieces;
-          }
-          row.r = validate::run_rollout(e, o.rollout);
-        } catch (const std::exception& ex) {
-          std::lock_guard<std::mutex> l(err_mutex);
-          if (error.empty()) error = row.object + "-" + std::to_string(row.q.start.index) + ": " + ex.what();
-        }
-        ++done;
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < o.threads; ++t) pool.emplace_back(worker);
-    // The calling thread works too and reports progress between rollouts.
-    std::thread main_worker(worker);
-    while (done.load() < work.size() && error.empty()) {
-      mp.update(done.load(), work.size());
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    }
-    main_worker.join();
-    for (auto& t : pool) t.join();
-    mp.finish();
-    if (!error.empty()) throw std::runtime_error("validate: " + error);
-    mj_time[name] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  }
-
-  // The table.
-  std::ostringstream t;
-  char line[400];
-  const int v = mj_version();
-  t << "design " << m.name << ", " << o.count << " candidates per object, MuJoCo " << v / 100 << "." << v / 10 % 10 << "."
-    << v % 10 << ", object density " << num(o.density) << " kg/m^3\n";
-  t << "held: after closing and release the object stays within " << num(1e3 * o.rollout.position_tolerance) << " mm and "
-    << num(o.rollout.angle_tolerance) << " rad and comes to rest (drift < " << num(1e3 * o.rollout.max_drift_velocity)
-    << " mm/s) under gravity, " << num(o.rollout.hold_time) << " s;\n"
-    << "  all six: along each of +-x, +-y, +-z of the hand's frame in turn; lift: along +z (out of the palm).\n";
-  t << "#G: candidates that touched the object; %G: held in MuJoCo among them; #GA: best by quasistatic analysis\n"
-       "(stable ones, ordered by final unbalance then epsilon, at most "
-    << o.top << "); %GA: held among them. Times: per touched candidate, mean, one thread's wall time: the\n"
-       "approach (where both methods start), the quasistatic closing and analysis from there, the MuJoCo rollout\n"
-       "from there; ratio: MuJoCo over analysis.\n";
-  t << "                      ---- all six ----   --- lift (+z) ---                           ------------ ms ------------\n";
-  t << "object     #G  stable  %G   #GA  %GA      %G   #GA  %GA   | seed: #G  %G #GA  %GA | approach analysis  MuJoCo ratio\n";
-  std::vector<std::string> names;
-  for (const auto& p : objects) names.push_back(cli::object_name(p));
-  double sum_g = 0, sum_ga = 0, sum_gl = 0, sum_gal = 0, sum_ams = 0, sum_qms = 0, sum_mms = 0;
-  int objects_with_ga = 0;
-  std::map<std::string, std::array<int, 4>> confusion;  // qs label -> held six, not, held lift, not
-  nlohmann::ordered_json per_object;  // the table's numbers, for --json
-  for (const std::string& name : names) {
-    std::vector<Row*> g;
-    for (auto& r : rows)
-      if (r.object == name && r.touched) g.push_back(&r);
-    int held = 0, lift = 0, stable = 0;
-    double ap_sum = 0, qs_sum = 0, mj_sum = 0;
-    for (Row* r : g) {
-      ap_sum += r->approach_seconds;
-      held += r->r.held;
-      lift += held_lift(r->r);
-      stable += sim::is_stable(r->q.closing.status);
-      qs_sum += r->q.seconds;
-      mj_sum += r->r.seconds;
-      auto& c = confusion[sim::to_string(r->q.closing.status)];
-      ++c[r->r.held ? 0 : 1];
-      ++c[held_lift(r->r) ? 2 : 3];
-    }
-    std::sort(g.begin(), g.end(), [](const Row* a, const Row* b) { return better(*a, *b); });
-    int ga = 0, ga_held = 0, ga_lift = 0;
-    for (Row* r : g) {
-      if (ga >= o.top || !sim::is_stable(r->q.closing.status)) break;
-      r->top = true;
-      ++ga;
-      ga_held += r->r.held;
-      ga_lift += held_lift(r->r);
-    }
-    auto pct = [](int a, std::size_t b) { return b ? 100.0 * a / static_cast<double>(b) : 0.0; };
-    const double pg = pct(held, g.size()), pga = pct(ga_held, static_cast<std::size_t>(ga));
-    const double pgl = pct(lift, g.size()), pgal = pct(ga_lift, static_cast<std::size_t>(ga));
-    sum_g += pg, sum_gl += pgl;
-    if (ga) sum_ga += pga, sum_gal += pgal, ++objects_with_ga;
-    const auto sd = seed.count(name) ? seed.at(name) : std::vector<double>{0, 0, 0, 0, 0};
-    const double ams = g.empty() ? 0 : 1e3 * ap_sum / g.size(), qms = g.empty() ? 0 : 1e3 * qs_sum / g.size(),
-                 mms = g.empty() ? 0 : 1e3 * mj_sum / g.size();
-    sum_ams += ap_sum, sum_qms += qs_sum, sum_mms += mj_sum;
-    nlohmann::ordered_json& jo = per_object[name];
-    jo["touched"] = g.size();
-    jo["stable"] = stable;
-    jo["held_six"] = held;
-    jo["held_lift"] = lift;
-    jo["top"] = ga;
-    jo["top_held_six"] = ga_held;
-    jo["top_held_lift"] = ga_lift;
-    if (o.timings) {
-      jo["approach_ms_per_candidate"] = ams;
-      jo["quasistatic_ms_per_candidate"] = qms;
-      jo["mujoco_ms_per_candidate"] = mms;
-    }
-    std::snprintf(line, sizeof line,
-                  "%-9s %4zu %5d %5.1f%% %4d %4.0f%%   %5.1f%% %4d %4.0f%%   | %7.0f %3.0f%% %3.0f %4.0f%% | %8.2f %8.2f %7.1f %4.0fx\n",
-                  name.c_str(), g.size(), stable, pg, ga, pga, pgl, ga, pgal, sd[0], sd[1], sd[2], sd[3], ams, qms, mms,
-                  qms > 0 ? mms / qms : 0.0);
-    t << line;
-  }
-  std::size_t all_g = 0;
-  for (const Row& r : rows) all_g += r.touched;
-  const double n_obj = names.empty() ? 1.0 : static_cast<double>(names.size());
-  std::snprintf(line, sizeof line,
-                "mean                 %5.1f%%      %4.0f%%   %5.1f%%      %4.0f%%   |   seed:  24%%      92%%  | %8.2f %8.2f %7.1f %4.0fx\n",
-                sum_g / n_obj, objects_with_ga ? sum_ga / objects_with_ga : 0.0, sum_gl / n_obj,
-                objects_with_ga ? sum_gal / objects_with_ga : 0.0, all_g ? 1e3 * sum_ams / all_g : 0.0,
-                all_g ? 1e3 * sum_qms / all_g : 0.0, all_g ? 1e3 * sum_mms / all_g : 0.0,
-                sum_qms > 0 ? sum_mms / sum_qms : 0.0);
-  t << line;
-  std::snprintf(line, sizeof line, "counting the approach in the quasistatic time as well: %.0fx\n",
-                sum_ams + sum_qms > 0 ? sum_mms / (sum_ams + sum_qms) : 0.0);
-  t << line;
-  t << "\nconfusion over all touched candidates (quasistatic outcome against MuJoCo):\n";
-  t << "quasistatic          six: held  not held   lift: held  not held\n";
-  int tp = 0, fp = 0, fn = 0, tn = 0, ltp = 0, lfp = 0, lfn = 0, ltn = 0;
-  for (const auto& [label, c] : confusion) {
-    std::snprintf(line, sizeof line, "%-20s %9d %9d %11d %9d\n", label.c_str(), c[0], c[1], c[2], c[3]);
-    t << line;
-    const bool st = label == "stable";
-    (st ? tp : fn) += c[0];
-    (st ? fp : tn) += c[1];
-    (st ? ltp : lfn) += c[2];
-    (st ? lfp : ltn) += c[3];
-  }
-  auto summary = [&](const char* what, const char* which, int a, int b, int c, int d) {
-    std::snprintf(line, sizeof line,
-                  "%s: of the %s, %d held and %d not (%.0f%%); of the others, %d held and %d not (%.0f%%)\n", what, which,
-                  a, b, a + b ? 100.0 * a / (a + b) : 0.0, c, d, c + d ? 100.0 * c / (c + d) : 0.0);
-    t << line;
+    bar->update(done, total);
+    if (done == total) bar->finish();
   };
-  summary("six", "stable", tp, fp, fn, tn);
-  summary("lift", "stable", ltp, lfp, lfn, ltn);
-  (void)sum_ga;
+  validate::ValidationTable table = validate::run_table(m, inputs, s);
 
-  // The same with the weight in the analysis: the final QP of every stable
-  // grasp again with the object's weight along each rollout direction.
-  t << "\nwith the weight in the quasistatic analysis (the final QP with the object's weight at its centre of mass\n"
-       "along each direction, and twice and four times it; #GA: stable ones, ordered by directions balanced, then\n"
-       "by the margins (the largest multiple still balanced, summed), then leftover wrench over the weight, then as\n"
-       "above; lift: by the capacity along +z first, the largest multiple of the weight balanced, to 1%, at most\n"
-       "1024):\n";
-  t << "object    weight N  qs six  qs lift   #GA six  %GA six   #GA lift  %GA lift\n";
-  double sum_l6 = 0, sum_ll = 0;
-  int with_l6 = 0, with_ll = 0;
-  std::array<int, 4> c6{}, cl{};  // label held & MuJoCo held, label & not, no label & held, neither
-  for (const std::string& name : names) {
-    std::vector<std::pair<Row*, Loaded>> g;
-    for (auto& r : rows)
-      if (r.object == name && r.touched) g.emplace_back(&r, loaded_verdict(r.q.closing, weights[name]));
-    int qs6 = 0, qsl = 0;
-    for (const auto& [r, l] : g) {
-      const bool six = l.count == 6, lift = l.held[kLift];
-      qs6 += six, qsl += lift;
-      ++c6[(six ? 0 : 2) + (r->r.held ? 0 : 1)];
-      ++cl[(lift ? 0 : 2) + (held_lift(r->r) ? 0 : 1)];
-    }
-    auto total = [](const Loaded& l) {
-      double x = 0;
-      for (double u : l.unbalance) x += u;
-      return x;
-    };
-    auto by_six = [&](const std::pair<Row*, Loaded>& a, const std::pair<Row*, Loaded>& b) {
-      if (a.second.count != b.second.count) return a.second.count > b.second.count;
-      if (a.second.margins != b.second.margins) return a.second.margins > b.second.margins;
-      if (total(a.second) != total(b.second)) return total(a.second) < total(b.second);
-      return better(*a.first, *b.first);
-    };
-    auto by_lift = [&](const std::pair<Row*, Loaded>& a, const std::pair<Row*, Loaded>& b) {
-      if (a.second.lift_capacity != b.second.lift_capacity) return a.second.lift_capacity > b.second.lift_capacity;
-      if (a.second.unbalance[kLift] != b.second.unbalance[kLift]) return a.second.unbalance[kLift] < b.second.unbalance[kLift];
-      if (a.second.margin[kLift] != b.second.margin[kLift]) return a.second.margin[kLift] > b.second.margin[kLift];
-      return by_six(a, b);
-    };
-    auto pick = [&](auto order, bool Row::*flag, bool lift) {
-      std::sort(g.begin(), g.end(), order);
-      int n = 0, held = 0;
-      for (auto& [r, l] : g) {
-        if (n >= o.top || !sim::is_stable(r->q.closing.status)) break;
-        r->*flag = true;
-        ++n;
-        held += lift ? held_lift(r->r) : r->r.held;
-      }
-      return std::make_pair(n, held);
-    };
-    const auto [n6, h6] = pick(by_six, &Row::top_loaded_six, false);
-    const auto [nl, hl] = pick(by_lift, &Row::top_loaded_lift, true);
-    const double p6 = n6 ? 100.0 * h6 / n6 : 0.0, pl = nl ? 100.0 * hl / nl : 0.0;
-    if (n6) sum_l6 += p6, ++with_l6;
-    if (nl) sum_ll += pl, ++with_ll;
-    std::snprintf(line, sizeof line, "%-9s %8.3f %7d %8d %9d %7.0f%% %10d %8.0f%%\n", name.c_str(), weights[name], qs6, qsl,
-                  n6, p6, nl, pl);
-    nlohmann::ordered_json& jl = per_object[name]["loaded"];
-    jl["weight"] = weights[name];
-    jl["balanced_six"] = qs6;
-    jl["balanced_lift"] = qsl;
-    jl["top_six"] = n6;
-    jl["top_six_held"] = h6;
-    jl["top_lift"] = nl;
-    jl["top_lift_held"] = hl;
-    t << line;
-  }
-  std::snprintf(line, sizeof line, "mean                                         %7.0f%%            %8.0f%%\n",
-                with_l6 ? sum_l6 / with_l6 : 0.0, with_ll ? sum_ll / with_ll : 0.0);
-  t << line;
-  summary("six", "stable grasps balancing the weight in all six", c6[0], c6[1], c6[2], c6[3]);
-  summary("lift", "stable grasps balancing it along +z", cl[0], cl[1], cl[2], cl[3]);
-  // The lift in MuJoCo against the margin along +z (the largest multiple of
-  // the weight the stable grasp still balances): how much the margin tells.
-  std::map<double, std::array<int, 2>> by_margin;  // margin -> lifted, not
-  for (const Row& r : rows)
-    if (r.touched && sim::is_stable(r.q.closing.status))
-      ++by_margin[loaded_verdict(r.q.closing, weights[r.object]).margin[kLift]][held_lift(r.r) ? 0 : 1];
-  t << "lift in MuJoCo of the stable grasps by their margin along +z:";
-  nlohmann::ordered_json lift_by_margin = nlohmann::ordered_json::array();
-  for (const auto& [margin, c] : by_margin) {
-    lift_by_margin.push_back({{"margin", margin}, {"lifted", c[0]}, {"stable", c[0] + c[1]}});
-    std::snprintf(line, sizeof line, "  x%g: %d of %d (%.0f%%)", margin, c[0], c[0] + c[1], 100.0 * c[0] / (c[0] + c[1]));
-    t << line;
-  }
-  t << "\n";
-
-  // CSV, one row per candidate.
-  std::ostringstream csv;
-  csv << "object,index,touched,quasistatic,final_unbalance,epsilon," << (o.timings ? "approach_seconds,quasistatic_seconds," : "") << "top,loaded_directions,"
-         "loaded_lift_unbalance,loaded_lift_margin,lift_capacity,top_loaded_six,top_loaded_lift,mujoco,held,"
-         "held_lift,directions_held,held_directions,contacts,contact_normal_force,release_displacement,max_displacement,"
-         "max_drift_velocity,"
-      << (o.timings ? "mujoco_seconds," : "") << "object_pose\n";
-  for (const Row& r : rows) {
-    double maxd = 0, maxv = 0;
-    std::string dirs;
-    for (const auto& d : r.r.directions)
-      if (d.held) dirs += axis_label(d.direction);
-    for (const auto& d : r.r.directions) {
-      maxd = std::max(maxd, d.max_displacement);
-      if (d.held) maxv = std::max(maxv, d.drift_velocity);
-    }
-    csv << r.object << "," << r.q.start.index << "," << (r.touched ? 1 : 0) << ","
-        << (r.q.miss ? "miss" : sim::to_string(r.q.closing.status)) << "," << num(r.q.closing.final_unbalance) << ","
-        << num(r.q.closing.epsilon) << "," << (o.timings ? num(r.approach_seconds) + "," + num(r.q.seconds) + "," : "") << (r.top ? 1 : 0) << ",";
-    const Loaded l = loaded_verdict(r.q.closing, weights[r.object]);
-    for (int k = 0; k < 6; ++k)
-      if (l.held[static_cast<std::size_t>(k)]) csv << axis_label(gravity_direction(k));
-    csv << "," << num(l.unbalance[kLift]) << "," << num(l.margin[kLift]) << "," << num(l.lift_capacity) << ","
-        << (r.top_loaded_six ? 1 : 0) << "," << (r.top_loaded_lift ? 1 : 0) << ","
-        << (r.touched ? r.r.outcome : "") << "," << (r.touched ? (r.r.held ? "1" : "0") : "") << ","
-        << (r.touched ? (held_lift(r.r) ? "1" : "0") : "") << ","
-        << (r.touched ? std::to_string(r.r.directions_held) : "") << "," << dirs << "," << (r.touched ? std::to_string(r.r.contacts) : "")
-        << "," << (r.touched ? num(r.r.contact_normal_force) : "") << ","
-        << (r.touched ? num(r.r.release_displacement) : "") << "," << (r.touched ? num(maxd) : "") << ","
-        << (r.touched ? num(maxv) : "") << "," << (o.timings ? (r.touched ? num(r.r.seconds) : "") + "," : "") << "\""
-        << pose_text(r.q.object_pose) << "\"\n";
-  }
-  if (!o.csv.empty()) plan.put(o.csv, csv.str());
-  if (!o.json.empty()) {
-    nlohmann::ordered_json j;
-    j["design"] = m.name;
-    j["candidates_per_object"] = o.count;
-    j["density"] = o.density;
-    j["top"] = o.top;
-    for (const std::string& name : names) {
-      j["objects"][name] = per_object[name];
-      j["objects"][name]["convex_pieces"] = pieces[name];
-      j["objects"][name]["weight"] = weights[name];
-      if (o.timings) {
-        j["objects"][name]["approach_seconds"] = ap_time[name];
-        j["objects"][name]["quasistatic_seconds"] = qs_time[name];
-        j["objects"][name]["mujoco_seconds"] = mj_time[name];
-      }
-    }
-    j["lift_by_margin"] = lift_by_margin;
-    if (o.timings) j["table"] = t.str();  // the text holds the times
-    plan.put(o.json, io::shortest_json_numbers(j.dump(2)) + "\n");
-  }
+  TableReportOptions ro;
+  ro.design = m.name;
+  ro.count = o.count;
+  ro.top = o.top;
+  ro.density = o.density;
+  ro.timings = o.timings;
+  ro.rollout = o.rollout;
+  const TableReport report = report_table(table, ro);
+  if (!o.csv.empty()) plan.put(o.csv, report.csv);
+  if (!o.json.empty()) plan.put(o.json, report.json);
   plan.publish();
   if (!o.quiet) {
-    std::cout << t.str();
-    for (const std::string& name : names)
-      std::cout << name << ": quasistatic " << num(qs_time[name]) << " s, MuJoCo " << num(mj_time[name]) << " s wall ("
-                << o.threads << " thread(s)), " << pieces[name] << " convex pieces\n";
+    std::cout << report.text;
+    for (const validate::TableObjectResult& r : table.objects)
+      std::cout << r.name << ": quasistatic " << num(r.quasistatic_seconds) << " s, MuJoCo " << num(r.mujoco_seconds)
+                << " s wall (" << o.threads << " thread(s)), " << r.pieces << " convex pieces\n";
   }
   return kOk;
 }

@@ -1,0 +1,128 @@
+#include "lib/validate/validation_table.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "lib/geometry/collision.hpp"
+#include "lib/geometry/shapes.hpp"
+#include "lib/validate/convex_decomposition.hpp"
+#include "lib/validate/weight_loads.hpp"
+
+namespace eigenhand::validate {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// MuJoCo rollouts of the rows listed in `work`, on `threads` threads (each
+// rollout is single-threaded and deterministic, so the order of work does not
+// change any result). The calling thread works too and reports progress.
+void roll_out(const model::HandModel& m, const std::vector<double>& values, const MjcfObject& proto, const TableSettings& s,
+              const std::string& phase, const std::vector<std::size_t>& work, std::vector<TableRow>& rows, int& pieces) {
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex mutex;
+  std::string error;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next++;
+      if (i >= work.size()) return;
+      TableRow& row = rows[work[i]];
+      try {
+        MjcfObject obj;
+        obj.pieces = proto.pieces;
+        obj.density = proto.density;
+        obj.mesh = geometry::Mesh{};  // the pieces carry the geometry
+        obj.pose = row.q.object_pose;
+        const MjcfExport e = export_mjcf(m, values, &obj, s.mjcf);
+        {
+          std::lock_guard<std::mutex> l(mutex);
+          pieces = e.object_pieces;
+        }
+        row.r = run_rollout(e, s.rollout);
+      } catch (const std::exception& ex) {
+        std::lock_guard<std::mutex> l(mutex);
+        if (error.empty()) error = row.object + "-" + std::to_string(row.q.start.index) + ": " + ex.what();
+      }
+      ++done;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < s.candidates.threads; ++t) pool.emplace_back(worker);
+  std::thread main_worker(worker);
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> l(mutex);
+      if (!error.empty()) break;
+    }
+    if (done.load() >= work.size()) break;
+    if (s.progress) s.progress(phase, done.load(), work.size());
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  main_worker.join();
+  for (auto& t : pool) t.join();
+  if (s.progress) s.progress(phase, work.size(), work.size());
+  if (!error.empty()) throw std::runtime_error("validate: " + error);
+}
+
+}  // namespace
+
+ValidationTable run_table(const model::HandModel& m, const std::vector<TableObject>& objects, const TableSettings& s) {
+  std::string why;
+  if (!s.candidates.IsValid(&why)) throw std::invalid_argument(why);
+  const std::vector<double> values = m.parameter_values();
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  ValidationTable out;
+  for (const TableObject& object : objects) {
+    TableObjectResult res;
+    res.name = object.name;
+    MjcfObject proto;
+    proto.mesh = object.mesh;
+    proto.density = s.density;
+    proto.pieces = std::make_shared<Decomposition>(decompose(proto.mesh, s.mjcf.decomposition));
+    const geometry::CollisionMesh cm(proto.mesh);
+    // The weight along each rollout direction, at the centre of mass, for
+    // the loaded analysis (the quasistatic counterpart of the rollout).
+    res.weight = proto.density * proto.pieces->mass.volume * s.rollout.gravity;
+    sim::CandidateSettings so = s.candidates;
+    set_weight_loads(res.weight, proto.pieces->mass.centroid, so.closing);
+    // The approach first, timed apart: it is where both methods start (the
+    // rollout begins at its end), so the analysis is timed from there too.
+    const auto ta = std::chrono::steady_clock::now();
+    const std::vector<sim::Approach> approaches = sim::approach_candidates(m, values, hand, cm, so);
+    res.approach_seconds = seconds_since(ta);
+    const std::string qs_phase = "quasistatic " + object.name;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto rs = sim::run_candidates(
+        m, values, hand, cm, so,
+        [&](std::size_t d, std::size_t t) {
+          if (s.progress && d < t) s.progress(qs_phase, d, t);
+        },
+        &approaches);
+    res.quasistatic_seconds = seconds_since(t0);
+    if (s.progress) s.progress(qs_phase, rs.size(), rs.size());
+    const std::size_t first = out.rows.size();
+    for (std::size_t i = 0; i < rs.size(); ++i) {
+      TableRow row;
+      row.object = object.name;
+      row.touched = sim::touched(rs[i]);
+      row.approach_seconds = approaches[i].seconds;
+      row.q = std::move(rs[i]);
+      out.rows.push_back(std::move(row));
+    }
+    std::vector<std::size_t> work;
+    for (std::size_t k = first; k < out.rows.size(); ++k)
+      if (out.rows[k].touched) work.push_back(k);
+    const auto t1 = std::chrono::steady_clock::now();
+    roll_out(m, values, proto, s, "mujoco " + object.name, work, out.rows, res.pieces);
+    res.mujoco_seconds = seconds_since(t1);
+    out.objects.push_back(res);
+  }
+  return out;
+}
+
+}  // namespace eigenhand::validate

@@ -1,0 +1,34 @@
+// The reporter of `eigenhand validate --table`: ranks the rows of a
+// validate::ValidationTable (the best by analysis, and by the loaded
+// analysis) and writes the thesis' Table 6.1 beside ours, the confusion
+// tables, one CSV row per candidate and the JSON summary.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "lib/validate/mujoco_rollout.hpp"
+#include "lib/validate/validation_table.hpp"
+
+namespace eigenhand::cli {
+
+struct TableReportOptions {
+  std::string design;
+  int count = 0;        // candidates per object
+  int top = 10;         // #GA: best candidates by analysis
+  double density = 500;  // kg/m^3
+  bool timings = false;  // measured times in the CSV and JSON too
+  validate::RolloutSettings rollout;
+};
+
+struct TableReport {
+  std::string text, csv, json;
+};
+
+// Sets the rows' top flags and renders the table.
+TableReport report_table(validate::ValidationTable& table, const TableReportOptions& o);
+
+// "+x", "-y", ...: the gravity direction d names (one of the six).
+const char* axis_label(const Eigen::Vector3d& d);
+
+}  // namespace eigenhand::cli
