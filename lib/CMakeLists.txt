@@ -1,5 +1,7 @@
-# eigenhand_io: strict YAML reading, CSV fields, XML text for TinyXML, atomic output files.
-add_library(eigenhand_io io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanner.cpp io/atomic_file.cpp io/output_plan.cpp io/run_cleanup.cpp io/json_numbers.cpp io/xml_text.cpp io/csv_fields.cpp)
+# eigenhand_io: strict YAML reading, CSV fields, XML text for TinyXML, atomic output files; and the one
+# thread pool (lib/parallel/parallel_for) that every module shares.
+add_library(eigenhand_io io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanner.cpp io/atomic_file.cpp io/output_plan.cpp io/run_cleanup.cpp io/json_numbers.cpp io/xml_text.cpp io/csv_fields.cpp
+  parallel/parallel_for.cpp)
 target_include_directories(eigenhand_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 

@@ -154,6 +154,8 @@ add_test(NAME docs_tutorial_own_hand COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SO
 set_tests_properties(docs_tutorial_own_hand PROPERTIES TIMEOUT 300)
 # No work-item numbers and no references to files outside the repository in any tracked file.
 add_test(NAME tracked_words COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_words.sh ${CMAKE_SOURCE_DIR})
+# The one thread pool.
+eigenhand_test(test_parallel_for parallel/test_parallel_for.cpp LIBS eigenhand_io)
 # Numeric command-line options: finite and within their stated physical ranges.
 eigenhand_test(test_numeric_options robustness/test_numeric_options.cpp)
 target_compile_definitions(test_numeric_options PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")

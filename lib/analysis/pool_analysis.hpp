@@ -14,7 +14,7 @@ namespace eigenhand::analysis {
 struct PoolAnalysisSettings {
   EquilibriumSettings equilibrium;
   int threads = 1;
-  std::function<void(std::size_t done, std::size_t total)> progress;  // called from worker threads, may be empty
+  std::function<void(std::size_t done, std::size_t total)> progress;  // from the calling thread (parallel_for), may be empty
 };
 
 std::vector<EquilibriumResult> analyze_pool(const model::HandModel& m, const pool::Pool& p,

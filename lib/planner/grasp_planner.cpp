@@ -1,12 +1,11 @@
 #include "lib/planner/grasp_planner.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include "lib/model/kinematics.hpp"
+#include "lib/parallel/parallel_for.hpp"
 #include "lib/planner/contact_energy.hpp"
 
 namespace eigenhand::planner {
@@ -253,25 +252,18 @@ PlanResult plan_grasps(const model::HandModel& model, const EigengraspFile& eige
   r.anneal_seconds = std::chrono::duration<double>(t1 - t0).count();
   const std::size_t n = r.annealing.best.size();
   r.grasps.resize(n);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i = next++; i < n; i = next++) {
-      const BestState& b = r.annealing.best[i];
-      PlannedGrasp g = close_pregrasp(model, hand, problem.object_collision(), problem.hand_in_object(b.x),
-                                      problem.posture(b.x), closing);
-      g.rank = static_cast<int>(i);
-      g.state = b.x;
-      g.amplitudes = b.x.tail(eigengrasps.space.size());
-      g.quality = -b.energy;
-      g.grasp.id = object_name + "-plan-s" + std::to_string(settings.annealing.seed) + "-" + std::to_string(i);
-      g.grasp.object = object_name;
-      r.grasps[i] = std::move(g);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
+  parallel::parallel_for(n, threads, [&](std::size_t i, int) {
+    const BestState& b = r.annealing.best[i];
+    PlannedGrasp g = close_pregrasp(model, hand, problem.object_collision(), problem.hand_in_object(b.x),
+                                    problem.posture(b.x), closing);
+    g.rank = static_cast<int>(i);
+    g.state = b.x;
+    g.amplitudes = b.x.tail(eigengrasps.space.size());
+    g.quality = -b.energy;
+    g.grasp.id = object_name + "-plan-s" + std::to_string(settings.annealing.seed) + "-" + std::to_string(i);
+    g.grasp.object = object_name;
+    r.grasps[i] = std::move(g);
+  });
   r.closing_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   for (const PlannedGrasp& g : r.grasps) r.form_closed += g.form_closed;
   return r;

@@ -1,14 +1,13 @@
 #include "lib/sim/candidates.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "lib/io/fnv1a.hpp"
+#include "lib/parallel/parallel_for.hpp"
 #include "lib/model/kinematics.hpp"
 
 namespace eigenhand::sim {
@@ -244,38 +243,6 @@ CandidateResult run_candidate(const model::HandModel& m, const std::vector<doubl
 
 bool touched(const CandidateResult& r) { return !r.miss && !r.closing.contacts.empty(); }
 
-namespace {
-
-// Runs job(i) for i in [0, n) on `threads` threads (in order on one), calling
-// progress(done, n) from the calling thread.
-void for_each_candidate(std::size_t n, int threads, const std::function<void(std::size_t)>& job,
-                        const std::function<void(std::size_t, std::size_t)>& progress) {
-  if (threads <= 1) {
-    for (std::size_t i = 0; i < n; ++i) {
-      job(i);
-      if (progress) progress(i + 1, n);
-    }
-    return;
-  }
-  std::atomic<std::size_t> next{0}, done{0};
-  auto work = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      job(i);
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-  while (done < n) {
-    if (progress) progress(done, n);
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  for (auto& t : pool) t.join();
-  if (progress) progress(n, n);
-}
-
-}  // namespace
-
 std::vector<CandidateResult> run_candidates(const model::HandModel& m, const std::vector<double>& values,
                                             const HandGeometry& hand, const geometry::CollisionMesh& object,
                                             const CandidateSettings& s,
@@ -286,9 +253,9 @@ std::vector<CandidateResult> run_candidates(const model::HandModel& m, const std
   if (approaches && approaches->size() != starts.size())
     throw std::invalid_argument("run_candidates: one approach per candidate");
   std::vector<CandidateResult> out(starts.size());
-  for_each_candidate(
+  parallel::parallel_for(
       starts.size(), s.threads,
-      [&](std::size_t i) {
+      [&](std::size_t i, int) {
         if (!approaches) {
           out[i] = run_candidate(m, values, hand, object, axes, starts[i], s);
           return;
@@ -307,9 +274,9 @@ std::vector<Approach> approach_candidates(const model::HandModel& m, const std::
   const HandAxes axes = infer_hand_axes(m, values, hand, s);
   const std::vector<CandidatePose> starts = candidate_poses(object.mesh(), axes, s);
   std::vector<Approach> out(starts.size());
-  for_each_candidate(
+  parallel::parallel_for(
       starts.size(), s.threads,
-      [&](std::size_t i) {
+      [&](std::size_t i, int) {
         const auto t0 = std::chrono::steady_clock::now();
         out[i] = approach_candidate(m, values, hand, object, axes, starts[i], s);
         out[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -12,7 +12,6 @@
 #include <memory>
 #include <mutex>
 #include <sstream>
-#include <thread>
 #include <yaml-cpp/yaml.h>
 
 #include "lib/geometry/shapes.hpp"
@@ -20,6 +19,7 @@
 #include "lib/io/fnv1a.hpp"
 #include "lib/io/number_format.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/parallel/parallel_for.hpp"
 #include "lib/model/design_loader.hpp"
 
 namespace eigenhand::sweep {
@@ -248,7 +248,6 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
     }
 
     // Candidates of all pending cells, shared by the threads in order.
-    std::atomic<long> next{0}, done{0};
     std::mutex error_mutex;
     std::string error;
     std::vector<CellResult> finished(work.size());
@@ -274,52 +273,51 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
       w.model.reset();  // free the cell's hand as soon as it is done
       w.hand.reset();
     };
-    auto worker = [&] {
-      std::size_t k = 0;
-      for (long i; (i = next++) < items;) {
-        while (i >= work[k]->first_item + work[k]->items) ++k;
-        CellWork& w = *work[k];
-        long j = i - w.first_item;
-        std::size_t o = 0;
-        while (j >= static_cast<long>(w.starts[o].size())) j -= static_cast<long>(w.starts[o].size()), ++o;
+    // Each worker's cursor into `work`: items come in increasing order, so a
+    // worker's next item is never in an earlier cell than its last one.
+    const int workers = parallel::worker_count(static_cast<std::size_t>(items), st.threads);
+    std::vector<std::size_t> cursor(static_cast<std::size_t>(workers), 0);
+    auto job = [&](std::size_t item, int worker) {
+      const long i = static_cast<long>(item);
+      std::size_t& k = cursor[static_cast<std::size_t>(worker)];
+      while (i >= work[k]->first_item + work[k]->items) ++k;
+      CellWork& w = *work[k];
+      long j = i - w.first_item;
+      std::size_t o = 0;
+      while (j >= static_cast<long>(w.starts[o].size())) j -= static_cast<long>(w.starts[o].size()), ++o;
+      try {
+        sim::CandidateSettings cs = spec.candidates;
+        cs.threads = 1;
+        const auto c = static_cast<std::size_t>(j);
+        std::call_once(w.approaches->once[o][c], [&] {
+          w.approaches->approaches[o][c] =
+              sim::approach_candidate(*w.model, w.values, *w.hand, objects[o], w.axes, w.starts[o][c], cs);
+        });
+        const sim::CandidateResult r = sim::close_candidate(*w.model, w.values, *w.hand, objects[o], w.starts[o][c],
+                                                            w.approaches->approaches[o][c], cs);
+        w.outcome[o][static_cast<std::size_t>(j)] =
+            static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : sim::touched(r) ? 1 : 0);
+        w.failed[o][static_cast<std::size_t>(j)] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (error.empty()) error = e.what();
+      }
+      if (--w.remaining == 0) {
         try {
-          sim::CandidateSettings cs = spec.candidates;
-          cs.threads = 1;
-          const auto c = static_cast<std::size_t>(j);
-          std::call_once(w.approaches->once[o][c], [&] {
-            w.approaches->approaches[o][c] =
-                sim::approach_candidate(*w.model, w.values, *w.hand, objects[o], w.axes, w.starts[o][c], cs);
-          });
-          const sim::CandidateResult r = sim::close_candidate(*w.model, w.values, *w.hand, objects[o], w.starts[o][c],
-                                                              w.approaches->approaches[o][c], cs);
-          w.outcome[o][static_cast<std::size_t>(j)] =
-              static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : sim::touched(r) ? 1 : 0);
-          w.failed[o][static_cast<std::size_t>(j)] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
+          finish_cell(k);
         } catch (const std::exception& e) {
           std::lock_guard<std::mutex> lock(error_mutex);
           if (error.empty()) error = e.what();
         }
-        ++done;
-        if (--w.remaining == 0) {
-          try {
-            finish_cell(k);
-          } catch (const std::exception& e) {
-            std::lock_guard<std::mutex> lock(error_mutex);
-            if (error.empty()) error = e.what();
-          }
-        }
       }
     };
-    std::vector<std::thread> pool;
-    for (int t = 0; t < st.threads && items > 0; ++t) pool.emplace_back(worker);
-    for (int tick = 0; done < items; ++tick) {  // progress every 200 ms; a finished batch is seen within 10 ms
-      if (st.progress && tick % 20 == 0)
-        st.progress(static_cast<std::size_t>(base + done.load()), static_cast<std::size_t>(total));
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    for (auto& t : pool) t.join();
+    parallel::parallel_for(
+        static_cast<std::size_t>(items), st.threads, job,
+        [&](std::size_t done, std::size_t) {
+          if (st.progress) st.progress(static_cast<std::size_t>(base) + done, static_cast<std::size_t>(total));
+        },
+        std::chrono::milliseconds(200));
     base += items;
-    if (st.progress) st.progress(static_cast<std::size_t>(base), static_cast<std::size_t>(total));
     if (!error.empty()) throw std::runtime_error("sweep: " + error);
     for (auto& r : finished) {
       run.cells.push_back(r);

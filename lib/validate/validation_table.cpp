@@ -1,14 +1,13 @@
 #include "lib/validate/validation_table.hpp"
 
-#include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
-#include <thread>
 
 #include "lib/geometry/collision.hpp"
 #include "lib/geometry/shapes.hpp"
+#include "lib/parallel/parallel_for.hpp"
 #include "lib/validate/convex_decomposition.hpp"
 #include "lib/validate/weight_loads.hpp"
 
@@ -21,52 +20,34 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // MuJoCo rollouts of the rows listed in `work`, on `threads` threads (each
 // rollout is single-threaded and deterministic, so the order of work does not
-// change any result). The calling thread works too and reports progress.
+// change any result).
 void roll_out(const model::HandModel& m, const std::vector<double>& values, const MjcfObject& proto, const TableSettings& s,
               const std::string& phase, const std::vector<std::size_t>& work, std::vector<TableRow>& rows, int& pieces) {
-  std::atomic<std::size_t> next{0}, done{0};
   std::mutex mutex;
-  std::string error;
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next++;
-      if (i >= work.size()) return;
-      TableRow& row = rows[work[i]];
-      try {
-        MjcfObject obj;
-        obj.pieces = proto.pieces;
-        obj.density = proto.density;
-        obj.mesh = geometry::Mesh{};  // the pieces carry the geometry
-        obj.pose = row.q.object_pose;
-        const MjcfExport e = export_mjcf(m, values, &obj, s.mjcf);
-        {
-          std::lock_guard<std::mutex> l(mutex);
-          pieces = e.object_pieces;
+  parallel::parallel_for(
+      work.size(), s.candidates.threads,
+      [&](std::size_t i, int) {
+        TableRow& row = rows[work[i]];
+        try {
+          MjcfObject obj;
+          obj.pieces = proto.pieces;
+          obj.density = proto.density;
+          obj.mesh = geometry::Mesh{};  // the pieces carry the geometry
+          obj.pose = row.q.object_pose;
+          const MjcfExport e = export_mjcf(m, values, &obj, s.mjcf);
+          {
+            std::lock_guard<std::mutex> l(mutex);
+            pieces = e.object_pieces;
+          }
+          row.r = run_rollout(e, s.rollout);
+        } catch (const std::exception& ex) {
+          throw std::runtime_error("validate: " + row.object + "-" + std::to_string(row.q.start.index) + ": " + ex.what());
         }
-        row.r = run_rollout(e, s.rollout);
-      } catch (const std::exception& ex) {
-        std::lock_guard<std::mutex> l(mutex);
-        if (error.empty()) error = row.object + "-" + std::to_string(row.q.start.index) + ": " + ex.what();
-      }
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < s.candidates.threads; ++t) pool.emplace_back(worker);
-  std::thread main_worker(worker);
-  for (;;) {
-    {
-      std::lock_guard<std::mutex> l(mutex);
-      if (!error.empty()) break;
-    }
-    if (done.load() >= work.size()) break;
-    if (s.progress) s.progress(phase, done.load(), work.size());
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  }
-  main_worker.join();
-  for (auto& t : pool) t.join();
-  if (s.progress) s.progress(phase, work.size(), work.size());
-  if (!error.empty()) throw std::runtime_error("validate: " + error);
+      },
+      [&](std::size_t done, std::size_t total) {
+        if (s.progress) s.progress(phase, done, total);
+      },
+      std::chrono::milliseconds(200));
 }
 
 }  // namespace
