@@ -26,8 +26,8 @@ if(EIGENHAND_FUZZ)
   include(tests/fuzz/flags.cmake)
 endif()
 
-# Where the shipped designs and pools live, so that `eigenhand analyze` runs
-# with no arguments from any working directory.
+# Where the tests and the in-tree example read the shipped designs and pools
+# (the CLI finds them at run time: tools/eigenhand/install_paths.hpp).
 set(EIGENHAND_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 find_package(PkgConfig REQUIRED)
@@ -64,3 +64,4 @@ endif()
 if(EIGENHAND_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+include(cmake/install.cmake)

@@ -1,5 +1,15 @@
+# The examples build in the tree, or alone against an installed eigenhand:
+#   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=PREFIX
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.22)
+  project(eigenhand_examples LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 20)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  find_package(eigenhand 0.1 REQUIRED CONFIG)
+  set(EIGENHAND_DATA_DIR "${eigenhand_DATA_DIR}")
+endif()
 add_executable(analyze_one_grasp analyze_one_grasp.cpp)
-target_link_libraries(analyze_one_grasp PRIVATE eigenhand_analysis)
+target_link_libraries(analyze_one_grasp PRIVATE eigenhand::analysis)
 target_compile_definitions(analyze_one_grasp PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
 if(EIGENHAND_BUILD_TESTS)
   add_test(NAME example.analyze_one_grasp COMMAND analyze_one_grasp)

@@ -2,19 +2,19 @@
 # thread pool (lib/parallel/parallel_for) that every module shares.
 add_library(eigenhand_io io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanner.cpp io/atomic_file.cpp io/output_plan.cpp io/run_cleanup.cpp io/json_numbers.cpp io/xml_text.cpp io/csv_fields.cpp
   parallel/parallel_for.cpp)
-target_include_directories(eigenhand_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 
 # eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL), oriented boxes and the Eigen curvature fit.
 add_library(eigenhand_mesh geometry/mesh.cpp geometry/mesh_closure.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
-target_include_directories(eigenhand_mesh PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_mesh PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_mesh PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
 
 # eigenhand_curvature_cgal: CGAL's jet fitting (GPL-3+, heavy to compile), one
 # file, optional; nothing else in the project links it.
 if(EIGENHAND_WITH_CGAL AND TARGET CGAL::CGAL AND TARGET CGAL::Eigen3_support)
   add_library(eigenhand_curvature_cgal geometry/curvature_cgal.cpp)
-  target_include_directories(eigenhand_curvature_cgal PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(eigenhand_curvature_cgal PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
   target_link_libraries(eigenhand_curvature_cgal PUBLIC eigenhand_mesh PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 endif()
 
@@ -36,7 +36,7 @@ add_library(eigenhand_core
   pool/planar_objects.cpp pool/planar_builder.cpp pool/planar_outline.cpp pool/transpose.cpp pool/pool_writer.cpp
   geometry/shapes.cpp  # link collision meshes: the planar builder and the pool loader's geometry check read them
 )
-target_include_directories(eigenhand_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model eigenhand_mesh)
 
 # eigenhand_analysis: per-grasp equilibrium QP and its reports.
@@ -46,7 +46,7 @@ add_library(eigenhand_analysis
   analysis/report.cpp
   analysis/form_closure.cpp
 )
-target_include_directories(eigenhand_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_analysis PUBLIC eigenhand_core eigenhand_solvers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 
@@ -61,18 +61,18 @@ add_library(eigenhand_design
   design/pool_verdicts.cpp
   design/optimize_pipeline.cpp
 )
-target_include_directories(eigenhand_design PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_design PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_design PUBLIC eigenhand_core eigenhand_solvers eigenhand_analysis PRIVATE nlohmann_json::nlohmann_json)
 
 # eigenhand_quality: grasp wrench space epsilon and volume (Qhull), LP form-closure check.
 add_library(eigenhand_quality quality/gws.cpp quality/strict_closure.cpp quality/quality_report.cpp)
-target_include_directories(eigenhand_quality PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_quality PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_quality PUBLIC eigenhand_core eigenhand_solvers PRIVATE Qhull::qhull_r nlohmann_json::nlohmann_json)
 
 # eigenhand_geometry: FCL distance queries on the link collision meshes (geometry/shapes.cpp, in eigenhand_core).
 find_package(fcl 0.7 REQUIRED CONFIG)
 add_library(eigenhand_geometry geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/box_triangle_distance.cpp)
-target_include_directories(eigenhand_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 # TinyXML (zlib licence; liburdfdom-dev depends on it): shapes.cpp (in eigenhand_core) re-reads the
 # URDF's <collision> elements, which urdfdom drops silently when it cannot parse them.
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
@@ -85,12 +85,12 @@ target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PR
 
 # eigenhand_sim: quasistatic closing (thesis Algorithm 2) and candidate grasps.
 add_library(eigenhand_sim sim/closing.cpp sim/candidates.cpp)
-target_include_directories(eigenhand_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality)
 
 # eigenhand_sweep: design-parameter grid sweeps over candidate grasps (thesis §6.4.1).
 add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp)
-target_include_directories(eigenhand_sweep PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_sweep PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt)
 
@@ -99,12 +99,26 @@ target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json
 add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
   planner/annealing.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp
   planner/interactive_planner.cpp)
-target_include_directories(eigenhand_planner PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_planner PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry eigenhand_sim eigenhand_quality)
 
 # eigenhand_validate: MJCF export (convex pieces of object meshes) and dynamic validation in MuJoCo 2.2.
 find_package(mujoco 2.2 REQUIRED CONFIG)
 add_library(eigenhand_validate validate/convex_decomposition.cpp validate/mjcf_export.cpp validate/mujoco_rollout.cpp
   validate/placement.cpp validate/weight_loads.cpp validate/validation_table.cpp)
-target_include_directories(eigenhand_validate PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(eigenhand_validate PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry eigenhand_core mujoco::mujoco PRIVATE Qhull::qhull_r urdfdom::urdfdom_model)
+
+# One target per module, also as eigenhand::<module> (the names an installed
+# package exports, cmake/install.cmake), and eigenhand::eigenhand for all.
+set(EIGENHAND_LIBRARIES eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis eigenhand_design
+    eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate PARENT_SCOPE)
+foreach(t io mesh solvers core analysis design quality geometry sim sweep planner validate)
+  set_target_properties(eigenhand_${t} PROPERTIES EXPORT_NAME ${t})
+  add_library(eigenhand::${t} ALIAS eigenhand_${t})
+endforeach()
+add_library(eigenhand_all INTERFACE)
+target_link_libraries(eigenhand_all INTERFACE eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis
+  eigenhand_design eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate)
+set_target_properties(eigenhand_all PROPERTIES EXPORT_NAME eigenhand)
+add_library(eigenhand::eigenhand ALIAS eigenhand_all)

@@ -7,5 +7,5 @@ add_library(eigenhand_solvers
   block_qp_ipm.cpp
   solver_versions.cpp
 )
-target_include_directories(eigenhand_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(eigenhand_solvers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)

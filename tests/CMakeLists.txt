@@ -148,6 +148,9 @@ endif()
 add_test(NAME docs_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${CMAKE_SOURCE_DIR}
   $<TARGET_FILE:eigenhand> ${EIGENHAND_DOCS_RUN} --skip docs/tutorial-own-hand.md)
 set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+# The installed package: cmake --install, examples/ built alone with find_package(eigenhand), the installed CLI.
+add_test(NAME install_consumer COMMAND bash ${CMAKE_SOURCE_DIR}/tools/ci/consumer_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
 # The own-hand tutorial apart, so that the two run side by side.
 add_test(NAME docs_tutorial_own_hand COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${CMAKE_SOURCE_DIR}
   $<TARGET_FILE:eigenhand> ${EIGENHAND_DOCS_RUN} --only docs/tutorial-own-hand.md)

@@ -28,10 +28,10 @@ add_executable(eigenhand
   eigenhand/validate_table.cpp
   eigenhand/mpi_session.cpp
   eigenhand/version.cpp
+  eigenhand/install_paths.cpp
 )
 target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner CLI11::CLI11 NLopt::nlopt Qhull::qhull_r yaml-cpp
   nlohmann_json::nlohmann_json)
-target_compile_definitions(eigenhand PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
 # --version: the project's version, the checkout (git describe, at configure time) and the build type.
 execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                 OUTPUT_VARIABLE EIGENHAND_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
@@ -56,6 +56,6 @@ if(MPI_CXX_FOUND)
   target_link_libraries(eigenhand_mpi PRIVATE MPI::MPI_CXX)
   set_target_properties(eigenhand_mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   add_dependencies(eigenhand eigenhand_mpi)
-  target_compile_definitions(eigenhand PRIVATE EIGENHAND_MPI_MODULE="$<TARGET_FILE:eigenhand_mpi>")
+  target_compile_definitions(eigenhand PRIVATE EIGENHAND_MPI_MODULE="$<TARGET_FILE_NAME:eigenhand_mpi>")
   target_link_libraries(eigenhand PRIVATE ${CMAKE_DL_LIBS})
 endif()

@@ -18,12 +18,11 @@
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/model/hand_model.hpp"
+#include "tools/eigenhand/install_paths.hpp"
 
 namespace eigenhand::cli {
 
-std::string data_path(const std::string& relative) {
-  return (std::filesystem::path(EIGENHAND_DATA_DIR) / relative).string();
-}
+std::string data_path(const std::string& relative) { return (data_dir() / relative).string(); }
 
 namespace {
 
@@ -62,7 +61,7 @@ int refuse_nan_arguments(int argc, char** argv) {
 }
 
 void show_shipped_defaults(CLI::App& app) {
-  const std::string prefix = std::string(EIGENHAND_DATA_DIR) + "/";
+  const std::string prefix = data_dir().string() + "/";
   for (CLI::Option* opt : app.get_options()) {
     const std::string d = opt->get_default_str();
     if (d.rfind(prefix, 0) == 0) opt->default_str(d.substr(prefix.size()) + " (shipped)");

@@ -21,7 +21,8 @@ namespace eigenhand::cli {
 
 enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2 };
 
-// Shipped data: designs/, pools/ of the source tree this binary was built from.
+// Shipped data (designs/, pools/, ...) in the data folder found at run time
+// (install_paths.hpp: $EIGENHAND_DATA_DIR, beside the executable, or the prefix).
 std::string data_path(const std::string& relative);
 
 // The p-quantile of v by nearest rank (the benchmarks' medians; 0 if empty).

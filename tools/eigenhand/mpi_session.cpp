@@ -1,5 +1,7 @@
 #include "tools/eigenhand/mpi_session.hpp"
 
+#include "tools/eigenhand/install_paths.hpp"
+
 #include <dlfcn.h>
 
 #include <cstdlib>
@@ -23,7 +25,10 @@ const MpiModule& module() {
     throw std::runtime_error("launched by mpirun, but this eigenhand was built without MPI (install libopenmpi-dev)");
     return MpiModule{};
 #else
-    void* h = dlopen(EIGENHAND_MPI_MODULE, RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
+    const std::string path = installed_module(EIGENHAND_MPI_MODULE).string();
+    if (path.empty())
+      throw std::runtime_error("cannot find the MPI module " EIGENHAND_MPI_MODULE " beside eigenhand or in ../lib/eigenhand");
+    void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
     if (!h) throw std::runtime_error(std::string("cannot load the MPI module: ") + dlerror());
     MpiModule mm;
     mm.init = reinterpret_cast<int (*)(int*, int*)>(dlsym(h, "eigenhand_mpi_init"));
@@ -31,7 +36,7 @@ const MpiModule& module() {
     mm.max = reinterpret_cast<int (*)(int)>(dlsym(h, "eigenhand_mpi_max"));
     mm.finalize = reinterpret_cast<void (*)()>(dlsym(h, "eigenhand_mpi_finalize"));
     if (!mm.init || !mm.barrier || !mm.max || !mm.finalize)
-      throw std::runtime_error("the MPI module " EIGENHAND_MPI_MODULE " lacks a function");
+      throw std::runtime_error("the MPI module " + path + " lacks a function");
     return mm;
 #endif
   }();
