@@ -1,6 +1,6 @@
 # eigenhand_io: strict YAML reading, CSV fields, XML text for TinyXML, atomic output files; and the one
 # thread pool (lib/parallel/parallel_for) that every module shares.
-add_library(eigenhand_io io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanner.cpp io/atomic_file.cpp io/output_plan.cpp io/run_cleanup.cpp io/json_numbers.cpp io/xml_text.cpp io/csv_fields.cpp
+add_library(eigenhand_io io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanner.cpp io/atomic_file.cpp io/output_plan.cpp io/run_cleanup.cpp io/json_numbers.cpp io/xml_text.cpp io/csv_fields.cpp io/pose_text.cpp
   parallel/parallel_for.cpp)
 target_include_directories(eigenhand_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
@@ -105,9 +105,10 @@ target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry
 # eigenhand_validate: MJCF export (convex pieces of object meshes) and dynamic validation in MuJoCo 2.2.
 find_package(mujoco 2.2 REQUIRED CONFIG)
 add_library(eigenhand_validate validate/convex_decomposition.cpp validate/mjcf_export.cpp validate/mujoco_rollout.cpp
-  validate/placement.cpp validate/weight_loads.cpp validate/validation_table.cpp)
+  validate/placement.cpp validate/weight_loads.cpp validate/validation_table.cpp validate/validation_report.cpp)
 target_include_directories(eigenhand_validate PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry eigenhand_core mujoco::mujoco PRIVATE Qhull::qhull_r urdfdom::urdfdom_model)
+target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry eigenhand_core mujoco::mujoco PRIVATE Qhull::qhull_r urdfdom::urdfdom_model
+  nlohmann_json::nlohmann_json)
 
 # One target per module, also as eigenhand::<module> (the names an installed
 # package exports, cmake/install.cmake), and eigenhand::eigenhand for all.

@@ -25,7 +25,6 @@ add_executable(eigenhand
   eigenhand/plan_interactive.cpp
   eigenhand/export_command.cpp
   eigenhand/validate_command.cpp
-  eigenhand/validate_table.cpp
   eigenhand/mpi_session.cpp
   eigenhand/version.cpp
   eigenhand/install_paths.cpp

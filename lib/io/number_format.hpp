@@ -29,4 +29,12 @@ inline std::string format_shortest(double v) {
   return std::string(buf, r.ptr);
 }
 
+// format_shortest, kept a float to the eye ("1" -> "1.0"): how pools, specs
+// and CSVs write a value that must read back exactly.
+inline std::string format_round_trip(double v) {
+  std::string s = format_shortest(v);
+  if (std::isfinite(v) && s.find_first_of(".en") == std::string::npos) s += ".0";
+  return s;
+}
+
 }  // namespace eigenhand::io

@@ -8,18 +8,13 @@
 #include <stdexcept>
 
 #include "lib/io/atomic_file.hpp"
+#include "lib/io/number_format.hpp"
 
 namespace eigenhand::pool {
 
 std::string format_number(double v) {
   if (!std::isfinite(v)) throw std::invalid_argument("pool writer: non-finite number");
-  if (v == 0.0) v = 0.0;  // no "-0"
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, r.ptr);
-  // Keep it a YAML float for the human eye ("1" -> "1.0"); the loader parses either.
-  if (s.find_first_of(".en") == std::string::npos) s += ".0";
-  return s;
+  return io::format_round_trip(v);  // a YAML float for the human eye ("1.0"); the loader parses either
 }
 
 namespace {

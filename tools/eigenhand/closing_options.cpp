@@ -112,11 +112,6 @@ void add_allow_open_mesh_flag(CLI::App& app, bool& allow_open) {
                "refusing it");
 }
 
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return pool::format_number(v);
-}
 
 nlohmann::ordered_json pose_json(const Eigen::Isometry3d& T) {
   Eigen::Quaterniond q(T.linear());
@@ -128,12 +123,5 @@ nlohmann::ordered_json pose_json(const Eigen::Isometry3d& T) {
   return j;
 }
 
-std::string pose_text(const Eigen::Isometry3d& T) {
-  Eigen::Quaterniond q(T.linear());
-  if (q.w() < 0) q.coeffs() = -q.coeffs();  // one sign for one rotation: identical text for identical poses
-  const Eigen::Vector3d p = T.translation();
-  return num(p.x()) + "," + num(p.y()) + "," + num(p.z()) + "," + num(q.w()) + "," + num(q.x()) + "," + num(q.y()) +
-         "," + num(q.z());
-}
 
 }  // namespace eigenhand::cli

@@ -3,6 +3,9 @@
 // settings; and the text forms of closing results.
 #pragma once
 
+#include "lib/io/number_format.hpp"
+#include "lib/io/pose_text.hpp"
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <map>
@@ -49,11 +52,11 @@ geometry::Mesh load_object(const std::string& path, bool allow_open = false, dou
 // The --allow-open-mesh flag, for commands that read object meshes.
 void add_allow_open_mesh_flag(CLI::App& app, bool& allow_open);
 
-// A number in the shortest form that reads back exactly (pool_writer's).
-std::string num(double v);
+// A number in the shortest form that reads back exactly (io::format_round_trip).
+inline std::string num(double v) { return io::format_round_trip(v); }
 
-// "x,y,z" or "x,y,z,qw,qx,qy,qz" poses for reports: position then unit quaternion.
-std::string pose_text(const Eigen::Isometry3d& T);
+// "x,y,z,qw,qx,qy,qz" poses for reports (lib/io/pose_text.hpp).
+using io::pose_text;
 // The same pose for JSON: {"position": [x, y, z] (m), "quaternion_wxyz": [w, x, y, z]}.
 nlohmann::ordered_json pose_json(const Eigen::Isometry3d& T);
 

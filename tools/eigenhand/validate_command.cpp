@@ -30,7 +30,7 @@
 #include "tools/eigenhand/json_number.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
-#include "tools/eigenhand/validate_table.hpp"
+#include "lib/validate/validation_report.hpp"
 #include "lib/validate/validation_table.hpp"
 
 namespace eigenhand::cli {
@@ -181,7 +181,7 @@ int run_single(const ValidateOptions& o) {
     std::cout << "mujoco: " << r.outcome << " (" << r.contacts << " contacts, " << g4(r.contact_normal_force)
               << " N normal after closing; release moved " << g4(1e3 * r.release_displacement) << " mm)\n";
     for (const auto& d : r.directions)
-      std::cout << "  gravity " << axis_label(d.direction) << ": " << (d.held ? "held" : "lost") << ", max "
+      std::cout << "  gravity " << validate::axis_label(d.direction) << ": " << (d.held ? "held" : "lost") << ", max "
                 << g4(1e3 * d.max_displacement) << " mm, " << g4(d.max_rotation) << " rad"
                 << (d.held ? ", drift " + g4(1e6 * d.drift_velocity) + " um/s" : "") << "\n";
     std::cout << "  " << r.steps << " steps (" << g4(r.simulated) << " s simulated), " << g4(1e3 * r.seconds)
@@ -191,7 +191,7 @@ int run_single(const ValidateOptions& o) {
 }
 
 // ---------------------------------------------------------------------------
-// Table 6.1 (lib/validate/validation_table.hpp; reporter validate_table.hpp).
+// Table 6.1 (lib/validate/validation_table.hpp, its reporter validation_report.hpp).
 
 int run_table(const ValidateOptions& o) {
   std::vector<std::string> objects = o.objects;
@@ -230,14 +230,14 @@ int run_table(const ValidateOptions& o) {
   };
   validate::ValidationTable table = validate::run_table(m, inputs, s);
 
-  TableReportOptions ro;
+  validate::TableReportOptions ro;
   ro.design = m.name;
   ro.count = o.count;
   ro.top = o.top;
   ro.density = o.density;
   ro.timings = o.timings;
   ro.rollout = o.rollout;
-  const TableReport report = report_table(table, ro);
+  const validate::TableReport report = validate::report_table(table, ro);
   if (!o.csv.empty()) plan.put(o.csv, report.csv);
   if (!o.json.empty()) plan.put(o.json, report.json);
   plan.publish();

@@ -1,5 +1,5 @@
 // The reporter of `eigenhand validate --table`: ranks the rows of a
-// validate::ValidationTable (the best by analysis, and by the loaded
+// ValidationTable (validation_table.hpp) (the best by analysis, and by the loaded
 // analysis) and writes the thesis' Table 6.1 beside ours, the confusion
 // tables, one CSV row per candidate and the JSON summary.
 #pragma once
@@ -10,7 +10,7 @@
 #include "lib/validate/mujoco_rollout.hpp"
 #include "lib/validate/validation_table.hpp"
 
-namespace eigenhand::cli {
+namespace eigenhand::validate {
 
 struct TableReportOptions {
   std::string design;
@@ -18,7 +18,7 @@ struct TableReportOptions {
   int top = 10;         // #GA: best candidates by analysis
   double density = 500;  // kg/m^3
   bool timings = false;  // measured times in the CSV and JSON too
-  validate::RolloutSettings rollout;
+  RolloutSettings rollout;
 };
 
 struct TableReport {
@@ -26,9 +26,9 @@ struct TableReport {
 };
 
 // Sets the rows' top flags and renders the table.
-TableReport report_table(validate::ValidationTable& table, const TableReportOptions& o);
+TableReport report_table(ValidationTable& table, const TableReportOptions& o);
 
 // "+x", "-y", ...: the gravity direction d names (one of the six).
 const char* axis_label(const Eigen::Vector3d& d);
 
-}  // namespace eigenhand::cli
+}  // namespace eigenhand::validate

@@ -1,4 +1,4 @@
-#include "tools/eigenhand/validate_table.hpp"
+#include "lib/validate/validation_report.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,25 +13,27 @@
 
 #include "lib/io/json_numbers.hpp"
 #include "lib/validate/weight_loads.hpp"
-#include "tools/eigenhand/closing_options.hpp"
+#include "lib/io/number_format.hpp"
+#include "lib/io/pose_text.hpp"
+#include "lib/sim/closing.hpp"
 
-namespace eigenhand::cli {
+namespace eigenhand::validate {
 
 const char* axis_label(const Eigen::Vector3d& d) {
   for (int k = 0; k < 6; ++k)
-    if ((d - validate::gravity_direction(k)).norm() < 1e-12) return validate::gravity_direction_label(k);
+    if ((d - gravity_direction(k)).norm() < 1e-12) return gravity_direction_label(k);
   return "?";
 }
 
 namespace {
 
-using Row = validate::TableRow;
+std::string num(double v) { return io::format_round_trip(v); }
 
-using validate::gravity_direction;
-using validate::kLoadFactors;
-constexpr int kLift = validate::kLiftDirection;
+using Row = TableRow;
 
-// The quasistatic analysis with the object's weight (validate::
+constexpr int kLift = kLiftDirection;
+
+// The quasistatic analysis with the object's weight (weight_loads.hpp,
 // set_weight_loads): which directions a stable grasp balances, the leftover
 // wrench over the weight in each (0 when balanced, +inf when the closing gave
 // no loaded QP), and the margin: the largest factor it still balances (0: not
@@ -66,7 +68,7 @@ LoadedVerdict loaded_verdict(const sim::ClosingResult& c, double weight) {
 // Held when gravity pulls the object out of the palm, toward the fingertips
 // (+z of the hand's frame, its approach direction): the hand lifting the
 // object from above, the thesis' "held in the hand against gravity".
-bool held_lift(const validate::RolloutResult& r) {
+bool held_lift(const RolloutResult& r) {
   for (const auto& d : r.directions)
     if (d.direction.z() > 0.5) return d.held;
   return false;
@@ -94,12 +96,12 @@ bool better(const Row& a, const Row& b) {
 
 }  // namespace
 
-TableReport report_table(validate::ValidationTable& table, const TableReportOptions& o) {
+TableReport report_table(ValidationTable& table, const TableReportOptions& o) {
   std::vector<Row>& rows = table.rows;
   std::vector<std::string> names;
   std::map<std::string, double> weights, ap_time, qs_time, mj_time;  // N, s
   std::map<std::string, int> pieces;
-  for (const validate::TableObjectResult& r : table.objects) {
+  for (const TableObjectResult& r : table.objects) {
     names.push_back(r.name);
     weights[r.name] = r.weight;
     pieces[r.name] = r.pieces;
@@ -341,7 +343,7 @@ TableReport report_table(validate::ValidationTable& table, const TableReportOpti
         << "," << (r.touched ? num(r.r.contact_normal_force) : "") << ","
         << (r.touched ? num(r.r.release_displacement) : "") << "," << (r.touched ? num(maxd) : "") << ","
         << (r.touched ? num(maxv) : "") << "," << (o.timings ? (r.touched ? num(r.r.seconds) : "") + "," : "") << "\""
-        << pose_text(r.q.object_pose) << "\"\n";
+        << io::pose_text(r.q.object_pose) << "\"\n";
   }
 
   nlohmann::ordered_json j;
@@ -364,4 +366,4 @@ TableReport report_table(validate::ValidationTable& table, const TableReportOpti
   return {t.str(), csv.str(), io::shortest_json_numbers(j.dump(2)) + "\n"};
 }
 
-}  // namespace eigenhand::cli
+}  // namespace eigenhand::validate
