@@ -4,10 +4,12 @@
 // the rows do not depend on the thread count.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lib/geometry/mesh.hpp"
 #include "lib/model/design_loader.hpp"
+#include "lib/validate/validation_report.hpp"
 #include "lib/validate/validation_table.hpp"
 
 namespace eigenhand {
@@ -54,6 +56,32 @@ TEST(ValidationTable, EveryCandidateARowEveryTouchedOneARollout) {
     EXPECT_EQ(two.rows[k].r.held, one.rows[k].r.held);
     EXPECT_EQ(two.rows[k].r.release_displacement, one.rows[k].r.release_displacement);  // bit for bit
   }
+}
+
+// The reporter: one CSV row per candidate, the JSON's counts those of the
+// rows, the ranking within --top and among stable grasps only.
+TEST(ValidationTable, TheReportCountsWhatTheRowsHold) {
+  validate::ValidationTable t = run(1);
+  validate::TableReportOptions o;
+  o.design = "sdm4f";
+  o.count = 4;
+  o.top = 1;
+  const validate::TableReport r = validate::report_table(t, o);
+  EXPECT_EQ(std::count(r.csv.begin(), r.csv.end(), '\n'), 5) << r.csv;  // header + 4 rows
+  int touched = 0, stable = 0, held = 0, top = 0;
+  for (const validate::TableRow& row : t.rows) {
+    touched += row.touched;
+    stable += row.touched && sim::is_stable(row.q.closing.status);
+    held += row.touched && row.r.held;
+    top += row.top;
+    if (row.top) EXPECT_TRUE(sim::is_stable(row.q.closing.status));
+  }
+  EXPECT_LE(top, 1);
+  EXPECT_EQ(top, stable > 0 ? 1 : 0);
+  const std::string counts = "\"touched\": " + std::to_string(touched) + ",\n      \"stable\": " + std::to_string(stable) +
+                             ",\n      \"held_six\": " + std::to_string(held) + ",";
+  EXPECT_NE(r.json.find(counts), std::string::npos) << r.json;
+  EXPECT_NE(r.text.find("design sdm4f, 4 candidates per object"), std::string::npos) << r.text;
 }
 
 TEST(ValidationTable, BadSettingsAreRefusedBeforeAnyWork) {
