@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -51,20 +52,23 @@ TEST(ParallelFor, EveryIndexOnceInIncreasingOrderPerWorker) {
 }
 
 TEST(ParallelFor, TheFirstExceptionReachesTheCallerAndStopsTheHandOut) {
+  // Every job takes 50 us, so that all 20,000 would take 0.25 s or more on
+  // four threads, while the exception reaches the stop within a millisecond
+  // or so (unwinding is slow under AddressSanitizer, never that slow).
+  const std::size_t n = 20000;
   for (int threads : {1, 2, 4}) {
     std::atomic<int> ran{0};
     try {
-      parallel::parallel_for(100000, threads, [&](std::size_t i, int) {
+      parallel::parallel_for(n, threads, [&](std::size_t i, int) {
         ++ran;
         if (i == 10) throw std::runtime_error("job 10 failed");
+        std::this_thread::sleep_for(std::chrono::microseconds(50));
       });
       ADD_FAILURE() << "no exception with " << threads << " threads";
     } catch (const std::runtime_error& e) {
       EXPECT_STREQ(e.what(), "job 10 failed");
     }
-    // The hand-out stopped: far from all jobs ran (the other workers take
-    // jobs only until they see the stop, a matter of microseconds).
-    EXPECT_LT(ran.load(), 50000) << threads << " threads";
+    EXPECT_LT(ran.load(), static_cast<int>(n / 2)) << threads << " threads: the hand-out did not stop";
     if (threads == 1) EXPECT_EQ(ran.load(), 11);
   }
 }
