@@ -19,10 +19,7 @@ void add_bench_candidates_flags(CLI::App& app, BenchCandidatesOptions& o) {
 }
 
 int run_bench_candidates(const BenchCandidatesOptions& o) {
-  std::vector<std::string> objects = o.objects;
-  if (objects.empty())
-    for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
-      objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
+  const std::vector<std::string> objects = objects_or_the_five(o.objects);
   const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   const std::vector<double> values = m.parameter_values();
   const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));

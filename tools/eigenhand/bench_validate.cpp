@@ -53,10 +53,7 @@ std::string g17(double v) {
 }
 
 int run_bench_validate(const BenchValidateOptions& o) {
-  std::vector<std::string> objects = o.objects;
-  if (objects.empty())
-    for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
-      objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
+  const std::vector<std::string> objects = objects_or_the_five(o.objects);
   const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("bench validate");
   plan_design_inputs(plan, o.common.design, m);

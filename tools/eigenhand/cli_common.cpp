@@ -24,6 +24,14 @@ namespace eigenhand::cli {
 
 std::string data_path(const std::string& relative) { return (data_dir() / relative).string(); }
 
+std::vector<std::string> objects_or_the_five(const std::vector<std::string>& given) {
+  if (!given.empty()) return given;
+  std::vector<std::string> out;
+  for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
+    out.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
+  return out;
+}
+
 namespace {
 
 bool spells_nan(std::string w) {

@@ -25,6 +25,10 @@ enum ExitCode { kOk = 0, kInternal = 1, kBadInput = 2 };
 // (install_paths.hpp: $EIGENHAND_DATA_DIR, beside the executable, or the prefix).
 std::string data_path(const std::string& relative);
 
+// The object meshes given, or when none the thesis' five test objects
+// (Figure 6.2: glass, flask, mug, phone, airplane) from the shipped data.
+std::vector<std::string> objects_or_the_five(const std::vector<std::string>& given);
+
 // The p-quantile of v by nearest rank (the benchmarks' medians; 0 if empty).
 double percentile(std::vector<double> v, double p);
 

@@ -158,10 +158,7 @@ double cpu_seconds() {
 }
 
 int run_bench_anneal(const BenchAnnealOptions& o) {
-  std::vector<std::string> objects = o.objects;
-  if (objects.empty())
-    for (const char* name : {"glass", "flask", "mug", "phone", "airplane"})
-      objects.push_back(data_path(std::string("pools/objects/") + name + ".obj"));
+  const std::vector<std::string> objects = objects_or_the_five(o.objects);
   std::printf("bench anneal: %ld iterations per object, contact energy (4.5)-(4.6), %u hardware threads, 1 used\n",
               o.iterations, std::thread::hardware_concurrency());
   std::printf("%-10s %9s %9s %12s %14s %12s %9s\n", "object", "wall [s]", "CPU [s]", "iter/s (CPU)",

@@ -194,10 +194,7 @@ int run_single(const ValidateOptions& o) {
 // Table 6.1 (lib/validate/validation_table.hpp, its reporter validation_report.hpp).
 
 int run_table(const ValidateOptions& o) {
-  std::vector<std::string> objects = o.objects;
-  if (objects.empty())
-    for (const char* n : {"glass", "flask", "mug", "phone", "airplane"})
-      objects.push_back(data_path(std::string("pools/objects/") + n + ".obj"));
+  const std::vector<std::string> objects = objects_or_the_five(o.objects);
   const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   io::OutputPlan plan("validate --table");
   plan_design_inputs(plan, o.common.design, m);
