@@ -1,14 +1,14 @@
 #include "lib/design/design_objectives.hpp"
 
+#include "lib/io/elapsed.hpp"
+
 #include <chrono>
 #include <cmath>
 
 namespace eigenhand::design {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using io::seconds_since;
 
 void measure(ObjectiveRound& r) {
   r.sum_of_squares = r.sum_of_norms = 0;

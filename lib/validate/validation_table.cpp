@@ -1,5 +1,7 @@
 #include "lib/validate/validation_table.hpp"
 
+#include "lib/io/elapsed.hpp"
+
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -14,9 +16,7 @@
 namespace eigenhand::validate {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using io::seconds_since;
 
 // MuJoCo rollouts of the rows listed in `work`, on `threads` threads (each
 // rollout is single-threaded and deterministic, so the order of work does not
