@@ -49,9 +49,41 @@ if(EIGENHAND_WITH_CGAL)
   endif()
 endif()
 
+# The Python module (python/, docs/python.md): pybind11 from Debian's
+# pybind11-dev, built for Debian's /usr/bin/python3 (it has NumPy and pytest)
+# unless Python3_EXECUTABLE names another interpreter: the first python3 on a
+# PATH may be one without NumPy (a pyenv build, say). ON when pybind11 and the
+# interpreter's headers are found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the eigenhand module and the Python tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_Development.Module_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+# Not in the sanitized tree (EIGENHAND_FUZZ): an extension carrying ASan
+# needs the ASan runtime loaded before the interpreter starts, which cannot
+# be done safely with Python's own allocator and its other extensions.
+if(pybind11_FOUND AND NOT EIGENHAND_FUZZ)
+  option(EIGENHAND_PYTHON "Build the Python module eigenhand (python/, pybind11)" ON)
+else()
+  option(EIGENHAND_PYTHON "Build the Python module eigenhand (python/, pybind11)" OFF)
+endif()
+if(EIGENHAND_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "EIGENHAND_PYTHON needs pybind11 (Debian: pybind11-dev) and the headers of ${Python3_EXECUTABLE} (python3-dev)")
+endif()
+# The extension module links the static libraries: they are compiled as
+# position-independent code then (the CLI and the tests are not affected).
+if(EIGENHAND_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 add_subdirectory(solvers)
 add_subdirectory(lib)
+unset(CMAKE_POSITION_INDEPENDENT_CODE)
 add_subdirectory(tools)
+if(EIGENHAND_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(EIGENHAND_BUILD_TESTS)
   enable_testing()

@@ -175,3 +175,11 @@ add_dependencies(test_extreme_values eigenhand)
 eigenhand_test(test_input_files_cli robustness/test_input_files_cli.cpp)
 target_compile_definitions(test_input_files_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_input_files_cli eigenhand)
+# The Python module (python/, docs/python.md): tests/python with pytest, against the built CLI, in
+# Debian's interpreter (Python3_EXECUTABLE). Never in the sanitized tree (the module is not built there:
+# see EIGENHAND_PYTHON in the top-level CMakeLists.txt).
+if(EIGENHAND_PYTHON)
+  add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EIGENHAND_BINARY=$<TARGET_FILE:eigenhand>;PYTHONDONTWRITEBYTECODE=1")
+endif()

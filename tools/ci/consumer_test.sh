@@ -13,6 +13,20 @@ cmake --install "$build" --prefix "$work/prefix" > "$work/install.log"
 test -f "$work/prefix/lib/cmake/eigenhand/eigenhandConfig.cmake"
 test -f "$work/prefix/include/eigenhand/lib/analysis/equilibrium.hpp"
 test -d "$work/prefix/share/eigenhand/designs/gripper2f"
+# The Python package (when the build has it), imported from the prefix alone.
+if grep -q '^EIGENHAND_PYTHON:BOOL=ON' "$build/CMakeCache.txt"; then
+  site=$(grep '^EIGENHAND_PYTHON_INSTALL_DIR:' "$build/CMakeCache.txt" | cut -d= -f2)
+  python=$(grep '^Python3_EXECUTABLE:' "$build/CMakeCache.txt" | cut -d= -f2)
+  test -f "$work/prefix/$site/eigenhand/__init__.pyi"
+  (cd "$work" && PYTHONPATH="$work/prefix/$site" "$python" -c "
+import eigenhand, sys
+assert eigenhand.__file__.startswith('$work/prefix/'), eigenhand.__file__
+data = '$work/prefix/share/eigenhand/'
+d = eigenhand.load_design(data + 'designs/gripper2f')
+r = eigenhand.analyze(d, eigenhand.load_pool(data + 'pools/gripper2f-basics.yaml', d))
+assert r.counts['stable'] == 12, r
+print('python package:', eigenhand.__file__, r)")
+fi
 # The same compiler; in the sanitized tree (EIGENHAND_FUZZ) the libraries carry ASan + UBSan, so the consumer does too.
 extra=()
 if grep -q '^EIGENHAND_FUZZ:BOOL=ON' "$build/CMakeCache.txt"; then
