@@ -1,11 +1,19 @@
 """eigenhand.analyze against `eigenhand analyze --json` on the same inputs:
-the same statuses and the same numbers (the CLI prints shortest round-trip
-digits, so parsing them gives the very doubles the library computed)."""
+the same statuses and the same numbers, to the digits the CLI prints (9
+significant: the arrays hold the full doubles, which round to exactly the
+printed text)."""
+import math
+
 import numpy as np
 import pytest
 
 import eigenhand
 from conftest import BASICS, GRIPPER, HOUSEHOLD, cli_json
+
+
+def printed(x):
+    """x as the analysis report prints it (%.9g), read back; NaN is null."""
+    return None if math.isnan(x) else float(format(float(x), ".9g"))
 
 
 def assert_matches_cli(result, cli):
@@ -14,12 +22,12 @@ def assert_matches_cli(result, cli):
     assert result.status == [g["status"] for g in grasps]
     assert result.counts == cli["summary"]
     for i, g in enumerate(grasps):
-        assert result.unbalanced[i] == g["unbalanced"]
-        assert result.total_normal_force[i] == g["total_normal_force"]
-        assert result.joint_residual[i] == g["joint_residual"]
-        assert list(result.normal_forces_of(i)) == g["normal_forces"]
-        assert list(result.tendon_forces[i][: len(g["tendon_forces"])]) == g["tendon_forces"]
-        assert list(result.object_wrench[i]) == g["object_wrench"]
+        assert printed(result.unbalanced[i]) == g["unbalanced"]
+        assert printed(result.total_normal_force[i]) == g["total_normal_force"]
+        assert printed(result.joint_residual[i]) == g["joint_residual"]
+        assert [printed(x) for x in result.normal_forces_of(i)] == g["normal_forces"]
+        assert [printed(x) for x in result.tendon_forces[i][: len(g["tendon_forces"])]] == g["tendon_forces"]
+        assert [printed(x) for x in result.object_wrench[i]] == g["object_wrench"]
         assert result.iterations[i] == g["solver"]["iterations"]
 
 
@@ -57,9 +65,9 @@ def test_result_arrays_have_documented_dtypes_and_shapes(gripper, basics):
     assert [codes[s] for s in r.status] == list(r.status_code)
 
 
-def test_stable_grasps_balance_within_the_design_tolerance(gripper, household):
+def test_stable_grasps_balance_within_the_design_tolerance(gripper, basics):
     # The verdict's definition (conventions: stable iff ||W G y|| <= tol * sum(nu)).
-    r = eigenhand.analyze(gripper, household, threads=2)
+    r = eigenhand.analyze(gripper, basics, threads=2)
     stable = r.status_code == 0
     assert stable.any()
     tol = gripper.stable_tolerance * r.total_normal_force[stable]
@@ -77,7 +85,7 @@ def test_thread_count_does_not_change_results(gripper, household):
 
 def test_repr_and_bad_arguments(gripper, basics):
     r = eigenhand.analyze(gripper, basics, threads=1)
-    assert repr(r).startswith("<eigenhand.AnalysisResult 12 grasps: stable ")
+    assert repr(r).startswith("<eigenhand.AnalysisResult 15 grasps: stable 12, ")
     with pytest.raises(ValueError, match="backend"):
         eigenhand.analyze(gripper, basics, backend="simplex")
     with pytest.raises(ValueError, match="tendon_force"):

@@ -11,8 +11,8 @@ def bad_normal_pool(tmp_path):
     """The basics pool with its first contact normal made non-unit; returns (path, line)."""
     lines = BASICS.read_text().splitlines(keepends=True)
     for k, line in enumerate(lines):
-        if "normal:" in line:
-            lines[k] = line.replace("normal:", "normal: [2.0, 0.0, 0.0]  #", 1)
+        if "normal: [1.0, 0.0, 0.0]" in line:
+            lines[k] = line.replace("normal: [1.0, 0.0, 0.0]", "normal: [2.0, 0.0, 0.0]", 1)
             break
     path = tmp_path / "bad.yaml"
     path.write_text("".join(lines))

@@ -30,11 +30,16 @@ def test_optimize_writes_what_the_cli_writes(cli_run, result):
     assert result.to_per_grasp_csv() == (cli_run / "per_grasp.csv").read_text()
 
 
+def printed(x):
+    """x as params.json prints it (%.10g), read back."""
+    return float(format(x, ".10g"))
+
+
 def test_optimize_fields_are_the_params_file_numbers(cli_run, result):
     params = json.loads((cli_run / "params.json").read_text())
     assert result.objective == params["objective"]
-    assert result.free_parameters == {k: v["value"] for k, v in params["parameters"].items()}
-    assert {k: result.baseline[k] for k in params["parameters"]} == {k: v["baseline"] for k, v in params["parameters"].items()}
+    assert {k: printed(v) for k, v in result.free_parameters.items()} == {k: v["value"] for k, v in params["parameters"].items()}
+    assert {k: printed(result.baseline[k]) for k in params["parameters"]} == {k: v["baseline"] for k, v in params["parameters"].items()}
     for design in ("baseline", "optimized"):
         for mode in ("tension_free", "at_actuator_force"):
             counts = result.counts[design][mode]

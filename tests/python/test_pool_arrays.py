@@ -18,9 +18,9 @@ def test_a_pool_rebuilt_from_its_arrays_analyses_identically(gripper, household)
     a = eigenhand.analyze(gripper, household, threads=2)
     b = eigenhand.analyze(gripper, copy, threads=2)
     assert a.status == b.status
-    assert np.array_equal(a.unbalanced, b.unbalanced)
-    assert np.array_equal(a.normal_forces, b.normal_forces)
-    assert np.array_equal(a.tendon_forces, b.tendon_forces)
+    assert np.array_equal(a.unbalanced, b.unbalanced, equal_nan=True)
+    assert np.array_equal(a.normal_forces, b.normal_forces, equal_nan=True)
+    assert np.array_equal(a.tendon_forces, b.tendon_forces, equal_nan=True)
 
 
 def test_joints_as_a_dict_and_link_indices(gripper, basics):
@@ -32,7 +32,7 @@ def test_joints_as_a_dict_and_link_indices(gripper, basics):
     assert copy.contact_links == basics.contact_links
     a = eigenhand.analyze(gripper, basics, threads=1)
     b = eigenhand.analyze(gripper, copy, threads=1)
-    assert np.array_equal(a.unbalanced, b.unbalanced)
+    assert np.array_equal(a.unbalanced, b.unbalanced, equal_nan=True)
 
 
 def test_pool_arrays_have_documented_shapes(gripper, basics):

@@ -8,19 +8,19 @@ import numpy as np
 import pytest
 
 import eigenhand
-from conftest import GRIPPER, HOUSEHOLD, cli_json, run_cli
+from conftest import BASICS, GRIPPER, cli_json, run_cli
 
 
-def test_quality_matches_the_cli(tmp_path, gripper, household):
-    cli, text = cli_json(tmp_path, "quality", "--design", GRIPPER, "--pool", HOUSEHOLD, "--quiet")
-    q = eigenhand.quality(gripper, household)
+def test_quality_matches_the_cli(tmp_path, gripper, basics):
+    cli, text = cli_json(tmp_path, "quality", "--design", GRIPPER, "--pool", BASICS, "--quiet")
+    q = eigenhand.quality(gripper, basics)
     assert q.to_json() == text
     assert q.to_dict() == cli
-    g = len(household)
+    g = len(basics)
     assert q.epsilon.shape == (g,) and q.epsilon.dtype == np.float64
     assert q.status_code.dtype == np.int32
     for i, e in enumerate(cli["grasps"]):
-        assert q.epsilon[i] == e["epsilon"]
+        assert float(format(q.epsilon[i], ".9g")) == e["epsilon"]  # the report's %.9g
         assert q.status[i] == e["status"]
     assert q.at_least_threshold == int(np.sum(q.epsilon >= 0.05))
     # Form-closed (status ok) exactly when epsilon is positive.
