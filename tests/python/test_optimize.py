@@ -56,6 +56,19 @@ def test_optimize_fields_are_the_params_file_numbers(cli_run, result):
     assert np.sum(result.optimized_residual ** 2) <= np.sum(result.baseline_residual ** 2) * (1 + 1e-9)
 
 
+def test_the_reloaded_optimum_analyses_to_the_reported_verdicts(result):
+    # The design loaded with the optimum's parameters, analysed on its own, gives
+    # the per-grasp verdicts the optimization reported (first 70: the pool itself,
+    # the rest being its transposes), in both tension modes.
+    design = eigenhand.load_design(ROOT / "designs" / "gripper2f", overrides=result.free_parameters)
+    pool = eigenhand.load_pool(ROOT / "pools" / "household-2f.yaml", design)
+    at_one = eigenhand.analyze(design, pool, tendon_force=1.0, threads=2)
+    free = eigenhand.analyze(design, pool, threads=2)
+    assert at_one.status == result.verdicts("optimized", "at_actuator_force")[: len(pool)]
+    assert free.status == result.verdicts("optimized", "tension_free")[: len(pool)]
+    assert at_one.counts["stable"] > 0
+
+
 def test_a_spec_dict_gives_the_same_optimum(result):
     spec = {"design": "designs/gripper2f", "pool": "pools/household-2f.yaml", "transpose": True,
             "tendon_force": 1.0, "backend": "ipm"}

@@ -2,8 +2,9 @@
 """Per-grasp analysis through Python against the C++ call on the same grasps.
 
   PYTHONPATH=build/python /usr/bin/python3 tools/bench/python_analyze.py [--grasps 10000] [--threads 1] [--repeats 3]
+      [--pool pools/household-2f.yaml]
 
-The pool is the shipped household pool's grasps repeated (fresh ids) up to
+The pool is a shipped gripper2f pool's grasps (--pool) repeated (fresh ids) up to
 --grasps, built in memory with eigenhand.Pool.from_arrays. Three times are
 reported, each the best of --repeats runs: the C++ pool analysis alone
 (analysis::analyze_pool, timed inside the extension), eigenhand.analyze (the
@@ -24,8 +25,9 @@ from eigenhand import _eigenhand
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
-def household_arrays(design, copies, grasps):
-    pool = eigenhand.load_pool(ROOT / "pools" / "household-2f.yaml", design)
+def repeated_arrays(design, path, grasps):
+    pool = eigenhand.load_pool(path, design)
+    copies = -(-grasps // len(pool))
     counts = np.diff(pool.contact_offsets)
     n = len(pool)
     keep = grasps
@@ -61,13 +63,14 @@ def main():
     ap.add_argument("--grasps", type=int, default=10000)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--pool", default=str(ROOT / "pools" / "household-2f.yaml"), help="a gripper2f pool to repeat")
     a = ap.parse_args()
     design = eigenhand.load_design(ROOT / "designs" / "gripper2f")
-    arrays, n = household_arrays(design, -(-a.grasps // 70), a.grasps)
+    arrays, n = repeated_arrays(design, a.pool, a.grasps)
     build, pool = best_of(a.repeats, lambda: eigenhand.Pool.from_arrays(design, **arrays))
     cxx = min(_eigenhand._analyze_seconds(design, pool, a.threads) for _ in range(a.repeats))
     py, result = best_of(a.repeats, lambda: eigenhand.analyze(design, pool, threads=a.threads))
-    print(f"python_analyze: {len(pool)} grasps ({int(pool.contact_offsets[-1])} contacts; the household pool's {n} "
+    print(f"python_analyze: {len(pool)} grasps ({int(pool.contact_offsets[-1])} contacts; the {n} of {os.path.basename(a.pool)} "
           f"repeated), {a.threads} thread(s), best of {a.repeats}, {os.cpu_count()} cores")
     print(f"  C++ analyze_pool        {cxx:8.3f} s  {1e6 * cxx / len(pool):7.1f} us/grasp")
     print(f"  eigenhand.analyze       {py:8.3f} s  {1e6 * py / len(pool):7.1f} us/grasp  ({py / cxx:.2f}x the C++ call)")
