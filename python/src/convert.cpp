@@ -38,6 +38,8 @@ geometry::Mesh mesh_argument(const py::object& mesh, bool allow_open, double sca
   if (py::isinstance<py::tuple>(mesh) || py::isinstance<py::list>(mesh)) {
     const auto items = mesh.cast<py::sequence>();
     if (items.size() != 2) throw std::invalid_argument("mesh: give a path or a pair (vertices (n,3), faces (m,3))");
+    const char kind = py::array::ensure(items[1]) ? py::array::ensure(items[1]).dtype().kind() : 'O';
+    if (kind != 'i' && kind != 'u') throw std::invalid_argument("mesh: faces must be an integer array (m, 3) of vertex indices");
     const auto v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(items[0]);
     const auto f = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(items[1]);
     if (!v || v.ndim() != 2 || v.shape(1) != 3) throw std::invalid_argument("mesh: vertices must be an (n, 3) float array");
@@ -61,6 +63,8 @@ geometry::Mesh mesh_argument(const py::object& mesh, bool allow_open, double sca
         faces(i, k) = static_cast<int>(fa(i, k));
       }
     geometry::Mesh m = geometry::make_mesh(std::move(vertices), std::move(faces));
+    const Eigen::Vector3d size = m.vertices.colwise().maxCoeff() - m.vertices.colwise().minCoeff();
+    if (!(size.minCoeff() > 0)) throw std::invalid_argument("mesh: the object mesh is flat (its bounding box has no volume)");
     const std::string problem = geometry::closure_problem(geometry::mesh_closure(m));
     if (!problem.empty() && !allow_open)
       throw std::invalid_argument("mesh: " + problem + ": it does not bound a solid the right way round (close and orient it, "

@@ -83,3 +83,7 @@ def test_an_open_mesh_is_refused(sdm):
     v, f = read_obj(GLASS)
     with pytest.raises(ValueError, match="allow_open"):
         eigenhand.candidates(sdm, (v, f[:-1]), count=1)
+    with pytest.raises(ValueError, match="integer array"):
+        eigenhand.candidates(sdm, (v, f.astype(float)), count=1)
+    with pytest.raises(ValueError, match=r"vertices must be an \(n, 3\) float array"):
+        eigenhand.candidates(sdm, (v[:, :2], f), count=1)
