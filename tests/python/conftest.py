@@ -31,16 +31,16 @@ def cli_json(tmp_path, *args):
     return json.loads(text), text
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def gripper():
     return eigenhand.load_design(GRIPPER)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def basics(gripper):
     return eigenhand.load_pool(BASICS, gripper)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def household(gripper):
     return eigenhand.load_pool(HOUSEHOLD, gripper)
