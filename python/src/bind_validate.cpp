@@ -56,6 +56,22 @@ void bind_validate(py::module_& m) {
       .def_readonly("object_mass", &E::object_mass, "kg")
       .def_readonly("object_pieces", &E::object_pieces, "convex pieces of the object")
       .def_readonly("contact_model", &E::contact_model, "soft or pcwf, as exported")
+      .def("to_dict", [](const E& e) {
+        py::dict d;
+        d["xml"] = e.xml;
+        py::dict files;
+        for (const auto& [p, text] : e.files) files[py::str(p)] = text;
+        d["files"] = files;
+        d["dof_joints"] = e.dof_joints;
+        d["actuator_motors"] = e.actuator_motors;
+        d["actuator_forces"] = e.actuator_forces;
+        d["start_q"] = std::vector<double>(e.start_q.data(), e.start_q.data() + e.start_q.size());
+        d["has_object"] = e.has_object;
+        d["object_mass"] = e.object_mass;
+        d["object_pieces"] = e.object_pieces;
+        d["contact_model"] = e.contact_model;
+        return d;
+      })
       .def("__repr__", [](const E& e) {
         return "<eigenhand.MjcfExport " + std::to_string(e.xml.size()) + " characters, " + std::to_string(e.dof_joints.size()) +
                " joints" + (e.has_object ? ", object of " + std::to_string(e.object_pieces) + " pieces" : std::string()) + ">";

@@ -16,6 +16,8 @@ def test_export_mjcf_matches_the_cli(tmp_path, gripper):
     written = tmp_path / "again.xml"
     eigenhand.export_mjcf(gripper, path=written)
     assert written.read_text() == e.xml
+    d = e.to_dict()
+    assert d["xml"] == e.xml and d["start_q"] == list(e.start_q) and repr(e).startswith("<eigenhand.MjcfExport ")
 
 
 SPEC = """format: eigenhand-sweep/1
