@@ -22,8 +22,8 @@ int main(int argc, char** argv) {
     if (argc > 3)
       for (const auto& g : pool.grasps)
         if (g.id == argv[3]) grasp = &g;
-    grasp::GraspBlocks blocks;  // per-thread workspace, reusable across grasps
-    grasp::build_grasp_blocks(hand, actuation, *grasp, pool.friction_edges, blocks);
+    blocks::GraspBlocks blocks;  // per-thread workspace, reusable across grasps
+    blocks::build_grasp_blocks(hand, actuation, *grasp, pool.friction_edges, blocks);
     analysis::EquilibriumSettings settings;  // tendon tension free, active-set solver
     const auto r = analysis::analyze_equilibrium(hand, blocks, settings);
     std::printf("%s: %s, unbalanced %.3e, total normal force %.4f N, tendon %.4f N (%s, %d iterations)\n",

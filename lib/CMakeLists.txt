@@ -18,7 +18,7 @@ if(EIGENHAND_WITH_CGAL AND TARGET CGAL::CGAL AND TARGET CGAL::Eigen3_support)
   target_link_libraries(eigenhand_curvature_cgal PUBLIC eigenhand_mesh PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 endif()
 
-# eigenhand_core: hand model, pools, contact models, per-grasp blocks.
+# eigenhand_core: hand model, pools, contact models.
 add_library(eigenhand_core
   model/linear_expr.cpp
   model/hand_model.cpp
@@ -31,13 +31,18 @@ add_library(eigenhand_core
   contact/wrench_samples.cpp
   contact/soft_finger.cpp
   pool/random_grasps.cpp
-  grasp/grasp_blocks.cpp
-  grasp/feasible_grasps.cpp
   pool/planar_objects.cpp pool/planar_builder.cpp pool/planar_outline.cpp pool/transpose.cpp pool/pool_writer.cpp
   geometry/shapes.cpp  # link collision meshes: the planar builder and the pool loader's geometry check read them
 )
 target_include_directories(eigenhand_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model eigenhand_mesh)
+
+# eigenhand_blocks: the per-grasp blocks, all from one builder (contact frames, G, J_c, J_c' D, tendon and
+# spring torques, stop columns, the linear actuation B p + a), kinematics once per posture; and the
+# generator of grasps feasible by construction that reads them.
+add_library(eigenhand_blocks blocks/grasp_blocks.cpp blocks/linear_actuation.cpp grasp/feasible_grasps.cpp)
+target_include_directories(eigenhand_blocks PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
+target_link_libraries(eigenhand_blocks PUBLIC eigenhand_core Eigen3::Eigen)
 
 # eigenhand_analysis: per-grasp equilibrium QP and its reports.
 add_library(eigenhand_analysis
@@ -47,12 +52,11 @@ add_library(eigenhand_analysis
   analysis/form_closure.cpp
 )
 target_include_directories(eigenhand_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_analysis PUBLIC eigenhand_core eigenhand_solvers Threads::Threads
+target_link_libraries(eigenhand_analysis PUBLIC eigenhand_blocks eigenhand_core eigenhand_solvers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 
-# eigenhand_design: linear-in-parameter actuation and the global design QP.
+# eigenhand_design: the global design QP.
 add_library(eigenhand_design
-  design/linear_actuation.cpp
   design/design_problem.cpp
   design/optimize_spec.cpp
   design/design_writer.cpp
@@ -62,12 +66,12 @@ add_library(eigenhand_design
   design/optimize_pipeline.cpp
 )
 target_include_directories(eigenhand_design PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_design PUBLIC eigenhand_core eigenhand_solvers eigenhand_analysis PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(eigenhand_design PUBLIC eigenhand_blocks eigenhand_core eigenhand_solvers eigenhand_analysis PRIVATE nlohmann_json::nlohmann_json)
 
 # eigenhand_quality: grasp wrench space epsilon and volume (Qhull), LP form-closure check.
 add_library(eigenhand_quality quality/gws.cpp quality/strict_closure.cpp quality/quality_report.cpp)
 target_include_directories(eigenhand_quality PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_quality PUBLIC eigenhand_core eigenhand_solvers PRIVATE Qhull::qhull_r nlohmann_json::nlohmann_json)
+target_link_libraries(eigenhand_quality PUBLIC eigenhand_blocks eigenhand_core eigenhand_solvers PRIVATE Qhull::qhull_r nlohmann_json::nlohmann_json)
 
 # eigenhand_geometry: FCL distance queries on the link collision meshes (geometry/shapes.cpp, in eigenhand_core).
 find_package(fcl 0.7 REQUIRED CONFIG)
@@ -112,14 +116,14 @@ target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry
 
 # One target per module, also as eigenhand::<module> (the names an installed
 # package exports, cmake/install.cmake), and eigenhand::eigenhand for all.
-set(EIGENHAND_LIBRARIES eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis eigenhand_design
+set(EIGENHAND_LIBRARIES eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_blocks eigenhand_analysis eigenhand_design
     eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate PARENT_SCOPE)
-foreach(t io mesh solvers core analysis design quality geometry sim sweep planner validate)
+foreach(t io mesh solvers core blocks analysis design quality geometry sim sweep planner validate)
   set_target_properties(eigenhand_${t} PROPERTIES EXPORT_NAME ${t})
   add_library(eigenhand::${t} ALIAS eigenhand_${t})
 endforeach()
 add_library(eigenhand_all INTERFACE)
-target_link_libraries(eigenhand_all INTERFACE eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis
+target_link_libraries(eigenhand_all INTERFACE eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_blocks eigenhand_analysis
   eigenhand_design eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate)
 set_target_properties(eigenhand_all PROPERTIES EXPORT_NAME eigenhand)
 add_library(eigenhand::eigenhand ALIAS eigenhand_all)

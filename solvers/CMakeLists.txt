@@ -1,10 +1,13 @@
-# Thin adapters over real solvers, one interface (qp_types.hpp).
+# Thin adapters over real solvers, one interface (qp_types.hpp, block_qp.hpp), one front door (solve.hpp).
 add_library(eigenhand_solvers
   qp_types.cpp
+  presolve.cpp
   active_set_lsq.cpp
   ipopt_qp.cpp
   block_qp.cpp
+  block_qp_ipopt.cpp
   block_qp_ipm.cpp
+  solve.cpp
   solver_versions.cpp
 )
 target_include_directories(eigenhand_solvers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)

@@ -7,6 +7,19 @@
 #include <vector>
 
 namespace eigenhand::solvers {
+
+bool ActiveSetSettings::IsValid(std::string* why) const {
+  auto fail = [why](const char* msg) {
+    if (why) *why = msg;
+    return false;
+  };
+  if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  if (!(feasibility_abs >= 0) || !std::isfinite(feasibility_abs)) return fail("feasibility_abs must be finite and >= 0");
+  if (!(feasibility_rel >= 0) || !std::isfinite(feasibility_rel)) return fail("feasibility_rel must be finite and >= 0");
+  if (!(optimality_rel > 0) || !std::isfinite(optimality_rel)) return fail("optimality_rel must be finite and > 0");
+  return true;
+}
+
 namespace {
 
 using Eigen::MatrixXd;
@@ -135,6 +148,89 @@ struct Descent {
   VectorXd lambda;
 };
 
+// The passive columns: free_set = {j : passive[j]}, in increasing order.
+void collect_free_set(const std::vector<char>& passive, std::vector<int>& free_set) {
+  free_set.clear();
+  for (std::size_t j = 0; j < passive.size(); ++j)
+    if (passive[j]) free_set.push_back(static_cast<int>(j));
+}
+
+// What a descent carries from one step to the next.
+struct DescentState {
+  const MatrixXd& A;
+  const VectorXd& f;
+  const MatrixXd& E;
+  const VectorXd& b;
+  VectorXd& y;
+  int max_iterations;
+  std::vector<char> passive;
+  std::vector<int> free_set;
+  bool have_step_lambda = false;  // step_lambda fits the gradient at y (from the last full step)
+  VectorXd step_lambda;
+  Descent out;
+};
+
+// Inner loop: minimize over the passive set, stepping back to the first
+// bound that the unconstrained subproblem solution would cross. `enter`
+// (or -1 when settling) is the bound just released: when it is set back
+// to zero the loop ends there (left).
+enum class Inner { done, left, limit, nonfinite };
+Inner minimize_passive(DescentState& s, int enter) {
+  for (;;) {
+    ++s.out.iterations;
+    collect_free_set(s.passive, s.free_set);
+    const auto k = static_cast<Eigen::Index>(s.free_set.size());
+    if (k == 0) return Inner::done;
+    VectorXd yF(k);
+    for (Eigen::Index i = 0; i < k; ++i) yF[i] = s.y[s.free_set[static_cast<size_t>(i)]];
+    VectorXd step(k);
+    subproblem_step(s.A, s.f, s.E, s.b, s.free_set, yF, step, s.step_lambda);
+    const VectorXd z = yF + step;
+    if (!z.allFinite()) return Inner::nonfinite;
+    double alpha = 1.0;
+    for (Eigen::Index i = 0; i < k; ++i)
+      if (z[i] <= 0.0) alpha = std::min(alpha, yF[i] / (yF[i] - z[i]));
+    const double y_max = std::max(z.cwiseAbs().maxCoeff(), 1e-300);
+    bool removed = false;
+    for (Eigen::Index i = 0; i < k; ++i) {
+      const int j = s.free_set[static_cast<size_t>(i)];
+      const double v = alpha >= 1.0 ? z[i] : yF[i] + alpha * (z[i] - yF[i]);
+      if (v <= 1e-15 * y_max) {
+        s.y[j] = 0.0;
+        s.passive[static_cast<size_t>(j)] = 0;
+        removed = true;
+      } else {
+        s.y[j] = v;
+      }
+    }
+    if (alpha >= 1.0 && !removed) {
+      s.have_step_lambda = s.E.rows() > 0;
+      return Inner::done;
+    }
+    if (enter >= 0 && !s.passive[static_cast<size_t>(enter)]) return Inner::left;  // the candidate left again at once
+    if (s.out.iterations >= s.max_iterations) return Inner::limit;
+  }
+}
+
+// The bound to release: the most negative reduced cost below -tol among the
+// bounds not rejected since the last progress (-1: none). any_negative: some
+// bound, rejected or not, has a reduced cost below -tol.
+int pick_entering(const std::vector<char>& passive, const std::vector<char>& rejected, const VectorXd& mu, double tol,
+                  bool* any_negative) {
+  int best = -1;
+  double most_negative = -tol;
+  *any_negative = false;
+  for (Eigen::Index j = 0; j < mu.size(); ++j) {
+    if (passive[static_cast<size_t>(j)] || mu[j] >= -tol) continue;
+    *any_negative = true;
+    if (!rejected[static_cast<size_t>(j)] && mu[j] < most_negative) {
+      most_negative = mu[j];
+      best = static_cast<int>(j);
+    }
+  }
+  return best;
+}
+
 // Passive-set descent on ||A y - f||^2 keeping E y = b (E may have no rows),
 // starting from a y >= 0 that satisfies the equalities. y is updated in place.
 // `stop_objective`: the descent ends as soon as the objective is at most this.
@@ -147,10 +243,9 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
                             bool settle = false) {
   const Eigen::Index n = A.cols();
   const Eigen::Index p = E.rows();
-  Descent out;
-  out.lambda = VectorXd::Zero(p);
-  std::vector<char> passive(static_cast<size_t>(n), 0);
-  for (Eigen::Index j = 0; j < n; ++j) passive[static_cast<size_t>(j)] = y[j] > 0 ? 1 : 0;
+  DescentState s{A, f, E, b, y, max_iterations, std::vector<char>(static_cast<size_t>(n), 0), {}, false, {}, {}};
+  s.out.lambda = VectorXd::Zero(p);
+  for (Eigen::Index j = 0; j < n; ++j) s.passive[static_cast<size_t>(j)] = y[j] > 0 ? 1 : 0;
   std::vector<char> rejected(static_cast<size_t>(n), 0);
   bool corrected = false;
   // Progress is a lower objective. Between two such decreases each bound
@@ -160,61 +255,13 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   // columns and 4 equality rows, stuck at one objective until the cap). With
   // every candidate used up the descent stalls, which the caller resolves by
   // perturbing b.
-  bool have_step_lambda = false;
-  VectorXd step_lambda;
   const double col_scale = A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300;
-
-  // Inner loop: minimize over the passive set, stepping back to the first
-  // bound that the unconstrained subproblem solution would cross. `enter`
-  // (or -1 when settling) is the bound just released: when it is set back
-  // to zero the loop ends there (left).
-  enum class Inner { done, left, limit, nonfinite };
-  std::vector<int> free_set;
-  auto minimize_passive = [&](int enter) {
-    for (;;) {
-      ++out.iterations;
-      free_set.clear();
-      for (Eigen::Index j = 0; j < n; ++j)
-        if (passive[static_cast<size_t>(j)]) free_set.push_back(static_cast<int>(j));
-      const auto k = static_cast<Eigen::Index>(free_set.size());
-      if (k == 0) return Inner::done;
-      VectorXd yF(k);
-      for (Eigen::Index i = 0; i < k; ++i) yF[i] = y[free_set[static_cast<size_t>(i)]];
-      VectorXd step(k);
-      subproblem_step(A, f, E, b, free_set, yF, step, step_lambda);
-      const VectorXd z = yF + step;
-      if (!z.allFinite()) return Inner::nonfinite;
-      double alpha = 1.0;
-      for (Eigen::Index i = 0; i < k; ++i)
-        if (z[i] <= 0.0) alpha = std::min(alpha, yF[i] / (yF[i] - z[i]));
-      const double y_max = std::max(z.cwiseAbs().maxCoeff(), 1e-300);
-      bool removed = false;
-      for (Eigen::Index i = 0; i < k; ++i) {
-        const int j = free_set[static_cast<size_t>(i)];
-        const double v = alpha >= 1.0 ? z[i] : yF[i] + alpha * (z[i] - yF[i]);
-        if (v <= 1e-15 * y_max) {
-          y[j] = 0.0;
-          passive[static_cast<size_t>(j)] = 0;
-          removed = true;
-        } else {
-          y[j] = v;
-        }
-      }
-      if (alpha >= 1.0 && !removed) {
-        have_step_lambda = p > 0;
-        return Inner::done;
-      }
-      if (enter >= 0 && !passive[static_cast<size_t>(enter)]) return Inner::left;  // the candidate left again at once
-      if (out.iterations >= max_iterations) return Inner::limit;
-    }
+  auto stopped = [&](Inner e) {
+    s.out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
+    return s.out;
   };
-  if (settle) {
-    const Inner e = minimize_passive(-1);
-    if (e == Inner::limit || e == Inner::nonfinite) {
-      out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
-      return out;
-    }
-  }
+  if (settle)
+    if (const Inner e = minimize_passive(s, -1); e == Inner::limit || e == Inner::nonfinite) return stopped(e);
   double progress_objective = (A * y - f).squaredNorm();
 
   for (;;) {
@@ -223,68 +270,47 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     const double r_noise = 64.0 * std::numeric_limits<double>::epsilon() *
                            (f.cwiseAbs().sum() + col_scale * y.cwiseAbs().sum());
     if (r.squaredNorm() <= stop_objective || r.norm() <= r_noise) {
-      out.lambda.setZero();  // a zero gradient is balanced by zero multipliers
-      return out;
+      s.out.lambda.setZero();  // a zero gradient is balanced by zero multipliers
+      return s.out;
     }
     const VectorXd g = 2.0 * A.transpose() * r;
-    free_set.clear();
-    for (Eigen::Index j = 0; j < n; ++j)
-      if (passive[static_cast<size_t>(j)]) free_set.push_back(static_cast<int>(j));
+    collect_free_set(s.passive, s.free_set);
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
     VectorXd lambda = VectorXd::Zero(p);
-    if (have_step_lambda) lambda = step_lambda;  // from the factorization of the step just taken
-    else if (p > 0 && !free_set.empty()) passive_multipliers(E, g, free_set, lambda);
-    have_step_lambda = false;
+    if (s.have_step_lambda) lambda = s.step_lambda;  // from the factorization of the step just taken
+    else if (p > 0 && !s.free_set.empty()) passive_multipliers(E, g, s.free_set, lambda);
+    s.have_step_lambda = false;
     const VectorXd Etl = p > 0 ? VectorXd(E.transpose() * lambda) : VectorXd();
     VectorXd mu = p > 0 ? VectorXd(g - Etl) : g;
     const double scale = std::max(g.cwiseAbs().maxCoeff(), p > 0 ? Etl.cwiseAbs().maxCoeff() : 0.0);
     const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
-    auto pick = [&](bool* any_negative) {
-      int best = -1;
-      double most_negative = -tol;
-      *any_negative = false;
-      for (Eigen::Index j = 0; j < n; ++j) {
-        if (passive[static_cast<size_t>(j)] || mu[j] >= -tol) continue;
-        *any_negative = true;
-        if (!rejected[static_cast<size_t>(j)] && mu[j] < most_negative) {
-          most_negative = mu[j];
-          best = static_cast<int>(j);
-        }
-      }
-      return best;
-    };
     // Every bound that looked releasable failed to enter: the minimum-norm
     // multipliers may be the wrong ones (see correct_multipliers). From then
     // until the next progress, candidates are judged on corrected ones.
-    if (corrected && p > 0) correct_multipliers(E, free_set, passive, tol, lambda, mu);
+    if (corrected && p > 0) correct_multipliers(E, s.free_set, s.passive, tol, lambda, mu);
     bool any_negative = false;
-    int enter = pick(&any_negative);
+    int enter = pick_entering(s.passive, rejected, mu, tol, &any_negative);
     if (enter < 0 && any_negative && p > 0 && !corrected) {
       corrected = true;
-      correct_multipliers(E, free_set, passive, tol, lambda, mu);
+      correct_multipliers(E, s.free_set, s.passive, tol, lambda, mu);
       std::fill(rejected.begin(), rejected.end(), 0);
-      enter = pick(&any_negative);
+      enter = pick_entering(s.passive, rejected, mu, tol, &any_negative);
     }
-    out.lambda = lambda;
+    s.out.lambda = lambda;
     if (enter < 0) {
-      out.outcome = any_negative ? Outcome::stalled : Outcome::converged;
-      return out;
+      s.out.outcome = any_negative ? Outcome::stalled : Outcome::converged;
+      return s.out;
     }
-    if (out.iterations >= max_iterations) {
-      out.outcome = Outcome::iteration_limit;
-      return out;
+    if (s.out.iterations >= max_iterations) {
+      s.out.outcome = Outcome::iteration_limit;
+      return s.out;
     }
 
-    passive[static_cast<size_t>(enter)] = 1;
-    if (const Inner e = minimize_passive(enter); e != Inner::done) {
-      if (e == Inner::limit || e == Inner::nonfinite) {
-        out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
-        return out;
-      }
-    }
+    s.passive[static_cast<size_t>(enter)] = 1;
+    if (const Inner e = minimize_passive(s, enter); e == Inner::limit || e == Inner::nonfinite) return stopped(e);
     const double objective = (A * y - f).squaredNorm();
-    if (passive[static_cast<size_t>(enter)] && objective < progress_objective * (1.0 - 1e-12)) {
+    if (s.passive[static_cast<size_t>(enter)] && objective < progress_objective * (1.0 - 1e-12)) {
       std::fill(rejected.begin(), rejected.end(), 0);
       corrected = false;
       progress_objective = objective;
@@ -293,7 +319,6 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     }
   }
 }
-
 
 // When the passive columns of E do not span all its rows, the multipliers are
 // not unique: lambda + N w fits the passive gradient for any w, N a basis of
@@ -339,7 +364,7 @@ void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, co
 
 }  // namespace
 
-QpResult solve_lsq_active_set(const LsqProblem& pr, const QpSettings& settings, const Eigen::VectorXd* warm_start) {
+QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& settings, const Eigen::VectorXd* warm_start) {
   const auto start = std::chrono::steady_clock::now();
   QpResult res;
   res.backend = "active_set";

@@ -25,9 +25,27 @@
 // the method never cycles on degenerate ties and stops with a status.
 #pragma once
 
+#include <string>
+
 #include "solvers/qp_types.hpp"
 
 namespace eigenhand::solvers {
+
+struct ActiveSetSettings {
+  // Passive-set steps over both phases. The closing's largest per-grasp QPs
+  // (500-730 generator columns: many soft contacts, 8-edge cones) need 1,100-
+  // 3,100 steps at about 10 us each; at the old limit of 1,000 they fell back
+  // to Ipopt, which took 0.15-3.2 s apiece (measured on the sweep's cells at
+  // torque ratio 0.8). 20,000 steps cost at most ~0.2 s.
+  int max_iterations = 20000;
+  // Equality residual accepted as feasible: abs + rel * max(1, ||b||_inf).
+  double feasibility_abs = 1e-12;
+  double feasibility_rel = 1e-9;
+  // Dual (reduced-cost) tolerance, relative to the gradient scale.
+  double optimality_rel = 1e-10;
+  bool IsValid(std::string* why) const;
+};
+
 
 // `warm_start`: a start point (size n, finite, >= 0; otherwise ignored).
 // Feasible (E y = b within the settings' tolerance, e.g. the solution of a
@@ -36,7 +54,7 @@ namespace eigenhand::solvers {
 // previous contact event, padded for the new contacts), phase 1 starts
 // there. The optimum's objective is the same from any start; y, when not
 // unique, may differ.
-QpResult solve_lsq_active_set(const LsqProblem& problem, const QpSettings& settings = {},
+QpResult solve_lsq_active_set(const LsqProblem& problem, const ActiveSetSettings& settings = {},
                               const Eigen::VectorXd* warm_start = nullptr);
 
 }  // namespace eigenhand::solvers

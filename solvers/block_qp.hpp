@@ -7,16 +7,17 @@
 //              p_lower <= p <= p_upper,  C p = d   (shared)
 //
 // Its KKT system is an arrowhead: block-diagonal plus a dense border in p.
-// Backends: Ipopt on the sparse assembly (solve_block_qp_ipopt, the
+// Backends: Ipopt on the sparse assembly (block_qp_ipopt.hpp, the
 // reference) and a structure-exploiting interior-point method
-// (block_qp_ipm.hpp) whose cost is linear in the number of blocks.
+// (block_qp_ipm.hpp) whose cost is linear in the number of blocks; the front
+// door (solve.hpp) chooses between them. This header is the problem and
+// result only: it includes no backend.
 #pragma once
 
 #include <Eigen/Dense>
 #include <string>
 #include <vector>
 
-#include "solvers/ipopt_qp.hpp"
 #include "solvers/qp_types.hpp"
 
 namespace eigenhand::solvers {
@@ -27,6 +28,9 @@ struct QpBlock {
   Eigen::VectorXd a;     // r_j
   Eigen::MatrixXd Aeq;   // e_j x n_j
   Eigen::VectorXd beq;   // e_j
+  // Aeq has full row rank: its dependent rows were dropped already
+  // (solvers/presolve.hpp), so a backend does not test it again.
+  bool independent_rows = false;
 };
 
 struct BlockQp {
@@ -52,12 +56,8 @@ struct BlockQpResult {
   int iterations = 0;
   double seconds = 0.0;
   std::string backend, message;
+  std::string fallback;  // empty, or what the front door (solve.hpp) did after the first run failed
 };
-
-// Ipopt on the sparse assembly (triplets, never densified). The residuals
-// r_j = M_j x_j - B_j p - a_j become variables with equality rows, so the
-// Hessian is 2 I on r and the Jacobian keeps the blocks' sparsity.
-BlockQpResult solve_block_qp_ipopt(const BlockQp& qp, const IpoptSettings& settings = {});
 
 // Objective, per-block residuals and KKT measures of (x, p) with equality
 // multipliers (lambda_j per block, nu for C) recovered by least squares.

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "solvers/presolve.hpp"
+
 namespace eigenhand::solvers {
 
 bool IpmSettings::IsValid(std::string* why) const {
@@ -31,7 +33,7 @@ using Eigen::VectorXd;
 
 constexpr Index kChunk = 16;     // blocks per partial sum: fixed, so sums do not depend on the thread count
 constexpr double kEta = 0.995;   // fraction of the step to the boundary
-constexpr double kRank = 1e-10;  // presolve: relative threshold for dependent Aeq rows and M rows
+constexpr double kRank = kDependentRowThreshold;  // presolve: relative threshold for dependent Aeq rows and M rows
 constexpr double kPivot = 1e-8;  // floor of a block equality-row pivot, relative to its diagonal entry
 constexpr double kRegP = 1e-12, kRegX = 1e-12, kRegC = 1e-13;
 constexpr double kZeroObjective = 1e-6;  // objectives below this fraction of the starting one count as zero
@@ -206,6 +208,11 @@ class Ipm {
   void solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd& Rcl, const VectorXd& Rcu,
                     const VectorXd& El, const VectorXd& Eu, const VectorXd& EC);
   bool certify_infeasible(std::string* why);
+  // The steps of run(): the shared start, one predictor-corrector step (its length), the result.
+  double init_shared(Index* pairs, Index* block_pairs);
+  void start_shared_slacks(double mu0);
+  double newton_step(const VectorXd& Rp, const VectorXd& f_v0, double s0, double mu, Index N);
+  void finish(BlockQpResult& res, long rotated, long raised, const double kkt[3]);
   double shared_step() const {
     return std::min({max_step(sl_, dsl_), max_step(zl_, dzl_), max_step(su_, dsu_), max_step(zu_, dzu_)});
   }
@@ -227,7 +234,8 @@ class Ipm {
 };
 
 // Presolve, once per block (the rank tests are relative, kRank = 1e-10):
-// 1. Aeq rows that a rank-revealing QR finds dependent are dropped once checked against the rest,
+// 1. Aeq rows that a rank-revealing QR finds dependent (solvers/presolve.hpp; skipped for a block
+//    whose rows are marked independent) are dropped once checked against the rest,
 //    so the IPM sees a full-row-rank A. With A' = Q R (Q orthonormal, n x e), x_ln = Q R'^-1 beq
 //    is the least-norm solution and every x with A x = beq has Q Q' x = x_ln.
 // 2. So on the feasible set M x = M x_ln + M (I - Q Q') x: the part of M in the row space of A is
@@ -241,13 +249,9 @@ class Ipm {
 void Ipm::start_block(Index j, Acc& a, Scratch&) {
   auto [b, q] = at(j);
   const Index m = b.M.rows(), n = b.M.cols();
-  Eigen::ColPivHouseholderQR<MatrixXd> qr(n, b.Aeq.rows());
-  const Index rank = n > 0 && b.Aeq.rows() > 0 ? qr.setThreshold(kRank).compute(b.Aeq.transpose()).rank() : 0;
-  if (rank < b.Aeq.rows()) {
-    const int* piv = qr.colsPermutation().indices().data();
-    std::vector<Index> keep(piv, piv + rank);
-    std::sort(keep.begin(), keep.end());
-    q.reduced = true, q.A = b.Aeq(keep, Eigen::all), q.beq = b.beq(keep);
+  if (!b.independent_rows) {  // (the design assembly drops them itself and says so)
+    const std::vector<Index> keep = independent_rows(b.Aeq, kRank);
+    if (static_cast<Index>(keep.size()) < b.Aeq.rows()) q.reduced = true, q.A = b.Aeq(keep, Eigen::all), q.beq = b.beq(keep);
   }
   const MatrixXd& A = Aeq(b, q);
   const Index e = A.rows();  // <= n
@@ -494,17 +498,15 @@ bool Ipm::certify_infeasible(std::string* why) {
   return false;
 }
 
-BlockQpResult Ipm::run() {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  BlockQpResult res;
-  res.backend = "ipm";
-  // Data scale for the primal residual.
+// Bound masks, finite bounds and the start p (mid-box, or 0 clamped into a
+// half-infinite box); returns the data scale of the primal residual and
+// counts the complementarity pairs (all, and the blocks' x_i z_i alone).
+double Ipm::init_shared(Index* pairs, Index* block_pairs) {
   double scale_p = std::max(0.0, inf_norm(qp_.d));
-  Index N = 0;  // complementarity pairs: x_i z_i, then the finite bounds of p
+  Index N = 0;
   for (const QpBlock& b : qp_.blocks)
     scale_p = std::max({scale_p, inf_norm(b.beq), inf_norm(b.a)}), N += b.M.cols();
-  const Index Nx = N;
+  *block_pairs = N;
   const double inf = std::numeric_limits<double>::infinity();
   ml_.setZero(P_), mu_.setZero(P_), lf_.setZero(P_), uf_.setZero(P_), p_.setZero(P_);
   for (Index i = 0; i < P_; ++i) {
@@ -513,7 +515,95 @@ BlockQpResult Ipm::run() {
     if (u < inf) mu_[i] = 1, uf_[i] = u, scale_p = std::max(scale_p, std::abs(u)), ++N;
     p_[i] = (l > -inf && u < inf) ? 0.5 * (l + u) : std::clamp(0.0, l, u);
   }
-  scale_p += 1.0;
+  *pairs = N;
+  return scale_p + 1.0;
+}
+
+// Bound slacks at least 1% of |p| (so p may start outside a zero-width box),
+// their multipliers balanced at the blocks' mean complementarity mu0.
+void Ipm::start_shared_slacks(double mu0) {
+  sl_.setOnes(P_), su_.setOnes(P_), zl_.setZero(P_), zu_.setZero(P_), nu_.setZero(c_);
+  for (Index i = 0; i < P_; ++i) {
+    const double floor = 1e-2 * std::max(1.0, std::abs(p_[i]));
+    if (ml_[i]) sl_[i] = std::max(p_[i] - lf_[i], floor), zl_[i] = mu0 / sl_[i];
+    if (mu_[i]) su_[i] = std::max(uf_[i] - p_[i], floor), zu_[i] = mu0 / su_[i];
+  }
+}
+
+// One predictor-corrector step from the iterate the factor pass evaluated
+// (shared residual Rp, its block sum f_v0, complementarity sum s0 and mean
+// mu over N pairs): the shared part moves now, the blocks at the next factor pass
+// (alpha_). Returns the step length.
+double Ipm::newton_step(const VectorXd& Rp, const VectorXd& f_v0, double s0, double mu, Index N) {
+  // Predictor (affine scaling).
+  solve_shared(Rp, f_v0, -sl_.cwiseProduct(zl_), -su_.cwiseProduct(zu_), El_, Eu_, EC_);
+  const Acc a = for_blocks(&Ipm::affine_block);
+  save_ = false;
+  if (a.threw) throw std::runtime_error("a worker failed in the predictor pass");
+  const double alpha_aff = std::min(a.alpha, shared_step());
+  const double s1 = a.s1 + sl_.dot(dzl_) + zl_.dot(dsl_) + su_.dot(dzu_) + zu_.dot(dsu_);
+  const double s2 = a.s2 + dsl_.dot(dzl_) + dsu_.dot(dzu_);
+  const double mu_aff = N ? (s0 + alpha_aff * s1 + alpha_aff * alpha_aff * s2) / static_cast<double>(N) : 0.0;
+  const double sigma = mu > 0 ? std::clamp(std::pow(std::max(0.0, mu_aff) / mu, 3), 0.0, 1.0) : 0.0;
+  sm_ = sigma * mu;
+  // Corrector: second-order term and centering (sigma mu) in the complementarity rows.
+  const VectorXd Rcl = -sl_.cwiseProduct(zl_) - dsl_.cwiseProduct(dzl_) + sm_ * ml_;
+  const VectorXd Rcu = -su_.cwiseProduct(zu_) - dsu_.cwiseProduct(dzu_) + sm_ * mu_;
+  solve_shared(Rp, a.v0 + sm_ * a.v1, Rcl, Rcu, El_, Eu_, EC_);
+  const Acc c = for_blocks(&Ipm::corrector_block);
+  if (c.threw) throw std::runtime_error("a worker failed in the corrector pass");
+  // Refinement of the shared rows: their residual for the computed direction, with the
+  // block corrections t_e folded in (bound and complementarity rows are exact already).
+  VectorXd rp_lin = Rp - c.v1 + dzl_ - dzu_;
+  VectorXd ec = EC_;
+  if (c_) rp_lin += qp_.C.transpose() * dnu_, ec += qp_.C * dp_;
+  const VectorXd dp0 = dp_, dnu0 = dnu_, dsl0 = dsl_, dzl0 = dzl_, dsu0 = dsu_, dzu0 = dzu_, zero = VectorXd::Zero(P_);
+  solve_shared(rp_lin, c.v0, zero, zero, zero, zero, ec);
+  const Acc rf = for_blocks(&Ipm::refine_block);
+  if (rf.threw) throw std::runtime_error("a worker failed in the refinement pass");
+  dp_ += dp0, dsl_ += dsl0, dzl_ += dzl0, dsu_ += dsu0, dzu_ += dzu0;
+  if (c_) dnu_ += dnu0;
+  const double alpha = std::min(1.0, kEta * std::min(rf.alpha, shared_step()));
+  p_ += alpha * dp_, sl_ += alpha * dsl_, zl_ += alpha * dzl_, su_ += alpha * dsu_, zu_ += alpha * dzu_;
+  if (c_) nu_ += alpha * dnu_;
+  alpha_ = alpha;  // the blocks take the step at the start of the next factor pass
+  return alpha;
+}
+
+// The message's presolve note, the blocks' x, p and the KKT measures.
+void Ipm::finish(BlockQpResult& res, long rotated, long raised, const double kkt[3]) {
+  if (raised > 0 || rotated > 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " [presolve reduced the residual rows of %ld blocks; %ld pivots raised to their floor]",
+                  rotated, raised);
+    res.message += buf;
+  }
+  for (const BlockState& q : st_) res.x.push_back(q.x);
+  res.p = p_;
+  bool empty = P_ == 0;
+  for (const QpBlock& b : qp_.blocks) empty = empty || b.M.cols() == 0;
+  if (!empty) {
+    evaluate_block_solution(qp_, res);
+  } else {  // evaluate_block_solution takes maxCoeff() of empty vectors there and crashes
+    res.objective = 0, res.block_residual.clear();
+    for (Index j = 0; j < nb_; ++j) {
+      auto [b, q] = at(j);
+      res.block_residual.push_back((b.M * q.x - b.B * p_ - b.a).norm());
+      res.objective += res.block_residual.back() * res.block_residual.back();
+    }
+    res.primal_residual = kkt[0], res.dual_residual = kkt[1], res.complementarity = kkt[2];
+    res.message += " (KKT measures are the IPM's own: evaluate_block_solution cannot take P = 0 or n_j = 0)";
+  }
+}
+
+BlockQpResult Ipm::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  BlockQpResult res;
+  res.backend = "ipm";
+  Index N = 0, Nx = 0;  // complementarity pairs: x_i z_i, then the finite bounds of p; the x_i z_i alone
+  const double scale_p = init_shared(&N, &Nx);
+  const double inf = std::numeric_limits<double>::infinity();
   st_.resize(static_cast<std::size_t>(nb_));
   const Acc start = for_blocks(&Ipm::start_block);
   if (start.threw) throw std::runtime_error("a worker failed in the start pass");
@@ -523,12 +613,7 @@ BlockQpResult Ipm::run() {
     return res;
   }
   const double mu0 = start.s0 > 0 && Nx > 0 ? start.s0 / static_cast<double>(Nx) : 1.0;
-  sl_.setOnes(P_), su_.setOnes(P_), zl_.setZero(P_), zu_.setZero(P_), nu_.setZero(c_);
-  for (Index i = 0; i < P_; ++i) {
-    const double floor = 1e-2 * std::max(1.0, std::abs(p_[i]));
-    if (ml_[i]) sl_[i] = std::max(p_[i] - lf_[i], floor), zl_[i] = mu0 / sl_[i];
-    if (mu_[i]) su_[i] = std::max(uf_[i] - p_[i], floor), zu_[i] = mu0 / su_[i];
-  }
+  start_shared_slacks(mu0);
   int tiny_steps = 0;
   double kkt[3] = {0, 0, 0};  // absolute primal, relative dual, largest product at the last iterate
   double f_zero = 0;          // objectives below this count as zero in the gap test
@@ -608,62 +693,10 @@ BlockQpResult Ipm::run() {
       res.status = st, res.message = why + buf;
       break;
     }
-    // Predictor (affine scaling).
-    solve_shared(Rp, f.v0, -sl_.cwiseProduct(zl_), -su_.cwiseProduct(zu_), El_, Eu_, EC_);
-    const Acc a = for_blocks(&Ipm::affine_block);
-    save_ = false;
-    if (a.threw) throw std::runtime_error("a worker failed in the predictor pass");
-    const double alpha_aff = std::min(a.alpha, shared_step());
-    const double s1 = a.s1 + sl_.dot(dzl_) + zl_.dot(dsl_) + su_.dot(dzu_) + zu_.dot(dsu_);
-    const double s2 = a.s2 + dsl_.dot(dzl_) + dsu_.dot(dzu_);
-    const double mu_aff = N ? (s0 + alpha_aff * s1 + alpha_aff * alpha_aff * s2) / static_cast<double>(N) : 0.0;
-    const double sigma = mu > 0 ? std::clamp(std::pow(std::max(0.0, mu_aff) / mu, 3), 0.0, 1.0) : 0.0;
-    sm_ = sigma * mu;
-    // Corrector: second-order term and centering (sigma mu) in the complementarity rows.
-    const VectorXd Rcl = -sl_.cwiseProduct(zl_) - dsl_.cwiseProduct(dzl_) + sm_ * ml_;
-    const VectorXd Rcu = -su_.cwiseProduct(zu_) - dsu_.cwiseProduct(dzu_) + sm_ * mu_;
-    solve_shared(Rp, a.v0 + sm_ * a.v1, Rcl, Rcu, El_, Eu_, EC_);
-    const Acc c = for_blocks(&Ipm::corrector_block);
-    if (c.threw) throw std::runtime_error("a worker failed in the corrector pass");
-    // Refinement of the shared rows: their residual for the computed direction, with the
-    // block corrections t_e folded in (bound and complementarity rows are exact already).
-    VectorXd rp_lin = Rp - c.v1 + dzl_ - dzu_;
-    VectorXd ec = EC_;
-    if (c_) rp_lin += qp_.C.transpose() * dnu_, ec += qp_.C * dp_;
-    const VectorXd dp0 = dp_, dnu0 = dnu_, dsl0 = dsl_, dzl0 = dzl_, dsu0 = dsu_, dzu0 = dzu_, zero = VectorXd::Zero(P_);
-    solve_shared(rp_lin, c.v0, zero, zero, zero, zero, ec);
-    const Acc rf = for_blocks(&Ipm::refine_block);
-    if (rf.threw) throw std::runtime_error("a worker failed in the refinement pass");
-    dp_ += dp0, dsl_ += dsl0, dzl_ += dzl0, dsu_ += dsu0, dzu_ += dzu0;
-    if (c_) dnu_ += dnu0;
-    const double alpha = std::min(1.0, kEta * std::min(rf.alpha, shared_step()));
+    const double alpha = newton_step(Rp, f.v0, s0, mu, N);
     tiny_steps = alpha < 1e-10 ? tiny_steps + 1 : 0;
-    p_ += alpha * dp_, sl_ += alpha * dsl_, zl_ += alpha * dzl_, su_ += alpha * dsu_, zu_ += alpha * dzu_;
-    if (c_) nu_ += alpha * dnu_;
-    alpha_ = alpha;  // the blocks take the step at the start of the next factor pass
   }
-  if (raised > 0 || start.rotated > 0) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, " [presolve reduced the residual rows of %ld blocks; %ld pivots raised to their floor]",
-                  start.rotated, raised);
-    res.message += buf;
-  }
-  for (const BlockState& q : st_) res.x.push_back(q.x);
-  res.p = p_;
-  bool empty = P_ == 0;
-  for (const QpBlock& b : qp_.blocks) empty = empty || b.M.cols() == 0;
-  if (!empty) {
-    evaluate_block_solution(qp_, res);
-  } else {  // evaluate_block_solution takes maxCoeff() of empty vectors there and crashes
-    res.objective = 0, res.block_residual.clear();
-    for (Index j = 0; j < nb_; ++j) {
-      auto [b, q] = at(j);
-      res.block_residual.push_back((b.M * q.x - b.B * p_ - b.a).norm());
-      res.objective += res.block_residual.back() * res.block_residual.back();
-    }
-    res.primal_residual = kkt[0], res.dual_residual = kkt[1], res.complementarity = kkt[2];
-    res.message += " (KKT measures are the IPM's own: evaluate_block_solution cannot take P = 0 or n_j = 0)";
-  }
+  finish(res, start.rotated, raised, kkt);
   res.seconds = elapsed();
   return res;
 }

@@ -21,8 +21,9 @@
 //
 // Presolve, per block (rank tests relative, 1e-10; the planar design blocks
 // have exact dependencies at ~1e-16 and genuine ones above 1e-5):
-// 1. Aeq rows that a rank-revealing QR finds dependent are dropped after
-//    checking that they agree with the rest (else infeasible).
+// 1. Aeq rows that a rank-revealing QR finds dependent (solvers/presolve.hpp)
+//    are dropped after checking that they agree with the rest (else
+//    infeasible); a block marked QpBlock::independent_rows is not tested again.
 // 2. The residual rows are reduced against Aeq: on {Aeq x = beq} every x has
 //    Q Q' x = x_ln (Q an orthonormal basis of the row space of Aeq, x_ln the
 //    least-norm solution), so M x = M x_ln + M (I - Q Q') x. Where M (I - Q Q')

@@ -1,5 +1,6 @@
-// Problem, settings and result types shared by every QP backend in solvers/.
-// Problems are plain data; a backend takes a problem and settings and returns
+// Problem and result types shared by every QP backend in solvers/ (each
+// backend's settings are in its own header: ActiveSetSettings, IpoptSettings,
+// IpmSettings). Problems are plain data; a backend takes a problem and settings and returns
 // a result whose status says what happened (a failure is a status, never an
 // exception or a silent zero).
 #pragma once
@@ -44,21 +45,6 @@ struct SparseQp {
   Eigen::VectorXd lb, ub;           // n
 };
 
-struct QpSettings {
-  // Passive-set steps over both phases. The closing's largest per-grasp QPs
-  // (500-730 generator columns: many soft contacts, 8-edge cones) need 1,100-
-  // 3,100 steps at about 10 us each; at the old limit of 1,000 they fell back
-  // to Ipopt, which took 0.15-3.2 s apiece (measured on the sweep's cells at
-  // torque ratio 0.8). 20,000 steps cost at most ~0.2 s.
-  int max_iterations = 20000;
-  // Equality residual accepted as feasible: abs + rel * max(1, ||b||_inf).
-  double feasibility_abs = 1e-12;
-  double feasibility_rel = 1e-9;
-  // Dual (reduced-cost) tolerance, relative to the gradient scale.
-  double optimality_rel = 1e-10;
-  bool IsValid(std::string* why) const;
-};
-
 struct QpResult {
   QpStatus status = QpStatus::not_run;
   Eigen::VectorXd y;          // primal solution
@@ -69,6 +55,7 @@ struct QpResult {
   double seconds = 0.0;
   std::string backend;        // "active_set", "ipopt", ...
   std::string message;        // the backend's own words on how it ended
+  std::string fallback;       // empty, or what the front door (solve.hpp) did after the first backend's failure
 };
 
 }  // namespace eigenhand::solvers

@@ -4,8 +4,7 @@
 #include <limits>
 #include <string>
 
-#include "solvers/active_set_lsq.hpp"
-#include "solvers/ipopt_qp.hpp"
+#include "solvers/solve.hpp"
 
 namespace eigenhand::analysis {
 
@@ -22,8 +21,6 @@ const char *to_string(GraspStatus s) {
   }
   return "unknown";
 }
-
-const char *to_string(Backend b) { return b == Backend::active_set ? "active_set" : "ipopt"; }
 
 bool EquilibriumSettings::IsValid(std::string *why) const {
   if (tendon_force && !(std::isfinite(*tendon_force) && *tendon_force >= 0)) {
@@ -45,10 +42,14 @@ bool EquilibriumSettings::IsValid(std::string *why) const {
     if (why) *why = "the external wrench must be finite";
     return false;
   }
-  return qp.IsValid(why);
+  if (!solvers::serves_lsq(backend)) {
+    if (why) *why = std::string("backend ") + solvers::to_string(backend) + " does not solve the per-grasp QP (active_set or ipopt do)";
+    return false;
+  }
+  return active_set.IsValid(why);
 }
 
-solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const grasp::GraspBlocks &b,
+solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const blocks::GraspBlocks &b,
                                         const EquilibriumSettings &s) {
   const int ng = b.generators();
   const int na = s.tendon_force ? 0 : b.actuators;
@@ -82,7 +83,7 @@ solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const grasp::
   return p;
 }
 
-EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::GraspBlocks &b,
+EquilibriumResult analyze_equilibrium(const model::HandModel &m, const blocks::GraspBlocks &b,
                                       const EquilibriumSettings &s) {
   EquilibriumResult r;
   std::string why;
@@ -103,54 +104,14 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::Gr
     return r;
   }
   const solvers::LsqProblem p = equilibrium_problem(m, b, s);
-  // Ipopt's stopping test is absolute in the objective's units, and contact
-  // forces here are ~0.01 N (objective ~1e-4 N^2 and much less near
-  // equilibrium): it sees the objective scaled to the forces' size squared,
-  // with a tight tolerance, so that its verdicts are not decided by its own
-  // stopping error against stable_tolerance.
-  auto ipopt = [&] {
-    const double lever = std::max(p.E.size() ? p.E.cwiseAbs().maxCoeff() : 0.0, 1e-12);
-    const double force = std::max(p.b.size() ? p.b.cwiseAbs().maxCoeff() / lever : 0.0, 1e-9);
-    solvers::LsqProblem scaled = p;
-    scaled.A /= force;
-    scaled.f /= force;
-    solvers::IpoptSettings is;
-    is.tolerance = 1e-11;
-    is.acceptable_tolerance = 1e-10;  // Ipopt's default 1e-6 would decide
-                                      // verdicts near stable_tolerance
-    is.variable_upper_bound = 100 * force;
-    is.mehrotra = false;
-    solvers::QpResult r = solvers::solve_lsq_ipopt(scaled, is);
-    if (r.y.size() == p.A.cols()) r.objective = (p.A * r.y - p.f).squaredNorm();
-    r.lambda *= force * force;
-    return r;
-  };
-  solvers::QpResult q;
-  if (s.backend == Backend::active_set) {
-    // With Ipopt behind it, the active set gets 20 n + 1000 iterations (n
-    // variables) at most: on the candidates of `bench candidates` every
-    // solve that converged took at most 9.3 n, and the few that reached the
-    // default cap of 20,000 (cycling among degenerate contact patches, ~300
-    // variables) cost more than the rest of their closing.
-    solvers::QpSettings as = s.qp;
-    if (s.fallback_to_ipopt)
-      as.max_iterations = static_cast<int>(
-          std::min<long long>(as.max_iterations, 20LL * static_cast<long long>(p.A.cols()) + 1000));
-    q = solvers::solve_lsq_active_set(p, as, s.start.size() ? &s.start : nullptr);
-    if (s.fallback_to_ipopt &&
-        (q.status == solvers::QpStatus::numerical_error || q.status == solvers::QpStatus::iteration_limit)) {
-      const std::string first = q.message;
-      const int first_iterations = q.iterations;
-      q = ipopt();
-      q.backend = "active_set>ipopt";
-      q.message = "active set: " + first + "; ipopt: " + q.message;
-      q.iterations += first_iterations;
-    }
-  } else {
-    q = ipopt();
-  }
+  solvers::LsqSolveSettings ss;
+  ss.backend = s.backend;
+  ss.fallback_to_ipopt = s.fallback_to_ipopt;
+  ss.active_set = s.active_set;
+  const solvers::QpResult q = solvers::solve_lsq(p, ss, s.start.size() ? &s.start : nullptr);
   r.solver_status = q.status;
   r.backend = q.backend;
+  r.fallback = q.fallback;
   r.iterations = q.iterations;
   r.seconds = q.seconds;
   r.message = q.message;
@@ -193,7 +154,7 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const grasp::Gr
   return r;
 }
 
-LoadCapacity load_capacity(const model::HandModel &m, const grasp::GraspBlocks &b, const EquilibriumSettings &s,
+LoadCapacity load_capacity(const model::HandModel &m, const blocks::GraspBlocks &b, const EquilibriumSettings &s,
                            const Eigen::Matrix<double, 6, 1> &load, double max_multiple, double rel_tol) {
   LoadCapacity c;
   if (!(max_multiple > 0) || !(rel_tol > 0) || !load.allFinite()) return c;

@@ -16,22 +16,21 @@
 #include <utility>
 #include <vector>
 
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "solvers/qp_types.hpp"
+#include "solvers/solve.hpp"
 
 namespace eigenhand::analysis {
 
 enum class GraspStatus { stable, unbalanced, slip, solver_failure };
 const char* to_string(GraspStatus s);
 
-enum class Backend { active_set, ipopt };
-const char* to_string(Backend b);
-
 struct EquilibriumSettings {
   std::optional<double> tendon_force;  // N, every actuator; unset: tensions are unknowns
-  Backend backend = Backend::active_set;
+  // active_set or ipopt (solvers/solve.hpp, which owns the fallback).
+  solvers::Backend backend = solvers::Backend::active_set;
   bool fallback_to_ipopt = true;  // retry with Ipopt when the active-set solver reports trouble
-  solvers::QpSettings qp;
+  solvers::ActiveSetSettings active_set;
   // Joints whose balance the QP asks for; unset: all. The closing simulation
   // leaves out joints that still move freely (they sit at their spring-tendon
   // equilibrium by construction, and contacts cannot load them).
@@ -61,6 +60,7 @@ struct EquilibriumResult {
   Eigen::Matrix<double, 6, 1> object_wrench = Eigen::Matrix<double, 6, 1>::Zero();  // G y, unscaled
   solvers::QpStatus solver_status = solvers::QpStatus::not_run;
   std::string backend;  // which solver gave the answer
+  std::string fallback;  // empty, or the fallback the solver front door took (solvers::QpResult::fallback)
   int iterations = 0;
   double seconds = 0.0;
   std::string message;
@@ -69,10 +69,10 @@ struct EquilibriumResult {
 
 // The QP in the solvers' least-squares form (exposed so that tests can hand it
 // to a second solver and check KKT conditions).
-solvers::LsqProblem equilibrium_problem(const model::HandModel& m, const grasp::GraspBlocks& b,
+solvers::LsqProblem equilibrium_problem(const model::HandModel& m, const blocks::GraspBlocks& b,
                                         const EquilibriumSettings& s);
 
-EquilibriumResult analyze_equilibrium(const model::HandModel& m, const grasp::GraspBlocks& b, const EquilibriumSettings& s);
+EquilibriumResult analyze_equilibrium(const model::HandModel& m, const blocks::GraspBlocks& b, const EquilibriumSettings& s);
 
 // How much of a load a grasp carries: the largest t in [0, max_multiple]
 // such that the grasp still balances s.external_wrench + t * load (status
@@ -86,7 +86,7 @@ struct LoadCapacity {
   double multiple = 0.0;  // the largest t found balanced (max_multiple: never lost)
   int solves = 0, failures = 0;
 };
-LoadCapacity load_capacity(const model::HandModel& m, const grasp::GraspBlocks& b, const EquilibriumSettings& s,
+LoadCapacity load_capacity(const model::HandModel& m, const blocks::GraspBlocks& b, const EquilibriumSettings& s,
                            const Eigen::Matrix<double, 6, 1>& load, double max_multiple = 1024.0,
                            double rel_tol = 1e-2);
 

@@ -9,7 +9,7 @@
 
 namespace eigenhand::analysis {
 
-bool equilibrium_feasible(const model::HandModel& m, const grasp::GraspBlocks& b, double* residual) {
+bool equilibrium_feasible(const model::HandModel& m, const blocks::GraspBlocks& b, double* residual) {
   const int ng = b.generators();
   if (ng == 0) {
     if (residual) *residual = std::numeric_limits<double>::infinity();

@@ -8,7 +8,7 @@
 // & Canny 1992): a frictionless antipodal pinch is feasible but not
 // GWS-form-closed. Messages and reports keep the thesis's word.
 //
-// With the edge-form generators of grasp::GraspBlocks (unit normal force per
+// With the edge-form generators of blocks::GraspBlocks (unit normal force per
 // column, lib/contact/wrench_samples.hpp), the total normal force is the sum
 // of all generator weights, so the test is
 //
@@ -20,7 +20,7 @@
 // newton of total normal force).
 #pragma once
 
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/model/hand_model.hpp"
 
 namespace eigenhand::analysis {
@@ -29,6 +29,6 @@ constexpr double kEquilibriumFeasibilityTolerance = 1e-9;
 
 // `residual` (optional) receives the optimal ||W G y||. Throws
 // std::runtime_error if no solver reaches an optimum.
-bool equilibrium_feasible(const model::HandModel& m, const grasp::GraspBlocks& b, double* residual = nullptr);
+bool equilibrium_feasible(const model::HandModel& m, const blocks::GraspBlocks& b, double* residual = nullptr);
 
 }  // namespace eigenhand::analysis

@@ -1,10 +1,13 @@
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 
+#include "lib/blocks/linear_actuation.hpp"
 #include "lib/contact/wrench_samples.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/model/tendon.hpp"
 
-namespace eigenhand::grasp {
+#include <utility>
+
+namespace eigenhand::blocks {
 
 Eigen::Matrix<double, 6, 1> object_wrench(const Eigen::Vector3d& point, const Eigen::Vector3d& normal,
                                           const Eigen::Vector3d& origin, const Eigen::Vector3d& f, double tn) {
@@ -59,6 +62,25 @@ void build_grasp_blocks(const model::HandModel& m, const model::ResolvedActuatio
   }
   out.tendons_defined = model::tendon_jacobian(m, act, out.poses, out.Jd);
   out.tau_spring = -act.stiffness.cwiseProduct(g.q - act.rest);
+  const auto ns = static_cast<Eigen::Index>(g.stops.size());
+  out.stops_valid = true;
+  for (const auto& [dof, side] : g.stops) out.stops_valid = out.stops_valid && dof >= 0 && dof < n && (side == 1 || side == -1);
+  out.stops.setZero(n, out.stops_valid ? ns : 0);
+  if (out.stops_valid)
+    for (Eigen::Index k = 0; k < ns; ++k) out.stops(g.stops[static_cast<std::size_t>(k)].first, k) = g.stops[static_cast<std::size_t>(k)].second;
+  out.B.resize(0, 0);
+  out.a.resize(0);
 }
 
-}  // namespace eigenhand::grasp
+void add_linear_actuation(const model::HandModel& m, const ActuationLinearization& lin, const pool::Grasp& g,
+                          GraspBlocks& out) {
+  LinearActuation la = lin.at(m, g.q, out.poses);
+  out.B = std::move(la.B);
+  out.a = std::move(la.a);
+}
+
+Eigen::VectorXd GraspBlocks::tendon_torque(double force) const {
+  return Jd.transpose() * Eigen::VectorXd::Constant(actuators, force);
+}
+
+}  // namespace eigenhand::blocks

@@ -1,18 +1,16 @@
-#include "lib/design/linear_actuation.hpp"
+#include "lib/blocks/linear_actuation.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
 #include "lib/model/kinematics.hpp"
 #include "lib/model/tendon.hpp"
 
-namespace eigenhand::design {
+namespace eigenhand::blocks {
 
-Eigen::VectorXd actuation_torque(const model::HandModel& m, const std::vector<double>& values, const Eigen::VectorXd& q,
-                                 double tendon_force) {
-  const auto act = model::resolve_actuation(m, values);
-  std::vector<Eigen::Isometry3d> poses;
-  model::forward_kinematics(m, q, poses);
+Eigen::VectorXd actuation_torque(const model::HandModel& m, const model::ResolvedActuation& act, const Eigen::VectorXd& q,
+                                 const std::vector<Eigen::Isometry3d>& poses, double tendon_force) {
   Eigen::MatrixXd Jd;
   if (!model::tendon_jacobian(m, act, poses, Jd))
     throw std::invalid_argument("a tendon segment has zero length: tendon torques are undefined");
@@ -20,12 +18,18 @@ Eigen::VectorXd actuation_torque(const model::HandModel& m, const std::vector<do
          act.stiffness.cwiseProduct(q - act.rest);
 }
 
-LinearActuation linear_actuation(const model::HandModel& m, const std::vector<double>& values,
-                                 const std::vector<int>& free, const Eigen::VectorXd& lower,
-                                 const Eigen::VectorXd& upper, const Eigen::VectorXd& q, double tendon_force) {
-  const auto P = static_cast<Eigen::Index>(free.size());
-  // A fixed factor of a product was folded into coefficients at load: it can
-  // neither be freed nor take another value here.
+Eigen::VectorXd actuation_torque(const model::HandModel& m, const std::vector<double>& values, const Eigen::VectorXd& q,
+                                 double tendon_force) {
+  std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(m, q, poses);
+  return actuation_torque(m, model::resolve_actuation(m, values), q, poses, tendon_force);
+}
+
+namespace {
+
+// A fixed factor of a product was folded into coefficients at load: it can
+// neither be freed nor take another value here.
+void check_folded(const model::HandModel& m, const std::vector<double>& values, const std::vector<int>& free) {
   for (const int i : free)
     if (m.parameters[static_cast<std::size_t>(i)].folded)
       throw std::invalid_argument("parameter '" + m.parameters[static_cast<std::size_t>(i)].name +
@@ -36,44 +40,78 @@ LinearActuation linear_actuation(const model::HandModel& m, const std::vector<do
       throw std::invalid_argument("parameter '" + m.parameters[i].name + "' is a fixed factor of a product in the design " +
                                   "(folded at its load-time value " + std::to_string(m.parameters[i].value) +
                                   "): reload the design with an override to change it");
-  LinearActuation out;
-  out.B.resize(m.dofs(), P);
+}
+
+}  // namespace
+
+ActuationLinearization::ActuationLinearization(const model::HandModel& m, const std::vector<double>& values,
+                                               const std::vector<int>& free, const Eigen::VectorXd& lower,
+                                               const Eigen::VectorXd& upper, double tendon_force)
+    : tendon_force_(tendon_force) {
+  check_folded(m, values, free);
+  const auto P = static_cast<Eigen::Index>(free.size());
+  base_ = model::resolve_actuation(m, values);
+  p0_.resize(P);
+  h_.resize(P);
   std::vector<double> v = values;
-  const Eigen::VectorXd t0 = actuation_torque(m, v, q, tendon_force);
   for (Eigen::Index k = 0; k < P; ++k) {
     const auto i = static_cast<std::size_t>(free[static_cast<std::size_t>(k)]);
-    const double h = std::max(1e-3 * (upper[k] - lower[k]), 1e-9);
-    v[i] = values[i] + h;
-    const Eigen::VectorXd tp = actuation_torque(m, v, q, tendon_force);
-    v[i] = values[i] - h;
-    const Eigen::VectorXd tm = actuation_torque(m, v, q, tendon_force);
+    p0_[k] = values[i];
+    h_[k] = std::max(1e-3 * (upper[k] - lower[k]), 1e-9);
+    v[i] = values[i] + h_[k];
+    plus_.push_back(model::resolve_actuation(m, v));
+    v[i] = values[i] - h_[k];
+    minus_.push_back(model::resolve_actuation(m, v));
     v[i] = values[i];
-    out.B.col(k) = (tp - tm) / (2 * h);
   }
-  Eigen::VectorXd p0(P);
-  for (Eigen::Index k = 0; k < P; ++k) p0[k] = values[static_cast<std::size_t>(free[static_cast<std::size_t>(k)])];
-  out.a = t0 - out.B * p0;
-  // Linearity check: each parameter alone at its bounds, and all at their lower/upper corner.
-  auto check = [&](const Eigen::VectorXd& p, const std::string& where) {
+  // Linearity probes: each parameter alone at its bounds, and all at their lower/upper corner.
+  auto probe = [&](const Eigen::VectorXd& p, const std::string& where) {
     for (Eigen::Index k = 0; k < P; ++k) v[static_cast<std::size_t>(free[static_cast<std::size_t>(k)])] = p[k];
-    const Eigen::VectorXd t = actuation_torque(m, v, q, tendon_force);
-    const Eigen::VectorXd lin = out.B * p + out.a;
-    const double scale = std::max({t.cwiseAbs().maxCoeff(), t0.cwiseAbs().maxCoeff(), 1e-12});
-    if ((t - lin).cwiseAbs().maxCoeff() > 1e-9 * scale)
-      throw std::invalid_argument("actuation torques are not linear in the free parameters " + where +
-                                  " (the linear design QP needs them linear over their bounds)");
+    probes_.push_back({p, model::resolve_actuation(m, v), where});
   };
   for (Eigen::Index k = 0; k < P; ++k) {
     const std::string name = m.parameters[static_cast<std::size_t>(free[static_cast<std::size_t>(k)])].name;
     for (double bound : {lower[k], upper[k]}) {
-      Eigen::VectorXd p = p0;
+      Eigen::VectorXd p = p0_;
       p[k] = bound;
-      check(p, "(parameter '" + name + "' at " + std::to_string(bound) + ")");
+      probe(p, "(parameter '" + name + "' at " + std::to_string(bound) + ")");
     }
   }
-  check(lower, "(all at their lower bounds)");
-  check(upper, "(all at their upper bounds)");
+  probe(lower, "(all at their lower bounds)");
+  probe(upper, "(all at their upper bounds)");
+}
+
+LinearActuation ActuationLinearization::at(const model::HandModel& m, const Eigen::VectorXd& q,
+                                           const std::vector<Eigen::Isometry3d>& poses) const {
+  const Eigen::Index P = p0_.size();
+  LinearActuation out;
+  out.B.resize(m.dofs(), P);
+  const Eigen::VectorXd t0 = actuation_torque(m, base_, q, poses, tendon_force_);
+  for (Eigen::Index k = 0; k < P; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    const Eigen::VectorXd tp = actuation_torque(m, plus_[kk], q, poses, tendon_force_);
+    const Eigen::VectorXd tm = actuation_torque(m, minus_[kk], q, poses, tendon_force_);
+    out.B.col(k) = (tp - tm) / (2 * h_[k]);
+  }
+  out.a = t0 - out.B * p0_;
+  for (const Probe& pr : probes_) {
+    const Eigen::VectorXd t = actuation_torque(m, pr.act, q, poses, tendon_force_);
+    const Eigen::VectorXd lin = out.B * pr.p + out.a;
+    const double scale = std::max({t.cwiseAbs().maxCoeff(), t0.cwiseAbs().maxCoeff(), 1e-12});
+    if ((t - lin).cwiseAbs().maxCoeff() > 1e-9 * scale)
+      throw std::invalid_argument("actuation torques are not linear in the free parameters " + pr.where +
+                                  " (the linear design QP needs them linear over their bounds)");
+  }
   return out;
 }
 
-}  // namespace eigenhand::design
+LinearActuation linear_actuation(const model::HandModel& m, const std::vector<double>& values,
+                                 const std::vector<int>& free, const Eigen::VectorXd& lower,
+                                 const Eigen::VectorXd& upper, const Eigen::VectorXd& q, double tendon_force) {
+  const ActuationLinearization lin(m, values, free, lower, upper, tendon_force);
+  std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(m, q, poses);
+  return lin.at(m, q, poses);
+}
+
+}  // namespace eigenhand::blocks

@@ -6,15 +6,23 @@
 // central differences (exact for a linear map up to rounding), and linearity
 // is then verified at the corners of the parameter box: a design whose torques
 // are not linear over its bounds is refused with the parameter named.
+//
+// The parameters move routing points, pulley radii and springs, never the
+// kinematic tree (a link length is folded in at load and cannot be free,
+// lib/model/design_loader.cpp), so every perturbed torque reuses the
+// posture's link poses; only the tendon Jacobian is evaluated again per
+// perturbation, because a segment's direction depends on where its routing
+// points sit. The perturbed actuations themselves do not depend on the
+// posture: ActuationLinearization resolves them once for a whole pool.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
 #include "lib/model/hand_model.hpp"
 
-namespace eigenhand::design {
+namespace eigenhand::blocks {
 
 struct LinearActuation {
   Eigen::MatrixXd B;  // dofs x free parameters
@@ -26,13 +34,45 @@ struct LinearActuation {
 Eigen::VectorXd actuation_torque(const model::HandModel& m, const std::vector<double>& values, const Eigen::VectorXd& q,
                                  double tendon_force);
 
-// B, a at posture q around the parameter values `values` for the parameters
-// `free` (indices into m.parameters). Throws std::invalid_argument naming the
-// parameter if the torque is not linear over [lower, upper] (relative 1e-9),
-// and if a parameter folded into a product at load (Parameter::folded) is
-// free or given a value other than its load-time one.
+// The same for an actuation already resolved, at posture q whose link poses
+// are `poses` (model::forward_kinematics of q). Throws std::invalid_argument
+// if a tendon segment has zero length.
+Eigen::VectorXd actuation_torque(const model::HandModel& m, const model::ResolvedActuation& act, const Eigen::VectorXd& q,
+                                 const std::vector<Eigen::Isometry3d>& poses, double tendon_force);
+
+// B, a around the parameter values `values` for the parameters `free`
+// (indices into m.parameters) with bounds [lower, upper], at any posture.
+class ActuationLinearization {
+ public:
+  // Throws std::invalid_argument if a parameter folded into a product at load
+  // (Parameter::folded) is free or given a value other than its load-time one.
+  ActuationLinearization(const model::HandModel& m, const std::vector<double>& values, const std::vector<int>& free,
+                         const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, double tendon_force);
+
+  // B, a at posture q with link poses `poses`. Throws std::invalid_argument
+  // naming the parameter if the torque is not linear over [lower, upper]
+  // (relative 1e-9).
+  LinearActuation at(const model::HandModel& m, const Eigen::VectorXd& q,
+                     const std::vector<Eigen::Isometry3d>& poses) const;
+
+ private:
+  // Where the linearity is checked: the free parameters at p, and the
+  // actuation resolved there.
+  struct Probe {
+    Eigen::VectorXd p;
+    model::ResolvedActuation act;
+    std::string where;
+  };
+  double tendon_force_;
+  Eigen::VectorXd p0_, h_;
+  model::ResolvedActuation base_;
+  std::vector<model::ResolvedActuation> plus_, minus_;  // per free parameter: at p0 +- h
+  std::vector<Probe> probes_;
+};
+
+// One posture: forward kinematics once, then ActuationLinearization::at.
 LinearActuation linear_actuation(const model::HandModel& m, const std::vector<double>& values,
                                  const std::vector<int>& free, const Eigen::VectorXd& lower,
                                  const Eigen::VectorXd& upper, const Eigen::VectorXd& q, double tendon_force);
 
-}  // namespace eigenhand::design
+}  // namespace eigenhand::blocks

@@ -21,7 +21,7 @@ void measure(ObjectiveRound& r) {
 // The weighted-norms problem sum_j v_j ||r_j|| with fixed v (relative to the
 // base problem's weights), by majorization steps from `start`'s residuals.
 ObjectiveRound norms_from(const DesignProblem& base, const std::vector<double>& v, const DesignSolution& start,
-                          DesignBackend backend, const ObjectiveSettings& s, int max_steps) {
+                          solvers::Backend backend, const ObjectiveSettings& s, int max_steps) {
   const double eps = s.epsilon * base.torque_scale;
   const std::size_t n = base.qp.blocks.size();
   ObjectiveRound out;
@@ -78,7 +78,7 @@ std::optional<DesignObjective> objective_from_string(const std::string& s) {
   return std::nullopt;
 }
 
-ObjectiveRound solve_norms(const DesignProblem& problem, DesignBackend backend, const ObjectiveSettings& s) {
+ObjectiveRound solve_norms(const DesignProblem& problem, solvers::Backend backend, const ObjectiveSettings& s) {
   const auto t0 = std::chrono::steady_clock::now();
   const DesignSolution start = solve_design(problem, backend);
   ObjectiveRound r;
@@ -94,7 +94,7 @@ ObjectiveRound solve_norms(const DesignProblem& problem, DesignBackend backend, 
   return r;
 }
 
-std::vector<ObjectiveRound> solve_reweighted(const DesignProblem& problem, DesignBackend backend, const ObjectiveSettings& s,
+std::vector<ObjectiveRound> solve_reweighted(const DesignProblem& problem, solvers::Backend backend, const ObjectiveSettings& s,
                                              const std::function<void(const ObjectiveRound&)>& on_round) {
   std::vector<ObjectiveRound> rounds;
   const double eps = s.epsilon * problem.torque_scale;

@@ -54,10 +54,10 @@ struct ObjectiveRound {
 // Minimizes the weighted sum of residual norms sum_j v_j ||r_j|| (v = the
 // problem's block weights) as above, from the squares optimum. The last
 // solution is returned; status not optimal if a step's solve failed.
-ObjectiveRound solve_norms(const DesignProblem& problem, DesignBackend backend, const ObjectiveSettings& s);
+ObjectiveRound solve_norms(const DesignProblem& problem, solvers::Backend backend, const ObjectiveSettings& s);
 
 // The reweighted rounds; `on_round` sees each as it ends.
-std::vector<ObjectiveRound> solve_reweighted(const DesignProblem& problem, DesignBackend backend, const ObjectiveSettings& s,
+std::vector<ObjectiveRound> solve_reweighted(const DesignProblem& problem, solvers::Backend backend, const ObjectiveSettings& s,
                                              const std::function<void(const ObjectiveRound&)>& on_round = {});
 
 }  // namespace eigenhand::design

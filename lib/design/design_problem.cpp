@@ -2,16 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
 #include <stdexcept>
 
-#include "lib/design/linear_actuation.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
+#include "lib/blocks/linear_actuation.hpp"
 #include "solvers/active_set_lsq.hpp"
-#include "solvers/block_qp_ipm.hpp"
+#include "solvers/presolve.hpp"
+#include "solvers/solve.hpp"
 
 namespace eigenhand::design {
-
-const char* to_string(DesignBackend b) { return b == DesignBackend::ipopt ? "ipopt" : "ipm"; }
 
 void set_design_bounds(const model::HandModel& m, DesignSpec& s) {
   const auto P = static_cast<Eigen::Index>(s.free.size());
@@ -36,10 +39,12 @@ DesignSpec default_design_spec(const model::HandModel& m) {
   return s;
 }
 
-DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& pool, const DesignSpec& spec) {
+namespace {
+
+// The solver sees parameters divided by their bound magnitude and torques by
+// delta * length_scale: O(1) numbers for every backend.
+void set_scales(const model::HandModel& m, const DesignSpec& spec, DesignProblem& out) {
   const auto P = static_cast<Eigen::Index>(spec.free.size());
-  if (spec.lower.size() != P || spec.upper.size() != P) throw std::invalid_argument("bounds and free parameters disagree");
-  DesignProblem out;
   out.p_scale.resize(P);
   for (Eigen::Index k = 0; k < P; ++k) {
     const double s = std::max(std::abs(spec.lower[k]), std::abs(spec.upper[k]));
@@ -51,140 +56,143 @@ DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& 
   out.qp.p_upper = spec.upper.cwiseQuotient(out.p_scale);
   out.qp.C = spec.C.rows() ? Eigen::MatrixXd(spec.C * out.p_scale.asDiagonal()) : Eigen::MatrixXd(0, P);
   out.qp.d = spec.d;
+}
 
+// The block's equalities, G x = 0 (torque rows over rho) and sum(nu) = F.
+void set_equalities(const model::HandModel& m, const blocks::GraspBlocks& b, double force, solvers::QpBlock& blk) {
+  const int n = b.generators();
+  blk.Aeq.resize(7, n);
+  blk.Aeq.topRows(3) = b.G.topRows(3);
+  blk.Aeq.middleRows(3, 3) = b.G.bottomRows(3) / m.length_scale;
+  blk.Aeq.row(6).setOnes();
+  blk.beq = Eigen::VectorXd::Zero(7);
+  blk.beq[6] = force;
+}
+
+// Form closure under the contact model: is {G x = 0, sum nu = F, x >= 0}
+// non-empty? Empty: why not; else "".
+std::string form_closure_failure(int generators, const solvers::QpBlock& blk) {
+  if (generators == 0) return "no contacts";
+  solvers::LsqProblem feas;
+  feas.A.resize(0, generators);
+  feas.f.resize(0);
+  feas.E = blk.Aeq;
+  feas.b = blk.beq;
+  if (solvers::solve_lsq_active_set(feas).status == solvers::QpStatus::optimal) return "";
+  return "not form-closed under its contact model (no x with G x = 0, sum(nu) = F inside the friction cones)";
+}
+
+// The block's objective rows. Joints resting on a stop (pool key `stops`):
+// one more nonnegative unknown each, after the contact weights, the stop's
+// torque t in units of torque_scale. It enters the joint's residual row as in
+// the per-grasp QP (J_c' c = tau_tendon + tau_spring - side t, so
+// M x + side t - (B p + a)) and no equality row (it acts on the hand, not on
+// the object, and carries no normal force).
+void set_residual_rows(const blocks::GraspBlocks& b, const DesignProblem& out, double w, solvers::QpBlock& blk) {
+  const int n = b.generators();
+  const Eigen::Index ns = b.stops.cols();
+  blk.M.setZero(b.dofs, n + ns);
+  blk.M.leftCols(n) = b.JcT_D / out.torque_scale;
+  if (ns > 0) {
+    blk.M.rightCols(ns) = b.stops;
+    blk.Aeq.conservativeResize(Eigen::NoChange, n + ns);
+    blk.Aeq.rightCols(ns).setZero();
+  }
+  blk.B = b.B * out.p_scale.asDiagonal() / out.torque_scale;
+  blk.a = b.a / out.torque_scale;
+  if (w != 1.0) {  // (no rounding at all for the unweighted problem)
+    blk.M *= std::sqrt(w);
+    blk.B *= std::sqrt(w);
+    blk.a *= std::sqrt(w);
+  }
+}
+
+// Where the block sits in the assembled problem, then the block itself.
+void append_block(solvers::QpBlock&& blk, Eigen::Index stops, double w, int grasp, long& col, long& row,
+                  DesignProblem& out) {
+  const long n = blk.M.cols();
+  out.block_weight.push_back(w);
+  out.block_cols.emplace_back(col, n);
+  out.block_stops.push_back(stops);
+  col += n;
+  out.block_rows.emplace_back(row, blk.Aeq.rows() + blk.M.rows());
+  row += blk.Aeq.rows() + blk.M.rows();
+  out.qp.blocks.push_back(std::move(blk));
+  out.grasp_of_block.push_back(grasp);
+}
+
+// The equalities must admit a point inside the bounds: checked by the
+// solver's feasibility phase on the shared block alone.
+void check_parameter_equalities(const DesignProblem& out) {
+  if (!out.qp.C.rows()) return;
+  const Eigen::Index P = out.qp.shared();
+  solvers::LsqProblem fe;
+  fe.A.resize(0, 2 * P);
+  fe.f.resize(0);
+  // p = lower + s, s >= 0, s <= upper - lower  ->  [C 0; I I] [s; t] = [d - C lower; upper - lower]
+  const Eigen::VectorXd lo = out.qp.p_lower, hi = out.qp.p_upper;
+  if (!lo.allFinite() || !hi.allFinite()) throw std::invalid_argument("parameters with equalities need finite bounds");
+  fe.E.setZero(out.qp.C.rows() + P, 2 * P);
+  fe.E.topLeftCorner(out.qp.C.rows(), P) = out.qp.C;
+  fe.E.bottomLeftCorner(P, P).setIdentity();
+  fe.E.bottomRightCorner(P, P).setIdentity();
+  fe.b.resize(out.qp.C.rows() + P);
+  fe.b.head(out.qp.C.rows()) = out.qp.d - out.qp.C * lo;
+  fe.b.tail(P) = hi - lo;
+  if (solvers::solve_lsq_active_set(fe).status != solvers::QpStatus::optimal)
+    throw std::invalid_argument("the parameter equalities cannot hold within the parameters' bounds");
+}
+
+}  // namespace
+
+DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& pool, const DesignSpec& spec) {
+  const auto P = static_cast<Eigen::Index>(spec.free.size());
+  if (spec.lower.size() != P || spec.upper.size() != P) throw std::invalid_argument("bounds and free parameters disagree");
+  DesignProblem out;
+  set_scales(m, spec, out);
   const auto act = model::resolve_actuation(m, spec.values);
-  grasp::GraspBlocks b;
+  // Resolved at the first grasp that joins the problem (its errors then come
+  // after that grasp's form-closure verdict, and not at all for a pool
+  // without one), and shared by all grasps.
+  std::optional<blocks::ActuationLinearization> lin;
+  blocks::GraspBlocks b;
   long col = 0, row = 0;
   for (std::size_t gi = 0; gi < pool.grasps.size(); ++gi) {
     const pool::Grasp& g = pool.grasps[gi];
-    grasp::build_grasp_blocks(m, act, g, pool.friction_edges, b);
+    blocks::build_grasp_blocks(m, act, g, pool.friction_edges, b);
     solvers::QpBlock blk;
-    const int n = b.generators();
-    blk.Aeq.resize(7, n);
-    blk.Aeq.topRows(3) = b.G.topRows(3);
-    blk.Aeq.middleRows(3, 3) = b.G.bottomRows(3) / m.length_scale;
-    blk.Aeq.row(6).setOnes();
-    blk.beq = Eigen::VectorXd::Zero(7);
-    blk.beq[6] = spec.grasp_forces.empty() ? spec.grasp_force : spec.grasp_forces.at(gi);
-    if (!(blk.beq[6] > 0) || !std::isfinite(blk.beq[6]))
+    const double force = spec.grasp_forces.empty() ? spec.grasp_force : spec.grasp_forces.at(gi);
+    set_equalities(m, b, force, blk);
+    if (!(force > 0) || !std::isfinite(force))
       throw std::invalid_argument("grasp '" + g.id + "' has a grasp force that is not a positive number");
-    // Form closure under the contact model: is {G x = 0, sum nu = F, x >= 0} non-empty?
-    solvers::LsqProblem feas;
-    feas.A.resize(0, n);
-    feas.f.resize(0);
-    feas.E = blk.Aeq;
-    feas.b = blk.beq;
-    const auto fr = n > 0 ? solvers::solve_lsq_active_set(feas) : solvers::QpResult{};
-    if (n == 0 || fr.status != solvers::QpStatus::optimal) {
-      const std::string why = n == 0 ? "no contacts" : "not form-closed under its contact model (no x with G x = 0, sum(nu) = F inside the friction cones)";
+    const std::string why = form_closure_failure(b.generators(), blk);
+    if (!why.empty()) {
       if (spec.strict) throw std::invalid_argument("grasp '" + g.id + "' is " + why);
       out.excluded.push_back({static_cast<int>(gi), why});
       continue;
     }
-    // Planar grasps make some of these rows dependent (e.g. out-of-plane
-    // force and torque rows); Ipopt's restoration phase fails on dependent
-    // equality rows, so only a maximal independent subset is kept (the
-    // others follow: feasibility was checked above on all of them).
-    {
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(blk.Aeq.transpose());
-      qr.setThreshold(1e-10);
-      const Eigen::Index rank = qr.rank();
-      if (rank < blk.Aeq.rows()) {
-        std::vector<Eigen::Index> keep;
-        for (Eigen::Index i = 0; i < rank; ++i) keep.push_back(qr.colsPermutation().indices()[i]);
-        std::sort(keep.begin(), keep.end());
-        Eigen::MatrixXd A2(rank, n);
-        Eigen::VectorXd b2(rank);
-        for (Eigen::Index i = 0; i < rank; ++i) {
-          A2.row(i) = blk.Aeq.row(keep[static_cast<std::size_t>(i)]);
-          b2[i] = blk.beq[keep[static_cast<std::size_t>(i)]];
-        }
-        blk.Aeq = A2;
-        blk.beq = b2;
-      }
-    }
-    const LinearActuation la = linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, g.q, spec.tendon_force);
+    // Planar grasps make some of these rows dependent; they are dropped here,
+    // once (the others follow: feasibility was checked above on all of them).
+    solvers::drop_dependent_rows(blk.Aeq, blk.beq);
+    blk.independent_rows = true;
+    if (!lin) lin.emplace(m, spec.values, spec.free, spec.lower, spec.upper, spec.tendon_force);
+    blocks::add_linear_actuation(m, *lin, g, b);
     const double w = spec.grasp_weight.empty() ? 1.0 : spec.grasp_weight[gi];
     if (!(w > 0) || !std::isfinite(w)) throw std::invalid_argument("grasp '" + g.id + "' has a weight that is not a positive number");
-    // Joints resting on a stop (pool key `stops`): one more nonnegative
-    // unknown each, after the contact weights, the stop's torque t in units
-    // of torque_scale. It enters the joint's residual row as in the
-    // per-grasp QP (J_c' c = tau_tendon + tau_spring - side t, so
-    // M x + side t - (B p + a)) and no equality row (it acts on the hand,
-    // not on the object, and carries no normal force).
-    const auto ns = static_cast<Eigen::Index>(g.stops.size());
-    blk.M.setZero(b.dofs, n + ns);
-    blk.M.leftCols(n) = b.JcT_D / out.torque_scale;
-    for (Eigen::Index k = 0; k < ns; ++k) {
-      const auto [dof, side] = g.stops[static_cast<std::size_t>(k)];
-      if (dof < 0 || dof >= b.dofs || (side != 1 && side != -1))
-        throw std::invalid_argument("grasp '" + g.id + "' has a stop on an unknown dof or side");
-      blk.M(dof, n + k) = side;
-    }
-    if (ns > 0) {
-      blk.Aeq.conservativeResize(Eigen::NoChange, n + ns);
-      blk.Aeq.rightCols(ns).setZero();
-    }
-    blk.B = la.B * out.p_scale.asDiagonal() / out.torque_scale;
-    blk.a = la.a / out.torque_scale;
-    if (w != 1.0) {  // (no rounding at all for the unweighted problem)
-      blk.M *= std::sqrt(w);
-      blk.B *= std::sqrt(w);
-      blk.a *= std::sqrt(w);
-    }
-    out.block_weight.push_back(w);
-    out.block_cols.emplace_back(col, n + ns);
-    out.block_stops.push_back(ns);
-    col += n + ns;
-    out.block_rows.emplace_back(row, blk.Aeq.rows() + blk.M.rows());
-    row += blk.Aeq.rows() + blk.M.rows();
-    out.qp.blocks.push_back(std::move(blk));
-    out.grasp_of_block.push_back(static_cast<int>(gi));
+    if (!b.stops_valid) throw std::invalid_argument("grasp '" + g.id + "' has a stop on an unknown dof or side");
+    set_residual_rows(b, out, w, blk);
+    append_block(std::move(blk), b.stops.cols(), w, static_cast<int>(gi), col, row, out);
   }
   if (out.qp.blocks.empty()) throw std::invalid_argument("no grasp of the pool is form-closed: nothing to optimize");
-  if (out.qp.C.rows()) {
-    // The equalities must admit a point inside the bounds: checked by the
-    // solver's feasibility phase on the shared block alone.
-    solvers::LsqProblem fe;
-    fe.A.resize(0, 2 * P);
-    fe.f.resize(0);
-    // p = lower + s, s >= 0, s <= upper - lower  ->  [C 0; I I] [s; t] = [d - C lower; upper - lower]
-    const Eigen::VectorXd lo = out.qp.p_lower, hi = out.qp.p_upper;
-    if (!lo.allFinite() || !hi.allFinite()) throw std::invalid_argument("parameters with equalities need finite bounds");
-    fe.E.setZero(out.qp.C.rows() + P, 2 * P);
-    fe.E.topLeftCorner(out.qp.C.rows(), P) = out.qp.C;
-    fe.E.bottomLeftCorner(P, P).setIdentity();
-    fe.E.bottomRightCorner(P, P).setIdentity();
-    fe.b.resize(out.qp.C.rows() + P);
-    fe.b.head(out.qp.C.rows()) = out.qp.d - out.qp.C * lo;
-    fe.b.tail(P) = hi - lo;
-    if (solvers::solve_lsq_active_set(fe).status != solvers::QpStatus::optimal)
-      throw std::invalid_argument("the parameter equalities cannot hold within the parameters' bounds");
-  }
+  check_parameter_equalities(out);
   return out;
 }
 
-DesignSolution solve_design(const DesignProblem& pr, DesignBackend backend) {
+DesignSolution solve_design(const DesignProblem& pr, solvers::Backend backend) {
   DesignSolution s;
-  if (backend == DesignBackend::ipopt) {
-    // Tight and without Mehrotra first (the accurate setting on these small,
-    // degenerate problems); Ipopt's restoration phase fails on some of them,
-    // so a failed run is repeated once at 1e-10 with Mehrotra's method.
-    solvers::IpoptSettings is;
-    is.tolerance = 1e-12;
-    is.acceptable_tolerance = 1e-10;
-    is.mehrotra = false;
-    s.solver = solvers::solve_block_qp_ipopt(pr.qp, is);
-    if (s.solver.status != solvers::QpStatus::optimal) {
-      const std::string first = s.solver.message;
-      is.tolerance = 1e-10;
-      is.mehrotra = true;
-      s.solver = solvers::solve_block_qp_ipopt(pr.qp, is);
-      s.solver.message = "first run: " + first + "; retry with Mehrotra at 1e-10: " + s.solver.message;
-    }
-  } else {
-    s.solver = solvers::solve_block_qp_ipm(pr.qp);
-  }
+  solvers::BlockQpSolveSettings settings;
+  settings.backend = backend;
+  s.solver = solvers::solve_block_qp(pr.qp, settings);
   if (s.solver.p.size() != pr.qp.shared()) return s;
   s.p = s.solver.p.cwiseProduct(pr.p_scale);
   s.objective = s.solver.objective * pr.torque_scale * pr.torque_scale;

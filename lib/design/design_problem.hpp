@@ -24,6 +24,7 @@
 #include "lib/model/hand_model.hpp"
 #include "lib/pool/pool.hpp"
 #include "solvers/block_qp.hpp"
+#include "solvers/solve.hpp"
 
 namespace eigenhand::design {
 
@@ -89,10 +90,9 @@ struct DesignSolution {
   std::vector<Eigen::VectorXd> stop_torque;  // per block: the magnitude t >= 0 of each stop's torque, N m
 };
 
-enum class DesignBackend { ipopt, ipm };
-const char* to_string(DesignBackend b);
-
-DesignSolution solve_design(const DesignProblem& problem, DesignBackend backend);
+// The design QP through the solvers' front door (solvers/solve.hpp), which
+// owns Ipopt's retry; backend ipm or ipopt.
+DesignSolution solve_design(const DesignProblem& problem, solvers::Backend backend);
 
 // Per-grasp residual of a fixed design (e.g. the baseline): for each block's
 // grasp, min_x || J_c' D x - tau(p) || with G x = 0, sum(nu) = F, x >= 0 (the

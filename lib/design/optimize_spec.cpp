@@ -9,6 +9,7 @@
 #include "lib/io/strict_yaml.hpp"
 #include "lib/model/physical_ranges.hpp"
 #include "solvers/active_set_lsq.hpp"
+#include "solvers/solve.hpp"
 
 namespace eigenhand::design {
 using io::InputError;
@@ -158,9 +159,10 @@ OptimizeSpec load_optimize_spec(const std::string& path) {
   }
   if (const auto b = root.get("backend")) {
     const std::string v = b->as_string();
-    if (v == "ipopt") s.backend = DesignBackend::ipopt;
-    else if (v == "ipm") s.backend = DesignBackend::ipm;
-    else b->fail("expected ipopt or ipm, got '" + v + "'");
+    solvers::Backend backend{};
+    if (!solvers::backend_from_string(v, &backend) || !solvers::serves_block_qp(backend))
+      b->fail("expected ipopt or ipm, got '" + v + "'");
+    s.backend = backend;
   }
   return s;
 }

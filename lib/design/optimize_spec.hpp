@@ -42,7 +42,7 @@ struct OptimizeSpec {
   // without a mass keep the design's grasp_force.
   std::optional<double> grasp_force_per_weight;
   double tendon_force = 1.0;
-  DesignBackend backend = DesignBackend::ipm;  // ipopt: the reference (same optimum to ~1e-11 relative on the shipped pools, 20-50x slower)
+  solvers::Backend backend = solvers::Backend::ipm;  // ipopt: the reference (same optimum to ~1e-11 relative on the shipped pools, 20-50x slower)
   bool strict = false;
   bool geometry_check = true;  // check every pool contact against its link's collision geometry (lib/pool/contact_geometry_check.hpp)
 };

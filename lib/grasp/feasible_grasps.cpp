@@ -3,7 +3,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 
 namespace eigenhand::grasp {
 
@@ -15,13 +15,13 @@ std::vector<pool::Grasp> feasible_random_grasps(const model::HandModel& m, const
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<pool::Grasp> out;
-  GraspBlocks b;
+  blocks::GraspBlocks b;
   std::uint64_t draw = seed;
   for (int g = 0; g < count; ++g) {
     bool made = false;
     for (int attempt = 0; attempt < spec.max_attempts && !made; ++attempt) {
       pool::Grasp grasp = pool::random_grasps(m, spec.contacts, 1, ++draw * 0x9E3779B97F4A7C15ull).front();
-      build_grasp_blocks(m, act, grasp, spec.friction_edges, b);
+      blocks::build_grasp_blocks(m, act, grasp, spec.friction_edges, b);
       // Sparse random weights: a few generators per contact, scaled to the force.
       Eigen::VectorXd y = Eigen::VectorXd::Zero(b.generators());
       for (const auto& c : b.contacts)
@@ -40,7 +40,7 @@ std::vector<pool::Grasp> feasible_random_grasps(const model::HandModel& m, const
         }
         const double change = (q - grasp.q).cwiseAbs().maxCoeff();
         grasp.q = q;
-        build_grasp_blocks(m, act, grasp, spec.friction_edges, b);
+        blocks::build_grasp_blocks(m, act, grasp, spec.friction_edges, b);
         if (change < 1e-13) {
           converged = true;
           break;

@@ -1,7 +1,7 @@
 // The hand model: kinematic tree (from URDF) plus what URDF cannot say
 // (springs, tendons, actuators, design parameters, analysis defaults).
 // Built once by load_design() and never changed afterwards; everything that
-// depends on a posture lives in a per-thread workspace (lib/grasp).
+// depends on a posture lives in a per-thread workspace (lib/blocks).
 #pragma once
 
 #include <Eigen/Geometry>

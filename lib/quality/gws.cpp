@@ -41,7 +41,7 @@ Eigen::MatrixXd gws_wrenches(const std::vector<GwsContact>& contacts, const Eige
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const Eigen::MatrixXd& g = gens[i];
     for (Eigen::Index j = 0; j < g.cols(); ++j)
-      w.col(j0 + j) = grasp::object_wrench(contacts[i].point, contacts[i].normal, object_origin, g.col(j).head<3>(),
+      w.col(j0 + j) = blocks::object_wrench(contacts[i].point, contacts[i].normal, object_origin, g.col(j).head<3>(),
                                            g.rows() == 4 ? g(3, j) : 0.0);
     j0 += g.cols();
   }
@@ -49,7 +49,7 @@ Eigen::MatrixXd gws_wrenches(const std::vector<GwsContact>& contacts, const Eige
   return w;
 }
 
-Eigen::MatrixXd gws_wrenches(const grasp::GraspBlocks& b, double rho) {
+Eigen::MatrixXd gws_wrenches(const blocks::GraspBlocks& b, double rho) {
   Eigen::MatrixXd w = b.G;
   if (w.cols() > 0) w.bottomRows(3) /= rho;  // no contacts: a block of an empty matrix offsets a null pointer (UB)
   return w;
@@ -399,11 +399,11 @@ GwsQuality gws_quality(const Eigen::MatrixXd& w, bool volume) {
   return r;
 }
 
-GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b, bool volume) {
+GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const blocks::GraspBlocks& b, bool volume) {
   return gws_quality(gws_wrenches(b, gws_length_scale(m, g)), volume);
 }
 
-GwsQuality grasp_epsilon(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b) {
+GwsQuality grasp_epsilon(const model::HandModel& m, const pool::Grasp& g, const blocks::GraspBlocks& b) {
   return gws_epsilon(gws_wrenches(b, gws_length_scale(m, g)));
 }
 

@@ -4,7 +4,7 @@
 // (the worst-case disturbance the grasp resists per newton of total normal
 // force); the thesis prunes grasps with epsilon below 0.05 (§6.3).
 //
-// The wrench points are the columns of grasp::GraspBlocks::G (the edge-form
+// The wrench points are the columns of blocks::GraspBlocks::G (the edge-form
 // generators of lib/contact/wrench_samples.hpp: [n;0] and [n;0] + w_j per
 // contact, moved to the object origin), with the torque rows divided by rho,
 // so that a wrench's size is ||(f, tau/rho)|| as conventions.md measures it.
@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/model/hand_model.hpp"
 #include "lib/pool/pool.hpp"
 
@@ -66,12 +66,12 @@ struct GwsContact {
   double torsion = 0.0;  // soft only, m
 };
 
-// 6 x N wrench points, built exactly as grasp::build_grasp_blocks builds G
+// 6 x N wrench points, built exactly as blocks::build_grasp_blocks builds G
 // (same generators, same order), torque rows divided by rho.
 Eigen::MatrixXd gws_wrenches(const std::vector<GwsContact>& contacts, const Eigen::Vector3d& object_origin,
                              int friction_edges, double rho);
 // The same from per-grasp blocks: b.G with its torque rows divided by rho.
-Eigen::MatrixXd gws_wrenches(const grasp::GraspBlocks& b, double rho);
+Eigen::MatrixXd gws_wrenches(const blocks::GraspBlocks& b, double rho);
 
 // rho for a pool grasp: its object_radius when the pool gives one, else the
 // design's length_scale.
@@ -100,9 +100,9 @@ GwsQuality gws_quality(const Eigen::MatrixXd& wrenches, bool volume = true);
 // a subset, no progress) is gws_quality(w, false) itself.
 GwsQuality gws_epsilon(const Eigen::MatrixXd& wrenches);
 
-// Of a pool grasp whose blocks `b` were built from `g` (grasp::build_grasp_blocks).
-GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b,
+// Of a pool grasp whose blocks `b` were built from `g` (blocks::build_grasp_blocks).
+GwsQuality grasp_quality(const model::HandModel& m, const pool::Grasp& g, const blocks::GraspBlocks& b,
                          bool volume = true);
-GwsQuality grasp_epsilon(const model::HandModel& m, const pool::Grasp& g, const grasp::GraspBlocks& b);
+GwsQuality grasp_epsilon(const model::HandModel& m, const pool::Grasp& g, const blocks::GraspBlocks& b);
 
 }  // namespace eigenhand::quality

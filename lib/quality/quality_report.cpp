@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/io/json_numbers.hpp"
 
 namespace eigenhand::quality {
@@ -35,11 +35,11 @@ std::map<std::string, int> status_counts(const std::vector<GwsQuality>& q) {
 std::vector<GwsQuality> pool_quality(const model::HandModel& m, const pool::Pool& p) {
   // Only G is used; the actuation is resolved because the blocks want it.
   const model::ResolvedActuation act = model::resolve_actuation(m, m.parameter_values());
-  grasp::GraspBlocks ws;
+  blocks::GraspBlocks ws;
   std::vector<GwsQuality> out;
   out.reserve(p.grasps.size());
   for (const pool::Grasp& g : p.grasps) {
-    grasp::build_grasp_blocks(m, act, g, p.friction_edges, ws);
+    blocks::build_grasp_blocks(m, act, g, p.friction_edges, ws);
     out.push_back(grasp_quality(m, g, ws));
   }
   return out;

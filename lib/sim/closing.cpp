@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/geometry/contact_patch.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/model/tendon.hpp"
 #include "lib/quality/gws.hpp"
@@ -321,7 +321,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   pool::Grasp grasp;
   grasp.id = "closing";
   grasp.object_origin = object_origin;
-  grasp::GraspBlocks blocks;
+  blocks::GraspBlocks blocks;
   // At a contact event: the joints that carry contact forces (stopped by a
   // contact), each on its stop if it rests on a limit (the `limit` flags
   // follow only the free joints: a stopped joint's stop is read from its
@@ -362,7 +362,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   std::vector<std::pair<int, int>> prev_stops;
   auto solve_qp = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
     grasp.q = q;
-    grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
+    blocks::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
     analysis::EquilibriumSettings qs = qp_settings(s, load);
     const Eigen::Index ng = blocks.generators(), ns = static_cast<Eigen::Index>(qs.stops.size());
     if (prev_y.size() && ng >= prev_ng) {
@@ -585,7 +585,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
   // The grasp: actuation set to the design's level with the posture frozen.
   grasp.q = q;
   grasp.stops = res.stops;
-  grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
+  blocks::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
   // No warm start: the optimal forces of these degenerate QPs are not unique
   // and the verdict compares the residual with their sum; solved from the
   // same start as a pool's analysis solves it, the verdict is the same.
@@ -620,7 +620,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
       return finish(ClosingStatus::slip, "");
     case analysis::GraspStatus::unbalanced:
       if (st.epsilon_when_unbalanced) {
-        if (st.gws_friction_edges != st.friction_edges) grasp::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
+        if (st.gws_friction_edges != st.friction_edges) blocks::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
         res.epsilon = quality::grasp_epsilon(m, grasp, blocks).epsilon;
       }
       return finish(ClosingStatus::unbalanced, "");
@@ -629,7 +629,7 @@ ClosingResult simulate_closing(const model::HandModel &m, const std::vector<doub
     case analysis::GraspStatus::stable:
       break;
   }
-  if (st.gws_friction_edges != st.friction_edges) grasp::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
+  if (st.gws_friction_edges != st.friction_edges) blocks::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
   const quality::GwsQuality gq = quality::grasp_epsilon(m, grasp, blocks);  // only epsilon prunes
   res.epsilon = gq.epsilon;
   if (gq.epsilon < st.min_epsilon) return finish(ClosingStatus::low_epsilon, gq.message);

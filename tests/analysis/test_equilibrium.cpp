@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "lib/analysis/equilibrium.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/pool/pool.hpp"
 #include "lib/pool/random_grasps.hpp"
@@ -16,8 +16,8 @@ namespace {
 analysis::EquilibriumResult analyze(const pool::Grasp& g, std::optional<double> tendon = std::nullopt) {
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  grasp::GraspBlocks b;
-  grasp::build_grasp_blocks(m, act, g, 8, b);
+  blocks::GraspBlocks b;
+  blocks::build_grasp_blocks(m, act, g, 8, b);
   analysis::EquilibriumSettings s;
   s.tendon_force = tendon;
   return analysis::analyze_equilibrium(m, b, s);
@@ -71,11 +71,11 @@ TEST(Equilibrium, GraspMapAboutTwoOriginsDiffersByMomentTransfer) {
   const auto act = model::resolve_actuation(m, m.parameter_values());
   auto grasps = pool::random_grasps(m, pool::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 20, 4);
   for (auto& g : grasps) {
-    grasp::GraspBlocks a, b;
-    grasp::build_grasp_blocks(m, act, g, 8, a);
+    blocks::GraspBlocks a, b;
+    blocks::build_grasp_blocks(m, act, g, 8, a);
     const Eigen::Vector3d o1 = g.object_origin, o2 = o1 + Eigen::Vector3d(0.013, -0.021, 0.007);
     g.object_origin = o2;
-    grasp::build_grasp_blocks(m, act, g, 8, b);
+    blocks::build_grasp_blocks(m, act, g, 8, b);
     // Same forces; torque about o2 = torque about o1 + (o1 - o2) x force.
     EXPECT_NEAR((b.G.topRows(3) - a.G.topRows(3)).norm(), 0, 1e-15);
     for (int j = 0; j < a.G.cols(); ++j) {
@@ -105,8 +105,8 @@ TEST(Equilibrium, AnExternalLoadIsHeldUpToTheFrictionTheTendonBuys) {
     if (x.id == "pinch-cyl-r025") g = &x;
   ASSERT_NE(g, nullptr);
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  grasp::GraspBlocks b;
-  grasp::build_grasp_blocks(m, act, *g, 8, b);
+  blocks::GraspBlocks b;
+  blocks::build_grasp_blocks(m, act, *g, 8, b);
   std::vector<Eigen::Isometry3d> poses;
   model::forward_kinematics(m, g->q, poses);
   Eigen::Vector3d mid = Eigen::Vector3d::Zero();

@@ -18,7 +18,7 @@ const pool::Pool& basics() {
   return p;
 }
 
-std::map<std::string, analysis::EquilibriumResult> analyze(const pool::Pool& p, analysis::Backend backend) {
+std::map<std::string, analysis::EquilibriumResult> analyze(const pool::Pool& p, solvers::Backend backend) {
   analysis::PoolAnalysisSettings s;
   s.equilibrium.backend = backend;
   s.threads = 2;
@@ -50,8 +50,8 @@ TEST(ShippedPool, HoldsWhatTheBriefAsks) {
 }
 
 TEST(ShippedPool, VerdictsOfBothSolversAreTheIntendedOnes) {
-  const auto as = analyze(basics(), analysis::Backend::active_set);
-  const auto ip = analyze(basics(), analysis::Backend::ipopt);
+  const auto as = analyze(basics(), solvers::Backend::active_set);
+  const auto ip = analyze(basics(), solvers::Backend::ipopt);
   for (const auto& g : basics().grasps) {
     const auto& a = as.at(g.id);
     const auto& i = ip.at(g.id);
@@ -76,7 +76,7 @@ TEST(ShippedPool, VerdictsOfBothSolversAreTheIntendedOnes) {
 }
 
 TEST(ShippedPool, SymmetricPinchMatchesIndependentNumbers) {
-  const auto r = analyze(basics(), analysis::Backend::active_set);
+  const auto r = analyze(basics(), solvers::Backend::active_set);
   const auto& p = r.at("pinch-cyl-r025");
   ASSERT_EQ(p.status, GraspStatus::stable);
   // numpy: delta = 0.0635549296 N, nu = 0.00419418865 N per contact.
@@ -101,12 +101,12 @@ TEST(ShippedPool, StablePinchSlipsWithLowFrictionAndTiltedNormals) {
     if (g.id == "pinch-cyl-r030") pinch = &g;
   ASSERT_NE(pinch, nullptr);
   p.grasps = {*pinch};
-  EXPECT_EQ(analyze(p, analysis::Backend::active_set).begin()->second.status, GraspStatus::stable);
+  EXPECT_EQ(analyze(p, solvers::Backend::active_set).begin()->second.status, GraspStatus::stable);
   for (auto& c : p.grasps[0].contacts) {
     c.friction = 0.05;
     const double s = c.normal.x() > 0 ? 1.0 : -1.0;  // tilt toward the fingertip on both fingers
     c.normal = Eigen::Vector3d(s * std::cos(0.2), std::sin(0.2), 0.0);
   }
-  for (const auto backend : {analysis::Backend::active_set, analysis::Backend::ipopt})
+  for (const auto backend : {solvers::Backend::active_set, solvers::Backend::ipopt})
     EXPECT_EQ(analyze(p, backend).begin()->second.status, GraspStatus::slip) << analysis::to_string(backend);
 }

@@ -37,10 +37,10 @@ TEST_P(SolverAgreement, ActiveSetMeetsKktAndAgreesWithIpopt) {
   const auto grasps = grasp::feasible_random_grasps(m, spec, count, 424242 + c.first_link);
   analysis::EquilibriumSettings s;
   s.tendon_force = c.tendon_force;
-  grasp::GraspBlocks b;
+  blocks::GraspBlocks b;
   int compared = 0, positive = 0;
   for (const auto& g : grasps) {
-    grasp::build_grasp_blocks(m, act, g, 8, b);
+    blocks::build_grasp_blocks(m, act, g, 8, b);
     const auto p = analysis::equilibrium_problem(m, b, s);
     const auto as = solvers::solve_lsq_active_set(p);
     ASSERT_EQ(as.status, solvers::QpStatus::optimal) << g.id << ": " << as.message;

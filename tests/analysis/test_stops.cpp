@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "lib/analysis/pool_analysis.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/design/design_problem.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/pool/transpose.hpp"
 #include "tests/support/stop_pinch.hpp"
@@ -83,8 +83,8 @@ TEST(StopPinch, AStopOnTheWrongSideGivesNoHelp) {
   const model::HandModel m = test::stop_pinch_model();
   const pool::Pool p = load_text(m, test::stop_pinch_pool(""));
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  grasp::GraspBlocks b;
-  grasp::build_grasp_blocks(m, act, p.grasps[0], p.friction_edges, b);
+  blocks::GraspBlocks b;
+  blocks::build_grasp_blocks(m, act, p.grasps[0], p.friction_edges, b);
   analysis::EquilibriumSettings s;
   s.tendon_force = 1.0;
   const int l3 = m.joints[static_cast<std::size_t>(m.joint_index("left_3"))].dof;
@@ -103,7 +103,7 @@ TEST(StopPinch, DesignQpTakesTheStopTorqueAsItsOwnUnknown) {
   ASSERT_EQ(spec.grasp_force, 0.1);  // two contacts at 0.05 N
   const pool::Pool with = load_text(m, test::stop_pinch_pool());
   const pool::Pool without = load_text(m, test::stop_pinch_pool(""));
-  for (const auto backend : {design::DesignBackend::ipm, design::DesignBackend::ipopt}) {
+  for (const auto backend : {solvers::Backend::ipm, solvers::Backend::ipopt}) {
     SCOPED_TRACE(design::to_string(backend));
     const design::DesignProblem pr = design::build_design_problem(m, with, spec);
     ASSERT_EQ(pr.block_stops, std::vector<Eigen::Index>{2});
@@ -139,8 +139,8 @@ TEST(StopPinch, DesignQpWithStopsAgreesOnBothBackends) {
   design::DesignSpec spec = design::default_design_spec(m);
   spec.grasp_force = 0.4;
   const design::DesignProblem pr = design::build_design_problem(m, p, spec);
-  const auto ipm = design::solve_design(pr, design::DesignBackend::ipm);
-  const auto ipopt = design::solve_design(pr, design::DesignBackend::ipopt);
+  const auto ipm = design::solve_design(pr, solvers::Backend::ipm);
+  const auto ipopt = design::solve_design(pr, solvers::Backend::ipopt);
   ASSERT_EQ(ipm.solver.status, solvers::QpStatus::optimal) << ipm.solver.message;
   ASSERT_EQ(ipopt.solver.status, solvers::QpStatus::optimal) << ipopt.solver.message;
   EXPECT_GT(ipopt.objective, 1e-8);

@@ -58,7 +58,7 @@ DesignProblem two_grasp_problem() {
 
 TEST(DesignObjectives, NormsMatchesTheClosedFormOnTwoGrasps) {
   const DesignProblem pr = two_grasp_problem();
-  for (const DesignBackend backend : {DesignBackend::ipm, DesignBackend::ipopt}) {
+  for (const solvers::Backend backend : {solvers::Backend::ipm, solvers::Backend::ipopt}) {
     SCOPED_TRACE(to_string(backend));
     const DesignSolution sq = solve_design(pr, backend);
     ASSERT_EQ(sq.solver.status, solvers::QpStatus::optimal);
@@ -79,7 +79,7 @@ TEST(DesignObjectives, NormsMatchesTheClosedFormOnTwoGrasps) {
 TEST(DesignObjectives, WeightsEqualDuplicatedGrasps) {
   DesignProblem pr = two_grasp_problem();
   // Grasp 1 counted three times: squares 4 (1 - p)^2 + 3 (p + 1)^2, least at p = (8 - 6) / 14 = 1/7.
-  const DesignSolution w = solve_design(reweighted_problem(pr, {1.0, 3.0}), DesignBackend::ipm);
+  const DesignSolution w = solve_design(reweighted_problem(pr, {1.0, 3.0}), solvers::Backend::ipm);
   ASSERT_EQ(w.solver.status, solvers::QpStatus::optimal);
   EXPECT_NEAR(w.p[0], 1.0 / 7.0, 1e-7);
   // Residuals come back unweighted.
@@ -91,7 +91,7 @@ TEST(DesignObjectives, WeightsEqualDuplicatedGrasps) {
   dup.block_weight = {1, 1, 1, 1};
   dup.block_cols = {{0, 1}, {1, 1}, {2, 1}, {3, 1}};
   dup.block_rows = {{0, 2}, {2, 2}, {4, 2}, {6, 2}};
-  const DesignSolution d = solve_design(dup, DesignBackend::ipm);
+  const DesignSolution d = solve_design(dup, solvers::Backend::ipm);
   EXPECT_NEAR(d.p[0], w.p[0], 1e-8);
   EXPECT_NEAR(d.objective, w.objective, 1e-8);
 }

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <random>
 
+#include "lib/blocks/linear_actuation.hpp"
 #include "lib/design/design_problem.hpp"
-#include "lib/design/linear_actuation.hpp"
 #include "lib/pool/transpose.hpp"
 #include "solvers/active_set_lsq.hpp"
 #include "solvers/block_qp_ipm.hpp"
@@ -59,7 +59,7 @@ solvers::QpResult dense_solve(const design::DesignProblem& pr, double* objective
     lp.E.block(e + P, nx, qp.C.rows(), P) = qp.C;
     lp.b.tail(qp.C.rows()) = qp.d - qp.C * qp.p_lower;
   }
-  solvers::QpSettings s;
+  solvers::ActiveSetSettings s;
   s.max_iterations = 20000;
   const auto res = solvers::solve_lsq_active_set(lp, s);
   *objective_si = res.objective * pr.torque_scale * pr.torque_scale;
@@ -76,7 +76,7 @@ TEST(LinearActuation, MatchesRoutingPointsAndTheClosedForm) {
   for (int trial = 0; trial < 50; ++trial) {
     Eigen::VectorXd q(6);
     for (int i = 0; i < 6; ++i) q[i] = uq(rng);
-    const auto la = design::linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, q, 1.0);
+    const auto la = blocks::linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, q, 1.0);
     // Closed form (conventions): tau_i = l_i cos(q_i/2) + r sin(q_i/2) - k_i q_i.
     for (std::size_t k = 0; k < spec.free.size(); ++k) {
       const std::string& name = m.parameters[static_cast<std::size_t>(spec.free[k])].name;
@@ -96,7 +96,7 @@ TEST(LinearActuation, MatchesRoutingPointsAndTheClosedForm) {
       p[kk] = spec.lower[kk] + (spec.upper[kk] - spec.lower[kk]) * u01(rng);
       v[static_cast<std::size_t>(spec.free[k])] = p[kk];
     }
-    const Eigen::VectorXd tau = design::actuation_torque(m, v, q, 1.0);
+    const Eigen::VectorXd tau = blocks::actuation_torque(m, v, q, 1.0);
     EXPECT_LT((tau - (la.B * p + la.a)).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
   }
 }
@@ -107,7 +107,7 @@ TEST(LinearActuation, RefusesBoundsWhereTheTendonWrapsTheOtherWay) {
   auto spec = gripper_spec();
   spec.upper[0] = 0.02;
   Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 1.2);
-  EXPECT_THROW(design::linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, q, 1.0), std::invalid_argument);
+  EXPECT_THROW(blocks::linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, q, 1.0), std::invalid_argument);
 }
 
 TEST(DesignQp, ThreeMethodsAgreeOnSmallPools) {
@@ -118,8 +118,8 @@ TEST(DesignQp, ThreeMethodsAgreeOnSmallPools) {
     p.grasps.resize(std::min(n, p.grasps.size()));
     const auto pr = design::build_design_problem(m, p, spec);
     ASSERT_LE(pr.qp.blocks.size(), 20u);
-    const auto ip = design::solve_design(pr, design::DesignBackend::ipopt);
-    const auto ipm = design::solve_design(pr, design::DesignBackend::ipm);
+    const auto ip = design::solve_design(pr, solvers::Backend::ipopt);
+    const auto ipm = design::solve_design(pr, solvers::Backend::ipm);
     ASSERT_EQ(ip.solver.status, solvers::QpStatus::optimal) << n << " grasps: " << ip.solver.message;
     ASSERT_EQ(ipm.solver.status, solvers::QpStatus::optimal) << n << " grasps: " << ipm.solver.message;
     double dense = 0;
@@ -135,7 +135,7 @@ TEST(DesignQp, BeatsTheBaselineAndIsSymmetricWithTransposes) {
   const auto spec = gripper_spec();
   const pool::Pool p = with_transposes(basics());
   const auto pr = design::build_design_problem(m, p, spec);
-  const auto sol = design::solve_design(pr, design::DesignBackend::ipopt);
+  const auto sol = design::solve_design(pr, solvers::Backend::ipopt);
   ASSERT_EQ(sol.solver.status, solvers::QpStatus::optimal);
   Eigen::VectorXd base(static_cast<Eigen::Index>(spec.free.size()));
   for (std::size_t k = 0; k < spec.free.size(); ++k) base[static_cast<Eigen::Index>(k)] = spec.values[static_cast<std::size_t>(spec.free[k])];
@@ -233,7 +233,7 @@ double hand_block_objective(const solvers::QpBlock& b, const Eigen::VectorXd& ps
   lp.f = b.B * ps + b.a;
   lp.E = b.Aeq;
   lp.b = b.beq;
-  solvers::QpSettings s;
+  solvers::ActiveSetSettings s;
   s.max_iterations = 20000;
   const auto r = solvers::solve_lsq_active_set(lp, s);
   EXPECT_EQ(r.status, solvers::QpStatus::optimal) << r.message;
@@ -312,7 +312,7 @@ TEST(DesignQp, AssemblyMatchesTheHandBuiltPlanarProblem) {
   std::printf("[ measured ] %zu grasps, B p + a worst %.2e N m, residual^2 worst relative %.2e\n",
               pr.grasp_of_block.size(), worst_b, worst_r * 1e6);
   // The optimum over every grasp, both ways (same IPM, different assembly).
-  const auto sol = design::solve_design(pr, design::DesignBackend::ipm);
+  const auto sol = design::solve_design(pr, solvers::Backend::ipm);
   ASSERT_EQ(sol.solver.status, solvers::QpStatus::optimal) << sol.solver.message;
   solvers::BlockQp hand_used;
   hand_used.p_lower = hand.p_lower, hand_used.p_upper = hand.p_upper, hand_used.C = hand.C, hand_used.d = hand.d;
@@ -335,7 +335,7 @@ TEST(DesignQp, TheTwoWrapsAreBalancedExactly) {
   ASSERT_EQ(wraps.grasps.size(), 2u);
   const auto pr = design::build_design_problem(m, wraps, gripper_spec());
   ASSERT_EQ(pr.grasp_of_block.size(), 2u);
-  for (const auto backend : {design::DesignBackend::ipopt, design::DesignBackend::ipm}) {
+  for (const auto backend : {solvers::Backend::ipopt, solvers::Backend::ipm}) {
     const auto sol = design::solve_design(pr, backend);
     ASSERT_EQ(sol.solver.status, solvers::QpStatus::optimal) << sol.solver.message;
     // (N m)^2; the baseline design leaves about 1e-6 (checked below).

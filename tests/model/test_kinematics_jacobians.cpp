@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/model/tendon.hpp"
 #include "lib/pool/random_grasps.hpp"
@@ -48,8 +48,8 @@ TEST(Kinematics, ContactJacobianMatchesCentralDifferences) {
   const auto grasps = pool::random_grasps(m, pool::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 50, 99);
   const double h = 1e-6;
   for (const auto& g : grasps) {
-    grasp::GraspBlocks b;
-    grasp::build_grasp_blocks(m, act, g, 8, b);
+    blocks::GraspBlocks b;
+    blocks::build_grasp_blocks(m, act, g, 8, b);
     for (std::size_t i = 0; i < g.contacts.size(); ++i) {
       const auto& c = g.contacts[i];
       const auto& f = b.contacts[i];

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <random>
 
-#include "lib/design/linear_actuation.hpp"
+#include "lib/blocks/linear_actuation.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/model/kinematics.hpp"
@@ -190,7 +190,7 @@ TEST(Pulleys, LinearInTheFreeRadius) {
   const auto m = d.load();
   const int a = m.parameter_index.at("a_prox");
   Eigen::VectorXd q = Eigen::VectorXd::Constant(m.dofs(), 0.3);
-  const auto lin = design::linear_actuation(m, m.parameter_values(), {a}, Eigen::VectorXd::Constant(1, 0.001),
+  const auto lin = blocks::linear_actuation(m, m.parameter_values(), {a}, Eigen::VectorXd::Constant(1, 0.001),
                                             Eigen::VectorXd::Constant(1, 0.01), q, 1.0);
   const auto dof = [&](const char* j) { return m.joints[static_cast<std::size_t>(m.joint_index(j))].dof; };
   EXPECT_NEAR(lin.B(dof("left_1"), 0), 1.0, 1e-9);
@@ -201,12 +201,12 @@ TEST(Pulleys, LinearInTheFreeRadius) {
   EXPECT_TRUE(m.parameters[static_cast<std::size_t>(m.parameter_index.at("tr"))].folded);
   EXPECT_FALSE(m.parameters[static_cast<std::size_t>(a)].folded);
   const int tr = m.parameter_index.at("tr");
-  EXPECT_THROW(design::linear_actuation(m, m.parameter_values(), {tr}, Eigen::VectorXd::Constant(1, 0.2),
+  EXPECT_THROW(blocks::linear_actuation(m, m.parameter_values(), {tr}, Eigen::VectorXd::Constant(1, 0.2),
                                         Eigen::VectorXd::Constant(1, 1.0), q, 1.0),
                std::invalid_argument);
   auto v = m.parameter_values();
   v[static_cast<std::size_t>(tr)] = 0.8;
-  EXPECT_THROW(design::linear_actuation(m, v, {a}, Eigen::VectorXd::Constant(1, 0.001),
+  EXPECT_THROW(blocks::linear_actuation(m, v, {a}, Eigen::VectorXd::Constant(1, 0.001),
                                         Eigen::VectorXd::Constant(1, 0.01), q, 1.0),
                std::invalid_argument);
 }

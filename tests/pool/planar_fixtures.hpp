@@ -12,13 +12,13 @@
 #include <tuple>
 
 #include "lib/analysis/form_closure.hpp"
-#include "lib/quality/gws.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/pool/planar_builder.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "lib/pool/transpose.hpp"
+#include "lib/quality/gws.hpp"
 #include "tests/support/fixtures.hpp"
 #include "tests/support/run_command.hpp"
 #include "tests/support/temp_files.hpp"
@@ -70,8 +70,8 @@ int dof(const char* joint) { return M().joints[static_cast<std::size_t>(M().join
 // balances, yet resists no sideways push.
 [[maybe_unused]] bool equilibrium_feasible(const pool::Grasp& g, double* residual = nullptr) {
   const auto act = model::resolve_actuation(M(), M().parameter_values());
-  grasp::GraspBlocks b;
-  grasp::build_grasp_blocks(M(), act, g, 8, b);
+  blocks::GraspBlocks b;
+  blocks::build_grasp_blocks(M(), act, g, 8, b);
   return analysis::equilibrium_feasible(M(), b, residual);
 }
 
@@ -80,8 +80,8 @@ int dof(const char* joint) { return M().joints[static_cast<std::size_t>(M().join
 // object can be resisted; `epsilon` (optional) receives the hull's epsilon.
 [[maybe_unused]] bool gws_form_closed(const pool::Grasp& g, double* epsilon = nullptr) {
   const auto act = model::resolve_actuation(M(), M().parameter_values());
-  grasp::GraspBlocks b;
-  grasp::build_grasp_blocks(M(), act, g, 8, b);
+  blocks::GraspBlocks b;
+  blocks::build_grasp_blocks(M(), act, g, 8, b);
   const quality::GwsQuality q = quality::grasp_epsilon(M(), g, b);
   if (epsilon) *epsilon = q.epsilon;
   return q.form_closed();

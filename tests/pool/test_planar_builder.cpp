@@ -11,7 +11,7 @@
 #include <tuple>
 
 #include "lib/analysis/form_closure.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/pool/planar_builder.hpp"

@@ -33,7 +33,7 @@ Eigen::MatrixXd cross_polytope(const Eigen::VectorXd& c = Eigen::VectorXd::Zero(
 }
 
 // The contacts of a grasp's blocks, in the base frame, with the pool's friction data.
-std::vector<GwsContact> base_contacts(const pool::Grasp& g, const grasp::GraspBlocks& b) {
+std::vector<GwsContact> base_contacts(const pool::Grasp& g, const blocks::GraspBlocks& b) {
   std::vector<GwsContact> out;
   for (std::size_t i = 0; i < g.contacts.size(); ++i)
     out.push_back({b.contacts[i].point, b.contacts[i].normal, g.contacts[i].friction, g.contacts[i].model, g.contacts[i].torsion});
@@ -258,9 +258,9 @@ TEST(GwsGrasps, WrenchesFromContactsMatchTheGraspMap) {
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
   const auto grasps = pool::random_grasps(m, pool::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 5, 99);
-  grasp::GraspBlocks b;
+  blocks::GraspBlocks b;
   for (const auto& g : grasps) {
-    grasp::build_grasp_blocks(m, act, g, 8, b);
+    blocks::build_grasp_blocks(m, act, g, 8, b);
     const Eigen::MatrixXd from_blocks = quality::gws_wrenches(b, 0.05);
     const Eigen::MatrixXd from_contacts = quality::gws_wrenches(base_contacts(g, b), b.object_origin, 8, 0.05);
     EXPECT_LE((from_blocks - from_contacts).cwiseAbs().maxCoeff(), 1e-15) << g.id;
@@ -276,10 +276,10 @@ TEST(GwsGrasps, EpsilonIsInvariantUnderRigidMotions) {
   const Eigen::Vector3d shift(0.3, -0.2, 0.15);
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(2.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  grasp::GraspBlocks b;
+  blocks::GraspBlocks b;
   int closed = 0;
   for (const auto& g : grasps) {
-    grasp::build_grasp_blocks(m, act, g, 8, b);
+    blocks::build_grasp_blocks(m, act, g, 8, b);
     const auto contacts = base_contacts(g, b);
     const auto q = quality::gws_quality(quality::gws_wrenches(contacts, b.object_origin, 8, 0.05));
     ASSERT_TRUE(q.status == GwsStatus::ok || q.status == GwsStatus::not_form_closed) << g.id << ": " << q.message;
@@ -299,7 +299,7 @@ TEST(GwsGrasps, EpsilonIsInvariantUnderRigidMotions) {
       const auto& pc = g.contacts[static_cast<std::size_t>(&c - b.contacts.data())];
       const Eigen::MatrixXd gen = contact::unit_normal_generators(c.model, c.normal, pc.friction, pc.torsion, 8);
       for (int j = 0; j < c.cols; ++j)
-        w.col(c.col0 + j) = grasp::object_wrench(R * c.point + shift, R * c.normal, R * b.object_origin + shift,
+        w.col(c.col0 + j) = blocks::object_wrench(R * c.point + shift, R * c.normal, R * b.object_origin + shift,
                                                  R * gen.col(j).head<3>(), c.rows == 4 ? gen(3, j) : 0.0);
     }
     w.bottomRows(3) /= 0.05;
@@ -315,11 +315,11 @@ TEST(GwsGrasps, ShippedPoolIsFormClosedByBothTests) {
   const pool::Pool p = pool::load_pool(test::data("pools/household-2f.yaml"), m);
   const auto q = quality::pool_quality(m, p);
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  grasp::GraspBlocks b;
+  blocks::GraspBlocks b;
   for (std::size_t i = 0; i < p.grasps.size(); ++i) {
     EXPECT_EQ(q[i].status, GwsStatus::ok) << p.grasps[i].id << ": " << q[i].message;
     EXPECT_GT(q[i].epsilon, 1e-3) << p.grasps[i].id;
-    grasp::build_grasp_blocks(m, act, p.grasps[i], p.friction_edges, b);
+    blocks::build_grasp_blocks(m, act, p.grasps[i], p.friction_edges, b);
     EXPECT_TRUE(quality::strict_form_closure_lp(quality::gws_wrenches(b, quality::gws_length_scale(m, p.grasps[i]))).strictly_inside)
         << p.grasps[i].id;
   }
@@ -348,10 +348,10 @@ TEST_P(HullLpAgreement, VerdictsAgree) {
   spec.friction_min = 0.1;
   // EIGENHAND_TEST_SCALE: the first grasps of the same random family under the sanitizers.
   const auto grasps = pool::random_grasps(m, spec, test::scaled(c.count, 30), 31337 + 10 * c.first + c.second);
-  grasp::GraspBlocks b;
+  blocks::GraspBlocks b;
   int closed = 0, open = 0;
   for (const auto& g : grasps) {
-    grasp::build_grasp_blocks(m, act, g, 8, b);
+    blocks::build_grasp_blocks(m, act, g, 8, b);
     const Eigen::MatrixXd w = quality::gws_wrenches(b, quality::gws_length_scale(m, g));
     const auto q = quality::gws_quality(w);
     const auto lp = quality::strict_form_closure_lp(w);

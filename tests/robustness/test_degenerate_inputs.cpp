@@ -24,7 +24,7 @@
 
 #include "lib/analysis/equilibrium.hpp"
 #include "lib/analysis/pool_analysis.hpp"
-#include "lib/design/linear_actuation.hpp"
+#include "lib/blocks/linear_actuation.hpp"
 #include "lib/design/optimize_spec.hpp"
 #include "lib/geometry/mesh.hpp"
 #include "lib/geometry/shapes.hpp"
@@ -194,7 +194,7 @@ TEST(Degenerate, ZeroLengthTendonSegment) {
   EXPECT_EQ(a.equilibrium[0].message, "a tendon segment has zero length in this posture: tendon torques are undefined");
   EXPECT_NE(a.equilibrium[1].status, GraspStatus::solver_failure) << a.equilibrium[1].message;
   try {
-    design::actuation_torque(m, m.parameter_values(), Eigen::VectorXd::Zero(6), 1.0);
+    blocks::actuation_torque(m, m.parameter_values(), Eigen::VectorXd::Zero(6), 1.0);
     ADD_FAILURE() << "actuation_torque accepted a zero-length segment";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()), "a tendon segment has zero length: tendon torques are undefined");
@@ -370,7 +370,7 @@ TEST(Degenerate, IterationLimits) {
   const test::TempDir dir;
   const std::string text = test::read_text(data + "/pools/gripper2f-basics.yaml");
   analysis::EquilibriumSettings s;
-  s.qp.max_iterations = 1;
+  s.active_set.max_iterations = 1;
   s.fallback_to_ipopt = false;
   const auto a = analyze(dir, text, gripper(), s);
   int limited = 0;

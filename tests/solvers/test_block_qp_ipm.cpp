@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solvers/active_set_lsq.hpp"
+#include "solvers/block_qp_ipopt.hpp"
 #include "tests/support/planar_design_qp.hpp"
 
 namespace eigenhand::solvers {
@@ -176,7 +177,7 @@ double dense_objective(const BlockQp& qp) {
   }
   lp.E.block(e, nx, P, P).setIdentity(), lp.E.block(e, nx + P, P, P).setIdentity();
   lp.b.segment(e, P) = qp.p_upper - qp.p_lower;
-  QpSettings s;
+  ActiveSetSettings s;
   s.max_iterations = 20000;
   const QpResult res = solve_lsq_active_set(lp, s);
   EXPECT_EQ(res.status, QpStatus::optimal) << res.message;

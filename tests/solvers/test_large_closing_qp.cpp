@@ -53,7 +53,7 @@ TEST(LargeClosingQp, ActiveSetSolvesItWithinTheDefaultLimitAndAgreesWithIpopt) {
     EXPECT_LT(kkt.complementarity, 1e-8 * kkt.grad_scale * (1 + as.y.cwiseAbs().maxCoeff()));
   }
   // The old limit stops it short of the optimum, with a status.
-  QpSettings old;
+  ActiveSetSettings old;
   old.max_iterations = 1000;
   const QpResult short_run = solve_lsq_active_set(pr, old);
   EXPECT_EQ(short_run.status, QpStatus::iteration_limit);
@@ -83,7 +83,7 @@ TEST(LargeClosingQp, ADegenerateVertexDoesNotTrapTheActiveSet) {
   ASSERT_EQ(pr.E.rows(), 4);
   // analyze_equilibrium's limit for this size (20 n + 1000): the solve that
   // used to loop at one objective until it must now end well inside it.
-  QpSettings s;
+  ActiveSetSettings s;
   s.max_iterations = 20 * 297 + 1000;
   const QpResult as = solve_lsq_active_set(pr, s);
   ASSERT_EQ(as.status, QpStatus::optimal) << as.message;

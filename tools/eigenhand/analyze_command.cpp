@@ -7,6 +7,7 @@
 #include "lib/analysis/report.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
+#include "solvers/solve.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/commands.hpp"
@@ -39,7 +40,7 @@ int run_analyze(const AnalyzeOptions& o) {
   analysis::PoolAnalysisSettings s;
   s.threads = o.threads;
   if (o.tendon_force >= 0) s.equilibrium.tendon_force = o.tendon_force;
-  s.equilibrium.backend = o.backend == "ipopt" ? analysis::Backend::ipopt : analysis::Backend::active_set;
+  solvers::backend_from_string(o.backend, &s.equilibrium.backend);  // (CLI11 admits active_set and ipopt only)
   Progress progress("analyze", o.quiet);
   s.progress = [&](std::size_t d, std::size_t t) { progress.update(d, t); };
   const auto results = analysis::analyze_pool(m, p, s);

@@ -85,9 +85,9 @@ int run_bench(const BenchOptions& o) {
     const auto grasps = grasp::feasible_random_grasps(m, spec, o.grasps, 20261212);
     std::vector<solvers::LsqProblem> problems;
     int counts[4] = {0, 0, 0, 0};
-    grasp::GraspBlocks ws;
+    blocks::GraspBlocks ws;
     for (const auto& g : grasps) {
-      grasp::build_grasp_blocks(m, act, g, o.friction_edges, ws);
+      blocks::build_grasp_blocks(m, act, g, o.friction_edges, ws);
       problems.push_back(analysis::equilibrium_problem(m, ws, es));
       counts[static_cast<int>(analysis::analyze_equilibrium(m, ws, es).status)]++;
     }
@@ -96,10 +96,10 @@ int run_bench(const BenchOptions& o) {
         const auto r = solvers::solve_lsq_active_set(problems[i]);
         if (r.iterations < 0) std::abort();  // keeps the call from being optimized away
       });
-      std::vector<grasp::GraspBlocks> spaces(static_cast<std::size_t>(th));
+      std::vector<blocks::GraspBlocks> spaces(static_cast<std::size_t>(th));
       const Rate full = measure(th, o.seconds, grasps.size(), [&](int t, std::size_t i) {
         auto& w = spaces[static_cast<std::size_t>(t)];
-        grasp::build_grasp_blocks(m, act, grasps[i], o.friction_edges, w);
+        blocks::build_grasp_blocks(m, act, grasps[i], o.friction_edges, w);
         if (analysis::analyze_equilibrium(m, w, es).iterations < 0) std::abort();
       });
       std::printf("%-6s %8ld %6d %16.0f %16.0f %10d %10d %10d %8d\n", model::to_string(cm),
@@ -163,7 +163,9 @@ int run_bench_optimize(const BenchOptimizeOptions& o) {
         const pool::Pool p = synthetic_pool(m, base, size);
         const auto pr = design::build_design_problem(m, p, spec);
         const auto t1 = std::chrono::steady_clock::now();
-        const auto sol = design::solve_design(pr, backend == "ipm" ? design::DesignBackend::ipm : design::DesignBackend::ipopt);
+        solvers::Backend which = solvers::Backend::ipm;
+        solvers::backend_from_string(backend, &which);  // (CLI11 admits ipopt and ipm only)
+        const auto sol = design::solve_design(pr, which);
         const auto t2 = std::chrono::steady_clock::now();
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);

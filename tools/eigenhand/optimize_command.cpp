@@ -13,6 +13,7 @@
 #include "lib/io/output_plan.hpp"
 #include "lib/io/run_cleanup.hpp"
 #include "lib/model/design_loader.hpp"
+#include "solvers/solve.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -52,7 +53,7 @@ std::string command_line(const OptimizeOptions& o, const design::OptimizeSpec& s
 int run_optimize(const OptimizeOptions& o) {
   design::OptimizeSpec spec = resolve_spec(o);
   if (!o.output.empty()) spec.output = o.output;
-  if (!o.backend.empty()) spec.backend = o.backend == "ipm" ? design::DesignBackend::ipm : design::DesignBackend::ipopt;
+  if (!o.backend.empty()) solvers::backend_from_string(o.backend, &spec.backend);  // (CLI11 admits ipopt and ipm only)
   if (!o.objective.empty()) spec.objective = *design::objective_from_string(o.objective);
   if (o.transpose) spec.transpose = true;
   if (o.no_transpose) spec.transpose = false;

@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include "lib/analysis/form_closure.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/io/atomic_file.hpp"
-#include "lib/io/output_plan.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/planar_builder.hpp"
 #include "lib/pool/pool_writer.hpp"
@@ -56,7 +56,7 @@ int run_build_planar(const BuildPlanarOptions& o) {
   const pool::TransposeMap tmap = o.transpose ? pool::transpose_map(m) : pool::TransposeMap{};
 
   const model::ResolvedActuation act = model::resolve_actuation(m, m.parameter_values());
-  grasp::GraspBlocks blocks;
+  blocks::GraspBlocks blocks;
   pool::Pool out;
   out.file = o.output;
   out.design = m.name;
@@ -71,7 +71,7 @@ int run_build_planar(const BuildPlanarOptions& o) {
       rejected << "  " << where << ": " << g.reason << "\n";
       continue;
     }
-    grasp::build_grasp_blocks(m, act, g.grasp, o.friction_edges, blocks);
+    blocks::build_grasp_blocks(m, act, g.grasp, o.friction_edges, blocks);
     double residual = 0;
     const bool closed = analysis::equilibrium_feasible(m, blocks, &residual);
     if (!closed) {
@@ -95,7 +95,7 @@ int run_build_planar(const BuildPlanarOptions& o) {
       pool::Grasp t = pool::transpose_grasp(tmap, out.grasps[i]);
       if (!ids.insert(t.id).second)
         throw io::InputError(objects.file, out.grasps[i].line, "the transpose of '" + out.grasps[i].id + "' would reuse the id '" + t.id + "'");
-      grasp::build_grasp_blocks(m, act, t, o.friction_edges, blocks);
+      blocks::build_grasp_blocks(m, act, t, o.friction_edges, blocks);
       double residual = 0;
       if (!analysis::equilibrium_feasible(m, blocks, &residual)) ++n_transposed_open;
       wo.grasp_comments.push_back(t.id + ": transpose of " + out.grasps[i].id + " (residual " + residual_text(residual) + ")");
