@@ -22,10 +22,10 @@ int main(int argc, char** argv) {
     if (argc > 3)
       for (const auto& g : pool.grasps)
         if (g.id == argv[3]) grasp = &g;
-    blocks::GraspBlocks blocks;  // per-thread workspace, reusable across grasps
-    blocks::build_grasp_blocks(hand, actuation, *grasp, pool.friction_edges, blocks);
+    blocks::GraspBlocks workspace;  // per-thread workspace, reusable across grasps
+    blocks::build_grasp_blocks(hand, actuation, *grasp, pool.friction_edges, workspace);
     analysis::EquilibriumSettings settings;  // tendon tension free, active-set solver
-    const auto r = analysis::analyze_equilibrium(hand, blocks, settings);
+    const auto r = analysis::analyze_equilibrium(hand, workspace, settings);
     std::printf("%s: %s, unbalanced %.3e, total normal force %.4f N, tendon %.4f N (%s, %d iterations)\n",
                 grasp->id.c_str(), analysis::to_string(r.status), r.unbalanced, r.total_normal_force,
                 r.tendon_forces.size() ? r.tendon_forces[0] : 0.0, r.backend.c_str(), r.iterations);

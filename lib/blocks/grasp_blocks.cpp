@@ -62,13 +62,14 @@ void build_grasp_blocks(const model::HandModel& m, const model::ResolvedActuatio
   }
   out.tendons_defined = model::tendon_jacobian(m, act, out.poses, out.Jd);
   out.tau_spring = -act.stiffness.cwiseProduct(g.q - act.rest);
+  // Stop columns (pool key `stops`): the side in the stopped joint's row.
   const auto ns = static_cast<Eigen::Index>(g.stops.size());
   out.stops_valid = true;
   for (const auto& [dof, side] : g.stops) out.stops_valid = out.stops_valid && dof >= 0 && dof < n && (side == 1 || side == -1);
   out.stops.setZero(n, out.stops_valid ? ns : 0);
   if (out.stops_valid)
     for (Eigen::Index k = 0; k < ns; ++k) out.stops(g.stops[static_cast<std::size_t>(k)].first, k) = g.stops[static_cast<std::size_t>(k)].second;
-  out.B.resize(0, 0);
+  out.B.resize(0, 0);  // until add_linear_actuation: never a previous grasp's
   out.a.resize(0);
 }
 

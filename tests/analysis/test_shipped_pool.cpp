@@ -108,5 +108,5 @@ TEST(ShippedPool, StablePinchSlipsWithLowFrictionAndTiltedNormals) {
     c.normal = Eigen::Vector3d(s * std::cos(0.2), std::sin(0.2), 0.0);
   }
   for (const auto backend : {solvers::Backend::active_set, solvers::Backend::ipopt})
-    EXPECT_EQ(analyze(p, backend).begin()->second.status, GraspStatus::slip) << analysis::to_string(backend);
+    EXPECT_EQ(analyze(p, backend).begin()->second.status, GraspStatus::slip) << solvers::to_string(backend);
 }

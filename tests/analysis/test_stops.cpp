@@ -104,7 +104,7 @@ TEST(StopPinch, DesignQpTakesTheStopTorqueAsItsOwnUnknown) {
   const pool::Pool with = load_text(m, test::stop_pinch_pool());
   const pool::Pool without = load_text(m, test::stop_pinch_pool(""));
   for (const auto backend : {solvers::Backend::ipm, solvers::Backend::ipopt}) {
-    SCOPED_TRACE(design::to_string(backend));
+    SCOPED_TRACE(solvers::to_string(backend));
     const design::DesignProblem pr = design::build_design_problem(m, with, spec);
     ASSERT_EQ(pr.block_stops, std::vector<Eigen::Index>{2});
     const design::DesignSolution s = design::solve_design(pr, backend);

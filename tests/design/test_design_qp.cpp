@@ -339,9 +339,9 @@ TEST(DesignQp, TheTwoWrapsAreBalancedExactly) {
     const auto sol = design::solve_design(pr, backend);
     ASSERT_EQ(sol.solver.status, solvers::QpStatus::optimal) << sol.solver.message;
     // (N m)^2; the baseline design leaves about 1e-6 (checked below).
-    EXPECT_LT(sol.objective, 1e-14) << design::to_string(backend);
+    EXPECT_LT(sol.objective, 1e-14) << solvers::to_string(backend);
     const auto res = design::fixed_design_residuals(pr, sol.p);
-    for (const double r : res) EXPECT_LT(r, 1e-7) << design::to_string(backend);
+    for (const double r : res) EXPECT_LT(r, 1e-7) << solvers::to_string(backend);
   }
   const auto spec = gripper_spec();
   Eigen::VectorXd base(static_cast<Eigen::Index>(spec.free.size()));
