@@ -110,16 +110,22 @@ target_include_directories(eigenhand_validate PUBLIC $<BUILD_INTERFACE:${PROJECT
 target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry eigenhand_core mujoco::mujoco PRIVATE Qhull::qhull_r urdfdom::urdfdom_model
   nlohmann_json::nlohmann_json)
 
+# eigenhand_view: the viewer page of `eigenhand view` (scene check, template + three.js -> one HTML file).
+add_library(eigenhand_view render/view_page.cpp render/scene_check.cpp)
+target_include_directories(eigenhand_view PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
+target_link_libraries(eigenhand_view PUBLIC eigenhand_io PRIVATE nlohmann_json::nlohmann_json)
+
 # One target per module, also as eigenhand::<module> (the names an installed
 # package exports, cmake/install.cmake), and eigenhand::eigenhand for all.
 set(EIGENHAND_LIBRARIES eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis eigenhand_design
-    eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate PARENT_SCOPE)
-foreach(t io mesh solvers core analysis design quality geometry sim sweep planner validate)
+    eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate eigenhand_view PARENT_SCOPE)
+foreach(t io mesh solvers core analysis design quality geometry sim sweep planner validate view)
   set_target_properties(eigenhand_${t} PROPERTIES EXPORT_NAME ${t})
   add_library(eigenhand::${t} ALIAS eigenhand_${t})
 endforeach()
 add_library(eigenhand_all INTERFACE)
 target_link_libraries(eigenhand_all INTERFACE eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis
-  eigenhand_design eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate)
+  eigenhand_design eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate
+  eigenhand_view)
 set_target_properties(eigenhand_all PROPERTIES EXPORT_NAME eigenhand)
 add_library(eigenhand::eigenhand ALIAS eigenhand_all)

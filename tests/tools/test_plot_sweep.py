@@ -3,11 +3,12 @@
 
 usage: /usr/bin/python3 tests/tools/test_plot_sweep.py TOOLS/plot-sweep
 
-A 3 x 4 grid (torque_ratio x stiffness_ratio), two objects with known best
+A 3 x 4 grid (torque_ratio x stiffness_ratio: flat cells, raw counts), two objects with known best
 cells (one a tie, which goes to the first cell in cell order) and one failed
 cell: every image is written, the titles name the best cells, best and failed
 cells are drawn, two runs give byte-identical SVG and PNG files and leave no
-temporary file. A 1-D sweep gives its line plots. Malformed CSVs exit with
+temporary file. A 5 x 5 grid with search.csv beside it: contours, counts and the
+search's evaluations and best. A 1-D sweep gives its line plots. Malformed CSVs exit with
 code 2 and FILE:LINE on stderr and write nothing, nor touch earlier outputs.
 Exit code 0 when every check passes, 1 otherwise (each failure is printed).
 """
@@ -92,8 +93,20 @@ def main():
                                  {o: v[:5] for o, v in STABLE.items()}, {2}, ["torque_ratio"])
     good1 = os.path.join(root, "sweep1.csv")
     write(good1, text1)
-    for d in ("a", "b", "one"):
+    # A 5 x 5 grid (contours) with a search beside it, as `eigenhand sweep` writes search.csv.
+    big = os.path.join(root, "big")
+    for d in ("a", "b", "one", "big"):
         os.mkdir(os.path.join(root, d))
+    cells5 = [(k, [0.2, 0.4, 0.6, 0.8, 1.0][k // 5], [0.1, 0.2, 0.3, 0.4, 0.5][k % 5]) for k in range(25)]
+    stable5 = {"glass": [(3 * k) % 11 for k in range(25)], "mug": [(5 * k + 2) % 13 for k in range(25)]}
+    text5, _ = sweep_csv(cells5, objects, stable5, set(), ["torque_ratio", "stiffness_ratio"])
+    write(os.path.join(big, "sweep.csv"), text5)
+    write(os.path.join(big, "search.csv"),
+          "evaluation,stage,torque_ratio,stiffness_ratio,objective,average,glass_stable,mug_stable,status,message\n"
+          "0,global,0.5,0.25,-0.5,0.5,4,6,ok,\n"
+          "1,global,0.7,0.35,-0.75,0.75,6,9,ok,\n"
+          "2,local,0.71,0.36,-0.75,0.75,6,9,ok,\n"
+          "3,local,0.9,0.45,,,,,failed,\"design refused\"\n")
 
     # Malformed CSVs, each in its own folder.
     lines = text.splitlines()
@@ -130,6 +143,7 @@ def main():
     # Two identical runs, the 1-D one and the malformed ones, side by side.
     procs = [run(script, good, os.path.join(root, d, "fig")) for d in ("a", "b")]
     procs.append(run(script, good1, os.path.join(root, "one", "fig")))
+    big_proc = run(script, os.path.join(big, "sweep.csv"), os.path.join(big, "plots", "fig"))
     bad_procs = [run(script, r[1], os.path.join(r[4], "fig")) for r in bad_runs]
     results = [finish(p) for p in procs]
 
@@ -172,7 +186,17 @@ def main():
         check('id="best-cell-%s"' % o in s, "fig-%s.svg stars the best cell" % o)
         check('id="failed-cells-%s"' % o in s, "fig-%s.svg marks the failed cell" % o)
         check("<pattern" in s, "fig-%s.svg hatches the failed cell" % o)
-        check("<!-- torque ratio -->" in s and "<!-- stiffness ratio -->" in s, "fig-%s.svg axis labels" % o)
+        check("<!-- torque ratio [1] (distal / proximal moment arm) -->" in s
+              and "<!-- stiffness ratio [1] (distal / proximal stiffness) -->" in s, "fig-%s.svg axis labels with units" % o)
+        # A 3 x 4 grid is drawn as flat cells, with every ok grid point marked and labelled by its raw count.
+        check('id="cells-%s"' % o in s and "<path d=" in s, "fig-%s.svg draws the small grid as cells" % o)
+        check('id="grid-points-%s"' % o in s, "fig-%s.svg marks the grid points" % o)
+        for k, _, _ in CELLS:
+            if k in FAILED:
+                continue
+            n = sum(STABLE[m][k] for m in objects) if o == "average" else STABLE[o][k]
+            total = 40 * len(objects) if o == "average" else 40
+            check("<!-- %d/%d -->" % (n, total) in s, "fig-%s.svg labels cell %d with %d/%d" % (o, k, n, total))
         check("<!-- normalized stable grasps -->" in s, "fig-%s.svg color bar label" % o)
         combined = svg("a", "fig")
         check("<!-- %s -->" % title in combined and 'id="best-cell-%s"' % o in combined,
@@ -184,6 +208,20 @@ def main():
         check('id="line-%s"' % o in s, "1-D fig.svg draws the %s line" % o)
         check('id="failed-cells-%s"' % o in s, "1-D fig.svg marks the failed cell of %s" % o)
     check("<!-- %s -->" % title1 in s, "1-D fig.svg title says %r" % title1)
+
+    # The 5 x 5 grid: contours (no flat cells), grid points, counts, the search's 3 ok evaluations and its best
+    # (evaluation 1, the first of the two with average 0.75) in the legend.
+    rc, out, err = finish(big_proc)
+    check(rc == 0, "5 x 5 run: exit code %d, stderr: %s" % (rc, err.strip()))
+    p = os.path.join(big, "plots", "fig-glass.svg")
+    s = read(p).decode() if os.path.isfile(p) else ""
+    check('id="cells-glass"' not in s and 'id="grid-points-glass"' in s, "5 x 5 fig-glass.svg: contours, grid points")
+    check("<!-- %d/40 -->" % stable5["glass"][24] in s, "5 x 5 fig-glass.svg labels the corner cell's count")
+    check('id="search-evaluations"' in s and 'id="search-best"' in s, "5 x 5 fig-glass.svg draws the search")
+    check("<!-- search: 3 evaluations -->" in s and "<!-- search best (average 0.750) -->" in s,
+          "5 x 5 fig-glass.svg names the search's evaluations and best in its legend")
+    s = svg("a", "fig-glass")
+    check('id="search-evaluations"' not in s, "no search.csv beside the sweep: no search drawn")
 
     # Malformed CSVs (written and run side by side with the good runs above): exit 2, FILE:LINE: field,
     # nothing written; run again over the good run's outputs, they leave them as they were.
