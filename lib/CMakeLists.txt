@@ -110,16 +110,22 @@ target_include_directories(eigenhand_validate PUBLIC $<BUILD_INTERFACE:${PROJECT
 target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry eigenhand_core mujoco::mujoco PRIVATE Qhull::qhull_r urdfdom::urdfdom_model
   nlohmann_json::nlohmann_json)
 
+# eigenhand_render: world-space scenes of grasps (JSON for viewers) and their SVG pictures.
+add_library(eigenhand_render render/scene.cpp render/scene_json.cpp)
+target_include_directories(eigenhand_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
+target_link_libraries(eigenhand_render PUBLIC eigenhand_core eigenhand_analysis PRIVATE nlohmann_json::nlohmann_json)
+
 # One target per module, also as eigenhand::<module> (the names an installed
 # package exports, cmake/install.cmake), and eigenhand::eigenhand for all.
 set(EIGENHAND_LIBRARIES eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis eigenhand_design
-    eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate PARENT_SCOPE)
-foreach(t io mesh solvers core analysis design quality geometry sim sweep planner validate)
+    eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate eigenhand_render PARENT_SCOPE)
+foreach(t io mesh solvers core analysis design quality geometry sim sweep planner validate render)
   set_target_properties(eigenhand_${t} PROPERTIES EXPORT_NAME ${t})
   add_library(eigenhand::${t} ALIAS eigenhand_${t})
 endforeach()
 add_library(eigenhand_all INTERFACE)
 target_link_libraries(eigenhand_all INTERFACE eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis
-  eigenhand_design eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate)
+  eigenhand_design eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate
+  eigenhand_render)
 set_target_properties(eigenhand_all PROPERTIES EXPORT_NAME eigenhand)
 add_library(eigenhand::eigenhand ALIAS eigenhand_all)
