@@ -115,10 +115,11 @@ add_library(eigenhand_render render/scene.cpp render/scene_json.cpp)
 target_include_directories(eigenhand_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_render PUBLIC eigenhand_core eigenhand_analysis PRIVATE nlohmann_json::nlohmann_json)
 
-# eigenhand_view: the viewer page of `eigenhand view` (scene check, template + three.js -> one HTML file).
-add_library(eigenhand_view render/view_page.cpp render/scene_check.cpp)
+# eigenhand_view: `eigenhand view`'s scenes (a pool's grasps as analysed, a closing) and its page (scene
+# check, template + three.js -> one HTML file).
+add_library(eigenhand_view render/view_page.cpp render/scene_check.cpp render/pool_scene.cpp)
 target_include_directories(eigenhand_view PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_view PUBLIC eigenhand_io PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(eigenhand_view PUBLIC eigenhand_io eigenhand_render PRIVATE nlohmann_json::nlohmann_json)
 
 # One target per module, also as eigenhand::<module> (the names an installed
 # package exports, cmake/install.cmake), and eigenhand::eigenhand for all.

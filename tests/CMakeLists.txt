@@ -177,3 +177,10 @@ add_dependencies(test_extreme_values eigenhand)
 eigenhand_test(test_input_files_cli robustness/test_input_files_cli.cpp)
 target_compile_definitions(test_input_files_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_input_files_cli eigenhand)
+
+# eigenhand view in headless Chromium (software WebGL, no network): the page's meshes, contacts, cones, forces
+# and closing for the fixture tests/view/fixtures/two_grasps.json and for pools/gripper2f-basics.yaml, and
+# screenshots that are not blank. Skipped (exit 77) where Chromium is not installed.
+add_test(NAME viewer_browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view/test_viewer_browser.py
+  $<TARGET_FILE:eigenhand> ${CMAKE_SOURCE_DIR})
+set_tests_properties(viewer_browser PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)

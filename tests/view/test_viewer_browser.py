@@ -50,7 +50,7 @@ def chromium():
 
 
 def open_page(browser, page, shot, profile):
-    """Loads page#eigenhand-test; returns the self-check's JSON (or None) and writes a screenshot."""
+    """Starts loading page#eigenhand-test, writing a screenshot; finish() gives the self-check's JSON."""
     cmd = [browser, "--headless=new", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
            "--use-angle=swiftshader", "--user-data-dir=" + profile, "--no-first-run", "--disable-extensions",
            "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -58,11 +58,17 @@ def open_page(browser, page, shot, profile):
            "--host-resolver-rules=MAP * ~NOTFOUND", "--proxy-server=127.0.0.1:9",
            "--window-size=%d,%d" % WINDOW, "--hide-scrollbars", "--virtual-time-budget=2000",
            "--screenshot=" + shot, "--dump-dom", "file://" + page + "#eigenhand-test"]
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=90)
-    m = re.search(r'<pre id="eigenhand-test">(.*?)</pre>', p.stdout, re.S)
+    return page, subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def finish(started):
+    """The self-check's JSON of a page started by open_page, or None (a failure) when it wrote none."""
+    page, p = started
+    stdout, stderr = p.communicate(timeout=120)
+    m = re.search(r'<pre id="eigenhand-test">(.*?)</pre>', stdout, re.S)
     if not m or not m.group(1):
         check(False, "%s: the page wrote no self-check (exit %d); stderr tail: %s"
-              % (page, p.returncode, p.stderr[-800:]))
+              % (page, p.returncode, stderr[-800:]))
         return None
     return json.loads(html.unescape(m.group(1)))
 
@@ -117,14 +123,18 @@ def main():
          "-o", pool_page, "--quiet"])
     for page in (fixture_page, pool_page):
         text = open(page, encoding="utf-8").read() if os.path.isfile(page) else ""
-        check(not re.search(r"<script[^>]+src=|<link[^>]+href=|https?://[^\s\"')]*\.(js|css)\b", text),
+        check(not re.search(r"<script[^>]+src=|<link[^>]+href=|https?://\S*\.(js|css)[\"'\s)]", text),
               "%s: loads no script or style from elsewhere" % page)
         check("MIT" in text[:2000], "%s: states three.js' licence in its head comment" % page)
+
+    # Both pages load side by side (most of a load is the browser starting and software WebGL).
+    started = [open_page(browser, fixture_page, os.path.join(root, "fixture.png"), os.path.join(root, "profile-a")),
+               open_page(browser, pool_page, os.path.join(root, "pool.png"), os.path.join(root, "profile-b"))]
 
     # --- the fixture: counts from the JSON itself ---
     with open(fixture) as f:
         scene = json.load(f)
-    got = open_page(browser, fixture_page, os.path.join(root, "fixture.png"), os.path.join(root, "profile-a"))
+    got = finish(started[0])
     if got:
         check(got.get("ready") is True, "fixture: the hook says ready")
         check(len(got["grasps"]) == len(scene["grasps"]) == 2, "fixture: 2 grasps listed, got %d" % len(got["grasps"]))
@@ -150,7 +160,7 @@ def main():
     link_meshes = sum("<collision" in block for block in re.findall(r"<link\b.*?</link>", urdf, re.S))
     check(link_meshes == 7, "test setup: 7 links with geometry in gripper2f.urdf, got %d" % link_meshes)
     check(len(want) == 15, "test setup: 15 grasps in %s, got %d" % (pool, len(want)))
-    got = open_page(browser, pool_page, os.path.join(root, "pool.png"), os.path.join(root, "profile-b"))
+    got = finish(started[1])
     if got:
         check([r["id"] for r in got["grasps"]] == [w[0] for w in want], "pool: the grasps in pool order")
         check([r["contacts"] for r in got["grasps"]] == [w[1] for w in want],
@@ -159,6 +169,8 @@ def main():
         statuses = [r["status"] for r in got["grasps"]]
         check(statuses.count("stable") == 12 and statuses.count("slip") == 1 and statuses.count("unbalanced") == 2,
               "pool: 12 stable, 1 slip, 2 unbalanced (the pool's stated verdicts), got %r" % statuses)
+        slip = [r for r in got["grasps"] if r["status"] == "slip"]
+        check(slip and all(r["forces"] == 0 for r in slip), "pool: a slipping grasp has no force arrows (unsolved)")
         check(all(r["meshes"] == link_meshes for r in got["grasps"]),
               "pool: %d link meshes per grasp, got %r" % (link_meshes, [r["meshes"] for r in got["grasps"]]))
     check_screenshot(os.path.join(root, "pool.png"), ["stable"], "pool")

@@ -1,23 +1,37 @@
-// eigenhand view: one self-contained HTML page (lib/render/view_page) that shows grasps in 3-D.
+// eigenhand view: one self-contained HTML page (lib/render/view_page) that shows grasps in 3-D:
+// a pool's grasps judged as `analyze` judges them, a closing of `simulate`, or a scene file.
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
+#include "lib/analysis/pool_analysis.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
+#include "lib/model/design_loader.hpp"
+#include "lib/render/pool_scene.hpp"
 #include "lib/render/scene_check.hpp"
+#include "lib/render/scene_json.hpp"
 #include "lib/render/view_page.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
+#include "tools/eigenhand/option_checks.hpp"
 
 namespace eigenhand::cli {
 namespace {
 
 struct ViewOptions {
+  std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;
+  std::string pool;                // --pool: its grasps, analysed
+  std::vector<std::string> grasp;  // --grasp ID (repeatable): only these
+  double tendon_force = -1;
+  std::string backend = "active_set";
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  bool no_geometry_check = false;
   std::string scene;  // --scene: a scene document written elsewhere
-  std::string out;
-  std::string title;
+  std::string out, title;
   bool quiet = false;
 };
 
@@ -29,14 +43,60 @@ std::string read_input(const std::string& path, const std::string& flag) {
   return s.str();
 }
 
-int run_view(const ViewOptions& o) {
-  io::OutputPlan plan("view");
-  plan.input("--scene", o.scene);
+// The indices of the grasps named by --grasp, in the order given; every grasp when none is.
+std::vector<std::size_t> chosen_grasps(const pool::Pool& p, const std::vector<std::string>& ids) {
+  std::vector<std::size_t> out;
+  if (ids.empty()) {
+    for (std::size_t i = 0; i < p.grasps.size(); ++i) out.push_back(i);
+    return out;
+  }
+  for (const auto& id : ids) {
+    std::size_t i = 0;
+    while (i < p.grasps.size() && p.grasps[i].id != id) ++i;
+    if (i == p.grasps.size())
+      throw io::InputError(p.file, 0, "--grasp: no grasp with id '" + id + "' in the pool (ids: see analyze's table)");
+    out.push_back(i);
+  }
+  return out;
+}
+
+// A pool's grasps as analyze judges them (same settings, same order), as a scene document.
+std::string pool_scene_json(const ViewOptions& o, io::OutputPlan& plan) {
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
+  plan_design_inputs(plan, o.design, m);
+  plan.input("--pool", o.pool);
   plan.file("-o", o.out);
-  const std::string scene = read_input(o.scene, "--scene");
-  render::check_scene(scene, o.scene);
+  pool::PoolLoadOptions load;
+  load.check_geometry = !o.no_geometry_check;
+  const pool::Pool p = pool::load_pool(o.pool, m, load);
+  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
+  const std::vector<std::size_t> chosen = chosen_grasps(p, o.grasp);
+  analysis::PoolAnalysisSettings s;
+  s.threads = o.threads;
+  if (o.tendon_force >= 0) s.equilibrium.tendon_force = o.tendon_force;
+  s.equilibrium.backend = o.backend == "ipopt" ? analysis::Backend::ipopt : analysis::Backend::active_set;
+  const auto results = analysis::analyze_pool(m, p, s);
+  return render::scene_json(render::pool_scene(m, p, results, chosen));
+}
+
+int run_view(const ViewOptions& o) {
+  if (o.scene.empty() == o.pool.empty())
+    throw std::invalid_argument("give --pool (with --design) or --scene, one of them");
+  if (!o.scene.empty() && !o.grasp.empty()) throw std::invalid_argument("--grasp goes with --pool, not --scene");
+  io::OutputPlan plan("view");
+  std::string scene, title = o.title;
+  if (!o.scene.empty()) {
+    plan.input("--scene", o.scene);
+    plan.file("-o", o.out);
+    scene = read_input(o.scene, "--scene");
+    if (title.empty()) title = "eigenhand view: " + o.scene;
+  } else {
+    scene = pool_scene_json(o, plan);
+    if (title.empty()) title = "eigenhand view: " + o.pool;
+  }
+  // Also a scene built here is checked: the page must never open on one it cannot draw.
+  render::check_scene(scene, o.scene.empty() ? "(scene of " + o.pool + ")" : o.scene);
   const auto assets = render::load_view_assets(data_path("tools/view"), render::find_three_dir(render::default_three_dirs()));
-  const std::string title = o.title.empty() ? "eigenhand view: " + o.scene : o.title;
   plan.put(o.out, render::view_page(scene, title, assets));
   plan.publish();
   if (!o.quiet) std::cout << "wrote " << o.out << "\n";
@@ -50,8 +110,20 @@ Runner add_view_command(CLI::App& app) {
   app.description(
       "Write one self-contained HTML page (three.js inlined, no network) that shows grasps in 3-D: the hand, the\n"
       "object, contacts, normals, friction cones and forces, a list of the grasps and their closing (docs/viewer.md).\n"
+      "--pool: every grasp (or --grasp ID) solved as `analyze` solves it; --scene: an eigenhand-scene/1 file.\n"
       "Exit 0 on success, 2 on bad input, 1 when three.js (Debian's libjs-three) is missing.");
-  app.add_option("--scene", o->scene, "a scene document (eigenhand-scene/1 JSON) to show")->required();
+  app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();
+  add_package_path_flag(app, o->package_path);
+  app.add_option("--pool", o->pool, "grasp pool (eigenhand-pool/1): its grasps, analysed");
+  app.add_option("--grasp", o->grasp, "only the grasp with this id (repeat for more), in the order given");
+  app.add_option("--tendon-force", o->tendon_force, "fix every tendon tension to F newtons, as analyze (default: free)")
+      ->check(finite_in(0, 1e4, "N"));
+  app.add_option("--backend", o->backend, "QP solver: active_set (fast) or ipopt (reference)")
+      ->check(CLI::IsMember({"active_set", "ipopt"}))
+      ->capture_default_str();
+  app.add_option("--threads", o->threads, "worker threads")->check(finite_in(1, 1024, ""))->capture_default_str();
+  add_no_geometry_check_flag(app, o->no_geometry_check);
+  app.add_option("--scene", o->scene, "a scene document (eigenhand-scene/1 JSON) to show");
   app.add_option("-o,--output", o->out, "the HTML page to write")->required();
   app.add_option("--title", o->title, "the page's title (default: names the inputs)");
   app.add_flag("--quiet,-q", o->quiet, "print nothing");

@@ -10,6 +10,7 @@
   var UNITS = { N: "N", Nm: "N m", m: "m", mm: "mm", rad: "rad", deg: "deg", s: "s", N_per_m: "N/m",
                 Nm_per_rad: "N m/rad", J: "J", kg: "kg" };
   var hook = { ready: false, error: "" };
+  var batch = true;  // nothing is drawn while the page sets up and while its self-check runs
   window.eigenhandViewer = hook;
 
   function $(id) { return document.getElementById(id); }
@@ -271,7 +272,7 @@
     render();
   }
 
-  function render() { renderer.render(world, camera); }
+  function render() { if (!batch) renderer.render(world, camera); }
 
   ["show-normals", "show-cones", "show-forces"].forEach(function (id) {
     $(id).addEventListener("change", function () { pose(step); });
@@ -327,6 +328,7 @@
       out.grasps.push(r);
     }
     hook.select(0);
+    frame();
     out.ready = true;
     $("eigenhand-test").textContent = JSON.stringify(out);
   }
@@ -334,7 +336,8 @@
   resize();
   select(0);
   frame();
+  if (window.location.hash === "#eigenhand-test") selfTest();
+  batch = false;
   render();
   hook.ready = true;
-  if (window.location.hash === "#eigenhand-test") selfTest();
 })();
