@@ -117,7 +117,8 @@ target_link_libraries(eigenhand_render PUBLIC eigenhand_core eigenhand_analysis 
 
 # eigenhand_view: `eigenhand view`'s scenes (a pool's grasps as analysed, a closing) and its page (scene
 # check, template + three.js -> one HTML file).
-add_library(eigenhand_view render/view_page.cpp render/scene_check.cpp render/pool_scene.cpp)
+add_library(eigenhand_view render/view_page.cpp render/scene_check.cpp render/pool_scene.cpp render/closing_record.cpp
+  render/closing_scene.cpp)
 target_include_directories(eigenhand_view PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_view PUBLIC eigenhand_io eigenhand_render PRIVATE nlohmann_json::nlohmann_json)
 

@@ -1,5 +1,6 @@
 // eigenhand view: one self-contained HTML page (lib/render/view_page) that shows grasps in 3-D:
 // a pool's grasps judged as `analyze` judges them, a closing of `simulate`, or a scene file.
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -10,11 +11,14 @@
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
+#include "lib/render/closing_record.hpp"
+#include "lib/render/closing_scene.hpp"
 #include "lib/render/pool_scene.hpp"
 #include "lib/render/scene_check.hpp"
 #include "lib/render/scene_json.hpp"
 #include "lib/render/view_page.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 
@@ -30,6 +34,8 @@ struct ViewOptions {
   std::string backend = "active_set";
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool no_geometry_check = false;
+  std::string simulate_json, trace, object;  // a closing: simulate's --json and --trace, the object mesh
+  double friction = 0.5;                     // of the closing's contacts (simulate's default)
   std::string scene;  // --scene: a scene document written elsewhere
   std::string out, title;
   bool quiet = false;
@@ -79,10 +85,38 @@ std::string pool_scene_json(const ViewOptions& o, io::OutputPlan& plan) {
   return render::scene_json(render::pool_scene(m, p, results, chosen));
 }
 
+// The object mesh of a closing: --object, else the path simulate was given, as given (from the
+// folder simulate ran in) or from the JSON's folder.
+std::string closing_object(const ViewOptions& o, const render::ClosingRecord& c) {
+  if (!o.object.empty()) return o.object;
+  namespace fs = std::filesystem;
+  const fs::path beside = fs::path(o.simulate_json).parent_path() / c.object;
+  for (const fs::path& p : {fs::path(c.object), beside})
+    if (std::error_code ec; fs::is_regular_file(p, ec)) return p.string();
+  throw io::InputError(o.simulate_json, 0, "object: " + c.object + " is not found, as given nor beside the file (give --object MESH)");
+}
+
+// A closing of simulate (its --json, and --trace when given), as a scene document.
+std::string closing_scene_json(const ViewOptions& o, io::OutputPlan& plan) {
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
+  plan_design_inputs(plan, o.design, m);
+  plan.input("--simulate-json", o.simulate_json);
+  plan.input("--trace", o.trace);
+  plan.file("-o", o.out);
+  render::ClosingRecord c = render::read_closing_json(o.simulate_json, m, o.friction);
+  if (!o.trace.empty()) c.trace = render::read_closing_trace(o.trace, m);
+  const std::string mesh = closing_object(o, c);
+  plan.input("--object", mesh);
+  // Only drawn, never queried: an open mesh is shown as it is.
+  return render::scene_json(render::closing_scene(m, load_object(mesh, true), object_name(mesh), c, 8));
+}
+
 int run_view(const ViewOptions& o) {
-  if (o.scene.empty() == o.pool.empty())
-    throw std::invalid_argument("give --pool (with --design) or --scene, one of them");
-  if (!o.scene.empty() && !o.grasp.empty()) throw std::invalid_argument("--grasp goes with --pool, not --scene");
+  if (int(!o.scene.empty()) + int(!o.pool.empty()) + int(!o.simulate_json.empty()) != 1)
+    throw std::invalid_argument("give one of --pool (with --design), --simulate-json (with --design) and --scene");
+  if (o.pool.empty() && !o.grasp.empty()) throw std::invalid_argument("--grasp goes with --pool");
+  if (o.simulate_json.empty() && (!o.trace.empty() || !o.object.empty()))
+    throw std::invalid_argument("--trace and --object go with --simulate-json");
   io::OutputPlan plan("view");
   std::string scene, title = o.title;
   if (!o.scene.empty()) {
@@ -90,12 +124,15 @@ int run_view(const ViewOptions& o) {
     plan.file("-o", o.out);
     scene = read_input(o.scene, "--scene");
     if (title.empty()) title = "eigenhand view: " + o.scene;
-  } else {
+  } else if (!o.pool.empty()) {
     scene = pool_scene_json(o, plan);
     if (title.empty()) title = "eigenhand view: " + o.pool;
+  } else {
+    scene = closing_scene_json(o, plan);
+    if (title.empty()) title = "eigenhand view: " + o.simulate_json;
   }
   // Also a scene built here is checked: the page must never open on one it cannot draw.
-  render::check_scene(scene, o.scene.empty() ? "(scene of " + o.pool + ")" : o.scene);
+  render::check_scene(scene, !o.scene.empty() ? o.scene : "(scene of " + (o.pool.empty() ? o.simulate_json : o.pool) + ")");
   const auto assets = render::load_view_assets(data_path("tools/view"), render::find_three_dir(render::default_three_dirs()));
   plan.put(o.out, render::view_page(scene, title, assets));
   plan.publish();
@@ -110,7 +147,8 @@ Runner add_view_command(CLI::App& app) {
   app.description(
       "Write one self-contained HTML page (three.js inlined, no network) that shows grasps in 3-D: the hand, the\n"
       "object, contacts, normals, friction cones and forces, a list of the grasps and their closing (docs/viewer.md).\n"
-      "--pool: every grasp (or --grasp ID) solved as `analyze` solves it; --scene: an eigenhand-scene/1 file.\n"
+      "--pool: every grasp (or --grasp ID) solved as `analyze` solves it; --simulate-json (and --trace): a closing of\n"
+      "`simulate`, its steps on a slider; --scene: an eigenhand-scene/1 file.\n"
       "Exit 0 on success, 2 on bad input, 1 when three.js (Debian's libjs-three) is missing.");
   app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();
   add_package_path_flag(app, o->package_path);
@@ -123,6 +161,12 @@ Runner add_view_command(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--threads", o->threads, "worker threads")->check(finite_in(1, 1024, ""))->capture_default_str();
   add_no_geometry_check_flag(app, o->no_geometry_check);
+  app.add_option("--simulate-json", o->simulate_json, "a closing: the --json of eigenhand simulate (with its --design)");
+  app.add_option("--trace", o->trace, "the closing's --trace CSV of eigenhand simulate: its steps, on a slider");
+  app.add_option("--object", o->object, "the closing's object mesh (default: the one the JSON names)");
+  app.add_option("--friction", o->friction, "friction coefficient of the closing's cones (simulate's --friction)")
+      ->check(finite_in(0, 10, ""))
+      ->capture_default_str();
   app.add_option("--scene", o->scene, "a scene document (eigenhand-scene/1 JSON) to show");
   app.add_option("-o,--output", o->out, "the HTML page to write")->required();
   app.add_option("--title", o->title, "the page's title (default: names the inputs)");

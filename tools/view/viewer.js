@@ -212,7 +212,7 @@
     Object.keys(overlay).forEach(function (key) { overlay[key].visible = final && visibleOverlay(key); });
     $("trace").value = step;
     $("trace-label").textContent = final ? "the grasp (contacts shown)"
-        : "step " + (step + 1) + " of " + n + ", t = " + formatNumber(g.trace[step].t) + " s";
+        : "step " + (step + 1) + " of " + n + ", actuation s = " + formatNumber(g.trace[step].t);
     render();
   }
 
