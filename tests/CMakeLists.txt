@@ -41,6 +41,9 @@ eigenhand_test(test_render render/test_scene.cpp LIBS eigenhand_render eigenhand
 # The viewer page's writer, its scene check, the scene of a pool's grasps and of a closing (lib/render/view_page,
 # scene_check, pool_scene, closing_record, closing_scene).
 eigenhand_test(test_view_page view/test_view_page.cpp view/test_closing_scene.cpp LIBS eigenhand_view eigenhand_analysis nlohmann_json::nlohmann_json)
+eigenhand_test(test_view_cli view/test_view_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_view_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_view_cli eigenhand)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 # Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists.
 eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)
