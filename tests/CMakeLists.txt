@@ -100,6 +100,10 @@ eigenhand_regenerate_test(barrett3f_regenerate tools/hands/make_barrett3f.py des
 # Debian's python3 (python3-matplotlib, tools/setup.sh), as `eigenhand optimize` runs its plot script.
 add_test(NAME plot_sweep COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_sweep.py ${CMAKE_SOURCE_DIR}/tools/plot-sweep)
 set_tests_properties(plot_sweep PROPERTIES TIMEOUT 120)
+# tools/plot_per_grasp.py (optimize's Figure 6.7): the stable counts in the title, each grasp's status per design
+# in a strip, every status counted in the legend.
+add_test(NAME plot_per_grasp COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_per_grasp.py ${CMAKE_SOURCE_DIR}/tools/plot_per_grasp.py)
+set_tests_properties(plot_per_grasp PROPERTIES TIMEOUT 120)
 # Soft contact from a mesh (load + fit + e_z), both methods: a report, not a test.
 if(EIGENHAND_BUILD_BENCHMARKS)
   add_executable(bench_curvature geometry/bench_curvature.cpp)
