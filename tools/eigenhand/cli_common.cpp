@@ -96,6 +96,8 @@ void add_help_examples(CLI::App& app) {
                 "  eigenhand sweep my-sweep.yaml --threads 2 --no-search"},
       {"validate", "  eigenhand validate --object pools/objects/mug.obj --candidate 3 -n 20 --json mug.json\n"
                    "  eigenhand validate --table -n 40 --csv table.csv"},
+      {"view", "  eigenhand view --pool pools/gripper2f-basics.yaml -o basics.html\n"
+               "  eigenhand view --design designs/sdm4f --simulate-json grasp.json --trace trace.csv -o closing.html"},
       {"plan", "  eigenhand plan --object pools/objects/glass.obj --iterations 2000 -o planned.yaml"},
       {"bench", "  eigenhand bench analyze --seconds 1\n"
                 "  eigenhand bench optimize --sizes 140 2000"},
