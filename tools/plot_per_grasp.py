@@ -23,7 +23,7 @@ from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
 # The viewer's colours (tools/view/viewer.html); any other status is grey.
 STATUS_COLOURS = {"stable": "#2e8b3e", "unbalanced": "#d08a0e", "slip": "#c2332b"}
-OTHER_COLOUR = "#999999"
+OTHER_COLOUR = "#9a9a9a"
 
 
 def status_strip(ax, rows, columns, names, mode):

@@ -150,6 +150,7 @@
 
   function statusClass(s) { return "status status-" + (STATUS_COLOURS[s] || "other"); }
   function formatNumber(v) {
+    if (v === null || v === undefined) return "n/a";
     if (typeof v !== "number") return String(v);
     if (v === 0) return "0";
     var a = Math.abs(v);
@@ -300,9 +301,11 @@
     var g = scene.grasps[i];
     return g ? { id: g.id, status: g.status, contacts: g.contacts.length, trace: traceLength(g) } : null;
   };
-  // Meshes of the hand and the object drawn now; overlays are counted apart.
+  // Meshes of the hand and the object drawn now (with at least one triangle); overlays are counted apart.
   hook.meshCount = function () {
-    return links.concat(objects).filter(function (m) { return m.visible; }).length;
+    return links.concat(objects).filter(function (m) {
+      return m.visible && m.geometry.attributes.position.count >= 3;
+    }).length;
   };
   hook.contactCount = function () { return visibleCount(overlay.contacts); };
   hook.normalCount = function () { return visibleCount(overlay.normals); };
