@@ -37,7 +37,7 @@ eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_f
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
   LIBS eigenhand_analysis)
 # Scenes and pictures of grasps (lib/render).
-eigenhand_test(test_render render/test_scene.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
+eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 # Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists.
 eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)

@@ -25,11 +25,12 @@ add_executable(eigenhand
   eigenhand/plan_interactive.cpp
   eigenhand/export_command.cpp
   eigenhand/validate_command.cpp
+  eigenhand/render_command.cpp
   eigenhand/mpi_session.cpp
   eigenhand/version.cpp
   eigenhand/install_paths.cpp
 )
-target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner CLI11::CLI11 NLopt::nlopt Qhull::qhull_r yaml-cpp
+target_link_libraries(eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner eigenhand_render CLI11::CLI11 NLopt::nlopt Qhull::qhull_r yaml-cpp
   nlohmann_json::nlohmann_json)
 # --version: the project's version, the checkout (git describe, at configure time) and the build type.
 execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -80,7 +80,10 @@ SceneGrasp scene_grasp(const model::HandModel& model, const pool::Grasp& g, int 
     s.numbers.emplace_back("unbalanced_N", eq->unbalanced);
     s.numbers.emplace_back("total_normal_force_N", eq->total_normal_force);
     for (Eigen::Index a = 0; a < eq->tendon_forces.size(); ++a)
-      s.numbers.emplace_back("tendon_" + std::to_string(a) + "_N", eq->tendon_forces[a]);
+      s.numbers.emplace_back("tension_" + (static_cast<std::size_t>(a) < model.actuators.size()
+                                               ? model.actuators[static_cast<std::size_t>(a)].name
+                                               : std::to_string(a)) + "_N",
+                             eq->tendon_forces[a]);
     s.numbers.emplace_back("joint_residual_Nm", eq->joint_residual);
   }
   return s;

@@ -96,6 +96,9 @@ void add_help_examples(CLI::App& app) {
                 "  eigenhand sweep my-sweep.yaml --threads 2 --no-search"},
       {"validate", "  eigenhand validate --object pools/objects/mug.obj --candidate 3 -n 20 --json mug.json\n"
                    "  eigenhand validate --table -n 40 --csv table.csv"},
+      {"render", "  eigenhand render --pool pools/gripper2f-basics.yaml --grasp pinch-cyl-r025 -o pinch.svg --png\n"
+                 "  eigenhand render --pool pools/household-2f.yaml -o household-sheet.svg\n"
+                 "  eigenhand render --simulate-json grasp.json --trace trace.csv -o closing.svg"},
       {"plan", "  eigenhand plan --object pools/objects/glass.obj --iterations 2000 -o planned.yaml"},
       {"bench", "  eigenhand bench analyze --seconds 1\n"
                 "  eigenhand bench optimize --sizes 140 2000"},

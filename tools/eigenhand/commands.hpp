@@ -27,5 +27,6 @@ Runner add_bench_validate_flags(CLI::App& app);
 Runner add_bench_pool_load_flags(CLI::App& app);  // tools/eigenhand/bench_pool_load.cpp
 Runner add_export_command(CLI::App& app);
 Runner add_validate_command(CLI::App& app);
+Runner add_render_command(CLI::App& app);
 
 }  // namespace eigenhand::cli

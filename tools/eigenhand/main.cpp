@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   if (CLI::App* validate = app.add_subcommand("validate", "Dynamic validation in MuJoCo of quasistatic verdicts: one grasp, or --table (thesis Table 6.1)")) runners[validate] = eigenhand::cli::add_validate_command(*validate);
   if (CLI::App* eg = app.add_subcommand("eigengrasps", "Eigengrasp subspaces (thesis ch. 3): 'eigengrasps fit' = PCA of recorded postures")) runners[eg] = eigenhand::cli::add_eigengrasps_command(*eg);
   if (CLI::App* plan = app.add_subcommand("plan", "Eigengrasp grasp planning (thesis ch. 4): annealing over palm pose + amplitudes, close the best, pool the form-closed")) runners[plan] = eigenhand::cli::add_plan_command(*plan);
+  if (CLI::App* render = app.add_subcommand("render", "Pictures of grasps (SVG, PNG): four views with contacts, cones and forces; contact sheets of pools; closings")) runners[render] = eigenhand::cli::add_render_command(*render);
   if (CLI::App* contact = app.add_subcommand("contact", "Soft-finger torsion e_z of a contact from curvatures and materials (thesis ch. 7.3, App. C)")) runners[contact] = eigenhand::cli::add_contact_command(*contact);
   eigenhand::cli::require_finite_numbers(app);  // after every command registered its options
   eigenhand::cli::show_shipped_defaults(app);
