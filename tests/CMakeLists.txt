@@ -38,6 +38,9 @@ eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_
   LIBS eigenhand_analysis)
 # Scenes and pictures of grasps (lib/render).
 eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
+eigenhand_test(test_render_cli render/test_render_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_render_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_render_cli eigenhand)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 # Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists.
 eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 
 #include "lib/io/input_error.hpp"
 #include "lib/model/kinematics.hpp"
+#include "lib/parallel/parallel_for.hpp"
 #include "lib/render/picture_analysis.hpp"
 
 namespace eigenhand::render {
@@ -11,11 +12,12 @@ Scene pool_scene(const model::HandModel& model, const std::vector<geometry::Mesh
   Scene scene;
   scene.links = scene_links(model, link_meshes);
   if (settings.object) scene.objects.push_back(scene_mesh(settings.object_name, *settings.object));
-  for (const std::size_t k : which) {
-    SceneGrasp g = analysed_scene_grasp(model, pool.grasps.at(k), pool.friction_edges, settings.equilibrium);
-    if (settings.object) g.object = 0;
-    scene.grasps.push_back(std::move(g));
-  }
+  for (const std::size_t k : which) (void)pool.grasps.at(k);  // out of range: throws before any work
+  scene.grasps.resize(which.size());
+  parallel::parallel_for(which.size(), settings.threads, [&](std::size_t i, int) {
+    scene.grasps[i] = analysed_scene_grasp(model, pool.grasps[which[i]], pool.friction_edges, settings.equilibrium);
+    if (settings.object) scene.grasps[i].object = 0;
+  });
   scene.force_scale = settings.force_scale ? *settings.force_scale : choose_force_scale(scene);
   return scene;
 }

@@ -20,6 +20,7 @@ struct PoolSceneSettings {
   const geometry::Mesh* object = nullptr;  // drawn in every grasp when set
   std::string object_name;
   std::optional<double> force_scale;  // m per N; unset: chosen
+  int threads = 1;  // grasps analysed in parallel (the result does not depend on it)
 };
 
 // The grasps of `pool` at `which` (indices, in that order).

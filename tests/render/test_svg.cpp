@@ -248,7 +248,9 @@ TEST(RenderSvg, ContactSheetHasOneCellPerGrasp) {
   const pool::Pool p = pool::load_pool(test::data("pools/household-2f.yaml"), m);
   std::vector<std::size_t> all;
   for (std::size_t k = 0; k < p.grasps.size(); ++k) all.push_back(k);
-  const render::Scene scene = render::pool_scene(m, geometry::load_link_meshes(m), p, all, {});
+  render::PoolSceneSettings settings;
+  settings.threads = 2;
+  const render::Scene scene = render::pool_scene(m, geometry::load_link_meshes(m), p, all, settings);
   const std::string svg = render::contact_sheet_svg(scene, "household-2f");
   const std::regex cell("<g class=\"cell\" data-id=\"([^\"]*)\" data-status=\"([^\"]*)\"");
   std::vector<std::string> ids;

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/io/input_error.hpp"
@@ -34,9 +35,10 @@ struct RenderOptions {
   std::vector<std::string> package_path;
   std::string pool, grasp, simulate_json, trace, object, output, scene_json;
   ObjectUnits units;
-  bool rest = false, png = false, no_geometry_check = false, allow_open_mesh = false;
+  bool rest = false, png = false, no_animation = false, no_geometry_check = false, allow_open_mesh = false;
   double tendon_force = -1, friction = 0.5;
   int columns = 0, frames = 40;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string view = "iso";
 };
 
@@ -65,8 +67,11 @@ int run_render(const RenderOptions& o) {
   plan.input("--object", o.object);
   plan.file("-o", o.output);
   plan.file("--scene-json", o.scene_json);
-  const std::string rsvg = o.png || !o.trace.empty() ? render::find_program("rsvg-convert") : "";
-  const std::string convert = !o.trace.empty() ? render::find_program("convert") : "";
+  bool rsvg_needed = o.png;
+  const bool animate = !o.trace.empty() && !o.no_animation;
+  if (animate) rsvg_needed = true;
+  const std::string convert = animate ? render::find_program("convert") : "";
+  const std::string rsvg = rsvg_needed ? render::find_program("rsvg-convert") : "";
   if (o.png) plan.file("--png", render_stem(o.output) + ".png");
 
   const std::vector<geometry::Mesh> link_meshes = geometry::load_link_meshes(m);
@@ -86,6 +91,8 @@ int run_render(const RenderOptions& o) {
     if (!object_file.empty()) plan.input("--object", object_file);
     if (!object_file.empty()) object = load_object(object_file, o.allow_open_mesh, o.units.metres());
     scene.links = render::scene_links(m, link_meshes);
+    // As simulate's final QP: the tendons at the design's actuator force, unless --tendon-force says otherwise.
+    if (!eq.tendon_force && !m.actuators.empty()) eq.tendon_force = m.actuators[0].force;
     render::SceneGrasp g = render::analysed_scene_grasp(m, sg.grasp, 8, eq);
     g.object_pose = sg.object_pose;
     if (object) {
@@ -112,6 +119,7 @@ int run_render(const RenderOptions& o) {
     s.equilibrium = eq;
     s.object = object ? &*object : nullptr;
     s.object_name = "object";
+    s.threads = o.threads;
     std::vector<std::size_t> which;
     if (sheet)
       for (std::size_t k = 0; k < p.grasps.size(); ++k) which.push_back(k);
@@ -166,7 +174,7 @@ int run_render(const RenderOptions& o) {
       plan.put(render_stem(o.output) + ".png", render::svg_to_png(rsvg, svgs.back().second));
     }
   }
-  if (!frames.empty()) {
+  if (animate) {
     if (rsvg.empty() || convert.empty()) {
       std::cerr << "render: " << (rsvg.empty() ? "rsvg-convert" : "convert (ImageMagick)")
                 << " not found on PATH: frames written as SVG, no animation (install librsvg2-bin and imagemagick)\n";
@@ -209,10 +217,13 @@ Runner add_render_command(CLI::App& app) {
   app.add_option("--trace", o->trace, "posture trace CSV of a closing (`simulate --trace`): frames and an animation");
   app.add_option("--frames", o->frames, "at most this many frames of the trace (evenly spaced, first and last kept)")
       ->check(finite_in(2, 1000, ""))->capture_default_str();
+  app.add_flag("--no-animation", o->no_animation, "with --trace: the SVG frames only, no GIF");
   app.add_option("-o,--output", o->output, "the SVG to write (PNG, frames and GIF go beside it)")->required();
   app.add_option("--scene-json", o->scene_json, "also write the scene as JSON (eigenhand-scene/1, docs/rendering.md)");
   app.add_flag("--png", o->png, "also write OUT.png through rsvg-convert (when it is installed)");
-  app.add_option("--tendon-force", o->tendon_force, "fix every tendon tension to F newtons (default: tensions are unknowns)")
+  app.add_option("--tendon-force", o->tendon_force,
+                 "fix every tendon tension to F newtons (default: tensions are unknowns; for --simulate-json the design's "
+                 "actuator force, as simulate's final QP)")
       ->check(finite_in(0, 1e4, "N"));
   app.add_option("--friction", o->friction, "friction of the contacts of a --simulate-json outcome (it records none)")
       ->check(finite_in(0, 10, ""))->capture_default_str();
@@ -221,6 +232,7 @@ Runner add_render_command(CLI::App& app) {
   app.add_option("--view", o->view, "the view of a contact sheet's cells")
       ->check(CLI::IsMember({"front", "side", "top", "iso"}))
       ->capture_default_str();
+  app.add_option("--threads", o->threads, "worker threads for a contact sheet's analyses")->check(finite_in(1, 1024, ""))->capture_default_str();
   add_no_geometry_check_flag(app, o->no_geometry_check);
   return [o] { return run_render(*o); };
 }
