@@ -37,9 +37,12 @@ eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_f
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
   LIBS eigenhand_analysis)
 # Scenes and pictures of grasps (lib/render).
-eigenhand_test(test_render render/test_scene.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
-# The viewer page's writer, its scene check, the scene of a pool's grasps and of a closing (lib/render/view_page,
-# scene_check, pool_scene, closing_record, closing_scene).
+eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
+eigenhand_test(test_render_cli render/test_render_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_render_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_render_cli eigenhand)
+# The viewer page's writer, its scene check and the scene of a closing (lib/render/view_page, scene_check,
+# closing_scene).
 eigenhand_test(test_view_page view/test_view_page.cpp view/test_closing_scene.cpp LIBS eigenhand_view eigenhand_analysis nlohmann_json::nlohmann_json)
 eigenhand_test(test_view_cli view/test_view_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_view_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")

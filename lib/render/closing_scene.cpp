@@ -1,39 +1,29 @@
 #include "lib/render/closing_scene.hpp"
 
-#include <cmath>
-
-#include "lib/geometry/shapes.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
 #include "lib/model/kinematics.hpp"
+#include "lib/render/picture_analysis.hpp"
 
 namespace eigenhand::render {
 
-Scene closing_scene(const model::HandModel& m, const geometry::Mesh& object_mesh, const std::string& object_name,
-                    const ClosingRecord& closing, int friction_edges) {
+Scene closing_scene(const model::HandModel& m, const std::vector<geometry::Mesh>& link_meshes,
+                    const geometry::Mesh& object_mesh, const std::string& object_name, const SimulatedGrasp& closing,
+                    const std::vector<TraceRow>& trace, const analysis::EquilibriumSettings& settings) {
   Scene scene;
-  scene.links = scene_links(m, geometry::load_link_meshes(m));
+  scene.links = scene_links(m, link_meshes);
   scene.objects.push_back(scene_mesh(object_name, object_mesh));
-  pool::Grasp g;
+  SceneGrasp g = analysed_scene_grasp(m, closing.grasp, 8, settings);
   g.id = "closing";
-  g.object = object_name;
-  g.q = closing.q;
-  g.object_origin = closing.object_pose.translation();
-  g.contacts = closing.contacts;
-  GraspFindings findings;
-  findings.status = closing.outcome;  // no equilibrium: scene_grasp leaves forces and wrench unset
-  SceneGrasp s = scene_grasp(m, g, friction_edges, grasp::GraspBlocks{}, findings);
-  s.object = 0;
-  s.object_pose = closing.object_pose;
-  s.numbers = closing.numbers;
-  for (std::size_t k = 0; k < s.contacts.size() && k < closing.normal_forces.size(); ++k)
-    if (std::isfinite(closing.normal_forces[k])) s.contacts[k].force = closing.normal_forces[k] * s.contacts[k].normal;
-  for (const ClosingStep& step : closing.trace) {
+  g.status = closing.outcome;  // what the closing found; the forces are its final QP's, solved again
+  g.object = 0;
+  g.object_pose = closing.object_pose;  // with its rotation (the torque stays about its origin)
+  if (closing.epsilon) g.numbers.emplace_back("closing_epsilon", *closing.epsilon);
+  for (const TraceRow& row : trace) {
     SceneFrame f;
-    f.t = step.actuation;
-    model::forward_kinematics(m, step.q, f.link_poses);
-    s.trace.push_back(std::move(f));
+    f.t = row.actuation;
+    model::forward_kinematics(m, row.q, f.link_poses);
+    g.trace.push_back(std::move(f));
   }
-  scene.grasps.push_back(std::move(s));
+  scene.grasps.push_back(std::move(g));
   scene.force_scale = choose_force_scale(scene);
   return scene;
 }

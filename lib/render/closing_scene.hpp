@@ -1,18 +1,23 @@
-// The scene of one closing of `eigenhand simulate` (read back by closing_record.hpp): the
-// hand at its final posture with the object mesh at its pose, the final contacts with their
-// cones and normal forces, and the closing's steps as the scene's trace.
+// The scene of one closing of `eigenhand simulate`, read back by simulate_json.hpp and
+// trace_csv.hpp: the hand at its final posture with the object mesh at its pose, the final
+// contacts solved again as simulate's final QP solves them (forces, cones), the closing's
+// outcome as the status, and the closing's steps as the scene's trace.
 #pragma once
 
+#include <vector>
+
+#include "lib/analysis/equilibrium.hpp"
 #include "lib/geometry/mesh.hpp"
-#include "lib/render/closing_record.hpp"
 #include "lib/render/scene.hpp"
+#include "lib/render/simulate_json.hpp"
+#include "lib/render/trace_csv.hpp"
 
 namespace eigenhand::render {
 
-// `object_mesh` in the object's own frame (m); `object_name` names it. The grasp's status is
-// the closing's outcome; a contact's force is its normal force along its normal (the JSON
-// holds no tangential part), none where the JSON has none. The wrench is left unset.
-Scene closing_scene(const model::HandModel& m, const geometry::Mesh& object_mesh, const std::string& object_name,
-                    const ClosingRecord& closing, int friction_edges);
+// `object_mesh` in the object's own frame (m), named `object_name`; `settings` those of the
+// equilibrium (simulate's final QP: the tendons at the design's actuator force).
+Scene closing_scene(const model::HandModel& m, const std::vector<geometry::Mesh>& link_meshes,
+                    const geometry::Mesh& object_mesh, const std::string& object_name, const SimulatedGrasp& closing,
+                    const std::vector<TraceRow>& trace, const analysis::EquilibriumSettings& settings);
 
 }  // namespace eigenhand::render

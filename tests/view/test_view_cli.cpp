@@ -76,7 +76,7 @@ TEST(ViewCli, BadInputExitsTwoNamesTheFieldAndWritesNothing) {
   const std::string scene = test::read_text(test::data("tests/view/fixtures/two_grasps.json"));
   const std::string bad_scene = t.write("bad.json", test::replace_once(scene, "\"object\": 0", "\"object\": 3"));
   const std::vector<BadRun> runs = {
-      {"unknown grasp", "--pool " + pool + " --grasp no-such-grasp", "--grasp: no grasp with id 'no-such-grasp'"},
+      {"unknown grasp", "--pool " + pool + " --grasp no-such-grasp", "--grasp: no grasp 'no-such-grasp' in the pool"},
       {"two sources", "--pool " + pool + " --scene " + bad_scene, "give one of --pool"},
       {"bad scene", "--scene " + bad_scene, "bad.json: grasps[0].object: must be -1 or the index of one of the 1 objects"},
       {"no source", "", "give one of --pool"},

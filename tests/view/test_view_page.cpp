@@ -1,12 +1,12 @@
-// The viewer page's writer (lib/render/view_page), the scene check (lib/render/scene_check)
-// and the pool scene (lib/render/pool_scene): exact pages from small assets, refusals with
-// the field named, and a pool's scene whose grasps follow --grasp's order and analyze's verdicts.
+// The viewer page's writer (lib/render/view_page) and the scene check (lib/render/scene_check):
+// exact pages from small assets, refusals with the field named; and the pool scene the page is
+// made of (lib/render/pool_scene), whose grasps follow --grasp's order and analyze's verdicts.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "lib/analysis/pool_analysis.hpp"
+#include "lib/geometry/shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/render/pool_scene.hpp"
 #include "lib/render/scene_check.hpp"
@@ -136,11 +136,9 @@ TEST(SceneCheck, AcceptsTheFixtureAndNamesTheFieldOfEachFault) {
 TEST(PoolScene, FollowsTheChosenOrderAndTheAnalysis) {
   const auto& m = test::gripper2f();
   const pool::Pool p = pool::load_pool(test::data("pools/gripper2f-basics.yaml"), m);
-  analysis::PoolAnalysisSettings s;
-  s.threads = 1;
-  const auto results = analysis::analyze_pool(m, p, s);
   const std::vector<std::size_t> chosen = {12, 0, 13};  // slip-low-friction, pinch-cyl-r025, unbalanced-offset
-  const render::Scene scene = render::pool_scene(m, p, results, chosen);
+  const auto meshes = geometry::load_link_meshes(m);
+  const render::Scene scene = render::pool_scene(m, meshes, p, chosen, {});
   ASSERT_EQ(scene.grasps.size(), 3u);
   EXPECT_EQ(scene.links.size(), m.links.size());
   const std::vector<std::string> ids = {"slip-low-friction", "pinch-cyl-r025", "unbalanced-offset"};
@@ -155,7 +153,7 @@ TEST(PoolScene, FollowsTheChosenOrderAndTheAnalysis) {
   EXPECT_FALSE(scene.grasps[0].wrench.has_value());
   for (const auto& c : scene.grasps[1].contacts) EXPECT_TRUE(c.force.has_value());
   EXPECT_NO_THROW(render::check_scene(render::scene_json(scene), "scene"));
-  EXPECT_THROW(render::pool_scene(m, p, {}, {0}), std::logic_error);
+  EXPECT_THROW(render::pool_scene(m, meshes, p, {99}, {}), std::out_of_range);
 }
 
 }  // namespace

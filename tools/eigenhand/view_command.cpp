@@ -7,15 +7,16 @@
 #include <sstream>
 #include <thread>
 
-#include "lib/analysis/pool_analysis.hpp"
+#include "lib/geometry/shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
-#include "lib/render/closing_record.hpp"
 #include "lib/render/closing_scene.hpp"
 #include "lib/render/pool_scene.hpp"
 #include "lib/render/scene_check.hpp"
 #include "lib/render/scene_json.hpp"
+#include "lib/render/simulate_json.hpp"
+#include "lib/render/trace_csv.hpp"
 #include "lib/render/view_page.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/closing_options.hpp"
@@ -52,18 +53,17 @@ std::string read_input(const std::string& path, const std::string& flag) {
 // The indices of the grasps named by --grasp, in the order given; every grasp when none is.
 std::vector<std::size_t> chosen_grasps(const pool::Pool& p, const std::vector<std::string>& ids) {
   std::vector<std::size_t> out;
-  if (ids.empty()) {
+  if (ids.empty())
     for (std::size_t i = 0; i < p.grasps.size(); ++i) out.push_back(i);
-    return out;
-  }
-  for (const auto& id : ids) {
-    std::size_t i = 0;
-    while (i < p.grasps.size() && p.grasps[i].id != id) ++i;
-    if (i == p.grasps.size())
-      throw io::InputError(p.file, 0, "--grasp: no grasp with id '" + id + "' in the pool (ids: see analyze's table)");
-    out.push_back(i);
-  }
+  for (const auto& id : ids) out.push_back(render::grasp_index(p, id));
   return out;
+}
+
+analysis::EquilibriumSettings equilibrium_settings(const ViewOptions& o) {
+  analysis::EquilibriumSettings e;
+  if (o.tendon_force >= 0) e.tendon_force = o.tendon_force;
+  e.backend = o.backend == "ipopt" ? analysis::Backend::ipopt : analysis::Backend::active_set;
+  return e;
 }
 
 // A pool's grasps as analyze judges them (same settings, same order), as a scene document.
@@ -77,23 +77,22 @@ std::string pool_scene_json(const ViewOptions& o, io::OutputPlan& plan) {
   const pool::Pool p = pool::load_pool(o.pool, m, load);
   for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
   const std::vector<std::size_t> chosen = chosen_grasps(p, o.grasp);
-  analysis::PoolAnalysisSettings s;
+  render::PoolSceneSettings s;
+  s.equilibrium = equilibrium_settings(o);
   s.threads = o.threads;
-  if (o.tendon_force >= 0) s.equilibrium.tendon_force = o.tendon_force;
-  s.equilibrium.backend = o.backend == "ipopt" ? analysis::Backend::ipopt : analysis::Backend::active_set;
-  const auto results = analysis::analyze_pool(m, p, s);
-  return render::scene_json(render::pool_scene(m, p, results, chosen));
+  return render::scene_json(render::pool_scene(m, geometry::load_link_meshes(m), p, chosen, s));
 }
 
 // The object mesh of a closing: --object, else the path simulate was given, as given (from the
 // folder simulate ran in) or from the JSON's folder.
-std::string closing_object(const ViewOptions& o, const render::ClosingRecord& c) {
+std::string closing_object(const ViewOptions& o, const render::SimulatedGrasp& c) {
   if (!o.object.empty()) return o.object;
   namespace fs = std::filesystem;
-  const fs::path beside = fs::path(o.simulate_json).parent_path() / c.object;
-  for (const fs::path& p : {fs::path(c.object), beside})
+  const fs::path beside = fs::path(o.simulate_json).parent_path() / c.object_mesh;
+  for (const fs::path& p : {fs::path(c.object_mesh), beside})
     if (std::error_code ec; fs::is_regular_file(p, ec)) return p.string();
-  throw io::InputError(o.simulate_json, 0, "object: " + c.object + " is not found, as given nor beside the file (give --object MESH)");
+  throw io::InputError(o.simulate_json, 0,
+                       "object: " + c.object_mesh + " is not found, as given nor beside the file (give --object MESH)");
 }
 
 // A closing of simulate (its --json, and --trace when given), as a scene document.
@@ -103,12 +102,19 @@ std::string closing_scene_json(const ViewOptions& o, io::OutputPlan& plan) {
   plan.input("--simulate-json", o.simulate_json);
   plan.input("--trace", o.trace);
   plan.file("-o", o.out);
-  render::ClosingRecord c = render::read_closing_json(o.simulate_json, m, o.friction);
-  if (!o.trace.empty()) c.trace = render::read_closing_trace(o.trace, m);
+  render::SimulatedContactDefaults d;
+  d.friction = o.friction;
+  const render::SimulatedGrasp c = render::read_simulate_json(o.simulate_json, m, d);
+  const std::vector<render::TraceRow> trace = o.trace.empty() ? std::vector<render::TraceRow>{}
+                                                              : render::read_trace_csv(o.trace, m);
   const std::string mesh = closing_object(o, c);
   plan.input("--object", mesh);
+  // As simulate's final QP: the tendons at the design's actuator force, unless --tendon-force says otherwise.
+  analysis::EquilibriumSettings e = equilibrium_settings(o);
+  if (!e.tendon_force && !m.actuators.empty()) e.tendon_force = m.actuators[0].force;
   // Only drawn, never queried: an open mesh is shown as it is.
-  return render::scene_json(render::closing_scene(m, load_object(mesh, true), object_name(mesh), c, 8));
+  return render::scene_json(render::closing_scene(m, geometry::load_link_meshes(m), load_object(mesh, true),
+                                                  object_name(mesh), c, trace, e));
 }
 
 int run_view(const ViewOptions& o) {
@@ -154,7 +160,9 @@ Runner add_view_command(CLI::App& app) {
   add_package_path_flag(app, o->package_path);
   app.add_option("--pool", o->pool, "grasp pool (eigenhand-pool/1): its grasps, analysed");
   app.add_option("--grasp", o->grasp, "only the grasp with this id (repeat for more), in the order given");
-  app.add_option("--tendon-force", o->tendon_force, "fix every tendon tension to F newtons, as analyze (default: free)")
+  app.add_option("--tendon-force", o->tendon_force,
+                 "fix every tendon tension to F newtons, as analyze (default: free; for --simulate-json the design's "
+                 "actuator force, as simulate's final QP)")
       ->check(finite_in(0, 1e4, "N"));
   app.add_option("--backend", o->backend, "QP solver: active_set (fast) or ipopt (reference)")
       ->check(CLI::IsMember({"active_set", "ipopt"}))
