@@ -40,6 +40,17 @@ eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_core)
 eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_finger_pool.cpp LIBS eigenhand_core)
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
   LIBS eigenhand_analysis)
+# Scenes and pictures of grasps (lib/render).
+eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
+eigenhand_test(test_render_cli render/test_render_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_render_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_render_cli eigenhand)
+# The viewer page's writer, its scene check and the scene of a closing (lib/render/view_page, scene_check,
+# closing_scene).
+eigenhand_test(test_view_page view/test_view_page.cpp view/test_closing_scene.cpp LIBS eigenhand_view eigenhand_analysis nlohmann_json::nlohmann_json)
+eigenhand_test(test_view_cli view/test_view_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
+target_compile_definitions(test_view_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_view_cli eigenhand)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 # Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists.
 eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)
@@ -96,6 +107,10 @@ eigenhand_regenerate_test(barrett3f_regenerate tools/hands/make_barrett3f.py des
 # Debian's python3 (python3-matplotlib, tools/setup.sh), as `eigenhand optimize` runs its plot script.
 add_test(NAME plot_sweep COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_sweep.py ${CMAKE_SOURCE_DIR}/tools/plot-sweep)
 set_tests_properties(plot_sweep PROPERTIES TIMEOUT 120)
+# tools/plot_per_grasp.py (optimize's Figure 6.7): the stable counts in the title, each grasp's status per design
+# in a strip, every status counted in the legend.
+add_test(NAME plot_per_grasp COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_per_grasp.py ${CMAKE_SOURCE_DIR}/tools/plot_per_grasp.py)
+set_tests_properties(plot_per_grasp PROPERTIES TIMEOUT 120)
 # Soft contact from a mesh (load + fit + e_z), both methods: a report, not a test.
 if(EIGENHAND_BUILD_BENCHMARKS)
   add_executable(bench_curvature geometry/bench_curvature.cpp)
@@ -187,3 +202,10 @@ if(EIGENHAND_PYTHON)
   set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EIGENHAND_BINARY=$<TARGET_FILE:eigenhand>;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# eigenhand view in headless Chromium (software WebGL, no network): the page's meshes, contacts, cones, forces
+# and closing for the fixture tests/view/fixtures/two_grasps.json and for pools/gripper2f-basics.yaml, and
+# screenshots that are not blank. Skipped (exit 77) where Chromium is not installed.
+add_test(NAME viewer_browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view/test_viewer_browser.py
+  $<TARGET_FILE:eigenhand> ${CMAKE_SOURCE_DIR})
+set_tests_properties(viewer_browser PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
