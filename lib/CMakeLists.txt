@@ -113,7 +113,7 @@ target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry
 # eigenhand_render: world-space scenes of grasps (JSON for viewers) and their SVG pictures.
 add_library(eigenhand_render render/scene.cpp render/scene_json.cpp render/svg_view.cpp render/svg_canvas.cpp
   render/svg_painter.cpp render/svg_legend.cpp render/svg_grasp.cpp render/svg_sheet.cpp render/picture_analysis.cpp
-  render/simulate_json.cpp render/trace_csv.cpp render/external_tools.cpp render/pool_scene.cpp)
+  render/simulate_json.cpp render/trace_csv.cpp render/external_tools.cpp render/pool_scene.cpp render/plan_csv.cpp)
 target_include_directories(eigenhand_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_render PUBLIC eigenhand_core eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json)
 

@@ -114,7 +114,7 @@ void SvgCanvas::text(const Eigen::Vector2d& at, const std::string& text, double 
                      bool middle, bool bold) {
   body_ += "<text x=\"" + num(at.x()) + "\" y=\"" + num(at.y()) + "\" font-size=\"" + svg_number(font_size, 2) + "\"" +
            (middle ? " text-anchor=\"middle\"" : "") + (bold ? " font-weight=\"bold\"" : "") +
-           (fill != "#000000" ? " fill=\"" + fill + "\"" : "") + ">" + xml_escape(text) + "</text>\n";
+           (fill != "black" ? " fill=\"" + fill + "\"" : "") + ">" + xml_escape(text) + "</text>\n";
   const double w = text_width(text, font_size) * (bold ? 1.1 : 1.0);
   const double x0 = middle ? at.x() - w / 2 : at.x();
   bounds_.add(Eigen::Vector2d(x0, at.y() - 0.95 * font_size));  // ascent

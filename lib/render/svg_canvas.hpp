@@ -42,7 +42,7 @@ class SvgCanvas {
   void rect(const Eigen::Vector2d& corner, double w, double h, const std::string& fill, const std::string& stroke,
             double stroke_width);
   // (x, y) is the left end of the baseline ("start") or its middle ("middle").
-  void text(const Eigen::Vector2d& at, const std::string& text, double font_size, const std::string& fill = "#000000",
+  void text(const Eigen::Vector2d& at, const std::string& text, double font_size, const std::string& fill = "black",
             bool middle = false, bool bold = false);
   void raw(const std::string& svg, const Box2& covers);  // a group already written, and what it covers
 

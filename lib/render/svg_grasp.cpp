@@ -69,7 +69,7 @@ std::vector<std::string> frames_svg(const Scene& scene, const std::vector<SceneG
     for (std::size_t v = 0; v < 4; ++v) {
       const Eigen::Vector2d corner(style.margin + (v % 2 ? col_w[0] : 0.0), style.margin + (v / 2 ? row_h[0] : 0.0));
       c.rect(corner, (v % 2 ? col_w[1] : col_w[0]), (v / 2 ? row_h[1] : row_h[0]), "#fbfbfb", "#d0d0d0", 1.0);
-      c.text(corner + Eigen::Vector2d(pad, pad + font), view_title(kAllViews[v]), font, "#444444");
+      c.text(corner + Eigen::Vector2d(pad, pad + font), view_title(kAllViews[v]), font, "#4a4a4a");
       // The drawing centred in its panel below the title.
       const double cell_w = (v % 2 ? col_w[1] : col_w[0]), cell_h = (v / 2 ? row_h[1] : row_h[0]) - title_h;
       const Eigen::Vector2d centre = corner + Eigen::Vector2d(cell_w / 2, title_h + cell_h / 2);

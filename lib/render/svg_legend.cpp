@@ -39,7 +39,7 @@ void draw_legend(SvgCanvas& c, const Eigen::Vector2d& at, const Scene& scene, co
                  const PaintStyle& style, double font, const std::vector<std::string>& extra) {
   const double line = 1.45 * font;
   Eigen::Vector2d p = at + Eigen::Vector2d(0, font);
-  c.text(p, "grasp " + g.id, 1.1 * font, "#000000", false, true);
+  c.text(p, "grasp " + g.id, 1.1 * font, "black", false, true);
   p.y() += line * 1.1;
   c.text(p, "status: " + g.status, font, status_colour(g.status), false, true);
   p.y() += line;
@@ -73,7 +73,7 @@ void draw_legend(SvgCanvas& c, const Eigen::Vector2d& at, const Scene& scene, co
     if (bar)
       c.line(p + Eigen::Vector2d(0, -0.35 * font), p + Eigen::Vector2d(1.6 * font, -0.35 * font), colour, 2.5);
     else
-      c.rect(p + Eigen::Vector2d(0, -0.8 * font), 1.6 * font, 0.8 * font, colour, "#555555", 0.5);
+      c.rect(p + Eigen::Vector2d(0, -0.8 * font), 1.6 * font, 0.8 * font, colour, "#5a5a5a", 0.5);
     c.text(p + Eigen::Vector2d(2.1 * font, 0), label, font);
     p.y() += line;
   };

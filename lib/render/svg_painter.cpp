@@ -99,7 +99,7 @@ std::string status_colour(const std::string& status) {
   if (status == "unbalanced" || status == "closing_unbalanced" || status == "low_epsilon") return "#ef6c00";
   if (status == "slip" || status == "closing_slip") return "#c62828";
   if (status == "solver_failure") return "#6a1b9a";
-  return "#757575";
+  return "#7a7a7a";
 }
 
 Box2 geometry_extent(const Scene& scene, const SceneGrasp& g, View view) {

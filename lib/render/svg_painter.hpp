@@ -21,7 +21,7 @@ namespace eigenhand::render {
 
 struct PaintStyle {
   std::string palm_colour = "#5d6d85", link_colour = "#8fb0d8", object_colour = "#e0a458";
-  std::string cone_colour = "#f2c12e", normal_colour = "#2a9d8f", point_colour = "#111111";
+  std::string cone_colour = "#f2c12e", normal_colour = "#2a9d8f", point_colour = "#1a1a1a";
   std::string force_colour = "#d62828", wrench_colour = "#9b2fae";
   double ambient = 0.35;
   Eigen::Vector3d light = Eigen::Vector3d(-0.35, 0.55, 0.76);  // view space: from the upper left, in front

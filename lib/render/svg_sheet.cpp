@@ -32,7 +32,7 @@ std::string contact_sheet_svg(const Scene& scene, const std::string& title, cons
   for (const auto& g : scene.grasps)
     if (counts[g.status]++ == 0) order.push_back(g.status);
   Eigen::Vector2d p(style.margin, style.margin + 1.3 * font);
-  c.text(p, title + ": " + std::to_string(n) + (n == 1 ? " grasp" : " grasps"), 1.3 * font, "#000000", false, true);
+  c.text(p, title + ": " + std::to_string(n) + (n == 1 ? " grasp" : " grasps"), 1.3 * font, "black", false, true);
   p.y() += 1.8 * font;
   for (const auto& st : order) {
     const std::string label = st + " " + std::to_string(counts[st]);
@@ -43,7 +43,7 @@ std::string contact_sheet_svg(const Scene& scene, const std::string& title, cons
   p.x() = style.margin;
   p.y() += 1.2 * font;
   c.text(p, "view: " + std::string(to_string(style.view)) + "; forces " + legend_number(scene.force_scale) + " m per N", font,
-         "#444444");
+         "#4a4a4a");
   const double top = p.y() + 1.2 * font;
 
   const double label_h = 2 * 1.35 * font + inner;
@@ -70,7 +70,7 @@ std::string contact_sheet_svg(const Scene& scene, const std::string& title, cons
     c.raw(group, Box2{});
     // Labels: the id (shrunk to fit the cell), then status and epsilon.
     const double id_font = std::min(font, 0.92 * cell_w / std::max(1.0, text_width(g.id, 1.0)));
-    c.text(corner + Eigen::Vector2d(cell_w / 2, cell_h - label_h + 1.2 * font), g.id, id_font, "#000000", true, true);
+    c.text(corner + Eigen::Vector2d(cell_w / 2, cell_h - label_h + 1.2 * font), g.id, id_font, "black", true, true);
     std::string line2 = g.status;
     for (const auto& [key, value] : g.numbers)
       if (key == "epsilon") line2 += ", eps " + legend_number(value);

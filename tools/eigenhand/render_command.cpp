@@ -15,6 +15,7 @@
 #include "lib/pool/pool.hpp"
 #include "lib/render/external_tools.hpp"
 #include "lib/render/picture_analysis.hpp"
+#include "lib/render/plan_csv.hpp"
 #include "lib/render/pool_scene.hpp"
 #include "lib/render/scene_json.hpp"
 #include "lib/render/simulate_json.hpp"
@@ -33,7 +34,8 @@ namespace {
 struct RenderOptions {
   std::string design = data_path("designs/gripper2f");
   std::vector<std::string> package_path;
-  std::string pool, grasp, simulate_json, trace, object, output, scene_json;
+  std::string pool, grasp, simulate_json, plan_csv, trace, object, output, scene_json;
+  int row = 0;
   ObjectUnits units;
   bool rest = false, png = false, no_animation = false, no_geometry_check = false, allow_open_mesh = false;
   double tendon_force = -1, friction = 0.5;
@@ -53,8 +55,8 @@ std::string render_frame_name(const std::string& svg_path, std::size_t k) {
 int run_render(const RenderOptions& o) {
   if (o.output.size() < 5 || o.output.compare(o.output.size() - 4, 4, ".svg") != 0)
     throw std::invalid_argument("-o: '" + o.output + "' must end in .svg (PNG and GIF files are written beside it)");
-  const int sources = !o.pool.empty() + !o.simulate_json.empty() + o.rest;
-  if (sources != 1) throw std::invalid_argument("give one of --pool, --simulate-json or --rest");
+  const int sources = !o.pool.empty() + !o.simulate_json.empty() + !o.plan_csv.empty() + o.rest;
+  if (sources != 1) throw std::invalid_argument("give one of --pool, --simulate-json, --plan-csv or --rest");
   if (!o.grasp.empty() && o.pool.empty()) throw std::invalid_argument("--grasp needs --pool");
   const bool sheet = !o.pool.empty() && o.grasp.empty() && o.trace.empty();
 
@@ -63,6 +65,7 @@ int run_render(const RenderOptions& o) {
   plan_design_inputs(plan, o.design, m);
   plan.input("--pool", o.pool);
   plan.input("--simulate-json", o.simulate_json);
+  plan.input("--plan-csv", o.plan_csv);
   plan.input("--trace", o.trace);
   plan.input("--object", o.object);
   plan.file("-o", o.output);
@@ -104,6 +107,23 @@ int run_render(const RenderOptions& o) {
     scene.grasps.push_back(std::move(g));
     scene.force_scale = render::choose_force_scale(scene);
     title = "simulate";
+  } else if (!o.plan_csv.empty()) {
+    const render::PlannedGrasp pg = render::read_plan_csv(o.plan_csv, m, o.row);
+    if (!object_file.empty()) object = load_object(object_file, o.allow_open_mesh, o.units.metres());
+    scene.links = render::scene_links(m, link_meshes);
+    render::GraspFindings f;
+    f.status = pg.status;
+    f.epsilon = pg.epsilon;
+    render::SceneGrasp g = render::scene_grasp(m, pg.grasp, 8, grasp::GraspBlocks{}, f);
+    g.object_pose = pg.object_pose;
+    if (pg.quality) g.numbers.emplace_back("quality", *pg.quality);
+    if (object) {
+      scene.objects.push_back(render::scene_mesh("object", *object));
+      g.object = 0;
+    }
+    extra.push_back("planned (no contact points recorded)");
+    scene.grasps.push_back(std::move(g));
+    title = "plan";
   } else if (o.rest) {
     scene.links = render::scene_links(m, link_meshes);
     scene.grasps.push_back(render::rest_scene_grasp(m));
@@ -201,6 +221,7 @@ Runner add_render_command(CLI::App& app) {
       "  --pool P --grasp ID -o G.svg     one grasp (--grasp omitted with --trace: the pool's first)\n"
       "  --pool P -o SHEET.svg            a contact sheet: every grasp, framed in its status' colour\n"
       "  --simulate-json F -o G.svg       the outcome of `simulate --json` (its object mesh unless --object)\n"
+      "  --plan-csv F --row K -o G.svg    a grasp `plan --csv` found (posture and object; no contact points)\n"
       "  --rest -o HAND.svg               the hand at rest (every joint at 0)\n"
       "  --trace T.csv (from `simulate --trace`) adds frames OUT-0000.svg ... and OUT.gif (needs rsvg-convert and\n"
       "  ImageMagick's convert; without them only the SVG frames are written, and a message says so).\n"
@@ -210,6 +231,8 @@ Runner add_render_command(CLI::App& app) {
   app.add_option("--pool", o->pool, "grasp pool (eigenhand-pool/1)");
   app.add_option("--grasp", o->grasp, "id of the pool's grasp to draw (default: a contact sheet of them all)");
   app.add_option("--simulate-json", o->simulate_json, "draw the outcome `eigenhand simulate --json` wrote");
+  app.add_option("--plan-csv", o->plan_csv, "draw a row of the CSV `eigenhand plan --csv` wrote (posture and object pose)");
+  app.add_option("--row", o->row, "the --plan-csv row to draw, 0 = the first")->check(finite_in(0, 1e7, ""))->capture_default_str();
   app.add_flag("--rest", o->rest, "draw the hand at rest, with no grasp");
   app.add_option("--object", o->object, "object mesh to draw, at each grasp's object_origin (pools name none)");
   add_object_units_flags(app, o->units);
