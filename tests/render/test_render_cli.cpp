@@ -143,3 +143,32 @@ TEST(RenderCli, PngWithoutRsvgConvertSaysSo) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("hand.svg")));
   EXPECT_FALSE(std::filesystem::exists(dir.file("hand.png")));
 }
+
+// A plan --csv row: the palm at (0.1, 0, 0) in the object's frame, turned by
+// +90 degrees about z (rz = pi/2), puts the object at R^T (-t) = (0, 0.1, 0)
+// in the palm's frame; the posture is the row's q_JOINT.
+TEST(RenderCli, PlanCsvRowPlacesTheObjectAtTheInversePalmPose) {
+  test::TempDir dir;
+  const std::string csv = dir.write(
+      "plan.csv",
+      "run,seed,rank,quality,x,y,z,rx,ry,rz,status,contacts,epsilon,form_closed,q_left_1,q_left_2,q_left_3,q_right_1,"
+      "q_right_2,q_right_3,contact_links\n"
+      "0,1,0,0.5,0.1,0,0,0,0,1.5707963267948966,stable,2,0.12,1,0.3,0.2,0.1,0.3,0.2,0.1,left_3 right_3\n");
+  const auto r = test::run("render --plan-csv " + csv + " --object " + test::data("pools/objects/sphere.obj") + " -o " +
+                           dir.file("p.svg") + " --scene-json " + dir.file("p.json"));
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto j = nlohmann::json::parse(slurp(dir.file("p.json")));
+  const auto& pose = j["grasps"][0]["object_pose"];
+  EXPECT_NEAR(pose[12].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(pose[13].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(pose[14].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(pose[0].get<double>(), 0.0, 1e-12);   // R^T: x of the object along -y of the palm
+  EXPECT_NEAR(pose[1].get<double>(), -1.0, 1e-12);
+  EXPECT_EQ(j["grasps"][0]["status"], "stable");
+  EXPECT_EQ(j["grasps"][0]["numbers"]["epsilon"].get<double>(), 0.12);
+  EXPECT_EQ(j["grasps"][0]["object"].get<int>(), 0);
+  const auto missing = test::run("render --plan-csv " + csv + " --row 3 -o " + dir.file("q.svg"));
+  EXPECT_EQ(missing.code, 2) << missing.output;
+  EXPECT_NE(missing.output.find(csv + ":2: --row: the file has 1 rows, no row 3"), std::string::npos) << missing.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("q.svg")));
+}
