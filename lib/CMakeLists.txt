@@ -119,7 +119,7 @@ add_library(eigenhand_render render/scene.cpp render/scene_json.cpp render/svg_v
   render/svg_painter.cpp render/svg_legend.cpp render/svg_grasp.cpp render/svg_sheet.cpp render/picture_analysis.cpp
   render/simulate_json.cpp render/trace_csv.cpp render/external_tools.cpp render/pool_scene.cpp render/plan_csv.cpp)
 target_include_directories(eigenhand_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_render PUBLIC eigenhand_core eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(eigenhand_render PUBLIC eigenhand_core eigenhand_blocks eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json)
 
 # eigenhand_view: `eigenhand view`'s scene of a closing and its page (scene check, template + three.js -> one
 # HTML file); a pool's scene is eigenhand_render's.

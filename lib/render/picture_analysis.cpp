@@ -9,7 +9,7 @@ namespace eigenhand::render {
 PictureAnalysis analyze_for_picture(const model::HandModel& model, const pool::Grasp& g, int friction_edges,
                                     const analysis::EquilibriumSettings& settings) {
   PictureAnalysis a;
-  grasp::build_grasp_blocks(model, model::resolve_actuation(model, model.parameter_values()), g, friction_edges, a.blocks);
+  blocks::build_grasp_blocks(model, model::resolve_actuation(model, model.parameter_values()), g, friction_edges, a.blocks);
   analysis::EquilibriumSettings s = settings;
   s.stops = g.stops;
   a.equilibrium = analysis::analyze_equilibrium(model, a.blocks, s);
@@ -38,7 +38,7 @@ pool::Grasp rest_grasp(const model::HandModel& model) {
 }
 
 SceneGrasp rest_scene_grasp(const model::HandModel& model) {
-  grasp::GraspBlocks none;
+  blocks::GraspBlocks none;
   GraspFindings f;
   f.status = "rest";
   return scene_grasp(model, rest_grasp(model), 8, none, f);

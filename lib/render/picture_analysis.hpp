@@ -7,13 +7,13 @@
 #include <optional>
 
 #include "lib/analysis/equilibrium.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/render/scene.hpp"
 
 namespace eigenhand::render {
 
 struct PictureAnalysis {
-  grasp::GraspBlocks blocks;
+  blocks::GraspBlocks blocks;
   analysis::EquilibriumResult equilibrium;
   std::optional<double> epsilon;  // unset when the grasp has no contacts
 };

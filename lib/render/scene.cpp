@@ -38,7 +38,7 @@ std::vector<Eigen::Vector3d> cone_edges(const Eigen::Vector3d& normal, double fr
 }
 
 SceneGrasp scene_grasp(const model::HandModel& model, const pool::Grasp& g, int friction_edges,
-                       const grasp::GraspBlocks& blocks, const GraspFindings& findings) {
+                       const blocks::GraspBlocks& blocks, const GraspFindings& findings) {
   SceneGrasp s;
   s.id = g.id;
   s.object_pose.translation() = g.object_origin;
@@ -59,7 +59,7 @@ SceneGrasp scene_grasp(const model::HandModel& model, const pool::Grasp& g, int 
     sc.cone = cone_edges(sc.normal, c.friction, friction_edges);
     if (solved) {
       // The force is the generators' force rows weighted by the solver's y (edge form, wrench_samples.hpp).
-      const grasp::ContactFrame& f = blocks.contacts[i];
+      const blocks::ContactFrame& f = blocks.contacts[i];
       const Eigen::MatrixXd gen = contact::unit_normal_generators(c.model, f.normal, c.friction, c.torsion, friction_edges);
       const Eigen::VectorXd y = eq->y.segment(f.col0, f.cols).cwiseMax(0.0);
       if (gen.cols() == y.size()) sc.force = gen.topRows<3>() * y;

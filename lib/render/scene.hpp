@@ -14,7 +14,7 @@
 
 #include "lib/analysis/equilibrium.hpp"
 #include "lib/geometry/mesh.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "lib/model/hand_model.hpp"
 #include "lib/pool/pool.hpp"
 
@@ -78,7 +78,7 @@ struct GraspFindings {
 // the net wrench (needs `blocks` built from `g`, as the analysis used).
 // object_pose is the translation to g.object_origin.
 SceneGrasp scene_grasp(const model::HandModel& model, const pool::Grasp& g, int friction_edges,
-                       const grasp::GraspBlocks& blocks, const GraspFindings& findings);
+                       const blocks::GraspBlocks& blocks, const GraspFindings& findings);
 
 // The unit edge directions n + mu d_j (normalized) of the conventions'
 // linearized cone (friction capped as the analysis caps it).

@@ -33,7 +33,7 @@ const pool::Grasp& grasp_named(const std::string& id) {
 }
 
 struct Solved {
-  grasp::GraspBlocks blocks;
+  blocks::GraspBlocks blocks;
   analysis::EquilibriumResult eq;
   render::SceneGrasp scene;
 };
@@ -41,7 +41,7 @@ struct Solved {
 Solved solve(const pool::Grasp& g) {
   const auto& m = test::gripper2f();
   Solved s;
-  grasp::build_grasp_blocks(m, model::resolve_actuation(m, m.parameter_values()), g, household().friction_edges, s.blocks);
+  blocks::build_grasp_blocks(m, model::resolve_actuation(m, m.parameter_values()), g, household().friction_edges, s.blocks);
   s.eq = analysis::analyze_equilibrium(m, s.blocks, {});
   render::GraspFindings f;
   f.equilibrium = &s.eq;
@@ -147,8 +147,8 @@ TEST(RenderScene, SlipHasNoForces) {
   const auto& m = test::gripper2f();
   for (const auto& g : basics().grasps) {
     if (g.id != "slip-low-friction") continue;
-    grasp::GraspBlocks b;
-    grasp::build_grasp_blocks(m, model::resolve_actuation(m, m.parameter_values()), g, basics().friction_edges, b);
+    blocks::GraspBlocks b;
+    blocks::build_grasp_blocks(m, model::resolve_actuation(m, m.parameter_values()), g, basics().friction_edges, b);
     const auto eq = analysis::analyze_equilibrium(m, b, {});
     render::GraspFindings f;
     f.equilibrium = &eq;

@@ -182,8 +182,8 @@ TEST(RenderSvg, SameInputSameBytes) {
 TEST(RenderSvg, LegendHoldsStatusAndEpsilon) {
   const auto& m = test::gripper2f();
   const pool::Grasp& g = shipped_basics().grasps[render::grasp_index(shipped_basics(), "pinch-cyl-r025")];
-  grasp::GraspBlocks b;
-  grasp::build_grasp_blocks(m, model::resolve_actuation(m, m.parameter_values()), g, shipped_basics().friction_edges, b);
+  blocks::GraspBlocks b;
+  blocks::build_grasp_blocks(m, model::resolve_actuation(m, m.parameter_values()), g, shipped_basics().friction_edges, b);
   const double eps = quality::grasp_epsilon(m, g, b).epsilon;
   ASSERT_GT(eps, 0.0);
   const std::string svg = render::grasp_svg(pinch_scene(), 0);

@@ -114,7 +114,7 @@ int run_render(const RenderOptions& o) {
     render::GraspFindings f;
     f.status = pg.status;
     f.epsilon = pg.epsilon;
-    render::SceneGrasp g = render::scene_grasp(m, pg.grasp, 8, grasp::GraspBlocks{}, f);
+    render::SceneGrasp g = render::scene_grasp(m, pg.grasp, 8, blocks::GraspBlocks{}, f);
     g.object_pose = pg.object_pose;
     if (pg.quality) g.numbers.emplace_back("quality", *pg.quality);
     if (object) {
