@@ -69,6 +69,13 @@ add_library(eigenhand_quality quality/gws.cpp quality/strict_closure.cpp quality
 target_include_directories(eigenhand_quality PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_quality PUBLIC eigenhand_core eigenhand_solvers PRIVATE Qhull::qhull_r nlohmann_json::nlohmann_json)
 
+# eigenhand_stiffness: grasp stiffness, compliance, controllable internal forces and manipulability of
+# compliant underactuated grasps about their equilibrium (docs/stiffness.md).
+add_library(eigenhand_stiffness stiffness/contact_stiffness.cpp stiffness/grasp_stiffness.cpp stiffness/stiffness_quality.cpp
+  stiffness/pool_stiffness.cpp stiffness/compliant_equilibrium.cpp stiffness/stiffness_report.cpp)
+target_include_directories(eigenhand_stiffness PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
+target_link_libraries(eigenhand_stiffness PUBLIC eigenhand_analysis eigenhand_quality eigenhand_core PRIVATE nlohmann_json::nlohmann_json)
+
 # eigenhand_geometry: FCL distance queries on the link collision meshes (geometry/shapes.cpp, in eigenhand_core).
 find_package(fcl 0.7 REQUIRED CONFIG)
 add_library(eigenhand_geometry geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/box_triangle_distance.cpp)
@@ -113,13 +120,14 @@ target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry
 # One target per module, also as eigenhand::<module> (the names an installed
 # package exports, cmake/install.cmake), and eigenhand::eigenhand for all.
 set(EIGENHAND_LIBRARIES eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis eigenhand_design
-    eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate PARENT_SCOPE)
-foreach(t io mesh solvers core analysis design quality geometry sim sweep planner validate)
+    eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate eigenhand_stiffness PARENT_SCOPE)
+foreach(t io mesh solvers core analysis design quality geometry sim sweep planner validate stiffness)
   set_target_properties(eigenhand_${t} PROPERTIES EXPORT_NAME ${t})
   add_library(eigenhand::${t} ALIAS eigenhand_${t})
 endforeach()
 add_library(eigenhand_all INTERFACE)
 target_link_libraries(eigenhand_all INTERFACE eigenhand_io eigenhand_mesh eigenhand_solvers eigenhand_core eigenhand_analysis
-  eigenhand_design eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate)
+  eigenhand_design eigenhand_quality eigenhand_geometry eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate
+  eigenhand_stiffness)
 set_target_properties(eigenhand_all PROPERTIES EXPORT_NAME eigenhand)
 add_library(eigenhand::eigenhand ALIAS eigenhand_all)
