@@ -175,3 +175,6 @@ add_dependencies(test_extreme_values eigenhand)
 eigenhand_test(test_input_files_cli robustness/test_input_files_cli.cpp)
 target_compile_definitions(test_input_files_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_input_files_cli eigenhand)
+# Grasp stiffness (lib/stiffness): a hand-derived pinch, the nonlinear compliant equilibrium against K^-1 w,
+# symmetry, definiteness and frame invariance on the shipped pools.
+eigenhand_test(test_stiffness stiffness/test_pinch_stiffness.cpp LIBS eigenhand_stiffness)
