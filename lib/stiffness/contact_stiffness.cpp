@@ -28,9 +28,14 @@ std::vector<ContactStiffness> contact_stiffnesses(const std::string& pool_file, 
                                                   const Eigen::VectorXd& normal_forces,
                                                   const ContactStiffnessSettings& s) {
   std::vector<ContactStiffness> out(g.contacts.size());
+  const double largest = normal_forces.size() ? normal_forces.maxCoeff() : 0.0;
   for (std::size_t i = 0; i < g.contacts.size(); ++i) {
     const pool::Contact& c = g.contacts[i];
     ContactStiffness& k = out[i];
+    if (!(normal_forces[static_cast<Eigen::Index>(i)] > s.inactive_below * largest)) {
+      k.active = false;
+      continue;
+    }
     k.normal = s.source == ContactStiffnessSettings::Source::given
                    ? s.normal
                    : soft_model_normal_stiffness(pool_file, c, normal_forces[static_cast<Eigen::Index>(i)]);

@@ -5,7 +5,8 @@
 // or taken from the soft finger's Hertz or Winkler model under the normal
 // force the contact carries at equilibrium: k_n = dP/d(approach), which for
 // P ~ approach^(3/2) (Hertz) is 3P/(2 approach) and for P ~ approach^2
-// (Winkler) 2P/approach.
+// (Winkler) 2P/approach. A contact that carries no load at equilibrium is
+// left out (inactive).
 #pragma once
 
 #include <vector>
@@ -19,12 +20,18 @@ struct ContactStiffnessSettings {
   Source source = Source::given;
   double normal = 1000.0;         // N/m, with Source::given
   double tangential_ratio = 1.0;  // k_t / k_n
+  // A contact whose equilibrium normal force is at most this times the
+  // grasp's largest is inactive: touching but unloaded, it has no two-sided
+  // stiffness (a unilateral spring at zero load), so it gets none and the
+  // slip check leaves it out.
+  double inactive_below = 1e-6;
 };
 
 struct ContactStiffness {
   double normal = 0.0;      // N/m
   double tangential = 0.0;  // N/m
   double torsional = 0.0;   // N m/rad (soft contacts only)
+  bool active = true;       // carries load at equilibrium (ContactStiffnessSettings::inactive_below)
 };
 
 // k_n = dP/d(approach) of the contact's soft-finger model at load `load` (N),

@@ -37,9 +37,10 @@ double first_negative(double a, double b, double c) {
 }  // namespace
 
 double largest_load(const pool::Grasp& g, const grasp::GraspBlocks& b, const GraspLoad& load,
-                    const Eigen::VectorXd& dlambda) {
+                    const std::vector<ContactStiffness>& contacts, const Eigen::VectorXd& dlambda) {
   double t = kInf;
   for (std::size_t i = 0; i < b.contacts.size(); ++i) {
+    if (!contacts[i].active) continue;
     const grasp::ContactFrame& f = b.contacts[i];
     const pool::Contact& c = g.contacts[i];
     const Eigen::Vector3d& n = f.normal;
@@ -69,7 +70,7 @@ double largest_load(const pool::Grasp& g, const grasp::GraspBlocks& b, const Gra
     if (cc < 0) cc = 0;
     t = std::min(t, first_negative(a, bb, cc));
   }
-  return t;
+  return t + 0.0;  // no -0
 }
 
 StiffnessQuality stiffness_quality(const pool::Grasp& g, const grasp::GraspBlocks& b, const GraspLoad& load,
@@ -78,8 +79,8 @@ StiffnessQuality stiffness_quality(const pool::Grasp& g, const grasp::GraspBlock
   q.min_eigenvalue = k.eigenvalues[0];
   q.rank = k.rank;
   for (int j = 0; j < 6; ++j) {
-    q.slip_plus[static_cast<std::size_t>(j)] = largest_load(g, b, load, k.force_per_wrench.col(j));
-    q.slip_minus[static_cast<std::size_t>(j)] = largest_load(g, b, load, -k.force_per_wrench.col(j));
+    q.slip_plus[static_cast<std::size_t>(j)] = largest_load(g, b, load, k.contacts, k.force_per_wrench.col(j));
+    q.slip_minus[static_cast<std::size_t>(j)] = largest_load(g, b, load, k.contacts, -k.force_per_wrench.col(j));
   }
   return q;
 }

@@ -25,11 +25,11 @@ struct StiffnessQuality {
   double slip(int k) const;
 };
 
-// The contact-row force of contact i at load t along d: inside its cone?
-// Returns the largest t >= 0 for which every contact's force
-// f0 + t df stays inside (0 when one is on its edge and leaving it).
+// The largest t >= 0 for which every active contact's force f0 + t df
+// (contact rows: dlambda) stays inside its cone (0 when one is on its edge
+// and leaving it; +infinity when none ever leaves).
 double largest_load(const pool::Grasp& g, const grasp::GraspBlocks& b, const GraspLoad& load,
-                    const Eigen::VectorXd& dlambda);
+                    const std::vector<ContactStiffness>& contacts, const Eigen::VectorXd& dlambda);
 
 StiffnessQuality stiffness_quality(const pool::Grasp& g, const grasp::GraspBlocks& b, const GraspLoad& load,
                                    const GraspStiffness& k);

@@ -88,6 +88,7 @@ void add_help_examples(CLI::App& app) {
                    "  eigenhand optimize --design my-hand --pool my-pool.yaml --objective reweighted"},
       {"quality", "  eigenhand quality --pool pools/household-2f.yaml --csv quality.csv\n"
                   "  eigenhand quality --pool my-pool.yaml --min-epsilon 0.05 -o pruned.yaml"},
+      {"stiffness", "  eigenhand stiffness --pool pools/household-2f.yaml --grasp pencil-01 --json stiffness.json"},
       {"simulate", "  eigenhand simulate --object pools/objects/mug.obj --candidate 0 -n 20 --json grasp.json\n"
                    "  eigenhand simulate --object my-object.obj --position 0 0.1 0.05 --rpy 0 0 0 --trace trace.csv"},
       {"candidates", "  eigenhand candidates --object pools/objects/mug.obj -n 100 -o mug-pool.yaml\n"

@@ -14,6 +14,7 @@ Runner add_pool_command(CLI::App& app);
 Runner add_optimize_command(CLI::App& app);
 Runner add_contact_command(CLI::App& app);
 Runner add_quality_command(CLI::App& app);
+Runner add_stiffness_command(CLI::App& app);
 Runner add_simulate_command(CLI::App& app);
 Runner add_candidates_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   runners[optimize] = eigenhand::cli::add_optimize_command(*optimize);
   if (CLI::App* pool = app.add_subcommand("pool", "Build grasp pools (build-planar: close the fingers on planar objects); see 'pool --help'")) runners[pool] = eigenhand::cli::add_pool_command(*pool);
   if (CLI::App* quality = app.add_subcommand("quality", "Grasp wrench space epsilon and volume of every grasp of a pool (thesis §2.1.3); prune below an epsilon")) runners[quality] = eigenhand::cli::add_quality_command(*quality);
+  if (CLI::App* stiffness = app.add_subcommand("stiffness", "Grasp stiffness, compliance, controllable internal forces and manipulability of the stable grasps of a pool")) runners[stiffness] = eigenhand::cli::add_stiffness_command(*stiffness);
   if (CLI::App* simulate = app.add_subcommand("simulate", "Close the hand on an object quasistatically (thesis Algorithm 2); dump the posture trace")) runners[simulate] = eigenhand::cli::add_simulate_command(*simulate);
   if (CLI::App* candidates = app.add_subcommand("candidates", "Candidate grasps of objects (thesis Figure 6.2), each closed and judged; pools + Table 6.1")) runners[candidates] = eigenhand::cli::add_candidates_command(*candidates);
   if (CLI::App* sweep = app.add_subcommand("sweep", "Design sweep over a grid of design parameters, every candidate re-closed (thesis §6.4.1, Fig. 6.4)")) runners[sweep] = eigenhand::cli::add_sweep_command(*sweep);
