@@ -177,4 +177,5 @@ target_compile_definitions(test_input_files_cli PRIVATE EIGENHAND_BINARY="$<TARG
 add_dependencies(test_input_files_cli eigenhand)
 # Grasp stiffness (lib/stiffness): a hand-derived pinch, the nonlinear compliant equilibrium against K^-1 w,
 # symmetry, definiteness and frame invariance on the shipped pools.
-eigenhand_test(test_stiffness stiffness/test_pinch_stiffness.cpp stiffness/test_stiffness_nonlinear.cpp LIBS eigenhand_stiffness)
+eigenhand_test(test_stiffness stiffness/test_pinch_stiffness.cpp stiffness/test_stiffness_nonlinear.cpp
+  stiffness/test_stiffness_properties.cpp LIBS eigenhand_stiffness)
