@@ -178,4 +178,6 @@ add_dependencies(test_input_files_cli eigenhand)
 # Grasp stiffness (lib/stiffness): a hand-derived pinch, the nonlinear compliant equilibrium against K^-1 w,
 # symmetry, definiteness and frame invariance on the shipped pools.
 eigenhand_test(test_stiffness stiffness/test_pinch_stiffness.cpp stiffness/test_stiffness_nonlinear.cpp
-  stiffness/test_stiffness_properties.cpp LIBS eigenhand_stiffness)
+  stiffness/test_stiffness_properties.cpp stiffness/test_stiffness_cli.cpp LIBS eigenhand_stiffness nlohmann_json::nlohmann_json)
+target_compile_definitions(test_stiffness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_stiffness eigenhand)
