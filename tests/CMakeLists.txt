@@ -181,3 +181,5 @@ eigenhand_test(test_stiffness stiffness/test_pinch_stiffness.cpp stiffness/test_
   stiffness/test_stiffness_properties.cpp stiffness/test_stiffness_cli.cpp LIBS eigenhand_stiffness nlohmann_json::nlohmann_json)
 target_compile_definitions(test_stiffness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_stiffness eigenhand)
+# K against the object's displacement in MuJoCo under a small force (the export and MuJoCo 2.2 of lib/validate).
+eigenhand_test(test_stiffness_mujoco stiffness/test_stiffness_mujoco.cpp LIBS eigenhand_stiffness eigenhand_validate)
