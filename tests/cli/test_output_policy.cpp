@@ -151,6 +151,8 @@ TEST_F(OutputPolicy, EveryCommandsOutputFlagsRefuseTheSameBadPaths) {
       "quality --pool " + pool + " -q --json OUT",
       "quality --pool " + pool + " -q --csv OUT",
       "quality --pool " + pool + " -q --min-epsilon 0.01 -o OUT",
+      "stiffness --pool " + pool + " -q --json OUT",
+      "stiffness --pool " + pool + " -q --csv OUT",
       "pool build-planar --objects " + kData + "/pools/objects/household-2f.yaml -q -o OUT",
       "simulate -q --candidate 0 -n 4 --json OUT",
       "simulate -q --candidate 0 -n 4 --trace OUT",
