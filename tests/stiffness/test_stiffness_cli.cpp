@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "lib/stiffness/pool_stiffness.hpp"
@@ -141,4 +142,52 @@ TEST(ContactModelStiffness, IsTheSlopeOfTheModelsLoadApproachCurve) {
     }
     EXPECT_EQ(stiffness::soft_model_normal_stiffness(p.file, c, 0.0), 0.0);
   }
+}
+
+// The candidates' CSV carries each stable candidate's stiffness quality
+// (smallest eigenvalue of K, scaled metric, about its final QP): the same as
+// `eigenhand stiffness` finds for the pool the candidates wrote, analysed at
+// the design's actuator force (the closing's final QP is that pool analysis).
+TEST_F(StiffnessCli, CandidatesCsvHasTheStiffnessOfEachStableCandidate) {
+  const std::string sdm = test::data("designs/sdm4f");
+  const std::string cpool = dir.file("c.yaml"), ccsv = dir.file("c.csv"), scsv = dir.file("s.csv");
+  auto r = test::run("candidates -q --threads 1 --design " + sdm + " --object " + test::data("pools/objects/glass.obj") +
+                     " -n 12 -o " + cpool + " --csv " + ccsv);
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = test::run("stiffness -q --design " + sdm + " --pool " + cpool + " --tendon-force 5 --csv " + scsv);
+  ASSERT_EQ(r.code, 0) << r.output;
+  auto rows = [](const std::string& text) {
+    std::vector<std::vector<std::string>> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      std::vector<std::string> f;
+      bool quoted = false;
+      std::string cur;
+      for (char ch : line) {
+        if (ch == '"') quoted = !quoted;
+        else if (ch == ',' && !quoted) { f.push_back(cur); cur.clear(); }
+        else cur += ch;
+      }
+      f.push_back(cur);
+      out.push_back(f);
+    }
+    return out;
+  };
+  const auto cand = rows(slurp(ccsv)), stiff = rows(slurp(scsv));
+  ASSERT_EQ(cand[0].back(), "stiffness");
+  std::map<std::string, std::string> by_id;  // id -> min_eigenvalue
+  for (std::size_t i = 1; i < stiff.size(); ++i) by_id[stiff[i][0]] = stiff[i][3];
+  int stable = 0;
+  for (std::size_t i = 1; i < cand.size(); ++i) {
+    const std::string& id = cand[i][2];
+    if (cand[i][7] != "stable") {
+      EXPECT_EQ(cand[i].back(), "") << id;
+      continue;
+    }
+    ++stable;
+    ASSERT_TRUE(by_id.count(id)) << id;
+    const double a = std::stod(cand[i].back()), b = std::stod(by_id[id]);
+    EXPECT_NEAR(a, b, 1e-8 * std::abs(b)) << id;
+  }
+  EXPECT_GE(stable, 2);
 }

@@ -4,6 +4,8 @@
 // a CSV of every candidate (misses included) and a per-object table in the
 // form of the thesis' Table 6.1 (#G, %G, time).
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -14,6 +16,7 @@
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/pool_writer.hpp"
+#include "lib/stiffness/pool_stiffness.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/closing_options.hpp"
@@ -48,19 +51,28 @@ const char* axis_name(int axis, int sign) {
 
 std::string csv_header() {
   return "object,index,id,approach,roll,u,v,outcome,contacts,max_unbalance,final_unbalance,epsilon,actuation,advance,"
-         "start_object_pose,closing_object_pose\n";
+         "start_object_pose,closing_object_pose,stiffness\n";
 }
 
-std::string csv_rows(const std::string& object, const std::vector<sim::CandidateResult>& rs) {
+// stiffness: the smallest eigenvalue of the grasp stiffness in the scaled
+// metric, N/m (lib/stiffness, docs/stiffness.md: contacts 1000 N/m, tendon
+// at constant tension), about the final QP; empty unless that QP is stable.
+std::string csv_rows(const model::HandModel& m, int friction_edges, const std::string& object,
+                     const std::vector<sim::CandidateResult>& rs) {
   std::ostringstream o;
   for (const auto& r : rs) {
     const auto& c = r.closing;
+    double stiffness = std::numeric_limits<double>::quiet_NaN();
+    if (!r.miss && c.final_qp.status == analysis::GraspStatus::stable)
+      stiffness = stiffness::candidate_stiffness_quality(m, sim::closing_grasp(c, r.object_origin, "", object),
+                                                         friction_edges, c.final_qp, {}, {});
     o << object << "," << r.start.index << "," << object << "-" << r.start.index << ","
       << axis_name(r.start.axis, r.start.sign) << "," << r.start.roll << "," << num(r.start.u) << "," << num(r.start.v)
       << "," << outcome_text(r) << "," << (r.miss ? 0 : c.contacts.size()) << ","
       << (r.miss ? "" : num(c.max_unbalance)) << "," << (r.miss ? "" : num(c.final_unbalance)) << ","
       << (r.miss ? "" : num(c.epsilon)) << "," << (r.miss ? "" : num(c.actuation)) << "," << num(r.advance) << ",\""
-      << pose_text(r.start.object_pose) << "\",\"" << pose_text(r.object_pose) << "\"\n";
+      << pose_text(r.start.object_pose) << "\",\"" << pose_text(r.object_pose) << "\","
+      << (std::isnan(stiffness) ? "" : num(stiffness)) << "\n";
   }
   return o.str();
 }
@@ -149,7 +161,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
     std::snprintf(line, sizeof line, "%-10s %6d %5d %5d %7d %5.1f%% %9.2f %8.2f\n", name.c_str(), o.count, miss, g,
                   stable, g ? 100.0 * stable / g : 0.0, secs, 1e3 * secs / o.count);
     table << line;
-    csv += csv_rows(name, rs);
+    csv += csv_rows(m, s.closing.friction_edges, name, rs);
     if (!o.output.empty()) {
       const std::string path =
           o.objects.size() == 1 ? o.output : (fs::path(o.output) / (m.name + "-" + name + ".yaml")).string();
