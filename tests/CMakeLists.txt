@@ -209,3 +209,11 @@ endif()
 add_test(NAME viewer_browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view/test_viewer_browser.py
   $<TARGET_FILE:eigenhand> ${CMAKE_SOURCE_DIR})
 set_tests_properties(viewer_browser PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+# Grasp stiffness (lib/stiffness): a hand-derived pinch, the nonlinear compliant equilibrium against K^-1 w,
+# symmetry, definiteness and frame invariance on the shipped pools.
+eigenhand_test(test_stiffness stiffness/test_pinch_stiffness.cpp stiffness/test_stiffness_nonlinear.cpp
+  stiffness/test_stiffness_properties.cpp stiffness/test_stiffness_cli.cpp LIBS eigenhand_stiffness nlohmann_json::nlohmann_json)
+target_compile_definitions(test_stiffness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_stiffness eigenhand)
+# K against the object's displacement in MuJoCo under a small force (the export and MuJoCo 2.2 of lib/validate).
+eigenhand_test(test_stiffness_mujoco stiffness/test_stiffness_mujoco.cpp LIBS eigenhand_stiffness eigenhand_validate)

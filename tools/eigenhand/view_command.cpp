@@ -62,7 +62,7 @@ std::vector<std::size_t> chosen_grasps(const pool::Pool& p, const std::vector<st
 analysis::EquilibriumSettings equilibrium_settings(const ViewOptions& o) {
   analysis::EquilibriumSettings e;
   if (o.tendon_force >= 0) e.tendon_force = o.tendon_force;
-  e.backend = o.backend == "ipopt" ? analysis::Backend::ipopt : analysis::Backend::active_set;
+  e.backend = o.backend == "ipopt" ? solvers::Backend::ipopt : solvers::Backend::active_set;
   return e;
 }
 
