@@ -84,9 +84,10 @@ target_link_libraries(eigenhand_core PRIVATE ${TINYXML_LIBRARY})
 target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PRIVATE fcl urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 
 # eigenhand_sim: quasistatic closing (thesis Algorithm 2) and candidate grasps.
-add_library(eigenhand_sim sim/closing.cpp sim/candidates.cpp)
+add_library(eigenhand_sim sim/closing.cpp sim/candidates.cpp
+  sim/object_mesh.cpp sim/simulate_run.cpp sim/simulate_report.cpp sim/candidates_run.cpp sim/candidates_report.cpp)
 target_include_directories(eigenhand_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality)
+target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json)
 
 # eigenhand_sweep: design-parameter grid sweeps over candidate grasps (thesis §6.4.1).
 add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp)

@@ -3,17 +3,14 @@
 // as eigenhand-pool/1 pools with each grasp's closing outcome as a comment,
 // a CSV of every candidate (misses included) and a per-object table in the
 // form of the thesis' Table 6.1 (#G, %G, time).
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <thread>
 
-#include "lib/geometry/shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
-#include "lib/pool/pool_writer.hpp"
+#include "lib/sim/candidates_run.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/closing_options.hpp"
@@ -33,61 +30,6 @@ struct CandidatesOptions {
   std::vector<double> approach, closing_axis;
   bool quiet = false, force = false;
 };
-
-
-
-std::string outcome_text(const sim::CandidateResult& r) {
-  if (r.miss) return "miss";
-  return to_string(r.closing.status);
-}
-
-const char* axis_name(int axis, int sign) {
-  static const char* names[] = {"-x", "+x", "-y", "+y", "-z", "+z"};
-  return names[2 * axis + (sign > 0 ? 1 : 0)];
-}
-
-std::string csv_header() {
-  return "object,index,id,approach,roll,u,v,outcome,contacts,max_unbalance,final_unbalance,epsilon,actuation,advance,"
-         "start_object_pose,closing_object_pose\n";
-}
-
-std::string csv_rows(const std::string& object, const std::vector<sim::CandidateResult>& rs) {
-  std::ostringstream o;
-  for (const auto& r : rs) {
-    const auto& c = r.closing;
-    o << object << "," << r.start.index << "," << object << "-" << r.start.index << ","
-      << axis_name(r.start.axis, r.start.sign) << "," << r.start.roll << "," << num(r.start.u) << "," << num(r.start.v)
-      << "," << outcome_text(r) << "," << (r.miss ? 0 : c.contacts.size()) << ","
-      << (r.miss ? "" : num(c.max_unbalance)) << "," << (r.miss ? "" : num(c.final_unbalance)) << ","
-      << (r.miss ? "" : num(c.epsilon)) << "," << (r.miss ? "" : num(c.actuation)) << "," << num(r.advance) << ",\""
-      << pose_text(r.start.object_pose) << "\",\"" << pose_text(r.object_pose) << "\"\n";
-  }
-  return o.str();
-}
-
-std::string render_pool_text(const model::HandModel& m, const std::string& object, const std::string& object_file,
-                             const std::vector<sim::CandidateResult>& rs, const std::string& command, int friction_edges) {
-  pool::Pool p;
-  p.design = m.name;
-  p.friction_edges = friction_edges;  // the cones the closing's QPs used
-  pool::PoolWriteOptions wo;
-  for (const auto& r : rs) {
-    if (!sim::touched(r)) continue;
-    const pool::Grasp g = sim::closing_grasp(r.closing, r.object_origin, object + "-" + std::to_string(r.start.index), object);
-    p.grasps.push_back(g);
-    wo.grasp_comments.push_back(g.id + ": closing " + outcome_text(r) + "; max unbalance " +
-                                num(r.closing.max_unbalance) + " N, final " + num(r.closing.final_unbalance) +
-                                " N, epsilon " + num(r.closing.epsilon) + "; approach " +
-                                axis_name(r.start.axis, r.start.sign) + " roll " + std::to_string(r.start.roll) +
-                                "; object pose " + pose_text(r.object_pose));
-  }
-  if (p.grasps.empty()) return "";
-  wo.header = "GENERATED FILE, do not edit by hand: made by\n    " + command + "\n" + "candidate grasps of " +
-              object_file + " closed quasistatically (thesis Algorithm 2): every candidate\n" +
-              "that touched the object, at its final posture and contacts; the comment above each grasp gives\n" +
-              "its closing outcome (the pool's own analysis, `eigenhand analyze`, re-solves the final QP).";
-  return pool::render_pool(p, m, wo);
-}
 
 int run_candidates(const CandidatesOptions& o, const std::string& command) {
   if (o.objects.empty()) throw std::invalid_argument("give at least one --object");
@@ -110,9 +52,11 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
     plan.folder("--output", o.output, files);
   }
   if (one || !o.csv.empty()) plan.file("--csv", csv_path);
-  const std::vector<double> values = m.parameter_values();
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
-  sim::CandidateSettings s;
+  sim::CandidatesRequest req;
+  req.object_files = o.objects;
+  req.object = object_mesh_options(o.common.allow_open_mesh, o.common.units.metres());
+  req.command = command;
+  sim::CandidateSettings& s = req.settings;
   s.count = o.count;
   s.threads = o.threads;
   s.margin = o.margin;
@@ -120,52 +64,27 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   if (!o.approach.empty()) s.approach = Eigen::Vector3d(o.approach[0], o.approach[1], o.approach[2]);
   if (!o.closing_axis.empty())
     s.closing_axis = Eigen::Vector3d(o.closing_axis[0], o.closing_axis[1], o.closing_axis[2]);
-  std::string why;
-  if (!s.IsValid(&why)) throw std::invalid_argument(why);
-  std::vector<geometry::Mesh> meshes;
-  for (const auto& f : o.objects) meshes.push_back(load_object(f, o.common.allow_open_mesh, o.common.units.metres()));
+  std::unique_ptr<Progress> progress;
+  req.object_begin = [&](std::size_t k) { progress = std::make_unique<Progress>("candidates " + object_name(o.objects[k]), o.quiet); };
+  req.progress = [&](std::size_t d, std::size_t t) { progress->update(d, t); };
+  req.object_end = [&](std::size_t) { progress->finish(); };
+  const sim::CandidatesOutcome out = sim::run_candidate_grasps(m, req);
 
-  std::ostringstream table;
-  table << "design " << m.name << ", " << o.count << " candidates per object, " << s.threads << " thread(s)\n";
-  table << "object      #cand  miss    #G  stable     %G  time (s)  ms/cand\n";
-  std::string csv = csv_header();
   std::vector<std::pair<std::string, std::string>> pools;  // path, text
-  for (std::size_t k = 0; k < o.objects.size(); ++k) {
-    const std::string name = cli::object_name(o.objects[k]);
-    const geometry::CollisionMesh object(meshes[k]);
-    Progress progress("candidates " + name, o.quiet);
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto rs =
-        sim::run_candidates(m, values, hand, object, s, [&](std::size_t d, std::size_t t) { progress.update(d, t); });
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    progress.finish();
-    int miss = 0, g = 0, stable = 0;
-    for (const auto& r : rs) {
-      miss += r.miss;
-      g += sim::touched(r);
-      stable += !r.miss && sim::is_stable(r.closing.status);
-    }
-    char line[160];
-    std::snprintf(line, sizeof line, "%-10s %6d %5d %5d %7d %5.1f%% %9.2f %8.2f\n", name.c_str(), o.count, miss, g,
-                  stable, g ? 100.0 * stable / g : 0.0, secs, 1e3 * secs / o.count);
-    table << line;
-    csv += csv_rows(name, rs);
-    if (!o.output.empty()) {
-      const std::string path =
-          o.objects.size() == 1 ? o.output : (fs::path(o.output) / (m.name + "-" + name + ".yaml")).string();
-      const std::string text = render_pool_text(m, name, o.objects[k], rs, command, s.closing.friction_edges);
-      if (text.empty())
-        std::cerr << "candidates: no candidate touched " << o.objects[k] << "; no pool written for it\n";
+  if (!o.output.empty())
+    for (const sim::ObjectCandidates& c : out.objects) {
+      const std::string path = one ? o.output : (fs::path(o.output) / (m.name + "-" + c.name + ".yaml")).string();
+      if (c.pool_text.empty())
+        std::cerr << "candidates: no candidate touched " << c.file << "; no pool written for it\n";
       else
-        pools.emplace_back(path, text);
+        pools.emplace_back(path, c.pool_text);
     }
-  }
   // Everything rendered: now publish, all files together.
   for (const auto& [path, text] : pools) plan.put(path, text);
-  if (!csv_path.empty()) plan.put(csv_path, csv);
+  if (!csv_path.empty()) plan.put(csv_path, out.csv);
   plan.publish();
   if (!o.quiet) {
-    std::cout << table.str();
+    std::cout << out.table;
     for (const auto& pp : pools) std::cout << "wrote " << pp.first << "\n";
     if (!csv_path.empty()) std::cout << "wrote " << csv_path << "\n";
   }

@@ -8,6 +8,7 @@
 
 #include "lib/geometry/mesh_closure.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/json_values.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
@@ -85,25 +86,16 @@ std::map<std::string, double> parse_overrides(const std::vector<std::string>& it
   return out;
 }
 
+sim::ObjectMeshOptions object_mesh_options(bool allow_open, double scale) {
+  sim::ObjectMeshOptions o;
+  o.allow_open = allow_open;
+  o.scale = scale;
+  o.warn = [](const std::string& w) { std::cerr << "warning: " << w << "\n"; };
+  return o;
+}
+
 geometry::Mesh load_object(const std::string& path, bool allow_open, double scale) {
-  geometry::Mesh m = geometry::load_mesh(path);
-  geometry::scale_mesh(m, scale);
-  const Eigen::Vector3d size = m.vertices.colwise().maxCoeff() - m.vertices.colwise().minCoeff();
-  if (!(size.minCoeff() > 0)) throw io::InputError(path, 0, "the object mesh is flat (its bounding box has no volume)");
-  const geometry::MeshClosure closure = geometry::mesh_closure(m);
-  const std::string problem = geometry::closure_problem(closure);
-  if (problem.empty()) return m;
-  if (!allow_open)
-    throw io::InputError(path, 0, "object mesh: " + problem +
-                                      ": it does not bound a solid the right way round (close and orient it, or pass "
-                                      "--allow-open-mesh to use it as it is)");
-  // The closing's distance queries need only triangles; what needs a solid does not hold.
-  std::cerr << "warning: " << path << ": object mesh: " << problem << "; used as it is (--allow-open-mesh): "
-            << (closure.closed() ? "contact normals taken from it point into the object"
-                                 : "the closing still runs on its triangles, but its volume, and what depends on it "
-                                   "(the object's mass and centre in validation), is not defined")
-            << "\n";
-  return m;
+  return sim::load_object_mesh(path, object_mesh_options(allow_open, scale));
 }
 
 void add_allow_open_mesh_flag(CLI::App& app, bool& allow_open) {
@@ -113,15 +105,6 @@ void add_allow_open_mesh_flag(CLI::App& app, bool& allow_open) {
 }
 
 
-nlohmann::ordered_json pose_json(const Eigen::Isometry3d& T) {
-  Eigen::Quaterniond q(T.linear());
-  if (q.w() < 0) q.coeffs() = -q.coeffs();
-  const Eigen::Vector3d p = T.translation();
-  nlohmann::ordered_json j;
-  j["position"] = {p.x(), p.y(), p.z()};
-  j["quaternion_wxyz"] = {q.w(), q.x(), q.y(), q.z()};
-  return j;
-}
-
+nlohmann::ordered_json pose_json(const Eigen::Isometry3d& T) { return io::pose_json(T); }
 
 }  // namespace eigenhand::cli

@@ -15,6 +15,7 @@
 #include "lib/geometry/mesh.hpp"
 #include "lib/model/hand_model.hpp"
 #include "lib/sim/candidates.hpp"
+#include "lib/sim/object_mesh.hpp"
 
 namespace eigenhand::cli {
 
@@ -42,11 +43,9 @@ void add_closing_flags(CLI::App& app, ClosingOptions& o);
 // Parses --set NAME=VALUE items (std::invalid_argument on a malformed one).
 std::map<std::string, double> parse_overrides(const std::vector<std::string>& items);
 
-// Loads an object mesh (io::InputError naming the file) and refuses one with
-// no volume-enclosing triangles, and one that is open or wound inside out
-// (lib/geometry/mesh_closure.hpp) unless allow_open, which prints a warning
-// on stderr instead.
-// `scale` (metres per mesh unit, ObjectUnits::metres) is applied first.
+// How commands load object meshes (sim::load_object_mesh): `scale` is
+// ObjectUnits::metres; warnings go to stderr as "warning: ...".
+sim::ObjectMeshOptions object_mesh_options(bool allow_open, double scale);
 geometry::Mesh load_object(const std::string& path, bool allow_open = false, double scale = 1.0);
 
 // The --allow-open-mesh flag, for commands that read object meshes.

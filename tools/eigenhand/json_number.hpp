@@ -1,12 +1,10 @@
-// A number for a JSON report: finite as is, NaN or infinity as null (JSON has
-// neither, and a reader should see "no value", not a parse error).
+// A number for a JSON report: finite as is, NaN or infinity as null (lib/io/json_values.hpp).
 #pragma once
 
-#include <cmath>
-#include <nlohmann/json.hpp>
+#include "lib/io/json_values.hpp"
 
 namespace eigenhand::cli {
 
-inline nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+using io::json_number;
 
 }  // namespace eigenhand::cli
