@@ -105,6 +105,12 @@ endif()
 # Quasistatic closing (Algorithm 2), geometry queries, candidates.
 eigenhand_test(test_sim sim/test_closing.cpp sim/test_candidates.cpp sim/test_collision.cpp geometry/test_box_distance.cpp LIBS eigenhand_sim)
 eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
+# The commands' library pipelines (simulate, candidates, sweep, planar pools, plan, validate): what each
+# returns against what the CLI writes for the same input, values known without the code, and bad input.
+eigenhand_test(test_pipelines sim/test_sim_pipelines.cpp
+  LIBS eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate nlohmann_json::nlohmann_json)
+target_compile_definitions(test_pipelines PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_pipelines eigenhand)
 eigenhand_test(test_sweep_cli cli/test_sweep_cli.cpp LIBS eigenhand_io)
 target_compile_definitions(test_sweep_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_sweep_cli eigenhand)
