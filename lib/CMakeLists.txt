@@ -90,7 +90,8 @@ target_include_directories(eigenhand_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOUR
 target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json)
 
 # eigenhand_sweep: design-parameter grid sweeps over candidate grasps (thesis §6.4.1).
-add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp)
+add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp
+  sweep/sweep_run.cpp)
 target_include_directories(eigenhand_sweep PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt)

@@ -170,4 +170,71 @@ std::string search_json(const SweepSpec& spec, const SearchResult& r, const Swee
   return io::shortest_json_numbers(j.dump(2)) + "\n";
 }
 
+namespace {
+
+std::string round_trip(double v) { return io::format_round_trip(v); }
+
+std::string cell_text(const SweepSpec& spec, int cell) {
+  std::string t;
+  const auto v = spec.cell_values(cell);
+  for (std::size_t k = 0; k < v.size(); ++k) t += (k ? ", " : "") + spec.axes[k].parameter + " " + round_trip(v[k]);
+  return t;
+}
+
+}  // namespace
+
+std::string sweep_start_text(const SweepSpec& spec, const std::string& spec_file, int threads, int ranks) {
+  int total = 0;
+  for (const auto& ob : spec.objects) total += ob.count;
+  std::ostringstream t;
+  t << "sweep " << spec_file << ": " << spec.cells() << " cells x " << total << " candidates (" << spec.objects.size()
+    << " objects), " << threads << " thread(s)" << (ranks > 0 ? " x " + std::to_string(ranks) + " ranks" : std::string())
+    << "\n";
+  return t.str();
+}
+
+std::string sweep_share_text(const SweepRun& run, const std::string& cells_dir, double seconds) {
+  char line[64];
+  std::snprintf(line, sizeof line, " in %.1f s\n", seconds);
+  return "rank 0: " + std::to_string(run.computed) + " cells computed, " + std::to_string(run.resumed) + " resumed from " +
+         cells_dir + line;
+}
+
+std::string sweep_summary_text(const SweepSpec& spec, const std::vector<CellResult>& cells, const SweepSummary& s) {
+  std::ostringstream t;
+  t << "cells: " << spec.cells() << ", failed: " << s.failed << "\n";
+  if (s.best >= 0)
+    t << "best overall: cell " << s.best << " (" << cell_text(spec, s.best) << "), average normalized "
+      << round_trip(s.average[static_cast<std::size_t>(s.best)]) << "\n";
+  for (std::size_t k = 0; k < spec.objects.size(); ++k) {
+    const int c = s.best_per_object[k];
+    if (c < 0) continue;
+    t << "best for " << spec.objects[k].name << ": cell " << c << " (" << cell_text(spec, c) << "), "
+      << cells[static_cast<std::size_t>(c)].objects[k].stable << " stable of "
+      << cells[static_cast<std::size_t>(c)].objects[k].candidates << "\n";
+  }
+  if (spec.axes.size() == 2 && spec.axes[0].parameter == "torque_ratio" && spec.axes[1].parameter == "stiffness_ratio")
+    t << "the thesis' best (§6.4.1): torque_ratio 0.6, stiffness_ratio 0.3\n";
+  return t.str();
+}
+
+std::string search_evaluation_text(const SearchEvaluation& e) {
+  std::ostringstream t;
+  t << "search " << e.stage << " #" << e.cell.cell << ":";
+  for (double v : e.x) t << " " << round_trip(v);
+  t << "  objective " << round_trip(e.objective) << ", average " << round_trip(e.average) << "\n";
+  return t.str();
+}
+
+std::string search_summary_text(const SearchResult& r, const SweepSummary& s) {
+  if (r.best_average < 0) return "";
+  const auto& b = r.evaluations[static_cast<std::size_t>(r.best_average)];
+  std::ostringstream t;
+  t << "search (" << r.message << "): best average " << round_trip(b.average) << " at";
+  for (std::size_t k = 0; k < b.x.size(); ++k) t << " " << r.parameters[k] << " " << round_trip(b.x[k]);
+  if (s.best >= 0) t << "; the grid's best cell: " << round_trip(s.average[static_cast<std::size_t>(s.best)]);
+  t << "\n";
+  return t.str();
+}
+
 }  // namespace eigenhand::sweep

@@ -34,4 +34,17 @@ std::string sweep_json(const SweepSpec& spec, const std::vector<CellResult>& cel
 std::string search_csv(const SweepSpec& spec, const SearchResult& r);
 std::string search_json(const SweepSpec& spec, const SearchResult& r, const SweepSummary& s);
 
+// The lines a sweep prints as it goes. Start: "sweep SPEC: N cells x M
+// candidates (K objects), T thread(s)[ x R ranks]" (ranks 0: one process).
+std::string sweep_start_text(const SweepSpec& spec, const std::string& spec_file, int threads, int ranks);
+// "rank 0: C cells computed, R resumed from DIR in S s".
+std::string sweep_share_text(const SweepRun& run, const std::string& cells_dir, double seconds);
+// The cell count, the failures, the best cell overall and per object (and,
+// for the thesis' torque x stiffness grid, the thesis' own best).
+std::string sweep_summary_text(const SweepSpec& spec, const std::vector<CellResult>& cells, const SweepSummary& s);
+// One search evaluation: stage, index, point, objective and average.
+std::string search_evaluation_text(const SearchEvaluation& e);
+// The search's best average beside the grid's best ("" if none).
+std::string search_summary_text(const SearchResult& r, const SweepSummary& s);
+
 }  // namespace eigenhand::sweep
