@@ -45,6 +45,7 @@ add_library(eigenhand_analysis
   analysis/pool_analysis.cpp
   analysis/report.cpp
   analysis/form_closure.cpp
+  analysis/planar_pool_build.cpp
 )
 target_include_directories(eigenhand_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_analysis PUBLIC eigenhand_core eigenhand_solvers Threads::Threads

@@ -1,22 +1,12 @@
 // eigenhand pool build-planar: a grasp pool from planar objects, by closing
 // the fingers of a planar hand on each placement (lib/pool/planar_builder),
 // keeping the form-closed grasps (lib/analysis/form_closure).
-#include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <set>
-#include <sstream>
 
-#include "lib/analysis/form_closure.hpp"
-#include "lib/grasp/grasp_blocks.hpp"
-#include "lib/io/atomic_file.hpp"
+#include "lib/analysis/planar_pool_build.hpp"
 #include "lib/io/output_plan.hpp"
-#include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
-#include "lib/pool/planar_builder.hpp"
-#include "lib/pool/pool_writer.hpp"
-#include "lib/pool/transpose.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
 
@@ -31,119 +21,25 @@ struct BuildPlanarOptions {
   int friction_edges = 8;
 };
 
-std::string describe(const pool::PlanarGrasp& g) {
-  std::string s = g.pinch ? "fingertip pinch" : "envelope";
-  s += g.palm ? ", palm contact" : ", no palm contact";
-  s += ", " + std::to_string(g.grasp.contacts.size()) + " contacts";
-  return s;
-}
-
-std::string residual_text(double r) {
-  if (r < 1e-12) return "< 1e-12";  // rounding noise: not worth printing digits that vary by platform
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.3g", r);
-  return buf;
-}
-
 int run_build_planar(const BuildPlanarOptions& o) {
   const model::HandModel m = load_hand(o.design, {}, o.package_path);
   io::OutputPlan plan("pool build-planar");
   plan_design_inputs(plan, o.design, m);
   plan.input("--objects", o.objects);
   plan.file("--output", o.output);
-  const pool::PlanarObjects objects = pool::load_planar_objects(o.objects);
-  const std::vector<pool::PlanarGrasp> built = pool::build_planar_grasps(m, objects);
-  const pool::TransposeMap tmap = o.transpose ? pool::transpose_map(m) : pool::TransposeMap{};
-
-  const model::ResolvedActuation act = model::resolve_actuation(m, m.parameter_values());
-  grasp::GraspBlocks blocks;
-  pool::Pool out;
-  out.file = o.output;
-  out.design = m.name;
-  out.friction_edges = o.friction_edges;
-  pool::PoolWriteOptions wo;
-  std::ostringstream rejected, open;
-  int n_rejected = 0, n_open = 0, n_pinch = 0, n_envelope = 0, n_palm = 0;
-  for (const pool::PlanarGrasp& g : built) {
-    const std::string where = objects.file + ":" + std::to_string(g.line) + ": " + g.grasp.id;
-    if (!g.closed) {
-      ++n_rejected;
-      rejected << "  " << where << ": " << g.reason << "\n";
-      continue;
-    }
-    grasp::build_grasp_blocks(m, act, g.grasp, o.friction_edges, blocks);
-    double residual = 0;
-    const bool closed = analysis::equilibrium_feasible(m, blocks, &residual);
-    if (!closed) {
-      ++n_open;
-      open << "  " << where << ": " << describe(g) << "; least ||W G y|| with sum(nu) = 1 is " << residual_text(residual) << "\n";
-      if (!o.keep_all) continue;
-    }
-    (g.pinch ? n_pinch : n_envelope) += 1;
-    n_palm += g.palm;
-    out.grasps.push_back(g.grasp);
-    wo.grasp_comments.push_back(g.grasp.id + ": " + describe(g) + "; " + (closed ? "form-closed" : "NOT form-closed") +
-                                " (residual " + residual_text(residual) + "); placement " + objects.file + ":" +
-                                std::to_string(g.line));
-  }
-  const std::size_t n_kept = out.grasps.size();
-  int n_transposed_open = 0;
-  if (o.transpose) {
-    std::set<std::string> ids;
-    for (const auto& g : out.grasps) ids.insert(g.id);
-    for (std::size_t i = 0; i < n_kept; ++i) {
-      pool::Grasp t = pool::transpose_grasp(tmap, out.grasps[i]);
-      if (!ids.insert(t.id).second)
-        throw io::InputError(objects.file, out.grasps[i].line, "the transpose of '" + out.grasps[i].id + "' would reuse the id '" + t.id + "'");
-      grasp::build_grasp_blocks(m, act, t, o.friction_edges, blocks);
-      double residual = 0;
-      if (!analysis::equilibrium_feasible(m, blocks, &residual)) ++n_transposed_open;
-      wo.grasp_comments.push_back(t.id + ": transpose of " + out.grasps[i].id + " (residual " + residual_text(residual) + ")");
-      out.grasps.push_back(std::move(t));
-    }
-  }
-
-  std::ostringstream report;
-  report << "pool build-planar: " << built.size() << " placements of " << objects.objects.size() << " objects in " << objects.file
-         << "\n";
-  report << "closings rejected (dropped): " << n_rejected << "\n" << rejected.str();
-  report << "not form-closed (" << (o.keep_all ? "kept, --keep-all" : "dropped") << "): " << n_open << "\n" << open.str();
-  report << "kept: " << n_kept << " grasps (" << n_pinch << " fingertip pinches, " << n_envelope << " envelopes; " << n_palm
-         << " with palm contact)\n";
-  if (o.transpose)
-    report << "transposes added: " << n_kept << " (" << n_transposed_open << " of them not form-closed), " << out.grasps.size()
-           << " grasps in all\n";
-
-  if (out.grasps.empty()) {
-    std::cerr << report.str();
-    throw io::InputError(objects.file, 0, "no grasp left to write; nothing written");
-  }
-
-  wo.header = "GENERATED FILE, do not edit by hand: made by\n"
-              "    eigenhand pool build-planar --design " + o.design + " --objects " + o.objects + " -o " + o.output +
-              (o.transpose ? " --transpose" : "") + (o.keep_all ? " --keep-all" : "") + "\n" +
-              "from the planar objects in " + o.objects + " (deterministic: the same input gives the same bytes).\n" +
-              "Each grasp closes the fingers link by link on one placement (lib/pool/planar_builder.hpp);\n" +
-              "positions and normals are in the frame of the contact's link, object_origin is the object's\n" +
-              "centre in the base frame. " + std::to_string(n_kept) + " grasps" +
-              (o.keep_all ? "" : ", all form-closed (lib/analysis/form_closure.hpp)") +
-              (o.transpose ? ", plus their transposes" : "") + ".";
-  const std::string text = pool::render_pool(out, m, wo);
-  // The file must read back as it was meant (anything else is our bug): checked on a temporary copy beside it.
-  const std::string check = io::write_temporary(io::resolve_output_path(o.output), text);
-  try {
-    pool::PoolLoadOptions load;
-    load.check_geometry = !o.no_geometry_check;
-    const pool::Pool back = pool::load_pool(check, m, load);
-    if (back.grasps.size() != out.grasps.size()) throw std::runtime_error("grasp count differs");
-  } catch (const std::exception& e) {
-    io::remove_temporary(check);
-    throw std::runtime_error(std::string("the pool would not read back (nothing written): ") + e.what());
-  }
-  io::remove_temporary(check);
-  plan.put(o.output, text);
+  analysis::BuildPlanarRequest r;
+  r.objects_file = o.objects;
+  r.output = o.output;
+  r.design_arg = o.design;
+  r.transpose = o.transpose;
+  r.keep_all = o.keep_all;
+  r.check_geometry = !o.no_geometry_check;
+  r.friction_edges = o.friction_edges;
+  r.refused = [](const std::string& report) { std::cerr << report; };
+  const analysis::BuildPlanarOutcome out = analysis::run_build_planar(m, r);
+  plan.put(o.output, out.text);
   plan.publish();
-  if (!o.quiet) std::cout << report.str() << "wrote " << o.output << " (" << out.grasps.size() << " grasps)\n";
+  if (!o.quiet) std::cout << out.report << "wrote " << o.output << " (" << out.pool.grasps.size() << " grasps)\n";
   return kOk;
 }
 
