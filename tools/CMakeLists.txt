@@ -7,10 +7,13 @@ add_executable(eigenhand
   eigenhand/option_checks.cpp
   eigenhand/analyze_command.cpp
   eigenhand/bench_command.cpp
-  eigenhand/bench_candidates.cpp
-  eigenhand/bench_interactive.cpp
-  eigenhand/bench_validate.cpp
-  eigenhand/bench_pool_load.cpp
+  eigenhand/bench/analyze.cpp
+  eigenhand/bench/optimize.cpp
+  eigenhand/bench/candidates.cpp
+  eigenhand/bench/anneal.cpp
+  eigenhand/bench/interactive.cpp
+  eigenhand/bench/validate.cpp
+  eigenhand/bench/pool_load.cpp
   eigenhand/pool_command.cpp
   eigenhand/optimize_command.cpp
   eigenhand/contact_command.cpp

@@ -19,12 +19,6 @@ Runner add_candidates_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
 Runner add_eigengrasps_command(CLI::App& app);
 Runner add_plan_command(CLI::App& app);
-// `bench anneal` (in plan_command.cpp): registers its flags, returns its runner.
-Runner add_bench_anneal_flags(CLI::App& app);
-// `bench interactive` (bench_interactive.cpp): the same.
-Runner add_bench_interactive_flags(CLI::App& app);
-Runner add_bench_validate_flags(CLI::App& app);
-Runner add_bench_pool_load_flags(CLI::App& app);  // tools/eigenhand/bench_pool_load.cpp
 Runner add_export_command(CLI::App& app);
 Runner add_validate_command(CLI::App& app);
 

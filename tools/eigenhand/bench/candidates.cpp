@@ -1,22 +1,29 @@
-#include "tools/eigenhand/bench_candidates.hpp"
-
+// eigenhand bench candidates: time per candidate grasp analysis (approach +
+// quasistatic closing, thesis Algorithm 2) on the SDM hand and the shipped
+// objects, and candidates analysed per second on 1..N threads. The thesis
+// reports 100-200 ms for a stable grasp (§6.3.2). A benchmark, not a test.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/model/design_loader.hpp"
+#include "tools/eigenhand/bench/benchmarks.hpp"
 #include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/closing_options.hpp"
 
 namespace eigenhand::cli {
-void add_bench_candidates_flags(CLI::App& app, BenchCandidatesOptions& o) {
-  add_closing_flags(app, o.common);
-  app.add_option("--object", o.objects, "object mesh, repeatable (default: glass, flask, mug, phone, airplane)");
-  app.add_option("-n,--count", o.count, "candidates per object")->check(CLI::Range(1, 100000))->capture_default_str();
-  app.add_option("--threads", o.threads, "thread counts to measure")->check(CLI::Range(1, 1024))->capture_default_str();
-}
+namespace {
+
+struct BenchCandidatesOptions {
+  ClosingOptions common;
+  std::vector<std::string> objects;  // empty: the five thesis objects in pools/objects
+  int count = 100;                   // candidates per object
+  std::vector<int> threads = {1, 2};
+};
 
 int run_bench_candidates(const BenchCandidatesOptions& o) {
   const std::vector<std::string> objects = objects_or_the_five(o.objects);
@@ -70,6 +77,17 @@ int run_bench_candidates(const BenchCandidatesOptions& o) {
     std::fflush(stdout);
   }
   return kOk;
+}
+
+}  // namespace
+
+Runner add_bench_candidates_flags(CLI::App& app) {
+  auto o = std::make_shared<BenchCandidatesOptions>();
+  add_closing_flags(app, o->common);
+  app.add_option("--object", o->objects, "object mesh, repeatable (default: glass, flask, mug, phone, airplane)");
+  app.add_option("-n,--count", o->count, "candidates per object")->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--threads", o->threads, "thread counts to measure")->check(CLI::Range(1, 1024))->capture_default_str();
+  return [o] { return run_bench_candidates(*o); };
 }
 
 }  // namespace eigenhand::cli

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "lib/geometry/shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/sim/candidates.hpp"
@@ -26,7 +27,7 @@
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/closing_options.hpp"
-#include "tools/eigenhand/commands.hpp"
+#include "tools/eigenhand/bench/benchmarks.hpp"
 
 namespace eigenhand::cli {
 namespace {

@@ -12,7 +12,7 @@
 #include "lib/planner/interactive_planner.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
-#include "tools/eigenhand/commands.hpp"
+#include "tools/eigenhand/bench/benchmarks.hpp"
 #include "tools/eigenhand/plan_inputs.hpp"
 
 namespace eigenhand::cli {

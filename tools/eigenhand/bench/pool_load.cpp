@@ -21,7 +21,7 @@
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/pool.hpp"
 #include "tools/eigenhand/cli_common.hpp"
-#include "tools/eigenhand/commands.hpp"
+#include "tools/eigenhand/bench/benchmarks.hpp"
 
 namespace eigenhand::cli {
 namespace {

@@ -1,0 +1,111 @@
+// eigenhand bench optimize: the global design QP's build and solve time and
+// peak memory (each measurement in its own process) over synthetic pools of
+// growing size, Ipopt and the block interior-point method.
+// A benchmark, not a test: it reports figures and asserts nothing.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <thread>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "lib/design/design_problem.hpp"
+#include "lib/model/design_loader.hpp"
+#include "lib/pool/transpose.hpp"
+#include "tools/eigenhand/bench/benchmarks.hpp"
+#include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
+
+namespace eigenhand::cli {
+namespace {
+
+struct BenchOptimizeOptions {
+  std::string design = data_path("designs/gripper2f");
+  std::vector<std::string> package_path;  // --package-path
+  std::string pool = data_path("pools/household-2f.yaml");
+  std::vector<int> sizes = {140, 2000, 20000};
+  std::vector<std::string> backends = {"ipopt", "ipm"};
+  double skip_ipopt_above = 1e9;
+  bool no_geometry_check = false;
+};
+
+// The shipped pool with transposes, replicated to `size` grasps with small
+// seeded posture perturbations (1e-3 rad): synthetic pools of any size.
+pool::Pool synthetic_pool(const model::HandModel& m, const pool::Pool& base, int size) {
+  pool::Pool p = base;
+  const auto map = pool::transpose_map(m);
+  const std::size_t n = base.grasps.size();
+  for (std::size_t i = 0; i < n; ++i) p.grasps.push_back(pool::transpose_grasp(map, base.grasps[i]));
+  const std::vector<pool::Grasp> seeds = p.grasps;
+  p.grasps.clear();
+  std::mt19937_64 rng(20261212);
+  std::normal_distribution<double> nd(0.0, 1e-3);
+  for (int g = 0; g < size; ++g) {
+    pool::Grasp grasp = seeds[static_cast<std::size_t>(g) % seeds.size()];
+    if (g >= static_cast<int>(seeds.size()))
+      for (int d = 0; d < grasp.q.size(); ++d) grasp.q[d] += nd(rng);
+    grasp.id += "-" + std::to_string(g);
+    p.grasps.push_back(std::move(grasp));
+  }
+  return p;
+}
+
+int run_bench_optimize(const BenchOptimizeOptions& o) {
+  const model::HandModel m = load_hand(o.design, {}, o.package_path);
+  pool::PoolLoadOptions load;
+  load.check_geometry = !o.no_geometry_check;
+  const pool::Pool base = pool::load_pool(o.pool, m, load);
+  const design::DesignSpec spec = design::default_design_spec(m);
+  const auto P = static_cast<Eigen::Index>(spec.free.size());
+  std::printf("bench optimize: %s replicated with perturbations, %ld free parameters, %u hardware threads\n",
+              o.pool.c_str(), static_cast<long>(P), std::thread::hardware_concurrency());
+  std::printf("%8s %8s %8s %12s %12s %12s %14s %6s %s\n", "grasps", "used", "backend", "build [s]", "solve [s]",
+              "peak [MB]", "objective", "iters", "status");
+  std::fflush(stdout);
+  for (const int size : o.sizes) {
+    for (const auto& backend : o.backends) {
+      if (backend == "ipopt" && size > o.skip_ipopt_above) continue;
+      // Each measurement in a child process, so that its peak memory is its own.
+      const pid_t pid = fork();
+      if (pid == 0) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const pool::Pool p = synthetic_pool(m, base, size);
+        const auto pr = design::build_design_problem(m, p, spec);
+        const auto t1 = std::chrono::steady_clock::now();
+        const auto sol = design::solve_design(pr, backend == "ipm" ? design::DesignBackend::ipm : design::DesignBackend::ipopt);
+        const auto t2 = std::chrono::steady_clock::now();
+        rusage ru{};
+        getrusage(RUSAGE_SELF, &ru);
+        std::printf("%8d %8zu %8s %12.3f %12.3f %12.1f %14.8e %6d %s\n", size, pr.qp.blocks.size(), backend.c_str(),
+                    std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count(),
+                    static_cast<double>(ru.ru_maxrss) / 1024.0, sol.objective, sol.solver.iterations,
+                    solvers::to_string(sol.solver.status));
+        std::fflush(stdout);
+        _exit(0);
+      }
+      int status = 0;
+      waitpid(pid, &status, 0);
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) std::printf("%8d %8s %8s   (measurement failed)\n", size, "-", backend.c_str());
+    }
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Runner add_bench_optimize_flags(CLI::App& app) {
+  auto o = std::make_shared<BenchOptimizeOptions>();
+  app.add_option("--design", o->design, "design")->capture_default_str();
+  add_package_path_flag(app, o->package_path);
+  app.add_option("--pool", o->pool, "pool to replicate (with its transposes)")->capture_default_str();
+  app.add_option("--sizes", o->sizes, "pool sizes")->check(CLI::Range(1, 10000000))->capture_default_str();
+  app.add_option("--backends", o->backends, "ipopt and/or ipm")->check(CLI::IsMember({"ipopt", "ipm"}))->capture_default_str();
+  app.add_option("--skip-ipopt-above", o->skip_ipopt_above, "do not run Ipopt on pools larger than this")->check(finite_in(0, 1e9, ""));
+  add_no_geometry_check_flag(app, o->no_geometry_check);
+  return [o] { return run_bench_optimize(*o); };
+}
+
+}  // namespace eigenhand::cli
