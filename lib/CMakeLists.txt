@@ -101,7 +101,7 @@ target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json
 # after Ingber (1989), the contact-distance and potential-quality energies, planning with closing (thesis ch. 3-5, App. A).
 add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
   planner/annealing.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp
-  planner/interactive_planner.cpp)
+  planner/interactive_planner.cpp planner/plan_run.cpp planner/plan_report.cpp)
 target_include_directories(eigenhand_planner PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry eigenhand_sim eigenhand_quality)
 

@@ -2,18 +2,12 @@
 // annealing over the palm pose and the eigengrasp amplitudes with the
 // contact-distance energy, the best distinct pre-grasps closed by the
 // quasistatic closing, the form-closed ones written as a pool.
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
-#include "lib/geometry/shapes.hpp"
 #include "lib/io/output_plan.hpp"
-#include "lib/model/design_loader.hpp"
-#include "lib/planner/grasp_planner.hpp"
-#include "lib/pool/pool_writer.hpp"
+#include "lib/planner/plan_report.hpp"
+#include "lib/planner/plan_run.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/closing_options.hpp"
@@ -35,104 +29,31 @@ int run_plan(PlanOptions o) {
                                 o.common.package_path, o.common.units.metres());
   io::OutputPlan plan("plan");
   declare_plan_files(plan, o, in);
-  planner::PlannerSettings ps;
-  ps.annealing.iterations = o.iterations;
-  ps.annealing.best_count = o.best;
-  if (!o.trace.empty()) ps.annealing.trace_every = o.trace_every;
-  if (o.energy == "potential-quality") {
-    // (5.1): the closing's friction and prune cones, the design's torque
-    // scale. epsilon spans about [-1, 0.5], not Q's [-n, n]: cooler acceptance.
-    ps.energy = planner::PlannerEnergy::potential_quality;
-    ps.potential.friction = o.common.closing.friction;
-    ps.potential.friction_edges = o.common.closing.gws_friction_edges;
-    ps.potential.rho = in.model.length_scale;
-    ps.annealing.acceptance_t0 = 0.1;
-    ps.annealing.acceptance_final = 1e-4;
-  }
-  if (!ps.annealing.IsValid(&why)) throw std::invalid_argument(why);
-
-  std::ostringstream table, csv, trace;
-  trace << "run,seed,iteration,best_quality,current_quality,generating_temperature,acceptance_temperature\n";
-  csv << "run,seed,rank,quality,x,y,z,rx,ry,rz";
-  for (const auto& name : in.eigengrasps.space.names()) csv << "," << name;
-  csv << ",status,contacts,epsilon,form_closed";
-  for (const int j : in.model.dof_joints) csv << ",q_" << in.model.joints[j].name;  // the posture where the closing ended
-  csv << ",contact_links\n";
-  table << "eigenhand plan: design " << in.model.name << ", object " << in.object_name << " (" << o.object << "), "
-        << in.eigengrasps.space.size() << " eigengrasps, " << planner::to_string(ps.energy) << " energy, " << o.iterations
-        << " iterations, best " << o.best << ", "
-        << o.runs << " run(s)\n";
-  pool::Pool out;
-  out.design = in.model.name;
-  out.friction_edges = o.common.closing.friction_edges;  // the cones the closing's QPs used
-  out.file = o.output;
-  pool::PoolWriteOptions wo;
-  std::vector<int> counts;
-  double anneal_seconds = 0, closing_seconds = 0;
-  for (int run = 0; run < o.runs; ++run) {
-    ps.annealing.seed = o.seed + static_cast<std::uint64_t>(run);
-    const planner::PlanResult r =
-        planner::plan_grasps(in.model, in.eigengrasps, in.hand, in.object, in.object_name, ps, o.common.closing, o.threads);
-    anneal_seconds += r.anneal_seconds;
-    closing_seconds += r.closing_seconds;
-    for (const planner::AnnealTracePoint& t : r.annealing.trace)
-      trace << run + 1 << "," << ps.annealing.seed << "," << t.iteration << "," << num(-t.best_energy) << ","
-            << num(-t.current_energy) << "," << num(t.generating_temperature) << "," << num(t.acceptance_temperature) << "\n";
-    const auto& c = r.annealing.counters;
-    table << "run " << run + 1 << " (seed " << ps.annealing.seed << "): " << planner::to_string(r.annealing.status)
-          << ", " << c.iterations << " iterations, " << c.illegal << " illegal states redrawn, " << c.stuck
-          << " stuck iterations, annealing " << fixed(r.anneal_seconds, 2) << " s (" << fixed(1e6 * r.anneal_seconds / std::max<long>(1, c.iterations), 1)
-          << " us/iteration), closing " << fixed(r.closing_seconds, 2) << " s\n";
-    if (r.annealing.status != planner::AnnealStatus::finished) table << "  " << r.annealing.message << "\n";
-    table << "  rank  quality Q  status              contacts  epsilon   form-closed\n";
-    for (const planner::PlannedGrasp& g : r.grasps) {
-      char line[160];
-      std::snprintf(line, sizeof line, "  %4d  %9.4f  %-18s  %8zu  %-8s  %s\n", g.rank, g.quality,
-                    sim::to_string(g.closing.status), g.closing.contacts.size(),
-                    g.closing.contacts.empty() ? "-" : general(g.gws.epsilon).c_str(), g.form_closed ? "yes" : "no");
-      table << line;
-      csv << run + 1 << "," << ps.annealing.seed << "," << g.rank << "," << num(g.quality);
-      for (Eigen::Index i = 0; i < g.state.size(); ++i) csv << "," << num(g.state[i]);
-      csv << "," << sim::to_string(g.closing.status) << "," << g.closing.contacts.size() << ","
-          << (g.closing.contacts.empty() ? "" : num(g.gws.epsilon)) << "," << (g.form_closed ? 1 : 0);
-      for (Eigen::Index i = 0; i < g.closing.q.size(); ++i) csv << "," << num(g.closing.q[i]);
-      csv << "," << contact_links(in.model, g.closing.contacts) << "\n";
-      if (g.form_closed) {
-        out.grasps.push_back(g.grasp);
-        wo.grasp_comments.push_back(g.grasp.id + ": pre-grasp quality Q " + general(g.quality) + ", closing " +
-                                    sim::to_string(g.closing.status) + ", GWS epsilon " + general(g.gws.epsilon));
-      }
-    }
-    table << "  form-closed: " << r.form_closed << " of " << r.grasps.size() << "\n";
-    counts.push_back(r.form_closed);
-  }
-  double mean = 0, var = 0;
-  for (int c : counts) mean += c;
-  mean /= static_cast<double>(counts.size());
-  for (int c : counts) var += (c - mean) * (c - mean);
-  const double sd = counts.size() > 1 ? std::sqrt(var / static_cast<double>(counts.size() - 1)) : 0.0;
-  table << "form-closed grasps of the " << o.best << " best pre-grasps: mean " << fixed(mean, 1) << ", SD " << fixed(sd, 1)
-        << " over " << o.runs << " run(s) (the thesis' Table 4.1); annealing " << fixed(anneal_seconds, 1)
-        << " s, closing " << fixed(closing_seconds, 1) << " s in all\n";
-
-  if (!o.csv.empty()) plan.put(o.csv, csv.str());
-  if (!o.trace.empty()) plan.put(o.trace, trace.str());
+  planner::PlanRequest r;
+  r.settings.annealing.iterations = o.iterations;
+  r.settings.annealing.best_count = o.best;
+  if (!o.trace.empty()) r.settings.annealing.trace_every = o.trace_every;
+  if (o.energy == "potential-quality") planner::use_potential_quality(r.settings, o.common.closing, in.model.length_scale);
+  r.closing = o.common.closing;
+  r.seed = o.seed;
+  r.runs = o.runs;
+  r.threads = o.threads;
+  const planner::PlanOutcome out = planner::run_plan(in.model, in.eigengrasps, in.hand, in.object, in.object_name, r);
+  const planner::PlanReportContext ctx{o.object, in.object_name, o.common.design, o.output};
+  std::string table = planner::plan_table(in.model, in.eigengrasps, r, out, ctx);
+  if (!o.csv.empty()) plan.put(o.csv, planner::plan_csv(in.model, in.eigengrasps, out));
+  if (!o.trace.empty()) plan.put(o.trace, planner::plan_trace_csv(out));
   if (!o.output.empty()) {
-    if (out.grasps.empty()) {
-      if (!o.quiet) std::cout << table.str() << std::flush;
+    if (out.pool.grasps.empty()) {
+      if (!o.quiet) std::cout << table << std::flush;
       std::cerr << "no pre-grasp closed into a form-closed grasp: " << o.output << " not written\n";
       return kInternal;
     }
-    wo.header = "GENERATED FILE, do not edit by hand: made by\n    eigenhand plan --design " + o.common.design +
-                " --object " + o.object + " --iterations " + std::to_string(o.iterations) + " --seed " +
-                std::to_string(o.seed) + " --runs " + std::to_string(o.runs) + " -o " + o.output +
-                "\nthe form-closed grasps from closing the " + std::to_string(o.best) +
-                " best distinct pre-grasps of eigengrasp annealing (thesis ch. 4) with the contact energy (4.5)-(4.6).";
-    plan.put(o.output, pool::render_pool(out, in.model, wo));
-    table << "wrote " << o.output << " (" << out.grasps.size() << " grasps)\n";
+    plan.put(o.output, planner::plan_pool_text(in.model, r, out, ctx));
+    table += "wrote " + o.output + " (" + std::to_string(out.pool.grasps.size()) + " grasps)\n";
   }
   plan.publish();
-  if (!o.quiet) std::cout << table.str();
+  if (!o.quiet) std::cout << table;
   return kOk;
 }
 

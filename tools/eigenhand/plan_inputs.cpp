@@ -6,21 +6,15 @@
 
 #include "lib/geometry/shapes.hpp"
 #include "lib/model/design_loader.hpp"
+#include "lib/planner/plan_report.hpp"
+#include "lib/planner/plan_run.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 
 namespace eigenhand::cli {
 
-// The links that touch, each once, in the model's link order, space-separated
-// (one CSV cell: link names hold no spaces or commas, the design loader's rule).
 std::string contact_links(const model::HandModel& model, const std::vector<pool::Contact>& contacts) {
-  std::vector<bool> touching(model.links.size(), false);
-  for (const pool::Contact& c : contacts) touching[static_cast<std::size_t>(c.link)] = true;
-  std::string out;
-  for (std::size_t l = 0; l < touching.size(); ++l)
-    if (touching[l]) out += (out.empty() ? "" : " ") + model.links[l].name;
-  return out;
+  return planner::contact_links(model, contacts);
 }
-
 
 std::string fixed(double v, int digits) {
   char buf[48];
@@ -39,23 +33,12 @@ Loaded load_inputs(const std::string& design, const std::vector<std::string>& se
                    const std::string& object, int dimensions, bool allow_open_mesh,
                    const std::vector<std::string>& package_path, double mesh_scale) {
   Loaded in{load_hand(design, parse_overrides(set), package_path), {}, {}, {}, {}};
-  const std::string eg = eigengrasps.empty()
-                             ? (std::filesystem::path(in.model.design_file).parent_path() / "eigengrasps.yaml").string()
-                             : eigengrasps;
-  in.eigengrasps = planner::load_eigengrasps(eg, in.model);
-  if (dimensions > 0) {  // the subspace of the first K eigengrasps (the thesis' Figure 4.4 varies K)
-    const planner::EigengraspSpace& s = in.eigengrasps.space;
-    if (dimensions > s.size())
-      throw std::invalid_argument("--dimensions " + std::to_string(dimensions) + ": " + eg + " defines " +
-                                  std::to_string(s.size()) + " eigengrasps");
-    const std::vector<std::string> names(s.names().begin(), s.names().begin() + std::min<std::ptrdiff_t>(dimensions, static_cast<std::ptrdiff_t>(s.names().size())));
-    in.eigengrasps.space = planner::EigengraspSpace(s.origin(), s.basis().leftCols(dimensions), s.amplitude_min().head(dimensions),
-                                                    s.amplitude_max().head(dimensions), s.joint_lower(), s.joint_upper(), names);
-    if (!in.eigengrasps.variance.empty()) in.eigengrasps.variance.resize(static_cast<std::size_t>(dimensions));
-  }
-  in.hand = sim::make_hand_geometry(in.model, geometry::load_link_meshes(in.model));
-  in.object = load_object(object, allow_open_mesh, mesh_scale);
-  in.object_name = std::filesystem::path(object).stem().string();
+  planner::PlanInputs p = planner::load_plan_inputs(in.model, eigengrasps, object, dimensions,
+                                                    object_mesh_options(allow_open_mesh, mesh_scale));
+  in.eigengrasps = std::move(p.eigengrasps);
+  in.hand = std::move(p.hand);
+  in.object = std::move(p.object);
+  in.object_name = std::move(p.object_name);
   return in;
 }
 
