@@ -108,7 +108,8 @@ target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry
 # eigenhand_validate: MJCF export (convex pieces of object meshes) and dynamic validation in MuJoCo 2.2.
 find_package(mujoco 2.2 REQUIRED CONFIG)
 add_library(eigenhand_validate validate/convex_decomposition.cpp validate/mjcf_export.cpp validate/mujoco_rollout.cpp
-  validate/placement.cpp validate/weight_loads.cpp validate/validation_table.cpp validate/validation_report.cpp)
+  validate/placement.cpp validate/weight_loads.cpp validate/validation_table.cpp validate/validation_report.cpp
+  validate/single_validation.cpp validate/single_validation_report.cpp)
 target_include_directories(eigenhand_validate PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry eigenhand_core mujoco::mujoco PRIVATE Qhull::qhull_r urdfdom::urdfdom_model
   nlohmann_json::nlohmann_json)

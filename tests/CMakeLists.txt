@@ -108,7 +108,7 @@ eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
 # The commands' library pipelines (simulate, candidates, sweep, planar pools, plan, validate): what each
 # returns against what the CLI writes for the same input, values known without the code, and bad input.
 eigenhand_test(test_pipelines sim/test_sim_pipelines.cpp sweep/test_sweep_pipeline.cpp pool/test_planar_pool_pipeline.cpp
-  planner/test_plan_pipeline.cpp
+  planner/test_plan_pipeline.cpp validate/test_single_validation.cpp
   LIBS eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate nlohmann_json::nlohmann_json)
 target_compile_definitions(test_pipelines PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_pipelines eigenhand)

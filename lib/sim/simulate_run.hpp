@@ -29,7 +29,7 @@ struct SimulateRequest {
 };
 
 // The object pose of x y z and roll pitch yaw about the fixed x, y, z axes
-// (either may be empty: zero translation, no rotation).
+// (R = Rz Ry Rx; either may be empty: zero translation, no rotation).
 Eigen::Isometry3d pose_from_xyz_rpy(const std::vector<double>& xyz, const std::vector<double>& rpy);
 
 // Loads the object and closes the design (at its parameter values) on it.

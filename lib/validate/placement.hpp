@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "lib/sim/candidates.hpp"
+#include "lib/sim/simulate_run.hpp"
 #include "lib/validate/mjcf_export.hpp"
 
 namespace eigenhand::validate {
 
 // Position x y z and roll, pitch, yaw about the fixed x, y, z axes (R = Rz Ry Rx),
 // as `eigenhand simulate` reads them; empty vectors give zero.
-Eigen::Isometry3d pose_from_xyz_rpy(const std::vector<double>& xyz, const std::vector<double>& rpy);
+using sim::pose_from_xyz_rpy;
 
 // Candidate k of s.count (as `eigenhand candidates` numbers them), closed
 // quasistatically; its object_pose is the object at the start of closing.

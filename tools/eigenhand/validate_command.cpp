@@ -3,35 +3,22 @@
 // --table, for every candidate of the five test objects (the thesis' Table
 // 6.1: %G held over all candidates, %GA held among the best by analysis,
 // times of both methods, and a confusion table).
-#include <algorithm>
-#include <array>
-#include <atomic>
-#include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <mutex>
-#include <nlohmann/json.hpp>
-#include <sstream>
-#include <thread>
 
-#include "lib/geometry/shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/validate/mjcf_export.hpp"
-#include "lib/validate/mujoco_rollout.hpp"
 #include "lib/validate/placement.hpp"
-#include "lib/validate/weight_loads.hpp"
-#include "lib/io/json_numbers.hpp"
-#include "tools/eigenhand/cli_common.hpp"
-#include "tools/eigenhand/option_checks.hpp"
-#include "tools/eigenhand/json_number.hpp"
-#include "tools/eigenhand/closing_options.hpp"
-#include "tools/eigenhand/commands.hpp"
+#include "lib/validate/single_validation.hpp"
+#include "lib/validate/single_validation_report.hpp"
 #include "lib/validate/validation_report.hpp"
 #include "lib/validate/validation_table.hpp"
+#include "tools/eigenhand/cli_common.hpp"
+#include "tools/eigenhand/option_checks.hpp"
+#include "tools/eigenhand/closing_options.hpp"
+#include "tools/eigenhand/commands.hpp"
 
 namespace eigenhand::cli {
 namespace {
@@ -53,15 +40,6 @@ struct ValidateOptions {
   std::string mjcf, json, csv, trace;
 };
 
-
-// Four significant digits, for the summary on stdout (files keep round-trip precision).
-std::string g4(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
-
-
 validate::MjcfSettings mjcf_settings(const ValidateOptions& o) {
   validate::MjcfSettings ms;
   validate::apply_closing_contacts(o.common.closing, ms);
@@ -74,31 +52,8 @@ validate::MjcfSettings mjcf_settings(const ValidateOptions& o) {
   return ms;
 }
 
-nlohmann::ordered_json rollout_json(const validate::RolloutResult& r, bool timings) {
-  nlohmann::ordered_json j;
-  j["outcome"] = r.outcome;
-  j["held"] = r.held;
-  j["contacts"] = r.contacts;
-  j["contact_normal_force"] = cli::json_number(r.contact_normal_force);
-  j["release_displacement"] = cli::json_number(r.release_displacement);
-  j["release_rotation"] = cli::json_number(r.release_rotation);
-  j["directions_held"] = r.directions_held;
-  j["directions"] = nlohmann::json::array();
-  for (const auto& d : r.directions)
-    j["directions"].push_back({{"gravity_direction", {d.direction.x(), d.direction.y(), d.direction.z()}},
-                               {"held", d.held},
-                               {"max_displacement", cli::json_number(d.max_displacement)},
-                               {"max_rotation", cli::json_number(d.max_rotation)},
-                               {"drift_velocity", cli::json_number(d.drift_velocity)},
-                               {"seconds_held", d.seconds_held}});
-  j["steps"] = r.steps;
-  j["simulated_seconds"] = r.simulated;
-  if (timings) j["seconds"] = r.seconds;
-  return j;
-}
-
 // ---------------------------------------------------------------------------
-// One grasp.
+// One grasp (lib/validate/single_validation.hpp, its reporter single_validation_report.hpp).
 
 int run_single(const ValidateOptions& o) {
   if (o.objects.size() > 1) throw std::invalid_argument("give one --object (or --table)");
@@ -112,81 +67,31 @@ int run_single(const ValidateOptions& o) {
   plan.file("--json", o.json);
   plan.file("--trace", o.trace);
   plan.file("--mjcf", o.mjcf);
-  const std::vector<double> values = m.parameter_values();
-  const validate::MjcfSettings ms = mjcf_settings(o);
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
-  validate::MjcfObject object;
-  object.mesh = load_object(object_path, o.common.allow_open_mesh, o.common.units.metres());
-  object.density = o.density;
-  const geometry::CollisionMesh cm(object.mesh);
-  sim::CandidateSettings s;
-  s.count = o.count;
-  s.closing = o.common.closing;
-  std::string why;
-  if (!s.IsValid(&why)) throw std::invalid_argument(why);
-  sim::CandidateResult q;
-  if (o.candidate >= 0) {
-    q = validate::quasistatic_candidate(m, values, hand, cm, s, o.candidate);
-  } else {
-    q.object_pose = validate::pose_from_xyz_rpy(o.position, o.rpy);
-    const geometry::Mesh& om = object.mesh;
-    q.object_origin =
-        q.object_pose * (0.5 * (om.vertices.colwise().minCoeff() + om.vertices.colwise().maxCoeff()).transpose());
-    const auto t0 = std::chrono::steady_clock::now();
-    q.closing = sim::simulate_closing(m, values, hand, cm, q.object_pose, q.object_origin, s.closing);
-    q.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
-  object.pose = q.object_pose;
-  const validate::MjcfExport e = validate::export_mjcf(m, values, &object, ms);
-  validate::RolloutSettings rs = o.rollout;
-  if (!o.trace.empty()) rs.trace_interval = 0.005;
-  const validate::RolloutResult r = validate::run_rollout(e, rs);
-  const std::string qs = q.miss ? "miss" : sim::to_string(q.closing.status);
-
-  std::string json_text;
-  if (!o.json.empty()) {
-    nlohmann::ordered_json j;
-    j["design"] = m.name;
-    j["object"] = object_path;
-    j["object_pose"] = pose_json(q.object_pose);
-    j["object_mass"] = e.object_mass;
-    j["object_pieces"] = e.object_pieces;
-    j["quasistatic"] = {{"outcome", qs},
-                        {"final_unbalance", cli::json_number(q.closing.final_unbalance)},
-                        {"epsilon", cli::json_number(q.closing.epsilon)}};
-    if (o.timings) j["quasistatic"]["seconds"] = q.seconds;
-    j["mujoco"] = rollout_json(r, o.timings);
-    json_text = io::shortest_json_numbers(j.dump(2)) + "\n";
-  }
+  validate::SingleValidationRequest r;
+  r.object_file = object_path;
+  r.object = object_mesh_options(o.common.allow_open_mesh, o.common.units.metres());
+  r.density = o.density;
+  r.candidate = o.candidate;
+  r.count = o.count;
+  r.position = o.position;
+  r.rpy = o.rpy;
+  r.closing = o.common.closing;
+  r.mjcf.timestep = o.timestep;
+  r.mjcf.impratio = o.impratio;
+  r.mjcf.noslip_iterations = o.noslip;
+  r.rollout = o.rollout;
+  r.trace = !o.trace.empty();
+  const validate::SingleValidation v = validate::run_single_validation(m, r);
   if (!o.mjcf.empty()) {
-    validate::MjcfSettings file_settings = ms;
+    validate::MjcfSettings file_settings = v.mjcf;
     file_settings.mesh_file_prefix = fs::path(o.mjcf).stem().string() + ".meshes/";
-    validate::stage_mjcf(plan, validate::export_mjcf(m, values, &object, file_settings), o.mjcf, file_settings.mesh_file_prefix);
+    validate::stage_mjcf(plan, validate::export_mjcf(m, m.parameter_values(), &v.object, file_settings), o.mjcf,
+                         file_settings.mesh_file_prefix);
   }
-  if (!o.trace.empty()) {
-    std::ostringstream t;
-    t << "phase,time,displacement,rotation,actuation,contacts\n";
-    for (const auto& x : r.trace)
-      t << x.phase << "," << num(x.time) << "," << num(x.displacement) << "," << num(x.rotation) << ","
-        << num(x.actuation) << "," << x.contacts << "\n";
-    plan.put(o.trace, t.str());
-  }
-  if (!o.json.empty()) plan.put(o.json, json_text);
+  if (!o.trace.empty()) plan.put(o.trace, validate::rollout_trace_csv(v.rollout));
+  if (!o.json.empty()) plan.put(o.json, validate::single_validation_json(m, object_path, v, o.timings));
   plan.publish();
-  if (!o.quiet) {
-    std::cout << "design " << m.name << ", object " << object_path << " (" << e.object_pieces << " convex pieces, "
-              << g4(e.object_mass) << " kg)\n";
-    std::cout << "quasistatic: " << qs << ", final unbalance " << g4(q.closing.final_unbalance) << " N, epsilon "
-              << g4(q.closing.epsilon) << ", " << g4(1e3 * q.seconds) << " ms\n";
-    std::cout << "mujoco: " << r.outcome << " (" << r.contacts << " contacts, " << g4(r.contact_normal_force)
-              << " N normal after closing; release moved " << g4(1e3 * r.release_displacement) << " mm)\n";
-    for (const auto& d : r.directions)
-      std::cout << "  gravity " << validate::axis_label(d.direction) << ": " << (d.held ? "held" : "lost") << ", max "
-                << g4(1e3 * d.max_displacement) << " mm, " << g4(d.max_rotation) << " rad"
-                << (d.held ? ", drift " + g4(1e6 * d.drift_velocity) + " um/s" : "") << "\n";
-    std::cout << "  " << r.steps << " steps (" << g4(r.simulated) << " s simulated), " << g4(1e3 * r.seconds)
-              << " ms\n";
-  }
+  if (!o.quiet) std::cout << validate::single_validation_summary(m, object_path, v);
   return kOk;
 }
 
