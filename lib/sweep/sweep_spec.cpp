@@ -121,6 +121,111 @@ void check_grid_against_design(const SweepSpec& spec, const model::HandModel& de
   }
 }
 
+namespace {
+
+// units: the objects' mesh unit (m, mm, cm or in; default m), for all of
+// them or, in an object's own entry, for that one.
+double units_of(const Node& n) {
+  double f = 1.0;
+  if (!geometry::length_unit_metres(n.as_string(), &f)) n.fail("units: '" + n.as_string() + "' is not m, mm, cm or in");
+  return f;
+}
+
+// One entry of objects: a mesh path, or {mesh, name, candidates, units}.
+SweepObject read_object(const Node& o, const std::string& path, int count, double scale) {
+  SweepObject so;
+  so.scale = scale;
+  // A path without a file name ("", "dir/", "a/..") names a folder: no mesh, and no name from its stem.
+  auto mesh_of = [&](const Node& n) {
+    const std::string m = relative_to(path, n.as_string());
+    if (std::filesystem::path(m).filename().empty()) n.fail("mesh '" + n.as_string() + "' names a folder, not a file");
+    return m;
+  };
+  if (o.is_scalar()) {
+    so.mesh = mesh_of(o);
+  } else {
+    o.expect_map({"mesh", "name", "candidates", "units"});
+    so.mesh = mesh_of(o.at("mesh"));
+    if (const auto u = o.get("units")) so.scale = units_of(*u);
+    if (const auto c = o.get("candidates")) {
+      so.count = c->as_int();
+      if (so.count < 1 || so.count > kMaxCandidates) c->fail(kCandidatesRange);
+    } else {
+      so.count = count;
+    }
+    if (const auto nm = o.get("name")) so.name = nm->as_string();
+  }
+  if (o.is_scalar()) so.count = count;
+  if (so.name.empty()) so.name = std::filesystem::path(so.mesh).stem().string();
+  return so;
+}
+
+// One parameter of grid: {from, to, step} or a list of values.
+GridAxis read_axis(const std::string& name, const Node& v) {
+  GridAxis a;
+  a.parameter = name;
+  a.line = v.line();
+  if (v.is_map()) {
+    v.expect_map({"from", "to", "step"});
+    const double from = v.at("from").as_double(), to = v.at("to").as_double(), step = v.at("step").as_double();
+    if (!(step > 0)) v.at("step").fail("step must be positive");
+    if (!(to >= from)) v.at("to").fail("to must be >= from");
+    if ((to - from) / step > 10000) v.fail("more than 10000 values");
+    a.values = grid_values(from, to, step);
+    // The values are rounded to 12 significant digits: a step below that
+    // resolution of from and to would repeat them.
+    for (std::size_t i = 1; i < a.values.size(); ++i)
+      if (a.values[i] == a.values[i - 1])
+        v.at("step").fail("step is too small for the values (12 significant digits): " + format_value(a.values[i]) +
+                          " would repeat");
+  } else {
+    const std::vector<Node> items = v.items();
+    if (items.size() > 100000) v.fail("more than 100000 values");
+    std::set<double> seen;  // 0 and -0 are the same value
+    for (const Node& x : items) {
+      const double value = x.as_double();
+      if (!seen.insert(value).second) x.fail("value " + format_value(value) + " is given twice");
+      a.values.push_back(value);
+      a.value_lines.push_back(x.line());
+    }
+    if (a.values.empty()) v.fail("give at least one value");
+  }
+  return a;
+}
+
+// The search: section.
+SearchSettings read_search(const Node& q) {
+  q.expect_map({"parameters", "bounds", "global", "global_evaluations", "local", "local_evaluations", "objective", "seed"});
+  SearchSettings ss;
+  if (const auto p = q.get("parameters"))
+    for (const Node& x : p->items()) {
+      const std::string name = x.as_string();
+      for (const auto& seen : ss.parameters)
+        if (seen == name) x.fail("parameter '" + name + "' is listed twice");
+      ss.parameters.push_back(name);
+    }
+  // Checked here, not only when the search starts (after the whole grid).
+  if (const auto b = q.get("bounds"))
+    for (const Node& x : b->items()) {
+      const auto v = x.items();
+      if (v.size() != 2) x.fail("expected [min, max]");
+      const double lo = v[0].as_double(), hi = v[1].as_double();
+      if (!(lo < hi)) x.fail("expected [min, max] with min < max");
+      ss.bounds.emplace_back(lo, hi);
+    }
+  ss.global = io::get_string(q, "global", ss.global);
+  ss.local = io::get_string(q, "local", ss.local);
+  ss.objective = io::get_string(q, "objective", ss.objective);
+  if (const auto v = q.get("global_evaluations")) ss.global_evaluations = v->as_int();
+  if (const auto v = q.get("local_evaluations")) ss.local_evaluations = v->as_int();
+  if (const auto v = q.get("seed")) ss.seed = static_cast<unsigned>(v->as_int());
+  std::string why;
+  if (!ss.IsValid(&why)) q.fail(why);
+  return ss;
+}
+
+}  // namespace
+
 SweepSpec load_sweep_spec(const std::string& path) {
   const Node root = Node::load_file(path);
   root.expect_map({"format", "design", "objects", "units", "candidates", "grid", "closing", "margin", "output", "search"});
@@ -135,41 +240,11 @@ SweepSpec load_sweep_spec(const std::string& path) {
     count = c->as_int();
     if (count < 1 || count > kMaxCandidates) c->fail(kCandidatesRange);
   }
-  // units: the objects' mesh unit (m, mm, cm or in; default m), for all of
-  // them or, in an object's own entry, for that one.
-  auto units_of = [](const Node& n) {
-    double f = 1.0;
-    if (!geometry::length_unit_metres(n.as_string(), &f)) n.fail("units: '" + n.as_string() + "' is not m, mm, cm or in");
-    return f;
-  };
   const auto top_units = root.get("units");
   const double scale = top_units ? units_of(*top_units) : 1.0;
   const Node objects = root.at("objects");
   for (const Node& o : objects.items()) {
-    SweepObject so;
-    so.scale = scale;
-    // A path without a file name ("", "dir/", "a/..") names a folder: no mesh, and no name from its stem.
-    auto mesh_of = [&](const Node& n) {
-      const std::string m = relative_to(path, n.as_string());
-      if (std::filesystem::path(m).filename().empty()) n.fail("mesh '" + n.as_string() + "' names a folder, not a file");
-      return m;
-    };
-    if (o.is_scalar()) {
-      so.mesh = mesh_of(o);
-    } else {
-      o.expect_map({"mesh", "name", "candidates", "units"});
-      so.mesh = mesh_of(o.at("mesh"));
-      if (const auto u = o.get("units")) so.scale = units_of(*u);
-      if (const auto c = o.get("candidates")) {
-        so.count = c->as_int();
-        if (so.count < 1 || so.count > kMaxCandidates) c->fail(kCandidatesRange);
-      } else {
-        so.count = count;
-      }
-      if (const auto nm = o.get("name")) so.name = nm->as_string();
-    }
-    if (o.is_scalar()) so.count = count;
-    if (so.name.empty()) so.name = std::filesystem::path(so.mesh).stem().string();
+    SweepObject so = read_object(o, path, count, scale);
     for (const auto& other : s.objects)
       if (other.name == so.name) o.fail("two objects are named '" + so.name + "'");
     if (so.name == "average") o.fail("'average' is reserved for the mean over objects");
@@ -177,37 +252,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
   }
   if (s.objects.empty()) objects.fail("give at least one object");
   const Node grid = root.at("grid");
-  for (const auto& [name, v] : grid.entries()) {
-    GridAxis a;
-    a.parameter = name;
-    a.line = v.line();
-    if (v.is_map()) {
-      v.expect_map({"from", "to", "step"});
-      const double from = v.at("from").as_double(), to = v.at("to").as_double(), step = v.at("step").as_double();
-      if (!(step > 0)) v.at("step").fail("step must be positive");
-      if (!(to >= from)) v.at("to").fail("to must be >= from");
-      if ((to - from) / step > 10000) v.fail("more than 10000 values");
-      a.values = grid_values(from, to, step);
-      // The values are rounded to 12 significant digits: a step below that
-      // resolution of from and to would repeat them.
-      for (std::size_t i = 1; i < a.values.size(); ++i)
-        if (a.values[i] == a.values[i - 1])
-          v.at("step").fail("step is too small for the values (12 significant digits): " + format_value(a.values[i]) +
-                            " would repeat");
-    } else {
-      const std::vector<Node> items = v.items();
-      if (items.size() > 100000) v.fail("more than 100000 values");
-      std::set<double> seen;  // 0 and -0 are the same value
-      for (const Node& x : items) {
-        const double value = x.as_double();
-        if (!seen.insert(value).second) x.fail("value " + format_value(value) + " is given twice");
-        a.values.push_back(value);
-        a.value_lines.push_back(x.line());
-      }
-      if (a.values.empty()) v.fail("give at least one value");
-    }
-    s.axes.push_back(a);
-  }
+  for (const auto& [name, v] : grid.entries()) s.axes.push_back(read_axis(name, v));
   if (s.axes.empty() || s.axes.size() > 2) grid.fail("give one or two parameters");
   long long cells = 1;  // each axis has at most 100000 values: no overflow
   for (const auto& a : s.axes) cells *= static_cast<long long>(a.values.size());
@@ -216,36 +261,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
   s.candidates.margin = io::get_double(root, "margin", s.candidates.margin);
   if (!(s.candidates.margin > 0)) root.at("margin").fail("margin must be positive");
   if (const auto o = root.get("output")) s.output = relative_to(path, o->as_string());
-  if (const auto q = root.get("search")) {
-    q->expect_map({"parameters", "bounds", "global", "global_evaluations", "local", "local_evaluations", "objective",
-                   "seed"});
-    SearchSettings ss;
-    if (const auto p = q->get("parameters"))
-      for (const Node& x : p->items()) {
-        const std::string name = x.as_string();
-        for (const auto& seen : ss.parameters)
-          if (seen == name) x.fail("parameter '" + name + "' is listed twice");
-        ss.parameters.push_back(name);
-      }
-    // Checked here, not only when the search starts (after the whole grid).
-    if (const auto b = q->get("bounds"))
-      for (const Node& x : b->items()) {
-        const auto v = x.items();
-        if (v.size() != 2) x.fail("expected [min, max]");
-        const double lo = v[0].as_double(), hi = v[1].as_double();
-        if (!(lo < hi)) x.fail("expected [min, max] with min < max");
-        ss.bounds.emplace_back(lo, hi);
-      }
-    ss.global = io::get_string(*q, "global", ss.global);
-    ss.local = io::get_string(*q, "local", ss.local);
-    ss.objective = io::get_string(*q, "objective", ss.objective);
-    if (const auto v = q->get("global_evaluations")) ss.global_evaluations = v->as_int();
-    if (const auto v = q->get("local_evaluations")) ss.local_evaluations = v->as_int();
-    if (const auto v = q->get("seed")) ss.seed = static_cast<unsigned>(v->as_int());
-    std::string why;
-    if (!ss.IsValid(&why)) q->fail(why);
-    s.search = ss;
-  }
+  if (const auto q = root.get("search")) s.search = read_search(*q);
   return s;
 }
 

@@ -207,75 +207,75 @@ std::string obj_text(const Eigen::MatrixX3d& v, const Eigen::MatrixX3i& f) {
   return o.str();
 }
 
-MjcfExport export_mjcf(const model::HandModel& m, const std::vector<double>& values, const MjcfObject* object,
-                       const MjcfSettings& s) {
-  std::string why;
-  if (!s.IsValid(&why)) throw std::invalid_argument("MJCF export: " + why);
-  Writer w(m, values, s);
-  if (!w.urdf) throw io::InputError(m.urdf_file, 0, "not a valid URDF (urdfdom could not parse it)");
-  MjcfExport& out = w.out;
-  out.contact_model = s.contact_model.empty() ? model::to_string(m.contact_model) : s.contact_model;
+namespace {
 
-  // Hand posture at the start: the springs' rest, clamped to the limits.
+// Hand posture at the start: the springs' rest, clamped to the limits.
+void start_posture(Writer& w) {
+  const model::HandModel& m = w.m;
+  MjcfExport& out = w.out;
   out.start_q = w.act.rest;
   for (int i = 0; i < m.dofs(); ++i) {
     const model::Joint& J = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])];
     if (J.lower < J.upper) out.start_q[i] = std::clamp(out.start_q[i], J.lower, J.upper);
     out.dof_joints.push_back(J.name);
   }
+}
 
-  // Tendon sites go into their links' bodies.
+// Tendon sites go into their links' bodies.
+void tendon_sites(Writer& w) {
+  const model::HandModel& m = w.m;
   for (std::size_t t = 0; t < m.tendons.size(); ++t) {
     const auto& route = w.act.routes[t];
     for (std::size_t k = 0; k < route.points.size(); ++k)
       w.sites[route.links[k]].push_back("<site name=\"" + esc(m.tendons[t].name + "/" + std::to_string(k)) +
                                         "\" pos=\"" + vec(route.points[k]) + "\" size=\"0.0005\"/>");
   }
+}
 
-  // Bodies.
-  w.body << "    <body name=\"" << esc(m.links[0].name) << "\">\n";
-  w.link_geoms(0, "      ");
-  w.children(0, "      ");
-  w.body << "    </body>\n";
-
-  // The object.
-  std::string key_object;
-  if (object) {
-    std::shared_ptr<const Decomposition> d = object->pieces;
-    if (!d) d = std::make_shared<Decomposition>(decompose(object->mesh, s.decomposition));
-    if (!(d->mass.volume > 0)) throw std::invalid_argument("MJCF export: the object mesh encloses no volume");
-    if (!(object->density > 0)) throw std::invalid_argument("MJCF export: the object density must be > 0");
-    const Eigen::Isometry3d& T = object->pose;
-    const double mass = object->density * d->mass.volume;
-    const Eigen::Matrix3d I = object->density * d->mass.inertia;
-    w.body << "    <body name=\"object\" pos=\"" << vec(T.translation()) << "\" quat=\"" << quat(T.linear()) << "\">\n";
-    w.body << "      <freejoint name=\"object\"/>\n";
-    w.body << "      <inertial pos=\"" << vec(d->mass.centroid) << "\" mass=\"" << num(mass) << "\" fullinertia=\""
-           << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " " << num(I(0, 1)) << " " << num(I(0, 2))
-           << " " << num(I(1, 2)) << "\"/>\n";
-    int count = 0;
-    for (std::size_t k = 0; k < d->pieces.size(); ++k) {
-      if (d->pieces[k].hull_volume < 1e-12) continue;  // MuJoCo refuses meshes of no volume
-      const std::string mesh = "object/" + std::to_string(k);
-      w.mesh_asset(mesh, d->pieces[k].vertices, d->pieces[k].triangles);
-      w.body << "      <geom class=\"object\" name=\"object/" << count++ << "\" type=\"mesh\" mesh=\"" << esc(mesh)
-             << "\"/>\n";
-    }
-    w.body << "    </body>\n";
-    out.has_object = true;
-    out.object_mass = mass;
-    out.object_pieces = count;
-    out.object_excess = d->excess;
-    Eigen::Quaterniond q(T.linear());
-    q.normalize();
-    if (q.w() < 0) q.coeffs() = -q.coeffs();
-    std::ostringstream k;  // (not " " + std::string: GCC 12's -Wrestrict false positive)
-    k << ' ' << vec(T.translation()) << ' ' << num(q.w()) << ' ' << num(q.x()) << ' ' << num(q.y()) << ' ' << num(q.z());
-    key_object = k.str();
+// The object's body (a free joint, its inertia from the density, its convex
+// pieces); returns its part of the keyframe's qpos (" x y z qw qx qy qz").
+std::string object_body(Writer& w, const MjcfObject& o) {
+  const MjcfObject* object = &o;
+  const MjcfSettings& s = w.s;
+  MjcfExport& out = w.out;
+  std::shared_ptr<const Decomposition> d = object->pieces;
+  if (!d) d = std::make_shared<Decomposition>(decompose(object->mesh, s.decomposition));
+  if (!(d->mass.volume > 0)) throw std::invalid_argument("MJCF export: the object mesh encloses no volume");
+  if (!(object->density > 0)) throw std::invalid_argument("MJCF export: the object density must be > 0");
+  const Eigen::Isometry3d& T = object->pose;
+  const double mass = object->density * d->mass.volume;
+  const Eigen::Matrix3d I = object->density * d->mass.inertia;
+  w.body << "    <body name=\"object\" pos=\"" << vec(T.translation()) << "\" quat=\"" << quat(T.linear()) << "\">\n";
+  w.body << "      <freejoint name=\"object\"/>\n";
+  w.body << "      <inertial pos=\"" << vec(d->mass.centroid) << "\" mass=\"" << num(mass) << "\" fullinertia=\""
+         << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " " << num(I(0, 1)) << " " << num(I(0, 2))
+         << " " << num(I(1, 2)) << "\"/>\n";
+  int count = 0;
+  for (std::size_t k = 0; k < d->pieces.size(); ++k) {
+    if (d->pieces[k].hull_volume < 1e-12) continue;  // MuJoCo refuses meshes of no volume
+    const std::string mesh = "object/" + std::to_string(k);
+    w.mesh_asset(mesh, d->pieces[k].vertices, d->pieces[k].triangles);
+    w.body << "      <geom class=\"object\" name=\"object/" << count++ << "\" type=\"mesh\" mesh=\"" << esc(mesh)
+           << "\"/>\n";
   }
+  w.body << "    </body>\n";
+  out.has_object = true;
+  out.object_mass = mass;
+  out.object_pieces = count;
+  out.object_excess = d->excess;
+  Eigen::Quaterniond q(T.linear());
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  std::ostringstream k;  // (not " " + std::string: GCC 12's -Wrestrict false positive)
+  k << ' ' << vec(T.translation()) << ' ' << num(q.w()) << ' ' << num(q.x()) << ' ' << num(q.y()) << ' ' << num(q.z());
+  return k.str();
+}
 
-  // Tendons and motors.
-  std::ostringstream tendons, motors;
+// The tendons (spatial through their sites, fixed over their pulleys) and a
+// motor on each.
+void tendons_and_motors(Writer& w, std::ostringstream& tendons, std::ostringstream& motors) {
+  const model::HandModel& m = w.m;
+  MjcfExport& out = w.out;
   out.actuator_motors.assign(m.actuators.size(), {});
   for (const auto& a : m.actuators) out.actuator_forces.push_back(a.force);
   for (std::size_t t = 0; t < m.tendons.size(); ++t) {
@@ -314,8 +314,12 @@ MjcfExport export_mjcf(const model::HandModel& m, const std::vector<double>& val
       motor(name, T.ratio);
     }
   }
+}
 
-  // Keyframe: qpos in the MJCF's joint order.
+// The keyframe's qpos in the MJCF's joint order, then the object's.
+std::string keyframe_qpos(const Writer& w, const std::string& key_object) {
+  const model::HandModel& m = w.m;
+  const MjcfExport& out = w.out;
   std::ostringstream key;
   for (std::size_t k = 0; k < w.joint_order.size(); ++k) {
     const int j = m.joint_index(w.joint_order[k]);
@@ -323,7 +327,14 @@ MjcfExport export_mjcf(const model::HandModel& m, const std::vector<double>& val
   }
   std::string qpos = key.str() + key_object;
   if (!qpos.empty() && qpos[0] == ' ') qpos.erase(0, 1);
+  return qpos;
+}
 
+// The document: header comment, options, defaults, then the parts.
+std::string document(const Writer& w, const std::string& tendons, const std::string& motors, const std::string& qpos) {
+  const model::HandModel& m = w.m;
+  const MjcfSettings& s = w.s;
+  const MjcfExport& out = w.out;
   const bool soft = out.contact_model == "soft";
   std::ostringstream x;
   x << "<!-- " << esc(m.name) << " exported by eigenhand (lib/validate/mjcf_export.hpp says what maps to what).\n"
@@ -351,13 +362,35 @@ MjcfExport export_mjcf(const model::HandModel& m, const std::vector<double>& val
   x << "  </default>\n";
   if (!w.assets.str().empty()) x << "  <asset>\n" << w.assets.str() << "  </asset>\n";
   x << "  <worldbody>\n" << w.body.str() << "  </worldbody>\n";
-  if (!tendons.str().empty()) x << "  <tendon>\n" << tendons.str() << "  </tendon>\n";
+  if (!tendons.empty()) x << "  <tendon>\n" << tendons << "  </tendon>\n";
   if (!w.equality.str().empty()) x << "  <equality>\n" << w.equality.str() << "  </equality>\n";
-  if (!motors.str().empty()) x << "  <actuator>\n" << motors.str() << "  </actuator>\n";
+  if (!motors.empty()) x << "  <actuator>\n" << motors << "  </actuator>\n";
   if (!qpos.empty()) x << "  <keyframe>\n    <key name=\"start\" qpos=\"" << qpos << "\"/>\n  </keyframe>\n";
   x << "</mujoco>\n";
-  out.xml = x.str();
-  return out;
+  return x.str();
+}
+}  // namespace
+
+MjcfExport export_mjcf(const model::HandModel& m, const std::vector<double>& values, const MjcfObject* object,
+                       const MjcfSettings& s) {
+  std::string why;
+  if (!s.IsValid(&why)) throw std::invalid_argument("MJCF export: " + why);
+  Writer w(m, values, s);
+  if (!w.urdf) throw io::InputError(m.urdf_file, 0, "not a valid URDF (urdfdom could not parse it)");
+  w.out.contact_model = s.contact_model.empty() ? model::to_string(m.contact_model) : s.contact_model;
+  start_posture(w);
+  tendon_sites(w);
+  // Bodies.
+  w.body << "    <body name=\"" << esc(m.links[0].name) << "\">\n";
+  w.link_geoms(0, "      ");
+  w.children(0, "      ");
+  w.body << "    </body>\n";
+
+  const std::string key_object = object ? object_body(w, *object) : std::string();
+  std::ostringstream tendons, motors;
+  tendons_and_motors(w, tendons, motors);
+  w.out.xml = document(w, tendons.str(), motors.str(), keyframe_qpos(w, key_object));
+  return w.out;
 }
 
 void write_mjcf(const MjcfExport& e, const std::string& path) {
