@@ -188,43 +188,56 @@ Eigen::VectorXd settle_hand(const MjcfExport& e, double fraction, double seconds
   return hand_q(sim, h);
 }
 
-RolloutResult run_rollout(const MjcfExport& e, const RolloutSettings& s) {
-  std::string why;
-  if (!s.IsValid(&why)) throw std::invalid_argument("rollout: " + why);
-  if (!e.has_object) throw std::runtime_error("rollout: the exported model has no object");
-  const auto t0 = std::chrono::steady_clock::now();
-  RolloutResult r;
-  MujocoSim sim(e);
-  mjModel* m = sim.model();
-  mjData* d = sim.data();
-  const Handles h = handles(sim, e);
-  const double dt = m->opt.timestep;
-  const int ob = h.object_body;
-  for (int k = 0; k < 3; ++k) m->opt.gravity[k] = 0;
+namespace {
 
-  auto steps_of = [&](double seconds) { return static_cast<int>(std::lround(seconds / dt)); };
-  auto step = [&] {
+// One rollout's state: the simulation, the object's handles, the result so far.
+struct Rollout {
+  Rollout(const MjcfExport& ex, const RolloutSettings& st)
+      : e(ex), s(st), t0(std::chrono::steady_clock::now()), sim(e), m(sim.model()), d(sim.data()), h(handles(sim, e)),
+        dt(m->opt.timestep), ob(h.object_body),
+        trace_every(s.trace_interval > 0 ? std::max(1, static_cast<int>(std::lround(s.trace_interval / dt))) : 0) {
+    for (int k = 0; k < 3; ++k) m->opt.gravity[k] = 0;
+  }
+  const MjcfExport& e;
+  const RolloutSettings& s;
+  const std::chrono::steady_clock::time_point t0;
+  RolloutResult r;
+  MujocoSim sim;
+  mjModel* m;
+  mjData* d;
+  const Handles h;
+  const double dt;
+  const int ob;
+  const int trace_every;
+
+  int steps_of(double seconds) const { return static_cast<int>(std::lround(seconds / dt)); }
+  void step() {
     mj_step(m, d);
     ++r.steps;
-  };
-  const int trace_every = s.trace_interval > 0 ? std::max(1, static_cast<int>(std::lround(s.trace_interval / dt))) : 0;
-  auto sample = [&](const char* phase, int k, const Eigen::Vector3d& ref, const mjtNum* ref_quat, double actuation) {
+  }
+  Eigen::Vector3d com() const { return Eigen::Vector3d(d->xipos[3 * ob], d->xipos[3 * ob + 1], d->xipos[3 * ob + 2]); }
+  void sample(const char* phase, int k, const Eigen::Vector3d& ref, const mjtNum* ref_quat, double actuation) {
     if (!trace_every || (k + 1) % trace_every) return;
-    const Eigen::Vector3d com(d->xipos[3 * h.object_body], d->xipos[3 * h.object_body + 1], d->xipos[3 * h.object_body + 2]);
-    r.trace.push_back({phase, (k + 1) * dt, (com - ref).norm(), angle_between(d->xquat + 4 * h.object_body, ref_quat),
+    r.trace.push_back({phase, (k + 1) * dt, (com() - ref).norm(), angle_between(d->xquat + 4 * h.object_body, ref_quat),
                        actuation, object_contacts(m, d, h.object_body, nullptr)});
-  };
-  auto finish = [&](const std::string& outcome) {
+  }
+  RolloutResult finish(const std::string& outcome) {
     r.outcome = outcome;
     r.held = outcome == "held";
     r.simulated = r.steps * dt;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
-  };
+  }
+  // Each phase returns the outcome that ends the rollout there, or "".
+  std::string close();
+  std::string release();
+  std::string gravity();
+};
 
-  // 1. Close, the object held where it is.
+// 1. Close, the object held where it is.
+std::string Rollout::close() {
   std::vector<mjtNum> object_qpos(d->qpos + h.object_qpos, d->qpos + h.object_qpos + 7);
-  const Eigen::Vector3d start_com(d->xipos[3 * ob], d->xipos[3 * ob + 1], d->xipos[3 * ob + 2]);
+  const Eigen::Vector3d start_com = com();
   mjtNum start_quat[4];
   std::copy(d->xquat + 4 * ob, d->xquat + 4 * ob + 4, start_quat);
   const int n_close = steps_of(s.close_time), n_settle = steps_of(s.settle_time);
@@ -251,37 +264,44 @@ RolloutResult run_rollout(const MjcfExport& e, const RolloutSettings& s) {
       std::copy(object_qpos.begin(), object_qpos.end(), d->qpos + h.object_qpos);
       for (int i = 0; i < 6; ++i) d->qvel[h.object_dof + i] = 0;
     }
-    if (unstable(d)) return finish("unstable");
+    if (unstable(d)) return "unstable";
     sample("close", k, start_com, start_quat, a);
   }
   mj_forward(m, d);
   r.q_closed = hand_q(sim, h);
   r.contacts = object_contacts(m, d, ob, &r.contact_normal_force);  // the grip as held
-  if (r.contacts == 0) return finish("no_contact");
+  if (r.contacts == 0) return "no_contact";
   if (heavy_hold) {
     scale_object(1.0);
     mj_forward(m, d);
   }
 
-  // 2. Release, no gravity.
-  const Eigen::Vector3d closed_com(d->xipos[3 * ob], d->xipos[3 * ob + 1], d->xipos[3 * ob + 2]);
+  return "";
+}
+
+// 2. Release, no gravity.
+std::string Rollout::release() {
+  const Eigen::Vector3d closed_com = com();
   mjtNum closed_quat[4];
   std::copy(d->xquat + 4 * ob, d->xquat + 4 * ob + 4, closed_quat);
   for (int k = 0; k < steps_of(s.release_time); ++k) {
     step();
     sample("release", k, closed_com, closed_quat, 1.0);
-    if (unstable(d)) return finish("unstable");
-    const Eigen::Vector3d com(d->xipos[3 * ob], d->xipos[3 * ob + 1], d->xipos[3 * ob + 2]);
-    r.release_displacement = std::max(r.release_displacement, (com - closed_com).norm());
+    if (unstable(d)) return "unstable";
+    r.release_displacement = std::max(r.release_displacement, (com() - closed_com).norm());
     r.release_rotation = std::max(r.release_rotation, angle_between(d->xquat + 4 * ob, closed_quat));
   }
   if (r.release_displacement > s.position_tolerance || r.release_rotation > s.angle_tolerance)
-    return finish("ejected");
+    return "ejected";
 
-  // 3. Gravity along each direction, each from the state after release.
+  return "";
+}
+
+// 3. Gravity along each direction, each from the state after release.
+std::string Rollout::gravity() {
   mjData* saved = mj_makeData(m);
   mj_copyData(saved, m, d);
-  const Eigen::Vector3d ref_com(d->xipos[3 * ob], d->xipos[3 * ob + 1], d->xipos[3 * ob + 2]);
+  const Eigen::Vector3d ref_com = com();
   mjtNum ref_quat[4];
   std::copy(d->xquat + 4 * ob, d->xquat + 4 * ob + 4, ref_quat);
   const int n_ramp = steps_of(s.gravity_ramp), n_hold = steps_of(s.hold_time);
@@ -302,12 +322,12 @@ RolloutResult run_rollout(const MjcfExport& e, const RolloutSettings& s) {
         break;
       }
       sample(direction_name(dr.direction), k, ref_com, ref_quat, 1.0);
-      const Eigen::Vector3d com(d->xipos[3 * ob], d->xipos[3 * ob + 1], d->xipos[3 * ob + 2]);
-      dr.max_displacement = std::max(dr.max_displacement, (com - ref_com).norm());
+      const Eigen::Vector3d x = com();
+      dr.max_displacement = std::max(dr.max_displacement, (x - ref_com).norm());
       dr.max_rotation = std::max(dr.max_rotation, angle_between(d->xquat + 4 * ob, ref_quat));
       dr.seconds_held = (k + 1) * dt;
-      if (k == n_ramp + n_hold / 2) mid = com;
-      if (k == n_ramp + n_hold - 1 && n_hold > 1) dr.drift_velocity = (com - mid).norm() / ((n_hold - 1 - n_hold / 2) * dt);
+      if (k == n_ramp + n_hold / 2) mid = x;
+      if (k == n_ramp + n_hold - 1 && n_hold > 1) dr.drift_velocity = (x - mid).norm() / ((n_hold - 1 - n_hold / 2) * dt);
       if (dr.max_displacement > s.position_tolerance || dr.max_rotation > s.angle_tolerance) {
         dr.held = false;
         break;
@@ -320,8 +340,21 @@ RolloutResult run_rollout(const MjcfExport& e, const RolloutSettings& s) {
   }
   for (int i = 0; i < 3; ++i) m->opt.gravity[i] = 0;
   mj_deleteData(saved);
-  if (bad) return finish("unstable");
-  return finish(r.directions_held == static_cast<int>(s.directions.size()) ? "held" : "slipped");
+  if (bad) return "unstable";
+  return r.directions_held == static_cast<int>(s.directions.size()) ? "held" : "slipped";
+}
+
+}  // namespace
+
+RolloutResult run_rollout(const MjcfExport& e, const RolloutSettings& s) {
+  std::string why;
+  if (!s.IsValid(&why)) throw std::invalid_argument("rollout: " + why);
+  if (!e.has_object) throw std::runtime_error("rollout: the exported model has no object");
+  Rollout x(e, s);
+  std::string end = x.close();
+  if (end.empty()) end = x.release();
+  if (end.empty()) end = x.gravity();
+  return x.finish(end);
 }
 
 }  // namespace eigenhand::validate
