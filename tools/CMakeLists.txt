@@ -4,6 +4,7 @@ find_package(NLopt 2.7 REQUIRED CONFIG)
 add_executable(eigenhand
   eigenhand/main.cpp
   eigenhand/cli_common.cpp
+  eigenhand/progress.cpp
   eigenhand/option_checks.cpp
   eigenhand/analyze_command.cpp
   eigenhand/bench_command.cpp

@@ -128,10 +128,9 @@ struct Job {
 
 }  // namespace
 
-InteractiveResult plan_interactive(const model::HandModel& model, const EigengraspFile& eigengrasps,
-                                   const sim::HandGeometry& hand, const geometry::Mesh& object,
-                                   const std::string& object_name, const OperatorStream& stream,
-                                   const InteractiveSettings& settings, const sim::ClosingSettings& closing, int threads) {
+namespace {
+
+void check_settings(const OperatorStream& stream, const InteractiveSettings& settings) {
   if (stream.samples.empty()) throw std::invalid_argument("plan_interactive: the stream has no samples");
   if (!(settings.iterations_per_second > 0) || !std::isfinite(settings.iterations_per_second))
     throw std::invalid_argument("plan_interactive: iterations_per_second must be positive");
@@ -139,131 +138,166 @@ InteractiveResult plan_interactive(const model::HandModel& model, const Eigengra
   if (!settings.planner.cone) throw std::invalid_argument("plan_interactive: the planner settings need a cone search");
   if (settings.planner.annealing.restart_every < 1)
     throw std::invalid_argument("plan_interactive: restart_every must be >= 1 (the runs whose best are queued)");
-  threads = std::max(threads, 1);
+}
+
+// The planner's settings for one replay: the stream's duration in
+// iterations, restarts done by the replay itself.
+PlannerSettings replay_settings(const OperatorStream& stream, const InteractiveSettings& settings) {
   const double duration = settings.duration >= 0 ? settings.duration : stream.samples.back().time + 2.0;
   PlannerSettings ps = settings.planner;
   ps.annealing.iterations = std::max(1L, static_cast<long>(std::ceil(duration * settings.iterations_per_second)));
-  const long restart = ps.annealing.restart_every;
   ps.annealing.restart_every = 0;  // restarted here, with each run's best queued (and when the wrist moves)
-  EigengraspProblem problem(model, eigengrasps, hand, object, ps);
-  problem.set_wrist(stream.samples.front().wrist);
-  const int np = problem.pose_variables();
-  const int k = eigengrasps.space.size();
+  return ps;
+}
 
-  InteractiveResult r;
-  std::mutex m;
-  std::condition_variable cv;
-  std::deque<Job> queue;
-  bool done = false;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-  // r.candidates only grows under the mutex; a worker fills its own slot.
-  std::deque<InteractiveCandidate> slots;  // stable addresses while it grows
-  auto worker = [&] {
+// One replay: the annealing on the calling thread, the closings of the
+// queued pre-grasps on the workers.
+class Replay {
+ public:
+  Replay(const model::HandModel& model, const EigengraspFile& eigengrasps, const sim::HandGeometry& hand,
+         const geometry::Mesh& object, const std::string& object_name, const OperatorStream& stream,
+         const InteractiveSettings& settings, const sim::ClosingSettings& closing)
+      : model_(model), hand_(hand), object_name_(object_name), stream_(stream), settings_(settings), closing_(closing),
+        ps_(replay_settings(stream, settings)), restart_(settings.planner.annealing.restart_every),
+        problem_(model, eigengrasps, hand, object, ps_), np_(problem_.pose_variables()), k_(eigengrasps.space.size()),
+        t0_(std::chrono::steady_clock::now()), annealer_(problem_.annealing_problem(), ps_.annealing),
+        run_best_(new_best()) {
+    problem_.set_wrist(stream.samples.front().wrist);
+  }
+
+  InteractiveResult run(int threads) {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back([this] { work(); });
+    apply(0);
+    anneal();
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    for (auto& th : pool) th.join();
+    r_.wall_seconds = wall();
+    r_.counters = annealer_.counters();
+    r_.iterations = annealer_.counters().iterations;
+    r_.candidates.assign(std::make_move_iterator(slots_.begin()), std::make_move_iterator(slots_.end()));
+    for (const InteractiveCandidate& c : r_.candidates) r_.form_closed += c.grasp.form_closed;
+    mark_first_form_closed();
+    r_.approaches = std::move(changes_);
+    return std::move(r_);
+  }
+
+ private:
+  double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  BestList new_best() {
+    return BestList(settings_.candidates_per_run,
+                    [this](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return problem_.distinct(x, y); });
+  }
+
+  // A worker: closes queued pre-grasps until the replay is done and the queue empty.
+  void work() {
     for (;;) {
       Job job;
       {
-        std::unique_lock<std::mutex> lock(m);
-        cv.wait(lock, [&] { return done || !queue.empty(); });
-        if (queue.empty()) return;
+        std::unique_lock<std::mutex> lock(m_);
+        cv_.wait(lock, [&] { return done_ || !queue_.empty(); });
+        if (queue_.empty()) return;
         // The newest approach's pre-grasps first, in queue order: a backlog
         // from an approach the operator has left must not delay the answer
         // for the current one. Only the order of the closings changes, not
         // which are closed, so the result stays deterministic.
-        auto it = queue.begin();
-        while (it->approach != queue.back().approach) ++it;
+        auto it = queue_.begin();
+        while (it->approach != queue_.back().approach) ++it;
         job = std::move(*it);
-        queue.erase(it);
+        queue_.erase(it);
       }
-      PlannedGrasp g = close_pregrasp(model, hand, problem.object_collision(), job.hand_in_object, job.posture, closing);
+      PlannedGrasp g = close_pregrasp(model_, hand_, problem_.object_collision(), job.hand_in_object, job.posture, closing_);
       const double t = wall();
-      std::lock_guard<std::mutex> lock(m);
-      InteractiveCandidate& c = slots[job.index];
+      std::lock_guard<std::mutex> lock(m_);
+      InteractiveCandidate& c = slots_[job.index];
       g.rank = c.grasp.rank;
       g.state = c.grasp.state;
       g.amplitudes = c.grasp.amplitudes;
       g.quality = c.grasp.quality;
       g.grasp.id = c.grasp.grasp.id;
-      g.grasp.object = object_name;
+      g.grasp.object = object_name_;
       c.grasp = std::move(g);
       c.closed_wall = t;
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
+  }
 
-  Annealer a(problem.annealing_problem(), ps.annealing);
-  std::size_t sample = 0;
-  auto apply = [&](std::size_t i) {
-    problem.set_wrist(stream.samples[i].wrist);
-    for (int e = 0; e < k; ++e) {
-      const auto& target = stream.samples[i].amplitudes[static_cast<std::size_t>(e)];
-      if (target) a.set_target(np + e, *target);
-      else a.clear_target(np + e);
+  // Stream sample i in force: its wrist and eigengrasp targets.
+  void apply(std::size_t i) {
+    problem_.set_wrist(stream_.samples[i].wrist);
+    for (int e = 0; e < k_; ++e) {
+      const auto& target = stream_.samples[i].amplitudes[static_cast<std::size_t>(e)];
+      if (target) annealer_.set_target(np_ + e, *target);
+      else annealer_.clear_target(np_ + e);
     }
-  };
-  apply(0);
-  std::vector<InteractiveResult::Approach> changes(1);  // samples that moved the wrist (and the first)
-  BestList run_best(settings.candidates_per_run,
-                    [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return problem.distinct(x, y); });
-  int run = 0;
-  // Palm poses and postures queued so far: a run often ends on the state the
-  // previous one ended on (a restart from a good grasp rarely finds a legal
-  // way out of it), and closing it again would only repeat a result.
-  std::vector<std::pair<Eigen::Matrix4d, Eigen::VectorXd>> queued;
-  auto flush = [&](long iteration) {
-    std::lock_guard<std::mutex> lock(m);
+  }
+
+  // The run's best queued for closing (each palm pose and posture once: a
+  // run often ends on the state the previous one ended on, and closing it
+  // again would only repeat a result), and a new run begun.
+  void flush(long iteration) {
+    std::lock_guard<std::mutex> lock(m_);
     int rank = 0;
-    for (const BestState& b : run_best.states()) {
-      const Eigen::Isometry3d palm = problem.hand_in_object(b.x);
-      const Eigen::VectorXd q = problem.posture(b.x);
-      if (std::any_of(queued.begin(), queued.end(), [&](const auto& e) { return e.first == palm.matrix() && e.second == q; })) {
-        ++r.repeats;
+    for (const BestState& b : run_best_.states()) {
+      const Eigen::Isometry3d palm = problem_.hand_in_object(b.x);
+      const Eigen::VectorXd q = problem_.posture(b.x);
+      if (std::any_of(queued_.begin(), queued_.end(), [&](const auto& e) { return e.first == palm.matrix() && e.second == q; })) {
+        ++r_.repeats;
         continue;
       }
-      queued.emplace_back(palm.matrix(), q);
+      queued_.emplace_back(palm.matrix(), q);
       InteractiveCandidate c;
-      c.run = run;
+      c.run = run_;
       c.iteration = iteration;
-      c.stream_time = static_cast<double>(iteration) / settings.iterations_per_second;
-      c.sample = static_cast<int>(sample);
+      c.stream_time = static_cast<double>(iteration) / settings_.iterations_per_second;
+      c.sample = static_cast<int>(sample_);
       c.queued_wall = wall();
       c.grasp.rank = rank;
       c.grasp.state = b.x;
-      c.grasp.amplitudes = b.x.tail(k);
+      c.grasp.amplitudes = b.x.tail(k_);
       c.grasp.quality = -b.energy;
-      c.grasp.grasp.id = object_name + "-interactive-r" + std::to_string(run) + "-" + std::to_string(rank++);
-      queue.push_back(Job{slots.size(), changes.size(), palm, q});
-      slots.push_back(std::move(c));
+      c.grasp.grasp.id = object_name_ + "-interactive-r" + std::to_string(run_) + "-" + std::to_string(rank++);
+      queue_.push_back(Job{slots_.size(), changes_.size(), palm, q});
+      slots_.push_back(std::move(c));
     }
-    cv.notify_all();
-    run_best = BestList(settings.candidates_per_run,
-                        [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y) { return problem.distinct(x, y); });
-    ++run;
-  };
-  if (a.start()) {
-    run_best.offer(a.current(), a.current_energy(), 0);
+    cv_.notify_all();
+    run_best_ = new_best();
+    ++run_;
+  }
+
+  // The annealing over the stream: the sample in force follows the stream
+  // time; a moved wrist ends the run, and so does every restart_every-th
+  // iteration.
+  void anneal() {
+    Annealer& a = annealer_;
+    if (!a.start()) return;
+    run_best_.offer(a.current(), a.current_energy(), 0);
     long in_run = 0;
-    for (long it = 1; it <= ps.annealing.iterations; ++it) {
+    for (long it = 1; it <= ps_.annealing.iterations; ++it) {
       // The sample in force at this iteration's stream time.
-      const double now = static_cast<double>(it) / settings.iterations_per_second;
-      std::size_t next = sample;
-      while (next + 1 < stream.samples.size() && stream.samples[next + 1].time <= now) ++next;
-      if (next != sample) {
-        const bool moved = !same_pose(stream.samples[next].wrist, stream.samples[sample].wrist);
+      const double now = static_cast<double>(it) / settings_.iterations_per_second;
+      std::size_t next = sample_;
+      while (next + 1 < stream_.samples.size() && stream_.samples[next + 1].time <= now) ++next;
+      if (next != sample_) {
+        const bool moved = !same_pose(stream_.samples[next].wrist, stream_.samples[sample_].wrist);
         if (moved && in_run > 0) {  // the run's states are poses from the old wrist: queue them, start afresh
           flush(it - 1);
           a.restart();
           in_run = 0;
         }
-        sample = next;
-        apply(sample);
-        if (moved) changes.push_back({static_cast<int>(sample), it - 1, static_cast<double>(it - 1) / settings.iterations_per_second, wall(), -1});
+        sample_ = next;
+        apply(sample_);
+        if (moved)
+          changes_.push_back({static_cast<int>(sample_), it - 1, static_cast<double>(it - 1) / settings_.iterations_per_second,
+                              wall(), -1});
       }
       const bool more = a.step();  // false after the last iteration (done all the same)
       ++in_run;
-      run_best.offer(a.current(), a.current_energy(), it);
-      if (in_run == restart || !more || it == ps.annealing.iterations) {
+      run_best_.offer(a.current(), a.current_energy(), it);
+      if (in_run == restart_ || !more || it == ps_.annealing.iterations) {
         flush(it);
         a.restart();
         in_run = 0;
@@ -271,25 +305,53 @@ InteractiveResult plan_interactive(const model::HandModel& model, const Eigengra
       if (!more) break;
     }
   }
-  {
-    std::lock_guard<std::mutex> lock(m);
-    done = true;
+
+  // Each approach's first form-closed candidate queued under it.
+  void mark_first_form_closed() {
+    for (std::size_t i = 0; i < changes_.size(); ++i) {
+      const int until = i + 1 < changes_.size() ? changes_[i + 1].sample : static_cast<int>(stream_.samples.size());
+      for (std::size_t c = 0; c < r_.candidates.size() && changes_[i].first_form_closed < 0; ++c)
+        if (r_.candidates[c].grasp.form_closed && r_.candidates[c].sample >= changes_[i].sample &&
+            r_.candidates[c].sample < until)
+          changes_[i].first_form_closed = static_cast<int>(c);
+    }
   }
-  cv.notify_all();
-  for (auto& th : pool) th.join();
-  r.wall_seconds = wall();
-  r.counters = a.counters();
-  r.iterations = a.counters().iterations;
-  r.candidates.assign(std::make_move_iterator(slots.begin()), std::make_move_iterator(slots.end()));
-  for (const InteractiveCandidate& c : r.candidates) r.form_closed += c.grasp.form_closed;
-  for (std::size_t i = 0; i < changes.size(); ++i) {
-    const int until = i + 1 < changes.size() ? changes[i + 1].sample : static_cast<int>(stream.samples.size());
-    for (std::size_t c = 0; c < r.candidates.size() && changes[i].first_form_closed < 0; ++c)
-      if (r.candidates[c].grasp.form_closed && r.candidates[c].sample >= changes[i].sample && r.candidates[c].sample < until)
-        changes[i].first_form_closed = static_cast<int>(c);
-  }
-  r.approaches = std::move(changes);
-  return r;
+
+  const model::HandModel& model_;
+  const sim::HandGeometry& hand_;
+  const std::string& object_name_;
+  const OperatorStream& stream_;
+  const InteractiveSettings& settings_;
+  const sim::ClosingSettings& closing_;
+  const PlannerSettings ps_;
+  const long restart_;
+  EigengraspProblem problem_;
+  const int np_, k_;
+  const std::chrono::steady_clock::time_point t0_;
+  Annealer annealer_;
+  InteractiveResult r_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<Job> queue_;
+  bool done_ = false;
+  // r_.candidates only grows under the mutex; a worker fills its own slot.
+  std::deque<InteractiveCandidate> slots_;  // stable addresses while it grows
+  std::vector<InteractiveResult::Approach> changes_ = std::vector<InteractiveResult::Approach>(1);  // samples that moved the wrist (and the first)
+  BestList run_best_;
+  int run_ = 0;
+  std::size_t sample_ = 0;
+  std::vector<std::pair<Eigen::Matrix4d, Eigen::VectorXd>> queued_;  // palm poses and postures queued so far
+};
+
+}  // namespace
+
+InteractiveResult plan_interactive(const model::HandModel& model, const EigengraspFile& eigengrasps,
+                                   const sim::HandGeometry& hand, const geometry::Mesh& object,
+                                   const std::string& object_name, const OperatorStream& stream,
+                                   const InteractiveSettings& settings, const sim::ClosingSettings& closing, int threads) {
+  check_settings(stream, settings);
+  Replay replay(model, eigengrasps, hand, object, object_name, stream, settings, closing);
+  return replay.run(std::max(threads, 1));
 }
 
 }  // namespace eigenhand::planner
