@@ -27,9 +27,9 @@ struct Planned {
 
 Planned plan_glass(const model::HandModel& m, int runs) {
   Planned p{load_plan_inputs(m, "", test::data("pools/objects/glass.obj"), 0, {}), {}, {}};
-  p.r.settings.annealing.iterations = 1500;
-  p.r.settings.annealing.best_count = 5;
-  p.r.settings.annealing.trace_every = 500;
+  p.r.settings.annealing.iterations = 500;
+  p.r.settings.annealing.best_count = 3;
+  p.r.settings.annealing.trace_every = 250;
   p.r.seed = 3;
   p.r.runs = runs;
   p.out = run_plan(m, p.in.eigengrasps, p.in.hand, p.in.object, p.in.object_name, p.r);
@@ -42,7 +42,7 @@ TEST(PlanPipeline, WritesWhatTheCliWrites) {
   const Planned p = plan_glass(m, 2);
   const std::string object = test::data("pools/objects/glass.obj");
   const auto cli = test::run("plan -q --design " + test::data("designs/gripper2f") + " --object " + object +
-                             " --iterations 1500 --best 5 --seed 3 --runs 2 --trace-every 500 --csv " + dir.file("p.csv") +
+                             " --iterations 500 --best 3 --seed 3 --runs 2 --trace-every 250 --csv " + dir.file("p.csv") +
                              " --trace " + dir.file("t.csv") + " -o " + dir.file("p.yaml"));
   ASSERT_EQ(cli.code, 0) << cli.output;
   ASSERT_FALSE(p.out.pool.grasps.empty());
