@@ -50,6 +50,7 @@ add_library(eigenhand_analysis
   analysis/pool_analysis.cpp
   analysis/report.cpp
   analysis/form_closure.cpp
+  analysis/planar_pool_build.cpp
 )
 target_include_directories(eigenhand_analysis PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_analysis PUBLIC eigenhand_blocks eigenhand_core eigenhand_solvers Threads::Threads
@@ -95,12 +96,14 @@ target_link_libraries(eigenhand_core PRIVATE ${TINYXML_LIBRARY})
 target_link_libraries(eigenhand_geometry PUBLIC eigenhand_mesh eigenhand_core PRIVATE fcl urdfdom::urdfdom_model ${TINYXML_LIBRARY})
 
 # eigenhand_sim: quasistatic closing (thesis Algorithm 2) and candidate grasps.
-add_library(eigenhand_sim sim/closing.cpp sim/candidates.cpp)
+add_library(eigenhand_sim sim/closing.cpp sim/candidates.cpp
+  sim/object_mesh.cpp sim/simulate_run.cpp sim/simulate_report.cpp sim/candidates_run.cpp sim/candidates_report.cpp)
 target_include_directories(eigenhand_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality)
+target_link_libraries(eigenhand_sim PUBLIC eigenhand_geometry eigenhand_analysis eigenhand_quality PRIVATE eigenhand_stiffness nlohmann_json::nlohmann_json)
 
 # eigenhand_sweep: design-parameter grid sweeps over candidate grasps (thesis §6.4.1).
-add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp)
+add_library(eigenhand_sweep sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp
+  sweep/sweep_run.cpp)
 target_include_directories(eigenhand_sweep PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 find_package(NLopt 2.7 REQUIRED CONFIG)
 target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json::nlohmann_json NLopt::nlopt)
@@ -109,14 +112,15 @@ target_link_libraries(eigenhand_sweep PUBLIC eigenhand_sim PRIVATE nlohmann_json
 # after Ingber (1989), the contact-distance and potential-quality energies, planning with closing (thesis ch. 3-5, App. A).
 add_library(eigenhand_planner planner/random.cpp planner/eigengrasps.cpp planner/posture_pca.cpp
   planner/annealing.cpp planner/contact_energy.cpp planner/potential_quality.cpp planner/grasp_planner.cpp
-  planner/interactive_planner.cpp)
+  planner/interactive_planner.cpp planner/plan_run.cpp planner/plan_report.cpp)
 target_include_directories(eigenhand_planner PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_planner PUBLIC eigenhand_core eigenhand_geometry eigenhand_sim eigenhand_quality)
 
 # eigenhand_validate: MJCF export (convex pieces of object meshes) and dynamic validation in MuJoCo 2.2.
 find_package(mujoco 2.2 REQUIRED CONFIG)
 add_library(eigenhand_validate validate/convex_decomposition.cpp validate/mjcf_export.cpp validate/mujoco_rollout.cpp
-  validate/placement.cpp validate/weight_loads.cpp validate/validation_table.cpp validate/validation_report.cpp)
+  validate/placement.cpp validate/weight_loads.cpp validate/validation_table.cpp validate/validation_report.cpp
+  validate/single_validation.cpp validate/single_validation_report.cpp)
 target_include_directories(eigenhand_validate PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_validate PUBLIC eigenhand_sim eigenhand_geometry eigenhand_core mujoco::mujoco PRIVATE Qhull::qhull_r urdfdom::urdfdom_model
   nlohmann_json::nlohmann_json)

@@ -4,13 +4,17 @@ find_package(NLopt 2.7 REQUIRED CONFIG)
 add_executable(eigenhand
   eigenhand/main.cpp
   eigenhand/cli_common.cpp
+  eigenhand/progress.cpp
   eigenhand/option_checks.cpp
   eigenhand/analyze_command.cpp
   eigenhand/bench_command.cpp
-  eigenhand/bench_candidates.cpp
-  eigenhand/bench_interactive.cpp
-  eigenhand/bench_validate.cpp
-  eigenhand/bench_pool_load.cpp
+  eigenhand/bench/analyze.cpp
+  eigenhand/bench/optimize.cpp
+  eigenhand/bench/candidates.cpp
+  eigenhand/bench/anneal.cpp
+  eigenhand/bench/interactive.cpp
+  eigenhand/bench/validate.cpp
+  eigenhand/bench/pool_load.cpp
   eigenhand/pool_command.cpp
   eigenhand/optimize_command.cpp
   eigenhand/contact_command.cpp

@@ -86,8 +86,8 @@ AnalysisResult analyze(const DesignPtr& design, const PoolPtr& pool, const py::o
     if (!(f >= 0 && f <= 1e4)) throw std::invalid_argument("tendon_force: " + std::to_string(f) + " N is outside [0, 10000]");
     s.equilibrium.tendon_force = f;
   }
-  if (backend == "active_set") s.equilibrium.backend = analysis::Backend::active_set;
-  else if (backend == "ipopt") s.equilibrium.backend = analysis::Backend::ipopt;
+  if (backend == "active_set") s.equilibrium.backend = solvers::Backend::active_set;
+  else if (backend == "ipopt") s.equilibrium.backend = solvers::Backend::ipopt;
   else throw std::invalid_argument("backend: expected active_set or ipopt, got '" + backend + "'");
   std::vector<analysis::EquilibriumResult> results;
   {

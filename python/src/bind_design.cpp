@@ -63,7 +63,7 @@ OptimizeResult optimize(const py::object& spec_path, const py::object& threads, 
   }
   py::gil_scoped_release unlocked;
   design::OptimizeSpec spec = design::load_optimize_spec(file);
-  if (backend) spec.backend = *backend == "ipm" ? design::DesignBackend::ipm : design::DesignBackend::ipopt;
+  if (backend) spec.backend = *backend == "ipm" ? solvers::Backend::ipm : solvers::Backend::ipopt;
   if (kind) spec.objective = *kind;
   if (transpose) spec.transpose = *transpose;
   if (strict) spec.strict = *strict;
