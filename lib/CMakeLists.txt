@@ -5,8 +5,8 @@ add_library(eigenhand_io io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanne
 target_include_directories(eigenhand_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 
-# eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL), oriented boxes and the Eigen curvature fit.
-add_library(eigenhand_mesh geometry/mesh.cpp geometry/mesh_closure.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
+# eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL), tessellated primitives, oriented boxes and the Eigen curvature fit.
+add_library(eigenhand_mesh geometry/mesh.cpp geometry/primitives.cpp geometry/mesh_closure.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
 target_include_directories(eigenhand_mesh PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_mesh PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
 
@@ -30,11 +30,12 @@ add_library(eigenhand_core
   pool/pool_loader.cpp pool/contact_geometry_check.cpp
   contact/wrench_samples.cpp
   contact/soft_finger.cpp
+  contact/mesh_soft_contacts.cpp
   pool/random_grasps.cpp
   grasp/grasp_blocks.cpp
   grasp/feasible_grasps.cpp
   pool/planar_objects.cpp pool/planar_builder.cpp pool/planar_outline.cpp pool/transpose.cpp pool/pool_writer.cpp
-  geometry/shapes.cpp  # link collision meshes: the planar builder and the pool loader's geometry check read them
+  model/link_shapes.cpp  # link collision meshes: the planar builder and the pool loader's geometry check read them
 )
 target_include_directories(eigenhand_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model eigenhand_mesh)
@@ -69,11 +70,11 @@ add_library(eigenhand_quality quality/gws.cpp quality/strict_closure.cpp quality
 target_include_directories(eigenhand_quality PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_quality PUBLIC eigenhand_core eigenhand_solvers PRIVATE Qhull::qhull_r nlohmann_json::nlohmann_json)
 
-# eigenhand_geometry: FCL distance queries on the link collision meshes (geometry/shapes.cpp, in eigenhand_core).
+# eigenhand_geometry: FCL distance queries on the link collision meshes (model/link_shapes.cpp, in eigenhand_core).
 find_package(fcl 0.7 REQUIRED CONFIG)
 add_library(eigenhand_geometry geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/box_triangle_distance.cpp)
 target_include_directories(eigenhand_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-# TinyXML (zlib licence; liburdfdom-dev depends on it): shapes.cpp (in eigenhand_core) re-reads the
+# TinyXML (zlib licence; liburdfdom-dev depends on it): model/link_shapes.cpp (in eigenhand_core) re-reads the
 # URDF's <collision> elements, which urdfdom drops silently when it cannot parse them.
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)

@@ -31,6 +31,8 @@
 #include <array>
 #include <string>
 
+#include "lib/geometry/principal_radii.hpp"
+
 namespace eigenhand::contact {
 
 enum class SoftModel { winkler, hertz };
@@ -52,7 +54,7 @@ bool torsion_formula_from_string(const std::string& s, TorsionFormula* out);
 
 // Principal radii of curvature of one body at the contact, m. +infinity is a
 // flat direction; a concave direction has a negative radius; 0 is invalid.
-using PrincipalRadii = std::array<double, 2>;
+using PrincipalRadii = geometry::PrincipalRadii;
 
 struct SoftFingerInput {
   SoftModel model = SoftModel::winkler;

@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "lib/contact/soft_finger.hpp"
 #include "lib/geometry/mesh.hpp"
+#include "lib/geometry/principal_radii.hpp"
 
 namespace eigenhand::geometry {
 
@@ -107,7 +107,7 @@ CurvatureResult principal_curvatures(const Mesh& mesh, const Eigen::Vector3d& po
 // up to 1.6e-4 k1 either side of zero, and the wrong sign turns a line contact
 // into an interpenetration or a huge finite ellipse. flat_curvature (1/m,
 // radii beyond 1 km) covers planes, where k1 and k2 are both ~0.
-contact::PrincipalRadii principal_radii(const CurvatureResult& r, double flat_ratio = 1e-3, double flat_curvature = 1e-3);
+PrincipalRadii principal_radii(const CurvatureResult& r, double flat_ratio = 1e-3, double flat_curvature = 1e-3);
 
 // Angle (rad, in [0, pi/2], all soft_finger needs since it enters as cos 2a)
 // between `direction` projected on the tangent plane and d1. NaN if the

@@ -331,7 +331,7 @@ CurvatureResult principal_curvatures(const Mesh& mesh, const Eigen::Vector3d& po
   return r;
 }
 
-contact::PrincipalRadii principal_radii(const CurvatureResult& r, double flat_ratio, double flat_curvature) {
+PrincipalRadii principal_radii(const CurvatureResult& r, double flat_ratio, double flat_curvature) {
   const double flat = std::max(flat_curvature, flat_ratio * std::max(std::abs(r.k1), std::abs(r.k2)));
   auto radius = [&](double k) { return std::isnan(k) ? kNaN : std::abs(k) <= flat ? kInf : 1.0 / k; };
   return {radius(r.k1), radius(r.k2)};

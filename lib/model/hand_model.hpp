@@ -25,7 +25,7 @@ struct Link {
   // The design's `links: NAME: {length: EXPR}` stretches the link along the
   // direction of its child joint's origin (unit, in the link frame) by this
   // factor: the child joint's origin, the collision geometry
-  // (geometry::load_link_meshes) and the routing points on the link, as
+  // (model::load_link_meshes) and the routing points on the link, as
   // p + (stretch - 1) (p . u) u. 1: the URDF's link.
   Eigen::Vector3d stretch_axis = Eigen::Vector3d::UnitZ();
   double stretch = 1.0;

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/number_format.hpp"
 #include "lib/io/xml_text.hpp"
@@ -56,7 +56,7 @@ double sphere_gap(int subdivisions) {
 
 void ContactGeometryCheck::load() {
   const geometry::Tessellation tess;
-  meshes_ = geometry::load_link_meshes(model_, tess);
+  meshes_ = model::load_link_meshes(model_, tess);
   triangle_normals_.resize(meshes_.size());
   allowance_.assign(meshes_.size(), 0.0);
   for (std::size_t l = 0; l < meshes_.size(); ++l) {

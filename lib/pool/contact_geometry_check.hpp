@@ -5,7 +5,7 @@
 // design would accept it.
 //
 // Surfaces: each link's collision mesh in its link frame
-// (geometry::load_link_meshes: boxes, cylinders, spheres and mesh files, the
+// (model::load_link_meshes: boxes, cylinders, spheres and mesh files, the
 // design's `links: {length:}` stretch applied). For a box and a mesh file the
 // mesh is the surface exactly; a cylinder or a sphere is its inscribed
 // tessellation (32 sides; an icosahedron subdivided twice), so its link's

@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/xml_text.hpp"
 #include "lib/model/kinematics.hpp"
@@ -112,7 +112,7 @@ int best_edge(const Polygon2& outline, const Eigen::Vector2d& direction, double*
 }  // namespace
 
 PlanarGeometry planar_geometry(const model::HandModel& m, const std::vector<PlanarFinger>& fingers) {
-  const std::vector<geometry::Mesh> meshes = geometry::load_link_meshes(m);
+  const std::vector<geometry::Mesh> meshes = model::load_link_meshes(m);
   const std::map<std::string, int> lines = link_lines(m);
   auto line_of = [&](const std::string& name) {
     const auto it = lines.find(name);

@@ -21,7 +21,7 @@
 // in the plane z = 0 (planar_outline.hpp: for boxes exactly the box; for
 // cylinders, spheres and meshes the convex hull of their tessellated
 // section), with the design's `links: {length:}` stretch applied
-// (geometry::load_link_meshes); the palm's is the root link's. A link's inner
+// (model::load_link_meshes); the palm's is the root link's. A link's inner
 // face is the edge of its outline whose outward normal is nearest the inner
 // direction: the way a positive joint angle moves the link, a_z z x u with
 // a_z the joint axis's z and u the unit vector from the joint to the

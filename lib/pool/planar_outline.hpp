@@ -1,6 +1,6 @@
 // The outline of a link's collision geometry in the plane z = 0, which the
 // planar builder (planar_builder.hpp) closes with: the convex hull of the
-// section of the link's collision mesh (geometry::load_link_meshes) by that
+// section of the link's collision mesh (model::load_link_meshes) by that
 // plane. For a box whose faces are parallel or perpendicular to z that is the
 // box's rectangle exactly; for a cylinder along z the inscribed polygon of its
 // tessellation (32 sides); for a cylinder across z a rectangle; for a sphere

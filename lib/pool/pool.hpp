@@ -4,11 +4,13 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "lib/contact/mesh_soft_contacts.hpp"
 #include "lib/contact/soft_finger.hpp"
 #include "lib/io/input_limits.hpp"
 #include "lib/model/hand_model.hpp"
@@ -23,6 +25,9 @@ struct Contact {
   model::ContactModel model = model::ContactModel::soft;
   double torsion = 0.0;      // soft: max torsional moment / normal force, m
   std::optional<contact::SoftFingerInput> soft_model;  // soft: the geometry and materials `torsion` was derived from
+  // soft_model with `object_mesh`: the fit that gives the object's radii
+  // (resolve_mesh_soft_contacts below fills them and `torsion`).
+  std::shared_ptr<const contact::ObjectMeshFit> object_mesh;
   int line = 0;              // where it stands in the pool file
 };
 
@@ -64,7 +69,18 @@ struct PoolLoadOptions {
 using PoolCaps = PoolLoadOptions;
 
 // Reads and checks a pool against `model`, grasp by grasp (only one grasp's
-// YAML is held at a time). Throws io::InputError (FILE:LINE).
+// YAML is held at a time), then resolves its mesh-derived soft contacts:
+// read_pool followed by resolve_mesh_soft_contacts. Throws io::InputError (FILE:LINE).
 Pool load_pool(const std::string& path, const model::HandModel& model, const PoolLoadOptions& options = {});
+
+// The reading alone: no mesh is opened. A soft contact whose object geometry
+// is a mesh (`object_mesh`) keeps its fit in Contact::object_mesh, with
+// soft_model's object radii unset and torsion 0 until resolved.
+Pool read_pool(const std::string& path, const model::HandModel& model, const PoolLoadOptions& options = {});
+
+// Fits every contact's object_mesh (contact::resolve_mesh_soft_contact), each
+// mesh loaded once through `meshes`, in file order. Throws io::InputError at
+// the pool line of what fails.
+void resolve_mesh_soft_contacts(Pool& pool, contact::ObjectMeshes& meshes);
 
 }  // namespace eigenhand::pool

@@ -4,7 +4,7 @@
 #include <limits>
 #include <unordered_set>
 
-#include "lib/geometry/curvature.hpp"
+#include "lib/contact/mesh_soft_contacts.hpp"
 #include "lib/io/input_limits.hpp"
 #include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
@@ -17,6 +17,8 @@ namespace eigenhand::pool {
 using io::Node;
 
 namespace {
+
+io::SourceSpot spot_of(const Node& n) { return {n.file(), n.line(), n.path()}; }
 
 // ---- soft_model: e_z derived from the contact's geometry and materials
 // (thesis ch. 7.3, App. C; lib/contact/soft_finger.hpp) instead of given as `torsion`.
@@ -74,10 +76,10 @@ double read_poisson(const Node& map, const std::string& key) {
 // object's first one, d1, the direction of greatest convexity; default 0) or
 // it comes from `finger_direction`, the finger's first principal direction
 // expressed in the mesh's coordinates (projected on the tangent plane).
-// The fit is the Eigen quadric (eigenhand_core links no CGAL), with offset
-// and tilt terms; curvatures below 1e-3 of the larger one (or 1e-3 1/m) count
-// as flat (geometry::principal_radii).
-void read_object_geometry(const Node& s, contact::SoftFingerInput& in) {
+// The fit itself (lib/contact/mesh_soft_contacts.hpp) runs after reading:
+// here the radii and the angle are read into `in`, or, with object_mesh, what
+// to fit them to is recorded and no mesh is opened.
+std::shared_ptr<const contact::ObjectMeshFit> read_object_geometry(const Node& s, contact::SoftFingerInput& in) {
   const auto mesh_n = s.get("object_mesh");
   if (!mesh_n) {
     for (const char* key : {"object_point", "object_patch_radius", "object_patch_vertices", "finger_direction"})
@@ -85,45 +87,40 @@ void read_object_geometry(const Node& s, contact::SoftFingerInput& in) {
     if (!s.has("object_radii")) s.fail("missing 'object_radii' (the object's principal radii) or 'object_mesh' (a mesh to fit them to)");
     in.object_radii = read_radii(s.at("object_radii"));
     in.angle = io::get_double(s, "angle", 0.0);
-    return;
+    return nullptr;
   }
   if (s.has("object_radii")) mesh_n->fail("give either 'object_radii' or 'object_mesh', not both");
+  auto fit = std::make_shared<contact::ObjectMeshFit>();
   const Node point_n = s.at("object_point");
-  const Eigen::Vector3d point = point_n.as_vector3();
-  geometry::CurvatureSettings cs;
+  fit->point = point_n.as_vector3();
   const auto radius_n = s.get("object_patch_radius");
   const auto count_n = s.get("object_patch_vertices");
   if (radius_n && count_n) count_n->fail("give either 'object_patch_radius' or 'object_patch_vertices', not both");
-  if (radius_n) cs.radius = read_positive(s, "object_patch_radius", "object_patch_radius (m)");
+  if (radius_n) fit->settings.radius = read_positive(s, "object_patch_radius", "object_patch_radius (m)");
   if (count_n) {
-    cs.vertex_count = count_n->as_int();
-    if (cs.vertex_count < 6) count_n->fail("object_patch_vertices must be at least 6 (the fit has 6 unknowns)");
+    fit->settings.vertex_count = count_n->as_int();
+    if (fit->settings.vertex_count < 6) count_n->fail("object_patch_vertices must be at least 6 (the fit has 6 unknowns)");
   }
   std::filesystem::path mesh_path = mesh_n->as_string();
   if (mesh_path.is_relative()) mesh_path = std::filesystem::path(s.file()).parent_path() / mesh_path;
-  geometry::Mesh mesh;
-  try {
-    mesh = geometry::load_mesh(mesh_path.string());
-  } catch (const io::InputError& e) {
-    mesh_n->fail(e.what());
-  }
-  const geometry::CurvatureResult r = geometry::principal_curvatures(mesh, point, cs);
-  if (!r.ok())
-    point_n.fail(std::string("cannot fit the curvature of '") + mesh_path.string() + "' here (" + geometry::to_string(r.status) +
-                 "): " + r.message);
-  in.object_radii = geometry::principal_radii(r);
+  fit->mesh = mesh_path.string();
   const auto dir_n = s.get("finger_direction");
   if (dir_n && s.has("angle")) dir_n->fail("give either 'angle' or 'finger_direction', not both");
   in.angle = io::get_double(s, "angle", 0.0);
   if (dir_n) {
-    in.angle = geometry::angle_to_first_direction(r, dir_n->as_vector3());
-    if (std::isnan(in.angle)) dir_n->fail("finger_direction is zero or along the object's surface normal");
+    fit->finger_direction = dir_n->as_vector3();
+    fit->direction_at = spot_of(*dir_n);
   }
+  fit->mesh_at = spot_of(*mesh_n);
+  fit->point_at = spot_of(point_n);
+  fit->soft_model_at = spot_of(s);
+  return fit;
 }
 
-// Reads `soft_model` and derives e_z into *torsion; a degenerate contact
-// (both flat, line contact, ...) is an error at the soft_model's line.
-contact::SoftFingerInput read_soft_model(const Node& s, double friction, double* torsion) {
+// Reads `soft_model` into k.soft_model and, unless its object geometry is a
+// mesh (k.object_mesh, fitted later), derives e_z into k.torsion; a degenerate
+// contact (both flat, line contact, ...) is an error at the soft_model's line.
+void read_soft_model(const Node& s, Contact& k) {
   s.expect_map({"model", "formula", "load", "finger_radii", "object_radii", "angle", "depth", "modulus", "finger_modulus",
                 "finger_poisson", "object_modulus", "object_poisson", "object_mesh", "object_point",
                 "object_patch_radius", "object_patch_vertices", "finger_direction"});
@@ -132,10 +129,10 @@ contact::SoftFingerInput read_soft_model(const Node& s, double friction, double*
   if (!contact::soft_model_from_string(mn.as_string(), &in.model)) mn.fail("expected winkler or hertz, got '" + mn.as_string() + "'");
   if (const auto fn = s.get("formula"))
     if (!contact::torsion_formula_from_string(fn->as_string(), &in.formula)) fn->fail("expected thesis or exact, got '" + fn->as_string() + "'");
-  in.friction = friction;
+  in.friction = k.friction;
   in.load = read_positive(s, "load", "load (the contact's normal force, N)");
   in.finger_radii = read_radii(s.at("finger_radii"));
-  read_object_geometry(s, in);
+  k.object_mesh = read_object_geometry(s, in);
   const bool winkler = in.model == contact::SoftModel::winkler;
   for (const char* key : {"depth", "modulus", "finger_modulus", "finger_poisson", "object_modulus", "object_poisson"}) {
     const bool winkler_key = std::string(key) == "depth" || std::string(key) == "modulus";
@@ -151,10 +148,8 @@ contact::SoftFingerInput read_soft_model(const Node& s, double friction, double*
     in.object_modulus = read_positive(s, "object_modulus", "object_modulus (Pa, .inf for rigid)", true);
     in.object_poisson = read_poisson(s, "object_poisson");
   }
-  const contact::SoftFingerResult r = contact::soft_finger_model(in);
-  if (!r.ok()) s.fail(std::string("cannot derive the torsion (") + contact::to_string(r.status) + "): " + r.message);
-  *torsion = r.torsion;
-  return in;
+  if (!k.object_mesh) k.torsion = contact::derive_torsion(in, spot_of(s));
+  k.soft_model = in;
 }
 
 std::string range_text(double lo, double hi) {
@@ -202,7 +197,7 @@ Contact read_contact(const Node& c, const model::HandModel& m) {
       c.fail("a soft contact needs 'torsion' (max torsional moment over normal force, m) or 'soft_model' (the geometry and "
              "materials to derive it from)");
     if (sn) {
-      k.soft_model = read_soft_model(*sn, k.friction, &k.torsion);
+      read_soft_model(*sn, k);
     } else {
       k.torsion = tn->as_double();
       const std::string ez_range = "e_z must lie in " + range_text(0.0, io::limits::kMaxTorsionMetres) + " m";
@@ -333,7 +328,7 @@ void read_root_value(const std::string& key, const Node& value, const model::Han
 // The pool is read grasp by grasp (io::Node::load_file with a streamed
 // `grasps`): only one grasp's YAML is held at a time, next to the compact
 // structs already read.
-Pool load_pool(const std::string& path, const model::HandModel& m, const PoolLoadOptions& caps) {
+Pool read_pool(const std::string& path, const model::HandModel& m, const PoolLoadOptions& caps) {
   Pool p;
   ContactGeometryCheck geometry(m, caps.check_geometry);
   p.file = path;
@@ -368,6 +363,19 @@ Pool load_pool(const std::string& path, const model::HandModel& m, const PoolLoa
   const Node gn = root.at("grasps");
   if (!gn.is_sequence()) gn.fail("expected a list");
   if (p.grasps.empty()) gn.fail("the pool holds no grasps");
+  return p;
+}
+
+void resolve_mesh_soft_contacts(Pool& pool, contact::ObjectMeshes& meshes) {
+  for (Grasp& g : pool.grasps)
+    for (Contact& c : g.contacts)
+      if (c.object_mesh && c.soft_model) c.torsion = contact::resolve_mesh_soft_contact(*c.object_mesh, meshes, *c.soft_model);
+}
+
+Pool load_pool(const std::string& path, const model::HandModel& m, const PoolLoadOptions& caps) {
+  Pool p = read_pool(path, m, caps);
+  contact::ObjectMeshes meshes;
+  resolve_mesh_soft_contacts(p, meshes);
   return p;
 }
 

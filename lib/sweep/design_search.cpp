@@ -11,7 +11,7 @@
 #include <map>
 #include <sstream>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/fnv1a.hpp"
 #include "lib/io/input_error.hpp"
@@ -115,7 +115,7 @@ SearchEvaluation evaluate(Context& c, const std::vector<double>& x) {
   try {
     const model::HandModel m = model::load_design(c.spec->design, overrides, model::DesignSettings{c.spec->package_path});
     const std::vector<double> values = m.parameter_values();
-    const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+    const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
     double surrogate = 0, average = 0;
     const sim::HandAxes axes = sim::infer_hand_axes(m, values, hand, c.spec->candidates);
     auto& approaches = c.approaches[sim::approach_fingerprint(m, values, hand, axes)];

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <yaml-cpp/yaml.h>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/fnv1a.hpp"
 #include "lib/io/number_format.hpp"
@@ -212,7 +212,7 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
         w->model = std::make_unique<model::HandModel>(model::load_design(spec.design, overrides, model::DesignSettings{spec.package_path}));
         w->values = w->model->parameter_values();
         w->hand = std::make_unique<sim::HandGeometry>(
-            sim::make_hand_geometry(*w->model, geometry::load_link_meshes(*w->model)));
+            sim::make_hand_geometry(*w->model, model::load_link_meshes(*w->model)));
         w->axes = sim::infer_hand_axes(*w->model, w->values, *w->hand, spec.candidates);
       } catch (const std::exception& e) {
         w->result.ok = false;

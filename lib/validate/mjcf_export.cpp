@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/io/input_error.hpp"
@@ -124,7 +124,7 @@ struct Writer {
     const std::string& name = m.links[static_cast<std::size_t>(l)].name;
     int count = 0;
     if (has_mesh) {
-      if (link_meshes.empty()) link_meshes = geometry::load_link_meshes(m);
+      if (link_meshes.empty()) link_meshes = model::load_link_meshes(m);
       const Decomposition d = decompose(link_meshes[static_cast<std::size_t>(l)], s.decomposition);
       for (std::size_t k = 0; k < d.pieces.size(); ++k) {
         if (d.pieces[k].hull_volume < 1e-12) continue;

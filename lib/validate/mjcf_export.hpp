@@ -16,7 +16,7 @@
 //    dynamic settings the quasistatic model does not have: they change how
 //    the hand moves, not where it comes to rest.
 //  - collision: a URDF box, cylinder or sphere -> the same MuJoCo primitive;
-//    a link with a mesh -> its merged link mesh (geometry::load_link_meshes)
+//    a link with a mesh -> its merged link mesh (model::load_link_meshes)
 //    in convex pieces (convex_decomposition.hpp). The URDF gives no inertials:
 //    link masses come from the geoms at `link_density`.
 //  - tendons: pulleys (constant moment arms) -> a <fixed> tendon over their

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "lib/geometry/collision.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/parallel/parallel_for.hpp"
 #include "lib/validate/convex_decomposition.hpp"
 #include "lib/validate/weight_loads.hpp"
@@ -56,7 +56,7 @@ ValidationTable run_table(const model::HandModel& m, const std::vector<TableObje
   std::string why;
   if (!s.candidates.IsValid(&why)) throw std::invalid_argument(why);
   const std::vector<double> values = m.parameter_values();
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   ValidationTable out;
   for (const TableObject& object : objects) {
     TableObjectResult res;

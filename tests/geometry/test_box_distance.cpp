@@ -11,7 +11,7 @@
 #include "lib/geometry/collision.hpp"
 #include "lib/geometry/contact_patch.hpp"
 #include "lib/geometry/mesh.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/geometry/primitives.hpp"
 #include "tests/support/fixtures.hpp"
 
 namespace eigenhand::geometry {

@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tests/support/fixtures.hpp"
@@ -161,7 +161,7 @@ TEST(DesignLoader, LinkLengthStretchesTheLinkItsChildJointAndItsRoutingPoints) {
     }
   }
   // The collision mesh of left_1 stretches along y only; the others stay.
-  const auto meshes0 = geometry::load_link_meshes(base), meshes = geometry::load_link_meshes(m);
+  const auto meshes0 = model::load_link_meshes(base), meshes = model::load_link_meshes(m);
   const auto& a = meshes0[static_cast<std::size_t>(l)].vertices;
   const auto& b = meshes[static_cast<std::size_t>(l)].vertices;
   ASSERT_EQ(a.rows(), b.rows());

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/model/kinematics.hpp"
@@ -289,9 +289,9 @@ TEST(LinkMeshes, PackageUriAndMeshScale) {
   s.package_path = {(dir.path() / "pkgs").string()};
   s.use_ros_package_path = false;
   const model::HandModel mm = model::load_design(yaml, {}, s);
-  const auto mm_meshes = geometry::load_link_meshes(mm);
+  const auto mm_meshes = model::load_link_meshes(mm);
   dir.write("chain.urdf", chain_urdf(true, "<mesh filename=\"box_m.obj\"/>"));
-  const auto m_meshes = geometry::load_link_meshes(model::load_design(yaml, {}, s));
+  const auto m_meshes = model::load_link_meshes(model::load_design(yaml, {}, s));
   const auto l3 = static_cast<std::size_t>(mm.link_index("l3"));
   ASSERT_EQ(mm_meshes[l3].vertices.rows(), 8);
   ASSERT_EQ(m_meshes[l3].vertices.rows(), 8);
@@ -302,7 +302,7 @@ TEST(LinkMeshes, PackageUriAndMeshScale) {
   dir.write("chain.urdf", chain_urdf(true, "<mesh filename=\"package://chain_meshes/box_mm.obj\" scale=\"0.001 0.001 0.001\"/>"));
   s.package_path = {dir.path().string()};
   try {
-    geometry::load_link_meshes(model::load_design(yaml, {}, s));
+    model::load_link_meshes(model::load_design(yaml, {}, s));
     FAIL() << "expected an error";
   } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("chain.urdf: link 'l3' <collision>: mesh 'package://chain_meshes/box_mm.obj': "

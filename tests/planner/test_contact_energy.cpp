@@ -5,7 +5,7 @@
 #include "lib/geometry/collision.hpp"
 #include "lib/geometry/contact_patch.hpp"
 #include "lib/geometry/mesh.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/geometry/primitives.hpp"
 #include "lib/planner/random.hpp"
 #include "lib/planner/contact_energy.hpp"
 #include "lib/geometry/mesh_query.hpp"

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "lib/geometry/mesh.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/planner/contact_energy.hpp"
 #include "lib/planner/grasp_planner.hpp"
@@ -22,7 +22,7 @@ namespace {
 struct Gripper {
   const model::HandModel& m = test::gripper2f();
   planner::EigengraspFile eg = planner::load_eigengrasps(test::data("designs/gripper2f"), m);
-  sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
 };
 
 const Gripper& gripper() {

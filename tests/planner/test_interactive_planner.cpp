@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "lib/geometry/mesh.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/planner/interactive_planner.hpp"
 #include "tests/support/fixtures.hpp"
@@ -21,7 +21,7 @@ namespace {
 struct Interactive {
   const model::HandModel& m = test::gripper2f();
   planner::EigengraspFile eg = planner::load_eigengrasps(test::data("designs/gripper2f"), m);
-  sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   geometry::Mesh cylinder = geometry::load_mesh(test::data("pools/objects/cylinder.obj"));
 };
 

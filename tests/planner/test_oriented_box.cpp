@@ -9,7 +9,7 @@
 #include "lib/geometry/collision.hpp"
 #include "lib/geometry/mesh.hpp"
 #include "lib/geometry/oriented_box.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/geometry/primitives.hpp"
 #include "lib/geometry/mesh_query.hpp"
 #include "lib/planner/random.hpp"
 #include "tests/support/fixtures.hpp"

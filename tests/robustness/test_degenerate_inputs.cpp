@@ -27,7 +27,7 @@
 #include "lib/design/linear_actuation.hpp"
 #include "lib/design/optimize_spec.hpp"
 #include "lib/geometry/mesh.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/planar_objects.hpp"
@@ -318,14 +318,14 @@ TEST(Degenerate, NonFiniteNumbersInAUrdf) {
     const std::string text = test::replace_once(urdf, c.from, c.to);
     dir.write("gripper2f.urdf", text);
     const model::HandModel m = model::load_design(dir.file("gripper2f.yaml"));  // the kinematics do not use collisions
-    EXPECT_EQ(input_error([&] { geometry::load_link_meshes(m); }),
+    EXPECT_EQ(input_error([&] { model::load_link_meshes(m); }),
               dir.file("gripper2f.urdf") + ":" + std::to_string(test::line_of(text, c.to)) + ": " + c.message);
   }
   // Whatever else urdfdom drops is caught by counting: here a <collision> without <geometry>.
   const std::string text = test::replace_once(urdf, "<geometry><box size=\"0.072 0.02 0.02\"/></geometry>", "");
   dir.write("gripper2f.urdf", text);
   const model::HandModel m = model::load_design(dir.file("gripper2f.yaml"));
-  EXPECT_EQ(input_error([&] { geometry::load_link_meshes(m); }),
+  EXPECT_EQ(input_error([&] { model::load_link_meshes(m); }),
             dir.file("gripper2f.urdf") + ": link 'palm': urdfdom could read only 0 of its 1 <collision> elements (see its message above)");
 }
 

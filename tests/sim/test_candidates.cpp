@@ -13,7 +13,7 @@
 #include <limits>
 #include <vector>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/sim/candidates.hpp"
@@ -23,7 +23,7 @@ namespace {
 
 struct BoxGripper {
   model::HandModel m = model::load_design(EIGENHAND_DATA_DIR "/designs/gripper2f/gripper2f.yaml");
-  HandGeometry hand = make_hand_geometry(m, geometry::load_link_meshes(m));
+  HandGeometry hand = make_hand_geometry(m, model::load_link_meshes(m));
 };
 
 // Box of every link at rest (q = 0: the springs' rest of gripper2f) in the

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "lib/geometry/contact_patch.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/sim/candidates.hpp"
@@ -21,7 +21,7 @@ namespace {
 
 struct Gripper {
   model::HandModel m = model::load_design(EIGENHAND_DATA_DIR "/designs/gripper2f/gripper2f.yaml");
-  HandGeometry hand = make_hand_geometry(m, geometry::load_link_meshes(m));
+  HandGeometry hand = make_hand_geometry(m, model::load_link_meshes(m));
   std::vector<double> values = m.parameter_values();
   void set(const std::string& name, double v) { values[static_cast<std::size_t>(m.parameter_index.at(name))] = v; }
 };
@@ -248,7 +248,7 @@ namespace {
 
 struct Sdm {
   model::HandModel m = model::load_design(EIGENHAND_DATA_DIR "/designs/sdm4f");
-  HandGeometry hand = make_hand_geometry(m, geometry::load_link_meshes(m));
+  HandGeometry hand = make_hand_geometry(m, model::load_link_meshes(m));
 };
 
 // The shipped cylinder (r 35 mm) lying across the palm, centred: the four

@@ -12,7 +12,7 @@
 
 #include "lib/analysis/pool_analysis.hpp"
 #include "lib/geometry/mesh.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "lib/sim/candidates.hpp"
@@ -55,7 +55,7 @@ TEST(ClosingPoolAgreement, EveryFinalVerdictIsWhatAnalyzeOfTheWrittenPoolSays) {
     SCOPED_TRACE(design);
     const model::HandModel m = model::load_design(test::data(std::string("designs/") + design));
     const std::vector<double> values = m.parameter_values();
-    const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+    const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
     sim::CandidateSettings s;
     s.count = test::scaled(6, 3);  // (3 under the sanitizers: still every kind of verdict)
     for (const std::string& file : objects) {

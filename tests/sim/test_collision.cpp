@@ -6,7 +6,7 @@
 
 #include "lib/geometry/collision.hpp"
 #include "lib/geometry/contact_patch.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/geometry/primitives.hpp"
 
 namespace eigenhand::geometry {
 namespace {

@@ -15,7 +15,7 @@
 #include "lib/sweep/sweep_report.hpp"
 #include "tests/support/temp_files.hpp"
 #include "lib/geometry/mesh.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/sim/candidates.hpp"
 
@@ -271,7 +271,7 @@ TEST(SweepSdm4f, SharedApproachesGiveTheCountsOfCandidatesRunAlone) {
     ASSERT_TRUE(c.ok) << c.message;
     const model::HandModel m = model::load_design(
         w.spec.design, {{"torque_ratio", c.values[0]}, {"stiffness_ratio", c.values[1]}});
-    const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+    const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
     const sim::HandAxes axes = sim::infer_hand_axes(m, m.parameter_values(), hand, w.spec.candidates);
     prints.push_back(sim::approach_fingerprint(m, m.parameter_values(), hand, axes));
     for (std::size_t o = 0; o < w.spec.objects.size(); ++o) {
@@ -292,7 +292,7 @@ TEST(SweepSdm4f, SharedApproachesGiveTheCountsOfCandidatesRunAlone) {
   for (const std::uint64_t p : prints) EXPECT_EQ(p, prints[0]);  // the ratios leave the rest posture alone
   // Another distal rest angle: another approach.
   const model::HandModel bent = model::load_design(w.spec.design, {{"rest_dist", 0.6}});
-  const sim::HandGeometry hand = sim::make_hand_geometry(bent, geometry::load_link_meshes(bent));
+  const sim::HandGeometry hand = sim::make_hand_geometry(bent, model::load_link_meshes(bent));
   EXPECT_NE(sim::approach_fingerprint(bent, bent.parameter_values(), hand,
                                       sim::infer_hand_axes(bent, bent.parameter_values(), hand, w.spec.candidates)),
             prints[0]);
@@ -418,7 +418,7 @@ TEST(SweepSearch, OverTheProximalLinkLength) {
     EXPECT_LE(e.x[0], 0.12);
     const model::HandModel m = model::load_design(w.spec.design, {{"l_prox", e.x[0]}});
     EXPECT_NEAR(m.joints[static_cast<std::size_t>(m.joint_index("f1_2"))].origin.translation().norm(), e.x[0], 1e-15);
-    const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+    const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
     prints.insert(sim::approach_fingerprint(m, m.parameter_values(), hand,
                                             sim::infer_hand_axes(m, m.parameter_values(), hand, w.spec.candidates)));
     sim::CandidateSettings cs = w.spec.candidates;
@@ -445,7 +445,7 @@ TEST(SweepSearch, SurrogateLeavesOutUnbalancedGraspsThatWouldBePruned) {
   w.spec.objects[1].name = "airplane";  // thin wings: many near misses
   w.meshes[1] = geometry::load_mesh(data + "/pools/objects/airplane.obj");
   const model::HandModel m = model::load_design(w.spec.design, {{"torque_ratio", 0.6}, {"stiffness_ratio", 0.55}});
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   const double force = m.actuators[0].force;
   double expected = 0;
   int unbalanced = 0, left_out = 0;

@@ -4,7 +4,7 @@
 // touches nothing does not; rollouts are deterministic.
 #include <gtest/gtest.h>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/sim/closing.hpp"
 #include "lib/validate/mjcf_export.hpp"
@@ -19,7 +19,7 @@ const std::string kDataDir = EIGENHAND_DATA_DIR;
 struct Sdm {
   model::HandModel m = model::load_design(kDataDir + "/designs/sdm4f");
   std::vector<double> values = m.parameter_values();
-  sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
 };
 
 // The cylinder (r 0.035, h 0.12) lying on the palm, its axis along y, centred

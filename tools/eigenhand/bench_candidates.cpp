@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 
@@ -22,7 +22,7 @@ int run_bench_candidates(const BenchCandidatesOptions& o) {
   const std::vector<std::string> objects = objects_or_the_five(o.objects);
   const model::HandModel m = load_hand(o.common.design, parse_overrides(o.common.set), o.common.package_path);
   const std::vector<double> values = m.parameter_values();
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   std::printf("bench candidates: design %s, %d candidates per object, %u hardware threads\n", m.name.c_str(), o.count,
               std::thread::hardware_concurrency());
   std::printf("Per candidate (approach + closing, one thread's wall time; times in ms):\n");

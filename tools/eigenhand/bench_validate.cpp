@@ -60,7 +60,7 @@ int run_bench_validate(const BenchValidateOptions& o) {
   for (const auto& f : objects) plan.input("--object", f);
   plan.file("--csv", o.csv);
   const std::vector<double> values = m.parameter_values();
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   sim::CandidateSettings s;
   s.count = o.count;
   s.threads = o.threads;

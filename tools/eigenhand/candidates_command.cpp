@@ -10,7 +10,7 @@
 #include <sstream>
 #include <thread>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/pool/pool_writer.hpp"
@@ -111,7 +111,7 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   }
   if (one || !o.csv.empty()) plan.file("--csv", csv_path);
   const std::vector<double> values = m.parameter_values();
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   sim::CandidateSettings s;
   s.count = o.count;
   s.threads = o.threads;

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <memory>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/validate/mjcf_export.hpp"
@@ -54,7 +54,7 @@ int run_export(const ExportOptions& o) {
     object->mesh = load_object(o.object, o.common.allow_open_mesh, o.common.units.metres());
     object->density = o.density;
     if (o.candidate >= 0) {
-      const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+      const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
       const geometry::CollisionMesh cm(object->mesh);
       sim::CandidateSettings s;
       s.count = o.count;

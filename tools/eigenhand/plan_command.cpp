@@ -14,7 +14,7 @@
 
 #include <time.h>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/geometry/primitives.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/planner/grasp_planner.hpp"

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 
@@ -53,7 +53,7 @@ Loaded load_inputs(const std::string& design, const std::vector<std::string>& se
                                                     s.amplitude_max().head(dimensions), s.joint_lower(), s.joint_upper(), names);
     if (!in.eigengrasps.variance.empty()) in.eigengrasps.variance.resize(static_cast<std::size_t>(dimensions));
   }
-  in.hand = sim::make_hand_geometry(in.model, geometry::load_link_meshes(in.model));
+  in.hand = sim::make_hand_geometry(in.model, model::load_link_meshes(in.model));
   in.object = load_object(object, allow_open_mesh, mesh_scale);
   in.object_name = std::filesystem::path(object).stem().string();
   return in;

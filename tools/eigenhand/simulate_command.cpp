@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/io/json_numbers.hpp"
@@ -38,7 +38,7 @@ int run_simulate(const SimulateOptions& o) {
   plan.file("--json", o.json);
   plan.file("--trace", o.trace);
   const std::vector<double> values = m.parameter_values();
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   const geometry::CollisionMesh object(load_object(o.object, o.common.allow_open_mesh, o.common.units.metres()));
   sim::CandidateSettings s;
   s.count = std::max(o.count, o.candidate + 1);

@@ -17,7 +17,7 @@
 #include <sstream>
 #include <thread>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/validate/mjcf_export.hpp"
@@ -114,7 +114,7 @@ int run_single(const ValidateOptions& o) {
   plan.file("--mjcf", o.mjcf);
   const std::vector<double> values = m.parameter_values();
   const validate::MjcfSettings ms = mjcf_settings(o);
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   validate::MjcfObject object;
   object.mesh = load_object(object_path, o.common.allow_open_mesh, o.common.units.metres());
   object.density = o.density;
