@@ -250,390 +250,506 @@ bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation 
   return true;
 }
 
-ClosingResult simulate_closing(const model::HandModel &m, const std::vector<double> &values, const HandGeometry &hand,
-                               const geometry::CollisionMesh &object, const Eigen::Isometry3d &object_pose,
-                               const Eigen::Vector3d &object_origin, const ClosingSettings &st) {
-  const auto t0 = std::chrono::steady_clock::now();
-  ClosingResult res;
-  auto finish = [&](ClosingStatus status, std::string message) -> ClosingResult {
-    res.status = status;
-    res.message = std::move(message);
-    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return std::move(res);
-  };
+ClosingModel::ClosingModel(const model::HandModel &m, const std::vector<double> &values, const HandGeometry &h,
+                           const ClosingSettings &st)
+    : hand_model(m), hand(h), settings(st) {
   std::string why;
-  if (!st.IsValid(&why)) return finish(ClosingStatus::solver_failure, "settings: " + why);
-  if (hand.links.size() != m.links.size())
-    return finish(ClosingStatus::solver_failure, "hand geometry is for another design");
-  double force = 0;
+  if (!st.IsValid(&why)) {
+    invalid = "settings: " + why;
+    return;
+  }
+  if (h.links.size() != m.links.size()) {
+    invalid = "hand geometry is for another design";
+    return;
+  }
   for (const auto &a : m.actuators) {
-    if (force > 0 && a.force != force)
-      return finish(ClosingStatus::solver_failure,
-                    "closing needs every actuator at the same force (the QP "
-                    "takes one tension)");
+    if (force > 0 && a.force != force) {
+      invalid = "closing needs every actuator at the same force (the QP takes one tension)";
+      return;
+    }
     force = a.force;
   }
-  model::ContactModel cmodel = m.contact_model;
-  if (!st.contact_model.empty()) model::contact_model_from_string(st.contact_model, &cmodel);
-
-  const int n = m.dofs();
+  contact_model = m.contact_model;
+  if (!st.contact_model.empty()) model::contact_model_from_string(st.contact_model, &contact_model);
+  act = model::resolve_actuation(m, values);
   const int nl = static_cast<int>(m.links.size());
-  const model::ResolvedActuation act = model::resolve_actuation(m, values);
-  std::vector<std::vector<int>> link_dofs(static_cast<std::size_t>(nl));  // dofs that move each link
-  for (int l = 0; l < nl; ++l)
+  link_dofs.assign(static_cast<std::size_t>(nl), {});
+  for (int l = 0; l < nl; ++l) {
+    std::vector<int> &dofs = link_dofs[static_cast<std::size_t>(l)];
     for (const int j : joints_to_root(m, l))
       if (const int d = m.joints[static_cast<std::size_t>(j)].driving_dof(); d >= 0)  // a mimic joint: its master's
-        if (std::find(link_dofs[static_cast<std::size_t>(l)].begin(), link_dofs[static_cast<std::size_t>(l)].end(), d) ==
-            link_dofs[static_cast<std::size_t>(l)].end())
-          link_dofs[static_cast<std::size_t>(l)].push_back(d);
+        if (std::find(dofs.begin(), dofs.end(), d) == dofs.end()) dofs.push_back(d);
+  }
+}
 
-  // Start at the springs' rest, inside the limits.
-  Eigen::VectorXd q = act.rest;
-  for (int i = 0; i < n; ++i) q[i] = std::clamp(q[i], lower_limit(m, i), upper_limit(m, i));
-  std::vector<char> fixed(static_cast<std::size_t>(n),
-                          0);  // stopped by a contact
-  std::vector<int> limit;
-  if (!free_equilibrium(m, act, 0.0, fixed, q, st.max_newton_iterations, &limit))
-    return finish(ClosingStatus::solver_failure, "no spring equilibrium at zero actuation");
-  res.stopped.assign(static_cast<std::size_t>(n), 0);
+namespace {
 
-  std::vector<Eigen::Isometry3d> poses;
-  model::forward_kinematics(m, q, poses);
-  std::vector<double> gap(static_cast<std::size_t>(nl),
-                          std::numeric_limits<double>::infinity());  // lower bounds on distances
-  std::vector<char> exact(static_cast<std::size_t>(nl), 0), touching(static_cast<std::size_t>(nl), 0);
-  std::vector<geometry::Proximity> last(static_cast<std::size_t>(nl));
-  // Each link's last nearest triangle starts its next search (the same
-  // answer, sooner: MeshQuery::nearest_to_box).
-  std::vector<int> hint(static_cast<std::size_t>(nl), -1);
-  auto query = [&](int l) {
-    ++res.distance_queries;
-    const geometry::Proximity p =
-        geometry::proximity(hand.links[static_cast<std::size_t>(l)], poses[static_cast<std::size_t>(l)], object,
-                            object_pose, hint[static_cast<std::size_t>(l)]);
-    if (!p.colliding) hint[static_cast<std::size_t>(l)] = p.triangle_b;
-    gap[static_cast<std::size_t>(l)] = p.colliding ? -1.0 : p.distance;
-    exact[static_cast<std::size_t>(l)] = 1;
-    last[static_cast<std::size_t>(l)] = p;
-    return p;
-  };
+// ---- The phases of a closing, each over (model, object, data) ----
 
-  pool::Grasp grasp;
-  grasp.id = "closing";
-  grasp.object_origin = object_origin;
-  grasp::GraspBlocks blocks;
-  // At a contact event: the joints that carry contact forces (stopped by a
-  // contact), each on its stop if it rests on a limit (the `limit` flags
-  // follow only the free joints: a stopped joint's stop is read from its
-  // posture).
-  auto qp_settings = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
-    analysis::EquilibriumSettings qs = st.qp;
-    qs.external_wrench = load;
-    qs.tendon_force = s * force;
-    qs.balanced_dofs = std::vector<int>{};
-    qs.stops.clear();
-    for (int i = 0; i < n; ++i)
-      if (fixed[static_cast<std::size_t>(i)]) {
-        qs.balanced_dofs->push_back(i);
-        if (const int side = limit_side(m, i, q[i])) qs.stops.emplace_back(i, side);
+// Sets the result's status and message; the phase that calls it then ends
+// the closing (returns false).
+bool end_with(ClosingData &d, ClosingStatus status, std::string message) {
+  d.result.status = status;
+  d.result.message = std::move(message);
+  return false;
+}
+
+// An upper bound on how far any point of link l moves for joint motions |dq|.
+double motion_bound(const ClosingModel &cm, int l, const Eigen::VectorXd &dq) {
+  double bound = 0;
+  for (const int d : cm.link_dofs[static_cast<std::size_t>(l)]) bound += dq[d] * cm.hand.reach(d, l);
+  return bound;
+}
+
+// Measures link l against the object at the current poses; the measured
+// distance becomes its exact gap.
+geometry::Proximity query(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d, int l) {
+  const auto li = static_cast<std::size_t>(l);
+  ++d.result.distance_queries;
+  const geometry::Proximity p = geometry::proximity(cm.hand.links[li], d.poses[li], ob.mesh, ob.pose, d.hint[li]);
+  if (!p.colliding) d.hint[li] = p.triangle_b;
+  d.gap[li] = p.colliding ? -1.0 : p.distance;
+  d.exact[li] = 1;
+  d.last[li] = p;
+  return p;
+}
+
+// Empties `d` for a new run and finds the start: the springs' rest, inside
+// the limits, at zero actuation.
+bool start_posture(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d) {
+  const model::HandModel &m = cm.hand_model;
+  const int n = m.dofs();
+  const auto nl = m.links.size();
+  d.q = cm.act.rest;
+  for (int i = 0; i < n; ++i) d.q[i] = std::clamp(d.q[i], lower_limit(m, i), upper_limit(m, i));
+  d.fixed.assign(static_cast<std::size_t>(n), 0);
+  d.limit.clear();
+  if (!free_equilibrium(m, cm.act, 0.0, d.fixed, d.q, cm.settings.max_newton_iterations, &d.limit))
+    return end_with(d, ClosingStatus::solver_failure, "no spring equilibrium at zero actuation");
+  d.result.stopped.assign(static_cast<std::size_t>(n), 0);
+  model::forward_kinematics(m, d.q, d.poses);
+  d.gap.assign(nl, std::numeric_limits<double>::infinity());
+  d.exact.assign(nl, 0);
+  d.touching.assign(nl, 0);
+  d.last.assign(nl, geometry::Proximity{});
+  d.hint.assign(nl, -1);
+  d.grasp = pool::Grasp{};
+  d.grasp.id = "closing";
+  d.grasp.object_origin = ob.origin;
+  d.prev_y.resize(0);
+  d.prev_ng = 0;
+  d.prev_stops.clear();
+  d.s = 0.0;
+  d.ds = 1.0 / 64;
+  d.qn.resize(0);
+  d.limit_n.clear();
+  d.next_poses.clear();
+  d.leaving.assign(nl, 0);
+  d.next_last.assign(nl, geometry::Proximity{});
+  return true;
+}
+
+// At a contact event: the joints that carry contact forces (stopped by a
+// contact), each on its stop if it rests on a limit (the `limit` flags
+// follow only the free joints: a stopped joint's stop is read from its
+// posture).
+analysis::EquilibriumSettings event_qp_settings(const ClosingModel &cm, const ClosingData &d, double s,
+                                                const Eigen::Matrix<double, 6, 1> &load) {
+  analysis::EquilibriumSettings qs = cm.settings.qp;
+  qs.external_wrench = load;
+  qs.tendon_force = s * cm.force;
+  qs.balanced_dofs = std::vector<int>{};
+  qs.stops.clear();
+  for (int i = 0; i < cm.hand_model.dofs(); ++i)
+    if (d.fixed[static_cast<std::size_t>(i)]) {
+      qs.balanced_dofs->push_back(i);
+      if (const int side = limit_side(cm.hand_model, i, d.q[i])) qs.stops.emplace_back(i, side);
+    }
+  return qs;
+}
+
+// The final grasp is judged as the analysis of a pool judges it (the
+// pool the commands write, with ClosingResult::stops): every joint
+// balanced, every joint at a limit on its stop. A joint still moving
+// freely has no contact beyond it and sits at its tendon-spring
+// equilibrium (its row holds 0 = Newton's residual, far below the
+// solver's feasibility tolerance).
+analysis::EquilibriumSettings final_qp_settings(const ClosingModel &cm, const ClosingData &d,
+                                                const Eigen::Matrix<double, 6, 1> &load) {
+  analysis::EquilibriumSettings qs = cm.settings.qp;
+  qs.external_wrench = load;
+  qs.tendon_force = cm.force;
+  qs.balanced_dofs.reset();
+  qs.stops = d.result.stops;
+  return qs;
+}
+
+// The QP of a contact event. The QPs along the closing start from the
+// previous one's forces: the contacts so far keep their columns (new ones
+// are appended, at zero), and stops are matched by joint. Near the new
+// solution, though not feasible for it (more joints balanced, another
+// tension): phase 1 starts there.
+analysis::EquilibriumResult solve_event(const ClosingModel &cm, ClosingData &d, double s,
+                                        const Eigen::Matrix<double, 6, 1> &load) {
+  d.grasp.q = d.q;
+  grasp::build_grasp_blocks(cm.hand_model, cm.act, d.grasp, cm.settings.friction_edges, d.blocks);
+  analysis::EquilibriumSettings qs = event_qp_settings(cm, d, s, load);
+  const Eigen::Index ng = d.blocks.generators(), ns = static_cast<Eigen::Index>(qs.stops.size());
+  if (d.prev_y.size() && ng >= d.prev_ng) {
+    qs.start = Eigen::VectorXd::Zero(ng + ns);  // (tensions are fixed: no columns)
+    qs.start.head(d.prev_ng) = d.prev_y.head(d.prev_ng);
+    for (Eigen::Index k = 0; k < ns; ++k)
+      for (std::size_t j = 0; j < d.prev_stops.size(); ++j)
+        if (d.prev_stops[j] == qs.stops[static_cast<std::size_t>(k)])
+          qs.start[ng + k] = d.prev_y[d.prev_ng + static_cast<Eigen::Index>(j)];
+  }
+  analysis::EquilibriumResult e = analysis::analyze_equilibrium(cm.hand_model, d.blocks, qs);
+  if (e.y.size() == ng + ns && e.y.allFinite()) {
+    d.prev_y = e.y;
+    d.prev_ng = ng;
+    d.prev_stops = qs.stops;
+  }
+  return e;
+}
+
+// Registers a touch on link l (nearest points p): its contacts (the corners
+// of the contact region, or the one point), the joints up to the palm
+// stopped, the event's QP. Returns false when Algorithm 2 gives up.
+bool touch(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d, int l, const geometry::Proximity &p, double s) {
+  const ClosingSettings &st = cm.settings;
+  const auto li = static_cast<std::size_t>(l);
+  d.touching[li] = 1;
+  const Eigen::Vector3d nrm = contact_normal(p, ob.mesh, ob.pose);
+  const Eigen::Isometry3d inv = d.poses[li].inverse();
+  std::vector<Eigen::Vector3d> points{p.point_a};
+  if (st.contact_patches) {
+    geometry::PatchSettings ps;
+    ps.band = 2 * st.contact_tolerance;
+    points = geometry::contact_patch(cm.hand.links[li], d.poses[li], ob.mesh, ob.pose, p, nrm, ps);
+  }
+  for (const Eigen::Vector3d &x : points) {
+    pool::Contact c;
+    c.link = l;
+    c.position = inv * x;
+    c.normal = (inv.linear() * nrm).normalized();
+    c.friction = st.friction;
+    c.model = cm.contact_model;
+    c.torsion = cm.contact_model == model::ContactModel::soft ? st.torsion : 0.0;
+    d.grasp.contacts.push_back(c);
+  }
+  for (const int dof : cm.link_dofs[li]) {
+    d.fixed[static_cast<std::size_t>(dof)] = 1;
+    d.result.stopped[static_cast<std::size_t>(dof)] = 1;
+  }
+  const analysis::EquilibriumResult e = solve_event(cm, d, s, st.qp.external_wrench);
+  d.result.events.push_back({s, l, p.point_a, nrm, e.status, e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced});
+  if (e.status == analysis::GraspStatus::solver_failure)
+    return end_with(d, ClosingStatus::solver_failure, "QP at a contact event: " + e.message);
+  if (e.status == analysis::GraspStatus::slip) {
+    if (st.hold_object) return true;
+    d.result.status = ClosingStatus::closing_slip;
+    return false;
+  }
+  d.result.max_unbalance = std::max(d.result.max_unbalance, e.unbalanced);
+  if (e.unbalanced > st.unbalance_limit * cm.force && !st.hold_object) {
+    d.result.status = ClosingStatus::closing_unbalanced;
+    return false;
+  }
+  return true;
+}
+
+// Where the closing stands at actuation s, into the result: posture,
+// contacts, which joints stopped and how, the joints on a limit, the
+// smallest link-object distance.
+void end_state(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d, double s) {
+  const model::HandModel &m = cm.hand_model;
+  ClosingResult &res = d.result;
+  res.q = d.q;
+  res.contacts = d.grasp.contacts;
+  res.actuation = s;
+  for (int i = 0; i < m.dofs(); ++i)
+    if (!d.fixed[static_cast<std::size_t>(i)] && d.limit[static_cast<std::size_t>(i)] != 0)
+      res.stopped[static_cast<std::size_t>(i)] = 2;
+  res.stops.clear();
+  for (int i = 0; i < m.dofs(); ++i)
+    if (const int side = limit_side(m, i, d.q[i])) res.stops.emplace_back(i, side);
+  res.min_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t l = 0; l < m.links.size(); ++l)
+    if (!cm.hand.links[l].empty()) res.min_distance = std::min(res.min_distance, query(cm, ob, d, static_cast<int>(l)).distance);
+}
+
+// The start: nothing may intersect; anything within the tolerance touches.
+// A link that cannot move (the palm) touches at once; a moving link within
+// the tolerance touches only when its motion presses into the object
+// (decided at its first step, detect_contacts).
+bool initial_contacts(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d) {
+  const model::HandModel &m = cm.hand_model;
+  const std::size_t nl = m.links.size();
+  for (std::size_t l = 0; l < nl; ++l) {
+    if (cm.hand.links[l].empty()) continue;
+    if (query(cm, ob, d, static_cast<int>(l)).colliding)
+      return end_with(d, ClosingStatus::initial_collision, "link '" + m.links[l].name + "' intersects the object at the start");
+  }
+  for (std::size_t l = 0; l < nl; ++l)
+    if (!cm.hand.links[l].empty() && cm.link_dofs[l].empty() && d.gap[l] <= cm.settings.contact_tolerance) {
+      if (!touch(cm, ob, d, static_cast<int>(l), d.last[l], 0.0)) {
+        end_state(cm, ob, d, 0.0);
+        return false;
       }
-    return qs;
-  };
-  // The final grasp is judged as the analysis of a pool judges it (the
-  // pool the commands write, with ClosingResult::stops): every joint
-  // balanced, every joint at a limit on its stop. A joint still moving
-  // freely has no contact beyond it and sits at its tendon-spring
-  // equilibrium (its row holds 0 = Newton's residual, far below the
-  // solver's feasibility tolerance).
-  auto final_settings = [&](const Eigen::Matrix<double, 6, 1>& load) {
-    analysis::EquilibriumSettings qs = st.qp;
-    qs.external_wrench = load;
-    qs.tendon_force = force;
-    qs.balanced_dofs.reset();
-    qs.stops = res.stops;
-    return qs;
-  };
-  // The QPs along the closing start from the previous one's forces: the
-  // contacts so far keep their columns (new ones are appended, at zero), and
-  // stops are matched by joint. Near the new solution, though not feasible
-  // for it (more joints balanced, another tension): phase 1 starts there.
-  Eigen::VectorXd prev_y;
-  Eigen::Index prev_ng = 0;
-  std::vector<std::pair<int, int>> prev_stops;
-  auto solve_qp = [&](double s, const Eigen::Matrix<double, 6, 1>& load) {
-    grasp.q = q;
-    grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
-    analysis::EquilibriumSettings qs = qp_settings(s, load);
-    const Eigen::Index ng = blocks.generators(), ns = static_cast<Eigen::Index>(qs.stops.size());
-    if (prev_y.size() && ng >= prev_ng) {
-      qs.start = Eigen::VectorXd::Zero(ng + ns);  // (tensions are fixed: no columns)
-      qs.start.head(prev_ng) = prev_y.head(prev_ng);
-      for (Eigen::Index k = 0; k < ns; ++k)
-        for (std::size_t j = 0; j < prev_stops.size(); ++j)
-          if (prev_stops[j] == qs.stops[static_cast<std::size_t>(k)]) qs.start[ng + k] = prev_y[prev_ng + static_cast<Eigen::Index>(j)];
     }
-    analysis::EquilibriumResult e = analysis::analyze_equilibrium(m, blocks, qs);
-    if (e.y.size() == ng + ns && e.y.allFinite()) {
-      prev_y = e.y;
-      prev_ng = ng;
-      prev_stops = qs.stops;
+  return true;
+}
+
+void record_step(const ClosingModel &cm, ClosingData &d) {
+  if (cm.settings.trace) d.result.trace.push_back({d.s, d.q, static_cast<int>(d.grasp.contacts.size())});
+}
+
+// Link l, within the tolerance at p, leaves the object this step (and the
+// step goes on) when its nearest point moves away along the normal and the
+// distance after the step is no smaller: the distance of convex pieces along
+// such a path does not dip in between, so nothing passes through.
+bool leaves_contact(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d, int l, const geometry::Proximity &p,
+                    bool &have_next_poses) {
+  const auto li = static_cast<std::size_t>(l);
+  if (!have_next_poses) model::forward_kinematics(cm.hand_model, d.qn, d.next_poses), have_next_poses = true;
+  const Eigen::Vector3d moved = d.next_poses[li] * (d.poses[li].inverse() * p.point_a);
+  const bool away = (moved - p.point_a).dot(contact_normal(p, ob.mesh, ob.pose)) < 0;
+  if (!away) return false;
+  ++d.result.distance_queries;
+  const geometry::Proximity pn = geometry::proximity(cm.hand.links[li], d.next_poses[li], ob.mesh, ob.pose, d.hint[li]);
+  if (pn.colliding || pn.distance < p.distance) return false;
+  d.leaving[li] = 1;
+  d.next_last[li] = pn;
+  return true;
+}
+
+// What the links make of a trial step of joint motions |dq|.
+struct Detection {
+  bool ended = false;    // the closing ended (the result says why)
+  bool touched = false;  // a link touched: the step is not taken, the ramp goes on from the same level
+  double shrink = 1.0;   // < 1: a link could come closer than half the tolerance; retry with ds times this
+};
+
+// Conservative advancement: the step may not bring any moving link closer
+// than half the tolerance to the object; a link already within the
+// tolerance touches, unless it leaves.
+Detection detect_contacts(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d, const Eigen::VectorXd &dq) {
+  const double half = 0.5 * cm.settings.contact_tolerance;
+  Detection out;
+  bool have_next_poses = false;
+  std::fill(d.leaving.begin(), d.leaving.end(), 0);
+  for (int l = 0; l < static_cast<int>(cm.hand_model.links.size()) && !out.touched; ++l) {
+    const auto li = static_cast<std::size_t>(l);
+    if (cm.hand.links[li].empty() || d.touching[li]) continue;
+    const double bound = motion_bound(cm, l, dq);
+    if (bound <= 0 || bound <= d.gap[li] - half) continue;
+    geometry::Proximity p;
+    if (!d.exact[li]) {
+      p = query(cm, ob, d, l);
+      if (p.colliding) {
+        end_state(cm, ob, d, d.s);
+        out.ended = !end_with(d, ClosingStatus::solver_failure,
+                              "link '" + cm.hand_model.links[li].name + "' entered the object (advancement bound violated)");
+        return out;
+      }
+    } else {
+      p = d.last[li];
     }
-    return e;
-  };
-  // Registers a touch on link l (nearest points p), stops the joints up to
-  // the palm, solves the QP. Returns false when Algorithm 2 gives up.
-  auto touch = [&](int l, const geometry::Proximity &p, double s) -> bool {
-    touching[static_cast<std::size_t>(l)] = 1;
-    const Eigen::Vector3d nrm = contact_normal(p, object, object_pose);
-    const Eigen::Isometry3d inv = poses[static_cast<std::size_t>(l)].inverse();
-    std::vector<Eigen::Vector3d> points{p.point_a};
-    if (st.contact_patches) {
-      geometry::PatchSettings ps;
-      ps.band = 2 * st.contact_tolerance;
-      points = geometry::contact_patch(hand.links[static_cast<std::size_t>(l)], poses[static_cast<std::size_t>(l)],
-                                       object, object_pose, p, nrm, ps);
+    if (d.gap[li] <= cm.settings.contact_tolerance) {
+      if (leaves_contact(cm, ob, d, l, p, have_next_poses)) continue;
+      out.touched = true;
+      if (!touch(cm, ob, d, l, p, d.s)) {
+        end_state(cm, ob, d, d.s);
+        out.ended = true;
+        return out;
+      }
+      continue;
     }
-    for (const Eigen::Vector3d &x : points) {
-      pool::Contact c;
-      c.link = l;
-      c.position = inv * x;
-      c.normal = (inv.linear() * nrm).normalized();
-      c.friction = st.friction;
-      c.model = cmodel;
-      c.torsion = cmodel == model::ContactModel::soft ? st.torsion : 0.0;
-      grasp.contacts.push_back(c);
+    if (bound <= d.gap[li] - half) continue;
+    out.shrink = std::min(out.shrink, std::max(0.05, 0.95 * (d.gap[li] - half) / bound));
+  }
+  return out;
+}
+
+// Takes the trial step to actuation sn: the gaps shrink by the motion bound
+// (or become the distance measured at the new posture, for a leaving link).
+void accept_step(const ClosingModel &cm, ClosingData &d, const Eigen::VectorXd &dq, double sn) {
+  for (std::size_t l = 0; l < cm.hand_model.links.size(); ++l) {
+    if (d.leaving[l]) {  // measured at the new posture
+      d.last[l] = d.next_last[l];
+      d.gap[l] = d.last[l].distance;
+      d.exact[l] = 1;
+      continue;
     }
-    for (const int d : link_dofs[static_cast<std::size_t>(l)]) {
-      fixed[static_cast<std::size_t>(d)] = 1;
-      res.stopped[static_cast<std::size_t>(d)] = 1;
+    const double bound = motion_bound(cm, static_cast<int>(l), dq);
+    if (bound > 0) d.gap[l] -= bound, d.exact[l] = 0;
+  }
+  d.q = d.qn;
+  d.limit = d.limit_n;
+  d.s = sn;
+  model::forward_kinematics(cm.hand_model, d.q, d.poses);
+  record_step(cm, d);
+  d.ds *= 2;
+}
+
+// One step of the ramp: the free joints' equilibrium at a higher actuation,
+// with the step halved until Newton converges, shrunk until no joint moves
+// more than max_joint_step and no link more than its gap allows. Returns
+// false when the closing ended.
+bool advance_one_step(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d) {
+  const ClosingSettings &st = cm.settings;
+  d.ds = std::min(d.ds, 1.0 - d.s);
+  for (;;) {
+    if (d.ds < 1e-15) {
+      end_state(cm, ob, d, d.s);
+      return end_with(d, ClosingStatus::solver_failure, "actuation step underflow: the posture cannot advance");
     }
-    const analysis::EquilibriumResult e = solve_qp(s, st.qp.external_wrench);
-    ContactEvent ev{s, l, p.point_a, nrm, e.status, e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced};
-    res.events.push_back(ev);
-    if (e.status == analysis::GraspStatus::solver_failure) {
-      res.message = "QP at a contact event: " + e.message;
-      res.status = ClosingStatus::solver_failure;
-      return false;
+    const double sn = d.s + d.ds >= 1.0 - 1e-15 ? 1.0 : d.s + d.ds;
+    d.qn = d.q;
+    if (!free_equilibrium(cm.hand_model, cm.act, sn, d.fixed, d.qn, st.max_newton_iterations, &d.limit_n)) {
+      d.ds *= 0.5;
+      continue;
     }
-    if (e.status == analysis::GraspStatus::slip) {
-      if (st.hold_object) return true;
-      res.status = ClosingStatus::closing_slip;
-      return false;
+    const Eigen::VectorXd dq = (d.qn - d.q).cwiseAbs();
+    if (dq.maxCoeff() > st.max_joint_step) {
+      d.ds *= std::max(0.1, 0.9 * st.max_joint_step / dq.maxCoeff());
+      continue;
     }
-    res.max_unbalance = std::max(res.max_unbalance, e.unbalanced);
-    if (e.unbalanced > st.unbalance_limit * force && !st.hold_object) {
-      res.status = ClosingStatus::closing_unbalanced;
-      return false;
+    const Detection c = detect_contacts(cm, ob, d, dq);
+    if (c.ended) return false;
+    if (c.touched) return true;
+    if (c.shrink < 1.0) {
+      d.ds *= c.shrink;
+      continue;
     }
+    accept_step(cm, d, dq, sn);
     return true;
-  };
-  auto end_state = [&](double s) {
-    res.q = q;
-    res.contacts = grasp.contacts;
-    res.actuation = s;
-    for (int i = 0; i < n; ++i)
-      if (!fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] != 0)
-        res.stopped[static_cast<std::size_t>(i)] = 2;
-    res.stops.clear();
-    for (int i = 0; i < n; ++i)
-      if (const int side = limit_side(m, i, q[i])) res.stops.emplace_back(i, side);
-    res.min_distance = std::numeric_limits<double>::infinity();
-    for (int l = 0; l < nl; ++l)
-      if (!hand.links[static_cast<std::size_t>(l)].empty())
-        res.min_distance = std::min(res.min_distance, query(l).distance);
-  };
-
-  // The start: nothing may intersect; anything within the tolerance touches.
-  for (int l = 0; l < nl; ++l) {
-    if (hand.links[static_cast<std::size_t>(l)].empty()) continue;
-    const geometry::Proximity p = query(l);
-    if (p.colliding)
-      return finish(ClosingStatus::initial_collision,
-                    "link '" + m.links[static_cast<std::size_t>(l)].name + "' intersects the object at the start");
   }
-  // A link that cannot move (the palm) touches at once; a moving link within
-  // the tolerance touches only when its motion presses into the object
-  // (decided at its first step below).
-  for (int l = 0; l < nl; ++l)
-    if (!hand.links[static_cast<std::size_t>(l)].empty() && link_dofs[static_cast<std::size_t>(l)].empty() &&
-        gap[static_cast<std::size_t>(l)] <= st.contact_tolerance) {
-      if (!touch(l, last[static_cast<std::size_t>(l)], 0.0)) {
-        end_state(0.0);
-        return finish(res.status, res.message);
-      }
-    }
+}
 
-  double s = 0.0, ds = 1.0 / 64;
-  const double half = 0.5 * st.contact_tolerance;
-  auto record = [&] {
-    if (st.trace) res.trace.push_back({s, q, static_cast<int>(grasp.contacts.size())});
-  };
-  record();
-  Eigen::VectorXd qn;
-  std::vector<int> limit_n;
-  std::vector<Eigen::Isometry3d> next_poses;
-  std::vector<char> leaving(static_cast<std::size_t>(nl), 0);  // within the tolerance but moving away this step
-  std::vector<geometry::Proximity> next_last(static_cast<std::size_t>(nl));
-  while (s < 1.0) {
+// The ramp of Algorithm 2, until every joint has stopped or the actuation
+// reaches its level. Returns false when the closing ended on the way.
+bool advance_free_joints(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d) {
+  const int n = cm.hand_model.dofs();
+  record_step(cm, d);
+  while (d.s < 1.0) {
     bool any_free = false;
-    for (int i = 0; i < n; ++i)
-      any_free |= !fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] == 0;
+    for (int i = 0; i < n; ++i) any_free |= !d.fixed[static_cast<std::size_t>(i)] && d.limit[static_cast<std::size_t>(i)] == 0;
     if (!any_free) break;
-    if (++res.steps > st.max_steps) {
-      end_state(s);
-      return finish(ClosingStatus::step_limit, "closing took more than max_steps advancement steps");
+    if (++d.result.steps > cm.settings.max_steps) {
+      end_state(cm, ob, d, d.s);
+      return end_with(d, ClosingStatus::step_limit, "closing took more than max_steps advancement steps");
     }
-    ds = std::min(ds, 1.0 - s);
-    bool accepted = false, touched = false;
-    while (!accepted && !touched) {
-      if (ds < 1e-15) {
-        end_state(s);
-        return finish(ClosingStatus::solver_failure, "actuation step underflow: the posture cannot advance");
-      }
-      const double sn = s + ds >= 1.0 - 1e-15 ? 1.0 : s + ds;
-      qn = q;
-      if (!free_equilibrium(m, act, sn, fixed, qn, st.max_newton_iterations, &limit_n)) {
-        ds *= 0.5;
-        continue;
-      }
-      const Eigen::VectorXd dq = (qn - q).cwiseAbs();
-      if (dq.maxCoeff() > st.max_joint_step) {
-        ds *= std::max(0.1, 0.9 * st.max_joint_step / dq.maxCoeff());
-        continue;
-      }
-      // Conservative advancement: the step may not bring any moving link
-      // closer than half the tolerance to the object.
-      double shrink = 1.0;
-      bool have_next_poses = false;
-      std::fill(leaving.begin(), leaving.end(), 0);
-      for (int l = 0; l < nl && !touched; ++l) {
-        if (hand.links[static_cast<std::size_t>(l)].empty() || touching[static_cast<std::size_t>(l)]) continue;
-        double bound = 0;
-        for (const int d : link_dofs[static_cast<std::size_t>(l)]) bound += dq[d] * hand.reach(d, l);
-        if (bound <= 0 || bound <= gap[static_cast<std::size_t>(l)] - half) continue;
-        geometry::Proximity p;
-        if (!exact[static_cast<std::size_t>(l)]) {
-          p = query(l);
-          if (p.colliding) {
-            end_state(s);
-            return finish(ClosingStatus::solver_failure, "link '" + m.links[static_cast<std::size_t>(l)].name +
-                                                             "' entered the object (advancement bound violated)");
-          }
-        } else {
-          p = last[static_cast<std::size_t>(l)];
-        }
-        if (gap[static_cast<std::size_t>(l)] <= st.contact_tolerance) {
-          // Within the tolerance: the link touches only if this step presses
-          // it into the object. It leaves (and the step goes on) when its
-          // nearest point moves away along the normal and the distance after
-          // the step is no smaller: the distance of convex pieces along such
-          // a path does not dip in between, so nothing passes through.
-          if (!have_next_poses) model::forward_kinematics(m, qn, next_poses), have_next_poses = true;
-          const Eigen::Vector3d moved =
-              next_poses[static_cast<std::size_t>(l)] * (poses[static_cast<std::size_t>(l)].inverse() * p.point_a);
-          const bool away = (moved - p.point_a).dot(contact_normal(p, object, object_pose)) < 0;
-          if (away) {
-            ++res.distance_queries;
-            const geometry::Proximity pn =
-                geometry::proximity(hand.links[static_cast<std::size_t>(l)], next_poses[static_cast<std::size_t>(l)],
-                                    object, object_pose, hint[static_cast<std::size_t>(l)]);
-            if (!pn.colliding && pn.distance >= p.distance) {
-              leaving[static_cast<std::size_t>(l)] = 1;
-              next_last[static_cast<std::size_t>(l)] = pn;
-              continue;
-            }
-          }
-          touched = true;
-          if (!touch(l, p, s)) {
-            end_state(s);
-            return finish(res.status, res.message);
-          }
-          continue;
-        }
-        if (bound <= gap[static_cast<std::size_t>(l)] - half) continue;
-        shrink = std::min(shrink, std::max(0.05, 0.95 * (gap[static_cast<std::size_t>(l)] - half) / bound));
-      }
-      if (touched) break;
-      if (shrink < 1.0) {
-        ds *= shrink;
-        continue;
-      }
-      // Accept.
-      for (int l = 0; l < nl; ++l) {
-        if (leaving[static_cast<std::size_t>(l)]) {  // measured at the new posture
-          last[static_cast<std::size_t>(l)] = next_last[static_cast<std::size_t>(l)];
-          gap[static_cast<std::size_t>(l)] = last[static_cast<std::size_t>(l)].distance;
-          exact[static_cast<std::size_t>(l)] = 1;
-          continue;
-        }
-        double bound = 0;
-        for (const int d : link_dofs[static_cast<std::size_t>(l)]) bound += dq[d] * hand.reach(d, l);
-        if (bound > 0) gap[static_cast<std::size_t>(l)] -= bound, exact[static_cast<std::size_t>(l)] = 0;
-      }
-      q = qn;
-      limit = limit_n;
-      s = sn;
-      model::forward_kinematics(m, q, poses);
-      accepted = true;
-      record();
-      ds *= 2;
-    }
+    if (!advance_one_step(cm, ob, d)) return false;
   }
-  end_state(s);
-  if (grasp.contacts.empty()) return finish(ClosingStatus::no_contact, "the hand closed without touching the object");
+  return true;
+}
 
-  // The grasp: actuation set to the design's level with the posture frozen.
-  grasp.q = q;
-  grasp.stops = res.stops;
-  grasp::build_grasp_blocks(m, act, grasp, st.friction_edges, blocks);
+// The external wrench of `load` about the object's origin, base frame.
+Eigen::Matrix<double, 6, 1> load_wrench(const ClosingObject &ob, const ObjectLoad &l) {
+  Eigen::Matrix<double, 6, 1> w;
+  w << l.force, (ob.pose * l.point - ob.origin).cross(l.force);
+  return w;
+}
+
+// The grasp: actuation set to the design's level with the posture frozen;
+// then the loaded QPs and the load capacities.
+void final_equilibrium(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d) {
+  const ClosingSettings &st = cm.settings;
+  ClosingResult &res = d.result;
+  d.grasp.q = d.q;
+  d.grasp.stops = res.stops;
+  grasp::build_grasp_blocks(cm.hand_model, cm.act, d.grasp, st.friction_edges, d.blocks);
   // No warm start: the optimal forces of these degenerate QPs are not unique
   // and the verdict compares the residual with their sum; solved from the
   // same start as a pool's analysis solves it, the verdict is the same.
-  res.final_qp = analysis::analyze_equilibrium(m, blocks, final_settings(st.qp.external_wrench));
+  res.final_qp = analysis::analyze_equilibrium(cm.hand_model, d.blocks, final_qp_settings(cm, d, st.qp.external_wrench));
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
   // The loaded QPs: the final grasp's blocks (just built above, at the
   // same posture) with another external wrench, warm-started from its optimum.
   if (e.status == analysis::GraspStatus::stable || e.status == analysis::GraspStatus::unbalanced)
     for (const ObjectLoad &l : st.loads) {
-      Eigen::Matrix<double, 6, 1> w;
-      w << l.force, (object_pose * l.point - object_origin).cross(l.force);
-      analysis::EquilibriumSettings qs = final_settings(w);
+      analysis::EquilibriumSettings qs = final_qp_settings(cm, d, load_wrench(ob, l));
       qs.start = e.y;  // same constraints: the unloaded optimum is feasible
-      res.load_qp.push_back(analysis::analyze_equilibrium(m, blocks, qs));
+      res.load_qp.push_back(analysis::analyze_equilibrium(cm.hand_model, d.blocks, qs));
     }
   if (e.status == analysis::GraspStatus::stable && !st.capacity_loads.empty()) {
-    analysis::EquilibriumSettings qs = final_settings(st.qp.external_wrench);
+    analysis::EquilibriumSettings qs = final_qp_settings(cm, d, st.qp.external_wrench);
     qs.start = e.y;
-    for (const ObjectLoad &l : st.capacity_loads) {
-      Eigen::Matrix<double, 6, 1> w;
-      w << l.force, (object_pose * l.point - object_origin).cross(l.force);
+    for (const ObjectLoad &l : st.capacity_loads)
       res.load_capacity.push_back(
-          analysis::load_capacity(m, blocks, qs, w, st.capacity_limit, st.capacity_tolerance));
-    }
+          analysis::load_capacity(cm.hand_model, d.blocks, qs, load_wrench(ob, l), st.capacity_limit, st.capacity_tolerance));
   }
-  // Epsilon (a 6-D hull, most of a closing's cost) only prunes balanced
-  // grasps (and is taken for the others only on request).
+}
+
+// The GWS epsilon of the final contacts (with the GWS's own cone edges):
+// a 6-D hull, most of a closing's cost.
+quality::GwsQuality final_epsilon(const ClosingModel &cm, ClosingData &d) {
+  const ClosingSettings &st = cm.settings;
+  if (st.gws_friction_edges != st.friction_edges)
+    grasp::build_grasp_blocks(cm.hand_model, cm.act, d.grasp, st.gws_friction_edges, d.blocks);
+  return quality::grasp_epsilon(cm.hand_model, d.grasp, d.blocks);
+}
+
+// The verdict from the final QP; epsilon only prunes balanced grasps (and is
+// taken for the others only on request).
+void prune_by_epsilon(const ClosingModel &cm, ClosingData &d) {
+  ClosingResult &res = d.result;
+  const analysis::EquilibriumResult &e = res.final_qp;
   res.epsilon = kNaN;
   switch (e.status) {
     case analysis::GraspStatus::slip:
-      return finish(ClosingStatus::slip, "");
+      end_with(d, ClosingStatus::slip, "");
+      return;
     case analysis::GraspStatus::unbalanced:
-      if (st.epsilon_when_unbalanced) {
-        if (st.gws_friction_edges != st.friction_edges) grasp::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
-        res.epsilon = quality::grasp_epsilon(m, grasp, blocks).epsilon;
-      }
-      return finish(ClosingStatus::unbalanced, "");
+      if (cm.settings.epsilon_when_unbalanced) res.epsilon = final_epsilon(cm, d).epsilon;
+      end_with(d, ClosingStatus::unbalanced, "");
+      return;
     case analysis::GraspStatus::solver_failure:
-      return finish(ClosingStatus::solver_failure, "final QP: " + e.message);
+      end_with(d, ClosingStatus::solver_failure, "final QP: " + e.message);
+      return;
     case analysis::GraspStatus::stable:
       break;
   }
-  if (st.gws_friction_edges != st.friction_edges) grasp::build_grasp_blocks(m, act, grasp, st.gws_friction_edges, blocks);
-  const quality::GwsQuality gq = quality::grasp_epsilon(m, grasp, blocks);  // only epsilon prunes
+  const quality::GwsQuality gq = final_epsilon(cm, d);  // only epsilon prunes
   res.epsilon = gq.epsilon;
-  if (gq.epsilon < st.min_epsilon) return finish(ClosingStatus::low_epsilon, gq.message);
-  return finish(ClosingStatus::stable, "");
+  if (gq.epsilon < cm.settings.min_epsilon)
+    end_with(d, ClosingStatus::low_epsilon, gq.message);
+  else
+    end_with(d, ClosingStatus::stable, "");
+}
+
+// Runs the phases in order; false when one of them ended the closing.
+bool run_phases(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d) {
+  if (!cm.invalid.empty()) return end_with(d, ClosingStatus::solver_failure, cm.invalid);
+  if (!start_posture(cm, ob, d) || !initial_contacts(cm, ob, d) || !advance_free_joints(cm, ob, d)) return false;
+  end_state(cm, ob, d, d.s);
+  if (d.grasp.contacts.empty()) return end_with(d, ClosingStatus::no_contact, "the hand closed without touching the object");
+  final_equilibrium(cm, ob, d);
+  prune_by_epsilon(cm, d);
+  return true;
+}
+
+}  // namespace
+
+ClosingResult simulate_closing(const ClosingModel &cm, const ClosingObject &object, ClosingData &d) {
+  const auto t0 = std::chrono::steady_clock::now();
+  d.result = ClosingResult{};
+  run_phases(cm, object, d);
+  d.result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return std::move(d.result);
+}
+
+ClosingResult simulate_closing(const model::HandModel &m, const std::vector<double> &values, const HandGeometry &hand,
+                               const geometry::CollisionMesh &object, const Eigen::Isometry3d &object_pose,
+                               const Eigen::Vector3d &object_origin, const ClosingSettings &st) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ClosingModel cm(m, values, hand, st);
+  ClosingData d;
+  ClosingResult res = simulate_closing(cm, ClosingObject{object, object_pose, object_origin}, d);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
 }
 
 }  // namespace eigenhand::sim

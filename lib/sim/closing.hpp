@@ -31,6 +31,7 @@
 
 #include "lib/analysis/equilibrium.hpp"
 #include "lib/geometry/collision.hpp"
+#include "lib/grasp/grasp_blocks.hpp"
 #include "lib/model/hand_model.hpp"
 #include "lib/pool/pool.hpp"
 
@@ -166,11 +167,78 @@ struct ClosingResult {
   double seconds = 0.0;
 };
 
+// The read-only part of a closing (as a rigid-body library's Model against
+// its Data): the design with its parameter values and what follows from them,
+// the link geometry and the settings. Built once per design and settings;
+// any number of closings, on any thread, read it. It refers to `model`,
+// `hand` and `settings`, which must outlive it.
+struct ClosingModel {
+  ClosingModel(const model::HandModel& model, const std::vector<double>& values, const HandGeometry& hand,
+               const ClosingSettings& settings);
+  const model::HandModel& hand_model;
+  const HandGeometry& hand;
+  const ClosingSettings& settings;
+  // Why no closing can run with these (invalid settings, geometry of another
+  // design, actuators at different forces); empty when one can. The rest
+  // below is set only when it is empty.
+  std::string invalid;
+  model::ResolvedActuation act;
+  std::vector<std::vector<int>> link_dofs;  // per link, the dofs that move it
+  model::ContactModel contact_model = model::ContactModel::soft;  // of the contacts the closing creates
+  double force = 0.0;  // the actuators' one force, N
+};
+
+// The object of one closing: its mesh placed at `pose` (object frame in the
+// base frame); wrenches are taken about `origin`, base frame (usually the
+// object's centre).
+struct ClosingObject {
+  const geometry::CollisionMesh& mesh;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+};
+
+// Everything one closing changes: the posture and joint states, the
+// per-link distance bounds, the contacts so far with their QP workspace, the
+// ramp, and the result being filled (events, counters). A run resets it
+// first, so one ClosingData serves run after run (its buffers kept) with the
+// results of fresh ones.
+struct ClosingData {
+  Eigen::VectorXd q;                      // posture
+  std::vector<char> fixed;                // per dof: stopped by a contact
+  std::vector<int> limit;                 // per dof: +1 / -1 resting on the upper / lower limit (free joints)
+  std::vector<Eigen::Isometry3d> poses;   // link poses at q
+  std::vector<double> gap;                // per link: lower bound on its distance to the object
+  std::vector<char> exact;                // per link: gap is a measured distance
+  std::vector<char> touching;             // per link: in contact
+  std::vector<geometry::Proximity> last;  // per link: the last measured nearest points
+  std::vector<int> hint;                  // per link: the last nearest object triangle (starts the next search)
+  pool::Grasp grasp;                      // the contacts so far, link frames
+  grasp::GraspBlocks blocks;
+  // The last contact event's QP optimum (warm start of the next one).
+  Eigen::VectorXd prev_y;
+  Eigen::Index prev_ng = 0;
+  std::vector<std::pair<int, int>> prev_stops;
+  double s = 0.0, ds = 0.0;  // actuation level and step
+  // One advancement step's trial: posture, limits, poses, and links leaving the tolerance.
+  Eigen::VectorXd qn;
+  std::vector<int> limit_n;
+  std::vector<Eigen::Isometry3d> next_poses;
+  std::vector<char> leaving;
+  std::vector<geometry::Proximity> next_last;
+  ClosingResult result;
+};
+
+// Closes the hand of `closing` on `object`, in `data` (reset first); the
+// starting posture is the springs' rest (clamped to limits). Never throws for
+// physics: outcomes are statuses. The result is moved out of data.result.
+ClosingResult simulate_closing(const ClosingModel& closing, const ClosingObject& object, ClosingData& data);
+
 // Closes the hand on `object` placed at `object_pose` (object frame in the
 // base frame); the starting posture is the springs' rest (clamped to limits).
 // `values` are the design parameter values (HandModel::parameter_values()).
 // `object_origin` is where wrenches are taken, base frame (usually the
-// object's centre). Never throws for physics: outcomes are statuses.
+// object's centre). Never throws for physics: outcomes are statuses. The
+// same as the ClosingModel form with a fresh ClosingData.
 ClosingResult simulate_closing(const model::HandModel& model, const std::vector<double>& values,
                                const HandGeometry& hand, const geometry::CollisionMesh& object,
                                const Eigen::Isometry3d& object_pose, const Eigen::Vector3d& object_origin,
