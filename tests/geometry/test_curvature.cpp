@@ -280,7 +280,7 @@ TEST(Curvature, ConcaveAndSaddleSigns) {
   EXPECT_NEAR(sad.k1, 20, 0.2);
   EXPECT_NEAR(sad.k2, -20, 0.2);
   EXPECT_LT(angle_deg(sad.d1, Eigen::Vector3d::UnitY()), 0.1);
-  const contact::PrincipalRadii radii = geometry::principal_radii(sad);
+  const geometry::PrincipalRadii radii = geometry::principal_radii(sad);
   EXPECT_NEAR(radii[0], 0.05, 1e-3);
   EXPECT_NEAR(radii[1], -0.05, 1e-3);
   EXPECT_NEAR(geometry::angle_to_first_direction(sad, {1, 1, 0}), std::numbers::pi / 4, 1e-3);
@@ -291,7 +291,7 @@ TEST(Curvature, FlatDirectionsBecomeInfiniteRadii) {
   CurvatureResult r;
   r.k1 = 50;
   r.k2 = 1e-9;
-  const contact::PrincipalRadii radii = geometry::principal_radii(r);
+  const geometry::PrincipalRadii radii = geometry::principal_radii(r);
   EXPECT_DOUBLE_EQ(radii[0], 0.02);
   EXPECT_TRUE(std::isinf(radii[1]) && radii[1] > 0);
   EXPECT_DOUBLE_EQ(geometry::principal_radii(r, 0, 1e-12)[1], 1e9);
