@@ -51,6 +51,7 @@ endif()
 
 add_subdirectory(solvers)
 add_subdirectory(lib)
+add_subdirectory(tests/support)  # eigenhand_testdata: seeded grasps for the tests and the benchmarks, not installed
 add_subdirectory(tools)
 
 if(EIGENHAND_BUILD_TESTS)

@@ -31,9 +31,7 @@ add_library(eigenhand_core
   contact/wrench_samples.cpp
   contact/soft_finger.cpp
   contact/mesh_soft_contacts.cpp
-  pool/random_grasps.cpp
   grasp/grasp_blocks.cpp
-  grasp/feasible_grasps.cpp
   pool/planar_objects.cpp pool/planar_builder.cpp pool/planar_outline.cpp pool/transpose.cpp pool/pool_writer.cpp
   model/link_shapes.cpp  # link collision meshes: the planar builder and the pool loader's geometry check read them
 )

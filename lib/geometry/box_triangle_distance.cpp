@@ -44,111 +44,125 @@ double segment_segment_closest(const Eigen::Vector3d& p0, const Eigen::Vector3d&
   return (p0 + s * d1 - (q0 + t * d2)).squaredNorm();
 }
 
-BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                          const Eigen::Vector3d& c, double beyond) {
-  BoxTriangleDistance out;
-  // In the box's frame the box is [-h, h].
-  const Eigen::Matrix3d rt = box.axes.transpose();
+namespace {
+
+// The outer region of the box a point lies in: a base 3 digit per axis, 0
+// within [-h_k, h_k], 1 beyond +h_k, 2 beyond -h_k (0 overall: inside).
+int region_of(const Eigen::Vector3d& p, const Eigen::Vector3d& h) {
+  int code = 0;
+  for (int k = 2; k >= 0; --k) code = 3 * code + (std::abs(p[k]) <= h[k] ? 0 : (p[k] > 0 ? 1 : 2));
+  return code;
+}
+
+// The common cases first (a small triangle of a tessellated surface near
+// the link): all three corners v (box frame) in the same outer region of the
+// box, the region beyond one face, one edge or one corner (not all within).
+// Each such region is convex, so it holds the whole triangle, and in it the
+// distance to the box has a simple form: beyond face k it is s x_k - h_k
+// (linear: least at a corner of the triangle); beyond the edge along axis i
+// it is the distance to that edge's line in the (j, k) plane (least on the
+// boundary of the triangle's projection, which misses the edge: on one of
+// its edges); beyond a box corner it is the distance to that corner.
+// False when the corners are not in one outer region.
+bool one_region_distance(const OrientedBox& box, const Eigen::Vector3d (&v)[3], BoxTriangleDistance& out) {
   const Eigen::Vector3d& h = box.half;
-  const Eigen::Vector3d v[3] = {rt * (a - box.centre), rt * (b - box.centre), rt * (c - box.centre)};
-  // The common cases first (a small triangle of a tessellated surface near
-  // the link): all three corners in the same outer region of the box, the
-  // region beyond one face, one edge or one corner (per axis: |x_k| <= h_k,
-  // or beyond +h_k, or beyond -h_k; not all within). Each such region is
-  // convex, so it holds the whole triangle, and in it the distance to the
-  // box has a simple form: beyond face k it is s x_k - h_k (linear: least at
-  // a corner of the triangle); beyond the edge along axis i it is the
-  // distance to that edge's line in the (j, k) plane (least on the boundary
-  // of the triangle's projection, which misses the edge: on one of its
-  // edges); beyond a box corner it is the distance to that corner.
-  auto region_of = [&](const Eigen::Vector3d& p) {
-    int code = 0;  // base 3 digit per axis: 0 within, 1 beyond +h, 2 beyond -h
-    for (int k = 2; k >= 0; --k) code = 3 * code + (std::abs(p[k]) <= h[k] ? 0 : (p[k] > 0 ? 1 : 2));
-    return code;
-  };
-  const int region = region_of(v[0]);
-  if (region != 0 && region_of(v[1]) == region && region_of(v[2]) == region) {
-    Eigen::Vector3d sign = Eigen::Vector3d::Zero();  // per axis: 0 within, +-1 beyond
-    for (int k = 0, r = region; k < 3; ++k, r /= 3) sign[k] = r % 3 == 0 ? 0.0 : (r % 3 == 1 ? 1.0 : -1.0);
-    const int beyond = (sign.array() != 0).count();
-    if (beyond == 1) {
-      int k = 0;
-      while (sign[k] == 0) ++k;
-      int pick = 0;
-      for (int i = 1; i < 3; ++i)
-        if (sign[k] * v[i][k] < sign[k] * v[pick][k]) pick = i;
-      Eigen::Vector3d on_box = v[pick];
-      on_box[k] = sign[k] * h[k];
-      out.distance = sign[k] * v[pick][k] - h[k];
-      out.on_box = box.centre + box.axes * on_box;
-      out.on_triangle = box.centre + box.axes * v[pick];
-      return out;
-    }
-    const Eigen::Vector3d corner = sign.cwiseProduct(h);
-    if (beyond == 3) {
-      const Eigen::Vector3d q = closest_point_on_triangle(corner, v[0], v[1], v[2]);
-      out.distance = (q - corner).norm();
-      out.on_box = box.centre + box.axes * corner;
-      out.on_triangle = box.centre + box.axes * q;
-      return out;
-    }
-    int i = 0;  // the edge's axis
-    while (sign[i] != 0) ++i;
-    Eigen::Vector3d mask = Eigen::Vector3d::Ones();
-    mask[i] = 0;
-    double best2 = std::numeric_limits<double>::infinity();
-    Eigen::Vector3d best_q = v[0];
-    for (int e = 0; e < 3; ++e) {
-      const Eigen::Vector3d& q0 = v[e];
-      const Eigen::Vector3d d = v[(e + 1) % 3] - q0;
-      const Eigen::Vector3d dp = d.cwiseProduct(mask), rp = (corner - q0).cwiseProduct(mask);
-      const double dd = dp.squaredNorm();
-      const double t = dd > 0 ? std::clamp(rp.dot(dp) / dd, 0.0, 1.0) : 0.0;
-      const double d2 = (rp - t * dp).squaredNorm();
-      if (d2 < best2) best2 = d2, best_q = q0 + t * d;
-    }
-    Eigen::Vector3d on_box = corner;
-    on_box[i] = best_q[i];
-    out.distance = std::sqrt(best2);
+  const int region = region_of(v[0], h);
+  if (region == 0 || region_of(v[1], h) != region || region_of(v[2], h) != region) return false;
+  Eigen::Vector3d sign = Eigen::Vector3d::Zero();  // per axis: 0 within, +-1 beyond
+  for (int k = 0, r = region; k < 3; ++k, r /= 3) sign[k] = r % 3 == 0 ? 0.0 : (r % 3 == 1 ? 1.0 : -1.0);
+  const int beyond = (sign.array() != 0).count();
+  if (beyond == 1) {
+    int k = 0;
+    while (sign[k] == 0) ++k;
+    int pick = 0;
+    for (int i = 1; i < 3; ++i)
+      if (sign[k] * v[i][k] < sign[k] * v[pick][k]) pick = i;
+    Eigen::Vector3d on_box = v[pick];
+    on_box[k] = sign[k] * h[k];
+    out.distance = sign[k] * v[pick][k] - h[k];
     out.on_box = box.centre + box.axes * on_box;
-    out.on_triangle = box.centre + box.axes * best_q;
-    return out;
+    out.on_triangle = box.centre + box.axes * v[pick];
+    return true;
   }
-  if (beyond < std::numeric_limits<double>::infinity()) {
-    // The gaps along the 9 axes box axis x triangle edge (unit), each a
-    // lower bound on the distance: past `beyond`, the features need not be
-    // compared.
-    const Eigen::Vector3d e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
-    for (int k = 0; k < 3; ++k)
-      for (const Eigen::Vector3d& f : e) {
-        const Eigen::Vector3d axis = Eigen::Vector3d::Unit(k).cross(f);
-        const double len2 = axis.squaredNorm();
-        if (!(len2 > 1e-300)) continue;
-        const double p0 = axis.dot(v[0]), p1 = axis.dot(v[1]), p2 = axis.dot(v[2]);
-        const double r = h.dot(axis.cwiseAbs());
-        const double gap = std::max(std::min({p0, p1, p2}) - r, -r - std::max({p0, p1, p2})) / std::sqrt(len2);
-        if (gap > beyond) {
-          out.beyond = true;
-          out.distance = gap;
-          return out;
-        }
+  const Eigen::Vector3d corner = sign.cwiseProduct(h);
+  if (beyond == 3) {
+    const Eigen::Vector3d q = closest_point_on_triangle(corner, v[0], v[1], v[2]);
+    out.distance = (q - corner).norm();
+    out.on_box = box.centre + box.axes * corner;
+    out.on_triangle = box.centre + box.axes * q;
+    return true;
+  }
+  int i = 0;  // the edge's axis
+  while (sign[i] != 0) ++i;
+  Eigen::Vector3d mask = Eigen::Vector3d::Ones();
+  mask[i] = 0;
+  double best2 = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d best_q = v[0];
+  for (int e = 0; e < 3; ++e) {
+    const Eigen::Vector3d& q0 = v[e];
+    const Eigen::Vector3d d = v[(e + 1) % 3] - q0;
+    const Eigen::Vector3d dp = d.cwiseProduct(mask), rp = (corner - q0).cwiseProduct(mask);
+    const double dd = dp.squaredNorm();
+    const double t = dd > 0 ? std::clamp(rp.dot(dp) / dd, 0.0, 1.0) : 0.0;
+    const double d2 = (rp - t * dp).squaredNorm();
+    if (d2 < best2) best2 = d2, best_q = q0 + t * d;
+  }
+  Eigen::Vector3d on_box = corner;
+  on_box[i] = best_q[i];
+  out.distance = std::sqrt(best2);
+  out.on_box = box.centre + box.axes * on_box;
+  out.on_triangle = box.centre + box.axes * best_q;
+  return true;
+}
+
+// The gaps along the 9 axes box axis x triangle edge (unit), each a lower
+// bound on the distance: the first past `beyond` marks the triangle as
+// beyond (true), and the features need not be compared.
+bool separated_beyond(const Eigen::Vector3d& h, const Eigen::Vector3d (&v)[3], double beyond, BoxTriangleDistance& out) {
+  const Eigen::Vector3d e[3] = {v[1] - v[0], v[2] - v[1], v[0] - v[2]};
+  for (int k = 0; k < 3; ++k)
+    for (const Eigen::Vector3d& f : e) {
+      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(k).cross(f);
+      const double len2 = axis.squaredNorm();
+      if (!(len2 > 1e-300)) continue;
+      const double p0 = axis.dot(v[0]), p1 = axis.dot(v[1]), p2 = axis.dot(v[2]);
+      const double r = h.dot(axis.cwiseAbs());
+      const double gap = std::max(std::min({p0, p1, p2}) - r, -r - std::max({p0, p1, p2})) / std::sqrt(len2);
+      if (gap > beyond) {
+        out.beyond = true;
+        out.distance = gap;
+        return true;
       }
+    }
+  return false;
+}
+
+// The face whose plane all three corners lie beyond (nine in ten of the
+// closings' calls that get here), as its axis (-1: none) and coordinate
+// (+-h). The box point nearest any point beyond that plane (its clamp) lies
+// on the face, so only the face's 4 corners and 4 edges can be nearest (each
+// other corner or edge is farther than its mirror on the face), and the two
+// cannot meet.
+int face_beyond(const Eigen::Vector3d& h, const Eigen::Vector3d (&v)[3], double* face_at) {
+  for (int k = 0; k < 3; ++k) {
+    if (v[0][k] > h[k] && v[1][k] > h[k] && v[2][k] > h[k]) {
+      *face_at = h[k];
+      return k;
+    }
+    if (v[0][k] < -h[k] && v[1][k] < -h[k] && v[2][k] < -h[k]) {
+      *face_at = -h[k];
+      return k;
+    }
   }
-  // All three corners beyond one face's plane (nine in ten of the closings'
-  // calls that get here): the box point nearest any point beyond that plane
-  // (its clamp) lies on the face, so only the face's 4 corners and 4 edges
-  // can be nearest (each other corner or edge is farther than its mirror on
-  // the face), and the two cannot meet.
-  int face = -1;
-  double face_at = 0;  // the face's coordinate along its axis, +-h
-  for (int k = 0; k < 3 && face < 0; ++k) {
-    if (v[0][k] > h[k] && v[1][k] > h[k] && v[2][k] > h[k]) face = k, face_at = h[k];
-    else if (v[0][k] < -h[k] && v[1][k] < -h[k] && v[2][k] < -h[k]) face = k, face_at = -h[k];
-  }
-  if (face < 0 && overlaps(box, a, b, c)) {
-    out.overlapping = true;
-    return out;
-  }
+  return -1;
+}
+
+// The least distance over the feature pairs (box frame): triangle vertices
+// to the box, box corners to the triangle, box edges to triangle edges; with
+// `face` >= 0 only that face's corners and edges.
+void feature_distance(const OrientedBox& box, const Eigen::Vector3d (&v)[3], int face, double face_at,
+                      BoxTriangleDistance& out) {
+  const Eigen::Vector3d& h = box.half;
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d on_box = Eigen::Vector3d::Zero(), on_tri = Eigen::Vector3d::Zero();
   auto offer = [&](double d2, const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
@@ -191,6 +205,25 @@ BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::V
   out.distance = std::sqrt(best);
   out.on_box = box.centre + box.axes * on_box;
   out.on_triangle = box.centre + box.axes * on_tri;
+}
+
+}  // namespace
+
+BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                          const Eigen::Vector3d& c, double beyond) {
+  BoxTriangleDistance out;
+  // In the box's frame the box is [-h, h].
+  const Eigen::Matrix3d rt = box.axes.transpose();
+  const Eigen::Vector3d v[3] = {rt * (a - box.centre), rt * (b - box.centre), rt * (c - box.centre)};
+  if (one_region_distance(box, v, out)) return out;
+  if (beyond < std::numeric_limits<double>::infinity() && separated_beyond(box.half, v, beyond, out)) return out;
+  double face_at = 0;
+  const int face = face_beyond(box.half, v, &face_at);
+  if (face < 0 && overlaps(box, a, b, c)) {
+    out.overlapping = true;
+    return out;
+  }
+  feature_distance(box, v, face, face_at, out);
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "lib/io/number_format.hpp"
 #include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/xml_text.hpp"
@@ -257,10 +258,180 @@ std::vector<Contact> face_contacts(const model::HandModel& m, const std::vector<
   return out;
 }
 
-std::string fmt_angle(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+std::string fmt_angle(double v) { return io::format_significant(v, 4); }
+
+}  // namespace
+
+namespace {
+
+// One placement being closed: what every step reads.
+struct PlanarClosing {
+  const model::HandModel& m;
+  const std::vector<PlanarFinger>& fingers;
+  const PlanarGeometry& g;
+  const PlanarObject& obj;
+  const PlanarPlacement& p;
+  const PlacedShape& shape;
+  const std::string& file;
+  const PlanarBuildSettings& s;
+  double tol;
+  [[noreturn]] void bad(const std::string& why) const { throw io::InputError(file, p.line, obj.name + ": " + why); }
+};
+
+// The placement's start posture (`start`, per finger or for all): zero
+// elsewhere; a value outside its joint's limits is an input error.
+Eigen::VectorXd start_posture(const PlanarClosing& c) {
+  const model::HandModel& m = c.m;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.dofs());
+  for (const auto& entry : c.p.start) {  // not a structured binding: clang 14 (tests/fuzz) cannot capture one in a lambda
+    const std::string& finger = entry.first;
+    if (!finger.empty() &&
+        std::none_of(c.fingers.begin(), c.fingers.end(), [&](const PlanarFinger& f) { return f.name == finger; }))
+      c.bad("start names finger '" + finger + "', which design '" + m.name + "' does not have");
+  }
+  for (const PlanarFinger& f : c.fingers) {
+    auto it = c.p.start.find(f.name);
+    if (it == c.p.start.end()) it = c.p.start.find("");
+    if (it == c.p.start.end()) continue;
+    if (it->second.size() != f.dofs.size())
+      c.bad("start posture has " + std::to_string(it->second.size()) + " values, finger '" + f.name + "' has " +
+            std::to_string(f.dofs.size()) + " joints");
+    for (std::size_t i = 0; i < f.dofs.size(); ++i) {
+      const model::Joint& j = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(f.dofs[i])])];
+      const double v = it->second[i];
+      if (v < j.lower || v > j.upper)
+        c.bad("start value " + fmt_angle(v) + " of joint '" + j.name + "' is outside its limits [" + fmt_angle(j.lower) +
+              ", " + fmt_angle(j.upper) + "]");
+      q[f.dofs[i]] = v;
+    }
+  }
+  return q;
+}
+
+// The object must not reach into the palm (its lowest point, y, returned),
+// nor the open fingers into it.
+double check_clear_start(const PlanarClosing& c, const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& poses) {
+  const double min_y = -c.shape.support_value(Eigen::Vector2d(0.0, -1.0));
+  if (min_y < c.g.palm_y1 - c.tol)
+    c.bad("the object reaches below the palm's top face (lowest point y = " + fmt_angle(min_y) +
+          " m); raise it or use 'on_palm: true'");
+  model::forward_kinematics(c.m, q, poses);
+  for (const PlanarFinger& f : c.fingers)
+    for (const int l : f.links)
+      if (c.shape.separation(link_outline(poses, l, c.g)) <= c.tol)
+        c.bad("at the start posture link " + c.m.links[static_cast<std::size_t>(l)].name +
+              " already touches or overlaps the object; move the object or open the finger with 'start'");
+  return min_y;
+}
+
+// Contacts on the palm's top face where the object rests on it (lowest point
+// min_y within the tolerance): the ends of the supported span, or its middle.
+std::vector<Contact> palm_contacts(const PlanarClosing& c, double min_y) {
+  std::vector<Contact> contacts;
+  if (min_y > c.g.palm_y1 + c.tol) return contacts;
+  std::vector<double> xs;
+  for (const auto& sp : c.shape.support_points(Eigen::Vector2d(0.0, -1.0))) xs.push_back(sp.x());
+  std::sort(xs.begin(), xs.end());
+  const double lo = std::max(xs.front(), c.g.palm_x0), hi = std::min(xs.back(), c.g.palm_x1);
+  if (hi < lo - c.tol) return contacts;
+  std::vector<double> at;
+  if (hi - lo > c.tol) at = {lo, hi};
+  else at = {0.5 * (lo + hi)};
+  for (const double x : at) {
+    Contact k;
+    k.link = 0;
+    k.position = Eigen::Vector3d(x, c.g.palm_y1, 0.0);
+    k.normal = Eigen::Vector3d(0.0, 1.0, 0.0);
+    k.friction = c.obj.friction;
+    k.model = c.obj.model;
+    k.torsion = c.obj.model == model::ContactModel::soft ? c.obj.torsion : 0.0;
+    contacts.push_back(k);
+  }
+  return contacts;
+}
+
+// Closes one finger joint by joint: each turns (scan, then bisection) until
+// a link it carries touches; the touching links get their face contacts and
+// the next joint beyond them turns. A joint that reaches its limit untouched
+// rests on its stop. Returns the reason the grasp is rejected, or "".
+std::string close_finger(const PlanarClosing& c, const PlanarFinger& f, Eigen::VectorXd& q,
+                         std::vector<Eigen::Isometry3d>& poses, PlanarGrasp& out, std::vector<Contact>& contacts,
+                         bool& pinch) {
+  const model::HandModel& m = c.m;
+  const std::size_t n = f.dofs.size();
+  bool touched = false;
+  for (std::size_t j = 0; j < n;) {
+    const int dof = f.dofs[j];
+    const double upper = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(dof)])].upper;
+    // Separation of the links the turning joint carries, at joint angle t.
+    auto min_sep = [&](double t) {
+      q[dof] = t;
+      model::forward_kinematics(m, q, poses);
+      double sep = std::numeric_limits<double>::infinity();
+      for (std::size_t k = j; k < n; ++k) sep = std::min(sep, c.shape.separation(link_outline(poses, f.links[k], c.g)));
+      return sep;
+    };
+    double t = q[dof], lo = 0, hi = 0;
+    bool found = false;
+    while (t < upper) {
+      const double tn = std::min(t + c.s.scan_step, upper);
+      if (min_sep(tn) <= 0) {
+        lo = t;
+        hi = tn;
+        found = true;
+        break;
+      }
+      t = tn;
+    }
+    if (!found) {  // the joint reaches its limit untouched and rests on its stop; the next one turns
+      q[dof] = upper;
+      out.grasp.stops.emplace_back(dof, +1);
+      ++j;
+      continue;
+    }
+    while (hi - lo > c.s.angle_tolerance) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid <= lo || mid >= hi) break;
+      (min_sep(mid) <= 0 ? hi : lo) = mid;
+    }
+    // Which links touch: those overlapping at hi. The posture stays at lo.
+    min_sep(hi);
+    std::vector<std::size_t> touching;
+    for (std::size_t k = j; k < n; ++k)
+      if (c.shape.separation(link_outline(poses, f.links[k], c.g)) <= 0) touching.push_back(k);
+    min_sep(lo);
+    if (touching.empty()) touching.push_back(n - 1);  // cannot happen: min_sep(hi) <= 0
+    for (const std::size_t k : touching) {
+      std::string why;
+      const std::vector<Contact> fc = face_contacts(m, poses, f.links[k], c.shape, c.obj, c.g, c.tol, &why);
+      if (fc.empty()) return why;
+      contacts.insert(contacts.end(), fc.begin(), fc.end());
+      if (k + 1 != n) pinch = false;
+    }
+    touched = true;
+    j = touching.back() + 1;
+  }
+  if (!touched) return "finger " + f.name + " closes fully without touching the object";
+  return "";
+}
+
+// Final posture: no link inside the object, the fingers apart. Returns the
+// reason the grasp is rejected, or "".
+std::string check_final_posture(const PlanarClosing& c, const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& poses) {
+  const model::HandModel& m = c.m;
+  model::forward_kinematics(m, q, poses);
+  for (const PlanarFinger& f : c.fingers)
+    for (const int l : f.links)
+      if (c.shape.separation(link_outline(poses, l, c.g)) < -c.tol)
+        return "link " + m.links[static_cast<std::size_t>(l)].name + " passes through the object";
+  for (std::size_t a = 0; a < c.fingers.size(); ++a)
+    for (std::size_t b = a + 1; b < c.fingers.size(); ++b)
+      for (const int la : c.fingers[a].links)
+        for (const int lb : c.fingers[b].links)
+          if (convex_separation(link_outline(poses, la, c.g), link_outline(poses, lb, c.g)) < -c.tol)
+            return "the fingers collide (links " + m.links[static_cast<std::size_t>(la)].name + " and " +
+                   m.links[static_cast<std::size_t>(lb)].name + " overlap)";
+  return "";
 }
 
 }  // namespace
@@ -269,8 +440,7 @@ PlanarGrasp close_planar(const model::HandModel& m, const std::vector<PlanarFing
                          const PlanarObject& obj, const PlanarPlacement& p, int index, const std::string& file,
                          const PlanarBuildSettings& s) {
   const PlacedShape shape = place_object(obj, p, g);
-  const double tol = s.contact_tolerance;
-  auto bad = [&](const std::string& why) { throw io::InputError(file, p.line, obj.name + ": " + why); };
+  const PlanarClosing c{m, fingers, g, obj, p, shape, file, s, s.contact_tolerance};
 
   PlanarGrasp out;
   out.line = p.line;
@@ -281,67 +451,11 @@ PlanarGrasp close_planar(const model::HandModel& m, const std::vector<PlanarFing
   out.grasp.object_origin = Eigen::Vector3d(shape.centre().x(), shape.centre().y(), 0.0);
   out.grasp.line = p.line;
 
-  // Start posture.
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(m.dofs());
-  for (const auto& entry : p.start) {  // not a structured binding: clang 14 (tests/fuzz) cannot capture one in a lambda
-    const std::string& finger = entry.first;
-    if (!finger.empty() && std::none_of(fingers.begin(), fingers.end(), [&](const PlanarFinger& f) { return f.name == finger; }))
-      bad("start names finger '" + finger + "', which design '" + m.name + "' does not have");
-  }
-  for (const PlanarFinger& f : fingers) {
-    auto it = p.start.find(f.name);
-    if (it == p.start.end()) it = p.start.find("");
-    if (it == p.start.end()) continue;
-    if (it->second.size() != f.dofs.size())
-      bad("start posture has " + std::to_string(it->second.size()) + " values, finger '" + f.name + "' has " +
-          std::to_string(f.dofs.size()) + " joints");
-    for (std::size_t i = 0; i < f.dofs.size(); ++i) {
-      const model::Joint& j = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(f.dofs[i])])];
-      const double v = it->second[i];
-      if (v < j.lower || v > j.upper)
-        bad("start value " + fmt_angle(v) + " of joint '" + j.name + "' is outside its limits [" + fmt_angle(j.lower) + ", " +
-            fmt_angle(j.upper) + "]");
-      q[f.dofs[i]] = v;
-    }
-  }
-
-  // The object must not reach into the palm, nor the open fingers into it.
-  const double min_y = -shape.support_value(Eigen::Vector2d(0.0, -1.0));
-  if (min_y < g.palm_y1 - tol)
-    bad("the object reaches below the palm's top face (lowest point y = " + fmt_angle(min_y) +
-        " m); raise it or use 'on_palm: true'");
+  Eigen::VectorXd q = start_posture(c);
   std::vector<Eigen::Isometry3d> poses;
-  model::forward_kinematics(m, q, poses);
-  for (const PlanarFinger& f : fingers)
-    for (const int l : f.links)
-      if (shape.separation(link_outline(poses, l, g)) <= tol)
-        bad("at the start posture link " + m.links[static_cast<std::size_t>(l)].name +
-            " already touches or overlaps the object; move the object or open the finger with 'start'");
-
-  // Palm contacts.
-  std::vector<Contact> contacts;
-  if (min_y <= g.palm_y1 + tol) {
-    std::vector<double> xs;
-    for (const auto& sp : shape.support_points(Eigen::Vector2d(0.0, -1.0))) xs.push_back(sp.x());
-    std::sort(xs.begin(), xs.end());
-    const double lo = std::max(xs.front(), g.palm_x0), hi = std::min(xs.back(), g.palm_x1);
-    if (hi >= lo - tol) {
-      std::vector<double> at;
-      if (hi - lo > tol) at = {lo, hi};
-      else at = {0.5 * (lo + hi)};
-      for (const double x : at) {
-        Contact c;
-        c.link = 0;
-        c.position = Eigen::Vector3d(x, g.palm_y1, 0.0);
-        c.normal = Eigen::Vector3d(0.0, 1.0, 0.0);
-        c.friction = obj.friction;
-        c.model = obj.model;
-        c.torsion = obj.model == model::ContactModel::soft ? obj.torsion : 0.0;
-        contacts.push_back(c);
-      }
-      out.palm = true;
-    }
-  }
+  const double min_y = check_clear_start(c, q, poses);
+  std::vector<Contact> contacts = palm_contacts(c, min_y);
+  out.palm = !contacts.empty();
 
   auto reject = [&](const std::string& why) {
     out.closed = false;
@@ -350,79 +464,11 @@ PlanarGrasp close_planar(const model::HandModel& m, const std::vector<PlanarFing
     out.grasp.contacts = contacts;
     return out;
   };
-
   bool pinch = true;
-  for (const PlanarFinger& f : fingers) {
-    const std::size_t n = f.dofs.size();
-    bool touched = false;
-    for (std::size_t j = 0; j < n;) {
-      const int dof = f.dofs[j];
-      const double upper = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(dof)])].upper;
-      // Separation of the links the turning joint carries, at joint angle t.
-      auto min_sep = [&](double t) {
-        q[dof] = t;
-        model::forward_kinematics(m, q, poses);
-        double sep = std::numeric_limits<double>::infinity();
-        for (std::size_t k = j; k < n; ++k) sep = std::min(sep, shape.separation(link_outline(poses, f.links[k], g)));
-        return sep;
-      };
-      double t = q[dof], lo = 0, hi = 0;
-      bool found = false;
-      while (t < upper) {
-        const double tn = std::min(t + s.scan_step, upper);
-        if (min_sep(tn) <= 0) {
-          lo = t;
-          hi = tn;
-          found = true;
-          break;
-        }
-        t = tn;
-      }
-      if (!found) {  // the joint reaches its limit untouched and rests on its stop; the next one turns
-        q[dof] = upper;
-        out.grasp.stops.emplace_back(dof, +1);
-        ++j;
-        continue;
-      }
-      while (hi - lo > s.angle_tolerance) {
-        const double mid = 0.5 * (lo + hi);
-        if (mid <= lo || mid >= hi) break;
-        (min_sep(mid) <= 0 ? hi : lo) = mid;
-      }
-      // Which links touch: those overlapping at hi. The posture stays at lo.
-      min_sep(hi);
-      std::vector<std::size_t> touching;
-      for (std::size_t k = j; k < n; ++k)
-        if (shape.separation(link_outline(poses, f.links[k], g)) <= 0) touching.push_back(k);
-      min_sep(lo);
-      if (touching.empty()) touching.push_back(n - 1);  // cannot happen: min_sep(hi) <= 0
-      for (const std::size_t k : touching) {
-        std::string why;
-        const std::vector<Contact> c = face_contacts(m, poses, f.links[k], shape, obj, g, tol, &why);
-        if (c.empty()) return reject(why);
-        contacts.insert(contacts.end(), c.begin(), c.end());
-        if (k + 1 != n) pinch = false;
-      }
-      touched = true;
-      j = touching.back() + 1;
-    }
-    if (!touched) return reject("finger " + f.name + " closes fully without touching the object");
-  }
-  out.pinch = pinch;
-
-  // Final posture: no link inside the object, the fingers apart.
-  model::forward_kinematics(m, q, poses);
   for (const PlanarFinger& f : fingers)
-    for (const int l : f.links)
-      if (shape.separation(link_outline(poses, l, g)) < -tol)
-        return reject("link " + m.links[static_cast<std::size_t>(l)].name + " passes through the object");
-  for (std::size_t a = 0; a < fingers.size(); ++a)
-    for (std::size_t b = a + 1; b < fingers.size(); ++b)
-      for (const int la : fingers[a].links)
-        for (const int lb : fingers[b].links)
-          if (convex_separation(link_outline(poses, la, g), link_outline(poses, lb, g)) < -tol)
-            return reject("the fingers collide (links " + m.links[static_cast<std::size_t>(la)].name + " and " +
-                          m.links[static_cast<std::size_t>(lb)].name + " overlap)");
+    if (const std::string why = close_finger(c, f, q, poses, out, contacts, pinch); !why.empty()) return reject(why);
+  out.pinch = pinch;
+  if (const std::string why = check_final_posture(c, q, poses); !why.empty()) return reject(why);
 
   out.closed = true;
   out.grasp.q = q;

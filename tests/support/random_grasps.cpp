@@ -1,10 +1,12 @@
-#include "lib/pool/random_grasps.hpp"
+#include "tests/support/random_grasps.hpp"
 
 #include <Eigen/Geometry>
 #include <random>
 #include <stdexcept>
 
-namespace eigenhand::pool {
+namespace eigenhand::testdata {
+using pool::Contact;
+
 
 std::vector<Grasp> random_grasps(const model::HandModel& m, const RandomGraspSpec& spec, int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -65,4 +67,4 @@ RandomGraspSpec gripper2f_four_contact_spec(model::ContactModel contact_model, i
   return s;
 }
 
-}  // namespace eigenhand::pool
+}  // namespace eigenhand::testdata

@@ -12,12 +12,12 @@
 #include <optional>
 #include <vector>
 
-#include "lib/pool/random_grasps.hpp"
+#include "tests/support/random_grasps.hpp"
 
-namespace eigenhand::grasp {
+namespace eigenhand::testdata {
 
 struct FeasibleGraspSpec {
-  pool::RandomGraspSpec contacts;
+  RandomGraspSpec contacts;
   int friction_edges = 8;
   double total_normal_force = 0.02;  // N, scale of the drawn contact forces
   double tendon_min = 0.02, tendon_max = 0.08;  // N, drawn tension
@@ -30,4 +30,4 @@ struct FeasibleGraspSpec {
 std::vector<pool::Grasp> feasible_random_grasps(const model::HandModel& m, const FeasibleGraspSpec& spec, int count,
                                                 std::uint64_t seed);
 
-}  // namespace eigenhand::grasp
+}  // namespace eigenhand::testdata

@@ -1,11 +1,14 @@
-#include "lib/grasp/feasible_grasps.hpp"
+#include "tests/support/feasible_grasps.hpp"
 
 #include <random>
 #include <stdexcept>
 
 #include "lib/grasp/grasp_blocks.hpp"
 
-namespace eigenhand::grasp {
+namespace eigenhand::testdata {
+using grasp::build_grasp_blocks;
+using grasp::GraspBlocks;
+
 
 std::vector<pool::Grasp> feasible_random_grasps(const model::HandModel& m, const FeasibleGraspSpec& spec, int count,
                                                 std::uint64_t seed) {
@@ -20,7 +23,7 @@ std::vector<pool::Grasp> feasible_random_grasps(const model::HandModel& m, const
   for (int g = 0; g < count; ++g) {
     bool made = false;
     for (int attempt = 0; attempt < spec.max_attempts && !made; ++attempt) {
-      pool::Grasp grasp = pool::random_grasps(m, spec.contacts, 1, ++draw * 0x9E3779B97F4A7C15ull).front();
+      pool::Grasp grasp = random_grasps(m, spec.contacts, 1, ++draw * 0x9E3779B97F4A7C15ull).front();
       build_grasp_blocks(m, act, grasp, spec.friction_edges, b);
       // Sparse random weights: a few generators per contact, scaled to the force.
       Eigen::VectorXd y = Eigen::VectorXd::Zero(b.generators());
@@ -56,4 +59,4 @@ std::vector<pool::Grasp> feasible_random_grasps(const model::HandModel& m, const
   return out;
 }
 
-}  // namespace eigenhand::grasp
+}  // namespace eigenhand::testdata

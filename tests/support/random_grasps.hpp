@@ -9,7 +9,9 @@
 
 #include "lib/pool/pool.hpp"
 
-namespace eigenhand::pool {
+namespace eigenhand::testdata {
+using pool::Grasp;
+
 
 struct RandomContactSite {
   std::string link;
@@ -33,4 +35,4 @@ std::vector<Grasp> random_grasps(const model::HandModel& m, const RandomGraspSpe
 // both fingers (4 contacts), normals toward the object.
 RandomGraspSpec gripper2f_four_contact_spec(model::ContactModel contact_model, int first = 1, int second = 2);
 
-}  // namespace eigenhand::pool
+}  // namespace eigenhand::testdata
