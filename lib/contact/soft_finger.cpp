@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include "lib/io/number_format.hpp"
+
 namespace eigenhand::contact {
 namespace {
 
@@ -13,11 +15,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string num(double v) { return io::format_significant(v, 6); }
 
 double curvature(double radius) { return std::isinf(radius) ? 0.0 : 1.0 / radius; }
 

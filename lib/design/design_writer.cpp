@@ -8,17 +8,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lib/io/number_format.hpp"
 
 namespace eigenhand::design {
 namespace {
-constexpr const char* kWrittenFormat = "%.12g";
+constexpr int kWrittenDigits = 12;  // significant digits of a value written into a design file
 }
 
-double written_value(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, kWrittenFormat, v);
-  return std::strtod(buf, nullptr);
-}
+double written_value(double v) { return std::strtod(io::format_significant(v, kWrittenDigits).c_str(), nullptr); }
 
 std::vector<double> written_values(const model::HandModel& m, const std::vector<double>& values) {
   std::vector<double> out = values;
@@ -44,9 +41,8 @@ std::string design_yaml_with_values(const model::HandModel& m, const std::vector
     if (values[i] == p.value) continue;
     if (p.value_offset < 0 || static_cast<std::size_t>(p.value_offset + p.value_length) > text.size())
       throw std::runtime_error(m.design_file + ": cannot locate the value of parameter '" + p.name + "'");
-    char buf[40];
-    std::snprintf(buf, sizeof buf, kWrittenFormat, values[i]);
-    text.replace(static_cast<std::size_t>(p.value_offset), static_cast<std::size_t>(p.value_length), buf);
+    text.replace(static_cast<std::size_t>(p.value_offset), static_cast<std::size_t>(p.value_length),
+                 io::format_significant(values[i], kWrittenDigits));
   }
   return header + text;
 }

@@ -20,6 +20,7 @@
 #include "lib/geometry/obj_reader.hpp"
 #include "lib/geometry/ply_reader.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/number_format.hpp"
 
 namespace eigenhand::geometry {
 namespace {
@@ -285,11 +286,9 @@ void write_off(const Mesh& mesh, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("write_off: cannot open '" + path + "' for writing");
   out << "OFF\n" << mesh.vertex_count() << ' ' << mesh.triangle_count() << " 0\n";
-  char buf[96];
-  for (int v = 0; v < mesh.vertex_count(); ++v) {
-    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g\n", mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2));
-    out << buf;
-  }
+  for (int v = 0; v < mesh.vertex_count(); ++v)
+    out << io::format_significant(mesh.vertices(v, 0), 17) << ' ' << io::format_significant(mesh.vertices(v, 1), 17) << ' '
+        << io::format_significant(mesh.vertices(v, 2), 17) << '\n';
   for (int t = 0; t < mesh.triangle_count(); ++t)
     out << "3 " << mesh.triangles(t, 0) << ' ' << mesh.triangles(t, 1) << ' ' << mesh.triangles(t, 2) << '\n';
   if (!out) throw std::runtime_error("write_off: failed writing '" + path + "'");

@@ -5,6 +5,8 @@
 #include <map>
 #include <utility>
 
+#include "lib/io/number_format.hpp"
+
 namespace eigenhand::geometry {
 
 MeshClosure mesh_closure(const Mesh& mesh) {
@@ -44,9 +46,7 @@ std::string closure_problem(const MeshClosure& c) {
   add(c.nonmanifold_edges, "edges shared by more than two triangles");
   add(c.flipped_edges, "edges where neighbouring triangles are wound in opposite senses");
   if (c.closed() && !(c.signed_volume > 0)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3g", c.signed_volume);
-    out = std::string("signed volume ") + buf + " m^3 <= 0 (the mesh is wound inside out: its normals point inward)";
+    out = "signed volume " + io::format_significant(c.signed_volume, 3) + " m^3 <= 0 (the mesh is wound inside out: its normals point inward)";
   }
   return out;
 }

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "lib/io/input_error.hpp"
+#include "lib/io/number_format.hpp"
 
 namespace eigenhand::geometry {
 namespace {
@@ -388,9 +389,7 @@ class Reader {
     if (ascii_) {
       text = " '" + shown(token_) + "'";
     } else {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, " = %g", v);
-      text = buf;
+      text = " = " + io::format_significant(v, 6);
     }
     if (!std::isfinite(v)) fail(where(at) + text + " is not a finite number");
     fail(where(at) + text + " is out of range (beyond single precision)");

@@ -1,6 +1,10 @@
-// How every report writes a number: printf's %g with a fixed number of
-// significant digits, so that files are short, diff well and are identical
-// for identical input (whatever the thread count or the machine).
+// How every report writes a number, the one place for number-to-text: printf's
+// %g with a fixed number of significant digits (format_significant), so that
+// files are short, diff well and are identical for identical input (whatever
+// the thread count or the machine); fixed digits after the point for tables
+// (format_fixed); and the shortest text that reads back exactly, for files
+// that must round-trip (format_shortest, format_round_trip). NaN is "nan"
+// and infinities "inf", "-inf" in all of them.
 #pragma once
 
 #include <charconv>
@@ -27,6 +31,16 @@ inline std::string format_shortest(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+// Fixed digits after the point (printf's %.*f): table columns and
+// percentages, where equal widths matter more than round-tripping.
+inline std::string format_fixed(double v, int digits) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[352];  // %f of the largest double is 309 digits
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
 }
 
 // format_shortest, kept a float to the eye ("1" -> "1.0"): how pools, specs

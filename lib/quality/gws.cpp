@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "lib/contact/wrench_samples.hpp"
+#include "lib/io/number_format.hpp"
 
 // Qhull's C headers define macros (True, False, minimize_, ...): keep them
 // after every C++ header and out of gws.hpp.
@@ -147,11 +148,7 @@ int run_qhull(const Eigen::MatrixXd& w, const char* options, bool volume, GwsQua
   return measured;
 }
 
-std::string short_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2g", v);
-  return buf;
-}
+std::string short_number(double v) { return io::format_significant(v, 2); }
 
 // First line of Qhull's report, for a one-line message.
 std::string first_line(const std::string& text) {

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "lib/geometry/mesh.hpp"
+#include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
 
 namespace eigenhand::sweep {
@@ -28,10 +29,7 @@ std::string relative_to(const std::string& spec_file, const std::string& p) {
   return path.is_absolute() ? p : (std::filesystem::path(spec_file).parent_path() / path).lexically_normal().string();
 }
 
-std::string format_value(double v) {  // shortest round-trip form
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
+std::string format_value(double v) { return io::format_shortest(v); }
 
 void read_closing(const Node& n, sim::ClosingSettings& c) {
   n.expect_map({"contact_tolerance", "max_joint_step", "unbalance_limit", "min_epsilon", "friction", "contact_model",
@@ -61,11 +59,10 @@ std::vector<double> grid_values(double from, double to, double step) {
   const double n = (to - from) / step;
   const long count = static_cast<long>(std::floor(n + 1e-9)) + 1;
   for (long i = 0; i < count && i < 1000000; ++i) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.12g", from + static_cast<double>(i) * step);
+    const std::string text = io::format_significant(from + static_cast<double>(i) * step, 12);
     // Rounding, and a last value within 1e-9 of a step past `to`, may leave
     // [from, to]: a design bound there would refuse the cell.
-    v.push_back(std::clamp(std::strtod(buf, nullptr), from, to));
+    v.push_back(std::clamp(std::strtod(text.c_str(), nullptr), from, to));
   }
   return v;
 }

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "lib/io/number_format.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/sim/candidates.hpp"
@@ -46,11 +47,7 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : a / static_cast<double>(v.size());
 }
 
-std::string g17(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string g17(double v) { return io::format_significant(v, 17); }
 
 int run_bench_validate(const BenchValidateOptions& o) {
   const std::vector<std::string> objects = objects_or_the_five(o.objects);

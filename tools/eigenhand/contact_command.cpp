@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "lib/contact/soft_finger.hpp"
+#include "lib/io/number_format.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/option_checks.hpp"
 #include "tools/eigenhand/commands.hpp"
@@ -44,9 +45,7 @@ contact::PrincipalRadii parse_radii(const std::string& flag, const std::vector<s
 
 std::string json_text(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "null" : v > 0 ? "\"inf\"" : "\"-inf\"";
-  char buf[32];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // shortest text that reads back as v
-  return std::string(buf, end);
+  return io::format_shortest(v);  // shortest text that reads back as v
 }
 
 int run_contact(const ContactOptions& o) {

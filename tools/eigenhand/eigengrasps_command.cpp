@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "lib/io/number_format.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/planner/posture_pca.hpp"
@@ -25,11 +26,7 @@ struct FitOptions {
   bool quiet = false;
 };
 
-std::string percent(double f) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4f%%", 100.0 * f);
-  return buf;
-}
+std::string percent(double f) { return io::format_fixed(100.0 * f, 4) + "%"; }
 
 int run_fit(const FitOptions& o) {
   const model::HandModel m = load_hand(o.design, {}, o.package_path);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "lib/io/number_format.hpp"
 #include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -22,17 +23,9 @@ std::string contact_links(const model::HandModel& model, const std::vector<pool:
 }
 
 
-std::string fixed(double v, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits) { return io::format_fixed(v, digits); }
 
-std::string general(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string general(double v) { return io::format_significant(v, 6); }
 
 
 Loaded load_inputs(const std::string& design, const std::vector<std::string>& set, const std::string& eigengrasps,

@@ -11,6 +11,7 @@
 #include "lib/analysis/form_closure.hpp"
 #include "lib/grasp/grasp_blocks.hpp"
 #include "lib/io/atomic_file.hpp"
+#include "lib/io/number_format.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
@@ -40,9 +41,7 @@ std::string describe(const pool::PlanarGrasp& g) {
 
 std::string residual_text(double r) {
   if (r < 1e-12) return "< 1e-12";  // rounding noise: not worth printing digits that vary by platform
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.3g", r);
-  return buf;
+  return io::format_significant(r, 3);
 }
 
 int run_build_planar(const BuildPlanarOptions& o) {

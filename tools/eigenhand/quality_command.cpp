@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "lib/io/number_format.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/model/design_loader.hpp"
@@ -28,11 +29,7 @@ struct QualityOptions {
   bool no_geometry_check = false;
 };
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string number(double v) { return io::format_significant(v); }
 
 int run_quality(const QualityOptions& o) {
   const bool prune = o.prune;

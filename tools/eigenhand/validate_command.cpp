@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "lib/io/number_format.hpp"
 #include "lib/model/link_shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
@@ -55,11 +56,7 @@ struct ValidateOptions {
 
 
 // Four significant digits, for the summary on stdout (files keep round-trip precision).
-std::string g4(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
+std::string g4(double v) { return io::format_significant(v, 4); }
 
 
 validate::MjcfSettings mjcf_settings(const ValidateOptions& o) {
