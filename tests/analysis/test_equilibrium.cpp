@@ -5,7 +5,7 @@
 #include "lib/grasp/grasp_blocks.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/pool/pool.hpp"
-#include "lib/pool/random_grasps.hpp"
+#include "tests/support/random_grasps.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace eigenhand;
@@ -69,7 +69,7 @@ TEST(Equilibrium, FreeFingerBalancedExactlyWhenSpringMatchesTendon) {
 TEST(Equilibrium, GraspMapAboutTwoOriginsDiffersByMomentTransfer) {
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  auto grasps = pool::random_grasps(m, pool::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 20, 4);
+  auto grasps = testdata::random_grasps(m, testdata::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 20, 4);
   for (auto& g : grasps) {
     grasp::GraspBlocks a, b;
     grasp::build_grasp_blocks(m, act, g, 8, a);

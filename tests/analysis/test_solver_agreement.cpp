@@ -1,11 +1,11 @@
 // Two independent solvers on the same per-grasp QPs: the active-set method
 // (solvers/active_set_lsq) and Ipopt, on random grasps that are feasible by
-// construction (lib/grasp/feasible_grasps.hpp); plus the KKT conditions of
+// construction (tests/support/feasible_grasps.hpp); plus the KKT conditions of
 // the active-set optimum checked from the problem data alone.
 #include <gtest/gtest.h>
 
 #include "lib/analysis/equilibrium.hpp"
-#include "lib/grasp/feasible_grasps.hpp"
+#include "tests/support/feasible_grasps.hpp"
 #include "solvers/active_set_lsq.hpp"
 #include "solvers/ipopt_qp.hpp"
 #include "tests/support/fixtures.hpp"
@@ -30,11 +30,11 @@ TEST_P(SolverAgreement, ActiveSetMeetsKktAndAgreesWithIpopt) {
   const Case c = GetParam();
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  grasp::FeasibleGraspSpec spec;
-  spec.contacts = pool::gripper2f_four_contact_spec(c.contact_model, c.first_link, c.second_link);
+  testdata::FeasibleGraspSpec spec;
+  spec.contacts = testdata::gripper2f_four_contact_spec(c.contact_model, c.first_link, c.second_link);
   spec.tendon_force = c.tendon_force;
   const int count = test::scaled(60, 16);  // EIGENHAND_TEST_SCALE: fewer grasps of the same family under the sanitizers
-  const auto grasps = grasp::feasible_random_grasps(m, spec, count, 424242 + c.first_link);
+  const auto grasps = testdata::feasible_random_grasps(m, spec, count, 424242 + c.first_link);
   analysis::EquilibriumSettings s;
   s.tendon_force = c.tendon_force;
   grasp::GraspBlocks b;

@@ -7,7 +7,7 @@
 #include "lib/grasp/grasp_blocks.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/model/tendon.hpp"
-#include "lib/pool/random_grasps.hpp"
+#include "tests/support/random_grasps.hpp"
 #include "tests/support/fixtures.hpp"
 
 using namespace eigenhand;
@@ -45,7 +45,7 @@ TEST(Kinematics, ContactJacobianMatchesCentralDifferences) {
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
   std::mt19937 rng(7);
-  const auto grasps = pool::random_grasps(m, pool::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 50, 99);
+  const auto grasps = testdata::random_grasps(m, testdata::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 50, 99);
   const double h = 1e-6;
   for (const auto& g : grasps) {
     grasp::GraspBlocks b;

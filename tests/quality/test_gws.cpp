@@ -9,7 +9,7 @@
 #include <random>
 
 #include "lib/contact/wrench_samples.hpp"
-#include "lib/pool/random_grasps.hpp"
+#include "tests/support/random_grasps.hpp"
 #include "lib/quality/gws.hpp"
 #include "lib/quality/quality_report.hpp"
 #include "lib/quality/strict_closure.hpp"
@@ -257,7 +257,7 @@ TEST(GwsDegenerate, BadNumbersAreAnErrorStatus) {
 TEST(GwsGrasps, WrenchesFromContactsMatchTheGraspMap) {
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  const auto grasps = pool::random_grasps(m, pool::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 5, 99);
+  const auto grasps = testdata::random_grasps(m, testdata::gripper2f_four_contact_spec(model::ContactModel::soft, 2, 3), 5, 99);
   grasp::GraspBlocks b;
   for (const auto& g : grasps) {
     grasp::build_grasp_blocks(m, act, g, 8, b);
@@ -271,8 +271,8 @@ TEST(GwsGrasps, WrenchesFromContactsMatchTheGraspMap) {
 TEST(GwsGrasps, EpsilonIsInvariantUnderRigidMotions) {
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  pool::RandomGraspSpec spec = pool::gripper2f_four_contact_spec(model::ContactModel::soft, 1, 2);
-  const auto grasps = pool::random_grasps(m, spec, 40, 4242);
+  testdata::RandomGraspSpec spec = testdata::gripper2f_four_contact_spec(model::ContactModel::soft, 1, 2);
+  const auto grasps = testdata::random_grasps(m, spec, 40, 4242);
   const Eigen::Vector3d shift(0.3, -0.2, 0.15);
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(2.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
@@ -343,11 +343,11 @@ TEST_P(HullLpAgreement, VerdictsAgree) {
   const AgreementCase c = GetParam();
   const auto& m = test::gripper2f();
   const auto act = model::resolve_actuation(m, m.parameter_values());
-  pool::RandomGraspSpec spec = pool::gripper2f_four_contact_spec(c.contact_model, c.first, c.second ? c.second : c.first);
+  testdata::RandomGraspSpec spec = testdata::gripper2f_four_contact_spec(c.contact_model, c.first, c.second ? c.second : c.first);
   if (!c.second) spec.sites = {spec.sites[0], spec.sites[2]};
   spec.friction_min = 0.1;
   // EIGENHAND_TEST_SCALE: the first grasps of the same random family under the sanitizers.
-  const auto grasps = pool::random_grasps(m, spec, test::scaled(c.count, 30), 31337 + 10 * c.first + c.second);
+  const auto grasps = testdata::random_grasps(m, spec, test::scaled(c.count, 30), 31337 + 10 * c.first + c.second);
   grasp::GraspBlocks b;
   int closed = 0, open = 0;
   for (const auto& g : grasps) {

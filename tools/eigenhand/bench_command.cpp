@@ -1,6 +1,6 @@
 // eigenhand bench analyze: per-grasp equilibrium QPs per second on seeded
 // random 4-contact gripper2f grasps (middle and distal links of both fingers,
-// postures made feasible: see lib/grasp/feasible_grasps.hpp), pcwf and soft,
+// postures made feasible: see tests/support/feasible_grasps.hpp), pcwf and soft,
 // on 1..N threads.
 // A benchmark, not a test: it reports figures and asserts nothing.
 #include <atomic>
@@ -20,7 +20,7 @@
 #include "lib/design/design_problem.hpp"
 #include "lib/pool/transpose.hpp"
 #include "lib/model/design_loader.hpp"
-#include "lib/grasp/feasible_grasps.hpp"
+#include "tests/support/feasible_grasps.hpp"
 #include "solvers/active_set_lsq.hpp"
 #include "tools/eigenhand/bench_candidates.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -78,11 +78,11 @@ int run_bench(const BenchOptions& o) {
   std::printf("%-6s %8s %6s %16s %16s %10s %10s %10s %8s\n", "model", "unknowns", "thr", "QP only [1/s]",
               "blocks+QP [1/s]", "stable", "unbalanced", "slip", "failed");
   for (const auto cm : {model::ContactModel::pcwf, model::ContactModel::soft}) {
-    grasp::FeasibleGraspSpec spec;
-    spec.contacts = pool::gripper2f_four_contact_spec(cm, 2, 3);
+    testdata::FeasibleGraspSpec spec;
+    spec.contacts = testdata::gripper2f_four_contact_spec(cm, 2, 3);
     spec.friction_edges = o.friction_edges;
     spec.tendon_force = es.tendon_force;
-    const auto grasps = grasp::feasible_random_grasps(m, spec, o.grasps, 20261212);
+    const auto grasps = testdata::feasible_random_grasps(m, spec, o.grasps, 20261212);
     std::vector<solvers::LsqProblem> problems;
     int counts[4] = {0, 0, 0, 0};
     grasp::GraspBlocks ws;
