@@ -67,7 +67,7 @@ target_compile_definitions(test_quality PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:
 add_dependencies(test_quality eigenhand)
 # Geometry: mesh loading, curvature (both methods when CGAL is built), mesh-fitted pool contacts.
 eigenhand_test(test_geometry geometry/test_curvature.cpp geometry/test_mesh_io.cpp geometry/test_mesh_pool.cpp geometry/test_obj_reader.cpp
-  geometry/test_ply_reader.cpp geometry/test_mesh_closure.cpp LIBS eigenhand_mesh eigenhand_core)
+  geometry/test_ply_reader.cpp geometry/test_mesh_closure.cpp contact/test_mesh_soft_contacts.cpp LIBS eigenhand_mesh eigenhand_core)
 if(TARGET eigenhand_curvature_cgal)
   target_link_libraries(test_geometry PRIVATE eigenhand_curvature_cgal)
   target_compile_definitions(test_geometry PRIVATE EIGENHAND_HAVE_CGAL=1)
@@ -103,7 +103,7 @@ if(EIGENHAND_BUILD_BENCHMARKS)
   endif()
 endif()
 # Quasistatic closing (Algorithm 2), geometry queries, candidates.
-eigenhand_test(test_sim sim/test_closing.cpp sim/test_candidates.cpp sim/test_collision.cpp geometry/test_box_distance.cpp LIBS eigenhand_sim)
+eigenhand_test(test_sim sim/test_closing.cpp sim/test_closing_data.cpp sim/test_candidates.cpp sim/test_collision.cpp geometry/test_box_distance.cpp LIBS eigenhand_sim)
 eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
 eigenhand_test(test_sweep_cli cli/test_sweep_cli.cpp LIBS eigenhand_io)
 target_compile_definitions(test_sweep_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")

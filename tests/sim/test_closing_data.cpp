@@ -1,0 +1,141 @@
+// The closing as phases over a read-only ClosingModel and a per-run
+// ClosingData (lib/sim/closing.hpp): the closings of the shipped sdm4f on the
+// shipped mug give the outcomes that `eigenhand candidates -n 40` wrote before
+// the closing was split into phases (numbers below copied from that CSV), and
+// one ClosingData run after run gives, bit for bit, the results of fresh ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "lib/geometry/mesh.hpp"
+#include "lib/model/design_loader.hpp"
+#include "lib/model/link_shapes.hpp"
+#include "lib/sim/candidates.hpp"
+#include "lib/sim/closing.hpp"
+
+namespace eigenhand::sim {
+namespace {
+
+struct MugCandidates {
+  model::HandModel m = model::load_design(EIGENHAND_DATA_DIR "/designs/sdm4f");
+  HandGeometry hand = make_hand_geometry(m, model::load_link_meshes(m));
+  std::vector<double> values = m.parameter_values();
+  geometry::CollisionMesh object{geometry::load_mesh(EIGENHAND_DATA_DIR "/pools/objects/mug.obj")};
+  CandidateSettings settings = [] {
+    CandidateSettings s;
+    s.count = 40;
+    return s;
+  }();
+};
+
+// Equal to the last bit, NaN equal to NaN.
+void expect_same(double a, double b, const char* what) {
+  if (std::isnan(a) || std::isnan(b)) {
+    EXPECT_TRUE(std::isnan(a) && std::isnan(b)) << what << ": " << a << " vs " << b;
+    return;
+  }
+  EXPECT_EQ(a, b) << what;
+}
+
+void expect_same_closing(const ClosingResult& a, const ClosingResult& b) {
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.message, b.message);
+  EXPECT_EQ(a.q, b.q);
+  ASSERT_EQ(a.contacts.size(), b.contacts.size());
+  for (std::size_t i = 0; i < a.contacts.size(); ++i) {
+    EXPECT_EQ(a.contacts[i].link, b.contacts[i].link);
+    EXPECT_EQ(a.contacts[i].position, b.contacts[i].position);
+    EXPECT_EQ(a.contacts[i].normal, b.contacts[i].normal);
+    EXPECT_EQ(a.contacts[i].torsion, b.contacts[i].torsion);
+  }
+  EXPECT_EQ(a.stopped, b.stopped);
+  EXPECT_EQ(a.stops, b.stops);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].actuation, b.events[i].actuation);
+    EXPECT_EQ(a.events[i].link, b.events[i].link);
+    EXPECT_EQ(a.events[i].point, b.events[i].point);
+    EXPECT_EQ(a.events[i].qp, b.events[i].qp);
+    expect_same(a.events[i].unbalance, b.events[i].unbalance, "event unbalance");
+  }
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.distance_queries, b.distance_queries);
+  expect_same(a.actuation, b.actuation, "actuation");
+  expect_same(a.max_unbalance, b.max_unbalance, "max_unbalance");
+  expect_same(a.final_unbalance, b.final_unbalance, "final_unbalance");
+  expect_same(a.epsilon, b.epsilon, "epsilon");
+  expect_same(a.min_distance, b.min_distance, "min_distance");
+  EXPECT_EQ(a.final_qp.status, b.final_qp.status);
+  EXPECT_EQ(a.final_qp.y, b.final_qp.y);
+}
+
+TEST(ClosingPhases, MugCandidatesCloseAsBeforeTheSplit) {
+  MugCandidates c;
+  const std::vector<CandidateResult> r = run_candidates(c.m, c.values, c.hand, c.object, c.settings);
+  ASSERT_EQ(r.size(), 40u);
+  // index, outcome, contacts, epsilon, actuation: rows 0-3 of the CSV.
+  struct Row {
+    int index;
+    ClosingStatus status;
+    std::size_t contacts;
+    double epsilon, actuation;
+  };
+  const double nan = std::nan("");
+  for (const Row& row : {Row{0, ClosingStatus::stable, 17, 0.24929827675835886, 0.22891422012522927},
+                         Row{1, ClosingStatus::slip, 2, nan, 1.0},
+                         Row{2, ClosingStatus::stable, 21, 0.3580587589004389, 0.1388148882354565},
+                         Row{3, ClosingStatus::slip, 2, nan, 1.0}}) {
+    const ClosingResult& k = r[static_cast<std::size_t>(row.index)].closing;
+    SCOPED_TRACE(row.index);
+    EXPECT_EQ(k.status, row.status) << to_string(k.status) << " " << k.message;
+    EXPECT_EQ(k.contacts.size(), row.contacts);
+    expect_same(k.epsilon, row.epsilon, "epsilon");
+    expect_same(k.actuation, row.actuation, "actuation");
+  }
+}
+
+TEST(ClosingPhases, ReusedDataGivesTheResultsOfFreshRuns) {
+  MugCandidates c;
+  c.settings.count = 8;
+  c.settings.closing.trace = true;
+  const std::vector<CandidateResult> fresh = run_candidates(c.m, c.values, c.hand, c.object, c.settings);
+  const ClosingModel model(c.m, c.values, c.hand, c.settings.closing);
+  ASSERT_TRUE(model.invalid.empty()) << model.invalid;
+  ClosingData data;
+  int closed = 0, stable = 0;
+  // Forward, then backward: each run starts from what the one before left.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < fresh.size(); ++i) order.push_back(i);
+  for (std::size_t i = fresh.size(); i-- > 0;) order.push_back(i);
+  for (const std::size_t i : order) {
+    if (fresh[i].miss) continue;
+    SCOPED_TRACE(i);
+    const ClosingResult again = simulate_closing(model, ClosingObject{c.object, fresh[i].object_pose, fresh[i].object_origin}, data);
+    expect_same_closing(again, fresh[i].closing);
+    ASSERT_EQ(again.trace.size(), fresh[i].closing.trace.size());
+    ++closed;
+    stable += again.status == ClosingStatus::stable;
+  }
+  // The runs differ from each other (else reuse would be untested).
+  EXPECT_GE(closed, 8);
+  EXPECT_GT(stable, 0);
+  EXPECT_LT(stable, closed);
+}
+
+TEST(ClosingPhases, AnInvalidModelSaysWhyAndRunsNothing) {
+  MugCandidates c;
+  ClosingSettings bad;
+  bad.contact_tolerance = -1;
+  const ClosingModel model(c.m, c.values, c.hand, bad);
+  EXPECT_EQ(model.invalid, "settings: contact_tolerance must be > 0");
+  ClosingData data;
+  const ClosingResult r = simulate_closing(model, ClosingObject{c.object, Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero()}, data);
+  EXPECT_EQ(r.status, ClosingStatus::solver_failure);
+  EXPECT_EQ(r.message, "settings: contact_tolerance must be > 0");
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_EQ(r.distance_queries, 0);
+}
+
+}  // namespace
+}  // namespace eigenhand::sim
