@@ -1,10 +1,10 @@
 // Collision primitives as triangle meshes: a box, a cylinder and a sphere
 // tessellated, and meshes merged under a pose. Every shape becomes a mesh so
 // that all queries go through FCL's exact triangle-triangle distance (its GJK
-// paths for primitives have had frame and accuracy bugs, FCL issues #127,
-// #275, #508); the price is that a cylinder or sphere is a polyhedron
-// (inscribed, with the tessellation below), which is stated with every result
-// that depends on it.
+// paths for primitives have had frame and accuracy bugs,
+// FCL issues #127, #275, #508); the price is that a cylinder or sphere is a
+// polyhedron (inscribed, with the tessellation below), which is stated with
+// every result that depends on it.
 #pragma once
 
 #include <Eigen/Geometry>
