@@ -3,8 +3,9 @@
 // files are short, diff well and are identical for identical input (whatever
 // the thread count or the machine); fixed digits after the point for tables
 // (format_fixed); and the shortest text that reads back exactly, for files
-// that must round-trip (format_shortest, format_round_trip). NaN is "nan"
-// and infinities "inf", "-inf" in all of them.
+// that must round-trip and values quoted as given (format_exact,
+// format_shortest, format_round_trip). NaN is "nan" and infinities "inf",
+// "-inf" in all of them.
 #pragma once
 
 #include <charconv>
@@ -22,16 +23,20 @@ inline std::string format_significant(double v, int digits = 9) {
   return buf;
 }
 
-// The shortest decimal text that reads back to exactly v (std::to_chars),
-// for files that must round-trip (sweep checkpoints, tidy CSVs).
-inline std::string format_shortest(double v) {
+// The shortest decimal text that reads back to exactly v, the sign of zero
+// included ("-0"; std::to_chars): messages that quote a value as it was
+// given, and JSON numbers read back bit for bit.
+inline std::string format_exact(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (v == 0.0) v = 0.0;  // no "-0"
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
+
+// format_exact with -0 written as "0": for files that must round-trip
+// (sweep checkpoints, tidy CSVs).
+inline std::string format_shortest(double v) { return format_exact(v == 0.0 ? 0.0 : v); }
 
 // Fixed digits after the point (printf's %.*f): table columns and
 // percentages, where equal widths matter more than round-tripping.

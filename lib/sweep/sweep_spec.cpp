@@ -29,7 +29,7 @@ std::string relative_to(const std::string& spec_file, const std::string& p) {
   return path.is_absolute() ? p : (std::filesystem::path(spec_file).parent_path() / path).lexically_normal().string();
 }
 
-std::string format_value(double v) { return io::format_shortest(v); }
+std::string format_value(double v) { return io::format_exact(v); }
 
 void read_closing(const Node& n, sim::ClosingSettings& c) {
   n.expect_map({"contact_tolerance", "max_joint_step", "unbalance_limit", "min_epsilon", "friction", "contact_model",

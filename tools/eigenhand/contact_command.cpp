@@ -45,7 +45,7 @@ contact::PrincipalRadii parse_radii(const std::string& flag, const std::vector<s
 
 std::string json_text(double v) {
   if (!std::isfinite(v)) return std::isnan(v) ? "null" : v > 0 ? "\"inf\"" : "\"-inf\"";
-  return io::format_shortest(v);  // shortest text that reads back as v
+  return io::format_exact(v);  // shortest text that reads back as v
 }
 
 int run_contact(const ContactOptions& o) {
