@@ -80,6 +80,7 @@ endif()
 add_subdirectory(solvers)
 add_subdirectory(lib)
 unset(CMAKE_POSITION_INDEPENDENT_CODE)
+add_subdirectory(tests/support)  # eigenhand_testdata: seeded grasps for the tests and the benchmarks, not installed
 add_subdirectory(tools)
 if(EIGENHAND_PYTHON)
   add_subdirectory(python)

@@ -5,8 +5,8 @@ add_library(eigenhand_io io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanne
 target_include_directories(eigenhand_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_io PUBLIC Eigen3::Eigen yaml-cpp Threads::Threads)
 
-# eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL), oriented boxes and the Eigen curvature fit.
-add_library(eigenhand_mesh geometry/mesh.cpp geometry/mesh_closure.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
+# eigenhand_mesh: triangle meshes (own OBJ and PLY readers, assimp for OFF/STL), tessellated primitives, oriented boxes and the Eigen curvature fit.
+add_library(eigenhand_mesh geometry/mesh.cpp geometry/primitives.cpp geometry/mesh_closure.cpp geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp)
 target_include_directories(eigenhand_mesh PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_mesh PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
 
@@ -30,9 +30,9 @@ add_library(eigenhand_core
   pool/pool_loader.cpp pool/contact_geometry_check.cpp
   contact/wrench_samples.cpp
   contact/soft_finger.cpp
-  pool/random_grasps.cpp
+  contact/mesh_soft_contacts.cpp
   pool/planar_objects.cpp pool/planar_builder.cpp pool/planar_outline.cpp pool/transpose.cpp pool/pool_writer.cpp
-  geometry/shapes.cpp  # link collision meshes: the planar builder and the pool loader's geometry check read them
+  model/link_shapes.cpp  # link collision meshes: the planar builder and the pool loader's geometry check read them
 )
 target_include_directories(eigenhand_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE urdfdom::urdfdom_model eigenhand_mesh)
@@ -40,7 +40,7 @@ target_link_libraries(eigenhand_core PUBLIC eigenhand_io Eigen3::Eigen PRIVATE u
 # eigenhand_blocks: the per-grasp blocks, all from one builder (contact frames, G, J_c, J_c' D, tendon and
 # spring torques, stop columns, the linear actuation B p + a), kinematics once per posture; and the
 # generator of grasps feasible by construction that reads them.
-add_library(eigenhand_blocks blocks/grasp_blocks.cpp blocks/linear_actuation.cpp grasp/feasible_grasps.cpp)
+add_library(eigenhand_blocks blocks/grasp_blocks.cpp blocks/linear_actuation.cpp)
 target_include_directories(eigenhand_blocks PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_blocks PUBLIC eigenhand_core Eigen3::Eigen)
 
@@ -81,11 +81,11 @@ add_library(eigenhand_stiffness stiffness/contact_stiffness.cpp stiffness/grasp_
 target_include_directories(eigenhand_stiffness PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_stiffness PUBLIC eigenhand_blocks eigenhand_analysis eigenhand_quality eigenhand_core PRIVATE nlohmann_json::nlohmann_json)
 
-# eigenhand_geometry: FCL distance queries on the link collision meshes (geometry/shapes.cpp, in eigenhand_core).
+# eigenhand_geometry: FCL distance queries on the link collision meshes (model/link_shapes.cpp, in eigenhand_core).
 find_package(fcl 0.7 REQUIRED CONFIG)
 add_library(eigenhand_geometry geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/box_triangle_distance.cpp)
 target_include_directories(eigenhand_geometry PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-# TinyXML (zlib licence; liburdfdom-dev depends on it): shapes.cpp (in eigenhand_core) re-reads the
+# TinyXML (zlib licence; liburdfdom-dev depends on it): model/link_shapes.cpp (in eigenhand_core) re-reads the
 # URDF's <collision> elements, which urdfdom drops silently when it cannot parse them.
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)

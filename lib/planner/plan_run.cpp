@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 
 namespace eigenhand::planner {
 
@@ -27,7 +27,7 @@ PlanInputs load_plan_inputs(const model::HandModel& model, const std::string& ei
                                            s.amplitude_max().head(dimensions), s.joint_lower(), s.joint_upper(), names);
     if (!in.eigengrasps.variance.empty()) in.eigengrasps.variance.resize(static_cast<std::size_t>(dimensions));
   }
-  in.hand = sim::make_hand_geometry(model, geometry::load_link_meshes(model));
+  in.hand = sim::make_hand_geometry(model, model::load_link_meshes(model));
   in.object = sim::load_object_mesh(object, mesh);
   in.object_name = std::filesystem::path(object).stem().string();
   return in;

@@ -61,7 +61,7 @@ struct Scene {
   std::vector<SceneGrasp> grasps;
 };
 
-// The link meshes of `model` (geometry::load_link_meshes), named after the links.
+// The link meshes of `model` (model::load_link_meshes), named after the links.
 std::vector<SceneMesh> scene_links(const model::HandModel& model, const std::vector<geometry::Mesh>& link_meshes);
 SceneMesh scene_mesh(const std::string& name, const geometry::Mesh& mesh);
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/elapsed.hpp"
 #include "lib/sim/candidates_report.hpp"
 
@@ -35,7 +35,7 @@ ObjectCandidates run_object(const model::HandModel& m, const std::vector<double>
 
 CandidatesOutcome run_candidate_grasps(const model::HandModel& m, const CandidatesRequest& r) {
   const std::vector<double> values = m.parameter_values();
-  const HandGeometry hand = make_hand_geometry(m, geometry::load_link_meshes(m));
+  const HandGeometry hand = make_hand_geometry(m, model::load_link_meshes(m));
   std::string why;
   if (!r.settings.IsValid(&why)) throw std::invalid_argument(why);
   std::vector<geometry::Mesh> meshes;

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 
 namespace eigenhand::sim {
 
@@ -18,7 +18,7 @@ Eigen::Isometry3d pose_from_xyz_rpy(const std::vector<double>& xyz, const std::v
 
 CandidateResult run_simulate(const model::HandModel& m, const SimulateRequest& r) {
   const std::vector<double> values = m.parameter_values();
-  const HandGeometry hand = make_hand_geometry(m, geometry::load_link_meshes(m));
+  const HandGeometry hand = make_hand_geometry(m, model::load_link_meshes(m));
   const geometry::CollisionMesh object(load_object_mesh(r.object_file, r.object));
   CandidateSettings s;
   s.count = std::max(r.count, r.candidate + 1);

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/elapsed.hpp"
 #include "lib/validate/placement.hpp"
 
@@ -41,7 +41,7 @@ SingleValidation run_single_validation(const model::HandModel& m, const SingleVa
   const std::vector<double> values = m.parameter_values();
   SingleValidation v;
   v.mjcf = checked_mjcf(r);
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   v.object.mesh = sim::load_object_mesh(r.object_file, r.object);
   v.object.density = r.density;
   const geometry::CollisionMesh cm(v.object.mesh);

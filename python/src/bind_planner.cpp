@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/planner/eigengrasps.hpp"
 #include "lib/planner/grasp_planner.hpp"
 #include "python/src/bindings.hpp"
@@ -57,7 +57,7 @@ PlanResult plan(const DesignPtr& design, const py::object& mesh, const py::objec
   py::gil_scoped_release unlocked;
   const model::HandModel& m = *design;
   const planner::EigengraspFile eg = planner::load_eigengrasps(file, m);
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   out.r = planner::plan_grasps(m, eg, hand, om, name, ps, cs, n);
   return out;
 }

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/sim/candidates.hpp"
 #include "lib/sim/closing.hpp"
 #include "python/src/bindings.hpp"
@@ -89,7 +89,7 @@ Closing simulate(const DesignPtr& design, const py::object& mesh, const Eigen::V
   py::gil_scoped_release unlocked;
   const model::HandModel& m = *design;
   const std::vector<double> values = m.parameter_values();
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   const geometry::CollisionMesh object(om);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = position;
@@ -126,7 +126,7 @@ Candidates candidates(const DesignPtr& design, const py::object& mesh, int count
   Candidates out{design, name, s.closing.friction_edges, {}};
   py::gil_scoped_release unlocked;
   const model::HandModel& m = *design;
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   out.r = sim::run_candidates(m, m.parameter_values(), hand, geometry::CollisionMesh(om), s);
   return out;
 }

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lib/analysis/equilibrium.hpp"
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/render/scene.hpp"
 #include "lib/render/scene_json.hpp"
 #include "tests/support/fixtures.hpp"
@@ -111,7 +111,7 @@ TEST(RenderScene, JsonFollowsTheSchema) {
   const auto& m = test::gripper2f();
   const Solved s = solve(grasp_named("pinch-cyl-r025"));
   render::Scene scene;
-  scene.links = render::scene_links(m, geometry::load_link_meshes(m));
+  scene.links = render::scene_links(m, model::load_link_meshes(m));
   scene.grasps.push_back(s.scene);
   scene.force_scale = render::choose_force_scale(scene);
   const auto j = nlohmann::json::parse(render::scene_json(scene));

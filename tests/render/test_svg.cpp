@@ -6,7 +6,8 @@
 #include <filesystem>
 #include <regex>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/geometry/primitives.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/number_format.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/quality/gws.hpp"
@@ -166,7 +167,7 @@ const pool::Pool& shipped_basics() {
 render::Scene pinch_scene() {
   const auto& m = test::gripper2f();
   const std::size_t k = render::grasp_index(shipped_basics(), "pinch-cyl-r025");
-  return render::pool_scene(m, geometry::load_link_meshes(m), shipped_basics(), {k}, {});
+  return render::pool_scene(m, model::load_link_meshes(m), shipped_basics(), {k}, {});
 }
 }  // namespace
 
@@ -213,7 +214,7 @@ TEST(RenderSvg, EveryShippedDesignAtRest) {
     if (!entry.is_directory()) continue;
     const model::HandModel m = model::load_design(entry.path().string());
     render::Scene scene;
-    scene.links = render::scene_links(m, geometry::load_link_meshes(m));
+    scene.links = render::scene_links(m, model::load_link_meshes(m));
     scene.grasps.push_back(render::rest_scene_grasp(m));
     const std::string svg = render::grasp_svg(scene, 0);
     expect_inside_view_box(svg, m.name);
@@ -232,7 +233,7 @@ TEST(RenderSvg, OneGraspOfEveryShippedPool) {
     const auto& m = test::gripper2f();  // every shipped pool is of gripper2f
     const pool::Pool p = pool::load_pool(entry.path().string(), m);
     ASSERT_EQ(p.design, "gripper2f");
-    const render::Scene scene = render::pool_scene(m, geometry::load_link_meshes(m), p, {0}, {});
+    const render::Scene scene = render::pool_scene(m, model::load_link_meshes(m), p, {0}, {});
     const std::string svg = render::grasp_svg(scene, 0);
     expect_inside_view_box(svg, p.file);
     expect_vertices_inside(svg, scene, scene.grasps[0], p.file);
@@ -250,7 +251,7 @@ TEST(RenderSvg, ContactSheetHasOneCellPerGrasp) {
   for (std::size_t k = 0; k < p.grasps.size(); ++k) all.push_back(k);
   render::PoolSceneSettings settings;
   settings.threads = 2;
-  const render::Scene scene = render::pool_scene(m, geometry::load_link_meshes(m), p, all, settings);
+  const render::Scene scene = render::pool_scene(m, model::load_link_meshes(m), p, all, settings);
   const std::string svg = render::contact_sheet_svg(scene, "household-2f");
   const std::regex cell("<g class=\"cell\" data-id=\"([^\"]*)\" data-status=\"([^\"]*)\"");
   std::vector<std::string> ids;

@@ -19,7 +19,7 @@
 
 #include <cstdio>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/model/kinematics.hpp"
 #include "lib/sim/closing.hpp"

@@ -4,7 +4,8 @@
 
 #include <cmath>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/geometry/primitives.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/render/closing_scene.hpp"
 #include "lib/render/scene_check.hpp"
 #include "lib/render/scene_json.hpp"
@@ -45,7 +46,7 @@ TEST(ClosingScene, PlacesTheContactsObjectAndSteps) {
   analysis::EquilibriumSettings e;
   e.tendon_force = 1.0;
   const render::Scene s =
-      render::closing_scene(m, geometry::load_link_meshes(m), geometry::box_mesh({0.02, 0.04, 0.06}), "box", closing, trace, e);
+      render::closing_scene(m, model::load_link_meshes(m), geometry::box_mesh({0.02, 0.04, 0.06}), "box", closing, trace, e);
   ASSERT_EQ(s.grasps.size(), 1u);
   const render::SceneGrasp& g = s.grasps[0];
   EXPECT_EQ(g.status, "stable");

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/render/pool_scene.hpp"
 #include "lib/render/scene_check.hpp"
@@ -137,7 +137,7 @@ TEST(PoolScene, FollowsTheChosenOrderAndTheAnalysis) {
   const auto& m = test::gripper2f();
   const pool::Pool p = pool::load_pool(test::data("pools/gripper2f-basics.yaml"), m);
   const std::vector<std::size_t> chosen = {12, 0, 13};  // slip-low-friction, pinch-cyl-r025, unbalanced-offset
-  const auto meshes = geometry::load_link_meshes(m);
+  const auto meshes = model::load_link_meshes(m);
   const render::Scene scene = render::pool_scene(m, meshes, p, chosen, {});
   ASSERT_EQ(scene.grasps.size(), 3u);
   EXPECT_EQ(scene.links.size(), m.links.size());

@@ -1,10 +1,12 @@
 #include "tools/eigenhand/plan_inputs.hpp"
 
+#include "lib/io/number_format.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/planner/plan_report.hpp"
 #include "lib/planner/plan_run.hpp"
@@ -16,17 +18,9 @@ std::string contact_links(const model::HandModel& model, const std::vector<pool:
   return planner::contact_links(model, contacts);
 }
 
-std::string fixed(double v, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits) { return io::format_fixed(v, digits); }
 
-std::string general(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string general(double v) { return io::format_significant(v, 6); }
 
 
 Loaded load_inputs(const std::string& design, const std::vector<std::string>& set, const std::string& eigengrasps,

@@ -9,7 +9,7 @@
 #include <optional>
 #include <thread>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/pool/pool.hpp"
@@ -77,7 +77,7 @@ int run_render(const RenderOptions& o) {
   const std::string rsvg = rsvg_needed ? render::find_program("rsvg-convert") : "";
   if (o.png) plan.file("--png", render_stem(o.output) + ".png");
 
-  const std::vector<geometry::Mesh> link_meshes = geometry::load_link_meshes(m);
+  const std::vector<geometry::Mesh> link_meshes = model::load_link_meshes(m);
   analysis::EquilibriumSettings eq;
   if (o.tendon_force >= 0) eq.tendon_force = o.tendon_force;
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
@@ -80,7 +80,7 @@ std::string pool_scene_json(const ViewOptions& o, io::OutputPlan& plan) {
   render::PoolSceneSettings s;
   s.equilibrium = equilibrium_settings(o);
   s.threads = o.threads;
-  return render::scene_json(render::pool_scene(m, geometry::load_link_meshes(m), p, chosen, s));
+  return render::scene_json(render::pool_scene(m, model::load_link_meshes(m), p, chosen, s));
 }
 
 // The object mesh of a closing: --object, else the path simulate was given, as given (from the
@@ -113,7 +113,7 @@ std::string closing_scene_json(const ViewOptions& o, io::OutputPlan& plan) {
   analysis::EquilibriumSettings e = equilibrium_settings(o);
   if (!e.tendon_force && !m.actuators.empty()) e.tendon_force = m.actuators[0].force;
   // Only drawn, never queried: an open mesh is shown as it is.
-  return render::scene_json(render::closing_scene(m, geometry::load_link_meshes(m), load_object(mesh, true),
+  return render::scene_json(render::closing_scene(m, model::load_link_meshes(m), load_object(mesh, true),
                                                   object_name(mesh), c, trace, e));
 }
 

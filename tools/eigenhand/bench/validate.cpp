@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "lib/geometry/shapes.hpp"
+#include "lib/model/link_shapes.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/sim/candidates.hpp"
@@ -61,7 +61,7 @@ int run_bench_validate(const BenchValidateOptions& o) {
   for (const auto& f : objects) plan.input("--object", f);
   plan.file("--csv", o.csv);
   const std::vector<double> values = m.parameter_values();
-  const sim::HandGeometry hand = sim::make_hand_geometry(m, geometry::load_link_meshes(m));
+  const sim::HandGeometry hand = sim::make_hand_geometry(m, model::load_link_meshes(m));
   sim::CandidateSettings s;
   s.count = o.count;
   s.threads = o.threads;
