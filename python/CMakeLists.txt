@@ -23,7 +23,7 @@ pybind11_add_module(_eigenhand MODULE NO_EXTRAS
 )
 target_include_directories(_eigenhand PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep
-  eigenhand_planner eigenhand_validate eigenhand_geometry eigenhand_mesh eigenhand_core eigenhand_io)
+  eigenhand_planner eigenhand_validate eigenhand_geometry eigenhand_pool eigenhand_io)
 set_target_properties(_eigenhand PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EIGENHAND_PYTHON_PACKAGE_DIR})
 
 # The pure-Python files beside the extension, copied whenever they change.

@@ -12,3 +12,5 @@ add_library(eigenhand_solvers
 )
 target_include_directories(eigenhand_solvers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
+set_target_properties(eigenhand_solvers PROPERTIES EXPORT_NAME solvers)
+add_library(eigenhand::solvers ALIAS eigenhand_solvers)
