@@ -7,6 +7,7 @@ add_library(eigenhand_solvers
   block_qp.cpp
   block_qp_ipopt.cpp
   block_qp_ipm.cpp
+  block_qp_ipm_blocks.cpp
   solve.cpp
   solver_versions.cpp
 )

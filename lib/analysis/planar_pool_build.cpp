@@ -9,6 +9,7 @@
 #include "lib/blocks/grasp_blocks.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/number_format.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/pool/planar_builder.hpp"
 #include "lib/pool/pool_writer.hpp"
@@ -131,9 +132,7 @@ void check_read_back(const model::HandModel& m, const BuildPlanarRequest& r, con
 
 std::string residual_text(double r) {
   if (r < 1e-12) return "< 1e-12";  // rounding noise: not worth printing digits that vary by platform
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.3g", r);
-  return buf;
+  return io::format_significant(r, 3);
 }
 
 BuildPlanarOutcome run_build_planar(const model::HandModel& m, const BuildPlanarRequest& r) {

@@ -12,17 +12,9 @@ namespace {
 
 std::string num(double v) { return io::format_round_trip(v); }
 
-std::string fixed(double v, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits) { return io::format_fixed(v, digits); }
 
-std::string general(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string general(double v) { return io::format_significant(v, 6); }
 
 void run_table(std::ostringstream& table, const PlanRun& pr, int run) {
   const PlanResult& r = pr.result;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lib/io/number_format.hpp"
+
 namespace eigenhand::render {
 
 void Box2::add(const Eigen::Vector2d& p, double r) {
@@ -38,9 +40,7 @@ std::string xml_escape(const std::string& text) {
 }
 
 std::string svg_number(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
+  std::string s = io::format_fixed(v, decimals);
   // "-0.00" and friends: the same point as "0.00", written one way.
   bool zero = true;
   for (const char c : s)

@@ -170,18 +170,175 @@ std::string sweep_fingerprint(const SweepSpec& spec, const std::vector<geometry:
   return buf;
 }
 
+namespace {
+
+// What every step of a sweep reads: the spec, the objects and the settings.
+struct SweepContext {
+  const SweepSpec& spec;
+  const std::vector<geometry::Mesh>& meshes;
+  const SweepSettings& st;
+  std::vector<geometry::CollisionMesh> objects;
+  std::string fingerprint;  // "" without a checkpoint folder
+  bool checkpoints() const { return !st.checkpoint_dir.empty(); }
+};
+
+using ApproachCaches = std::map<std::uint64_t, std::unique_ptr<ApproachCache>>;
+
+// One cell's hand (the design with the cell's values), axes and candidate
+// starts, sharing the approaches of any earlier hand that approaches the
+// same; nullptr, with `failed` filled in, when the design refuses the values.
+std::unique_ptr<CellWork> prepare_cell(const SweepContext& x, int cell, ApproachCaches& caches, CellResult& failed) {
+  const SweepSpec& spec = x.spec;
+  auto w = std::make_unique<CellWork>();
+  w->result.cell = cell;
+  w->result.values = spec.cell_values(cell);
+  std::map<std::string, double> overrides;
+  for (std::size_t k = 0; k < spec.axes.size(); ++k) overrides[spec.axes[k].parameter] = w->result.values[k];
+  try {
+    w->model = std::make_unique<model::HandModel>(model::load_design(spec.design, overrides, model::DesignSettings{spec.package_path}));
+    w->values = w->model->parameter_values();
+    w->hand = std::make_unique<sim::HandGeometry>(sim::make_hand_geometry(*w->model, model::load_link_meshes(*w->model)));
+    w->axes = sim::infer_hand_axes(*w->model, w->values, *w->hand, spec.candidates);
+  } catch (const std::exception& e) {
+    failed = w->result;
+    failed.ok = false;
+    failed.message = e.what();
+    failed.objects.assign(spec.objects.size(), ObjectCounts{});
+    return nullptr;
+  }
+  for (std::size_t o = 0; o < spec.objects.size(); ++o) {
+    sim::CandidateSettings cs = spec.candidates;
+    cs.count = spec.objects[o].count;
+    w->starts.push_back(sim::candidate_poses(x.meshes[o], w->axes, cs));
+    w->outcome.emplace_back(w->starts.back().size(), 0);
+    w->failed.emplace_back(w->starts.back().size(), 0);
+    w->items += static_cast<long>(w->starts.back().size());
+  }
+  auto& cache = caches[sim::approach_fingerprint(*w->model, w->values, *w->hand, w->axes)];
+  if (!cache) {
+    cache = std::make_unique<ApproachCache>();
+    for (const auto& starts : w->starts) {
+      cache->approaches.emplace_back(starts.size());
+      cache->once.emplace_back(std::make_unique<std::once_flag[]>(starts.size()));
+    }
+  }
+  w->approaches = cache.get();
+  w->remaining = w->items;
+  return w;
+}
+
+// A cell whose candidates are all closed: its counts per object.
+CellResult cell_counts(const SweepSpec& spec, const CellWork& w) {
+  CellResult r = w.result;
+  r.ok = true;
+  int failures = 0;
+  for (std::size_t o = 0; o < spec.objects.size(); ++o) {
+    ObjectCounts n;
+    n.candidates = static_cast<int>(w.outcome[o].size());
+    for (std::size_t i = 0; i < w.outcome[o].size(); ++i) {
+      n.touched += w.outcome[o][i] >= 1;
+      n.stable += w.outcome[o][i] == 2;
+      n.solver_failures += w.failed[o][i];
+    }
+    failures += n.solver_failures;
+    r.objects.push_back(n);
+  }
+  if (failures) r.message = std::to_string(failures) + " closing(s) ended in solver_failure (not counted stable)";
+  return r;
+}
+
+// Candidate c of object o of a cell: approached (once per approach cache)
+// and closed; its outcome recorded.
+void close_one(const SweepContext& x, CellWork& w, std::size_t o, std::size_t c) {
+  sim::CandidateSettings cs = x.spec.candidates;
+  cs.threads = 1;
+  std::call_once(w.approaches->once[o][c], [&] {
+    w.approaches->approaches[o][c] =
+        sim::approach_candidate(*w.model, w.values, *w.hand, x.objects[o], w.axes, w.starts[o][c], cs);
+  });
+  const sim::CandidateResult r =
+      sim::close_candidate(*w.model, w.values, *w.hand, x.objects[o], w.starts[o][c], w.approaches->approaches[o][c], cs);
+  w.outcome[o][c] = static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : sim::touched(r) ? 1 : 0);
+  w.failed[o][c] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
+}
+
+// The candidates of all pending cells, shared by the threads in order; each
+// cell is saved as soon as its last candidate is closed. `base` and `total`:
+// the progress before this batch and in all.
+std::vector<CellResult> close_batch(const SweepContext& x, std::vector<std::unique_ptr<CellWork>>& work, long items,
+                                    long base, long total) {
+  std::mutex error_mutex;
+  std::string error;
+  auto keep_error = [&](const std::exception& e) {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    if (error.empty()) error = e.what();
+  };
+  std::vector<CellResult> finished(work.size());
+  auto finish_cell = [&](std::size_t k) {
+    CellWork& w = *work[k];
+    finished[k] = cell_counts(x.spec, w);
+    if (x.checkpoints()) save_cell(x.st.checkpoint_dir, x.fingerprint, x.spec, finished[k]);
+    w.model.reset();  // free the cell's hand as soon as it is done
+    w.hand.reset();
+  };
+  // Each worker's cursor into `work`: items come in increasing order, so a
+  // worker's next item is never in an earlier cell than its last one.
+  const int workers = parallel::worker_count(static_cast<std::size_t>(items), x.st.threads);
+  std::vector<std::size_t> cursor(static_cast<std::size_t>(workers), 0);
+  auto job = [&](std::size_t item, int worker) {
+    const long i = static_cast<long>(item);
+    std::size_t& k = cursor[static_cast<std::size_t>(worker)];
+    while (i >= work[k]->first_item + work[k]->items) ++k;
+    CellWork& w = *work[k];
+    long j = i - w.first_item;
+    std::size_t o = 0;
+    while (j >= static_cast<long>(w.starts[o].size())) j -= static_cast<long>(w.starts[o].size()), ++o;
+    try {
+      close_one(x, w, o, static_cast<std::size_t>(j));
+    } catch (const std::exception& e) {
+      keep_error(e);
+    }
+    if (--w.remaining == 0) {
+      try {
+        finish_cell(k);
+      } catch (const std::exception& e) {
+        keep_error(e);
+      }
+    }
+  };
+  parallel::parallel_for(
+      static_cast<std::size_t>(items), x.st.threads, job,
+      [&](std::size_t done, std::size_t) {
+        if (x.st.progress) x.st.progress(static_cast<std::size_t>(base) + done, static_cast<std::size_t>(total));
+      },
+      std::chrono::milliseconds(200));
+  if (!error.empty()) throw std::runtime_error("sweep: " + error);
+  return finished;
+}
+
+// Approaches no cell of this batch used are not kept for later batches
+// (with kinematic parameters every cell has its own); they would only be
+// recomputed, identically, if a later cell needed them.
+void drop_unused(ApproachCaches& caches, const std::vector<std::unique_ptr<CellWork>>& work) {
+  std::set<const ApproachCache*> used;
+  for (const auto& w : work) used.insert(w->approaches);
+  for (auto it = caches.begin(); it != caches.end();) it = used.count(it->second.get()) ? std::next(it) : caches.erase(it);
+}
+
+}  // namespace
+
 SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& meshes, const SweepSettings& st) {
   if (meshes.size() != spec.objects.size()) throw std::invalid_argument("run_sweep: one mesh per object");
   if (st.ranks < 1 || st.rank < 0 || st.rank >= st.ranks || st.threads < 1)
     throw std::invalid_argument("run_sweep: bad rank or thread count");
   check_grid_against_design(spec, model::load_design(spec.design, {}, model::DesignSettings{spec.package_path}));  // before any cell or checkpoint
-  std::vector<geometry::CollisionMesh> objects;
-  for (const auto& m : meshes) objects.emplace_back(m);
-  const std::string fingerprint = st.checkpoint_dir.empty() ? "" : sweep_fingerprint(spec, meshes);
-  if (!st.checkpoint_dir.empty()) fs::create_directories(st.checkpoint_dir);
+  SweepContext x{spec, meshes, st, {}, {}};
+  for (const auto& m : meshes) x.objects.emplace_back(m);
+  x.fingerprint = st.checkpoint_dir.empty() ? "" : sweep_fingerprint(spec, meshes);
+  if (x.checkpoints()) fs::create_directories(st.checkpoint_dir);
 
   SweepRun run;
-  std::map<std::uint64_t, std::unique_ptr<ApproachCache>> approach_caches;
+  ApproachCaches approach_caches;
   // Cells are prepared and closed a batch at a time, so that memory stays
   // bounded by the batch (each pending cell holds its hand and start poses),
   // not by the grid: a 20,000-cell sweep needs no more than a 64-cell one.
@@ -196,140 +353,30 @@ SweepRun run_sweep(const SweepSpec& spec, const std::vector<geometry::Mesh>& mes
     for (; next_cell < spec.cells() && static_cast<int>(work.size()) < batch_cells; next_cell += st.ranks) {
       const int cell = next_cell;
       CellResult done;
-      if (!st.checkpoint_dir.empty() && read_cell(cell_file(st.checkpoint_dir, cell), fingerprint, spec, done) &&
-          done.cell == cell) {
+      if (x.checkpoints() && read_cell(cell_file(st.checkpoint_dir, cell), x.fingerprint, spec, done) && done.cell == cell) {
         run.cells.push_back(done);
         ++run.resumed;
         base += per_cell;
         continue;
       }
-      auto w = std::make_unique<CellWork>();
-      w->result.cell = cell;
-      w->result.values = spec.cell_values(cell);
-      std::map<std::string, double> overrides;
-      for (std::size_t k = 0; k < spec.axes.size(); ++k) overrides[spec.axes[k].parameter] = w->result.values[k];
-      try {
-        w->model = std::make_unique<model::HandModel>(model::load_design(spec.design, overrides, model::DesignSettings{spec.package_path}));
-        w->values = w->model->parameter_values();
-        w->hand = std::make_unique<sim::HandGeometry>(
-            sim::make_hand_geometry(*w->model, model::load_link_meshes(*w->model)));
-        w->axes = sim::infer_hand_axes(*w->model, w->values, *w->hand, spec.candidates);
-      } catch (const std::exception& e) {
-        w->result.ok = false;
-        w->result.message = e.what();
-        w->result.objects.assign(spec.objects.size(), ObjectCounts{});
-        if (!st.checkpoint_dir.empty()) save_cell(st.checkpoint_dir, fingerprint, spec, w->result);
-        run.cells.push_back(w->result);
+      std::unique_ptr<CellWork> w = prepare_cell(x, cell, approach_caches, done);
+      if (!w) {  // the design refused the cell's values: a failed cell
+        if (x.checkpoints()) save_cell(st.checkpoint_dir, x.fingerprint, spec, done);
+        run.cells.push_back(done);
         ++run.computed;
         base += per_cell;
         continue;
       }
       w->first_item = items;
-      for (std::size_t o = 0; o < spec.objects.size(); ++o) {
-        sim::CandidateSettings cs = spec.candidates;
-        cs.count = spec.objects[o].count;
-        w->starts.push_back(sim::candidate_poses(meshes[o], w->axes, cs));
-        w->outcome.emplace_back(w->starts.back().size(), 0);
-        w->failed.emplace_back(w->starts.back().size(), 0);
-        w->items += static_cast<long>(w->starts.back().size());
-      }
-      auto& cache = approach_caches[sim::approach_fingerprint(*w->model, w->values, *w->hand, w->axes)];
-      if (!cache) {
-        cache = std::make_unique<ApproachCache>();
-        for (const auto& starts : w->starts) {
-          cache->approaches.emplace_back(starts.size());
-          cache->once.emplace_back(std::make_unique<std::once_flag[]>(starts.size()));
-        }
-      }
-      w->approaches = cache.get();
       items += w->items;
-      w->remaining = w->items;
       work.push_back(std::move(w));
     }
-
-    // Candidates of all pending cells, shared by the threads in order.
-    std::mutex error_mutex;
-    std::string error;
-    std::vector<CellResult> finished(work.size());
-    auto finish_cell = [&](std::size_t k) {
-      CellWork& w = *work[k];
-      CellResult r = w.result;
-      r.ok = true;
-      int failures = 0;
-      for (std::size_t o = 0; o < spec.objects.size(); ++o) {
-        ObjectCounts n;
-        n.candidates = static_cast<int>(w.outcome[o].size());
-        for (std::size_t i = 0; i < w.outcome[o].size(); ++i) {
-          n.touched += w.outcome[o][i] >= 1;
-          n.stable += w.outcome[o][i] == 2;
-          n.solver_failures += w.failed[o][i];
-        }
-        failures += n.solver_failures;
-        r.objects.push_back(n);
-      }
-      if (failures) r.message = std::to_string(failures) + " closing(s) ended in solver_failure (not counted stable)";
-      if (!st.checkpoint_dir.empty()) save_cell(st.checkpoint_dir, fingerprint, spec, r);
-      finished[k] = r;
-      w.model.reset();  // free the cell's hand as soon as it is done
-      w.hand.reset();
-    };
-    // Each worker's cursor into `work`: items come in increasing order, so a
-    // worker's next item is never in an earlier cell than its last one.
-    const int workers = parallel::worker_count(static_cast<std::size_t>(items), st.threads);
-    std::vector<std::size_t> cursor(static_cast<std::size_t>(workers), 0);
-    auto job = [&](std::size_t item, int worker) {
-      const long i = static_cast<long>(item);
-      std::size_t& k = cursor[static_cast<std::size_t>(worker)];
-      while (i >= work[k]->first_item + work[k]->items) ++k;
-      CellWork& w = *work[k];
-      long j = i - w.first_item;
-      std::size_t o = 0;
-      while (j >= static_cast<long>(w.starts[o].size())) j -= static_cast<long>(w.starts[o].size()), ++o;
-      try {
-        sim::CandidateSettings cs = spec.candidates;
-        cs.threads = 1;
-        const auto c = static_cast<std::size_t>(j);
-        std::call_once(w.approaches->once[o][c], [&] {
-          w.approaches->approaches[o][c] =
-              sim::approach_candidate(*w.model, w.values, *w.hand, objects[o], w.axes, w.starts[o][c], cs);
-        });
-        const sim::CandidateResult r = sim::close_candidate(*w.model, w.values, *w.hand, objects[o], w.starts[o][c],
-                                                            w.approaches->approaches[o][c], cs);
-        w.outcome[o][static_cast<std::size_t>(j)] =
-            static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : sim::touched(r) ? 1 : 0);
-        w.failed[o][static_cast<std::size_t>(j)] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (error.empty()) error = e.what();
-      }
-      if (--w.remaining == 0) {
-        try {
-          finish_cell(k);
-        } catch (const std::exception& e) {
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (error.empty()) error = e.what();
-        }
-      }
-    };
-    parallel::parallel_for(
-        static_cast<std::size_t>(items), st.threads, job,
-        [&](std::size_t done, std::size_t) {
-          if (st.progress) st.progress(static_cast<std::size_t>(base) + done, static_cast<std::size_t>(total));
-        },
-        std::chrono::milliseconds(200));
-    base += items;
-    if (!error.empty()) throw std::runtime_error("sweep: " + error);
-    for (auto& r : finished) {
+    for (auto& r : close_batch(x, work, items, base, total)) {
       run.cells.push_back(r);
       ++run.computed;
     }
-    // Approaches no cell of this batch used are not kept for later batches
-    // (with kinematic parameters every cell has its own); they would only be
-    // recomputed, identically, if a later cell needed them.
-    std::set<const ApproachCache*> used;
-    for (const auto& w : work) used.insert(w->approaches);
-    for (auto it = approach_caches.begin(); it != approach_caches.end();)
-      it = used.count(it->second.get()) ? std::next(it) : approach_caches.erase(it);
+    base += items;
+    drop_unused(approach_caches, work);
   }
   std::sort(run.cells.begin(), run.cells.end(), [](const CellResult& a, const CellResult& b) { return a.cell < b.cell; });
   return run;

@@ -14,11 +14,7 @@ namespace eigenhand::validate {
 namespace {
 
 // Four significant digits, for the summary on stdout.
-std::string g4(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
+std::string g4(double v) { return io::format_significant(v, 4); }
 
 nlohmann::ordered_json rollout_json(const RolloutResult& r, bool timings) {
   nlohmann::ordered_json j;

@@ -1,0 +1,230 @@
+// The interior-point method of solvers/block_qp_ipm.hpp, inside: its constants, the
+// floored Cholesky, the per-block and shared state, and the Ipm class, whose
+// per-block steps are in block_qp_ipm_blocks.cpp and whose shared steps and
+// main loop are in block_qp_ipm.cpp. Internal to solvers/: nothing outside it includes it.
+#pragma once
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "solvers/block_qp_ipm.hpp"
+#include "solvers/presolve.hpp"
+
+namespace eigenhand::solvers::ipm_detail {
+
+using Eigen::Index;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+constexpr Index kChunk = 16;     // blocks per partial sum: fixed, so sums do not depend on the thread count
+constexpr double kEta = 0.995;   // fraction of the step to the boundary
+constexpr double kRank = kDependentRowThreshold;  // presolve: relative threshold for dependent Aeq rows and M rows
+constexpr double kPivot = 1e-8;  // floor of a block equality-row pivot, relative to its diagonal entry
+constexpr double kRegP = 1e-12, kRegX = 1e-12, kRegC = 1e-13;
+constexpr double kZeroObjective = 1e-6;  // objectives below this fraction of the starting one count as zero
+constexpr double kAcceptable = 100;      // acceptable gap: kAcceptable * tolerance (see the header)
+constexpr int kStall = 5;        // iterations without a better acceptable point before stopping there
+constexpr int kNoProgress = 30;  // iterations without halving the largest relative KKT error: numerical_error
+
+inline double inf_norm(const VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+// Largest alpha in (0, 1] with v + alpha dv >= 0 (v > 0); entries with dv >= 0 never limit.
+inline double max_step(const VectorXd& v, const VectorXd& dv) {
+  return v.size() ? std::min(1.0, (dv.array() < 0).select(-v.array() / dv.array(), 1.0).minCoeff()) : 1.0;
+}
+
+// Cholesky K = L L' (lower triangle of K read) in which pivot j is raised to floor[j] where it
+// falls below it. Where the pivot is bounded below by floor[j] in exact arithmetic this only
+// undoes rounding; elsewhere it is dynamic regularization (Altman & Gondzio 1999): only the pivots
+// that are too small are perturbed, by at most floor[j]. Fails only on NaN or Inf.
+class FloorCholesky {
+ public:
+  bool compute(const MatrixXd& K, const VectorXd& floor) {
+    const Index k = K.rows();
+    L_ = K;
+    raised_ = 0;
+    for (Index j = 0; j < k; ++j) {
+      double d = L_(j, j) - L_.row(j).head(j).squaredNorm();
+      if (!(d >= floor[j])) {
+        if (std::isnan(d)) return false;
+        d = floor[j], ++raised_;
+      }
+      const double ljj = std::sqrt(d);
+      L_(j, j) = ljj;
+      const Index below = k - j - 1;
+      if (below > 0) {
+        L_.col(j).tail(below).noalias() -= L_.bottomLeftCorner(below, j) * L_.row(j).head(j).transpose();
+        L_.col(j).tail(below) /= ljj;
+      }
+    }
+    return std::isfinite(L_.diagonal().sum());
+  }
+  template <typename T>
+  void solve_in_place(T& b) const {  // K^-1 b
+    L_.triangularView<Eigen::Lower>().solveInPlace(b);
+    L_.triangularView<Eigen::Lower>().adjoint().solveInPlace(b);
+  }
+  template <typename T>
+  void solve_l_in_place(T& b) const {  // L^-1 b
+    L_.triangularView<Eigen::Lower>().solveInPlace(b);
+  }
+  template <typename T>
+  T solve(T b) const {
+    solve_in_place(b);
+    return b;
+  }
+  int raised() const { return raised_; }
+
+ private:
+  MatrixXd L_;
+  int raised_ = 0;
+};
+
+struct BlockState {
+  VectorXd x, z, u, r;      // u = (y, w): multipliers of the Aeq rows, then of the residual rows
+  VectorXd dx, dz, du, dr;  // direction (affine after pass 2, then combined)
+  VectorXd rho, Rr;         // -(primal residual) + (0, Rr/2), and r-stationarity -w - 2r
+  VectorXd t_aff, t0, t1;   // K^-1 (right-hand sides): affine (later refinement), corrector, centering
+  VectorXd xs;              // x of the best acceptable iterate (see the header), when one was kept
+  FloorCholesky K;
+  double regx = 0;        // delta_x
+  bool reduced = false;   // dependent Aeq rows dropped: A, beq hold the independent ones
+  bool rotated = false;   // residual rows reduced against Aeq: [Mr; 0], Br, ar replace M, B, a
+  MatrixXd A, Mr, Br;
+  VectorXd beq, ar;
+};
+
+// One chunk's partial sums and extrema; chunks are reduced in index order.
+struct Acc {
+  MatrixXd S;
+  VectorXd v0, v1;
+  double s0 = 0, s1 = 0, s2 = 0, f = 0, e = 0, primal = 0, dual = 0, dscale = 0, alpha = 1, xz_max = 0;
+  long raised = 0;                // pivots raised to their floor
+  long rotated = 0;               // blocks whose residual rows were reduced against Aeq
+  bool ok = true, threw = false;  // every Cholesky succeeded; a worker caught an exception
+  Index bad_block = -1;           // first block whose dependent equality rows contradict the others
+  void reset(Index P) { *this = Acc{}, S.setZero(P, P), v0.setZero(P), v1.setZero(P); }
+  void add(const Acc& o) {
+    S += o.S, v0 += o.v0, v1 += o.v1, s0 += o.s0, s1 += o.s1, s2 += o.s2, f += o.f, e += o.e;
+    raised += o.raised, rotated += o.rotated, xz_max = std::max(xz_max, o.xz_max);
+    primal = std::max(primal, o.primal), dual = std::max(dual, o.dual);
+    dscale = std::max(dscale, o.dscale), alpha = std::min(alpha, o.alpha), ok = ok && o.ok, threw = threw || o.threw;
+    if (bad_block < 0) bad_block = o.bad_block;
+  }
+};
+
+struct Scratch {
+  MatrixXd G, Gs, K, W;
+  VectorXd Rx, dinv, h, Rc, t, floor;
+};
+
+class Ipm {
+ public:
+  Ipm(const BlockQp& qp, const IpmSettings& s)
+      : qp_(qp), s_(s), P_(qp.shared()), c_(qp.C.rows()), nb_(static_cast<Index>(qp.blocks.size())) {}
+  BlockQpResult run();
+
+ private:
+  using BlockFn = void (Ipm::*)(Index, Acc&, Scratch&);
+  // Runs fn on every block, chunk by chunk; threads take chunks round-robin and
+  // only write their own chunk's Acc and their own blocks' state.
+  Acc for_blocks(BlockFn fn) {
+    const Index nchunks = (nb_ + kChunk - 1) / kChunk;
+    acc_.resize(static_cast<std::size_t>(nchunks));
+    std::atomic<bool> ok{true};
+    const int T = static_cast<int>(std::min<Index>(s_.threads, std::max<Index>(nchunks, 1)));
+    auto work = [&](int t) {
+      try {
+        Scratch sc;
+        for (Index c = t; c < nchunks; c += T) {
+          Acc& a = acc_[static_cast<std::size_t>(c)];
+          a.reset(P_);
+          for (Index j = c * kChunk; j < std::min(nb_, (c + 1) * kChunk); ++j) (this->*fn)(j, a, sc);
+        }
+      } catch (...) {
+        ok = false;
+      }
+    };
+    std::vector<std::thread> pool;
+    int started = 1;
+    try {
+      for (; started < T; ++started) pool.emplace_back(work, started);
+    } catch (...) {  // could not start a thread: run its share here
+    }
+    work(0);
+    for (int t = started; t < T; ++t) work(t);
+    for (auto& th : pool) th.join();
+    Acc tot;
+    tot.reset(P_);
+    for (const Acc& a : acc_) tot.add(a);
+    tot.threw = !ok;  // the callers turn this into numerical_error
+    return tot;
+  }
+
+  std::pair<const QpBlock&, BlockState&> at(Index j) {
+    return {qp_.blocks[static_cast<std::size_t>(j)], st_[static_cast<std::size_t>(j)]};
+  }
+  // The block's data as the IPM sees it (after the presolve).
+  static const MatrixXd& Aeq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.A : b.Aeq; }
+  static const VectorXd& beq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.beq : b.beq; }
+  static const MatrixXd& Bj(const QpBlock& b, const BlockState& q) { return q.rotated ? q.Br : b.B; }
+  static const VectorXd& aj(const QpBlock& b, const BlockState& q) { return q.rotated ? q.ar : b.a; }
+  // G, the dual residual Rx = Aeq'y + M'w + z (zero at a solution) and (D + delta_x)^-1.
+  void prepare(const QpBlock& b, const BlockState& q, Scratch& s, bool need_rx = true) const {
+    const MatrixXd& A = Aeq(b, q);
+    s.G.resize(A.rows() + b.M.rows(), b.M.cols());
+    s.G.topRows(A.rows()) = A;
+    if (!q.rotated) {
+      s.G.bottomRows(b.M.rows()) = b.M;
+    } else {  // Mr holds the nonzero rows only
+      s.G.middleRows(A.rows(), q.Mr.rows()) = q.Mr;
+      s.G.bottomRows(b.M.rows() - q.Mr.rows()).setZero();
+    }
+    if (need_rx) s.Rx.noalias() = s.G.transpose() * q.u, s.Rx += q.z;
+    s.dinv = q.x.cwiseQuotient(q.z + q.regx * q.x);
+  }
+  void start_block(Index j, Acc& a, Scratch& s);
+  void factor_block(Index j, Acc& a, Scratch& s);
+  void affine_block(Index j, Acc& a, Scratch& s);
+  void corrector_block(Index j, Acc& a, Scratch& s);
+  void refine_block(Index j, Acc& a, Scratch& s);
+  void back_substitute(const QpBlock& b, BlockState& q, Scratch& s, const VectorXd& t, const VectorXd& dp) const;
+  bool factor_shared(const MatrixXd& S);
+  void solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd& Rcl, const VectorXd& Rcu,
+                    const VectorXd& El, const VectorXd& Eu, const VectorXd& EC);
+  bool certify_infeasible(std::string* why);
+  // The steps of run(): the shared start, one predictor-corrector step (its length), the result.
+  double init_shared(Index* pairs, Index* block_pairs);
+  void start_shared_slacks(double mu0);
+  double newton_step(const VectorXd& Rp, const VectorXd& f_v0, double s0, double mu, Index N);
+  void finish(BlockQpResult& res, long rotated, long raised, const double kkt[3]);
+  double shared_step() const {
+    return std::min({max_step(sl_, dsl_), max_step(zl_, dzl_), max_step(su_, dsu_), max_step(zu_, dzu_)});
+  }
+
+  const BlockQp& qp_;
+  const IpmSettings& s_;
+  const Index P_, c_, nb_;
+  std::vector<BlockState> st_;
+  std::vector<Acc> acc_;
+  // Shared part: slacks are 1 and multipliers 0 where a bound is infinite (masks ml_, mu_ = 0),
+  // lf_, uf_ are the bounds with infinities replaced by 0, so masked products stay finite.
+  VectorXd p_, nu_, sl_, zl_, su_, zu_, ml_, mu_, lf_, uf_, El_, Eu_, EC_;
+  VectorXd dp_, dnu_, dsl_, dzl_, dsu_, dzu_;
+  FloorCholesky H_, T_;
+  double alpha_ = 0;     // step to apply to the blocks at the start of the next factor pass
+  double sm_ = 0;        // sigma * mu of the corrector
+  bool save_ = false;    // the affine pass keeps the blocks' x (the current iterate is the best acceptable)
+  std::vector<double> h_;  // relative primal residual per iteration
+};
+
+}  // namespace eigenhand::solvers::ipm_detail
