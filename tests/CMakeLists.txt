@@ -41,7 +41,7 @@ eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_f
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
   LIBS eigenhand_analysis eigenhand_testdata)
 # Scenes and pictures of grasps (lib/render).
-eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
+eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp render/test_render_run.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
 eigenhand_test(test_render_cli render/test_render_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_render_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_render_cli eigenhand)

@@ -1,28 +1,14 @@
 // eigenhand render: pictures of grasps. One grasp in four views with its
 // contacts, cones and forces; a contact sheet of a pool; the frames and an
 // animation of a closing; the scene as JSON for viewers (lib/render).
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <thread>
 
-#include "lib/model/link_shapes.hpp"
-#include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
-#include "lib/pool/pool.hpp"
 #include "lib/render/external_tools.hpp"
-#include "lib/render/picture_analysis.hpp"
-#include "lib/render/plan_csv.hpp"
-#include "lib/render/pool_scene.hpp"
+#include "lib/render/render_run.hpp"
 #include "lib/render/scene_json.hpp"
-#include "lib/render/simulate_json.hpp"
-#include "lib/render/svg_legend.hpp"
-#include "lib/render/svg_grasp.hpp"
-#include "lib/render/svg_sheet.hpp"
-#include "lib/render/trace_csv.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/closing_options.hpp"
 #include "tools/eigenhand/commands.hpp"
@@ -44,21 +30,12 @@ struct RenderOptions {
   std::string view = "iso";
 };
 
-std::string render_stem(const std::string& svg_path) { return svg_path.substr(0, svg_path.size() - 4); }
-
-std::string render_frame_name(const std::string& svg_path, std::size_t k) {
-  char n[16];
-  std::snprintf(n, sizeof n, "-%04zu.svg", k);
-  return render_stem(svg_path) + n;
-}
-
 int run_render(const RenderOptions& o) {
   if (o.output.size() < 5 || o.output.compare(o.output.size() - 4, 4, ".svg") != 0)
     throw std::invalid_argument("-o: '" + o.output + "' must end in .svg (PNG and GIF files are written beside it)");
   const int sources = !o.pool.empty() + !o.simulate_json.empty() + !o.plan_csv.empty() + o.rest;
   if (sources != 1) throw std::invalid_argument("give one of --pool, --simulate-json, --plan-csv or --rest");
   if (!o.grasp.empty() && o.pool.empty()) throw std::invalid_argument("--grasp needs --pool");
-  const bool sheet = !o.pool.empty() && o.grasp.empty() && o.trace.empty();
 
   const model::HandModel m = load_hand(o.design, {}, o.package_path);
   io::OutputPlan plan("render");
@@ -70,140 +47,37 @@ int run_render(const RenderOptions& o) {
   plan.input("--object", o.object);
   plan.file("-o", o.output);
   plan.file("--scene-json", o.scene_json);
-  bool rsvg_needed = o.png;
   const bool animate = !o.trace.empty() && !o.no_animation;
-  if (animate) rsvg_needed = true;
   const std::string convert = animate ? render::find_program("convert") : "";
-  const std::string rsvg = rsvg_needed ? render::find_program("rsvg-convert") : "";
-  if (o.png) plan.file("--png", render_stem(o.output) + ".png");
+  const std::string rsvg = o.png || animate ? render::find_program("rsvg-convert") : "";
+  const std::string stem = render::render_stem(o.output);
+  if (o.png) plan.file("--png", stem + ".png");
 
-  const std::vector<geometry::Mesh> link_meshes = model::load_link_meshes(m);
-  analysis::EquilibriumSettings eq;
-  if (o.tendon_force >= 0) eq.tendon_force = o.tendon_force;
+  render::RenderRequest r;
+  r.pool = o.pool, r.grasp = o.grasp, r.simulate_json = o.simulate_json, r.plan_csv = o.plan_csv;
+  r.row = o.row, r.rest = o.rest, r.trace = o.trace, r.frames = o.frames;
+  r.object_file = o.object;
+  r.object = object_mesh_options(o.allow_open_mesh, o.units.metres());
+  r.check_geometry = !o.no_geometry_check;
+  if (o.tendon_force >= 0) r.tendon_force = o.tendon_force;
+  r.friction = o.friction, r.columns = o.columns, r.view = o.view, r.threads = o.threads, r.output = o.output;
+  const render::RenderOutcome out = render::run_render(m, r);
+  for (const auto& w : out.warnings) std::cerr << "warning: " << w << "\n";
+  if (!out.object_file.empty()) plan.input("--object", out.object_file);
+  for (const auto& f : out.frame_files) plan.file("frames", f);
+  for (const auto& [path, content] : out.svgs) plan.put(path, content);
+  if (!o.scene_json.empty()) plan.put(o.scene_json, render::scene_json(out.scene));
 
-  render::Scene scene;
-  std::string title;
-  std::vector<std::string> extra;  // legend lines
-  std::optional<geometry::Mesh> object;
-  std::string object_file = o.object;
-  if (!o.simulate_json.empty()) {
-    render::SimulatedContactDefaults d;
-    d.friction = o.friction;
-    const render::SimulatedGrasp sg = render::read_simulate_json(o.simulate_json, m, d);
-    if (object_file.empty()) object_file = sg.object_mesh;
-    if (!object_file.empty()) plan.input("--object", object_file);
-    if (!object_file.empty()) object = load_object(object_file, o.allow_open_mesh, o.units.metres());
-    scene.links = render::scene_links(m, link_meshes);
-    // As simulate's final QP: the tendons at the design's actuator force, unless --tendon-force says otherwise.
-    if (!eq.tendon_force && !m.actuators.empty()) eq.tendon_force = m.actuators[0].force;
-    render::SceneGrasp g = render::analysed_scene_grasp(m, sg.grasp, 8, eq);
-    g.object_pose = sg.object_pose;
-    if (object) {
-      scene.objects.push_back(render::scene_mesh("object", *object));
-      g.object = 0;
-    }
-    g.numbers.emplace_back("closing_epsilon", sg.epsilon.value_or(std::nan("")));
-    extra.push_back("closing outcome: " + sg.outcome);
-    scene.grasps.push_back(std::move(g));
-    scene.force_scale = render::choose_force_scale(scene);
-    title = "simulate";
-  } else if (!o.plan_csv.empty()) {
-    const render::PlannedGrasp pg = render::read_plan_csv(o.plan_csv, m, o.row);
-    if (!object_file.empty()) object = load_object(object_file, o.allow_open_mesh, o.units.metres());
-    scene.links = render::scene_links(m, link_meshes);
-    render::GraspFindings f;
-    f.status = pg.status;
-    f.epsilon = pg.epsilon;
-    render::SceneGrasp g = render::scene_grasp(m, pg.grasp, 8, blocks::GraspBlocks{}, f);
-    g.object_pose = pg.object_pose;
-    if (pg.quality) g.numbers.emplace_back("quality", *pg.quality);
-    if (object) {
-      scene.objects.push_back(render::scene_mesh("object", *object));
-      g.object = 0;
-    }
-    extra.push_back("planned (no contact points recorded)");
-    scene.grasps.push_back(std::move(g));
-    title = "plan";
-  } else if (o.rest) {
-    scene.links = render::scene_links(m, link_meshes);
-    scene.grasps.push_back(render::rest_scene_grasp(m));
-    title = m.name;
-  } else {
-    pool::PoolLoadOptions load;
-    load.check_geometry = !o.no_geometry_check;
-    const pool::Pool p = pool::load_pool(o.pool, m, load);
-    for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
-    if (p.grasps.empty()) throw io::InputError(o.pool, 0, "grasps: the pool has none to draw");
-    if (!object_file.empty()) object = load_object(object_file, o.allow_open_mesh, o.units.metres());
-    render::PoolSceneSettings s;
-    s.equilibrium = eq;
-    s.object = object ? &*object : nullptr;
-    s.object_name = "object";
-    s.threads = o.threads;
-    std::vector<std::size_t> which;
-    if (sheet)
-      for (std::size_t k = 0; k < p.grasps.size(); ++k) which.push_back(k);
-    else
-      which.push_back(o.grasp.empty() ? 0 : render::grasp_index(p, o.grasp));
-    scene = render::pool_scene(m, link_meshes, p, which, s);
-    title = std::filesystem::path(o.pool).filename().string();
-  }
-
-  // The closing, when a trace is given: frames, then the final grasp.
-  std::vector<render::SceneGrasp> frames;
-  if (!o.trace.empty()) {
-    const auto rows = render::thin_trace(render::read_trace_csv(o.trace, m), static_cast<std::size_t>(o.frames));
-    frames = render::closing_frames(m, scene.grasps[0], rows);
-    for (std::size_t k = 0; k + 1 < frames.size(); ++k)
-      scene.grasps[0].trace.push_back({rows[k].actuation, frames[k].link_poses});
-  }
-
-  std::vector<std::pair<std::string, std::string>> svgs;  // path, content
-  if (sheet) {
-    svgs.emplace_back(o.output, render::contact_sheet_svg(scene, title, [&] {
-                        render::SheetStyle st;
-                        st.columns = o.columns;
-                        for (const render::View v : render::kAllViews)
-                          if (o.view == (v == render::View::iso ? "iso" : render::to_string(v))) st.view = v;
-                        return st;
-                      }()));
-  } else if (!frames.empty()) {
-    std::vector<std::string> captions;
-    for (std::size_t k = 0; k + 1 < frames.size(); ++k)
-      captions.push_back("closing: s = " + render::legend_number(scene.grasps[0].trace[k].t));
-    captions.push_back("closing: final grasp");
-    for (auto& c : captions)
-      for (const auto& e : extra) c += "; " + e;
-    const auto pictures = render::frames_svg(scene, frames, captions);
-    for (std::size_t k = 0; k < pictures.size(); ++k) {
-      plan.file("frames", render_frame_name(o.output, k));
-      svgs.emplace_back(render_frame_name(o.output, k), pictures[k]);
-    }
-    svgs.emplace_back(o.output, pictures.back());
-  } else {
-    render::PictureStyle st;
-    svgs.emplace_back(o.output, render::frames_svg(scene, scene.grasps, {extra.empty() ? "" : extra[0]}, st).front());
-  }
-  for (const auto& [path, content] : svgs) plan.put(path, content);
-  if (!o.scene_json.empty()) plan.put(o.scene_json, render::scene_json(scene));
-
-  if (o.png) {
-    if (rsvg.empty()) {
-      std::cerr << "render: rsvg-convert not found on PATH: no PNG written (install librsvg2-bin)\n";
-    } else {
-      plan.put(render_stem(o.output) + ".png", render::svg_to_png(rsvg, svgs.back().second));
-    }
-  }
-  if (animate) {
-    if (rsvg.empty() || convert.empty()) {
-      std::cerr << "render: " << (rsvg.empty() ? "rsvg-convert" : "convert (ImageMagick)")
-                << " not found on PATH: frames written as SVG, no animation (install librsvg2-bin and imagemagick)\n";
-    } else {
-      std::vector<std::string> pngs;
-      for (std::size_t k = 0; k + 1 < svgs.size(); ++k) pngs.push_back(render::svg_to_png(rsvg, svgs[k].second));
-      plan.file("animation", render_stem(o.output) + ".gif");
-      plan.put(render_stem(o.output) + ".gif", render::pngs_to_gif(convert, pngs, 8, 150));
-    }
+  if (o.png && rsvg.empty()) std::cerr << "render: rsvg-convert not found on PATH: no PNG written (install librsvg2-bin)\n";
+  if (o.png && !rsvg.empty()) plan.put(stem + ".png", render::svg_to_png(rsvg, out.svgs.back().second));
+  if (animate && (rsvg.empty() || convert.empty())) {
+    std::cerr << "render: " << (rsvg.empty() ? "rsvg-convert" : "convert (ImageMagick)")
+              << " not found on PATH: frames written as SVG, no animation (install librsvg2-bin and imagemagick)\n";
+  } else if (animate) {
+    std::vector<std::string> pngs;
+    for (std::size_t k = 0; k + 1 < out.svgs.size(); ++k) pngs.push_back(render::svg_to_png(rsvg, out.svgs[k].second));
+    plan.file("animation", stem + ".gif");
+    plan.put(stem + ".gif", render::pngs_to_gif(convert, pngs, 8, 150));
   }
   plan.publish();
   return kOk;
