@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "lib/io/number_format.hpp"
+#include "lib/io/xml_escape.hpp"
 
 namespace eigenhand::render {
 
@@ -24,20 +25,7 @@ double text_width(const std::string& text, double font_size) {
   return 0.62 * font_size * static_cast<double>(chars);
 }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string xml_escape(const std::string& text) { return io::xml_escape(text); }
 
 std::string svg_number(double v, int decimals) {
   std::string s = io::format_fixed(v, decimals);

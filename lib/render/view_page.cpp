@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lib/io/xml_escape.hpp"
+
 namespace eigenhand::render {
 namespace {
 
@@ -18,20 +20,6 @@ std::string read_text(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 // JSON text safe inside <script>: '<' only occurs inside JSON strings, where \u003c means the same.
@@ -105,7 +93,7 @@ std::string view_page(const std::string& scene_json, const std::string& title, c
   const std::string& t = assets.page_template;
   std::vector<std::pair<std::size_t, std::pair<std::string, std::string>>> parts;
   for (const auto& [marker, text] : std::vector<std::pair<std::string, std::string>>{
-           {"@@TITLE@@", html_escape(title)},
+           {"@@TITLE@@", io::xml_escape(title)},
            {"@@SCENE_JSON@@", script_safe_json(scene_json)},
            {"@@THREE_JS@@", assets.three_js},
            {"@@ORBIT_CONTROLS_JS@@", assets.orbit_controls_js},

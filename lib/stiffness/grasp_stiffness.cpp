@@ -130,16 +130,15 @@ Ellipsoid ellipsoid(const Eigen::MatrixXd& M) {
 
 }  // namespace
 
-GraspStiffness grasp_stiffness(const model::HandModel& m, const model::ResolvedActuation& act, const pool::Grasp& g,
-                               const blocks::GraspBlocks& b, const GraspLoad& load,
-                               const std::vector<ContactStiffness>& contacts, const StiffnessSettings& s) {
-  GraspStiffness out;
-  out.contacts = contacts;
-  const int n = b.dofs;
-  const Eigen::Index rows = b.Jc.rows();
-  const int na = b.actuators;
+namespace {
 
-  // Contact-row stiffness K_c and grasp map G (contact-row force -> object wrench about the origin).
+// Contact-row stiffness K_c, grasp map G (contact-row force -> object wrench
+// about the origin) and the geometric term of G's variation H_G; the contact
+// points in their links' frames (for the variation of J).
+std::vector<Eigen::Vector3d> contact_rows(const blocks::GraspBlocks& b, const GraspLoad& load,
+                                          const std::vector<ContactStiffness>& contacts, const StiffnessSettings& s,
+                                          GraspStiffness& out) {
+  const Eigen::Index rows = b.Jc.rows();
   out.Kc = Eigen::MatrixXd::Zero(rows, rows);
   out.Gc = Eigen::MatrixXd::Zero(6, rows);
   out.HG.setZero();
@@ -161,11 +160,18 @@ GraspStiffness grasp_stiffness(const model::HandModel& m, const model::ResolvedA
     if (s.geometric_terms) out.HG.block<3, 3>(3, 3) += cross_matrix(load.forces[i]) * cross_matrix(r);
     local_points[i] = b.poses[static_cast<std::size_t>(f.link)].inverse() * f.point;
   }
-  out.J = b.Jc;
+  return local_points;
+}
 
-  // Hand: K_q, H_J, T_q (dofs x dofs).
-  Eigen::MatrixXd Kq = Eigen::MatrixXd::Zero(n, n);
-  for (int j = 0; j < n; ++j) Kq(j, j) = act.stiffness[j];
+// The hand's terms (dofs x dofs): H_J (J's variation under the contact
+// forces) and T_q (the tendon torque's variation), into out; returns the
+// actuation input -> joint torque map P = J_d' E, E = I (tension change, N)
+// or K_d (motor displacement, m, locked tendon).
+Eigen::MatrixXd hand_terms(const model::HandModel& m, const model::ResolvedActuation& act, const pool::Grasp& g,
+                           const blocks::GraspBlocks& b, const GraspLoad& load,
+                           const std::vector<Eigen::Vector3d>& local_points, const StiffnessSettings& s,
+                           GraspStiffness& out) {
+  const int n = b.dofs, na = b.actuators;
   const double h = 1e-6;
   out.HJ = Eigen::MatrixXd::Zero(n, n);
   out.Tq = Eigen::MatrixXd::Zero(n, n);
@@ -174,8 +180,6 @@ GraspStiffness grasp_stiffness(const model::HandModel& m, const model::ResolvedA
     if (na > 0 && b.tendons_defined)
       out.Tq = central_jacobian(g.q, h, [&](const Eigen::VectorXd& q) { return tendon_torques(m, act, q, load.tendon); });
   }
-  // Actuation input -> joint torque: P = J_d' E, E = I (tension change, N)
-  // or K_d (motor displacement, m, locked tendon).
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, na);
   if (na > 0 && b.tendons_defined) {
     const Eigen::MatrixXd JdT = b.Jd.transpose();
@@ -186,43 +190,61 @@ GraspStiffness grasp_stiffness(const model::HandModel& m, const model::ResolvedA
       P = JdT;
     }
   }
+  return P;
+}
 
-  // The dofs that move (stops hold the others).
+// The hand condensed onto the object: the dofs that move (stops hold the
+// others), A and B over them, and K = G K_c G' - H_G - B' A^-1 B. A may be
+// singular (a joint no spring, tendon or contact holds): the minimum-norm
+// solve then leaves its free motion out, which loads nothing.
+struct Condensed {
+  Eigen::MatrixXd Jf, AinvB, AinvP;
+};
+
+Condensed condense(const model::ResolvedActuation& act, const GraspLoad& load, const Eigen::MatrixXd& P,
+                   const StiffnessSettings& s, GraspStiffness& out) {
+  const int n = static_cast<int>(out.J.cols());
+  const Eigen::Index rows = out.J.rows(), na = P.cols();
+  Eigen::MatrixXd Kq = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < n; ++j) Kq(j, j) = act.stiffness[j];
   std::vector<bool> locked(static_cast<std::size_t>(n), false);
   for (int d : load.locked_dofs) locked[static_cast<std::size_t>(d)] = true;
   for (int j = 0; j < n; ++j)
     if (!locked[static_cast<std::size_t>(j)]) out.free_dofs.push_back(j);
   const Eigen::Index nf = static_cast<Eigen::Index>(out.free_dofs.size());
-  Eigen::MatrixXd Jf(rows, nf), Pf(nf, na);
-  Eigen::MatrixXd Hf(nf, nf);
+  Condensed c;
+  c.Jf.resize(rows, nf);
+  Eigen::MatrixXd Pf(nf, na), Hf(nf, nf);
   for (Eigen::Index a = 0; a < nf; ++a) {
     const int da = out.free_dofs[static_cast<std::size_t>(a)];
-    Jf.col(a) = out.J.col(da);
+    c.Jf.col(a) = out.J.col(da);
     Pf.row(a) = P.row(da);
-    for (Eigen::Index c = 0; c < nf; ++c) {
-      const int dc = out.free_dofs[static_cast<std::size_t>(c)];
-      Hf(a, c) = out.HJ(da, dc) - out.Tq(da, dc) + Kq(da, dc);
+    for (Eigen::Index k = 0; k < nf; ++k) {
+      const int dk = out.free_dofs[static_cast<std::size_t>(k)];
+      Hf(a, k) = out.HJ(da, dk) - out.Tq(da, dk) + Kq(da, dk);
     }
   }
-  out.A = Jf.transpose() * out.Kc * Jf + Hf;
-  out.B = Jf.transpose() * out.Kc * out.Gc.transpose();
-
-  // Condense the hand: K = G K_c G' - H_G - B' A^-1 B. A may be singular (a
-  // joint no spring, tendon or contact holds): the minimum-norm solve then
-  // leaves its free motion out, which loads nothing.
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> Ainv;
-  Eigen::MatrixXd AinvB = Eigen::MatrixXd::Zero(nf, 6), AinvP = Eigen::MatrixXd::Zero(nf, na);
+  out.A = c.Jf.transpose() * out.Kc * c.Jf + Hf;
+  out.B = c.Jf.transpose() * out.Kc * out.Gc.transpose();
+  c.AinvB = Eigen::MatrixXd::Zero(nf, 6);
+  c.AinvP = Eigen::MatrixXd::Zero(nf, na);
   if (nf > 0) {
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> Ainv;
     Ainv.setThreshold(s.rank_tolerance);
     Ainv.compute(out.A);
     out.hand_rank = static_cast<int>(Ainv.rank());
-    AinvB = Ainv.solve(out.B);
-    AinvP = Ainv.solve(Pf);
+    c.AinvB = Ainv.solve(out.B);
+    c.AinvP = Ainv.solve(Pf);
   }
   const Matrix6d Koo = out.Gc * out.Kc * out.Gc.transpose() - out.HG;
-  out.K = Koo - out.B.transpose() * AinvB;
+  out.K = Koo - out.B.transpose() * c.AinvB;
+  return c;
+}
 
-  // Scaled metric: K_s = S K S (wrench (f, tau/rho) per twist (v, rho w)).
+// The scaled metric K_s = S K S (wrench (f, tau/rho) per twist (v, rho w)):
+// its asymmetry, eigen-decomposition (signs fixed) and the compliance C
+// (pseudo-inverse, with the rank). Returns S.
+Matrix6d scaled_spectrum(const StiffnessSettings& s, GraspStiffness& out) {
   Vector6d sd;
   sd << 1, 1, 1, 1 / s.rho, 1 / s.rho, 1 / s.rho;
   const Matrix6d S = sd.asDiagonal();
@@ -242,16 +264,20 @@ GraspStiffness grasp_stiffness(const model::HandModel& m, const model::ResolvedA
   Kinv.compute(Ks);
   out.rank = static_cast<int>(Kinv.rank());
   out.C = S * Matrix6d(Kinv.pseudoInverse()) * S;
+  return S;
+}
 
-  // Responses: du = C (dw + F da), dq = A^-1 (B du + P da), dlambda = K_c (J dq - G' du).
-  const Eigen::MatrixXd F = out.B.transpose() * AinvP;  // 6 x na, wrench on the held object
+// Responses: du = C (dw + F da), dq = A^-1 (B du + P da), dlambda = K_c (J dq
+// - G' du); the internal forces: null(G) in contact rows (all), and those the
+// actuation reaches with the object still (inputs in the null space of F);
+// the rigid motions and the ellipsoids.
+void responses(const Condensed& c, const Matrix6d& S, const StiffnessSettings& s, GraspStiffness& out) {
+  const Eigen::Index rows = out.J.rows(), na = c.AinvP.cols();
+  const Eigen::MatrixXd F = out.B.transpose() * c.AinvP;  // 6 x na, wrench on the held object
   out.wrench_per_input = F;
   out.motion_per_input = out.C * F;
-  out.force_per_input = out.Kc * (Jf * (AinvB * out.motion_per_input + AinvP) - out.Gc.transpose() * out.motion_per_input);
-  out.force_per_wrench = out.Kc * (Jf * AinvB * out.C - out.Gc.transpose() * out.C);
-
-  // Internal forces: null(G) in contact rows (all), and those the actuation
-  // reaches with the object still (inputs in the null space of F).
+  out.force_per_input = out.Kc * (c.Jf * (c.AinvB * out.motion_per_input + c.AinvP) - out.Gc.transpose() * out.motion_per_input);
+  out.force_per_wrench = out.Kc * (c.Jf * c.AinvB * out.C - out.Gc.transpose() * out.C);
   const double gscale = std::max(1.0, (S * out.Gc).norm());
   out.internal_dimension = static_cast<int>(null_basis(S * out.Gc, 1e-9 * gscale).cols());
   const Eigen::MatrixXd SF = S * F;
@@ -272,6 +298,21 @@ GraspStiffness grasp_stiffness(const model::HandModel& m, const model::ResolvedA
     out.kinematic = ellipsoid(Eigen::MatrixXd(6, 0));
   }
   out.force = ellipsoid(SF);
+}
+
+}  // namespace
+
+GraspStiffness grasp_stiffness(const model::HandModel& m, const model::ResolvedActuation& act, const pool::Grasp& g,
+                               const blocks::GraspBlocks& b, const GraspLoad& load,
+                               const std::vector<ContactStiffness>& contacts, const StiffnessSettings& s) {
+  GraspStiffness out;
+  out.contacts = contacts;
+  const std::vector<Eigen::Vector3d> local_points = contact_rows(b, load, contacts, s, out);
+  out.J = b.Jc;
+  const Eigen::MatrixXd P = hand_terms(m, act, g, b, load, local_points, s, out);
+  const Condensed c = condense(act, load, P, s, out);
+  const Matrix6d S = scaled_spectrum(s, out);
+  responses(c, S, s, out);
   return out;
 }
 

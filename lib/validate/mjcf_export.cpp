@@ -15,6 +15,7 @@
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/io/input_error.hpp"
+#include "lib/io/xml_escape.hpp"
 #include "lib/io/xml_text.hpp"
 #include "lib/pool/pool_writer.hpp"
 
@@ -55,18 +56,7 @@ std::string quat(const Eigen::Matrix3d& R) {
   return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
 }
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      case '\'': o += "&apos;"; break;
-      default: o += c;
-    }
-  return o;
-}
+std::string esc(const std::string& s) { return io::xml_escape(s, true); }  // attributes may hold '
 
 std::string file_safe(const std::string& s) {
   std::string o;

@@ -71,6 +71,7 @@ class AnalysisResult:
     normal_forces: _FloatArray
     contact_offsets: _IntArray
     tendon_forces: _FloatArray
+    joint_torques: _FloatArray
     object_wrench: _FloatArray
     iterations: _IntArray
     backend: List[str]

@@ -9,9 +9,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "lib/analysis/pool_analysis.hpp"
 #include "lib/analysis/report.hpp"
+#include "lib/blocks/grasp_blocks.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/convert.hpp"
 
@@ -30,13 +32,34 @@ struct AnalysisResult {
   std::vector<std::string> status, backend;
   Eigen::VectorXi status_code, contact_offsets, iterations;
   Eigen::VectorXd unbalanced, total_normal_force, joint_residual, normal_forces;
-  RowMatrix tendon_forces, object_wrench;
+  RowMatrix tendon_forces, object_wrench, joint_torques;
   std::map<std::string, int> counts;
 };
 
+// The actuation's joint torques at each grasp's posture, J_d' t + tau_spring
+// (N m, or N for a prismatic joint), with the tensions t the QP found; NaN
+// where it found none (a solver failure) or a tendon is undefined there.
+RowMatrix joint_torques(const model::HandModel& m, const pool::Pool& p, const std::vector<analysis::EquilibriumResult>& rs,
+                        const std::optional<double>& fixed_tension) {
+  RowMatrix out = RowMatrix::Constant(static_cast<Eigen::Index>(rs.size()), m.dofs(), std::numeric_limits<double>::quiet_NaN());
+  const model::ResolvedActuation act = model::resolve_actuation(m, m.parameter_values());
+  blocks::GraspBlocks b;
+  for (std::size_t i = 0; i < rs.size(); ++i) {
+    if (rs[i].status == analysis::GraspStatus::solver_failure) continue;
+    blocks::build_grasp_blocks(m, act, p.grasps[i], p.friction_edges, b);
+    // A fixed tension is not an unknown of the QP: every tendon then pulls with it.
+    const Eigen::VectorXd t =
+        fixed_tension ? Eigen::VectorXd::Constant(b.Jd.rows(), *fixed_tension) : rs[i].tendon_forces;
+    if (!t.allFinite()) continue;
+    if (!b.tendons_defined || t.size() != b.Jd.rows()) continue;
+    out.row(static_cast<Eigen::Index>(i)) = (b.Jd.transpose() * t + b.tau_spring).transpose();
+  }
+  return out;
+}
+
 AnalysisResult collect(DesignPtr design, PoolPtr pool, const analysis::EquilibriumSettings& s,
                        std::vector<analysis::EquilibriumResult> results) {
-  AnalysisResult r{std::move(design), std::move(pool), s, std::move(results), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
+  AnalysisResult r{std::move(design), std::move(pool), s, std::move(results), {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}};
   const std::size_t g = r.results.size();
   r.status_code.resize(g);
   r.iterations.resize(g);
@@ -68,6 +91,7 @@ AnalysisResult collect(DesignPtr design, PoolPtr pool, const analysis::Equilibri
     r.normal_forces.segment(r.contact_offsets[i], e.normal_forces.size()) = e.normal_forces;
     r.tendon_forces.row(i).head(e.tendon_forces.size()) = e.tendon_forces.transpose();
   }
+  r.joint_torques = joint_torques(*r.design, r.pool->pool, r.results, r.settings.tendon_force);
   return r;
 }
 
@@ -127,6 +151,9 @@ void bind_analysis(py::module_& m) {
                     "(contacts,) float64, N: flat, grasp i's are normal_forces[contact_offsets[i]:contact_offsets[i+1]]")
       .def_readonly("contact_offsets", &AnalysisResult::contact_offsets, "(grasps+1,) int32")
       .def_readonly("tendon_forces", &AnalysisResult::tendon_forces, "(grasps, actuators) float64, N")
+      .def_readonly("joint_torques", &AnalysisResult::joint_torques,
+                    "(grasps, dofs) float64, N m (N for a prismatic joint): the tendons' and springs' torque J_d' t + "
+                    "tau_spring at each grasp's posture with the tensions found; NaN where none were")
       .def_readonly("object_wrench", &AnalysisResult::object_wrench,
                     "(grasps, 6) float64: G y, force (N) and torque (N m) on the object about its origin")
       .def_readonly("iterations", &AnalysisResult::iterations, "(grasps,) int32: solver iterations")

@@ -90,3 +90,17 @@ def test_repr_and_bad_arguments(gripper, basics):
         eigenhand.analyze(gripper, basics, backend="simplex")
     with pytest.raises(ValueError, match="tendon_force"):
         eigenhand.analyze(gripper, basics, tendon_force=-1.0)
+
+
+def test_joint_torques_are_linear_in_the_tension(gripper, basics):
+    # tau = J_d' t + tau_spring: at fixed tensions 0, 1 and 2 N the torques lie
+    # on one line (the springs' torque at 0 N), and each grasp's row has one
+    # entry per joint.
+    rs = [eigenhand.analyze(gripper, basics, tendon_force=f, threads=2) for f in (0.0, 1.0, 2.0)]
+    for r in rs:
+        assert r.joint_torques.dtype == np.float64 and r.joint_torques.shape == (len(basics), gripper.dofs)
+        assert np.isfinite(r.joint_torques).all()
+    t0, t1, t2 = (r.joint_torques for r in rs)
+    assert np.allclose(t2 - t1, t1 - t0, rtol=0, atol=1e-12)
+    # The tendon pulls every joint of the shipped gripper closed: more tension, more torque.
+    assert (t1 - t0 > 0).all()

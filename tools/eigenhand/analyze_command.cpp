@@ -33,10 +33,7 @@ int run_analyze(const AnalyzeOptions& o) {
   plan.input("--pool", o.pool);
   plan.file("--json", o.json);
   plan.file("--csv", o.csv);
-  pool::PoolLoadOptions load;
-  load.check_geometry = !o.no_geometry_check;
-  const pool::Pool p = pool::load_pool(o.pool, m, load);
-  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
+  const pool::Pool p = load_command_pool(o.pool, m, o.no_geometry_check);
   analysis::PoolAnalysisSettings s;
   s.threads = o.threads;
   if (o.tendon_force >= 0) s.equilibrium.tendon_force = o.tendon_force;

@@ -15,6 +15,7 @@
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
 #include "lib/model/hand_model.hpp"
+#include "lib/pool/pool.hpp"
 #include "tools/eigenhand/install_paths.hpp"
 
 namespace eigenhand::cli {
@@ -132,6 +133,14 @@ model::HandModel load_hand(const std::string& path, const std::map<std::string, 
   model::HandModel m = model::load_design(path, overrides, design_settings(package_path));
   for (const auto& w : m.warnings) std::cerr << "warning: " << w << "\n";
   return m;
+}
+
+pool::Pool load_command_pool(const std::string& path, const model::HandModel& m, bool no_geometry_check) {
+  pool::PoolLoadOptions load;
+  load.check_geometry = !no_geometry_check;
+  pool::Pool p = pool::load_pool(path, m, load);
+  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
+  return p;
 }
 
 std::string object_name(const std::string& mesh_path) { return std::filesystem::path(mesh_path).stem().string(); }

@@ -16,6 +16,9 @@ namespace eigenhand::model {
 struct HandModel;
 struct DesignSettings;
 }
+namespace eigenhand::pool {
+struct Pool;
+}
 
 namespace eigenhand::cli {
 
@@ -59,6 +62,11 @@ model::DesignSettings design_settings(const std::vector<std::string>& package_pa
 // on stderr ("warning: FILE:LINE: ..."); they stay in m.warnings for JSON.
 model::HandModel load_hand(const std::string& path, const std::map<std::string, double>& overrides = {},
                            const std::vector<std::string>& package_path = {});
+
+// pool::load_pool for design m, with the contact geometry check unless
+// no_geometry_check, printing the pool's warnings on stderr ("warning:
+// FILE:LINE: ..."); they stay in the pool's warnings for JSON.
+pool::Pool load_command_pool(const std::string& path, const model::HandModel& m, bool no_geometry_check);
 
 // An object's name in reports: its mesh file's name without the extension.
 std::string object_name(const std::string& mesh_path);

@@ -42,10 +42,7 @@ int run_quality(const QualityOptions& o) {
   plan.file("--json", o.json);
   plan.file("--csv", o.csv);
   plan.file("--output", o.output);
-  pool::PoolLoadOptions load;
-  load.check_geometry = !o.no_geometry_check;
-  const pool::Pool p = pool::load_pool(o.pool, m, load);
-  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
+  const pool::Pool p = load_command_pool(o.pool, m, o.no_geometry_check);
   const std::vector<quality::GwsQuality> q = quality::pool_quality(m, p);
 
   quality::QualityReportContext ctx{m.name, m.design_file, o.pool};

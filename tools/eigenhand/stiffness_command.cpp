@@ -49,10 +49,7 @@ int run_stiffness(const StiffnessOptions& o) {
   plan.input("--pool", o.pool);
   plan.file("--json", o.json);
   plan.file("--csv", o.csv);
-  pool::PoolLoadOptions load;
-  load.check_geometry = !o.no_geometry_check;
-  pool::Pool p = pool::load_pool(o.pool, m, load);
-  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
+  pool::Pool p = load_command_pool(o.pool, m, o.no_geometry_check);
   if (!o.grasp.empty()) {
     std::vector<pool::Grasp> keep;
     for (const auto& g : p.grasps)

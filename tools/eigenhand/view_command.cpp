@@ -72,10 +72,7 @@ std::string pool_scene_json(const ViewOptions& o, io::OutputPlan& plan) {
   plan_design_inputs(plan, o.design, m);
   plan.input("--pool", o.pool);
   plan.file("-o", o.out);
-  pool::PoolLoadOptions load;
-  load.check_geometry = !o.no_geometry_check;
-  const pool::Pool p = pool::load_pool(o.pool, m, load);
-  for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
+  const pool::Pool p = load_command_pool(o.pool, m, o.no_geometry_check);
   const std::vector<std::size_t> chosen = chosen_grasps(p, o.grasp);
   render::PoolSceneSettings s;
   s.equilibrium = equilibrium_settings(o);
