@@ -115,10 +115,12 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   s.floor.tail(m).setConstant(0.5);
   if (!q.K.compute(s.K, s.floor)) return void(a.ok = false);
   a.raised += q.K.raised();
-  s.W.setZero(k, P_);
-  s.W.bottomRows(m) = Bj(b, q);
-  q.K.solve_l_in_place(s.W);
-  a.S.noalias() += s.W.transpose() * s.W;
+  if (P_ > 0) {  // no shared parameters: no Schur term (and no block of an empty matrix)
+    s.W.setZero(k, P_);
+    s.W.bottomRows(m) = Bj(b, q);
+    q.K.solve_l_in_place(s.W);
+    a.S.noalias() += s.W.transpose() * s.W;
+  }
   // Affine scaling: complementarity right-hand side -x z, so h = Rx + (-x z) / x = Rx - z.
   s.h = s.Rx - q.z;
   q.t_aff = q.rho;
