@@ -3,6 +3,7 @@
 // made of (lib/render/pool_scene), whose grasps follow --grasp's order and analyze's verdicts.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -84,7 +85,9 @@ TEST(ViewPage, ShippedTemplateMakesOnePage) {
   std::filesystem::path three;
   try {
     three = render::find_three_dir(render::default_three_dirs());
-  } catch (const std::runtime_error&) {
+  } catch (const std::runtime_error& e) {
+    // tools/setup.sh installs libjs-three, so CI must have it; elsewhere a missing package is a skip.
+    if (std::getenv("CI")) FAIL() << e.what();
     GTEST_SKIP() << "libjs-three is not installed";
   }
   const std::string scene = test::read_text(test::data("tests/view/fixtures/two_grasps.json"));
