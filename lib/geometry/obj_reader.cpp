@@ -9,40 +9,14 @@
 #include <sstream>
 #include <string_view>
 
+#include "lib/geometry/mesh_text.hpp"
 #include "lib/io/input_error.hpp"
 
 namespace eigenhand::geometry {
 namespace {
 
-// A token as it can be shown in a message: at most 24 characters, bytes
-// outside printable ASCII as \xNN.
-std::string shown(std::string_view s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size() && i < 24; ++i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    }
-  }
-  if (s.size() > 24) out += "...";
-  return out;
-}
-
-std::vector<std::string_view> split_words(std::string_view line) {
-  std::vector<std::string_view> words;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    const std::size_t j = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > j) words.push_back(line.substr(j, i - j));
-  }
-  return words;
-}
+using mesh_text::shown;
+std::vector<std::string_view> split_words(std::string_view line) { return mesh_text::split_words(line, " \t"); }
 
 class Reader {
  public:

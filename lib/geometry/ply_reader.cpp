@@ -12,43 +12,16 @@
 #include <sstream>
 #include <string_view>
 
+#include "lib/geometry/mesh_text.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/number_format.hpp"
 
 namespace eigenhand::geometry {
 namespace {
 
-// A token as it can be shown in a message: at most 24 characters, bytes
-// outside printable ASCII as \xNN.
-std::string shown(std::string_view s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size() && i < 24; ++i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    }
-  }
-  if (s.size() > 24) out += "...";
-  return out;
-}
-
+using mesh_text::shown;
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-std::vector<std::string_view> split_words(std::string_view line) {
-  std::vector<std::string_view> words;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_blank(line[i])) ++i;
-    const std::size_t j = i;
-    while (i < line.size() && !is_blank(line[i])) ++i;
-    if (i > j) words.push_back(line.substr(j, i - j));
-  }
-  return words;
-}
+std::vector<std::string_view> split_words(std::string_view line) { return mesh_text::split_words(line, " \t\r"); }
 
 enum class Type : std::uint8_t { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
 

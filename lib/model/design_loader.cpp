@@ -10,6 +10,7 @@
 #include <functional>
 #include <set>
 
+#include "lib/model/urdf_pose.hpp"
 #include "lib/io/number_format.hpp"
 #include "lib/io/strict_yaml.hpp"
 #include "lib/io/xml_text.hpp"
@@ -70,13 +71,6 @@ std::string resolve_design_file(const std::string& path) {
 }
 
 namespace {
-
-Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
-  return t;
-}
 
 // A <mimic> joint follows its master, q = multiplier q_master + offset. The
 // master must be a moving joint that mimics none (no chains). The mimic

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <utility>
 
+#include "lib/model/urdf_pose.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/xml_text.hpp"
 #include "lib/model/package_path.hpp"
@@ -21,14 +22,6 @@ using geometry::Mesh;
 using geometry::Tessellation;
 
 namespace {
-
-Eigen::Isometry3d to_isometry(const urdf::Pose &p) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() << p.position.x, p.position.y, p.position.z;
-  T.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
-  return T;
-}
 
 Mesh shape_mesh(const urdf::Geometry &g, const std::string &urdf_file, const std::vector<std::string> &package_path,
                 const std::string &link, const Tessellation &tess) {

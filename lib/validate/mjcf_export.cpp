@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "lib/model/urdf_pose.hpp"
 #include "lib/model/link_shapes.hpp"
 #include "lib/io/atomic_file.hpp"
 #include "lib/io/output_plan.hpp"
@@ -62,14 +63,6 @@ std::string file_safe(const std::string& s) {
   std::string o;
   for (char c : s) o += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
   return o;
-}
-
-Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() << p.position.x, p.position.y, p.position.z;
-  T.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
-  return T;
 }
 
 struct Writer {
@@ -126,7 +119,7 @@ struct Writer {
     } else {
       for (const auto& c : cs) {
         if (!c || !c->geometry) continue;
-        const Eigen::Isometry3d T = to_isometry(c->origin);
+        const Eigen::Isometry3d T = model::to_isometry(c->origin);
         body << indent << "<geom class=\"hand\" name=\"" << esc(name + "/" + std::to_string(count++)) << "\" ";
         switch (c->geometry->type) {
           case urdf::Geometry::BOX: {
