@@ -94,6 +94,49 @@ bool better(const Row& a, const Row& b) {
   return a.q.start.index < b.q.start.index;
 }
 
+// The order of #GA: by the analysis as above, or with --rank-by stiffness
+// the stable ones by their stiffness first (sim::ranks_before: larger first,
+// then epsilon, then pose order).
+bool ranked_before(const Row& a, const Row& b, sim::RankBy by) {
+  const bool sa = sim::is_stable(a.q.closing.status), sb = sim::is_stable(b.q.closing.status);
+  if (by == sim::RankBy::stiffness && sa && sb)
+    return sim::ranks_before(by, a.q.closing.epsilon, a.stiffness, a.q.start.index, b.q.closing.epsilon, b.stiffness,
+                             b.q.start.index);
+  return better(a, b);
+}
+
+// The median of the finite values (NaN when there are none).
+double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// #GA of one object chosen by one measure: how many, how many held in
+// MuJoCo, and the medians of both measures among them.
+struct Ranked {
+  int n = 0, held_six = 0, held_lift = 0;
+  double epsilon = 0, stiffness = 0;  // medians
+};
+Ranked ranked_top(std::vector<const Row*> g, sim::RankBy by, int top) {
+  std::sort(g.begin(), g.end(), [by](const Row* a, const Row* b) { return ranked_before(*a, *b, by); });
+  Ranked r;
+  std::vector<double> eps, stiff;
+  for (const Row* row : g) {
+    if (r.n >= top || !sim::is_stable(row->q.closing.status)) break;
+    ++r.n;
+    r.held_six += row->r.held;
+    r.held_lift += held_lift(row->r);
+    eps.push_back(row->q.closing.epsilon);
+    stiff.push_back(row->stiffness);
+  }
+  r.epsilon = median(eps);
+  r.stiffness = median(stiff);
+  return r;
+}
+
 }  // namespace
 
 namespace {
@@ -133,6 +176,7 @@ struct Report {
   char line[400];
   nlohmann::ordered_json per_object;  // the table's numbers, for --json
   nlohmann::ordered_json lift_by_margin = nlohmann::ordered_json::array();
+  nlohmann::ordered_json ranking;  // per object: #GA by epsilon and by stiffness, for --json
   // Sums over the objects of the analysis rows, for their mean.
   double sum_g = 0, sum_ga = 0, sum_gl = 0, sum_gal = 0, sum_ams = 0, sum_qms = 0, sum_mms = 0;
   int objects_with_ga = 0;
@@ -142,6 +186,7 @@ struct Report {
   void analysis_mean();
   void confusion_table(const Confusion& confusion);
   void summary(const char* what, const char* which, int a, int b, int c, int d);
+  void ranking_section();
   void loaded_section();
   void loaded_row(const std::string& name, std::array<int, 4>& c6, std::array<int, 4>& cl, double& sum_l6, double& sum_ll,
                   int& with_l6, int& with_ll);
@@ -159,7 +204,8 @@ void Report::header() {
     << " mm/s) under gravity, " << num(o.rollout.hold_time) << " s;\n"
     << "  all six: along each of +-x, +-y, +-z of the hand's frame in turn; lift: along +z (out of the palm).\n";
   t << "#G: candidates that touched the object; %G: held in MuJoCo among them; #GA: best by quasistatic analysis\n"
-       "(stable ones, ordered by final unbalance then epsilon, at most "
+    << (o.rank_by == sim::RankBy::stiffness ? "(stable ones, ordered by stiffness then epsilon, at most "
+                                            : "(stable ones, ordered by final unbalance then epsilon, at most ")
     << o.top << "); %GA: held among them. Times: per touched candidate, mean, one thread's wall time: the\n"
        "approach (where both methods start), the quasistatic closing and analysis from there, the MuJoCo rollout\n"
        "from there; ratio: MuJoCo over analysis.\n";
@@ -186,7 +232,7 @@ void Report::analysis_row(const std::string& name, Confusion& confusion) {
     ++c[r->r.held ? 0 : 1];
     ++c[held_lift(r->r) ? 2 : 3];
   }
-  std::sort(g.begin(), g.end(), [](const Row* a, const Row* b) { return better(*a, *b); });
+  std::sort(g.begin(), g.end(), [this](const Row* a, const Row* b) { return ranked_before(*a, *b, o.rank_by); });
   int ga = 0, ga_held = 0, ga_lift = 0;
   for (Row* r : g) {
     if (ga >= o.top || !sim::is_stable(r->q.closing.status)) break;
@@ -262,6 +308,37 @@ void Report::summary(const char* what, const char* which, int a, int b, int c, i
                 "%s: of the %s, %d held and %d not (%.0f%%); of the others, %d held and %d not (%.0f%%)\n", what, which,
                 a, b, a + b ? 100.0 * a / (a + b) : 0.0, c, d, c + d ? 100.0 * c / (c + d) : 0.0);
   t << line;
+}
+
+// #GA by each measure side by side, whichever --rank-by chose: how many of
+// each held in MuJoCo, and both measures' medians among them.
+void Report::ranking_section() {
+  t << "\n#GA by epsilon and by stiffness (the smallest eigenvalue of the grasp stiffness K in the metric (f, tau/rho)\n"
+       "per (v, rho w), N/m, about the final QP: contacts 1000 N/m, tendon at constant tension; medians over the #GA):\n";
+  t << "          ------------ by epsilon ------------------   ------------ by stiffness ----------------\n";
+  t << "object     #GA  %GA six %GA lift  epsilon  stiffness     #GA  %GA six %GA lift  epsilon  stiffness\n";
+  for (const std::string& name : names) {
+    std::vector<const Row*> g;
+    for (const Row& r : rows)
+      if (r.object == name && r.touched) g.push_back(&r);
+    const Ranked e = ranked_top(g, sim::RankBy::epsilon, o.top), k = ranked_top(g, sim::RankBy::stiffness, o.top);
+    auto pct = [](int a, int b) { return b ? 100.0 * a / b : 0.0; };
+    std::snprintf(line, sizeof line, "%-9s %4d %7.0f%% %7.0f%% %8.4g %10.4g   %5d %7.0f%% %7.0f%% %8.4g %10.4g\n",
+                  name.c_str(), e.n, pct(e.held_six, e.n), pct(e.held_lift, e.n), e.epsilon, e.stiffness, k.n,
+                  pct(k.held_six, k.n), pct(k.held_lift, k.n), k.epsilon, k.stiffness);
+    t << line;
+    auto jr = [](const Ranked& r) {
+      nlohmann::ordered_json j;
+      j["top"] = r.n;
+      j["top_held_six"] = r.held_six;
+      j["top_held_lift"] = r.held_lift;
+      j["median_epsilon"] = std::isfinite(r.epsilon) ? nlohmann::ordered_json(r.epsilon) : nlohmann::ordered_json();
+      j["median_stiffness"] = std::isfinite(r.stiffness) ? nlohmann::ordered_json(r.stiffness) : nlohmann::ordered_json();
+      return j;
+    };
+    ranking[name]["epsilon"] = jr(e);
+    ranking[name]["stiffness"] = jr(k);
+  }
 }
 
 // The same with the weight in the analysis: the final QP of every stable
@@ -366,7 +443,7 @@ std::string Report::csv() const {
          "loaded_lift_unbalance,loaded_lift_margin,lift_capacity,top_loaded_six,top_loaded_lift,mujoco,held,"
          "held_lift,directions_held,held_directions,contacts,contact_normal_force,release_displacement,max_displacement,"
          "max_drift_velocity,"
-      << (o.timings ? "mujoco_seconds," : "") << "object_pose\n";
+      << (o.timings ? "mujoco_seconds," : "") << "object_pose,stiffness\n";
   for (const Row& r : rows) {
     double maxd = 0, maxv = 0;
     std::string dirs;
@@ -390,7 +467,7 @@ std::string Report::csv() const {
         << "," << (r.touched ? num(r.r.contact_normal_force) : "") << ","
         << (r.touched ? num(r.r.release_displacement) : "") << "," << (r.touched ? num(maxd) : "") << ","
         << (r.touched ? num(maxv) : "") << "," << (o.timings ? (r.touched ? num(r.r.seconds) : "") + "," : "") << "\""
-        << io::pose_text(r.q.object_pose) << "\"\n";
+        << io::pose_text(r.q.object_pose) << "\"," << (std::isnan(r.stiffness) ? "" : num(r.stiffness)) << "\n";
   }
 
   return csv.str();
@@ -411,8 +488,10 @@ std::string Report::json() const {
       j["objects"][name]["quasistatic_seconds"] = qs_time.at(name);
       j["objects"][name]["mujoco_seconds"] = mj_time.at(name);
     }
+    j["objects"][name]["ranking"] = ranking.at(name);
   }
   j["lift_by_margin"] = lift_by_margin;
+  j["rank_by"] = sim::to_string(o.rank_by);
   if (o.timings) j["table"] = t.str();  // the text holds the times
   return io::shortest_json_numbers(j.dump(2)) + "\n";
 }
@@ -426,6 +505,7 @@ TableReport report_table(ValidationTable& table, const TableReportOptions& o) {
   for (const std::string& name : r.names) r.analysis_row(name, confusion);
   r.analysis_mean();
   r.confusion_table(confusion);
+  r.ranking_section();
   r.loaded_section();
   r.lift_by_margin_line();
   return {r.t.str(), r.csv(), r.json()};

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "lib/sim/candidates_report.hpp"
 #include "lib/validate/mujoco_rollout.hpp"
 #include "lib/validate/validation_table.hpp"
 
@@ -16,6 +17,7 @@ struct TableReportOptions {
   std::string design;
   int count = 0;        // candidates per object
   int top = 10;         // #GA: best candidates by analysis
+  sim::RankBy rank_by = sim::RankBy::epsilon;  // how #GA's stable candidates are ordered
   double density = 500;  // kg/m^3
   bool timings = false;  // measured times in the CSV and JSON too
   RolloutSettings rollout;

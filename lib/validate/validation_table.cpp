@@ -9,6 +9,7 @@
 
 #include "lib/geometry/collision.hpp"
 #include "lib/model/link_shapes.hpp"
+#include "lib/sim/candidates_report.hpp"
 #include "lib/parallel/parallel_for.hpp"
 #include "lib/validate/convex_decomposition.hpp"
 #include "lib/validate/weight_loads.hpp"
@@ -93,6 +94,7 @@ ValidationTable run_table(const model::HandModel& m, const std::vector<TableObje
       row.touched = sim::touched(rs[i]);
       row.approach_seconds = approaches[i].seconds;
       row.q = std::move(rs[i]);
+      row.stiffness = sim::candidate_stiffness(m, so.closing.friction_edges, object.name, row.q);
       out.rows.push_back(std::move(row));
     }
     std::vector<std::size_t> work;

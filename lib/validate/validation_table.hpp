@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ struct TableRow {
   double approach_seconds = 0;
   bool touched = false;
   RolloutResult r;  // touched rows only
+  // The stiffness quality of the final QP (sim::candidate_stiffness: the
+  // smallest eigenvalue of K in the scaled metric, N/m); NaN unless stable.
+  double stiffness = std::numeric_limits<double>::quiet_NaN();
   // Set by the reporter's rankings: among the best by analysis, and by the
   // loaded analysis along all six directions and along +z.
   bool top = false;

@@ -28,6 +28,8 @@ struct CandidatesOptions {
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   double margin = 0.01;
   std::vector<double> approach, closing_axis;
+  std::string rank_by;  // empty: no ranking (every touched candidate, pose order)
+  int top = 0;          // 0: every stable candidate of a ranked pool
   bool quiet = false, force = false;
 };
 
@@ -56,6 +58,9 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
   req.object_files = o.objects;
   req.object = object_mesh_options(o.common.allow_open_mesh, o.common.units.metres());
   req.command = command;
+  if (o.rank_by == "stiffness") req.rank_by = sim::RankBy::stiffness;
+  else if (o.rank_by == "epsilon") req.rank_by = sim::RankBy::epsilon;
+  req.top = o.top;
   sim::CandidateSettings& s = req.settings;
   s.count = o.count;
   s.threads = o.threads;
@@ -75,7 +80,8 @@ int run_candidates(const CandidatesOptions& o, const std::string& command) {
     for (const sim::ObjectCandidates& c : out.objects) {
       const std::string path = one ? o.output : (fs::path(o.output) / (m.name + "-" + c.name + ".yaml")).string();
       if (c.pool_text.empty())
-        std::cerr << "candidates: no candidate touched " << c.file << "; no pool written for it\n";
+        std::cerr << "candidates: no candidate " << (req.rank_by || req.top > 0 ? "closed stable on " : "touched ")
+                  << c.file << "; no pool written for it\n";
       else
         pools.emplace_back(path, c.pool_text);
     }
@@ -103,6 +109,11 @@ Runner add_candidates_command(CLI::App& app) {
       "actuator force, GWS epsilon pruning). Writes the touched candidates as an eigenhand-pool/1 pool (-o) with\n"
       "each grasp's outcome as a comment, every candidate to CSV (default: POOL with .candidates.csv), and prints\n"
       "a per-object table: #G candidates that touched the object, %G the fraction of them stable, and the time.\n"
+      "--rank-by epsilon|stiffness (or --top N, by epsilon unless --rank-by says otherwise): each pool holds only the\n"
+      "stable candidates, best first by GWS epsilon or by stiffness (the smallest eigenvalue of the grasp stiffness K\n"
+      "in the metric (f, tau/rho) per (v, rho w), N/m; contacts 1000 N/m, tendon at constant tension; ties by epsilon,\n"
+      "then pose order), at most N of them with --top, each comment naming its rank and stiffness; the table names\n"
+      "each object's best. The CSV lists every candidate either way (its columns epsilon and stiffness).\n"
       "Outcomes: stable, unbalanced, slip, closing_slip, closing_unbalanced, low_epsilon, no_contact, miss, ...\n"
       "Deterministic: identical files for any thread count. Exit 0, or 2 on bad input (nothing written).");
   add_closing_flags(app, o->common);
@@ -116,6 +127,10 @@ Runner add_candidates_command(CLI::App& app) {
   app.add_option("--closing-axis", o->closing_axis, "hand-frame axis along which fingers oppose (default: inferred)")
       ->check(finite_in(-1e3, 1e3, ""))
       ->expected(3);
+  app.add_option("--rank-by", o->rank_by, "rank each object's stable candidates in its pool by epsilon or stiffness, best first")
+      ->check(CLI::IsMember({"epsilon", "stiffness"}));
+  app.add_option("--top", o->top, "keep the N best stable candidates in each pool (ranked by --rank-by, default epsilon)")
+      ->check(finite_in(1, 1e6, ""));
   app.add_flag("--force", o->force, "write into an existing -o folder that holds other files (only the files written are replaced)");
   app.add_flag("--quiet,-q", o->quiet, "no table, no progress");
   return [o] {
@@ -126,6 +141,8 @@ Runner add_candidates_command(CLI::App& app) {
     for (const auto& x : o->common.package_path) command += " --package-path " + x;
     if (!o->common.units.units.empty()) command += " --mesh-units " + o->common.units.units;
     if (o->common.units.scale > 0) command += " --mesh-scale " + num(o->common.units.scale);
+    if (!o->rank_by.empty()) command += " --rank-by " + o->rank_by;
+    if (o->top > 0) command += " --top " + std::to_string(o->top);
     if (!o->output.empty()) command += " -o " + o->output;
     return run_candidates(*o, command);
   };

@@ -29,6 +29,7 @@ struct ValidateOptions {
   std::vector<std::string> objects;
   std::vector<double> position, rpy;
   int candidate = -1, count = 400, top = 10;
+  std::string rank_by = "epsilon";  // --table: the order of #GA
   double density = 500.0;
   validate::RolloutSettings rollout;
   double timestep = validate::MjcfSettings{}.timestep;
@@ -136,6 +137,7 @@ int run_table(const ValidateOptions& o) {
   ro.design = m.name;
   ro.count = o.count;
   ro.top = o.top;
+  ro.rank_by = o.rank_by == "stiffness" ? sim::RankBy::stiffness : sim::RankBy::epsilon;
   ro.density = o.density;
   ro.timings = o.timings;
   ro.rollout = o.rollout;
@@ -164,7 +166,8 @@ Runner add_validate_command(CLI::App& app) {
       "held if it stays within --position-tolerance and --angle-tolerance every time. Deterministic (fixed step,\n"
       "one thread per rollout). One grasp: --object with --position/--rpy or --candidate K -n N. --table: every\n"
       "candidate of the objects (default the five test objects), the thesis' Table 6.1 and a confusion table;\n"
-      "--csv writes one row per candidate.");
+      "--csv writes one row per candidate (its last column, stiffness: the smallest eigenvalue of the grasp stiffness\n"
+      "K in the metric (f, tau/rho) per (v, rho w), N/m, beside epsilon; --rank-by stiffness orders #GA by it).");
   add_closing_flags(app, o->common);
   app.add_option("--object", o->objects, "object mesh (repeatable with --table; default cylinder, or the five)");
   app.add_option("--position", o->position, "object position in the hand's base frame, x y z (m)")->check(finite_in(-10, 10, "m"))->expected(3);
@@ -175,6 +178,10 @@ Runner add_validate_command(CLI::App& app) {
   app.add_flag("--table", o->table, "every candidate of the objects: Table 6.1 and a confusion table");
   app.add_option("--top", o->top, "#GA: best candidates by analysis tested (stable ones, at most this many)")
       ->check(finite_in(1, 1e6, ""))
+      ->capture_default_str();
+  app.add_option("--rank-by", o->rank_by,
+                 "--table: order #GA's stable candidates by epsilon (GWS quality) or stiffness (smallest eigenvalue of K, N/m)")
+      ->check(CLI::IsMember({"epsilon", "stiffness"}))
       ->capture_default_str();
   app.add_option("--threads", o->threads, "rollouts (and closings) in parallel with --table")->check(finite_in(1, 1024, ""))->capture_default_str();
   auto& r = o->rollout;
