@@ -48,7 +48,32 @@ std::string csv_field(const std::string& s) {
 
 const char* kAxes[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
 
+std::string setting(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
 }  // namespace
+
+StiffnessReportContext stiffness_report_context(const std::string& design_name, const std::string& design_file,
+                                                const std::string& pool_file, const ContactStiffnessSettings& contact,
+                                                const StiffnessSettings& stiffness,
+                                                const std::optional<double>& tendon_force) {
+  StiffnessReportContext c;
+  c.design_name = design_name;
+  c.design_file = design_file;
+  c.pool_file = pool_file;
+  const bool model = contact.source == ContactStiffnessSettings::Source::soft_model;
+  c.contact_stiffness = (model ? std::string("from each contact's soft_model at its equilibrium load")
+                               : "k_n = " + setting(contact.normal) + " N/m") +
+                        ", k_t = " + setting(contact.tangential_ratio) + " k_n, k_r = k_t e_z^2" +
+                        (stiffness.geometric_terms ? "" : ", no geometric terms");
+  c.tendon = (stiffness.tendon == TendonModel::locked ? "locked, " + setting(stiffness.tendon_stiffness) + " N/m"
+                                                      : std::string("constant tension")) +
+             (tendon_force ? ", equilibrium at " + setting(*tendon_force) + " N" : ", equilibrium tensions free");
+  return c;
+}
 
 std::string render_stiffness_table(const StiffnessReportContext& c, const pool::Pool& p,
                                    const std::vector<GraspStiffnessResult>& r) {

@@ -32,12 +32,6 @@ struct StiffnessOptions {
   bool no_geometry_check = false;
 };
 
-std::string stiffness_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
 int run_stiffness(const StiffnessOptions& o) {
   if (o.tendon == "locked" && o.tendon_stiffness <= 0)
     throw std::invalid_argument("--tendon locked needs --tendon-stiffness N/m (the tendon's stiffness, > 0)");
@@ -71,16 +65,9 @@ int run_stiffness(const StiffnessOptions& o) {
   s.stiffness.geometric_terms = !o.no_geometric_terms;
   const std::vector<stiffness::GraspStiffnessResult> r = stiffness::pool_stiffness(m, p, s);
 
-  stiffness::StiffnessReportContext ctx;
-  ctx.design_name = m.name;
-  ctx.design_file = m.design_file;
-  ctx.pool_file = o.pool;
-  ctx.contact_stiffness = (o.contact_model_stiffness ? std::string("from each contact's soft_model at its equilibrium load")
-                                                     : "k_n = " + stiffness_number(o.contact_stiffness) + " N/m") +
-                          ", k_t = " + stiffness_number(o.tangential_ratio) + " k_n, k_r = k_t e_z^2" +
-                          (o.no_geometric_terms ? ", no geometric terms" : "");
-  ctx.tendon = (o.tendon == "locked" ? "locked, " + stiffness_number(o.tendon_stiffness) + " N/m" : std::string("constant tension")) +
-               (force >= 0 ? ", equilibrium at " + stiffness_number(force) + " N" : ", equilibrium tensions free");
+  const stiffness::StiffnessReportContext ctx = stiffness::stiffness_report_context(
+      m.name, m.design_file, o.pool, s.contact, s.stiffness,
+      force >= 0 ? std::optional<double>(force) : std::optional<double>());
   const std::string json = o.json.empty() ? "" : stiffness::render_stiffness_json(ctx, p, r);
   const std::string csv = o.csv.empty() ? "" : stiffness::render_stiffness_csv(p, r);
   if (!o.json.empty()) plan.put(o.json, json);
