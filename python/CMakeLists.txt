@@ -16,13 +16,14 @@ pybind11_add_module(_eigenhand MODULE NO_EXTRAS
   src/bind_quality.cpp
   src/bind_contact.cpp
   src/bind_design.cpp
+  src/bind_stiffness.cpp
   src/bind_sim.cpp
   src/bind_sweep.cpp
   src/bind_planner.cpp
   src/bind_validate.cpp
 )
 target_include_directories(_eigenhand PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(_eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep
+target_link_libraries(_eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_stiffness eigenhand_sim eigenhand_sweep
   eigenhand_planner eigenhand_validate eigenhand_geometry eigenhand_pool eigenhand_io)
 set_target_properties(_eigenhand PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EIGENHAND_PYTHON_PACKAGE_DIR})
 

@@ -21,6 +21,7 @@ from ._eigenhand import (
     Pool,
     QualityResult,
     SoftFingerResult,
+    StiffnessResult,
     SweepResult,
     analyze,
     candidates,
@@ -31,6 +32,7 @@ from ._eigenhand import (
     quality,
     simulate,
     soft_finger,
+    stiffness,
     sweep,
 )
 from . import _eigenhand
@@ -47,6 +49,7 @@ __all__ = [
     "Pool",
     "QualityResult",
     "SoftFingerResult",
+    "StiffnessResult",
     "SweepResult",
     "analyze",
     "candidates",
@@ -58,6 +61,7 @@ __all__ = [
     "quality",
     "simulate",
     "soft_finger",
+    "stiffness",
     "sweep",
 ]
 

@@ -159,11 +159,47 @@ class CandidatesResult:
     epsilon: _FloatArray
     actuation: _FloatArray
     advance: _FloatArray
+    stiffness: _FloatArray
     touched: int
     stable: int
+    def ranking(self, by: str = "epsilon") -> List[int]: ...
     def __len__(self) -> int: ...
     def __getitem__(self, index: int) -> Closing: ...
     def to_pool(self) -> Pool: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+# (axes (6, n), semi_axes (n,)) of a manipulability ellipsoid.
+_Ellipsoid = Tuple[_FloatArray, _FloatArray]
+
+class StiffnessResult:
+    ids: List[str]
+    status: List[str]
+    analysed: List[bool]
+    rho: _FloatArray
+    K: _FloatArray
+    compliance: _FloatArray
+    eigenvalues: _FloatArray
+    eigenvectors: _FloatArray
+    rank: _IntArray
+    hand_rank: _IntArray
+    min_eigenvalue: _FloatArray
+    asymmetry: _FloatArray
+    slip_plus: _FloatArray
+    slip_minus: _FloatArray
+    slip: _FloatArray
+    internal_dimension: _IntArray
+    internal_forces: List[Optional[_FloatArray]]
+    rigid_body_motions: List[Optional[_FloatArray]]
+    motion_per_input: List[Optional[_FloatArray]]
+    wrench_per_input: List[Optional[_FloatArray]]
+    force_per_input: List[Optional[_FloatArray]]
+    kinematic_manipulability: List[Optional[_Ellipsoid]]
+    force_manipulability: List[Optional[_Ellipsoid]]
+    contact_stiffness: List[Optional[_FloatArray]]
+    def __len__(self) -> int: ...
+    def to_json(self) -> str: ...
+    def to_csv(self) -> str: ...
+    def to_table(self) -> str: ...
     def to_dict(self) -> Dict[str, Any]: ...
 
 class SweepResult:
@@ -207,6 +243,10 @@ def load_pool(path: _PathLike, design: Design, geometry_check: bool = True) -> P
 def analyze(design: Design, pool: Pool, tendon_force: Optional[float] = None, backend: str = "active_set",
             threads: Optional[int] = None) -> AnalysisResult: ...
 def quality(design: Design, pool: Pool, threshold: float = 0.05) -> QualityResult: ...
+def stiffness(design: Design, pool: Pool, contact_stiffness: Optional[float] = None, contact_model_stiffness: bool = False,
+              tangential_ratio: float = 1.0, tendon: str = "constant", tendon_stiffness: Optional[float] = None,
+              tendon_force: Optional[float] = None, geometric_terms: bool = True, grasp: Optional[str] = None,
+              threads: Optional[int] = None) -> StiffnessResult: ...
 def soft_finger(model: str, load: float, friction: float, finger_radii: Tuple[float, float],
                 object_radii: Tuple[float, float], angle: float = 0.0, depth: Optional[float] = None,
                 modulus: Optional[float] = None, finger_modulus: Optional[float] = None,

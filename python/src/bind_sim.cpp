@@ -8,6 +8,7 @@
 
 #include "lib/model/link_shapes.hpp"
 #include "lib/sim/candidates.hpp"
+#include "lib/sim/candidates_report.hpp"
 #include "lib/sim/closing.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/convert.hpp"
@@ -205,6 +206,22 @@ void bind_sim(py::module_& m) {
       .def_property_readonly("advance", [](const Candidates& c) {
         return per_candidate(c, [](const sim::CandidateResult& r) { return r.advance; });
       }, "(n,) float64, m")
+      .def_property_readonly("stiffness", [](const Candidates& c) {
+        return per_candidate(c, [&c](const sim::CandidateResult& r) {
+          return sim::candidate_stiffness(*c.design, c.friction_edges, c.object, r);
+        });
+      }, "(n,) float64, N/m: the smallest eigenvalue of the grasp stiffness K in the metric (f, tau/rho) per (v, rho w)\n"
+         "about the final QP (contacts 1000 N/m, tendon at constant tension), the CSV's column; NaN unless that QP is stable")
+      .def("ranking", [](const Candidates& c, const std::string& by) {
+        if (by != "epsilon" && by != "stiffness")
+          throw std::invalid_argument("by: expected epsilon or stiffness, got '" + by + "'");
+        std::vector<double> k;
+        for (const auto& r : c.r) k.push_back(sim::candidate_stiffness(*c.design, c.friction_edges, c.object, r));
+        const auto order = sim::rank_candidates(c.r, k, by == "stiffness" ? sim::RankBy::stiffness : sim::RankBy::epsilon);
+        return std::vector<std::size_t>(order.begin(), order.end());
+      }, py::arg("by") = "epsilon",
+         "indices of the stable candidates, best first by epsilon or stiffness (larger first; ties by epsilon, then\n"
+         "pose order): the order of `eigenhand candidates --rank-by` in its pools")
       .def_property_readonly("touched", [](const Candidates& c) {
         int n = 0;
         for (const auto& r : c.r) n += sim::touched(r);

@@ -13,6 +13,7 @@ void bind_analysis(pybind11::module_& m);
 void bind_quality(pybind11::module_& m);
 void bind_contact(pybind11::module_& m);
 void bind_design(pybind11::module_& m);
+void bind_stiffness(pybind11::module_& m);
 void bind_sim(pybind11::module_& m);
 void bind_sweep(pybind11::module_& m);
 void bind_planner(pybind11::module_& m);

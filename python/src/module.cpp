@@ -33,6 +33,7 @@ PYBIND11_MODULE(_eigenhand, m) {
   eigenhand::python::bind_quality(m);
   eigenhand::python::bind_contact(m);
   eigenhand::python::bind_design(m);
+  eigenhand::python::bind_stiffness(m);
   eigenhand::python::bind_sim(m);
   eigenhand::python::bind_sweep(m);
   eigenhand::python::bind_planner(m);
