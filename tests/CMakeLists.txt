@@ -126,7 +126,7 @@ eigenhand_test(test_sim sim/test_closing.cpp sim/test_closing_data.cpp sim/test_
 eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
 # The commands' library pipelines (simulate, candidates, sweep, planar pools, plan, validate): what each
 # returns against what the CLI writes for the same input, values known without the code, and bad input.
-eigenhand_test(test_pipelines sim/test_sim_pipelines.cpp sweep/test_sweep_pipeline.cpp pool/test_planar_pool_pipeline.cpp
+eigenhand_test(test_pipelines sim/test_sim_pipelines.cpp sim/test_candidate_ranking.cpp sweep/test_sweep_pipeline.cpp pool/test_planar_pool_pipeline.cpp
   planner/test_plan_pipeline.cpp validate/test_single_validation.cpp
   LIBS eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate nlohmann_json::nlohmann_json)
 target_compile_definitions(test_pipelines PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
@@ -157,7 +157,7 @@ eigenhand_test(test_planner_cli planner/test_planner_cli.cpp LIBS eigenhand_plan
 target_compile_definitions(test_planner_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_planner_cli eigenhand)
 # Dynamic validation in MuJoCo: MJCF export, rest postures and tendon torques against the model, rollouts.
-eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp validate/test_validation_table.cpp LIBS eigenhand_validate)
+eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp validate/test_validation_table.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)
 eigenhand_test(test_validate_cli validate/test_validate_cli.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)
 target_compile_definitions(test_validate_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_validate_cli eigenhand)
