@@ -268,4 +268,9 @@ TEST_F(BadClosingInput, Candidates) {
   expect_refused("candidates" + cylinder + " --set torque_ratio=inf" + o, "--set torque_ratio=inf: the value is not a finite number", {"bad.obj"});
   expect_refused("candidates" + cylinder + " --object " + objects + "box.obj" + o, "with several --object, -o names a folder (one pool per object)",
                  {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --rank-by volume" + o, "--rank-by: volume not in {epsilon,stiffness}", {"bad.obj"});
+  expect_refused("candidates" + cylinder + " --top 0" + o, "--top: must be a finite number in [1, 1e+06], got '0'", {"bad.obj"});
+  expect_refused("validate --rank-by stiffness -n 4 --candidate 0 --json " + dir.file("v.json"), "--rank-by applies to --table only",
+                 {"bad.obj"});
+  expect_refused("validate --table --rank-by eps --csv " + dir.file("v.csv"), "--rank-by: eps not in {epsilon,stiffness}", {"bad.obj"});
 }

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "lib/geometry/mesh.hpp"
 #include "lib/model/design_loader.hpp"
@@ -75,6 +77,11 @@ TEST(ValidationTable, TheReportCountsWhatTheRowsHold) {
     held += row.touched && row.r.held;
     top += row.top;
     if (row.top) EXPECT_TRUE(sim::is_stable(row.q.closing.status));
+    // The stiffness beside epsilon: exactly where the closing ended stable,
+    // and positive there (a stable grasp of the cylinder resists every twist).
+    const bool stable_row = row.touched && sim::is_stable(row.q.closing.status);
+    EXPECT_EQ(std::isfinite(row.stiffness), stable_row) << row.q.start.index;
+    if (stable_row) EXPECT_GT(row.stiffness, 0) << row.q.start.index;
   }
   EXPECT_LE(top, 1);
   EXPECT_EQ(top, stable > 0 ? 1 : 0);
@@ -82,6 +89,93 @@ TEST(ValidationTable, TheReportCountsWhatTheRowsHold) {
                              ",\n      \"held_six\": " + std::to_string(held) + ",";
   EXPECT_NE(r.json.find(counts), std::string::npos) << r.json;
   EXPECT_NE(r.text.find("design sdm4f, 4 candidates per object"), std::string::npos) << r.text;
+}
+
+// A table of made-up rows (no closing, no rollout): five candidates of one
+// object, four stable, whose epsilon and stiffness disagree on the best.
+validate::ValidationTable made_up_table() {
+  const double nan = std::nan("");
+  struct Made {
+    sim::ClosingStatus status;
+    double epsilon, stiffness;
+  };
+  const std::vector<Made> made = {{sim::ClosingStatus::stable, 0.30, 1800},
+                                  {sim::ClosingStatus::stable, 0.35, 200},
+                                  {sim::ClosingStatus::stable, 0.33, nan},  // no K: ranks last by stiffness
+                                  {sim::ClosingStatus::slip, nan, nan},
+                                  {sim::ClosingStatus::stable, 0.31, 900}};
+  validate::ValidationTable t;
+  for (std::size_t i = 0; i < made.size(); ++i) {
+    validate::TableRow row;
+    row.object = "thing";
+    row.touched = true;
+    row.q.start.index = static_cast<int>(i);
+    row.q.closing.status = made[i].status;
+    row.q.closing.epsilon = made[i].epsilon;
+    row.q.closing.final_unbalance = made[i].status == sim::ClosingStatus::stable ? 0.0 : 1.0;
+    row.stiffness = made[i].stiffness;
+    t.rows.push_back(row);
+  }
+  validate::TableObjectResult o;
+  o.name = "thing";
+  o.weight = 1.0;
+  t.objects.push_back(o);
+  return t;
+}
+
+std::vector<int> top_rows(const validate::ValidationTable& t) {
+  std::vector<int> out;
+  for (const validate::TableRow& row : t.rows)
+    if (row.top) out.push_back(row.q.start.index);
+  return out;
+}
+
+// #GA by epsilon takes the two largest epsilons, by stiffness the two
+// stiffest (a stable row without K only after every number); the CSV's last
+// column is each row's stiffness; the JSON and the text give #GA by both
+// measures with their medians (worked out by hand from the rows above).
+TEST(ValidationTable, RankByChoosesGaByEpsilonOrStiffness) {
+  validate::TableReportOptions o;
+  o.design = "made-up";
+  o.count = 5;
+  o.top = 2;
+  validate::ValidationTable t = made_up_table();
+  const validate::TableReport by_e = validate::report_table(t, o);
+  EXPECT_EQ(top_rows(t), (std::vector<int>{1, 2}));
+  std::istringstream in(by_e.csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.substr(line.rfind(',') + 1), "stiffness");
+  const std::vector<std::string> last = {"1800.0", "200.0", "", "", "900.0"};
+  for (const std::string& expected : last) {
+    ASSERT_TRUE(std::getline(in, line));
+    EXPECT_EQ(line.substr(line.rfind(',') + 1), expected) << line;
+  }
+  const auto j = nlohmann::json::parse(by_e.json);
+  EXPECT_EQ(j["rank_by"], "epsilon");
+  const auto& r = j["objects"]["thing"]["ranking"];
+  EXPECT_EQ(r["epsilon"]["top"], 2);
+  EXPECT_NEAR(r["epsilon"]["median_epsilon"].get<double>(), 0.34, 1e-15);
+  EXPECT_NEAR(r["epsilon"]["median_stiffness"].get<double>(), 200, 1e-12);  // the one finite value
+  EXPECT_NEAR(r["stiffness"]["median_epsilon"].get<double>(), 0.305, 1e-15);
+  EXPECT_NEAR(r["stiffness"]["median_stiffness"].get<double>(), 1350, 1e-12);
+  EXPECT_NE(by_e.text.find("#GA by epsilon and by stiffness"), std::string::npos) << by_e.text;
+  EXPECT_NE(by_e.text.find("ordered by final unbalance then epsilon, at most 2"), std::string::npos) << by_e.text;
+
+  o.rank_by = sim::RankBy::stiffness;
+  t = made_up_table();
+  const validate::TableReport by_k = validate::report_table(t, o);
+  EXPECT_EQ(top_rows(t), (std::vector<int>{0, 4}));
+  EXPECT_EQ(nlohmann::json::parse(by_k.json)["rank_by"], "stiffness");
+  EXPECT_NE(by_k.text.find("ordered by stiffness then epsilon, at most 2"), std::string::npos) << by_k.text;
+  // The section is the same whichever ranking the table uses.
+  const auto section = [](const std::string& text) { return text.substr(text.find("#GA by epsilon and by stiffness")); };
+  EXPECT_EQ(section(by_k.text).substr(0, 400), section(by_e.text).substr(0, 400));
+
+  o.top = 10;
+  t = made_up_table();
+  validate::report_table(t, o);
+  EXPECT_EQ(top_rows(t), (std::vector<int>{0, 1, 2, 4}));  // every stable row, the slip one never
 }
 
 TEST(ValidationTable, BadSettingsAreRefusedBeforeAnyWork) {

@@ -29,7 +29,7 @@ struct ValidateOptions {
   std::vector<std::string> objects;
   std::vector<double> position, rpy;
   int candidate = -1, count = 400, top = 10;
-  std::string rank_by = "epsilon";  // --table: the order of #GA
+  std::string rank_by;  // --table: the order of #GA (empty: epsilon)
   double density = 500.0;
   validate::RolloutSettings rollout;
   double timestep = validate::MjcfSettings{}.timestep;
@@ -58,6 +58,7 @@ validate::MjcfSettings mjcf_settings(const ValidateOptions& o) {
 
 int run_single(const ValidateOptions& o) {
   if (o.objects.size() > 1) throw std::invalid_argument("give one --object (or --table)");
+  if (!o.rank_by.empty()) throw std::invalid_argument("--rank-by applies to --table only");
   if (o.candidate >= 0 && (!o.position.empty() || !o.rpy.empty()))
     throw std::invalid_argument("give --candidate or --position/--rpy, not both");
   const std::string object_path = o.objects.empty() ? data_path("pools/objects/cylinder.obj") : o.objects[0];
@@ -180,9 +181,9 @@ Runner add_validate_command(CLI::App& app) {
       ->check(finite_in(1, 1e6, ""))
       ->capture_default_str();
   app.add_option("--rank-by", o->rank_by,
-                 "--table: order #GA's stable candidates by epsilon (GWS quality) or stiffness (smallest eigenvalue of K, N/m)")
-      ->check(CLI::IsMember({"epsilon", "stiffness"}))
-      ->capture_default_str();
+                 "--table: order #GA's stable candidates by epsilon (GWS quality; the default) or stiffness (smallest\n"
+                 "eigenvalue of K, N/m)")
+      ->check(CLI::IsMember({"epsilon", "stiffness"}));
   app.add_option("--threads", o->threads, "rollouts (and closings) in parallel with --table")->check(finite_in(1, 1024, ""))->capture_default_str();
   auto& r = o->rollout;
   app.add_option("--close-time", r.close_time, "s, motor ramp")->check(finite_above(0, 1e3, "s"))->capture_default_str();
