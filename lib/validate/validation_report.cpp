@@ -315,7 +315,7 @@ void Report::summary(const char* what, const char* which, int a, int b, int c, i
 void Report::ranking_section() {
   t << "\n#GA by epsilon and by stiffness (the smallest eigenvalue of the grasp stiffness K in the metric (f, tau/rho)\n"
        "per (v, rho w), N/m, about the final QP: contacts 1000 N/m, tendon at constant tension; medians over the #GA):\n";
-  t << "          ------------ by epsilon ------------------   ------------ by stiffness ----------------\n";
+  t << "           -------------- by epsilon ---------------     ------------- by stiffness --------------\n";
   t << "object     #GA  %GA six %GA lift  epsilon  stiffness     #GA  %GA six %GA lift  epsilon  stiffness\n";
   for (const std::string& name : names) {
     std::vector<const Row*> g;
