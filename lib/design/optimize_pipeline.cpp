@@ -1,5 +1,6 @@
 #include "lib/design/optimize_pipeline.hpp"
 
+#include <future>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -116,6 +117,10 @@ void set_forces_from_weight(double k, OptimizeOutcome& o) {
                               io::format_significant(o.spec.grasp_force) + " N");
 }
 
+// Work beside the solve: on its own thread when more than one is allowed,
+// else where its result is asked for. Its results do not depend on which.
+std::launch beside(const OptimizeSettings& s) { return s.threads > 1 ? std::launch::async : std::launch::deferred; }
+
 void add_warnings(OptimizeOutcome& o) {
   const char* names[2] = {"with the tension free", "at the actuator force"};
   for (int mode = 0; mode < 2; ++mode) {
@@ -159,6 +164,13 @@ OptimizeOutcome optimize(const OptimizeSpec& spec, const model::HandModel& m, co
     set_forces_from_weight(*spec.grasp_force_per_weight, o);
   }
   const std::vector<double> base = baseline_values(spec, m);
+  o.baseline_values = written_values(m, base);
+  // The baseline's verdicts need the design and the pool only: they run
+  // beside the problem's build and its solve (they write only
+  // o.verdicts[kBaseline], which nothing else touches until get()).
+  std::future<void> baseline_verdicts = std::async(beside(settings), [&] {
+    judge(spec, m, o.spec, o.baseline_values, o.pool, settings.threads, o.verdicts[kBaseline]);
+  });
   try {
     o.problem = build_design_problem(m, o.pool, o.spec);
   } catch (const std::invalid_argument& e) {
@@ -169,8 +181,9 @@ OptimizeOutcome optimize(const OptimizeSpec& spec, const model::HandModel& m, co
                     o.backend);
   o.baseline_p.resize(static_cast<Eigen::Index>(o.spec.free.size()));
   for (std::size_t k = 0; k < o.spec.free.size(); ++k) o.baseline_p[static_cast<Eigen::Index>(k)] = base[static_cast<std::size_t>(o.spec.free[k])];
-  o.baseline_values = written_values(m, base);
-  judge(spec, m, o.spec, o.baseline_values, o.pool, settings.threads, o.verdicts[kBaseline]);
+  // The baseline's residuals, too, run beside the solve.
+  std::future<std::vector<double>> baseline_residual =
+      std::async(beside(settings), [&] { return fixed_design_residuals(o.problem, o.baseline_p); });
 
   // Solve; for reweighted, judge every round and keep the one that holds the most.
   if (spec.objective == DesignObjective::squares) {
@@ -188,6 +201,11 @@ OptimizeOutcome optimize(const OptimizeSpec& spec, const model::HandModel& m, co
                         std::to_string(r.steps) + " solves, " + io::format_significant(r.seconds, 3) + " s");
     });
   }
+  // One round: its solution is the answer if it reached the optimum, so its
+  // residuals run beside its verdicts (o.rounds is not changed from here on).
+  std::future<std::vector<double>> optimum_residual;
+  if (o.rounds.size() == 1 && o.rounds[0].solution.solver.status == solvers::QpStatus::optimal)
+    optimum_residual = std::async(beside(settings), [&] { return fixed_design_residuals(o.problem, o.rounds[0].solution.p); });
   int best = -1, best_stable = -1;
   for (std::size_t k = 0; k < o.rounds.size(); ++k) {
     const DesignSolution& s = o.rounds[k].solution;
@@ -206,6 +224,7 @@ OptimizeOutcome optimize(const OptimizeSpec& spec, const model::HandModel& m, co
       o.verdicts[kOptimized][kAtActuatorForce] = std::move(v[kAtActuatorForce]);
     }
   }
+  baseline_verdicts.get();
   if (best < 0) {  // no round reached an optimum: report the last status
     o.solution = o.rounds.back().solution;
     return o;
@@ -213,8 +232,8 @@ OptimizeOutcome optimize(const OptimizeSpec& spec, const model::HandModel& m, co
   o.chosen_round = best;
   o.solution = o.rounds[static_cast<std::size_t>(best)].solution;
   o.optimized_values = values_of(m, o.spec, o.solution.p);
-  o.baseline_residual = fixed_design_residuals(o.problem, o.baseline_p);
-  o.optimized_residual = fixed_design_residuals(o.problem, o.solution.p);
+  o.baseline_residual = baseline_residual.get();
+  o.optimized_residual = optimum_residual.valid() ? optimum_residual.get() : fixed_design_residuals(o.problem, o.solution.p);
   for (int d = 0; d < 2; ++d)
     say(settings, std::string(d == kBaseline ? "baseline" : "optimum") + ": " + counts_text(o.verdicts[d][kTensionFree].total) +
                       " with the tension free" +
