@@ -52,8 +52,8 @@ eigenhand_test(test_view_cli view/test_view_cli.cpp LIBS eigenhand_io nlohmann_j
 target_compile_definitions(test_view_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_view_cli eigenhand)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
-# Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists.
-eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)
+# Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists; temporaries flushed together.
+eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp io/test_atomic_file.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_cli eigenhand)
 eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp LIBS eigenhand_design)

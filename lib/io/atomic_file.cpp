@@ -5,11 +5,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "lib/io/output_plan.hpp"
 #include "lib/io/run_cleanup.hpp"
@@ -37,7 +40,10 @@ void remove_stale_staging(const std::string& target) {
   }
 }
 
-std::string write_temporary(const std::string& target, const std::string& content) {
+namespace {
+
+// A temporary beside `target` holding `content`, flushed to disk if `flush`.
+std::string make_temporary(const std::string& target, const std::string& content, bool flush) {
   const fs::path t(target);
   const fs::path dir = t.has_parent_path() ? t.parent_path() : fs::path(".");
   std::string tmpl = (dir / (staging_prefix(target) + std::to_string(getpid()) + "-XXXXXX")).string();
@@ -62,13 +68,51 @@ std::string write_temporary(const std::string& target, const std::string& conten
     left -= static_cast<std::size_t>(n);
   }
   ::fchmod(fd, 0644);
-  if (::fsync(fd) != 0) fail("cannot flush the file");
+  if (flush && ::fsync(fd) != 0) fail("cannot flush the file");
   if (::close(fd) != 0) {
     std::remove(tmpl.c_str());
     unregister_staging(tmpl);
     throw std::runtime_error(target + ": cannot flush the file");
   }
   return tmpl;
+}
+
+// fsync of a closed file, through a fresh descriptor (Linux flushes the
+// file's data whatever descriptor asks); "" or the reason it failed.
+std::string flush_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::string("cannot open the file to flush it: ") + std::strerror(errno);
+  const bool ok = ::fsync(fd) == 0;
+  const std::string why = ok ? "" : std::string("cannot flush the file: ") + std::strerror(errno);
+  ::close(fd);
+  return why;
+}
+
+}  // namespace
+
+std::string write_temporary(const std::string& target, const std::string& content) { return make_temporary(target, content, true); }
+
+std::string write_temporary_unflushed(const std::string& target, const std::string& content) {
+  return make_temporary(target, content, false);
+}
+
+void flush_temporaries(const std::vector<std::string>& temporaries) {
+  constexpr std::size_t kMaxThreads = 8;  // fsyncs mostly wait on the disk, not on a core
+  const std::size_t n = temporaries.size(), threads = std::min(n, kMaxThreads);
+  std::vector<std::string> why(n);
+  const auto flush_every = [&](std::size_t first) {
+    for (std::size_t i = first; i < n; i += threads) why[i] = flush_file(temporaries[i]);
+  };
+  if (threads <= 1) {
+    flush_every(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(flush_every, t);
+    flush_every(0);
+    for (auto& th : pool) th.join();
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!why[i].empty()) throw std::runtime_error(temporaries[i] + ": " + why[i]);
 }
 
 void remove_temporary(const std::string& temporary) {

@@ -203,12 +203,15 @@ void OutputPlan::put(const std::string& path, std::string content) {
 
 void OutputPlan::publish() {
   std::vector<std::pair<std::string, std::string>> staged;  // temporary, target
+  std::vector<std::string> written;
   for (const auto& [target, content] : contents_) {
     fs::create_directories(fs::path(target).parent_path());
-    const std::string tmp = write_temporary(target, content);
+    const std::string tmp = write_temporary_unflushed(target, content);
     temporaries_.push_back(tmp);
     staged.emplace_back(tmp, target);
+    written.push_back(tmp);
   }
+  flush_temporaries(written);  // all on disk before any is renamed into place
   for (const auto& [tmp, target] : staged) {
     rename_into_place(tmp, target);
     temporaries_.erase(std::find(temporaries_.begin(), temporaries_.end(), tmp));
