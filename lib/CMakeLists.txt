@@ -93,7 +93,7 @@ eigenhand_module(sim SOURCES sim/closing.cpp sim/closing_settings.cpp sim/candid
 eigenhand_module(render SOURCES render/scene.cpp render/scene_json.cpp render/svg_view.cpp render/svg_canvas.cpp
   render/svg_painter.cpp render/svg_legend.cpp render/svg_grasp.cpp render/svg_sheet.cpp render/picture_analysis.cpp
   render/simulate_json.cpp render/trace_csv.cpp render/external_tools.cpp render/pool_scene.cpp render/plan_csv.cpp
-  render/view_page.cpp render/scene_check.cpp render/closing_scene.cpp render/render_run.cpp
+  render/view_page.cpp render/scene_check.cpp render/closing_scene.cpp render/render_run.cpp render/per_grasp_plot.cpp
   PUBLIC eigenhand_sim eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json)
 
 # sweep: design-parameter grid sweeps over candidate grasps (thesis §6.4.1), the NLopt search, the pipeline.

@@ -40,8 +40,8 @@ eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_pool)
 eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_finger_pool.cpp LIBS eigenhand_pool)
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
   LIBS eigenhand_analysis eigenhand_testdata)
-# Scenes and pictures of grasps (lib/render).
-eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp render/test_render_run.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
+# Scenes and pictures of grasps, and optimize's per-grasp plot (lib/render).
+eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp render/test_render_run.cpp render/test_per_grasp_plot.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
 eigenhand_test(test_render_cli render/test_render_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_render_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_render_cli eigenhand)
@@ -104,13 +104,9 @@ eigenhand_regenerate_test(object_meshes_regenerate tools/objects/make_objects.py
 eigenhand_regenerate_test(human20_regenerate tools/hands/make_human20.py designs/human20)
 eigenhand_regenerate_test(barrett3f_regenerate tools/hands/make_barrett3f.py designs/barrett3f)
 # tools/plot-sweep: sweep CSV -> Figure 6.4 contours; deterministic SVG; malformed CSV: exit 2, nothing written.
-# Debian's python3 (python3-matplotlib, tools/setup.sh), as `eigenhand optimize` runs its plot script.
+# Debian's python3 (python3-matplotlib, tools/setup.sh), as `eigenhand sweep` runs it.
 add_test(NAME plot_sweep COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_sweep.py ${CMAKE_SOURCE_DIR}/tools/plot-sweep)
 set_tests_properties(plot_sweep PROPERTIES TIMEOUT 120)
-# tools/plot_per_grasp.py (optimize's Figure 6.7): the stable counts in the title, each grasp's status per design
-# in a strip, every status counted in the legend.
-add_test(NAME plot_per_grasp COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_per_grasp.py ${CMAKE_SOURCE_DIR}/tools/plot_per_grasp.py)
-set_tests_properties(plot_per_grasp PROPERTIES TIMEOUT 120)
 # Soft contact from a mesh (load + fit + e_z), both methods: a report, not a test.
 if(EIGENHAND_BUILD_BENCHMARKS)
   add_executable(bench_curvature geometry/bench_curvature.cpp)

@@ -87,7 +87,7 @@ void unregister_staging(const std::string& path) {
   r.staging.erase(path);
 }
 
-int run_child(const std::vector<std::string>& argv, bool quiet) {
+int run_child(const std::vector<std::string>& argv, bool quiet, const std::string& stderr_path) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -102,6 +102,8 @@ int run_child(const std::vector<std::string>& argv, bool quiet) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   if (quiet) posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  if (!stderr_path.empty())
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   pid_t pid = -1;
   int started = 0;
   {

@@ -1,7 +1,7 @@
 // What a stopped run leaves behind: nothing. The staging files and folders of
 // the outputs (output_plan.hpp) and the child processes a run starts (the
-// plotting scripts) are registered here; on SIGINT, SIGTERM or SIGHUP a
-// watcher thread removes the staging, terminates the children and exits with
+// plotting scripts, rsvg-convert) are registered here; on SIGINT, SIGTERM or
+// SIGHUP a watcher thread removes the staging, terminates the children and exits with
 // 128 + the signal's number. This is the one piece of process-wide state in
 // the library: a signal has to find them.
 #pragma once
@@ -27,7 +27,7 @@ void unregister_staging(const std::string& path);
 // code (-1 if it could not start, 128 + signal if a signal ended it). The
 // child starts with the default signal dispositions and an empty signal mask,
 // and is terminated if this run is stopped by a signal. `quiet`: its stdout
-// goes to /dev/null.
-int run_child(const std::vector<std::string>& argv, bool quiet = false);
+// goes to /dev/null; `stderr_path` (if not empty): its stderr goes to that file.
+int run_child(const std::vector<std::string>& argv, bool quiet = false, const std::string& stderr_path = "");
 
 }  // namespace eigenhand::io

@@ -1,9 +1,6 @@
 #include "lib/render/external_tools.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -13,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-extern char** environ;
+#include "lib/io/run_cleanup.hpp"
 
 namespace eigenhand::render {
 namespace {
@@ -26,10 +23,12 @@ class TempFolder {
     std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/eigenhand-render-XXXXXX";
     if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot make a temporary folder in " + pattern);
     path_ = pattern;
+    io::register_staging(path_);  // removed on a signal, too
   }
   ~TempFolder() {
     std::error_code ec;
     std::filesystem::remove_all(path_, ec);
+    io::unregister_staging(path_);
   }
   TempFolder(const TempFolder&) = delete;
   TempFolder& operator=(const TempFolder&) = delete;
@@ -52,23 +51,12 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-// Runs argv[0] with argv (no shell), its stderr into `log`; throws if it does not exit 0.
+// Runs argv[0] with argv (no shell; io::run_child, so that a signal that
+// stops the run stops it too), its stderr into `log`; throws if it does not exit 0.
 void run(const std::vector<std::string>& args, const std::string& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot run " + args[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  const int code = io::run_child(args, true, log);
+  if (code < 0) throw std::runtime_error("cannot run " + args[0]);
+  if (code != 0) {
     std::string why = read(log);
     if (why.size() > 400) why.resize(400);
     throw std::runtime_error(args[0] + " failed" + (why.empty() ? "" : ": " + why));

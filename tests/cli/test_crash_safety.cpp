@@ -7,7 +7,7 @@
 // For each results-writing command: one complete run gives the reference
 // bytes (the outputs are deterministic, test_determinism.cpp), then the
 // command is started again and again and killed (its whole process group,
-// which includes optimize's plotting script) at seeded pseudo-random moments
+// which includes optimize's rsvg-convert for its plot) at seeded pseudo-random moments
 // spread over the reference run's duration. The first kills start from an
 // empty folder, later ones from whatever the previous kill left, so both
 // "no result yet" and "overwriting a previous result" are exercised. After
@@ -92,7 +92,7 @@ bool run_and_kill(const std::string& args, double seconds) {
   const bool still_running = waitpid(pid, &status, WNOHANG) == 0;
   kill(-pid, SIGKILL);
   if (still_running) waitpid(pid, &status, 0);
-  // Give the killed group's other members (the plotting script) a moment to go
+  // Give the killed group's other members (a plot's child) a moment to go
   // (briefly: once dead they may linger as zombies nobody reaps, still in the group).
   for (int i = 0; i < 20 && kill(-pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   return still_running && WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;

@@ -95,7 +95,7 @@ TEST_F(Determinism, OptimizeOutputFolder) {
     // The published folder is readable like its files (it was mkdtemp's 0700 before).
     EXPECT_EQ(fs::status(out() / "opt").permissions() & fs::perms::others_read, fs::perms::others_read);
   }
-  // With the plots (per_grasp.png, per_grasp.svg: matplotlib, fixed metadata and SVG ids).
+  // With the plots (per_grasp.svg drawn by the library, per_grasp.png through rsvg-convert).
   const auto a = run_and_collect("optimize " + spec + " -q");
   EXPECT_TRUE(a.count("opt/per_grasp.png"));
   EXPECT_TRUE(a.count("opt/per_grasp.svg"));

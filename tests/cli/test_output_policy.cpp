@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -193,22 +194,27 @@ TEST_F(OutputPolicy, ASweepKeepsToItsOwnFiles) {
   EXPECT_EQ(read_text(d + "/sw/sweep.csv"), csv);
 }
 
-// SIGTERM during optimize (plots on: a python child runs): the exit code
-// says the signal, no staging folder or temporary is left, and the plotting
-// child is gone.
+// SIGTERM during optimize while its child runs (the PNG of the plot: here a
+// stand-in rsvg-convert, first on PATH, that only sleeps): the exit code says
+// the signal, no staging folder or temporary is left, and the child is gone.
 TEST_F(OutputPolicy, ATerminatedRunLeavesNoStagingAndNoChild) {
+  eigenhand::test::TempDir tools;
+  tools.write("rsvg-convert", "#!/bin/sh\nexec sleep 60\n");
+  fs::permissions(tools.path() / "rsvg-convert", fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec);
+  const std::string path = tools.path().string() + ":" + (std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin");
   const pid_t pid = fork();
   if (pid == 0) {
     setpgid(0, 0);
     freopen("/dev/null", "w", stdout);
     freopen("/dev/null", "w", stderr);
+    setenv("PATH", path.c_str(), 1);
     const std::string out = d + "/opt";
     execl(EIGENHAND_BINARY, EIGENHAND_BINARY, "optimize", "--pool", pool.c_str(), "-o", out.c_str(), "-q", static_cast<char*>(nullptr));
     _exit(127);
   }
   setpgid(pid, pid);
   // Wait for the staging folder (made before the solve), then for the child
-  // python (the plot: the last step), then stop the run.
+  // (the plot's PNG: the last step), then stop the run.
   bool staged = false;
   for (int i = 0; i < 3000 && !staged; ++i) {
     for (const auto& e : fs::directory_iterator(d)) staged |= e.path().filename().string().rfind(".opt.eh-", 0) == 0;
@@ -229,8 +235,7 @@ TEST_F(OutputPolicy, ATerminatedRunLeavesNoStagingAndNoChild) {
     }
     return static_cast<pid_t>(0);
   };
-  // The plot runs last and takes about a second (python and matplotlib
-  // starting): the signal comes while it runs.
+  // The stand-in runs until it is stopped: the signal comes while it runs.
   pid_t child = 0;
   const auto start = std::chrono::steady_clock::now();
   while (child == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60) && waitpid(pid, nullptr, WNOHANG) == 0) {

@@ -8,11 +8,11 @@
 #include "lib/design/design_writer.hpp"
 #include "lib/design/optimize_pipeline.hpp"
 #include "lib/design/optimize_report.hpp"
-#include "lib/io/atomic_file.hpp"
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
-#include "lib/io/run_cleanup.hpp"
 #include "lib/model/design_loader.hpp"
+#include "lib/render/external_tools.hpp"
+#include "lib/render/per_grasp_plot.hpp"
 #include "solvers/solve.hpp"
 #include "tools/eigenhand/cli_common.hpp"
 #include "tools/eigenhand/commands.hpp"
@@ -95,12 +95,14 @@ int run_optimize(const OptimizeOptions& o) {
   plan.put((folder / files[4]).string(), design::design_yaml_with_values(m, out.optimized_values,
                                          "# " + m.name + " with parameters from " + command_line(o, spec) + "\n"));
   plan.put((folder / files[5]).string(), design::read_urdf_text(m));
-  if (!o.no_plot) {
-    // The plot reads the CSV, so it is written into the staging folder first.
-    io::write_file_atomically((staging / "per_grasp.csv").string(), per_grasp);
-    if (io::run_child({"/usr/bin/python3", data_path("tools/plot_per_grasp.py"), (staging / "per_grasp.csv").string(),
-                       (staging / "per_grasp").string(), m.name, design::to_string(out.objective)}) != 0)
-      throw std::runtime_error("plotting failed (is python3-matplotlib installed? see tools/setup.sh); nothing written");
+  if (!o.no_plot) {  // the thesis's Figure 6.7, drawn from the CSV as written
+    const std::string svg = render::per_grasp_svg(render::read_per_grasp_csv(per_grasp), m.name, design::to_string(out.objective));
+    const std::string rsvg = render::find_program("rsvg-convert");
+    if (rsvg.empty())
+      std::cerr << "optimize: rsvg-convert not found on PATH: per_grasp.png not written, per_grasp.svg is (install librsvg2-bin)\n";
+    else
+      plan.put((folder / "per_grasp.png").string(), render::svg_to_png(rsvg, svg));
+    plan.put((folder / "per_grasp.svg").string(), svg);
   }
   plan.publish();
   if (!o.quiet) std::cout << design::render_params_yaml(out) << design::render_counts_table(out) << "written to " << folder.string() << "/\n";
