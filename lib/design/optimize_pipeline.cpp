@@ -1,5 +1,6 @@
 #include "lib/design/optimize_pipeline.hpp"
 
+#include <algorithm>
 #include <future>
 #include <map>
 #include <set>
@@ -167,9 +168,10 @@ OptimizeOutcome optimize(const OptimizeSpec& spec, const model::HandModel& m, co
   o.baseline_values = written_values(m, base);
   // The baseline's verdicts need the design and the pool only: they run
   // beside the problem's build and its solve (they write only
-  // o.verdicts[kBaseline], which nothing else touches until get()).
+  // o.verdicts[kBaseline], which nothing else touches until get()), on one
+  // thread fewer, so that the build and the solve keep a core.
   std::future<void> baseline_verdicts = std::async(beside(settings), [&] {
-    judge(spec, m, o.spec, o.baseline_values, o.pool, settings.threads, o.verdicts[kBaseline]);
+    judge(spec, m, o.spec, o.baseline_values, o.pool, std::max(1, settings.threads - 1), o.verdicts[kBaseline]);
   });
   try {
     o.problem = build_design_problem(m, o.pool, o.spec);
