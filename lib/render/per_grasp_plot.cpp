@@ -186,7 +186,7 @@ std::string per_grasp_svg(const PerGraspTable& t, const std::string& design, con
     std::size_t end = start;
     while (end < n && t.used[end].object == t.used[start].object) ++end;
     if (start) {
-      c.line({X(start - 0.5), kTop}, {X(start - 0.5), kBottom}, "#999999", 0.8);
+      c.line({X(start - 0.5), kTop}, {X(start - 0.5), kBottom}, "#9a9a9a", 0.8);
       c.line({X(start - 0.5), kStripTop}, {X(start - 0.5), kStripBottom}, "black", 1.0);
     }
     names += text_at(X(start + (static_cast<double>(end - start) - 1) / 2.0), kTop - 5, t.used[start].object, 9, "start", -45);
