@@ -70,7 +70,7 @@ int run_optimize(const OptimizeOptions& o) {
   std::vector<std::string> files = {"params.yaml", "params.json", "per_grasp.csv", "rounds.csv", design_dir + m.name + ".yaml",
                                     design_dir + fs::path(m.urdf_file).filename().string()};
   if (!o.no_plot) files.insert(files.end(), {"per_grasp.png", "per_grasp.svg"});
-  const fs::path staging = plan.folder("--output", spec.output, files);
+  plan.folder("--output", spec.output, files);
 
   design::OptimizeSettings settings;
   settings.threads = o.threads;
