@@ -34,7 +34,7 @@ eigenhand_module(parallel SOURCES parallel/parallel_for.cpp PUBLIC Threads::Thre
 # boxes, the Eigen curvature fit, FCL distance queries, contact patches, a mesh's bounding-box tree.
 eigenhand_module(geometry SOURCES geometry/mesh.cpp geometry/primitives.cpp geometry/mesh_closure.cpp
   geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp
-  geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/box_triangle_distance.cpp
+  geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/nearest_point_tree.cpp geometry/box_triangle_distance.cpp
   PUBLIC eigenhand_io Eigen3::Eigen PRIVATE assimp::assimp fcl)
 
 # CGAL's jet fitting (GPL-3+, heavy to compile): one optional file of lib/geometry in a target of its own,

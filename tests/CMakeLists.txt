@@ -82,7 +82,8 @@ target_compile_definitions(test_quality PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:
 add_dependencies(test_quality eigenhand)
 # Geometry: mesh loading, curvature (both methods when CGAL is built), mesh-fitted pool contacts.
 eigenhand_test(test_geometry geometry/test_curvature.cpp geometry/test_mesh_io.cpp geometry/test_mesh_pool.cpp geometry/test_obj_reader.cpp
-  geometry/test_ply_reader.cpp geometry/test_mesh_closure.cpp contact/test_mesh_soft_contacts.cpp LIBS eigenhand_geometry eigenhand_pool)
+  geometry/test_ply_reader.cpp geometry/test_mesh_closure.cpp geometry/test_nearest_point_tree.cpp contact/test_mesh_soft_contacts.cpp
+  LIBS eigenhand_geometry eigenhand_pool)
 if(TARGET eigenhand_curvature_cgal)
   target_link_libraries(test_geometry PRIVATE eigenhand_curvature_cgal)
   target_compile_definitions(test_geometry PRIVATE EIGENHAND_HAVE_CGAL=1)

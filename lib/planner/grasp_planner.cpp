@@ -38,6 +38,7 @@ EigengraspProblem::EigengraspProblem(const model::HandModel& model, const Eigeng
       object_(object),
       settings_(settings) {
   if (!object_.query()) throw std::invalid_argument("planner: the object mesh has no triangles");
+  object_nearest_ = geometry::NearestPointTree(object_.mesh());
   if (space_.dofs() != model.dofs()) throw std::invalid_argument("planner: the eigengrasps are for another number of joints");
   if (contacts_.empty())
     throw std::invalid_argument("planner: the eigengrasp file " + eigengrasps.file +
@@ -167,7 +168,7 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
     const Eigen::Isometry3d& tl = in_object[static_cast<std::size_t>(c.link)];
     const Eigen::Vector3d p = tl * c.position, n = tl.linear() * c.normal;
     Eigen::Vector3d nearest;
-    object_query().nearest(p, &nearest, &hints[i], hints[i]);
+    object_nearest_.nearest(p, &nearest, &hints[i], hints[i]);
     const double delta = contact_delta(nearest - p, n, settings_.gamma);
     total += 1.0 - delta;
     if (potential) pcs.push_back(PotentialContact{p, n, delta});

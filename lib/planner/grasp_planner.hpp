@@ -41,6 +41,7 @@
 #include "lib/planner/potential_quality.hpp"
 #include "lib/planner/eigengrasps.hpp"
 #include "lib/geometry/mesh_query.hpp"
+#include "lib/geometry/nearest_point_tree.hpp"
 #include "lib/pool/pool.hpp"
 #include "lib/quality/gws.hpp"
 #include "lib/sim/closing.hpp"
@@ -121,6 +122,7 @@ class EigengraspProblem {
   std::vector<DesiredContact> contacts_;
   const sim::HandGeometry& hand_;
   geometry::CollisionMesh object_;
+  geometry::NearestPointTree object_nearest_;  // the desired contacts' nearest points (MeshQuery::nearest's answers)
   PlannerSettings settings_;
   Eigen::VectorXd lower_, upper_;
   double object_size_ = 0, reach_ = 0;
