@@ -37,6 +37,7 @@ void Ipm::start_block(Index j, Acc& a, Scratch&) {
   const double scale = std::max({1.0, inf_norm(b.beq), b.Aeq.size() ? b.Aeq.cwiseAbs().maxCoeff() * inf_norm(x) : 0.0});
   if (q.reduced && inf_norm(b.Aeq * x - b.beq) > 1e-9 * scale && a.bad_block < 0) a.bad_block = j;
   const double mscale = m > 0 && n > 0 ? b.M.rowwise().norm().maxCoeff() : 0.0;
+  MatrixXd Mr;  // the nonzero residual rows when rotated
   if (mscale > 0) {
     MatrixXd Mp = b.M;
     if (e > 0) Mp.noalias() -= (b.M * Q) * Q.transpose();
@@ -46,7 +47,7 @@ void Ipm::start_block(Index j, Acc& a, Scratch&) {
     if (kr < m) {
       const MatrixXd Ut = qm.householderQ().transpose();
       q.rotated = true, ++a.rotated;
-      q.Mr.noalias() = Ut.topRows(kr) * Mp;  // the rows below are zero
+      Mr.noalias() = Ut.topRows(kr) * Mp;  // the rows below are zero
       q.Br.noalias() = Ut * b.B;
       q.ar.noalias() = Ut * (b.a - b.M * x);
     }
@@ -54,12 +55,16 @@ void Ipm::start_block(Index j, Acc& a, Scratch&) {
   // Residual r = M x - B p - a and the gradient M'w of the rows as the IPM sees them.
   auto residual = [&, &b = b, &q = q](const VectorXd& v) {  // init-captures: clang 14 cannot capture structured bindings
     VectorXd r = -(Bj(b, q) * p_ + aj(b, q));
-    if (q.rotated) r.head(q.Mr.rows()) += q.Mr * v;
+    if (q.rotated) r.head(Mr.rows()) += Mr * v;
     else r += b.M * v;
     return r;
   };
   const VectorXd w = -2.0 * residual(x);
-  const VectorXd Mw = q.rotated ? VectorXd(q.Mr.transpose() * w.head(q.Mr.rows())) : VectorXd(b.M.transpose() * w);
+  const VectorXd Mw = q.rotated ? VectorXd(Mr.transpose() * w.head(Mr.rows())) : VectorXd(b.M.transpose() * w);
+  q.G.setZero(e + m, n);
+  q.G.topRows(e) = A;
+  if (q.rotated) q.G.middleRows(e, Mr.rows()) = Mr;
+  else q.G.bottomRows(m) = b.M;
   VectorXd y = -(Q.transpose() * Mw);  // least squares of A'y = -M'w
   R.solveInPlace(y);
   VectorXd z = -(A.transpose() * y + Mw);
@@ -87,9 +92,9 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   auto [b, q] = at(j);
   const Index m = b.M.rows(), e = q.u.size() - m, k = e + m;
   if (alpha_ > 0) q.x += alpha_ * q.dx, q.z += alpha_ * q.dz, q.u += alpha_ * q.du, q.r += alpha_ * q.dr;
-  prepare(b, q, s);
+  prepare(q, s);
   q.Rr = -q.u.tail(m) - 2.0 * q.r;
-  q.rho.noalias() = -(s.G * q.x);
+  q.rho.noalias() = -(q.G * q.x);
   q.rho.head(e) += beq(b, q);
   q.rho.tail(m) += aj(b, q) + q.r;
   q.rho.tail(m).noalias() += Bj(b, q) * p_;
@@ -102,7 +107,7 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   a.s0 += q.x.dot(q.z), a.f += q.r.squaredNorm();
   a.xz_max = std::max(a.xz_max, q.x.size() ? q.x.cwiseProduct(q.z).maxCoeff() : 0.0);
   a.v1.noalias() += Bj(b, q).transpose() * q.u.tail(m);
-  s.Gs = s.G * s.dinv.cwiseSqrt().asDiagonal();
+  s.Gs = q.G * s.dinv.cwiseSqrt().asDiagonal();
   s.K.setZero(k, k);
   s.K.selfadjointView<Eigen::Lower>().rankUpdate(s.Gs);
   s.K.diagonal().tail(m).array() += 0.5;
@@ -124,7 +129,7 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   // Affine scaling: complementarity right-hand side -x z, so h = Rx + (-x z) / x = Rx - z.
   s.h = s.Rx - q.z;
   q.t_aff = q.rho;
-  q.t_aff.noalias() -= s.G * s.dinv.cwiseProduct(s.h);
+  q.t_aff.noalias() -= q.G * s.dinv.cwiseProduct(s.h);
   q.K.solve_in_place(q.t_aff);
   a.v0.noalias() += Bj(b, q).transpose() * q.t_aff.tail(m);
 }
@@ -137,7 +142,7 @@ void Ipm::back_substitute(const QpBlock& b, BlockState& q, Scratch& s, const Vec
   q.du.tail(m).noalias() = Bj(b, q) * dp;
   q.K.solve_in_place(q.du);
   q.du += t;
-  q.dx.noalias() = s.G.transpose() * q.du;
+  q.dx.noalias() = q.G.transpose() * q.du;
   q.dx = s.dinv.cwiseProduct(q.dx + s.h);
   q.dz = (s.Rc - q.z.cwiseProduct(q.dx)).cwiseQuotient(q.x);
   q.dr = 0.5 * (q.Rr - q.du.tail(m));
@@ -151,7 +156,7 @@ void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
   auto [b, q] = at(j);
   const Index m = b.M.rows();
   if (save_) q.xs = q.x;
-  prepare(b, q, s);
+  prepare(q, s);
   s.Rc = -q.x.cwiseProduct(q.z);
   s.h = s.Rx - q.z;
   back_substitute(b, q, s, q.t_aff, dp_);
@@ -160,10 +165,10 @@ void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
   s.Rc -= q.dx.cwiseProduct(q.dz);
   s.h = s.Rx + s.Rc.cwiseQuotient(q.x);
   q.t0 = q.rho;
-  q.t0.noalias() -= s.G * s.dinv.cwiseProduct(s.h);
+  q.t0.noalias() -= q.G * s.dinv.cwiseProduct(s.h);
   q.K.solve_in_place(q.t0);
   a.v0.noalias() += Bj(b, q).transpose() * q.t0.tail(m);
-  q.t1.noalias() = -(s.G * s.dinv.cwiseQuotient(q.x));
+  q.t1.noalias() = -(q.G * s.dinv.cwiseQuotient(q.x));
   q.K.solve_in_place(q.t1);
   a.v1.noalias() += Bj(b, q).transpose() * q.t1.tail(m);
 }
@@ -178,13 +183,13 @@ void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
 void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
   auto [b, q] = at(j);
   const Index m = b.M.rows();
-  prepare(b, q, s);
+  prepare(q, s);
   s.Rc = -q.x.cwiseProduct(q.z) - q.dx.cwiseProduct(q.dz);
   s.Rc.array() += sm_;
   s.h = s.Rx + s.Rc.cwiseQuotient(q.x);
   s.t = q.t0 + sm_ * q.t1;
   back_substitute(b, q, s, s.t, dp_);
-  q.t_aff.noalias() = q.rho - s.G * q.dx;
+  q.t_aff.noalias() = q.rho - q.G * q.dx;
   q.t_aff.tail(m) += q.dr - 0.5 * q.Rr;
   q.t_aff.tail(m).noalias() += Bj(b, q) * dp_;
   q.K.solve_in_place(q.t_aff);
@@ -197,12 +202,12 @@ void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
 void Ipm::refine_block(Index j, Acc& a, Scratch& s) {
   auto [b, q] = at(j);
   const Index m = b.M.rows();
-  prepare(b, q, s, false);
+  prepare(q, s, false);
   s.t.setZero(q.u.size());
   s.t.tail(m).noalias() = Bj(b, q) * dp_;
   q.K.solve_in_place(s.t);
   s.t += q.t_aff;
-  s.h.noalias() = s.G.transpose() * s.t;  // products kept out of coefficient-wise expressions: no temporaries
+  s.h.noalias() = q.G.transpose() * s.t;  // products kept out of coefficient-wise expressions: no temporaries
   s.h = s.dinv.cwiseProduct(s.h);
   q.dx += s.h, q.dz -= q.z.cwiseProduct(s.h).cwiseQuotient(q.x), q.du += s.t, q.dr -= 0.5 * s.t.tail(m);
   a.alpha = std::min({a.alpha, max_step(q.x, q.dx), max_step(q.z, q.dz)});

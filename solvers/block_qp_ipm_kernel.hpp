@@ -99,7 +99,9 @@ struct BlockState {
   double regx = 0;        // delta_x
   bool reduced = false;   // dependent Aeq rows dropped: A, beq hold the independent ones
   bool rotated = false;   // residual rows reduced against Aeq: [Mr; 0], Br, ar replace M, B, a
-  MatrixXd A, Mr, Br;
+  MatrixXd A, Br;
+  // G = [A; M] (or [A; Mr; 0] when rotated), built once at the start: every pass multiplies by it.
+  MatrixXd G;
   VectorXd beq, ar;
 };
 
@@ -123,7 +125,7 @@ struct Acc {
 };
 
 struct Scratch {
-  MatrixXd G, Gs, K, W;
+  MatrixXd Gs, K, W;
   VectorXd Rx, dinv, h, Rc, t, floor;
 };
 
@@ -178,18 +180,9 @@ class Ipm {
   static const VectorXd& beq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.beq : b.beq; }
   static const MatrixXd& Bj(const QpBlock& b, const BlockState& q) { return q.rotated ? q.Br : b.B; }
   static const VectorXd& aj(const QpBlock& b, const BlockState& q) { return q.rotated ? q.ar : b.a; }
-  // G, the dual residual Rx = Aeq'y + M'w + z (zero at a solution) and (D + delta_x)^-1.
-  void prepare(const QpBlock& b, const BlockState& q, Scratch& s, bool need_rx = true) const {
-    const MatrixXd& A = Aeq(b, q);
-    s.G.resize(A.rows() + b.M.rows(), b.M.cols());
-    s.G.topRows(A.rows()) = A;
-    if (!q.rotated) {
-      s.G.bottomRows(b.M.rows()) = b.M;
-    } else {  // Mr holds the nonzero rows only
-      s.G.middleRows(A.rows(), q.Mr.rows()) = q.Mr;
-      s.G.bottomRows(b.M.rows() - q.Mr.rows()).setZero();
-    }
-    if (need_rx) s.Rx.noalias() = s.G.transpose() * q.u, s.Rx += q.z;
+  // The dual residual Rx = G'u + z (zero at a solution; G = BlockState::G) and (D + delta_x)^-1.
+  static void prepare(const BlockState& q, Scratch& s, bool need_rx = true) {
+    if (need_rx) s.Rx.noalias() = q.G.transpose() * q.u, s.Rx += q.z;
     s.dinv = q.x.cwiseQuotient(q.z + q.regx * q.x);
   }
   void start_block(Index j, Acc& a, Scratch& s);
