@@ -1,6 +1,7 @@
 #include "lib/design/design_problem.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "lib/blocks/grasp_blocks.hpp"
 #include "lib/blocks/linear_actuation.hpp"
+#include "lib/parallel/parallel_for.hpp"
 #include "solvers/active_set_lsq.hpp"
 #include "solvers/presolve.hpp"
 #include "solvers/solve.hpp"
@@ -145,53 +147,97 @@ void check_parameter_equalities(const DesignProblem& out) {
 
 }  // namespace
 
+namespace {
+
+// One grasp's share of the build, computed independently of the others (in
+// parallel), then appended in pool order.
+struct GraspPart {
+  solvers::QpBlock blk;
+  Eigen::Index stops = 0;
+  double weight = 1.0;
+  std::string excluded;        // non-empty: why the grasp is left out
+  bool needs_linearization = false;  // stopped where the (failed) linearization was needed
+  std::exception_ptr error;    // what the sequential build would have thrown at this grasp
+};
+
+void build_grasp_part(const model::HandModel& m, const model::ResolvedActuation& act, const pool::Pool& pool,
+                      const DesignSpec& spec, const DesignProblem& out, const blocks::ActuationLinearization* lin,
+                      std::size_t gi, blocks::GraspBlocks& b, GraspPart& part) {
+  const pool::Grasp& g = pool.grasps[gi];
+  blocks::build_grasp_blocks(m, act, g, pool.friction_edges, b);
+  solvers::QpBlock& blk = part.blk;
+  const double force = spec.grasp_forces.empty() ? spec.grasp_force : spec.grasp_forces.at(gi);
+  set_equalities(m, b, force, blk);
+  if (!(force > 0) || !std::isfinite(force))
+    throw std::invalid_argument("grasp '" + g.id + "' has a grasp force that is not a positive number");
+  part.excluded = form_closure_failure(b.generators(), blk);
+  if (!part.excluded.empty()) return;
+  // Planar grasps make some of these rows dependent; they are dropped here,
+  // once (the others follow: feasibility was checked above on all of them).
+  solvers::drop_dependent_rows(blk.Aeq, blk.beq);
+  blk.independent_rows = true;
+  if (!lin) return void(part.needs_linearization = true);
+  blocks::add_linear_actuation(m, *lin, g, b);
+  const double w = spec.grasp_weight.empty() ? 1.0 : spec.grasp_weight[gi];
+  if (!(w > 0) || !std::isfinite(w)) throw std::invalid_argument("grasp '" + g.id + "' has a weight that is not a positive number");
+  if (!b.stops_valid) throw std::invalid_argument("grasp '" + g.id + "' has a stop on an unknown dof or side");
+  set_residual_rows(b, out, w, blk);
+  part.stops = b.stops.cols(), part.weight = w;
+}
+
+}  // namespace
+
 DesignProblem build_design_problem(const model::HandModel& m, const pool::Pool& pool, const DesignSpec& spec) {
   const auto P = static_cast<Eigen::Index>(spec.free.size());
   if (spec.lower.size() != P || spec.upper.size() != P) throw std::invalid_argument("bounds and free parameters disagree");
+  if (spec.threads < 1) throw std::invalid_argument("the design build needs at least one thread");
   DesignProblem out;
   set_scales(m, spec, out);
   const auto act = model::resolve_actuation(m, spec.values);
-  // Resolved at the first grasp that joins the problem (its errors then come
-  // after that grasp's form-closure verdict, and not at all for a pool
-  // without one), and shared by all grasps.
+  // Shared by all grasps. Its errors are raised at the first grasp that joins
+  // the problem (so after that grasp's form-closure verdict, and not at all
+  // for a pool without one), as a grasp-by-grasp build would.
   std::optional<blocks::ActuationLinearization> lin;
-  blocks::GraspBlocks b;
+  std::exception_ptr lin_error;
+  try {
+    lin.emplace(m, spec.values, spec.free, spec.lower, spec.upper, spec.tendon_force);
+  } catch (...) {
+    lin_error = std::current_exception();
+  }
+  // The grasps are independent: built in parallel, each into its own part,
+  // then appended in pool order, so the problem does not depend on `threads`.
+  std::vector<GraspPart> parts(pool.grasps.size());
+  std::vector<blocks::GraspBlocks> work(static_cast<std::size_t>(parallel::worker_count(parts.size(), spec.threads)));
+  parallel::parallel_for(parts.size(), spec.threads, [&](std::size_t gi, int worker) {
+    GraspPart& part = parts[gi];
+    try {
+      build_grasp_part(m, act, pool, spec, out, lin ? &*lin : nullptr, gi, work[static_cast<std::size_t>(worker)], part);
+    } catch (...) {
+      part.error = std::current_exception();
+    }
+  });
   long col = 0, row = 0;
-  for (std::size_t gi = 0; gi < pool.grasps.size(); ++gi) {
-    const pool::Grasp& g = pool.grasps[gi];
-    blocks::build_grasp_blocks(m, act, g, pool.friction_edges, b);
-    solvers::QpBlock blk;
-    const double force = spec.grasp_forces.empty() ? spec.grasp_force : spec.grasp_forces.at(gi);
-    set_equalities(m, b, force, blk);
-    if (!(force > 0) || !std::isfinite(force))
-      throw std::invalid_argument("grasp '" + g.id + "' has a grasp force that is not a positive number");
-    const std::string why = form_closure_failure(b.generators(), blk);
-    if (!why.empty()) {
-      if (spec.strict) throw std::invalid_argument("grasp '" + g.id + "' is " + why);
-      out.excluded.push_back({static_cast<int>(gi), why});
+  for (std::size_t gi = 0; gi < parts.size(); ++gi) {
+    GraspPart& part = parts[gi];
+    if (part.error) std::rethrow_exception(part.error);
+    if (!part.excluded.empty()) {
+      if (spec.strict) throw std::invalid_argument("grasp '" + pool.grasps[gi].id + "' is " + part.excluded);
+      out.excluded.push_back({static_cast<int>(gi), part.excluded});
       continue;
     }
-    // Planar grasps make some of these rows dependent; they are dropped here,
-    // once (the others follow: feasibility was checked above on all of them).
-    solvers::drop_dependent_rows(blk.Aeq, blk.beq);
-    blk.independent_rows = true;
-    if (!lin) lin.emplace(m, spec.values, spec.free, spec.lower, spec.upper, spec.tendon_force);
-    blocks::add_linear_actuation(m, *lin, g, b);
-    const double w = spec.grasp_weight.empty() ? 1.0 : spec.grasp_weight[gi];
-    if (!(w > 0) || !std::isfinite(w)) throw std::invalid_argument("grasp '" + g.id + "' has a weight that is not a positive number");
-    if (!b.stops_valid) throw std::invalid_argument("grasp '" + g.id + "' has a stop on an unknown dof or side");
-    set_residual_rows(b, out, w, blk);
-    append_block(std::move(blk), b.stops.cols(), w, static_cast<int>(gi), col, row, out);
+    if (part.needs_linearization) std::rethrow_exception(lin_error);
+    append_block(std::move(part.blk), part.stops, part.weight, static_cast<int>(gi), col, row, out);
   }
   if (out.qp.blocks.empty()) throw std::invalid_argument("no grasp of the pool is form-closed: nothing to optimize");
   check_parameter_equalities(out);
   return out;
 }
 
-DesignSolution solve_design(const DesignProblem& pr, solvers::Backend backend) {
+DesignSolution solve_design(const DesignProblem& pr, solvers::Backend backend, int threads) {
   DesignSolution s;
   solvers::BlockQpSolveSettings settings;
   settings.backend = backend;
+  settings.ipm.threads = threads;
   s.solver = solvers::solve_block_qp(pr.qp, settings);
   if (s.solver.p.size() != pr.qp.shared()) return s;
   s.p = s.solver.p.cwiseProduct(pr.p_scale);

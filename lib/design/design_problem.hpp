@@ -41,6 +41,9 @@ struct DesignSpec {
   // Weight of each pool grasp in the objective (its residual counts w times;
   // empty: all 1). Integer weights equal duplicating the grasp.
   std::vector<double> grasp_weight;
+  // Workers of build_design_problem over the grasps (>= 1); the problem does
+  // not depend on it.
+  int threads = 1;
 };
 
 // Sets spec.lower/upper to the design's bounds of the parameters in spec.free.
@@ -91,8 +94,9 @@ struct DesignSolution {
 };
 
 // The design QP through the solvers' front door (solvers/solve.hpp), which
-// owns Ipopt's retry; backend ipm or ipopt.
-DesignSolution solve_design(const DesignProblem& problem, solvers::Backend backend);
+// owns Ipopt's retry; backend ipm or ipopt. `threads`: the interior point's
+// workers over the blocks (its result does not depend on them; Ipopt ignores it).
+DesignSolution solve_design(const DesignProblem& problem, solvers::Backend backend, int threads = 1);
 
 // Per-grasp residual of a fixed design (e.g. the baseline): for each block's
 // grasp, min_x || J_c' D x - tau(p) || with G x = 0, sum(nu) = F, x >= 0 (the

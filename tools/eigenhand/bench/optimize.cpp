@@ -2,6 +2,7 @@
 // peak memory (each measurement in its own process) over synthetic pools of
 // growing size, Ipopt and the block interior-point method.
 // A benchmark, not a test: it reports figures and asserts nothing.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -30,6 +31,7 @@ struct BenchOptimizeOptions {
   std::vector<std::string> backends = {"ipopt", "ipm"};
   double skip_ipopt_above = 1e9;
   bool no_geometry_check = false;
+  int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));  // build and IPM workers
 };
 
 // The shipped pool with transposes, replicated to `size` grasps with small
@@ -58,10 +60,11 @@ int run_bench_optimize(const BenchOptimizeOptions& o) {
   pool::PoolLoadOptions load;
   load.check_geometry = !o.no_geometry_check;
   const pool::Pool base = pool::load_pool(o.pool, m, load);
-  const design::DesignSpec spec = design::default_design_spec(m);
+  design::DesignSpec spec = design::default_design_spec(m);
+  spec.threads = o.threads;
   const auto P = static_cast<Eigen::Index>(spec.free.size());
-  std::printf("bench optimize: %s replicated with perturbations, %ld free parameters, %u hardware threads\n",
-              o.pool.c_str(), static_cast<long>(P), std::thread::hardware_concurrency());
+  std::printf("bench optimize: %s replicated with perturbations, %ld free parameters, %u hardware threads, %d used\n",
+              o.pool.c_str(), static_cast<long>(P), std::thread::hardware_concurrency(), o.threads);
   std::printf("%8s %8s %8s %12s %12s %12s %14s %6s %s\n", "grasps", "used", "backend", "build [s]", "solve [s]",
               "peak [MB]", "objective", "iters", "status");
   std::fflush(stdout);
@@ -77,7 +80,7 @@ int run_bench_optimize(const BenchOptimizeOptions& o) {
         const auto t1 = std::chrono::steady_clock::now();
         solvers::Backend which = solvers::Backend::ipm;
         solvers::backend_from_string(backend, &which);  // (CLI11 admits ipopt and ipm only)
-        const auto sol = design::solve_design(pr, which);
+        const auto sol = design::solve_design(pr, which, o.threads);
         const auto t2 = std::chrono::steady_clock::now();
         rusage ru{};
         getrusage(RUSAGE_SELF, &ru);
@@ -107,6 +110,8 @@ Runner add_bench_optimize_flags(CLI::App& app) {
   app.add_option("--backends", o->backends, "ipopt and/or ipm")->check(CLI::IsMember({"ipopt", "ipm"}))->capture_default_str();
   app.add_option("--skip-ipopt-above", o->skip_ipopt_above, "do not run Ipopt on pools larger than this")->check(finite_in(0, 1e9, ""));
   add_no_geometry_check_flag(app, o->no_geometry_check);
+  app.add_option("--threads", o->threads, "workers of the build and of the interior point (results do not depend on it)")
+      ->check(CLI::Range(1, 256))->capture_default_str();
   return [o] { return run_bench_optimize(*o); };
 }
 
