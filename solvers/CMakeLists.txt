@@ -9,9 +9,17 @@ add_library(eigenhand_solvers
   block_qp_ipm.cpp
   block_qp_ipm_blocks.cpp
   solve.cpp
+  sparse_cholesky.cpp
+  synthetic_block_qp.cpp
   solver_versions.cpp
 )
 target_include_directories(eigenhand_solvers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
-target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT)
+# SuiteSparse ships no CMake config: CHOLMOD's header (in suitesparse/, which Eigen/CholmodSupport
+# needs on the include path) and libraries by name; only sparse_cholesky.cpp includes it.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+set_source_files_properties(sparse_cholesky.cpp PROPERTIES INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}" SKIP_UNITY_BUILD_INCLUSION ON)
+target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen PRIVATE PkgConfig::IPOPT ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 set_target_properties(eigenhand_solvers PROPERTIES EXPORT_NAME solvers)
 add_library(eigenhand::solvers ALIAS eigenhand_solvers)

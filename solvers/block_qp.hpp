@@ -56,6 +56,7 @@ struct BlockQpResult {
   int iterations = 0;
   double seconds = 0.0;
   std::string backend, message;
+  std::string kkt;       // ipm: how the shared system was solved, "dense_schur" or "sparse_cholmod"
   std::string fallback;  // empty, or what the front door (solve.hpp) did after the first run failed
 };
 

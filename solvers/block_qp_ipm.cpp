@@ -13,20 +13,93 @@ bool IpmSettings::IsValid(std::string* why) const {
   return true;
 }
 
+const char* to_string(KktSolve k) {
+  switch (k) {
+    case KktSolve::dense_schur: return "dense_schur";
+    case KktSolve::sparse_cholmod: return "sparse_cholmod";
+    default: return "automatic";
+  }
+}
+
 namespace ipm_detail {
+
+// The shared system's form (IpmSettings::kkt). Sparse: each block's parameter set (the nonzero
+// columns of its B; rotated blocks have B' = U'B, whose zero columns stay zero), the pattern of
+// the lower triangle of S (their union of products, and the whole diagonal), where each block's
+// entries sit in it, and CHOLMOD's analysis of the pattern. False if that analysis fails.
+bool Ipm::choose_kkt() {
+  sparse_ = false;
+  if (P_ == 0 || s_.kkt == KktSolve::dense_schur || (s_.kkt == KktSolve::automatic && P_ < kSparseMinParams)) return true;
+  std::vector<Eigen::Triplet<double, Index>> pattern;
+  for (Index i = 0; i < P_; ++i) pattern.emplace_back(i, i, 0.0);
+  for (Index j = 0; j < nb_; ++j) {
+    auto [b, q] = at(j);
+    q.cols.clear();
+    for (Index c = 0; c < P_; ++c)
+      if ((b.B.col(c).array() != 0).any()) q.cols.push_back(c);
+    for (std::size_t u = 0; u < q.cols.size(); ++u)
+      for (std::size_t v = 0; v <= u; ++v) pattern.emplace_back(q.cols[u], q.cols[v], 0.0);
+  }
+  Eigen::SparseMatrix<double> S(P_, P_);
+  S.setFromTriplets(pattern.begin(), pattern.end());
+  S.makeCompressed();
+  const double full = 0.5 * static_cast<double>(P_) * static_cast<double>(P_ + 1);
+  if (s_.kkt == KktSolve::automatic && static_cast<double>(S.nonZeros()) > kSparseMaxFill * full) {
+    for (BlockState& q : st_) q.cols.clear();
+    return true;
+  }
+  auto position = [&S](Index r, Index c) {  // index of entry (r, c) in the values
+    const auto* first = S.innerIndexPtr() + S.outerIndexPtr()[c];
+    const auto* last = S.innerIndexPtr() + S.outerIndexPtr()[c + 1];
+    return static_cast<Index>(std::lower_bound(first, last, r) - S.innerIndexPtr());
+  };
+  diag_pos_.resize(static_cast<std::size_t>(P_));
+  for (Index i = 0; i < P_; ++i) diag_pos_[static_cast<std::size_t>(i)] = position(i, i);
+  for (BlockState& q : st_) {
+    q.spos.clear();
+    for (std::size_t u = 0; u < q.cols.size(); ++u)
+      for (std::size_t v = 0; v <= u; ++v) q.spos.push_back(position(q.cols[u], q.cols[v]));
+  }
+  Ssp_ = std::move(S);
+  sparse_ = true;
+  return Hs_.analyze(Ssp_);
+}
+
+// S's values from the blocks' W'W in block order (so independent of the thread count); returns
+// their sum (a NaN or Inf check) and keeps S's diagonal.
+double Ipm::assemble_sparse_schur() {
+  double* val = Ssp_.valuePtr();
+  std::fill(val, val + Ssp_.nonZeros(), 0.0);
+  for (const BlockState& q : st_) {
+    std::size_t e = 0;
+    for (std::size_t u = 0; u < q.cols.size(); ++u)
+      for (std::size_t v = 0; v <= u; ++v) val[q.spos[e++]] += q.Sj(static_cast<Index>(u), static_cast<Index>(v));
+  }
+  Sdiag_.resize(P_);
+  for (Index i = 0; i < P_; ++i) Sdiag_[i] = val[diag_pos_[static_cast<std::size_t>(i)]];
+  double sum = 0;
+  for (Index i = 0; i < Ssp_.nonZeros(); ++i) sum += val[i];
+  return sum;
+}
 
 // H = S + bound barrier terms + delta_p I, and T = C H^-1 C' + delta I for the C rows. S is a sum
 // of Gram matrices, so the pivots of H are at least its barrier and delta_p terms, those of T at
 // least delta: the floors only undo rounding.
 bool Ipm::factor_shared(const MatrixXd& S) {
-  MatrixXd H = S;
   // delta_p from S (bounded by 2 sum B'B), not from the barrier terms, which grow like 1/mu.
   VectorXd floor = ml_.cwiseProduct(zl_).cwiseQuotient(sl_) + mu_.cwiseProduct(zu_).cwiseQuotient(su_);
-  floor.array() += kRegP * (1.0 + (P_ ? S.diagonal().maxCoeff() : 0.0));
-  H.diagonal() += floor;
-  if (!H_.compute(H, floor)) return false;
+  floor.array() += kRegP * (1.0 + (P_ ? (sparse_ ? Sdiag_ : VectorXd(S.diagonal())).maxCoeff() : 0.0));
+  if (!sparse_) {
+    MatrixXd H = S;
+    H.diagonal() += floor;
+    if (!H_.compute(H, floor)) return false;
+  } else {  // CHOLMOD has no pivot floors: H is positive definite (S is a Gram sum, floor > 0)
+    Eigen::SparseMatrix<double> H = Ssp_;
+    for (Index i = 0; i < P_; ++i) H.valuePtr()[diag_pos_[static_cast<std::size_t>(i)]] += floor[i];
+    if (!Hs_.factor(H)) return false;
+  }
   if (c_ == 0) return true;
-  MatrixXd T = qp_.C * H_.solve(MatrixXd(qp_.C.transpose()));
+  MatrixXd T = qp_.C * h_solve(MatrixXd(qp_.C.transpose()));
   const double delta = kRegC * (1.0 + T.diagonal().maxCoeff());
   T.diagonal().array() += delta;
   return T_.compute(T, VectorXd::Constant(c_, delta));
@@ -40,8 +113,8 @@ void Ipm::solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd
                      mu_.cwiseProduct(Rcu + zu_.cwiseProduct(Eu)).cwiseQuotient(su_);
   const VectorXd rho = Rp - c_sum + q;
   // [H -C'; C 0] (dp, dnu) = (rho, -EC): dnu from the Schur complement T, then dp.
-  dnu_ = c_ ? T_.solve(VectorXd(-EC - qp_.C * H_.solve(rho))) : VectorXd(0);
-  dp_ = c_ ? H_.solve(VectorXd(rho + qp_.C.transpose() * dnu_)) : H_.solve(rho);
+  dnu_ = c_ ? T_.solve(VectorXd(-EC - qp_.C * h_solve(rho))) : VectorXd(0);
+  dp_ = c_ ? h_solve(VectorXd(rho + qp_.C.transpose() * dnu_)) : h_solve(rho);
   dsl_ = ml_.cwiseProduct(dp_ + El);
   dzl_ = ml_.cwiseProduct(Rcl - zl_.cwiseProduct(dsl_)).cwiseQuotient(sl_);
   dsu_ = -mu_.cwiseProduct(dp_ + Eu);
@@ -186,6 +259,13 @@ BlockQpResult Ipm::run() {
   const double scale_p = init_shared(&N, &Nx);
   const double inf = std::numeric_limits<double>::infinity();
   st_.resize(static_cast<std::size_t>(nb_));
+  const bool kkt_ok = choose_kkt();
+  res.kkt = sparse_ ? "sparse_cholmod" : "dense_schur";
+  if (!kkt_ok) {
+    res.status = QpStatus::numerical_error;
+    res.message = "CHOLMOD could not analyse the pattern of the Schur complement";
+    return res;
+  }
   const Acc start = for_blocks(&Ipm::start_block);
   if (start.threw) throw std::runtime_error("a worker failed in the start pass");
   if (start.bad_block >= 0) {  // no iterate to report
@@ -212,6 +292,7 @@ BlockQpResult Ipm::run() {
     alpha_ = 0, save_ = false;
     if (f.threw) throw std::runtime_error("a worker failed in the factor pass");
     raised += f.raised;
+    const double schur_sum = sparse_ ? assemble_sparse_schur() : f.S.sum();
     EC_ = c_ ? VectorXd(qp_.C * p_ - qp_.d) : VectorXd(0);
     El_ = ml_.cwiseProduct(p_ - sl_ - lf_);
     Eu_ = mu_.cwiseProduct(p_ + su_ - uf_);
@@ -237,7 +318,7 @@ BlockQpResult Ipm::run() {
     QpStatus st = QpStatus::not_run;
     std::string why;
     h_.push_back(primal);
-    const bool finite = std::isfinite(primal + dual + gap + f.S.sum());
+    const bool finite = std::isfinite(primal + dual + gap + schur_sum);
     const double score = std::max({primal, dual, gap});  // <= tolerance: optimal
     if (score < 0.5 * progress) progress = score, progress_it = it;
     if (finite && score > s_.tolerance && score <= kAcceptable * s_.tolerance && score < best_score) {

@@ -77,7 +77,8 @@
 // kN next to lengths in m) should be scaled by the caller. The message ends
 // with how many blocks the presolve reduced and how many pivots were raised.
 //
-// Threads: blocks are processed in fixed chunks of 16 whose partial sums are
+// Threads: blocks are processed in fixed chunks of 16 (for P > 64, enough blocks per chunk for at
+// most 32 chunks, so that the dense per-chunk Schur sums stay within 32 P x P matrices) whose partial sums are
 // reduced in chunk order, so the result is bitwise identical for any
 // `threads`. Never throws; statuses as in qp_types.hpp; the KKT measures in
 // the result come from evaluate_block_solution, as for Ipopt.
@@ -89,7 +90,23 @@
 
 namespace eigenhand::solvers {
 
+// How the shared Newton system in the parameters is solved. dense_schur: the
+// Schur complement S = sum_j W_j' W_j as a dense P x P matrix, one dense
+// Cholesky (cost per iteration ~ blocks * k_j P^2 + P^3 / 3). sparse_cholmod:
+// S assembled on its sparsity pattern (block j touches only the parameters
+// its B_j has nonzero columns for: per-grasp design variables, local
+// parameters) and factored by CHOLMOD (solvers/sparse_cholesky.hpp), pattern
+// analysed once (cost ~ blocks * k_j c_j^2, c_j the block's parameters, plus
+// the sparse factor). automatic: sparse_cholmod when P >= kSparseMinParams and
+// at most kSparseMaxFill of S's entries are structurally nonzero, else
+// dense_schur. The result's `kkt` says which ran; the two agree to rounding.
+enum class KktSolve { automatic, dense_schur, sparse_cholmod };
+const char* to_string(KktSolve k);  // "automatic", "dense_schur", "sparse_cholmod"
+constexpr int kSparseMinParams = 100;
+constexpr double kSparseMaxFill = 0.1;
+
 struct IpmSettings {
+  KktSolve kkt = KktSolve::automatic;
   int max_iterations = 200;  // Newton steps (>= 1)
   double tolerance = 1e-10;  // relative KKT tolerance (see above), in (0, 1)
   double max_seconds = 600;  // wall clock; exceeded -> iteration_limit

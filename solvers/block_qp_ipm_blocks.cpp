@@ -120,11 +120,16 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   s.floor.tail(m).setConstant(0.5);
   if (!q.K.compute(s.K, s.floor)) return void(a.ok = false);
   a.raised += q.K.raised();
-  if (P_ > 0) {  // no shared parameters: no Schur term (and no block of an empty matrix)
+  if (P_ > 0 && !sparse_) {  // no shared parameters: no Schur term (and no block of an empty matrix)
     s.W.setZero(k, P_);
     s.W.bottomRows(m) = Bj(b, q);
     q.K.solve_l_in_place(s.W);
     a.S.noalias() += s.W.transpose() * s.W;
+  } else if (P_ > 0) {  // sparse: W'W over the block's own parameters, summed in block order later
+    s.W.setZero(k, static_cast<Index>(q.cols.size()));
+    s.W.bottomRows(m) = Bj(b, q)(Eigen::all, q.cols);
+    q.K.solve_l_in_place(s.W);
+    q.Sj.noalias() = s.W.transpose() * s.W;
   }
   // Affine scaling: complementarity right-hand side -x z, so h = Rx + (-x z) / x = Rx - z.
   s.h = s.Rx - q.z;

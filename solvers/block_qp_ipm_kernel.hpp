@@ -18,6 +18,7 @@
 
 #include "solvers/block_qp_ipm.hpp"
 #include "solvers/presolve.hpp"
+#include "solvers/sparse_cholesky.hpp"
 
 namespace eigenhand::solvers::ipm_detail {
 
@@ -25,7 +26,8 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-constexpr Index kChunk = 16;     // blocks per partial sum: fixed, so sums do not depend on the thread count
+constexpr Index kChunk = 16;     // blocks per partial sum (P <= 64): fixed, so sums do not depend on the thread count
+constexpr Index kMaxChunksLargeP = 32;  // P > 64: at most this many chunks (each holds a dense P x P sum)
 constexpr double kEta = 0.995;   // fraction of the step to the boundary
 constexpr double kRank = kDependentRowThreshold;  // presolve: relative threshold for dependent Aeq rows and M rows
 constexpr double kPivot = 1e-8;  // floor of a block equality-row pivot, relative to its diagonal entry
@@ -102,6 +104,11 @@ struct BlockState {
   MatrixXd A, Br;
   // G = [A; M] (or [A; Mr; 0] when rotated), built once at the start: every pass multiplies by it.
   MatrixXd G;
+  // Sparse shared system only: the parameters B has nonzero columns for, this block's
+  // W'W over them, and where each of its lower-triangle entries sits in the values of S.
+  std::vector<Index> cols;
+  MatrixXd Sj;
+  std::vector<Index> spos;
   VectorXd beq, ar;
 };
 
@@ -114,9 +121,10 @@ struct Acc {
   long rotated = 0;               // blocks whose residual rows were reduced against Aeq
   bool ok = true, threw = false;  // every Cholesky succeeded; a worker caught an exception
   Index bad_block = -1;           // first block whose dependent equality rows contradict the others
-  void reset(Index P) { *this = Acc{}, S.setZero(P, P), v0.setZero(P), v1.setZero(P); }
+  void reset(Index P, bool dense_s) { *this = Acc{}, S.setZero(dense_s ? P : 0, dense_s ? P : 0), v0.setZero(P), v1.setZero(P); }
   void add(const Acc& o) {
-    S += o.S, v0 += o.v0, v1 += o.v1, s0 += o.s0, s1 += o.s1, s2 += o.s2, f += o.f, e += o.e;
+    if (S.size()) S += o.S;
+    v0 += o.v0, v1 += o.v1, s0 += o.s0, s1 += o.s1, s2 += o.s2, f += o.f, e += o.e;
     raised += o.raised, rotated += o.rotated, xz_max = std::max(xz_max, o.xz_max);
     primal = std::max(primal, o.primal), dual = std::max(dual, o.dual);
     dscale = std::max(dscale, o.dscale), alpha = std::min(alpha, o.alpha), ok = ok && o.ok, threw = threw || o.threw;
@@ -132,7 +140,8 @@ struct Scratch {
 class Ipm {
  public:
   Ipm(const BlockQp& qp, const IpmSettings& s)
-      : qp_(qp), s_(s), P_(qp.shared()), c_(qp.C.rows()), nb_(static_cast<Index>(qp.blocks.size())) {}
+      : qp_(qp), s_(s), P_(qp.shared()), c_(qp.C.rows()), nb_(static_cast<Index>(qp.blocks.size())),
+        chunk_(P_ <= 64 ? kChunk : std::max(kChunk, (nb_ + kMaxChunksLargeP - 1) / kMaxChunksLargeP)) {}
   BlockQpResult run();
 
  private:
@@ -140,7 +149,7 @@ class Ipm {
   // Runs fn on every block, chunk by chunk; threads take chunks round-robin and
   // only write their own chunk's Acc and their own blocks' state.
   Acc for_blocks(BlockFn fn) {
-    const Index nchunks = (nb_ + kChunk - 1) / kChunk;
+    const Index nchunks = (nb_ + chunk_ - 1) / chunk_;
     acc_.resize(static_cast<std::size_t>(nchunks));
     std::atomic<bool> ok{true};
     const int T = static_cast<int>(std::min<Index>(s_.threads, std::max<Index>(nchunks, 1)));
@@ -149,8 +158,8 @@ class Ipm {
         Scratch sc;
         for (Index c = t; c < nchunks; c += T) {
           Acc& a = acc_[static_cast<std::size_t>(c)];
-          a.reset(P_);
-          for (Index j = c * kChunk; j < std::min(nb_, (c + 1) * kChunk); ++j) (this->*fn)(j, a, sc);
+          a.reset(P_, !sparse_);
+          for (Index j = c * chunk_; j < std::min(nb_, (c + 1) * chunk_); ++j) (this->*fn)(j, a, sc);
         }
       } catch (...) {
         ok = false;
@@ -166,7 +175,7 @@ class Ipm {
     for (int t = started; t < T; ++t) work(t);
     for (auto& th : pool) th.join();
     Acc tot;
-    tot.reset(P_);
+    tot.reset(P_, !sparse_);
     for (const Acc& a : acc_) tot.add(a);
     tot.threw = !ok;  // the callers turn this into numerical_error
     return tot;
@@ -192,6 +201,15 @@ class Ipm {
   void refine_block(Index j, Acc& a, Scratch& s);
   void back_substitute(const QpBlock& b, BlockState& q, Scratch& s, const VectorXd& t, const VectorXd& dp) const;
   bool factor_shared(const MatrixXd& S);
+  // The sparse shared system: the pattern of S (choose_kkt), its values summed from the blocks'
+  // Sj in block order (assemble_sparse_schur), H^-1 with either factor.
+  bool choose_kkt();
+  double assemble_sparse_schur();
+  template <typename T>
+  T h_solve(const T& b) const {
+    if (sparse_) return Hs_.solve(b);
+    return H_.solve(b);
+  }
   void solve_shared(const VectorXd& Rp, const VectorXd& c_sum, const VectorXd& Rcl, const VectorXd& Rcu,
                     const VectorXd& El, const VectorXd& Eu, const VectorXd& EC);
   bool certify_infeasible(std::string* why);
@@ -206,7 +224,12 @@ class Ipm {
 
   const BlockQp& qp_;
   const IpmSettings& s_;
-  const Index P_, c_, nb_;
+  const Index P_, c_, nb_, chunk_;
+  bool sparse_ = false;                // kkt = sparse_cholmod (choose_kkt)
+  Eigen::SparseMatrix<double> Ssp_;    // lower triangle of S (then H) on its pattern
+  VectorXd Sdiag_;                     // S's diagonal, before the barrier terms
+  std::vector<Index> diag_pos_;        // where S's diagonal sits in Ssp_'s values
+  SparseCholesky Hs_;
   std::vector<BlockState> st_;
   std::vector<Acc> acc_;
   // Shared part: slacks are 1 and multipliers 0 where a bound is infinite (masks ml_, mu_ = 0),
