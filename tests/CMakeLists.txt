@@ -56,7 +56,7 @@ eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_cli eigenhand)
-eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp LIBS eigenhand_design)
+eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp design/test_ipm_matches_ipopt.cpp LIBS eigenhand_design)
 # Joint-limit stops: the pool key, the per-grasp and design QPs on a hand-derived pinch, and the
 # closing's final verdicts against the analysis of the pools written from them.
 eigenhand_test(test_stops analysis/test_stops.cpp pool/test_pool_stops.cpp sim/test_closing_pool_agreement.cpp
