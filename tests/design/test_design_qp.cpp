@@ -190,6 +190,40 @@ TEST(DesignQp, ExcludesGraspsThatAreNotFormClosed) {
   EXPECT_THROW(design::build_design_problem(m, p, spec), std::invalid_argument);
 }
 
+// The build over the grasps in parallel (DesignSpec::threads) gives the same
+// problem, bit for bit, as one thread; a grasp left out and an error keep
+// their place in pool order.
+TEST(DesignQp, ParallelBuildEqualsTheSequentialOne) {
+  const auto& m = test::gripper2f();
+  pool::Pool p = with_transposes(basics());
+  p.grasps[2].contacts.resize(1);  // left out
+  auto spec = gripper_spec();
+  const auto one = design::build_design_problem(m, p, spec);
+  spec.threads = 3;
+  const auto three = design::build_design_problem(m, p, spec);
+  ASSERT_EQ(one.qp.blocks.size(), three.qp.blocks.size());
+  ASSERT_EQ(one.excluded.size(), three.excluded.size());
+  bool two_left_out = false;
+  for (std::size_t i = 0; i < one.excluded.size(); ++i) {
+    EXPECT_EQ(one.excluded[i].grasp, three.excluded[i].grasp);
+    EXPECT_EQ(one.excluded[i].reason, three.excluded[i].reason);
+    two_left_out = two_left_out || three.excluded[i].grasp == 2;
+  }
+  EXPECT_TRUE(two_left_out);
+  EXPECT_EQ(one.grasp_of_block, three.grasp_of_block);
+  EXPECT_EQ(one.block_cols, three.block_cols);
+  EXPECT_EQ(one.block_rows, three.block_rows);
+  EXPECT_EQ(one.block_stops, three.block_stops);
+  for (std::size_t j = 0; j < one.qp.blocks.size(); ++j) {
+    const auto &a = one.qp.blocks[j], &b = three.qp.blocks[j];
+    EXPECT_TRUE(a.M == b.M && a.B == b.B && a.a == b.a && a.Aeq == b.Aeq && a.beq == b.beq) << "block " << j;
+  }
+  spec.strict = true;
+  EXPECT_THROW(design::build_design_problem(m, p, spec), std::invalid_argument);
+  spec.strict = false, spec.threads = 0;
+  EXPECT_THROW(design::build_design_problem(m, p, spec), std::invalid_argument);
+}
+
 namespace {
 
 // The pool's grasps as the hand-built planar fixtures take them: posture by
