@@ -22,7 +22,7 @@ function(eigenhand_test name)
 endfunction()
 
 eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_qp.cpp solvers/test_large_closing_qp.cpp LIBS eigenhand_solvers)
-eigenhand_test(test_block_qp solvers/test_block_qp_ipm.cpp LIBS eigenhand_solvers)
+eigenhand_test(test_block_qp solvers/test_block_qp_ipm.cpp solvers/test_block_qp_sparse_kkt.cpp LIBS eigenhand_solvers)
 # The presolve of dependent equality rows and the solver front door (solvers/presolve.hpp, solvers/solve.hpp).
 eigenhand_test(test_solver_front_door solvers/test_presolve_and_solve.cpp LIBS eigenhand_solvers)
 # The per-grasp block builder (lib/blocks) against the separate passes, the linear actuation and the stop columns.
@@ -56,7 +56,7 @@ eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp io/test_atomic_file.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_cli eigenhand)
-eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp LIBS eigenhand_design)
+eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp design/test_ipm_matches_ipopt.cpp LIBS eigenhand_design)
 # Joint-limit stops: the pool key, the per-grasp and design QPs on a hand-derived pinch, and the
 # closing's final verdicts against the analysis of the pools written from them.
 eigenhand_test(test_stops analysis/test_stops.cpp pool/test_pool_stops.cpp sim/test_closing_pool_agreement.cpp
