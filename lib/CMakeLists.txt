@@ -85,7 +85,7 @@ eigenhand_module(stiffness SOURCES stiffness/contact_stiffness.cpp stiffness/gra
   PUBLIC eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json)
 
 # sim: quasistatic closing (thesis Algorithm 2), candidate grasps, the simulate and candidates pipelines.
-eigenhand_module(sim SOURCES sim/closing.cpp sim/closing_settings.cpp sim/candidates.cpp sim/object_mesh.cpp sim/simulate_run.cpp
+eigenhand_module(sim SOURCES sim/closing.cpp sim/closing_settings.cpp sim/free_equilibrium.cpp sim/candidates.cpp sim/object_mesh.cpp sim/simulate_run.cpp
   sim/simulate_report.cpp sim/candidates_run.cpp sim/candidates_report.cpp
   PUBLIC eigenhand_analysis eigenhand_quality PRIVATE eigenhand_stiffness nlohmann_json::nlohmann_json)
 

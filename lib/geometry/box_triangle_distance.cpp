@@ -211,10 +211,15 @@ void feature_distance(const OrientedBox& box, const Eigen::Vector3d (&v)[3], int
 
 BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                           const Eigen::Vector3d& c, double beyond) {
-  BoxTriangleDistance out;
   // In the box's frame the box is [-h, h].
   const Eigen::Matrix3d rt = box.axes.transpose();
   const Eigen::Vector3d v[3] = {rt * (a - box.centre), rt * (b - box.centre), rt * (c - box.centre)};
+  return box_triangle_distance(box, a, b, c, v, beyond);
+}
+
+BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                          const Eigen::Vector3d& c, const Eigen::Vector3d (&v)[3], double beyond) {
+  BoxTriangleDistance out;
   if (one_region_distance(box, v, out)) return out;
   if (beyond < std::numeric_limits<double>::infinity() && separated_beyond(box.half, v, beyond, out)) return out;
   double face_at = 0;

@@ -43,6 +43,11 @@ BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::V
                                           const Eigen::Vector3d& c,
                                           double beyond = std::numeric_limits<double>::infinity());
 
+// The same with the corners also given in the box's frame (v[k] =
+// box.axes^T (corner k - box.centre), as the caller may already have them).
+BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                          const Eigen::Vector3d& c, const Eigen::Vector3d (&v)[3], double beyond);
+
 // Closest points of the segments p0-p1 and q0-q1 (either may be a point):
 // squared distance; s, t the parameters along them in [0, 1].
 double segment_segment_closest(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const Eigen::Vector3d& q0,

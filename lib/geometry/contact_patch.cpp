@@ -32,6 +32,19 @@ double distance_to(const Eigen::Vector3d& p, const std::vector<int>& tris, const
   return std::sqrt(best);
 }
 
+// Whether p lies within `band` of one of triangles `tris`: distance_to(p,
+// tris, ...) <= band, stopping at the first triangle that is.
+bool within(const Eigen::Vector3d& p, const std::vector<int>& tris, const Eigen::MatrixX3i& t,
+            const std::vector<Eigen::Vector3d>& v, double band) {
+  for (const int k : tris) {
+    const Eigen::Vector3d q = closest_point_on_triangle(p, v[static_cast<std::size_t>(t(k, 0))],
+                                                        v[static_cast<std::size_t>(t(k, 1))],
+                                                        v[static_cast<std::size_t>(t(k, 2))]);
+    if (std::sqrt((q - p).squaredNorm()) <= band) return true;
+  }
+  return false;
+}
+
 // Distance from the point x to the convex polygon `poly` (2-D, in order;
 // 1 or 2 points: a point or a segment); 0 inside.
 double polygon_distance(const Eigen::Vector2d& x, const std::vector<Eigen::Vector2d>& poly) {
@@ -125,6 +138,7 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
   std::vector<int> near_b, all_a(static_cast<std::size_t>(ma.triangle_count()));
   for (int k = 0; k < ma.triangle_count(); ++k) all_a[static_cast<std::size_t>(k)] = k;
   std::vector<char> vertex_near(vb.size(), 0);
+  std::vector<Eigen::Vector3d> near_lo, near_hi;  // bounds of each of near_b (a's frame)
   for (int k = 0; k < mb.triangle_count(); ++k) {
     Eigen::Vector3d tlo = vb[static_cast<std::size_t>(mb.triangles(k, 0))], thi = tlo;
     for (int j = 1; j < 3; ++j) {
@@ -133,18 +147,37 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
     }
     if ((tlo.array() > hi.array()).any() || (thi.array() < lo.array()).any()) continue;
     near_b.push_back(k);
+    near_lo.push_back(tlo);
+    near_hi.push_back(thi);
     for (int j = 0; j < 3; ++j) vertex_near[static_cast<std::size_t>(mb.triangles(k, j))] = 1;
   }
   std::vector<Eigen::Vector3d> pa{pose_a.inverse() * seed.point_a};
   const int steps = s.edge_samples + 1;
   // Samples on a's edges within the band of b's nearby triangles...
+  // (Pruned: only the triangles whose bounds come within the band of the
+  // edge's bounds can hold a sample within the band, and the first triangle
+  // within the band decides; the same samples as the distance to all of
+  // near_b, whose least is within the band exactly when one of them is.)
+  std::vector<int> edge_near;
   if (!near_b.empty())
     for (const auto& [i, j] : a.edges()) {
       const Eigen::Vector3d& p0 = va[static_cast<std::size_t>(i)];
       const Eigen::Vector3d e = va[static_cast<std::size_t>(j)] - p0;
+      const std::vector<int>* tris = &near_b;
+      if (s.pruned) {
+        // (grown by a nanometre more than the band: the samples' rounding)
+        const Eigen::Vector3d grow = Eigen::Vector3d::Constant(s.band + 1e-9);
+        const Eigen::Vector3d elo = p0.cwiseMin(p0 + e) - grow, ehi = p0.cwiseMax(p0 + e) + grow;
+        edge_near.clear();
+        for (std::size_t n = 0; n < near_b.size(); ++n)
+          if (!(near_lo[n].array() > ehi.array()).any() && !(near_hi[n].array() < elo.array()).any())
+            edge_near.push_back(near_b[n]);
+        tris = &edge_near;
+      }
       for (int k = 0; k <= steps; ++k) {
         const Eigen::Vector3d p = p0 + (static_cast<double>(k) / steps) * e;
-        if (distance_to(p, near_b, mb.triangles, vb, nullptr) <= s.band) pa.push_back(p);
+        if (s.pruned ? within(p, *tris, mb.triangles, vb, s.band) : distance_to(p, near_b, mb.triangles, vb, nullptr) <= s.band)
+          pa.push_back(p);
       }
     }
   // ... and on b's edges near a within the band of a (their nearest points

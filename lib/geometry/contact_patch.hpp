@@ -24,6 +24,10 @@ struct PatchSettings {
   int edge_samples = 4;  // points per mesh edge (besides its ends)
   int max_points = 8;    // corners kept at most
   double merge = 1e-3;   // m: a region smaller than this stays one point; a corner this close to the others' polygon is dropped
+  // Samples on a's edges are tested only against b's triangles near each
+  // edge, up to the first within the band (the same samples; off: every
+  // sample against every triangle near a, the plain scan).
+  bool pruned = true;
 };
 
 // Points on mesh a (common frame) where a touches b, seeded by the nearest

@@ -250,12 +250,13 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
     if (plane > band()) return false;
     // Then the distance from the box to the triangle's bounds in the box's
     // frame (the norm of the gaps along the box's axes).
-    const Eigen::Vector3d pa = axes_t * (a_[i] - box.centre), pb = axes_t * (b_[i] - box.centre),
-                          pc = axes_t * (c_[i] - box.centre);
-    const Eigen::Vector3d lo = pa.cwiseMin(pb).cwiseMin(pc), hi = pa.cwiseMax(pb).cwiseMax(pc);
+    const Eigen::Vector3d v[3] = {axes_t * (a_[i] - box.centre), axes_t * (b_[i] - box.centre),
+                                  axes_t * (c_[i] - box.centre)};
+    const Eigen::Vector3d lo = v[0].cwiseMin(v[1]).cwiseMin(v[2]), hi = v[0].cwiseMax(v[1]).cwiseMax(v[2]);
     const double axes_gap = (lo - box.half).cwiseMax(-box.half - hi).cwiseMax(0.0).norm();
     if (axes_gap > band()) return false;
-    const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i], band());
+    // (the corners in the box's frame, as box_triangle_distance would form them)
+    const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i], v, band());
     if (d.beyond) return false;  // farther than the best: not a tie either
     if (d.overlapping) {
       out.colliding = true;

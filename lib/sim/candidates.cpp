@@ -218,16 +218,30 @@ std::uint64_t approach_fingerprint(const model::HandModel& m, const std::vector<
   return f.h;
 }
 
-CandidateResult close_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
-                                const geometry::CollisionMesh& object, const CandidatePose& start,
-                                const Approach& approach, const CandidateSettings& s) {
+namespace {
+CandidateResult approached(const CandidatePose& start, const Approach& approach) {
   CandidateResult r;
   r.start = start;
   r.miss = approach.miss;
   r.advance = approach.advance;
   r.object_pose = approach.object_pose;
   r.object_origin = approach.object_origin;
+  return r;
+}
+}  // namespace
+
+CandidateResult close_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
+                                const geometry::CollisionMesh& object, const CandidatePose& start,
+                                const Approach& approach, const CandidateSettings& s) {
+  CandidateResult r = approached(start, approach);
   if (!r.miss) r.closing = simulate_closing(m, values, hand, object, r.object_pose, r.object_origin, s.closing);
+  return r;
+}
+
+CandidateResult close_candidate(const ClosingModel& closing, ClosingData& data, const geometry::CollisionMesh& object,
+                                const CandidatePose& start, const Approach& approach) {
+  CandidateResult r = approached(start, approach);
+  if (!r.miss) r.closing = simulate_closing(closing, ClosingObject{object, r.object_pose, r.object_origin}, data);
   return r;
 }
 
@@ -253,15 +267,15 @@ std::vector<CandidateResult> run_candidates(const model::HandModel& m, const std
   if (approaches && approaches->size() != starts.size())
     throw std::invalid_argument("run_candidates: one approach per candidate");
   std::vector<CandidateResult> out(starts.size());
+  // One closing model for all candidates, one closing workspace per thread.
+  const ClosingModel closing(m, values, hand, s.closing);
+  std::vector<ClosingData> data(static_cast<std::size_t>(parallel::worker_count(starts.size(), s.threads)));
   parallel::parallel_for(
       starts.size(), s.threads,
-      [&](std::size_t i, int) {
-        if (!approaches) {
-          out[i] = run_candidate(m, values, hand, object, axes, starts[i], s);
-          return;
-        }
+      [&](std::size_t i, int worker) {
         const auto t0 = std::chrono::steady_clock::now();
-        out[i] = close_candidate(m, values, hand, object, starts[i], (*approaches)[i], s);
+        const Approach a = approaches ? (*approaches)[i] : approach_candidate(m, values, hand, object, axes, starts[i], s);
+        out[i] = close_candidate(closing, data[static_cast<std::size_t>(worker)], object, starts[i], a);
         out[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       },
       progress);

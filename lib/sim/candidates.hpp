@@ -90,6 +90,13 @@ CandidateResult close_candidate(const model::HandModel& m, const std::vector<dou
                                 const geometry::CollisionMesh& object, const CandidatePose& start,
                                 const Approach& approach, const CandidateSettings& s);
 
+// The same closing with the closing's model built once for the design and
+// s.closing (ClosingModel(m, values, hand, s.closing)) and `data` reused
+// run after run (one per thread): the same result, without rebuilding the
+// model and the closing's buffers for every candidate.
+CandidateResult close_candidate(const ClosingModel& closing, ClosingData& data, const geometry::CollisionMesh& object,
+                                const CandidatePose& start, const Approach& approach);
+
 // approach_candidate, then close_candidate.
 CandidateResult run_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
                               const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,

@@ -1,6 +1,5 @@
 #include "lib/sim/closing.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,7 +8,6 @@
 #include "lib/geometry/contact_patch.hpp"
 #include "lib/blocks/grasp_blocks.hpp"
 #include "lib/model/kinematics.hpp"
-#include "lib/model/tendon.hpp"
 #include "lib/quality/gws.hpp"
 
 namespace eigenhand::sim {
@@ -23,38 +21,6 @@ std::vector<int> joints_to_root(const model::HandModel &m, int link) {
        j = m.links[static_cast<std::size_t>(m.joints[static_cast<std::size_t>(j)].parent_link)].parent_joint)
     path.push_back(j);
   return path;
-}
-
-Eigen::VectorXd actuator_forces(const model::HandModel &m, double s) {
-  Eigen::VectorXd f(static_cast<Eigen::Index>(m.actuators.size()));
-  for (std::size_t a = 0; a < m.actuators.size(); ++a) f[static_cast<Eigen::Index>(a)] = s * m.actuators[a].force;
-  return f;
-}
-
-// Net joint torque of tendons and springs at q: J_d' f - k (q - q0).
-// True when no tendon segment joins two links (pulleys, or routing points
-// on one link): J_d is then the same at every posture.
-bool constant_tendon_jacobian(const model::ResolvedActuation &act) {
-  for (const auto &r : act.routes)
-    for (std::size_t k = 0; k + 1 < r.points.size(); ++k)
-      if (r.links[k] != r.links[k + 1]) return false;
-  return true;
-}
-
-// The free joints' torque residual at q. With a constant tendon Jacobian
-// (`constant`), J_d is formed on the first call (Jd empty) and reused, and
-// no forward kinematics is needed: the same numbers, without a kinematics
-// pass per Newton and difference step (a third of a closing on sdm4f).
-bool actuation_residual(const model::HandModel &m, const model::ResolvedActuation &act, const Eigen::VectorXd &forces,
-                        const Eigen::VectorXd &q, std::vector<Eigen::Isometry3d> &poses, Eigen::MatrixXd &Jd,
-                        Eigen::VectorXd &r, bool constant) {
-  bool ok = true;
-  if (!constant || Jd.rows() != act.actuators || Jd.cols() != m.dofs()) {
-    if (!constant) model::forward_kinematics(m, q, poses);
-    ok = model::tendon_jacobian(m, act, poses, Jd);  // with `constant`, no segment reads `poses`
-  }
-  r = Jd.transpose() * forces - act.stiffness.cwiseProduct(q - act.rest);
-  return ok;
 }
 
 double lower_limit(const model::HandModel &m, int dof) {
@@ -107,82 +73,6 @@ HandGeometry make_hand_geometry(const model::HandModel &m, std::vector<geometry:
     }
   }
   return h;
-}
-
-bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation &act, double s,
-                      const std::vector<char> &fixed, Eigen::VectorXd &q, int max_iterations,
-                      std::vector<int> *at_limit) {
-  const int n = m.dofs();
-  const Eigen::VectorXd forces = actuator_forces(m, s);
-  std::vector<int> limit(static_cast<std::size_t>(n), 0);
-  std::vector<Eigen::Isometry3d> poses;
-  Eigen::MatrixXd Jd;
-  Eigen::VectorXd r, rp, rm;
-  Eigen::MatrixXd J;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu;
-  std::vector<int> jacobian_for;
-  const bool constant = constant_tendon_jacobian(act);
-  for (int it = 0; it < max_iterations; ++it) {
-    std::vector<int> free;
-    for (int i = 0; i < n; ++i)
-      if (!fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] == 0) free.push_back(i);
-    if (!actuation_residual(m, act, forces, q, poses, Jd, r, constant)) return false;
-    // Release a limit the torque no longer presses against.
-    bool released = false;
-    for (int i = 0; i < n; ++i) {
-      int &l = limit[static_cast<std::size_t>(i)];
-      if ((l > 0 && r[i] < 0) || (l < 0 && r[i] > 0)) l = 0, released = true;
-    }
-    if (released) continue;
-    const int nf = static_cast<int>(free.size());
-    if (nf == 0) break;
-    Eigen::VectorXd rf(nf);
-    for (int a = 0; a < nf; ++a) rf[a] = r[free[static_cast<std::size_t>(a)]];
-    // Jacobian of the free rows by central differences (a few dofs; tendon
-    // torques are smooth where segments have length), formed once per free
-    // set and then reused (chord method): the posture moves little per call.
-    if (J.rows() != nf || jacobian_for != free) {
-      J.resize(nf, nf);
-      for (int b = 0; b < nf; ++b) {
-        const int i = free[static_cast<std::size_t>(b)];
-        const double h = 1e-6;
-        Eigen::VectorXd qp = q, qm = q;
-        qp[i] += h;
-        qm[i] -= h;
-        if (!actuation_residual(m, act, forces, qp, poses, Jd, rp, constant) ||
-            !actuation_residual(m, act, forces, qm, poses, Jd, rm, constant))
-          return false;
-        for (int a = 0; a < nf; ++a)
-          J(a, b) = (rp[free[static_cast<std::size_t>(a)]] - rm[free[static_cast<std::size_t>(a)]]) / (2 * h);
-      }
-      lu.compute(J);
-      jacobian_for = free;
-    }
-    const Eigen::VectorXd step = lu.solve(-rf);
-    if (!step.allFinite()) return false;
-    double largest = 0;
-    bool clamped = false;
-    for (int a = 0; a < nf; ++a) {
-      const int i = free[static_cast<std::size_t>(a)];
-      q[i] += step[a];
-      largest = std::max(largest, std::abs(step[a]));
-      if (q[i] > upper_limit(m, i)) q[i] = upper_limit(m, i), limit[static_cast<std::size_t>(i)] = 1, clamped = true;
-      if (q[i] < lower_limit(m, i)) q[i] = lower_limit(m, i), limit[static_cast<std::size_t>(i)] = -1, clamped = true;
-    }
-    if (!clamped && largest < 1e-14) {
-      if (at_limit) *at_limit = limit;
-      return true;
-    }
-  }
-  if (at_limit) *at_limit = limit;
-  // A last check: converged if the free residual is negligible against the
-  // springs' scale.
-  if (!actuation_residual(m, act, forces, q, poses, Jd, r, constant)) return false;
-  for (int i = 0; i < n; ++i)
-    if (!fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] == 0 &&
-        std::abs(r[i]) > 1e-12 * std::max(1.0, act.stiffness[i]))
-      return false;
-  return true;
 }
 
 ClosingModel::ClosingModel(const model::HandModel &m, const std::vector<double> &values, const HandGeometry &h,
@@ -259,7 +149,7 @@ bool start_posture(const ClosingModel &cm, const ClosingObject &ob, ClosingData 
   for (int i = 0; i < n; ++i) d.q[i] = std::clamp(d.q[i], lower_limit(m, i), upper_limit(m, i));
   d.fixed.assign(static_cast<std::size_t>(n), 0);
   d.limit.clear();
-  if (!free_equilibrium(m, cm.act, 0.0, d.fixed, d.q, cm.settings.max_newton_iterations, &d.limit))
+  if (!free_equilibrium(m, cm.act, 0.0, d.fixed, d.q, cm.settings.max_newton_iterations, &d.limit, d.newton))
     return end_with(d, ClosingStatus::solver_failure, "no spring equilibrium at zero actuation");
   d.result.stopped.assign(static_cast<std::size_t>(n), 0);
   model::forward_kinematics(m, d.q, d.poses);
@@ -408,9 +298,14 @@ void end_state(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d, 
   res.stops.clear();
   for (int i = 0; i < m.dofs(); ++i)
     if (const int side = limit_side(m, i, d.q[i])) res.stops.emplace_back(i, side);
+  // A link whose gap is a measured distance was measured at these poses
+  // (every step that moves it clears `exact`): its distance is not queried
+  // again.
   res.min_distance = std::numeric_limits<double>::infinity();
   for (std::size_t l = 0; l < m.links.size(); ++l)
-    if (!cm.hand.links[l].empty()) res.min_distance = std::min(res.min_distance, query(cm, ob, d, static_cast<int>(l)).distance);
+    if (!cm.hand.links[l].empty())
+      res.min_distance =
+          std::min(res.min_distance, d.exact[l] ? d.last[l].distance : query(cm, ob, d, static_cast<int>(l)).distance);
 }
 
 // The start: nothing may intersect; anything within the tolerance touches.
@@ -541,7 +436,7 @@ bool advance_one_step(const ClosingModel &cm, const ClosingObject &ob, ClosingDa
     }
     const double sn = d.s + d.ds >= 1.0 - 1e-15 ? 1.0 : d.s + d.ds;
     d.qn = d.q;
-    if (!free_equilibrium(cm.hand_model, cm.act, sn, d.fixed, d.qn, st.max_newton_iterations, &d.limit_n)) {
+    if (!free_equilibrium(cm.hand_model, cm.act, sn, d.fixed, d.qn, st.max_newton_iterations, &d.limit_n, d.newton)) {
       d.ds *= 0.5;
       continue;
     }

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <limits>
 #include <string>
 #include <vector>
@@ -197,6 +198,17 @@ struct ClosingObject {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
 };
 
+// The buffers of free_equilibrium (its residuals, Jacobians and index sets),
+// kept from call to call so that the closing's many posture solves allocate
+// nothing; every call starts from its own inputs only.
+struct FreeEquilibriumWork {
+  Eigen::VectorXd forces, r, rp, rm, rf, step, qp, qm;
+  Eigen::MatrixXd Jd, J;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu;
+  std::vector<int> limit, free, jacobian_for;
+  std::vector<Eigen::Isometry3d> poses;
+};
+
 // Everything one closing changes: the posture and joint states, the
 // per-link distance bounds, the contacts so far with their QP workspace, the
 // ramp, and the result being filled (events, counters). A run resets it
@@ -225,6 +237,7 @@ struct ClosingData {
   std::vector<Eigen::Isometry3d> next_poses;
   std::vector<char> leaving;
   std::vector<geometry::Proximity> next_last;
+  FreeEquilibriumWork newton;  // the posture solves' buffers
   ClosingResult result;
 };
 
@@ -258,5 +271,9 @@ pool::Grasp closing_grasp(const ClosingResult& closing, const Eigen::Vector3d& o
 bool free_equilibrium(const model::HandModel& model, const model::ResolvedActuation& act, double s,
                       const std::vector<char>& fixed, Eigen::VectorXd& q, int max_iterations,
                       std::vector<int>* at_limit);
+// The same in the buffers of `work` (the same answer whatever they hold).
+bool free_equilibrium(const model::HandModel& model, const model::ResolvedActuation& act, double s,
+                      const std::vector<char>& fixed, Eigen::VectorXd& q, int max_iterations,
+                      std::vector<int>* at_limit, FreeEquilibriumWork& work);
 
 }  // namespace eigenhand::sim

@@ -52,6 +52,7 @@ struct CellWork {
   std::unique_ptr<model::HandModel> model;
   std::vector<double> values;
   std::unique_ptr<sim::HandGeometry> hand;
+  std::unique_ptr<sim::ClosingModel> closing;  // the cell's hand with the spec's closing settings, built once
   sim::HandAxes axes;
   std::vector<std::vector<sim::CandidatePose>> starts;  // per object
   std::vector<std::vector<signed char>> outcome;        // per object per candidate: 0 miss/none, 1 touched, 2 stable
@@ -199,6 +200,7 @@ std::unique_ptr<CellWork> prepare_cell(const SweepContext& x, int cell, Approach
     w->values = w->model->parameter_values();
     w->hand = std::make_unique<sim::HandGeometry>(sim::make_hand_geometry(*w->model, model::load_link_meshes(*w->model)));
     w->axes = sim::infer_hand_axes(*w->model, w->values, *w->hand, spec.candidates);
+    w->closing = std::make_unique<sim::ClosingModel>(*w->model, w->values, *w->hand, spec.candidates.closing);
   } catch (const std::exception& e) {
     failed = w->result;
     failed.ok = false;
@@ -248,8 +250,8 @@ CellResult cell_counts(const SweepSpec& spec, const CellWork& w) {
 }
 
 // Candidate c of object o of a cell: approached (once per approach cache)
-// and closed; its outcome recorded.
-void close_one(const SweepContext& x, CellWork& w, std::size_t o, std::size_t c) {
+// and closed in the worker's `data`; its outcome recorded.
+void close_one(const SweepContext& x, CellWork& w, std::size_t o, std::size_t c, sim::ClosingData& data) {
   sim::CandidateSettings cs = x.spec.candidates;
   cs.threads = 1;
   std::call_once(w.approaches->once[o][c], [&] {
@@ -257,7 +259,7 @@ void close_one(const SweepContext& x, CellWork& w, std::size_t o, std::size_t c)
         sim::approach_candidate(*w.model, w.values, *w.hand, x.objects[o], w.axes, w.starts[o][c], cs);
   });
   const sim::CandidateResult r =
-      sim::close_candidate(*w.model, w.values, *w.hand, x.objects[o], w.starts[o][c], w.approaches->approaches[o][c], cs);
+      sim::close_candidate(*w.closing, data, x.objects[o], w.starts[o][c], w.approaches->approaches[o][c]);
   w.outcome[o][c] = static_cast<signed char>(!r.miss && sim::is_stable(r.closing.status) ? 2 : sim::touched(r) ? 1 : 0);
   w.failed[o][c] = !r.miss && r.closing.status == sim::ClosingStatus::solver_failure;
 }
@@ -278,13 +280,15 @@ std::vector<CellResult> close_batch(const SweepContext& x, std::vector<std::uniq
     CellWork& w = *work[k];
     finished[k] = cell_counts(x.spec, w);
     if (x.checkpoints()) save_cell(x.st.checkpoint_dir, x.fingerprint, x.spec, finished[k]);
-    w.model.reset();  // free the cell's hand as soon as it is done
+    w.closing.reset();  // free the cell's hand as soon as it is done
+    w.model.reset();
     w.hand.reset();
   };
   // Each worker's cursor into `work`: items come in increasing order, so a
   // worker's next item is never in an earlier cell than its last one.
   const int workers = parallel::worker_count(static_cast<std::size_t>(items), x.st.threads);
   std::vector<std::size_t> cursor(static_cast<std::size_t>(workers), 0);
+  std::vector<sim::ClosingData> data(static_cast<std::size_t>(workers));  // each worker's closing workspace
   auto job = [&](std::size_t item, int worker) {
     const long i = static_cast<long>(item);
     std::size_t& k = cursor[static_cast<std::size_t>(worker)];
@@ -294,7 +298,7 @@ std::vector<CellResult> close_batch(const SweepContext& x, std::vector<std::uniq
     std::size_t o = 0;
     while (j >= static_cast<long>(w.starts[o].size())) j -= static_cast<long>(w.starts[o].size()), ++o;
     try {
-      close_one(x, w, o, static_cast<std::size_t>(j));
+      close_one(x, w, o, static_cast<std::size_t>(j), data[static_cast<std::size_t>(worker)]);
     } catch (const std::exception& e) {
       keep_error(e);
     }

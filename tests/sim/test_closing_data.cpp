@@ -2,14 +2,20 @@
 // ClosingData (lib/sim/closing.hpp): the closings of the shipped sdm4f on the
 // shipped mug give the outcomes that `eigenhand candidates -n 40` wrote before
 // the closing was split into phases (numbers below copied from that CSV), and
-// one ClosingData run after run gives, bit for bit, the results of fresh ones.
+// one ClosingData run after run gives, bit for bit, the results of fresh ones
+// (so does run_candidates, which builds one ClosingModel and one ClosingData
+// per thread); the final smallest distance, which reuses the distances
+// measured at the final posture, is the one measured afresh.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "lib/geometry/mesh.hpp"
 #include "lib/model/design_loader.hpp"
+#include "lib/model/kinematics.hpp"
 #include "lib/model/link_shapes.hpp"
 #include "lib/sim/candidates.hpp"
 #include "lib/sim/closing.hpp"
@@ -70,6 +76,17 @@ void expect_same_closing(const ClosingResult& a, const ClosingResult& b) {
   EXPECT_EQ(a.final_qp.y, b.final_qp.y);
 }
 
+// Every candidate closed the plain way: its own ClosingModel and a fresh
+// ClosingData (close_candidate with the design and settings).
+std::vector<CandidateResult> fresh_candidates(const MugCandidates& c) {
+  const HandAxes axes = infer_hand_axes(c.m, c.values, c.hand, c.settings);
+  std::vector<CandidateResult> out;
+  for (const CandidatePose& start : candidate_poses(c.object.mesh(), axes, c.settings))
+    out.push_back(close_candidate(c.m, c.values, c.hand, c.object, start,
+                                  approach_candidate(c.m, c.values, c.hand, c.object, axes, start, c.settings), c.settings));
+  return out;
+}
+
 TEST(ClosingPhases, MugCandidatesCloseAsBeforeTheSplit) {
   MugCandidates c;
   const std::vector<CandidateResult> r = run_candidates(c.m, c.values, c.hand, c.object, c.settings);
@@ -99,7 +116,7 @@ TEST(ClosingPhases, ReusedDataGivesTheResultsOfFreshRuns) {
   MugCandidates c;
   c.settings.count = 8;
   c.settings.closing.trace = true;
-  const std::vector<CandidateResult> fresh = run_candidates(c.m, c.values, c.hand, c.object, c.settings);
+  const std::vector<CandidateResult> fresh = fresh_candidates(c);
   const ClosingModel model(c.m, c.values, c.hand, c.settings.closing);
   ASSERT_TRUE(model.invalid.empty()) << model.invalid;
   ClosingData data;
@@ -121,6 +138,46 @@ TEST(ClosingPhases, ReusedDataGivesTheResultsOfFreshRuns) {
   EXPECT_GE(closed, 8);
   EXPECT_GT(stable, 0);
   EXPECT_LT(stable, closed);
+}
+
+TEST(ClosingPhases, RunCandidatesOnTwoThreadsGivesTheFreshResults) {
+  MugCandidates c;
+  c.settings.count = 24;
+  c.settings.threads = 2;
+  const std::vector<CandidateResult> fresh = fresh_candidates(c);
+  const std::vector<CandidateResult> shared = run_candidates(c.m, c.values, c.hand, c.object, c.settings);
+  ASSERT_EQ(shared.size(), fresh.size());
+  int closed = 0, stable = 0;
+  for (std::size_t i = 0; i < fresh.size(); ++i) {
+    SCOPED_TRACE(i);
+    ASSERT_EQ(shared[i].miss, fresh[i].miss);
+    EXPECT_EQ(shared[i].advance, fresh[i].advance);
+    if (fresh[i].miss) continue;
+    expect_same_closing(shared[i].closing, fresh[i].closing);
+    ++closed;
+    stable += shared[i].closing.status == ClosingStatus::stable;
+  }
+  EXPECT_GE(closed, 20);
+  EXPECT_GT(stable, 0);
+  EXPECT_LT(stable, closed);
+}
+
+TEST(ClosingPhases, FinalSmallestDistanceIsMeasuredAfresh) {
+  MugCandidates c;
+  c.settings.count = 12;
+  int touching = 0;
+  for (const CandidateResult& r : run_candidates(c.m, c.values, c.hand, c.object, c.settings)) {
+    if (r.miss || r.closing.status == ClosingStatus::initial_collision) continue;
+    std::vector<Eigen::Isometry3d> poses;
+    model::forward_kinematics(c.m, r.closing.q, poses);
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t l = 0; l < c.m.links.size(); ++l)
+      if (!c.hand.links[l].empty())
+        least = std::min(least, geometry::proximity(c.hand.links[l], poses[l], c.object, r.object_pose).distance);
+    EXPECT_EQ(r.closing.min_distance, least) << r.start.index;
+    touching += least <= c.settings.closing.contact_tolerance;
+  }
+  EXPECT_GT(touching, 4);  // links at rest on the object at the end: their distances were measured at contact
 }
 
 TEST(ClosingPhases, AnInvalidModelSaysWhyAndRunsNothing) {
