@@ -180,6 +180,35 @@ TEST(ClosingPhases, FinalSmallestDistanceIsMeasuredAfresh) {
   EXPECT_GT(touching, 4);  // links at rest on the object at the end: their distances were measured at contact
 }
 
+TEST(ClosingPhases, PostureSolvesInKeptBuffersMatchFreshOnes) {
+  // Two designs in turn through one workspace (different sizes and tendon
+  // Jacobians), several actuation levels and stopped joints: each answer
+  // equals, bit for bit, the one solved in fresh buffers.
+  const model::HandModel sdm = model::load_design(EIGENHAND_DATA_DIR "/designs/sdm4f");
+  const model::HandModel grip = model::load_design(EIGENHAND_DATA_DIR "/designs/gripper2f/gripper2f.yaml");
+  FreeEquilibriumWork work;
+  int solved = 0, at_limit = 0;
+  for (int round = 0; round < 3; ++round)
+    for (const model::HandModel* m : {&sdm, &grip}) {
+      const model::ResolvedActuation act = model::resolve_actuation(*m, m->parameter_values());
+      for (const double s : {0.0, 0.3, 1.0}) {
+        std::vector<char> fixed(static_cast<std::size_t>(m->dofs()), 0);
+        if (round > 0) fixed[static_cast<std::size_t>(round % m->dofs())] = 1;
+        Eigen::VectorXd q_fresh = act.rest, q_kept = act.rest;
+        std::vector<int> lim_fresh, lim_kept;
+        const bool ok_fresh = free_equilibrium(*m, act, s, fixed, q_fresh, 50, &lim_fresh);
+        const bool ok_kept = free_equilibrium(*m, act, s, fixed, q_kept, 50, &lim_kept, work);
+        EXPECT_EQ(ok_fresh, ok_kept);
+        EXPECT_EQ(q_fresh, q_kept) << m->name << " s " << s;
+        EXPECT_EQ(lim_fresh, lim_kept);
+        solved += ok_kept;
+        for (const int l : lim_kept) at_limit += l != 0;
+      }
+    }
+  EXPECT_GE(solved, 12);  // (a few of these solves fail, fresh and kept alike: failures are compared too)
+  EXPECT_GT(at_limit, 0);  // the limit logic ran too
+}
+
 TEST(ClosingPhases, AnInvalidModelSaysWhyAndRunsNothing) {
   MugCandidates c;
   ClosingSettings bad;
