@@ -3,6 +3,7 @@ add_library(eigenhand_solvers
   qp_types.cpp
   presolve.cpp
   active_set_lsq.cpp
+  householder_kernels.cpp
   ipopt_qp.cpp
   block_qp.cpp
   block_qp_ipopt.cpp

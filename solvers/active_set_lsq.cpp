@@ -1,5 +1,7 @@
 #include "solvers/active_set_lsq.hpp"
 
+#include "solvers/householder_kernels.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -24,6 +26,7 @@ namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+namespace hh = householder;
 
 bool all_finite(const MatrixXd& m) { return m.allFinite(); }
 
@@ -33,15 +36,73 @@ MatrixXd gather_cols(const MatrixXd& m, const std::vector<int>& cols) {
   return out;
 }
 
+std::size_t sz(Eigen::Index i) { return static_cast<std::size_t>(i); }
 
-// Small dense blocks live on the stack up to these sizes (free set x rows);
-// larger subproblems take the same code path on the heap. The per-grasp QPs
-// (tens of passive columns, a handful of joint rows) stay on the stack, which
-// removes the allocations that otherwise dominate their cost.
-constexpr int kStackFree = 48, kStackRows = 24;
+// Storage for the descents of one solve, sized once for its largest
+// subproblem (every column passive), so that no passive-set step allocates.
+// rows: the most rows of an objective (A in phase 2, E in phase 1), n the
+// columns, p the equality rows.
+struct Workspace {
+  Workspace(Eigen::Index rows, Eigen::Index n, Eigen::Index p)
+      : AF(sz(rows * n)), EFt(sz(n * p)), AQt(sz(n * rows)), N(sz(rows * n)), yF(sz(n)), step(sz(n)), c(sz(n)),
+        gz(sz(n)), tau(sz(n)), norms(2 * sz(std::max(n, p))), vm(sz(rows)), vm2(sz(rows)), vp(sz(p)), vp2(sz(p)),
+        lsq(sz(hh::min_norm_lsq_scratch(static_cast<int>(rows), static_cast<int>(n)))), perm(sz(std::max(n, p))),
+        iperm(sz(n)), passive(sz(n)), rejected(sz(n)), r(rows), g(n), mu(n), lambda(p), step_lambda(p) {
+    free_set.reserve(sz(n));
+  }
+  // One passive-set step: A_F (rows x k), E_F' (k x p), (A_F Q)' (k x rows), the null-space block.
+  std::vector<double> AF, EFt, AQt, N;
+  std::vector<double> yF, step, c, gz, tau, norms, vm, vm2, vp, vp2, lsq;
+  std::vector<int> perm, iperm;
+  // One descent: the passive set (flags, and its columns in increasing
+  // order), the bounds tried since the last progress, the residual, the
+  // gradient, the reduced costs and the multipliers.
+  std::vector<char> passive, rejected;
+  std::vector<int> free_set;
+  VectorXd r, g, mu, lambda, step_lambda;
+};
 
-bool fits_stack(Eigen::Index k, Eigen::Index p, Eigen::Index m) {
-  return k <= kStackFree && p <= kStackRows && m <= kStackRows;
+// The passive columns of A (m x k) into ws.AF.
+void gather_a(const MatrixXd& A, const std::vector<int>& F, Workspace& ws) {
+  const Eigen::Index m = A.rows();
+  for (std::size_t i = 0; i < F.size(); ++i) {
+    const double* a = A.data() + F[i] * m;
+    std::copy(a, a + m, ws.AF.data() + sz(static_cast<Eigen::Index>(i) * m));
+  }
+}
+
+// The passive columns of E, transposed (k x p), into ws.EFt.
+void gather_et(const MatrixXd& E, const std::vector<int>& F, Workspace& ws) {
+  const Eigen::Index p = E.rows();
+  const std::size_t k = F.size();
+  for (std::size_t i = 0; i < k; ++i) {
+    const double* e = E.data() + F[i] * p;
+    for (Eigen::Index c = 0; c < p; ++c) ws.EFt[i + sz(c) * k] = e[c];
+  }
+}
+
+// out = A_F y - f (m entries) from the gathered A_F.
+void passive_residual(const Workspace& ws, int m, int k, const double* y, const VectorXd& f, double* out) {
+  for (int r = 0; r < m; ++r) out[r] = -f[r];
+  for (int i = 0; i < k; ++i) {
+    const double* a = ws.AF.data() + sz(i) * sz(m);
+    for (int r = 0; r < m; ++r) out[r] += a[r] * y[i];
+  }
+}
+
+// x = R11^{-1} t (upper triangular, r x r) of a pivoted QR.
+void back_substitute(const hh::PivotedQr& qr, int r, const double* t, double* x) {
+  for (int i = r - 1; i >= 0; --i) {
+    double v = t[i];
+    for (int j = i + 1; j < r; ++j) v -= qr.qr(i, j) * x[j];
+    x[i] = v / qr.qr(i, i);
+  }
+}
+
+// lambda = P x, x (rank entries) padded with zeros: the basic least-squares
+// solution of E_F' lambda = t from the QR of E_F', where x solves R11 x = (Q' t)_1..r.
+void basic_multipliers(const hh::PivotedQr& qr, int p, const double* x, VectorXd& lambda) {
+  for (int i = 0; i < p; ++i) lambda[qr.perm[i]] = i < qr.rank ? x[i] : 0.0;
 }
 
 // Minimum of ||A_F (yF + d) - f|| over steps d with E_F (yF + d) = b, from one
@@ -51,90 +112,87 @@ bool fits_stack(Eigen::Index k, Eigen::Index p, Eigen::Index m) {
 // Also returns in `lambda` the multipliers that fit the gradient at the full
 // step, 2 A_F'(A_F z - f) = E_F' lambda (basic least-squares solution), from
 // the same factorization: the next pricing needs them if the step is taken.
-template <int MK, int MP, int MM>
-void subproblem_step_impl(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
-                          const std::vector<int>& F, const VectorXd& yF, VectorXd& step, VectorXd& lambda) {
-  using MatMK = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MM, MK>;
-  using MatKM = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MK, MM>;
-  using MatKP = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MK, MP>;
-  using VecK = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MK, 1>;
-  using VecP = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MP, 1>;
-  using VecM = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MM, 1>;
-  const auto k = static_cast<Eigen::Index>(F.size());
-  const Eigen::Index p = E.rows(), m = A.rows();
-  MatMK AF(m, k);
-  for (Eigen::Index i = 0; i < k; ++i) AF.col(i) = A.col(F[static_cast<size_t>(i)]);
-  const VecK y = yF;
+// Reads ws.yF and writes ws.step (k entries each).
+void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
+                     const std::vector<int>& F, Workspace& ws, VectorXd& lambda) {
+  const int k = static_cast<int>(F.size()), p = static_cast<int>(E.rows()), m = static_cast<int>(A.rows());
+  gather_a(A, F, ws);
+  const double* y = ws.yF.data();
+  double* step = ws.step.data();
   if (p == 0) {
-    const VecM rhs = f - AF * y;
-    Eigen::CompleteOrthogonalDecomposition<MatMK> cod(AF);
-    step = cod.solve(rhs);
-    lambda.resize(0);
+    double* rhs = ws.vm.data();
+    passive_residual(ws, m, k, y, f, rhs);
+    for (int r = 0; r < m; ++r) rhs[r] = -rhs[r];
+    hh::min_norm_lsq(hh::Block{ws.AF.data(), m, k, m}, rhs, step, ws.lsq.data(), ws.iperm.data());
     return;
   }
-  MatKP EFt(k, p);
-  for (Eigen::Index i = 0; i < k; ++i) EFt.row(i) = E.col(F[static_cast<size_t>(i)]).transpose();
-  const VecP rhs = b - EFt.transpose() * y;
-  Eigen::ColPivHouseholderQR<MatKP> qr(EFt);
-  const Eigen::Index r = qr.rank();
-  const VecP prhs = qr.colsPermutation().transpose() * rhs;
-  VecK c = VecK::Zero(k);
-  if (r > 0)
-    c.head(r) = qr.matrixQR().topLeftCorner(r, r).template triangularView<Eigen::Upper>().transpose().solve(prhs.head(r));
-  if (r < k) {
-    MatKM AQt = AF.transpose();
-    AQt.applyOnTheLeft(qr.householderQ().adjoint());  // (A_F Q)'
-    const MatMK AQ = AQt.transpose();
-    const VecM r0 = AF * y - f + AQ.leftCols(r) * c.head(r);
-    const MatMK N = AQ.rightCols(k - r);
-    Eigen::CompleteOrthogonalDecomposition<MatMK> cod(N);
-    c.tail(k - r) = cod.solve(VecM(-r0));
+  gather_et(E, F, ws);
+  double* rhs = ws.vp.data();  // b - E_F yF
+  for (int c = 0; c < p; ++c) {
+    double t = b[c];
+    for (int i = 0; i < k; ++i) t -= ws.EFt[sz(i) + sz(c) * sz(k)] * y[i];
+    rhs[c] = t;
   }
-  step = qr.householderQ() * c;
-  VecK gz = 2.0 * AF.transpose() * (AF * (y + step) - f);
-  gz.applyOnTheLeft(qr.householderQ().adjoint());
-  VecP x = VecP::Zero(p);
-  if (r > 0) x.head(r) = qr.matrixQR().topLeftCorner(r, r).template triangularView<Eigen::Upper>().solve(gz.head(r));
-  lambda = qr.colsPermutation() * x;
-}
-
-void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
-                     const std::vector<int>& F, const VectorXd& yF, VectorXd& step, VectorXd& lambda) {
-  if (fits_stack(static_cast<Eigen::Index>(F.size()), E.rows(), A.rows()))
-    subproblem_step_impl<kStackFree, kStackRows, kStackRows>(A, f, E, b, F, yF, step, lambda);
-  else
-    subproblem_step_impl<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>(A, f, E, b, F, yF, step, lambda);
+  const hh::PivotedQr qr = hh::pivoted_qr(hh::Block{ws.EFt.data(), k, p, k}, ws.tau.data(), ws.perm.data(), ws.norms.data());
+  const int r = qr.rank;
+  double* c = ws.c.data();
+  for (int i = 0; i < r; ++i) {  // R11' v = P' rhs
+    double t = rhs[qr.perm[i]];
+    for (int j = 0; j < i; ++j) t -= qr.qr(j, i) * c[j];
+    c[i] = t / qr.qr(i, i);
+  }
+  for (int i = r; i < k; ++i) c[i] = 0.0;
+  if (r < k) {
+    double* AQt = ws.AQt.data();  // (A_F Q)' = Q' A_F', k x m
+    for (int i = 0; i < k; ++i)
+      for (int row = 0; row < m; ++row) AQt[i + row * k] = ws.AF[sz(row) + sz(i) * sz(m)];
+    hh::apply_qt(qr, AQt, m, k);
+    // The null-space part u minimizes ||N u + r0||, N = (A_F Q)_{r+1..k},
+    // r0 = A_F y - f + (A_F Q)_{1..r} v.
+    double* target = ws.vm.data();
+    passive_residual(ws, m, k, y, f, target);
+    for (int row = 0; row < m; ++row) {
+      double t = target[row];
+      for (int i = 0; i < r; ++i) t += AQt[i + row * k] * c[i];
+      target[row] = -t;
+    }
+    const int nk = k - r;
+    double* N = ws.N.data();
+    for (int j = 0; j < nk; ++j)
+      for (int row = 0; row < m; ++row) N[row + j * m] = AQt[(r + j) + row * k];
+    hh::min_norm_lsq(hh::Block{N, m, nk, m}, target, c + r, ws.lsq.data(), ws.iperm.data());
+  }
+  std::copy(c, c + k, step);
+  hh::apply_q(qr, step, 1, k);
+  // The multipliers at z = y + step: E_F' lambda = 2 A_F' (A_F z - f).
+  double* z = ws.c.data();
+  for (int i = 0; i < k; ++i) z[i] = y[i] + step[i];
+  double* res = ws.vm2.data();
+  passive_residual(ws, m, k, z, f, res);
+  double* gz = ws.gz.data();
+  for (int i = 0; i < k; ++i) {
+    const double* a = ws.AF.data() + sz(i) * sz(m);
+    double t = 0.0;
+    for (int row = 0; row < m; ++row) t += a[row] * res[row];
+    gz[i] = 2.0 * t;
+  }
+  hh::apply_qt(qr, gz, 1, k);
+  back_substitute(qr, r, gz, ws.vp2.data());
+  basic_multipliers(qr, p, ws.vp2.data(), lambda);
 }
 
 // Equality multipliers fitting the passive gradient, E_F' lambda = g_F, as the
 // basic least-squares solution from a column-pivoted QR of E_F'.
-template <int MK, int MP>
-void passive_multipliers_impl(const MatrixXd& E, const VectorXd& g, const std::vector<int>& F, VectorXd& lambda) {
-  using MatKP = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MK, MP>;
-  using VecK = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MK, 1>;
-  using VecP = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MP, 1>;
-  const auto k = static_cast<Eigen::Index>(F.size());
-  const Eigen::Index p = E.rows();
-  MatKP EFt(k, p);
-  VecK gF(k);
-  for (Eigen::Index i = 0; i < k; ++i) {
-    EFt.row(i) = E.col(F[static_cast<size_t>(i)]).transpose();
-    gF[i] = g[F[static_cast<size_t>(i)]];
-  }
-  Eigen::ColPivHouseholderQR<MatKP> qr(EFt);
-  const Eigen::Index r = qr.rank();
-  VecK qg = gF;
-  qg.applyOnTheLeft(qr.householderQ().adjoint());
-  VecP x = VecP::Zero(p);
-  if (r > 0) x.head(r) = qr.matrixQR().topLeftCorner(r, r).template triangularView<Eigen::Upper>().solve(qg.head(r));
-  lambda = qr.colsPermutation() * x;
-}
-
-void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector<int>& F, VectorXd& lambda) {
-  if (fits_stack(static_cast<Eigen::Index>(F.size()), E.rows(), 0))
-    passive_multipliers_impl<kStackFree, kStackRows>(E, g, F, lambda);
-  else
-    passive_multipliers_impl<Eigen::Dynamic, Eigen::Dynamic>(E, g, F, lambda);
+void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector<int>& F, Workspace& ws,
+                         VectorXd& lambda) {
+  const int k = static_cast<int>(F.size()), p = static_cast<int>(E.rows());
+  gather_et(E, F, ws);
+  double* qg = ws.gz.data();
+  for (int i = 0; i < k; ++i) qg[i] = g[F[sz(i)]];
+  const hh::PivotedQr qr = hh::pivoted_qr(hh::Block{ws.EFt.data(), k, p, k}, ws.tau.data(), ws.perm.data(), ws.norms.data());
+  hh::apply_qt(qr, qg, 1, k);
+  back_substitute(qr, qr.rank, qg, ws.vp2.data());
+  basic_multipliers(qr, p, ws.vp2.data(), lambda);
 }
 
 enum class Outcome { converged, iteration_limit, stalled };
@@ -148,14 +206,19 @@ struct Descent {
   VectorXd lambda;
 };
 
-// The passive columns: free_set = {j : passive[j]}, in increasing order.
-void collect_free_set(const std::vector<char>& passive, std::vector<int>& free_set) {
-  free_set.clear();
-  for (std::size_t j = 0; j < passive.size(); ++j)
-    if (passive[j]) free_set.push_back(static_cast<int>(j));
+// r = A y - f (m entries), over the columns where y is nonzero.
+void residual(const MatrixXd& A, const VectorXd& f, const VectorXd& y, double* r) {
+  const Eigen::Index m = A.rows();
+  for (Eigen::Index i = 0; i < m; ++i) r[i] = -f[i];
+  for (Eigen::Index j = 0; j < A.cols(); ++j) {
+    if (y[j] == 0.0) continue;
+    const double* a = A.data() + j * m;
+    for (Eigen::Index i = 0; i < m; ++i) r[i] += a[i] * y[j];
+  }
 }
 
-// What a descent carries from one step to the next.
+// What a descent carries from one step to the next (the passive set and the
+// multipliers live in the workspace).
 struct DescentState {
   const MatrixXd& A;
   const VectorXd& f;
@@ -163,11 +226,21 @@ struct DescentState {
   const VectorXd& b;
   VectorXd& y;
   int max_iterations;
-  std::vector<char> passive;
-  std::vector<int> free_set;
-  bool have_step_lambda = false;  // step_lambda fits the gradient at y (from the last full step)
-  VectorXd step_lambda;
+  Workspace& ws;
+  bool have_step_lambda = false;  // ws.step_lambda fits the gradient at y (from the last full step)
   Descent out;
+  double objective() {
+    double* r = ws.vm2.data();
+    residual(A, f, y, r);
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < A.rows(); ++i) sum += r[i] * r[i];
+    return sum;
+  }
+  // Release bound j: it joins the passive set (kept in increasing order).
+  void release(int j) {
+    ws.passive[sz(j)] = 1;
+    ws.free_set.insert(std::lower_bound(ws.free_set.begin(), ws.free_set.end(), j), j);
+  }
 };
 
 // Inner loop: minimize over the passive set, stepping back to the first
@@ -176,59 +249,71 @@ struct DescentState {
 // to zero the loop ends there (left).
 enum class Inner { done, left, limit, nonfinite };
 Inner minimize_passive(DescentState& s, int enter) {
+  std::vector<int>& F = s.ws.free_set;
   for (;;) {
     ++s.out.iterations;
-    collect_free_set(s.passive, s.free_set);
-    const auto k = static_cast<Eigen::Index>(s.free_set.size());
+    const int k = static_cast<int>(F.size());
     if (k == 0) return Inner::done;
-    VectorXd yF(k);
-    for (Eigen::Index i = 0; i < k; ++i) yF[i] = s.y[s.free_set[static_cast<size_t>(i)]];
-    VectorXd step(k);
-    subproblem_step(s.A, s.f, s.E, s.b, s.free_set, yF, step, s.step_lambda);
-    const VectorXd z = yF + step;
-    if (!z.allFinite()) return Inner::nonfinite;
-    double alpha = 1.0;
-    for (Eigen::Index i = 0; i < k; ++i)
-      if (z[i] <= 0.0) alpha = std::min(alpha, yF[i] / (yF[i] - z[i]));
-    const double y_max = std::max(z.cwiseAbs().maxCoeff(), 1e-300);
-    bool removed = false;
-    for (Eigen::Index i = 0; i < k; ++i) {
-      const int j = s.free_set[static_cast<size_t>(i)];
-      const double v = alpha >= 1.0 ? z[i] : yF[i] + alpha * (z[i] - yF[i]);
+    double* yF = s.ws.yF.data();
+    for (int i = 0; i < k; ++i) yF[i] = s.y[F[sz(i)]];
+    subproblem_step(s.A, s.f, s.E, s.b, F, s.ws, s.ws.step_lambda);
+    const double* step = s.ws.step.data();
+    double alpha = 1.0, y_max = 0.0;
+    for (int i = 0; i < k; ++i) {
+      const double z = yF[i] + step[i];
+      if (!std::isfinite(z)) return Inner::nonfinite;
+      if (z <= 0.0) alpha = std::min(alpha, yF[i] / (yF[i] - z));
+      y_max = std::max(y_max, std::abs(z));
+    }
+    y_max = std::max(y_max, 1e-300);
+    int kept = 0;
+    for (int i = 0; i < k; ++i) {
+      const int j = F[sz(i)];
+      const double z = yF[i] + step[i];
+      const double v = alpha >= 1.0 ? z : yF[i] + alpha * (z - yF[i]);
       if (v <= 1e-15 * y_max) {
         s.y[j] = 0.0;
-        s.passive[static_cast<size_t>(j)] = 0;
-        removed = true;
+        s.ws.passive[sz(j)] = 0;
       } else {
         s.y[j] = v;
+        F[sz(kept++)] = j;
       }
     }
+    const bool removed = kept < k;
+    F.resize(sz(kept));
     if (alpha >= 1.0 && !removed) {
       s.have_step_lambda = s.E.rows() > 0;
       return Inner::done;
     }
-    if (enter >= 0 && !s.passive[static_cast<size_t>(enter)]) return Inner::left;  // the candidate left again at once
+    if (enter >= 0 && !s.ws.passive[sz(enter)]) return Inner::left;  // the candidate left again at once
     if (s.out.iterations >= s.max_iterations) return Inner::limit;
   }
 }
 
 // The bound to release: the most negative reduced cost below -tol among the
-// bounds not rejected since the last progress (-1: none). any_negative: some
-// bound, rejected or not, has a reduced cost below -tol.
+// bounds not rejected since the last progress (-1: none); reduced costs
+// within tol of that one count as equal to it, and the lowest index wins.
+// Such ties are common (a regular friction cone's edges come in pairs of
+// equal reduced cost about the direction of the contact's force), and their
+// rounding must not choose the path. any_negative: some bound, rejected or
+// not, has a reduced cost below -tol.
 int pick_entering(const std::vector<char>& passive, const std::vector<char>& rejected, const VectorXd& mu, double tol,
                   bool* any_negative) {
-  int best = -1;
   double most_negative = -tol;
+  bool found = false;
   *any_negative = false;
   for (Eigen::Index j = 0; j < mu.size(); ++j) {
-    if (passive[static_cast<size_t>(j)] || mu[j] >= -tol) continue;
+    if (passive[sz(j)] || mu[j] >= -tol) continue;
     *any_negative = true;
-    if (!rejected[static_cast<size_t>(j)] && mu[j] < most_negative) {
-      most_negative = mu[j];
-      best = static_cast<int>(j);
+    if (!rejected[sz(j)]) {
+      most_negative = std::min(most_negative, mu[j]);
+      found = true;
     }
   }
-  return best;
+  if (!found) return -1;
+  for (Eigen::Index j = 0; j < mu.size(); ++j)
+    if (!passive[sz(j)] && !rejected[sz(j)] && mu[j] < -tol && mu[j] <= most_negative + tol) return static_cast<int>(j);
+  return -1;
 }
 
 // Passive-set descent on ||A y - f||^2 keeping E y = b (E may have no rows),
@@ -237,16 +322,25 @@ int pick_entering(const std::vector<char>& passive, const std::vector<char>& rej
 // `settle`: first minimize over the start's own support. Pricing assumes y
 // is the minimum over its passive set; a start from phase 1 (a basic
 // solution of the equalities, unique on its support) is, but a warm start
-// from another problem's optimum is not.
+// from another problem's optimum is not. `ws` is sized for the problem
+// (Workspace(max(A.rows(), ...), A.cols(), E.rows()) or larger).
 Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
                             VectorXd& y, int max_iterations, double optimality_rel, double stop_objective,
-                            bool settle = false) {
+                            Workspace& ws, bool settle = false) {
   const Eigen::Index n = A.cols();
   const Eigen::Index p = E.rows();
-  DescentState s{A, f, E, b, y, max_iterations, std::vector<char>(static_cast<size_t>(n), 0), {}, false, {}, {}};
+  DescentState s{A, f, E, b, y, max_iterations, ws, false, {}};
   s.out.lambda = VectorXd::Zero(p);
-  for (Eigen::Index j = 0; j < n; ++j) s.passive[static_cast<size_t>(j)] = y[j] > 0 ? 1 : 0;
-  std::vector<char> rejected(static_cast<size_t>(n), 0);
+  ws.lambda.resize(p);
+  ws.step_lambda.resize(p);
+  std::vector<char>& passive = ws.passive;
+  std::vector<char>& rejected = ws.rejected;
+  ws.free_set.clear();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    passive[sz(j)] = y[j] > 0 ? 1 : 0;
+    rejected[sz(j)] = 0;
+    if (passive[sz(j)]) ws.free_set.push_back(static_cast<int>(j));
+  }
   bool corrected = false;
   // Progress is a lower objective. Between two such decreases each bound
   // enters at most once (rejected marks it, whether it stayed or not):
@@ -256,46 +350,53 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   // every candidate used up the descent stalls, which the caller resolves by
   // perturbing b.
   const double col_scale = A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300;
+  const double f_sum = f.cwiseAbs().sum();
   auto stopped = [&](Inner e) {
     s.out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
     return s.out;
   };
   if (settle)
     if (const Inner e = minimize_passive(s, -1); e == Inner::limit || e == Inner::nonfinite) return stopped(e);
-  double progress_objective = (A * y - f).squaredNorm();
+  double progress_objective = s.objective();
 
+  auto r = ws.r.head(A.rows());  // the workspace holds the most rows of both phases
+  VectorXd& g = ws.g;
+  VectorXd& mu = ws.mu;
+  VectorXd& lambda = ws.lambda;
   for (;;) {
-    const VectorXd r = A * y - f;
+    residual(A, f, y, r.data());
     // Rounding noise of r: below it neither the objective nor mu means anything.
-    const double r_noise = 64.0 * std::numeric_limits<double>::epsilon() *
-                           (f.cwiseAbs().sum() + col_scale * y.cwiseAbs().sum());
+    const double r_noise = 64.0 * std::numeric_limits<double>::epsilon() * (f_sum + col_scale * y.cwiseAbs().sum());
     if (r.squaredNorm() <= stop_objective || r.norm() <= r_noise) {
       s.out.lambda.setZero();  // a zero gradient is balanced by zero multipliers
       return s.out;
     }
-    const VectorXd g = 2.0 * A.transpose() * r;
-    collect_free_set(s.passive, s.free_set);
+    for (Eigen::Index j = 0; j < n; ++j) g[j] = 2.0 * A.col(j).dot(r);
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
-    VectorXd lambda = VectorXd::Zero(p);
-    if (s.have_step_lambda) lambda = s.step_lambda;  // from the factorization of the step just taken
-    else if (p > 0 && !s.free_set.empty()) passive_multipliers(E, g, s.free_set, lambda);
+    if (s.have_step_lambda) lambda = ws.step_lambda;  // from the factorization of the step just taken
+    else if (p > 0 && !ws.free_set.empty()) passive_multipliers(E, g, ws.free_set, ws, lambda);
+    else lambda.setZero();
     s.have_step_lambda = false;
-    const VectorXd Etl = p > 0 ? VectorXd(E.transpose() * lambda) : VectorXd();
-    VectorXd mu = p > 0 ? VectorXd(g - Etl) : g;
-    const double scale = std::max(g.cwiseAbs().maxCoeff(), p > 0 ? Etl.cwiseAbs().maxCoeff() : 0.0);
+    // Reduced costs mu = g - E' lambda, and the scale of both terms.
+    double scale = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double etl = p > 0 ? E.col(j).dot(lambda) : 0.0;
+      scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl)));
+      mu[j] = g[j] - etl;
+    }
     const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
     // Every bound that looked releasable failed to enter: the minimum-norm
     // multipliers may be the wrong ones (see correct_multipliers). From then
     // until the next progress, candidates are judged on corrected ones.
-    if (corrected && p > 0) correct_multipliers(E, s.free_set, s.passive, tol, lambda, mu);
+    if (corrected && p > 0) correct_multipliers(E, ws.free_set, passive, tol, lambda, mu);
     bool any_negative = false;
-    int enter = pick_entering(s.passive, rejected, mu, tol, &any_negative);
+    int enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     if (enter < 0 && any_negative && p > 0 && !corrected) {
       corrected = true;
-      correct_multipliers(E, s.free_set, s.passive, tol, lambda, mu);
+      correct_multipliers(E, ws.free_set, passive, tol, lambda, mu);
       std::fill(rejected.begin(), rejected.end(), 0);
-      enter = pick_entering(s.passive, rejected, mu, tol, &any_negative);
+      enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     }
     s.out.lambda = lambda;
     if (enter < 0) {
@@ -307,15 +408,15 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       return s.out;
     }
 
-    s.passive[static_cast<size_t>(enter)] = 1;
+    s.release(enter);
     if (const Inner e = minimize_passive(s, enter); e == Inner::limit || e == Inner::nonfinite) return stopped(e);
-    const double objective = (A * y - f).squaredNorm();
-    if (s.passive[static_cast<size_t>(enter)] && objective < progress_objective * (1.0 - 1e-12)) {
+    const double objective = s.objective();
+    if (passive[sz(enter)] && objective < progress_objective * (1.0 - 1e-12)) {
       std::fill(rejected.begin(), rejected.end(), 0);
       corrected = false;
       progress_objective = objective;
     } else {
-      rejected[static_cast<size_t>(enter)] = 1;
+      rejected[sz(enter)] = 1;
     }
   }
 }
@@ -354,7 +455,8 @@ void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, co
   VectorXd target = VectorXd::Zero(d + 1);
   target[d] = 1.0;
   VectorXd u = VectorXd::Zero(m);
-  passive_set_descent(ldp, target, MatrixXd(0, m), VectorXd(0), u, 10 * static_cast<int>(m + d + 1), 1e-12, 0.0);
+  Workspace ws(d + 1, m, 0);
+  passive_set_descent(ldp, target, MatrixXd(0, m), VectorXd(0), u, 10 * static_cast<int>(m + d + 1), 1e-12, 0.0, ws);
   const VectorXd r = ldp * u - target;
   if (!(r[d] < -1e-12)) return;  // no such w: the negative reduced cost is real
   const VectorXd w = -r.head(d) / r[d];
@@ -403,10 +505,13 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
     feasible_start = resid <= feas_tol;
   }
 
+  // One workspace for both phases (phase 1's objective is E, phase 2's A).
+  Workspace ws(std::max(pr.A.rows(), pr.E.rows()), n, pr.E.rows());
+
   // Phase 1: least equality residual over y >= 0.
   if (pr.E.rows() > 0 && !feasible_start) {
     const Descent p1 = passive_set_descent(pr.E, pr.b, MatrixXd(0, n), VectorXd(0), res.y, settings.max_iterations,
-                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol, /*settle=*/warm);
+                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol, ws, /*settle=*/warm);
     res.iterations = p1.iterations;
     res.equality_residual = (pr.E * res.y - pr.b).cwiseAbs().maxCoeff();
     if (res.equality_residual > feas_tol) {
@@ -419,7 +524,7 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
 
   // Phase 2: optimality, keeping the equalities.
   const Descent p2 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, res.y, settings.max_iterations - res.iterations,
-                                         settings.optimality_rel, 0.0, /*settle=*/warm);
+                                         settings.optimality_rel, 0.0, ws, /*settle=*/warm);
   res.iterations += p2.iterations;
   res.lambda = p2.lambda;
   res.objective = (pr.A * res.y - pr.f).squaredNorm();
@@ -436,8 +541,8 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
     for (Eigen::Index i = 0; i < bp.size(); ++i) bp[i] += 1e-9 * scale * (1.0 + 0.37 * static_cast<double>(i)) * (i % 2 ? -1.0 : 1.0);
     VectorXd y = VectorXd::Zero(n);
     const Descent q1 = passive_set_descent(pr.E, bp, MatrixXd(0, n), VectorXd(0), y, settings.max_iterations,
-                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol);
-    const Descent q2 = passive_set_descent(pr.A, pr.f, pr.E, bp, y, settings.max_iterations, settings.optimality_rel, 0.0);
+                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol, ws);
+    const Descent q2 = passive_set_descent(pr.A, pr.f, pr.E, bp, y, settings.max_iterations, settings.optimality_rel, 0.0, ws);
     res.iterations += q1.iterations + q2.iterations;
     std::vector<int> support;
     for (Eigen::Index j = 0; j < n; ++j)

@@ -1,0 +1,154 @@
+// The active-set solver's lean steps (solvers/householder_kernels) against
+// Eigen's decompositions, and the whole solver against its first
+// implementation (tests/solvers/reference_active_set_lsq.cpp, every step
+// through Eigen) on random per-grasp QPs that are feasible by construction.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "lib/analysis/equilibrium.hpp"
+#include "solvers/active_set_lsq.hpp"
+#include "solvers/householder_kernels.hpp"
+#include "tests/solvers/reference_active_set_lsq.hpp"
+#include "tests/support/feasible_grasps.hpp"
+#include "tests/support/fixtures.hpp"
+#include "tests/support/test_scale.hpp"
+
+using namespace eigenhand;
+namespace hh = solvers::householder;
+
+namespace {
+
+Eigen::VectorXd kernel_min_norm(Eigen::MatrixXd m, Eigen::VectorXd rhs) {
+  Eigen::VectorXd u(m.cols());
+  std::vector<double> scratch(static_cast<std::size_t>(hh::min_norm_lsq_scratch(static_cast<int>(m.rows()), static_cast<int>(m.cols()))));
+  std::vector<int> iscratch(static_cast<std::size_t>(m.cols()));
+  hh::min_norm_lsq(hh::Block{m.data(), static_cast<int>(m.rows()), static_cast<int>(m.cols()), static_cast<int>(m.rows())},
+                   rhs.data(), u.data(), scratch.data(), iscratch.data());
+  return u;
+}
+
+double max_abs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+}  // namespace
+
+TEST(HouseholderKernels, HandSolvedMinimumNormSolutions) {
+  // x1 + x2 = 2: the minimum-norm solution is (1, 1).
+  Eigen::MatrixXd row(1, 2);
+  row << 1, 1;
+  const Eigen::VectorXd u = kernel_min_norm(row, Eigen::VectorXd::Constant(1, 2.0));
+  EXPECT_NEAR(u[0], 1.0, 1e-15);
+  EXPECT_NEAR(u[1], 1.0, 1e-15);
+  // diag(1, 0) u ~ (1, 1): the least-squares fit takes u1 = 1, the minimum norm u2 = 0.
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(2, 2);
+  d(0, 0) = 1;
+  const Eigen::VectorXd v = kernel_min_norm(d, Eigen::VectorXd::Ones(2));
+  EXPECT_NEAR(v[0], 1.0, 1e-15);
+  EXPECT_EQ(v[1], 0.0);
+  // Two equal columns and a third: u = (t, t, s) fits [1 1 0; 0 0 1] u = (4, 3) with t = 2.
+  Eigen::MatrixXd m(2, 3);
+  m << 1, 1, 0, 0, 0, 1;
+  const Eigen::VectorXd w = kernel_min_norm(m, Eigen::Vector2d(4, 3));
+  EXPECT_NEAR(w[0], 2.0, 1e-15);
+  EXPECT_NEAR(w[1], 2.0, 1e-15);
+  EXPECT_NEAR(w[2], 3.0, 1e-15);
+}
+
+TEST(HouseholderKernels, PivotedQrAndMinimumNormAgreeWithEigenOnRankDeficientBlocks) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> size(1, 14);
+  std::uniform_real_distribution<double> entry(-1.0, 1.0);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int rows = size(rng), cols = size(rng);
+    const int rank = 1 + static_cast<int>(rng() % static_cast<unsigned>(std::min(rows, cols)));
+    Eigen::MatrixXd left(rows, rank), right(rank, cols);
+    for (Eigen::Index i = 0; i < left.size(); ++i) left.data()[i] = entry(rng);
+    for (Eigen::Index i = 0; i < right.size(); ++i) right.data()[i] = entry(rng);
+    const Eigen::MatrixXd m = left * right;
+    Eigen::VectorXd rhs(rows);
+    for (Eigen::Index i = 0; i < rows; ++i) rhs[i] = entry(rng);
+
+    // A P = Q R, with the rank Eigen's ColPivHouseholderQR finds.
+    Eigen::MatrixXd qr = m;
+    std::vector<double> tau(static_cast<std::size_t>(std::min(rows, cols))), norms(2 * static_cast<std::size_t>(cols));
+    std::vector<int> perm(static_cast<std::size_t>(cols));
+    const hh::PivotedQr f = hh::pivoted_qr(hh::Block{qr.data(), rows, cols, rows}, tau.data(), perm.data(), norms.data());
+    EXPECT_EQ(f.rank, m.colPivHouseholderQr().rank()) << rows << " x " << cols << " of rank " << rank;
+    Eigen::MatrixXd back = qr.triangularView<Eigen::Upper>();
+    hh::apply_q(f, back.data(), cols, rows);
+    for (int j = 0; j < cols; ++j)
+      EXPECT_LT((back.col(j) - m.col(perm[static_cast<std::size_t>(j)])).cwiseAbs().maxCoeff(), 1e-13 * (1 + m.cwiseAbs().maxCoeff()));
+
+    // The minimum-norm least-squares solution is unique: Eigen's complete
+    // orthogonal decomposition must give the same one.
+    const Eigen::VectorXd expected = m.completeOrthogonalDecomposition().solve(rhs);
+    const Eigen::VectorXd u = kernel_min_norm(m, rhs);
+    EXPECT_LT((u - expected).norm(), 1e-9 * std::max(1.0, expected.norm())) << rows << " x " << cols << " of rank " << rank;
+  }
+}
+
+namespace {
+
+struct Family {
+  model::ContactModel contact_model;
+  std::optional<double> tendon_force;
+  int grasps;
+  double y_tolerance;  // relative to max |y|
+};
+
+class ActiveSetReference : public ::testing::TestWithParam<Family> {};
+
+}  // namespace
+
+// Both implementations make the same decisions (statuses, step counts) and
+// reach the same point: the optimum's y is not unique (its objective has rank
+// 6 against tens of unknowns), so this checks that each step is the same
+// step. Against the previous tie rule only what is unique can agree: the
+// status and the optimal objective.
+TEST_P(ActiveSetReference, SameStepsAndPointAsTheEigenImplementation) {
+  const Family fam = GetParam();
+  const auto& m = test::gripper2f();
+  const auto act = model::resolve_actuation(m, m.parameter_values());
+  testdata::FeasibleGraspSpec spec;
+  spec.contacts = testdata::gripper2f_four_contact_spec(fam.contact_model, 2, 3);
+  spec.tendon_force = fam.tendon_force;
+  const int count = test::scaled(fam.grasps, 50);
+  const auto grasps = testdata::feasible_random_grasps(m, spec, count, 90210);
+  analysis::EquilibriumSettings s;
+  s.tendon_force = fam.tendon_force;
+  blocks::GraspBlocks b;
+  int optimal = 0, positive = 0;
+  for (const auto& g : grasps) {
+    blocks::build_grasp_blocks(m, act, g, 8, b);
+    const auto p = analysis::equilibrium_problem(m, b, s);
+    const auto fast = solvers::solve_lsq_active_set(p);
+    const auto ref = test::reference_active_set(p, /*lowest_index_ties=*/true);
+    ASSERT_EQ(fast.status, ref.status) << g.id << ": " << fast.message << " / " << ref.message;
+    EXPECT_EQ(fast.iterations, ref.iterations) << g.id;
+    EXPECT_EQ(fast.message, ref.message) << g.id;
+    const double ys = max_abs(ref.y), ls = max_abs(ref.lambda);
+    EXPECT_LE(max_abs(fast.y - ref.y), fam.y_tolerance * ys) << g.id;
+    EXPECT_LE(max_abs(fast.lambda - ref.lambda), 1e-9 * ls) << g.id;
+    // Per-contact normal forces, the analysis' values.
+    for (const auto& c : b.contacts)
+      EXPECT_NEAR(fast.y.segment(c.col0, c.cols).sum(), ref.y.segment(c.col0, c.cols).sum(), 1e-9 * ys) << g.id;
+    const double floor = 1e-24;  // objectives of balanced grasps are rounding noise, ~1e-33 N^2
+    EXPECT_LE(std::abs(fast.objective - ref.objective), 1e-9 * ref.objective + floor) << g.id;
+    const auto before = test::reference_active_set(p, /*lowest_index_ties=*/false);
+    ASSERT_EQ(fast.status, before.status) << g.id;
+    EXPECT_LE(std::abs(fast.objective - before.objective), 1e-9 * before.objective + floor) << g.id;
+    optimal += fast.status == solvers::QpStatus::optimal;
+    positive += fast.objective > floor;
+  }
+  EXPECT_EQ(optimal, count);
+  EXPECT_GT(2 * positive, count);  // mostly unbalanced grasps, whose optimum is a real minimum
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomFourContactGrasps, ActiveSetReference,
+                         ::testing::Values(Family{model::ContactModel::pcwf, std::nullopt, 2000, 1e-9},
+                                           Family{model::ContactModel::soft, std::nullopt, 2000, 1e-9},
+                                           Family{model::ContactModel::pcwf, 0.05, 500, 1e-7},
+                                           Family{model::ContactModel::soft, 0.05, 500, 1e-7}));
