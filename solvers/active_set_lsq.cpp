@@ -217,6 +217,17 @@ void residual(const MatrixXd& A, const VectorXd& f, const VectorXd& y, double* r
   }
 }
 
+// g = 2 A' r, one column at a time (A has a handful of rows).
+void gradient(const MatrixXd& A, const double* r, VectorXd& g) {
+  const Eigen::Index m = A.rows();
+  const double* a = A.data();
+  for (Eigen::Index j = 0; j < A.cols(); ++j, a += m) {
+    double t = 0.0;
+    for (Eigen::Index i = 0; i < m; ++i) t += a[i] * r[i];
+    g[j] = 2.0 * t;
+  }
+}
+
 // What a descent carries from one step to the next (the passive set and the
 // multipliers live in the workspace).
 struct DescentState {
@@ -371,7 +382,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       s.out.lambda.setZero();  // a zero gradient is balanced by zero multipliers
       return s.out;
     }
-    for (Eigen::Index j = 0; j < n; ++j) g[j] = 2.0 * A.col(j).dot(r);
+    gradient(A, r.data(), g);
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
     if (s.have_step_lambda) lambda = ws.step_lambda;  // from the factorization of the step just taken
@@ -380,8 +391,10 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     s.have_step_lambda = false;
     // Reduced costs mu = g - E' lambda, and the scale of both terms.
     double scale = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const double etl = p > 0 ? E.col(j).dot(lambda) : 0.0;
+    const double* e = E.data();
+    for (Eigen::Index j = 0; j < n; ++j, e += p) {
+      double etl = 0.0;
+      for (Eigen::Index i = 0; i < p; ++i) etl += e[i] * lambda[i];
       scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl)));
       mu[j] = g[j] - etl;
     }

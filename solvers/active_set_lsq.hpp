@@ -19,7 +19,9 @@
 //            the null space of the passive columns of E (QR), and takes the
 //            minimum-norm step, so rank-deficient subproblems (the objective
 //            here has rank 6 while y has ~100 entries) stay well defined.
-// Reduced costs mu = grad - E' lambda decide which bound to release; between
+// Reduced costs mu = grad - E' lambda decide which bound to release (the
+// most negative; of those within the pricing tolerance of it, the lowest
+// index, so that rounding does not break exact ties); between
 // two decreases of the objective each bound may enter once (one that cannot
 // enter, or enters without a decrease, is skipped until the next one), so
 // the method never cycles on degenerate ties and stops with a status.
