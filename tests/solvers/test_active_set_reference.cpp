@@ -152,3 +152,41 @@ INSTANTIATE_TEST_SUITE_P(RandomFourContactGrasps, ActiveSetReference,
                                            Family{model::ContactModel::soft, std::nullopt, 2000, 1e-9},
                                            Family{model::ContactModel::pcwf, 0.05, 500, 1e-7},
                                            Family{model::ContactModel::soft, 0.05, 500, 1e-7}));
+
+// Shapes the grasps do not have: 1..8 equality rows, 1..8 objective rows
+// (phase 1 and 2 on blocks of different heights), rank-deficient A, feasible
+// and infeasible b, cold and infeasible warm starts. Same point, and nearly
+// always the same steps.
+TEST(ActiveSetReference, SameStepsAndPointOnRandomShapes) {
+  std::mt19937 rng(31337);
+  std::normal_distribution<double> nd;
+  int infeasible = 0, other_paths = 0;
+  const int trials = test::scaled(400, 100);
+  for (int trial = 0; trial < trials; ++trial) {
+    const int n = 5 + trial % 50, p = 1 + trial % 8, m = 1 + (trial / 8) % 8, rank = 1 + trial % m;
+    solvers::LsqProblem q;
+    q.A = Eigen::MatrixXd::NullaryExpr(m, rank, [&] { return nd(rng); }) *
+          Eigen::MatrixXd::NullaryExpr(rank, n, [&] { return nd(rng); });
+    q.f = Eigen::VectorXd::NullaryExpr(m, [&] { return nd(rng); });
+    q.E = Eigen::MatrixXd::NullaryExpr(p, n, [&] { return nd(rng); });
+    Eigen::VectorXd y0 = Eigen::VectorXd::NullaryExpr(n, [&] { return std::abs(nd(rng)); });
+    for (int j = 0; j < n; ++j)
+      if (j % 3) y0[j] = 0;
+    q.b = trial % 5 == 4 ? Eigen::VectorXd(Eigen::VectorXd::NullaryExpr(p, [&] { return nd(rng); })) : Eigen::VectorXd(q.E * y0);
+    Eigen::VectorXd start = Eigen::VectorXd::NullaryExpr(n, [&] { return std::abs(nd(rng)); });
+    const Eigen::VectorXd* warm = trial % 2 ? &start : nullptr;
+    const auto fast = solvers::solve_lsq_active_set(q, {}, warm);
+    const auto ref = test::reference_active_set(q, /*lowest_index_ties=*/true, {}, warm);
+    ASSERT_EQ(fast.status, ref.status) << trial << ": " << fast.message << " / " << ref.message;
+    // Gaussian data has near-degenerate steps where rounding may add a step
+    // or two (1 of these 400 trials); the point reached must still agree.
+    other_paths += fast.iterations != ref.iterations;
+    EXPECT_LE(max_abs(fast.y - ref.y), 1e-9 * std::max(1.0, max_abs(ref.y))) << trial;
+    EXPECT_NEAR(fast.objective, ref.objective, 1e-9 * (1 + ref.objective)) << trial;
+    EXPECT_NEAR(fast.equality_residual, ref.equality_residual, 1e-9 * (1 + q.b.cwiseAbs().maxCoeff())) << trial;
+    infeasible += fast.status == solvers::QpStatus::infeasible;
+  }
+  EXPECT_LE(other_paths, trials / 100);
+  EXPECT_GT(infeasible, 0);  // both kinds of b occur
+  EXPECT_LT(infeasible, trials);
+}
