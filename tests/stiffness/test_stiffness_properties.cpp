@@ -77,14 +77,38 @@ TEST(StiffnessProperties, SymmetricWithPointContactsAtABalancedEquilibrium) {
   EXPECT_GE(checked, 3);
 }
 
-TEST(StiffnessProperties, SymmetricOnThePlanarGripperWithSoftContacts) {
+TEST(StiffnessProperties, OnThePlanarGripperWithSoftContactsOnlyTheForcesMomentIsAsymmetric) {
   // gripper2f's joints turn about z and its contact normals lie in the x-y
-  // plane: n . (d omega / dq) = 0, so the torsion terms that could make K
-  // asymmetric vanish and the shipped soft grasps' K is symmetric to rounding.
+  // plane: n . (d omega / dq) = 0, so the torsion terms of H_J that could make
+  // K asymmetric vanish. What is left is H_G = sum [f_i]x [r_i]x, whose
+  // antisymmetric part is sum [f_i x r_i]x: K - K' = [M]x in the rotation
+  // block, M = sum r_i x f_i the moment of the contact forces about the
+  // origin. At balance M = -(the contacts' torsions), so K is symmetric
+  // exactly when the soft contacts carry no net torsion; the test asserts the
+  // whole difference, to rounding, whatever force split the QP picked.
   PoolStiffnessSettings s;
   const std::vector<GraspStiffnessResult> r = pool_stiffness(test::gripper2f(), basics(), s);
-  for (std::size_t i = 0; i < r.size(); ++i)
-    if (r[i].analysed) EXPECT_LT(r[i].stiffness.asymmetry, 1e-9) << basics().grasps[i].id;
+  int checked = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (!r[i].analysed) continue;
+    const GraspStiffness& k = r[i].stiffness;
+    // force columns of G have the identity on top; they come in contact order
+    Eigen::Vector3d M = Eigen::Vector3d::Zero();
+    std::size_t contact = 0;
+    for (Eigen::Index c = 0; c + 2 < k.Gc.cols(); ++c) {
+      if (k.Gc.block(0, c, 3, 3).isIdentity(0.0)) {
+        M += k.Gc.block(3, c, 3, 3) * r[i].load.forces.at(contact++);
+        c += 2;
+      }
+    }
+    ASSERT_EQ(contact, r[i].load.forces.size()) << basics().grasps[i].id;
+    Matrix6d expected = Matrix6d::Zero();
+    expected.block<3, 3>(3, 3) << 0, -M.z(), M.y(), M.z(), 0, -M.x(), -M.y(), M.x(), 0;
+    const Matrix6d diff = k.K - k.K.transpose();
+    EXPECT_LT((diff - expected).norm(), 1e-9 * k.K.norm()) << basics().grasps[i].id << " |M| " << M.norm();
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
 }
 
 // The grasp and its model rotated by R about the base origin: the proximal
