@@ -25,6 +25,16 @@ option(EIGENHAND_UNITY_BUILD "Unity-build the tests and the eigenhand CLI" ON)
 if(EIGENHAND_FUZZ)
   include(tests/fuzz/flags.cmake)
 endif()
+# lld links in about a third of GNU ld's CPU time (a test program: 0.13 s
+# against 0.37 s; tools/ci/README.md): used with clang when ld.lld is there.
+option(EIGENHAND_USE_LLD "Link with lld when the compiler is clang and ld.lld is installed" ON)
+if(EIGENHAND_USE_LLD AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" EIGENHAND_LLD_WORKS)
+  if(EIGENHAND_LLD_WORKS)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
 
 # Where the tests and the in-tree example read the shipped designs and pools
 # (the CLI finds them at run time: tools/eigenhand/install_paths.hpp).

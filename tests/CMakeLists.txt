@@ -110,7 +110,7 @@ eigenhand_regenerate_test(barrett3f_regenerate tools/hands/make_barrett3f.py des
 # tools/plot-sweep: sweep CSV -> Figure 6.4 contours; deterministic SVG; malformed CSV: exit 2, nothing written.
 # Debian's python3 (python3-matplotlib, tools/setup.sh), as `eigenhand sweep` runs it.
 add_test(NAME plot_sweep COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_plot_sweep.py ${CMAKE_SOURCE_DIR}/tools/plot-sweep)
-set_tests_properties(plot_sweep PROPERTIES TIMEOUT 120)
+set_tests_properties(plot_sweep PROPERTIES TIMEOUT 120 COST 50)
 # Soft contact from a mesh (load + fit + e_z), both methods: a report, not a test.
 if(EIGENHAND_BUILD_BENCHMARKS)
   add_executable(bench_curvature geometry/bench_curvature.cpp)
@@ -172,16 +172,18 @@ add_dependencies(test_robustness eigenhand)
 if(EIGENHAND_FUZZ)
   set(EIGENHAND_DOCS_RUN --no-run)
 endif()
+# COST: ctest -j2 starts the longest tests first (a fresh tree has no timing record), so that none of them
+# is left running alone at the end of the suite.
 add_test(NAME docs_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${CMAKE_SOURCE_DIR}
   $<TARGET_FILE:eigenhand> ${EIGENHAND_DOCS_RUN} --skip docs/tutorial-own-hand.md)
-set_tests_properties(docs_examples PROPERTIES TIMEOUT 300)
+set_tests_properties(docs_examples PROPERTIES TIMEOUT 300 COST 100)
 # The installed package: cmake --install, examples/ built alone with find_package(eigenhand), the installed CLI.
 add_test(NAME install_consumer COMMAND bash ${CMAKE_SOURCE_DIR}/tools/ci/consumer_test.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
-set_tests_properties(install_consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 COST 90)
 # The own-hand tutorial apart, so that the two run side by side.
 add_test(NAME docs_tutorial_own_hand COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${CMAKE_SOURCE_DIR}
   $<TARGET_FILE:eigenhand> ${EIGENHAND_DOCS_RUN} --only docs/tutorial-own-hand.md)
-set_tests_properties(docs_tutorial_own_hand PROPERTIES TIMEOUT 300)
+set_tests_properties(docs_tutorial_own_hand PROPERTIES TIMEOUT 300 COST 100)
 # No work-item numbers and no references to files outside the repository in any tracked file.
 add_test(NAME tracked_words COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_words.sh ${CMAKE_SOURCE_DIR})
 # The one thread pool.
@@ -207,7 +209,7 @@ add_dependencies(test_input_files_cli eigenhand)
 # see EIGENHAND_PYTHON in the top-level CMakeLists.txt).
 if(EIGENHAND_PYTHON)
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 COST 50 ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;EIGENHAND_BINARY=$<TARGET_FILE:eigenhand>;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
@@ -216,7 +218,7 @@ endif()
 # screenshots that are not blank. Skipped (exit 77) where Chromium is not installed.
 add_test(NAME viewer_browser COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/view/test_viewer_browser.py
   $<TARGET_FILE:eigenhand> ${CMAKE_SOURCE_DIR})
-set_tests_properties(viewer_browser PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+set_tests_properties(viewer_browser PROPERTIES TIMEOUT 180 COST 50 SKIP_RETURN_CODE 77)
 # Grasp stiffness (lib/stiffness): a hand-derived pinch, the nonlinear compliant equilibrium against K^-1 w,
 # symmetry, definiteness and frame invariance on the shipped pools.
 eigenhand_test(test_stiffness stiffness/test_pinch_stiffness.cpp stiffness/test_stiffness_nonlinear.cpp

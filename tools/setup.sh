@@ -6,7 +6,7 @@ PKGS=(cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libsuitesparse
   libnlopt-cxx-dev liburdfdom-dev libtinyxml-dev libcgal-dev libassimp-dev libyaml-cpp-dev libqhull-dev
   libfcl-dev libtbb-dev libopenmpi-dev openmpi-bin libmujoco-dev libgl-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-  clang-14 libclang-rt-14-dev  # libFuzzer targets (tests/fuzz)
+  clang-14 libclang-rt-14-dev lld  # libFuzzer targets (tests/fuzz); lld links the clang builds
   python3-matplotlib python3-scipy python3-yaml  # the sweep plots (tools/plot-sweep); the pool generator scripts in tools/pools
   pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-pandas  # the Python module and its tests
   librsvg2-bin imagemagick libjs-three chromium)  # PNG from SVG (render --png, optimize's per_grasp.png), animated traces, the HTML viewer and its browser test

@@ -8,5 +8,10 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "EIGENHAND_FUZZ needs clang: CC=clang-14 CXX=clang++-14 (see tools/ci/sanitize.sh)")
 endif()
-add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+# UBSan checks our own code; the inline code of the libraries' headers
+# (/usr/include: Eigen, the standard library, yaml-cpp, CLI11, ...) is left
+# out of UBSan by tests/fuzz/ubsan_ignore.txt (AddressSanitizer still checks
+# every access there): the tree compiles about a third faster so.
+add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+  -fsanitize-ignorelist=${CMAKE_CURRENT_LIST_DIR}/ubsan_ignore.txt)
 add_link_options(-fsanitize=address,undefined)
