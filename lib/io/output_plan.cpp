@@ -140,6 +140,10 @@ bool OutputPlan::check_folder(const std::string& what, const std::string& path, 
   check_parent(what, path, resolved);
   claim(what, resolved);
   if (!exists) return true;
+  // Temporaries of our files left by a run that was killed (SIGKILL leaves
+  // no chance to clean up) are ours to remove; a live run's stay.
+  for (const auto& rel : owned)
+    if (rel.back() != '/') remove_stale_staging((fs::path(resolved) / rel).string());
   // Our files, the folders above them, and whole subfolders named with a trailing '/'.
   std::set<std::string> ours;
   std::vector<std::string> subfolders;

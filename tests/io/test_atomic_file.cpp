@@ -1,9 +1,12 @@
 // Temporaries written unflushed and flushed together (lib/io/atomic_file.hpp):
 // the bytes survive the flush and the rename unchanged, and a flush that cannot
-// reach a file names it.
+// reach a file names it. A killed run's temporaries in an output folder are
+// removed by the next run; a live run's are not (lib/io/output_plan.hpp).
 #include <gtest/gtest.h>
 
 #include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +16,8 @@
 #include <vector>
 
 #include "lib/io/atomic_file.hpp"
+#include "lib/io/input_error.hpp"
+#include "lib/io/output_plan.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -73,6 +78,42 @@ TEST(AtomicFile, AFlushThatCannotOpenItsFileNamesIt) {
   }
   EXPECT_EQ(read_all(kept), "a\n");
   io::remove_temporary(kept);
+}
+
+// A process id that was in use a moment ago and no longer is.
+pid_t dead_pid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+TEST(OutputPlan, AKilledRunsTemporariesInTheFolderAreRemovedALiveRunsAreNot) {
+  Folder d;
+  const fs::path out = d.path / "run";
+  fs::create_directory(out);
+  std::ofstream(out / "sweep.csv") << "old\n";
+  // What SIGKILL leaves behind while the file was being written.
+  const fs::path stale = out / (".sweep.csv.eh-" + std::to_string(dead_pid()) + "-AbC123");
+  std::ofstream(stale) << "half";
+  {
+    io::OutputPlan plan("sweep");
+    EXPECT_NO_THROW(plan.working_folder("--output", out.string(), {"sweep.csv", "cells/"}));
+  }
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_EQ(read_all(out / "sweep.csv"), "old\n");
+  // A temporary of a run that is still going (this test's parent) is not
+  // ours to remove: the folder is refused, naming it.
+  const std::string live_name = ".sweep.csv.eh-" + std::to_string(getppid()) + "-XyZ789";
+  std::ofstream(out / live_name) << "being written";
+  io::OutputPlan plan("sweep");
+  try {
+    plan.working_folder("--output", out.string(), {"sweep.csv", "cells/"});
+    ADD_FAILURE() << "a live run's temporary was not noticed";
+  } catch (const eigenhand::io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(live_name), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::exists(out / live_name));
 }
 
 }  // namespace
