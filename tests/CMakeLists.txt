@@ -150,10 +150,10 @@ add_dependencies(test_output_policy eigenhand)
 # Inputs the fuzz targets (tests/fuzz, tools/ci/fuzz.sh) found, now input errors.
 eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/test_tinyxml_padding.cpp LIBS eigenhand_pool eigenhand_geometry eigenhand_sweep eigenhand_planner ${TINYXML_LIBRARY})
 target_include_directories(test_fuzz_regressions PRIVATE ${TINYXML_INCLUDE_DIR})
-# Eigengrasp planning: subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6).
+# Eigengrasp planning: subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6) and its bound.
 eigenhand_test(test_planner planner/test_eigengrasps.cpp planner/test_posture_pca.cpp planner/test_annealing.cpp
   planner/test_contact_energy.cpp planner/test_potential_quality.cpp planner/test_grasp_planner.cpp
-  planner/test_interactive_planner.cpp planner/test_oriented_box.cpp LIBS eigenhand_planner)
+  planner/test_interactive_planner.cpp planner/test_oriented_box.cpp planner/test_energy_bound.cpp LIBS eigenhand_planner)
 eigenhand_test(test_planner_cli planner/test_planner_cli.cpp LIBS eigenhand_planner)
 target_compile_definitions(test_planner_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_planner_cli eigenhand)

@@ -167,6 +167,17 @@ std::optional<double> Annealer::evaluate(const Eigen::VectorXd& x) {
   return e;
 }
 
+std::optional<EnergyValue> Annealer::evaluate(const Eigen::VectorXd& x, const std::function<bool(double)>& needed) {
+  ++counters_.evaluations;
+  const std::optional<EnergyValue> e = p_.bounded_energy(x, needed);
+  if (!e) {
+    ++counters_.illegal;
+    return std::nullopt;
+  }
+  if (std::isnan(e->value)) throw std::runtime_error("annealing: the energy callback returned NaN");
+  return e;
+}
+
 Eigen::VectorXd Annealer::neighbour(const Eigen::VectorXd& x) {
   const double t = generating_temperature();
   Eigen::VectorXd out = x;
@@ -234,10 +245,26 @@ bool Annealer::step() {
   const double t_acc = acceptance_temperature();
   const double t_gen = generating_temperature();
   std::optional<double> e;
+  bool exact = true;
+  std::optional<double> draw;  // the Metropolis draw, when made before the energy
+  const double threshold = best_.threshold();
+  // Whether a neighbour whose energy is at least `bound` needs its energy.
+  const auto needed = [&](double bound) {
+    if (!(bound > e_) || !(bound >= threshold)) return true;
+    draw = rng_.uniform();  // energy > e_: the draw below is certain
+    return *draw < std::exp(-(bound - e_) / t_acc) * (1.0 + 1e-12);
+  };
   Eigen::VectorXd y;
   for (int a = 0; a < s_.max_illegal_draws && !e; ++a) {
     y = neighbour(x_);
-    e = evaluate(y);
+    if (p_.bounded_energy) {
+      if (const std::optional<EnergyValue> v = evaluate(y, needed)) {
+        e = v->value;
+        exact = v->exact;
+      }
+    } else {
+      e = evaluate(y);
+    }
   }
   ++k_;
   ++k_schedule_;
@@ -245,9 +272,11 @@ bool Annealer::step() {
   ++counters_.iterations;
   if (!e) {
     ++counters_.stuck;
+  } else if (!exact) {
+    ++counters_.bound_rejections;
   } else {
     best_.offer(y, *e, k_);
-    if (*e <= e_ || rng_.uniform() < std::exp(-(*e - e_) / t_acc)) {
+    if (*e <= e_ || (draw ? *draw : rng_.uniform()) < std::exp(-(*e - e_) / t_acc)) {
       x_ = y;
       e_ = *e;
       ++counters_.accepted;

@@ -34,6 +34,15 @@
 // as stuck, so a run always ends after `iterations` iterations. The random
 // start tries at most `max_start_draws` uniform states.
 //
+// A neighbour's energy is needed only where it can change the run: to be
+// offered to the best list (below its threshold) or to be accepted. With a
+// lower bound L of it from the problem (bounded_energy) and L above the
+// current energy, the Metropolis draw u is certain to be made and is made
+// first; if L is not below the best list's threshold and u >= exp(-(L -
+// E)/T_acc) (times 1 + 1e-12, over exp's rounding), the neighbour is
+// rejected whatever its energy, and it is not computed. The run (states,
+// energies, random draws, best list) is the same as without the bound.
+//
 // Reproducible: one std::mt19937_64 seeded from `seed`, with our own
 // uniform and normal transforms (random.hpp), so a seed gives the same run
 // on any platform.
@@ -94,10 +103,23 @@ struct AnnealSettings {
   bool IsValid(std::string* why) const;
 };
 
+// A legal state's energy, or a lower bound of it (exact = false).
+struct EnergyValue {
+  double value = 0.0;
+  bool exact = true;
+};
+
 struct AnnealProblem {
   Eigen::VectorXd lower, upper;  // bounds of each variable (lower == upper: fixed)
   // Energy of a legal state; std::nullopt marks an illegal one.
   std::function<std::optional<double>(const Eigen::VectorXd&)> energy;
+  // Optional, the same energy with a shortcut, for the iterations (the start
+  // uses `energy`): for a legal state the callback finds a lower bound L of
+  // the energy (L <= the value `energy` returns) and calls needed(L) once;
+  // when that is false it may return L (exact = false) instead of the
+  // energy. std::nullopt for an illegal state (needed not called).
+  std::function<std::optional<EnergyValue>(const Eigen::VectorXd&, const std::function<bool(double)>& needed)>
+      bounded_energy;
   // Whether two states count as different solutions in the best list
   // (default: any difference at all).
   std::function<bool(const Eigen::VectorXd&, const Eigen::VectorXd&)> distinct;
@@ -145,6 +167,7 @@ struct AnnealCounters {
   long start_draws = 0;       // uniform states tried for the start
   long bound_clamps = 0;      // jumps clamped after max_bound_draws
   long bias_fallbacks = 0;    // biased draws that fell back to a uniform u
+  long bound_rejections = 0;  // neighbours rejected on a lower bound of their energy (bounded_energy)
 };
 
 struct AnnealResult {
@@ -187,6 +210,7 @@ class Annealer {
  private:
   double temperature(double t0, double c) const;
   std::optional<double> evaluate(const Eigen::VectorXd& x);
+  std::optional<EnergyValue> evaluate(const Eigen::VectorXd& x, const std::function<bool(double)>& needed);
 
   AnnealProblem p_;
   AnnealSettings s_;

@@ -1,5 +1,7 @@
 #include "lib/planner/contact_energy.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace eigenhand::planner {
@@ -8,6 +10,18 @@ double contact_delta(const Eigen::Vector3d& o, const Eigen::Vector3d& n, double 
   const double d = o.norm();
   if (!(d > 0)) return 0.0;
   return d / gamma + (1.0 - n.dot(o) / d);
+}
+
+double contact_delta_lower_bound(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& lo,
+                                 const Eigen::Vector3d& hi, double gamma) {
+  const Eigen::Vector3d c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
+  const double b = (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+  if (!(b > 0)) return 0.0;
+  const double m = n.dot(c - p) + n.cwiseAbs().dot(h);
+  const double r = ((p - c).cwiseAbs() + h).norm();
+  const double cos_max = m <= 0 ? m / r : std::min(1.0, m / b);
+  const double bound = b / gamma + (1.0 - cos_max);
+  return bound - 1e-9 * (1.0 + std::abs(bound));
 }
 
 ContactQuality contact_quality(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,

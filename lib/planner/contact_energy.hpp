@@ -22,6 +22,17 @@ constexpr double kContactGamma = 0.05;  // m (the thesis: gamma = 50 with distan
 // (4.5) for one desired contact: o from the point to the object, n unit.
 double contact_delta(const Eigen::Vector3d& o, const Eigen::Vector3d& n, double gamma = kContactGamma);
 
+// A lower bound of (4.5) for a desired contact at p with unit normal n when
+// the object lies in the box [lo, hi], from the box alone (no search): the
+// nearest point x is in the box, so |o| >= the box's distance b from p and
+// n . o <= m = max over the box of n . (x - p); with r the distance from p to
+// the box's farthest corner, n . o / |o| <= m / r for m <= 0 and <= m / b
+// for m > 0 (capped at 1). 0 when p lies in the box (Delta >= 0 always).
+// Less a relative 1e-9: below (4.5) as contact_delta computes it. The
+// planner's annealing uses it to reject a neighbour without the search.
+double contact_delta_lower_bound(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& lo,
+                                 const Eigen::Vector3d& hi, double gamma = kContactGamma);
+
 struct ContactQuality {
   double q = 0.0;              // (4.6)
   std::vector<double> deltas;  // (4.5) per contact

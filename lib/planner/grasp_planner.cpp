@@ -123,15 +123,14 @@ Eigen::VectorXd EigengraspProblem::posture(const Eigen::VectorXd& x) const {
   return space_.posture_unclamped(x.tail(space_.size()));  // the pose variables come first, 6 or 3
 }
 
-std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const {
+bool EigengraspProblem::legal(const Eigen::VectorXd& x, std::vector<Eigen::Isometry3d>& in_object) const {
   const Eigen::VectorXd q = posture(x);
-  if (!space_.within_joint_limits(q)) return std::nullopt;
+  if (!space_.within_joint_limits(q)) return false;
   thread_local std::vector<Eigen::Isometry3d> poses;
   model::forward_kinematics(model_, q, poses);
   const Eigen::Isometry3d t = hand_in_object(x);
   const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
   const std::size_t nl = model_.links.size();
-  thread_local std::vector<Eigen::Isometry3d> in_object;
   in_object.resize(nl);
   // Legality first (collision queries are the cost of an illegal state), each
   // behind a bounding-sphere test: a link whose sphere misses the object's
@@ -143,9 +142,9 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
     const std::optional<geometry::OrientedBox>& box = link_box_[l];
     if (box ? object_query().touches_box(geometry::transformed(*box, tl))
             : geometry::collides(cm, tl, object_, Eigen::Isometry3d::Identity()))
-      return std::nullopt;
+      return false;
     const Eigen::Vector3d probe = tl * link_probe_[l];
-    if (box_distance(probe, lo, hi) == 0.0 && object_query().inside(probe)) return std::nullopt;
+    if (box_distance(probe, lo, hi) == 0.0 && object_query().inside(probe)) return false;
   }
   for (const auto& [a, b] : collision_pairs_) {
     const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
@@ -153,10 +152,25 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
     const std::optional<geometry::OrientedBox>&ba = link_box_[ia], &bb = link_box_[ib];
     if (ba && bb ? geometry::overlaps(geometry::transformed(*ba, poses[ia]), geometry::transformed(*bb, poses[ib]))
                  : geometry::collides(hand_.links[ia], poses[ia], hand_.links[ib], poses[ib]))
-      return std::nullopt;
+      return false;
   }
+  return true;
+}
+
+double EigengraspProblem::quality_upper_bound(const std::vector<Eigen::Isometry3d>& in_object) const {
+  const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
+  double bound = 0.0;
+  for (const DesiredContact& c : contacts_) {
+    const Eigen::Isometry3d& tl = in_object[static_cast<std::size_t>(c.link)];
+    bound += 1.0 - contact_delta_lower_bound(tl * c.position, tl.linear() * c.normal, lo, hi, settings_.gamma);
+  }
+  return bound + 1e-9 * (1.0 + std::abs(bound));  // over the sums' rounding
+}
+
+double EigengraspProblem::quality_of(const std::vector<Eigen::Isometry3d>& in_object) const {
+  const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
   // Each desired contact's last nearest triangle starts its next search (the
-  // answer does not depend on it; annealing moves little from step to step).
+  // answer does not depend on it).
   thread_local std::vector<int> hints;
   hints.resize(contacts_.size(), -1);
   const bool potential = settings_.energy == PlannerEnergy::potential_quality;
@@ -175,6 +189,31 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
   }
   if (!potential) return total;
   return potential_quality(pcs, 0.5 * (lo + hi), settings_.potential).epsilon;
+}
+
+std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const {
+  thread_local std::vector<Eigen::Isometry3d> in_object;
+  if (!legal(x, in_object)) return std::nullopt;
+  return quality_of(in_object);
+}
+
+std::optional<double> EigengraspProblem::quality_bound(const Eigen::VectorXd& x) const {
+  if (settings_.energy != PlannerEnergy::contact_distance) return quality(x);
+  thread_local std::vector<Eigen::Isometry3d> in_object;
+  if (!legal(x, in_object)) return std::nullopt;
+  return quality_upper_bound(in_object);
+}
+
+std::optional<EnergyValue> EigengraspProblem::bounded_energy(const Eigen::VectorXd& x,
+                                                             const std::function<bool(double)>& needed) const {
+  thread_local std::vector<Eigen::Isometry3d> in_object;
+  if (!legal(x, in_object)) return std::nullopt;
+  // The potential quality (5.1) has no cheap bound: always computed.
+  if (settings_.energy == PlannerEnergy::contact_distance) {
+    const double lower = -quality_upper_bound(in_object);
+    if (!needed(lower)) return EnergyValue{lower, false};
+  }
+  return EnergyValue{-quality_of(in_object), true};
 }
 
 const char* to_string(PlannerEnergy e) {
@@ -200,6 +239,9 @@ AnnealProblem EigengraspProblem::annealing_problem() const {
     const auto q = quality(x);
     if (!q) return std::nullopt;
     return -*q;
+  };
+  p.bounded_energy = [this](const Eigen::VectorXd& x, const std::function<bool(double)>& needed) {
+    return bounded_energy(x, needed);
   };
   p.distinct = [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return distinct(a, b); };
   return p;

@@ -113,10 +113,22 @@ class EigengraspProblem {
   Eigen::VectorXd posture(const Eigen::VectorXd& state) const;
   // Q of (4.6) or (5.1) (settings.energy), or nothing for an illegal state.
   std::optional<double> quality(const Eigen::VectorXd& state) const;
+  // An upper bound of (4.6) without the nearest-point searches (each desired
+  // contact's contact_delta_lower_bound against the object's box), or
+  // nothing for an illegal state; (5.1) itself for the potential quality.
+  std::optional<double> quality_bound(const Eigen::VectorXd& state) const;
+  // -Q for the annealing's shortcut (AnnealProblem::bounded_energy): the
+  // bound's -Q is offered to `needed` first, and Q computed only if needed.
+  std::optional<EnergyValue> bounded_energy(const Eigen::VectorXd& state, const std::function<bool(double)>& needed) const;
   bool distinct(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
-  AnnealProblem annealing_problem() const;  // energy = -quality
+  AnnealProblem annealing_problem() const;  // energy = -quality, bounded_energy as above
 
  private:
+  // The link poses in the object's frame if the state is legal.
+  bool legal(const Eigen::VectorXd& state, std::vector<Eigen::Isometry3d>& in_object) const;
+  double quality_of(const std::vector<Eigen::Isometry3d>& in_object) const;
+  double quality_upper_bound(const std::vector<Eigen::Isometry3d>& in_object) const;
+
   const model::HandModel& model_;
   EigengraspSpace space_;
   std::vector<DesiredContact> contacts_;
