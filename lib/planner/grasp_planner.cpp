@@ -126,26 +126,33 @@ Eigen::VectorXd EigengraspProblem::posture(const Eigen::VectorXd& x) const {
 bool EigengraspProblem::legal(const Eigen::VectorXd& x, std::vector<Eigen::Isometry3d>& in_object) const {
   const Eigen::VectorXd q = posture(x);
   if (!space_.within_joint_limits(q)) return false;
-  thread_local std::vector<Eigen::Isometry3d> poses;
-  model::forward_kinematics(model_, q, poses);
   const Eigen::Isometry3d t = hand_in_object(x);
   const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
   const std::size_t nl = model_.links.size();
   in_object.resize(nl);
-  // Legality first (collision queries are the cost of an illegal state), each
-  // behind a bounding-sphere test: a link whose sphere misses the object's
-  // box can neither touch the object nor lie inside it.
-  for (std::size_t l = 0; l < nl; ++l) {
-    const Eigen::Isometry3d& tl = in_object[l] = t * poses[l];
+  // Collision queries are the cost of an illegal state, each behind a
+  // bounding-sphere test: a link whose sphere misses the object's box can
+  // neither touch the object nor lie inside it.
+  const auto clear_of_object = [&](std::size_t l, const Eigen::Isometry3d& tl) {
     const geometry::CollisionMesh& cm = hand_.links[l];
-    if (cm.empty() || box_distance(tl * link_centre_[l], lo, hi) > link_radius_[l]) continue;
+    if (cm.empty() || box_distance(tl * link_centre_[l], lo, hi) > link_radius_[l]) return true;
     const std::optional<geometry::OrientedBox>& box = link_box_[l];
     if (box ? object_query().touches_box(geometry::transformed(*box, tl))
             : geometry::collides(cm, tl, object_, Eigen::Isometry3d::Identity()))
       return false;
     const Eigen::Vector3d probe = tl * link_probe_[l];
-    if (box_distance(probe, lo, hi) == 0.0 && object_query().inside(probe)) return false;
-  }
+    return !(box_distance(probe, lo, hi) == 0.0 && object_query().inside(probe));
+  };
+  // The palm (the root link, at the base frame whatever the posture) first:
+  // most illegal states are a palm in the object, found without kinematics.
+  // (Its pose as the loop below would compute it, t times the identity.)
+  static const Eigen::Isometry3d identity = Eigen::Isometry3d::Identity();
+  in_object[0] = t * identity;
+  if (!clear_of_object(0, in_object[0])) return false;
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(model_, q, poses);
+  for (std::size_t l = 1; l < nl; ++l)
+    if (!clear_of_object(l, in_object[l] = t * poses[l])) return false;
   for (const auto& [a, b] : collision_pairs_) {
     const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
     if ((poses[ia] * link_centre_[ia] - poses[ib] * link_centre_[ib]).norm() > link_radius_[ia] + link_radius_[ib]) continue;
