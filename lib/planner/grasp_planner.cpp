@@ -153,9 +153,14 @@ bool EigengraspProblem::legal(const Eigen::VectorXd& x, std::vector<Eigen::Isome
   model::forward_kinematics(model_, q, poses);
   for (std::size_t l = 1; l < nl; ++l)
     if (!clear_of_object(l, in_object[l] = t * poses[l])) return false;
+  // Self-collision, behind the links' bounding spheres (centres in the base frame, once per link).
+  thread_local std::vector<Eigen::Vector3d> centre;
+  centre.resize(nl);
+  if (!collision_pairs_.empty())
+    for (std::size_t l = 0; l < nl; ++l) centre[l] = poses[l] * link_centre_[l];
   for (const auto& [a, b] : collision_pairs_) {
     const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
-    if ((poses[ia] * link_centre_[ia] - poses[ib] * link_centre_[ib]).norm() > link_radius_[ia] + link_radius_[ib]) continue;
+    if ((centre[ia] - centre[ib]).norm() > link_radius_[ia] + link_radius_[ib]) continue;
     const std::optional<geometry::OrientedBox>&ba = link_box_[ia], &bb = link_box_[ib];
     if (ba && bb ? geometry::overlaps(geometry::transformed(*ba, poses[ia]), geometry::transformed(*bb, poses[ib]))
                  : geometry::collides(hand_.links[ia], poses[ia], hand_.links[ib], poses[ib]))
