@@ -13,15 +13,30 @@ double contact_delta(const Eigen::Vector3d& o, const Eigen::Vector3d& n, double 
 }
 
 double contact_delta_lower_bound(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& lo,
-                                 const Eigen::Vector3d& hi, double gamma) {
+                                 const Eigen::Vector3d& hi, double gamma, double distance_at_least) {
   const Eigen::Vector3d c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
-  const double b = (p - p.cwiseMax(lo).cwiseMin(hi)).norm();
+  const double b = std::max((p - p.cwiseMax(lo).cwiseMin(hi)).norm(), distance_at_least);
   if (!(b > 0)) return 0.0;
   const double m = n.dot(c - p) + n.cwiseAbs().dot(h);
   const double r = ((p - c).cwiseAbs() + h).norm();
   const double cos_max = m <= 0 ? m / r : std::min(1.0, m / b);
   const double bound = b / gamma + (1.0 - cos_max);
   return bound - 1e-9 * (1.0 + std::abs(bound));
+}
+
+SlabBound::SlabBound(const Eigen::MatrixX3d& vertices) {
+  const double f = 1.0 / std::sqrt(2.0), b = 1.0 / std::sqrt(3.0);
+  u_ << f, f, 0, f, -f, 0, f, 0, f, f, 0, -f, 0, f, f, 0, f, -f,  //
+      b, b, b, b, b, -b, b, -b, b, -b, b, b;
+  if (vertices.rows() == 0) return;
+  const Eigen::MatrixXd s = vertices * u_.transpose();  // rows: vertices, columns: u.v
+  lo_ = s.colwise().minCoeff().transpose();
+  hi_ = s.colwise().maxCoeff().transpose();
+}
+
+double SlabBound::distance(const Eigen::Vector3d& p) const {
+  const Eigen::Matrix<double, kDirections, 1> s = u_ * p;
+  return std::max({0.0, (s - hi_).maxCoeff(), (lo_ - s).maxCoeff()});
 }
 
 ContactQuality contact_quality(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3d>& normals,

@@ -39,6 +39,7 @@ EigengraspProblem::EigengraspProblem(const model::HandModel& model, const Eigeng
       settings_(settings) {
   if (!object_.query()) throw std::invalid_argument("planner: the object mesh has no triangles");
   object_nearest_ = geometry::NearestPointTree(object_.mesh());
+  object_slabs_ = SlabBound(object_.mesh().vertices);
   if (space_.dofs() != model.dofs()) throw std::invalid_argument("planner: the eigengrasps are for another number of joints");
   if (contacts_.empty())
     throw std::invalid_argument("planner: the eigengrasp file " + eigengrasps.file +
@@ -174,7 +175,8 @@ double EigengraspProblem::quality_upper_bound(const std::vector<Eigen::Isometry3
   double bound = 0.0;
   for (const DesiredContact& c : contacts_) {
     const Eigen::Isometry3d& tl = in_object[static_cast<std::size_t>(c.link)];
-    bound += 1.0 - contact_delta_lower_bound(tl * c.position, tl.linear() * c.normal, lo, hi, settings_.gamma);
+    const Eigen::Vector3d p = tl * c.position;
+    bound += 1.0 - contact_delta_lower_bound(p, tl.linear() * c.normal, lo, hi, settings_.gamma, object_slabs_.distance(p));
   }
   return bound + 1e-9 * (1.0 + std::abs(bound));  // over the sums' rounding
 }

@@ -114,7 +114,8 @@ class EigengraspProblem {
   // Q of (4.6) or (5.1) (settings.energy), or nothing for an illegal state.
   std::optional<double> quality(const Eigen::VectorXd& state) const;
   // An upper bound of (4.6) without the nearest-point searches (each desired
-  // contact's contact_delta_lower_bound against the object's box), or
+  // contact's contact_delta_lower_bound against the object's box and
+  // slabs), or
   // nothing for an illegal state; (5.1) itself for the potential quality.
   std::optional<double> quality_bound(const Eigen::VectorXd& state) const;
   // -Q for the annealing's shortcut (AnnealProblem::bounded_energy): the
@@ -135,6 +136,7 @@ class EigengraspProblem {
   const sim::HandGeometry& hand_;
   geometry::CollisionMesh object_;
   geometry::NearestPointTree object_nearest_;  // the desired contacts' nearest points (MeshQuery::nearest's answers)
+  SlabBound object_slabs_;                     // a lower bound of their distances, for the energy's bound
   PlannerSettings settings_;
   Eigen::VectorXd lower_, upper_;
   double object_size_ = 0, reach_ = 0;

@@ -1,7 +1,7 @@
 // The annealing's shortcut: a neighbour rejected on a lower bound of its
-// energy, without the energy. The bound of (4.5) from the object's box
-// against hand-derived values and below (4.5) with the exact nearest point on
-// the shipped objects; and runs with the shortcut against runs without it
+// energy, without the energy. The bound of (4.5) from the object's box and
+// slabs against hand-derived values and below (4.5) with the exact nearest
+// point on the shipped objects; and runs with the shortcut against runs without it
 // (a synthetic energy, and the planner on gripper2f and human20): the same
 // states, energies, best lists and counters.
 #include <gtest/gtest.h>
@@ -72,14 +72,41 @@ TEST(ContactDeltaLowerBound, HandDerivedBoxCases) {
             planner::contact_delta(Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(1, 0, 0), gamma));
 }
 
+TEST(ContactDeltaLowerBound, SlabsOfATriangle) {
+  // The triangle (0,0,0), (1,0,0), (0,1,0): from p = (1, 1, 0), inside its
+  // box, the nearest point is the hypotenuse's midpoint at sqrt(1/2), which
+  // the diagonal planes x + y = 1 give exactly; the box gives 0.
+  Eigen::MatrixX3d v(3, 3);
+  v << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  const planner::SlabBound slabs(v);
+  EXPECT_NEAR(slabs.distance({1, 1, 0}), std::sqrt(0.5), 1e-15);
+  // Beyond the corner (1, 0, 0) along x (true distance 2, the box's): the
+  // best diagonal planes through that corner, e.g. (x + y) / sqrt(2) = 1 /
+  // sqrt(2), leave (3 - 1) / sqrt(2).
+  EXPECT_NEAR(slabs.distance({3, 0, 0}), std::sqrt(2.0), 1e-15);
+  // Above the centroid (true distance 2): the planes (z - x) / sqrt(2) = 0
+  // through (0, 0, 0) and (0, 1, 0) leave (2 - 1/3) / sqrt(2).
+  EXPECT_NEAR(slabs.distance({1.0 / 3, 1.0 / 3, 2}), (5.0 / 3) / std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(slabs.distance({0.2, 0.2, 0}), 0.0);  // on it
+  // With it the bound of (4.5) for a contact at (1, 1, 0) facing the
+  // triangle, n = -(1, 1, 0)/sqrt(2): the distance term sqrt(1/2)/gamma (the
+  // box alone: 0, p lies in it).
+  const double gamma = 0.05;
+  const Eigen::Vector3d n = -Eigen::Vector3d(1, 1, 0).normalized();
+  EXPECT_NEAR(planner::contact_delta_lower_bound({1, 1, 0}, n, {0, 0, 0}, {1, 1, 0}, gamma, slabs.distance({1, 1, 0})),
+              std::sqrt(0.5) / gamma, 1e-7);
+  EXPECT_EQ(planner::contact_delta_lower_bound({1, 1, 0}, n, {0, 0, 0}, {1, 1, 0}, gamma), 0.0);
+}
+
 TEST(ContactDeltaLowerBound, BelowTheDeltaOfTheNearestPointOnTheShippedObjects) {
   for (const char* name : {"glass", "mug", "airplane", "phone"}) {
     const geometry::Mesh m = geometry::load_mesh(test::data(std::string("pools/objects/") + name + ".obj"));
     const geometry::MeshQuery q(m);
+    const planner::SlabBound slabs(m.vertices);
     const Eigen::Vector3d lo = q.lower(), hi = q.upper(), mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
     std::mt19937_64 rng(31);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    int positive = 0;
+    int positive = 0, tighter = 0;
     for (int i = 0; i < 3000; ++i) {
       // Up to three box sizes out, a tenth of the points just outside a face.
       const double out = i % 10 == 0 ? 1.05 : 4.0;
@@ -88,11 +115,16 @@ TEST(ContactDeltaLowerBound, BelowTheDeltaOfTheNearestPointOnTheShippedObjects) 
       Eigen::Vector3d nearest;
       q.nearest(p, &nearest);
       const double exact = planner::contact_delta(nearest - p, n);
-      const double bound = planner::contact_delta_lower_bound(p, n, lo, hi);
+      const double box = planner::contact_delta_lower_bound(p, n, lo, hi);
+      const double bound = planner::contact_delta_lower_bound(p, n, lo, hi, planner::kContactGamma, slabs.distance(p));
+      EXPECT_LE(slabs.distance(p), (nearest - p).norm()) << name << " point " << i;
       EXPECT_LE(bound, exact) << name << " point " << i;
+      EXPECT_GE(bound, box) << name << " point " << i;
       positive += bound > 0;
+      tighter += bound > box + 1e-6;
     }
     EXPECT_GT(positive, 1000) << name;  // the bound is not trivially 0
+    EXPECT_GT(tighter, 100) << name;    // and the slabs add to the box
   }
 }
 

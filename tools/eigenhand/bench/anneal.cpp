@@ -1,6 +1,8 @@
 // eigenhand bench anneal: eigengrasp annealing iterations per second with
 // the contact energy (4.5)-(4.6) on each object, on one thread; CPU and wall
-// time. A benchmark, not a test: it reports figures and asserts nothing.
+// time; "bounded": the share of iterations whose neighbour was rejected on
+// the energy's bound, without the nearest-point searches. A benchmark, not a
+// test: it reports figures and asserts nothing.
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -37,8 +39,8 @@ int run_bench_anneal(const BenchAnnealOptions& o) {
   const std::vector<std::string> objects = objects_or_the_five(o.objects);
   std::printf("bench anneal: %ld iterations per object, contact energy (4.5)-(4.6), %u hardware threads, 1 used\n",
               o.iterations, std::thread::hardware_concurrency());
-  std::printf("%-10s %9s %9s %12s %14s %12s %9s\n", "object", "wall [s]", "CPU [s]", "iter/s (CPU)",
-              "us/iter (CPU)", "evals/iter", "illegal");
+  std::printf("%-10s %9s %9s %12s %14s %12s %9s %9s\n", "object", "wall [s]", "CPU [s]", "iter/s (CPU)",
+              "us/iter (CPU)", "evals/iter", "illegal", "bounded");
   for (const std::string& path : objects) {
     const Loaded in = load_inputs(o.design, {}, o.eigengrasps, path, 0, false, o.package_path);
     planner::PlannerSettings ps;
@@ -51,10 +53,11 @@ int run_bench_anneal(const BenchAnnealOptions& o) {
     const double s = cpu_seconds() - c0;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& c = r.counters;
-    std::printf("%-10s %9.3f %9.3f %12.0f %14.2f %12.2f %8.1f%%\n", in.object_name.c_str(), wall, s,
+    std::printf("%-10s %9.3f %9.3f %12.0f %14.2f %12.2f %8.1f%% %8.1f%%\n", in.object_name.c_str(), wall, s,
                 static_cast<double>(c.iterations) / s, 1e6 * s / static_cast<double>(std::max<long>(1, c.iterations)),
                 static_cast<double>(c.evaluations) / static_cast<double>(std::max<long>(1, c.iterations)),
-                100.0 * static_cast<double>(c.illegal) / static_cast<double>(std::max<long>(1, c.evaluations)));
+                100.0 * static_cast<double>(c.illegal) / static_cast<double>(std::max<long>(1, c.evaluations)),
+                100.0 * static_cast<double>(c.bound_rejections) / static_cast<double>(std::max<long>(1, c.iterations)));
   }
   std::printf("(the thesis: 2 ms per iteration)\n");
   return kOk;
