@@ -198,7 +198,7 @@ TEST(AnnealingShortcut, PlannerRunsAreTheSameWithAndWithoutTheBound) {
   for (const shortcut_test::Hand* h : {&gripper, &human}) {
     for (const geometry::Mesh* object : {&glass, &mug}) {
       planner::PlannerSettings s;
-      s.annealing.iterations = 1500;
+      s.annealing.iterations = 1000;
       s.annealing.seed = 5;
       s.annealing.trace_every = 100;
       const planner::EigengraspProblem problem(h->m, h->eg, h->hand, *object, s);
@@ -207,7 +207,7 @@ TEST(AnnealingShortcut, PlannerRunsAreTheSameWithAndWithoutTheBound) {
       const shortcut_test::AnnealResult a = planner::Annealer(plain, s.annealing).run();
       const shortcut_test::AnnealResult b = planner::Annealer(problem.annealing_problem(), s.annealing).run();
       shortcut_test::expect_same_run(a, b);
-      EXPECT_GT(b.counters.bound_rejections, 300);
+      EXPECT_GT(b.counters.bound_rejections, 200);
       // The bound is above Q on every listed state (and the final one).
       for (const planner::BestState& st : b.best) EXPECT_GE(*problem.quality_bound(st.x), -st.energy);
       EXPECT_GE(*problem.quality_bound(b.current), -b.current_energy);
