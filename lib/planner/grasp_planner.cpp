@@ -39,6 +39,7 @@ EigengraspProblem::EigengraspProblem(const model::HandModel& model, const Eigeng
       settings_(settings) {
   if (!object_.query()) throw std::invalid_argument("planner: the object mesh has no triangles");
   object_nearest_ = geometry::NearestPointTree(object_.mesh());
+  object_slabs_ = SlabBound(object_.mesh().vertices);
   if (space_.dofs() != model.dofs()) throw std::invalid_argument("planner: the eigengrasps are for another number of joints");
   if (contacts_.empty())
     throw std::invalid_argument("planner: the eigengrasp file " + eigengrasps.file +
@@ -123,40 +124,67 @@ Eigen::VectorXd EigengraspProblem::posture(const Eigen::VectorXd& x) const {
   return space_.posture_unclamped(x.tail(space_.size()));  // the pose variables come first, 6 or 3
 }
 
-std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const {
+bool EigengraspProblem::legal(const Eigen::VectorXd& x, std::vector<Eigen::Isometry3d>& in_object) const {
   const Eigen::VectorXd q = posture(x);
-  if (!space_.within_joint_limits(q)) return std::nullopt;
-  thread_local std::vector<Eigen::Isometry3d> poses;
-  model::forward_kinematics(model_, q, poses);
+  if (!space_.within_joint_limits(q)) return false;
   const Eigen::Isometry3d t = hand_in_object(x);
   const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
   const std::size_t nl = model_.links.size();
-  thread_local std::vector<Eigen::Isometry3d> in_object;
   in_object.resize(nl);
-  // Legality first (collision queries are the cost of an illegal state), each
-  // behind a bounding-sphere test: a link whose sphere misses the object's
-  // box can neither touch the object nor lie inside it.
-  for (std::size_t l = 0; l < nl; ++l) {
-    const Eigen::Isometry3d& tl = in_object[l] = t * poses[l];
+  // Collision queries are the cost of an illegal state, each behind a
+  // bounding-sphere test: a link whose sphere misses the object's box can
+  // neither touch the object nor lie inside it.
+  const auto clear_of_object = [&](std::size_t l, const Eigen::Isometry3d& tl) {
     const geometry::CollisionMesh& cm = hand_.links[l];
-    if (cm.empty() || box_distance(tl * link_centre_[l], lo, hi) > link_radius_[l]) continue;
+    if (cm.empty() || box_distance(tl * link_centre_[l], lo, hi) > link_radius_[l]) return true;
     const std::optional<geometry::OrientedBox>& box = link_box_[l];
     if (box ? object_query().touches_box(geometry::transformed(*box, tl))
             : geometry::collides(cm, tl, object_, Eigen::Isometry3d::Identity()))
-      return std::nullopt;
+      return false;
     const Eigen::Vector3d probe = tl * link_probe_[l];
-    if (box_distance(probe, lo, hi) == 0.0 && object_query().inside(probe)) return std::nullopt;
-  }
+    return !(box_distance(probe, lo, hi) == 0.0 && object_query().inside(probe));
+  };
+  // The palm (the root link, at the base frame whatever the posture) first:
+  // most illegal states are a palm in the object, found without kinematics.
+  // (Its pose as the loop below would compute it, t times the identity.)
+  static const Eigen::Isometry3d identity = Eigen::Isometry3d::Identity();
+  in_object[0] = t * identity;
+  if (!clear_of_object(0, in_object[0])) return false;
+  thread_local std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(model_, q, poses);
+  for (std::size_t l = 1; l < nl; ++l)
+    if (!clear_of_object(l, in_object[l] = t * poses[l])) return false;
+  // Self-collision, behind the links' bounding spheres (centres in the base frame, once per link).
+  thread_local std::vector<Eigen::Vector3d> centre;
+  centre.resize(nl);
+  if (!collision_pairs_.empty())
+    for (std::size_t l = 0; l < nl; ++l) centre[l] = poses[l] * link_centre_[l];
   for (const auto& [a, b] : collision_pairs_) {
     const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
-    if ((poses[ia] * link_centre_[ia] - poses[ib] * link_centre_[ib]).norm() > link_radius_[ia] + link_radius_[ib]) continue;
+    if ((centre[ia] - centre[ib]).norm() > link_radius_[ia] + link_radius_[ib]) continue;
     const std::optional<geometry::OrientedBox>&ba = link_box_[ia], &bb = link_box_[ib];
     if (ba && bb ? geometry::overlaps(geometry::transformed(*ba, poses[ia]), geometry::transformed(*bb, poses[ib]))
                  : geometry::collides(hand_.links[ia], poses[ia], hand_.links[ib], poses[ib]))
-      return std::nullopt;
+      return false;
   }
+  return true;
+}
+
+double EigengraspProblem::quality_upper_bound(const std::vector<Eigen::Isometry3d>& in_object) const {
+  const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
+  double bound = 0.0;
+  for (const DesiredContact& c : contacts_) {
+    const Eigen::Isometry3d& tl = in_object[static_cast<std::size_t>(c.link)];
+    const Eigen::Vector3d p = tl * c.position;
+    bound += 1.0 - contact_delta_lower_bound(p, tl.linear() * c.normal, lo, hi, settings_.gamma, object_slabs_.distance(p));
+  }
+  return bound + 1e-9 * (1.0 + std::abs(bound));  // over the sums' rounding
+}
+
+double EigengraspProblem::quality_of(const std::vector<Eigen::Isometry3d>& in_object) const {
+  const Eigen::Vector3d lo = object_query().lower(), hi = object_query().upper();
   // Each desired contact's last nearest triangle starts its next search (the
-  // answer does not depend on it; annealing moves little from step to step).
+  // answer does not depend on it).
   thread_local std::vector<int> hints;
   hints.resize(contacts_.size(), -1);
   const bool potential = settings_.energy == PlannerEnergy::potential_quality;
@@ -175,6 +203,31 @@ std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const
   }
   if (!potential) return total;
   return potential_quality(pcs, 0.5 * (lo + hi), settings_.potential).epsilon;
+}
+
+std::optional<double> EigengraspProblem::quality(const Eigen::VectorXd& x) const {
+  thread_local std::vector<Eigen::Isometry3d> in_object;
+  if (!legal(x, in_object)) return std::nullopt;
+  return quality_of(in_object);
+}
+
+std::optional<double> EigengraspProblem::quality_bound(const Eigen::VectorXd& x) const {
+  if (settings_.energy != PlannerEnergy::contact_distance) return quality(x);
+  thread_local std::vector<Eigen::Isometry3d> in_object;
+  if (!legal(x, in_object)) return std::nullopt;
+  return quality_upper_bound(in_object);
+}
+
+std::optional<EnergyValue> EigengraspProblem::bounded_energy(const Eigen::VectorXd& x,
+                                                             const std::function<bool(double)>& needed) const {
+  thread_local std::vector<Eigen::Isometry3d> in_object;
+  if (!legal(x, in_object)) return std::nullopt;
+  // The potential quality (5.1) has no cheap bound: always computed.
+  if (settings_.energy == PlannerEnergy::contact_distance) {
+    const double lower = -quality_upper_bound(in_object);
+    if (!needed(lower)) return EnergyValue{lower, false};
+  }
+  return EnergyValue{-quality_of(in_object), true};
 }
 
 const char* to_string(PlannerEnergy e) {
@@ -200,6 +253,9 @@ AnnealProblem EigengraspProblem::annealing_problem() const {
     const auto q = quality(x);
     if (!q) return std::nullopt;
     return -*q;
+  };
+  p.bounded_energy = [this](const Eigen::VectorXd& x, const std::function<bool(double)>& needed) {
+    return bounded_energy(x, needed);
   };
   p.distinct = [this](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return distinct(a, b); };
   return p;
