@@ -47,7 +47,8 @@ struct Workspace {
       : AF(sz(rows * n)), EFt(sz(n * p)), AQt(sz(n * rows)), N(sz(rows * n)), yF(sz(n)), step(sz(n)), c(sz(n)),
         gz(sz(n)), tau(sz(n)), norms(2 * sz(std::max(n, p))), vm(sz(rows)), vm2(sz(rows)), vp(sz(p)), vp2(sz(p)),
         lsq(sz(hh::min_norm_lsq_scratch(static_cast<int>(rows), static_cast<int>(n)))), perm(sz(std::max(n, p))),
-        iperm(sz(n)), passive(sz(n)), rejected(sz(n)), r(rows), g(n), mu(n), lambda(p), step_lambda(p) {
+        iperm(sz(n)), passive(sz(n)), rejected(sz(n)), At(sz(rows * n)), Et(sz(p * n)), etl(sz(n)), r(rows), g(n), mu(n),
+        lambda(p), step_lambda(p) {
     free_set.reserve(sz(n));
   }
   // One passive-set step: A_F (rows x k), E_F' (k x p), (A_F Q)' (k x rows), the null-space block.
@@ -55,10 +56,12 @@ struct Workspace {
   std::vector<double> yF, step, c, gz, tau, norms, vm, vm2, vp, vp2, lsq;
   std::vector<int> perm, iperm;
   // One descent: the passive set (flags, and its columns in increasing
-  // order), the bounds tried since the last progress, the residual, the
-  // gradient, the reduced costs and the multipliers.
+  // order), the bounds tried since the last progress, the objective's and
+  // the equalities' matrices row by row (for the pricing), the residual, the
+  // gradient, E' lambda, the reduced costs and the multipliers.
   std::vector<char> passive, rejected;
   std::vector<int> free_set;
+  std::vector<double> At, Et, etl;
   VectorXd r, g, mu, lambda, step_lambda;
 };
 
@@ -206,25 +209,35 @@ struct Descent {
   VectorXd lambda;
 };
 
-// r = A y - f (m entries), over the columns where y is nonzero.
-void residual(const MatrixXd& A, const VectorXd& f, const VectorXd& y, double* r) {
+// r = A y - f (m entries), over the columns of F (increasing) where y is
+// nonzero: y vanishes off the passive set, so this is the sum over all
+// nonzero y_j in the same order.
+void residual(const MatrixXd& A, const VectorXd& f, const VectorXd& y, const std::vector<int>& F, double* r) {
   const Eigen::Index m = A.rows();
   for (Eigen::Index i = 0; i < m; ++i) r[i] = -f[i];
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
+  for (const int j : F) {
     if (y[j] == 0.0) continue;
     const double* a = A.data() + j * m;
     for (Eigen::Index i = 0; i < m; ++i) r[i] += a[i] * y[j];
   }
 }
 
-// g = 2 A' r, one column at a time (A has a handful of rows).
-void gradient(const MatrixXd& A, const double* r, VectorXd& g) {
-  const Eigen::Index m = A.rows();
-  const double* a = A.data();
-  for (Eigen::Index j = 0; j < A.cols(); ++j, a += m) {
-    double t = 0.0;
-    for (Eigen::Index i = 0; i < m; ++i) t += a[i] * r[i];
-    g[j] = 2.0 * t;
+// m x n column-major into row-major (row i contiguous), for the pricing.
+void rows_of(const MatrixXd& M, double* out) {
+  const Eigen::Index m = M.rows(), n = M.cols();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < m; ++i) out[i * n + j] = M(i, j);
+}
+
+// out_j = sum_i M(i, j) v_i, the sum taken in increasing i from 0.0 (as a
+// column's dot product would), over the rows of M (rows x n, row-major): the
+// columns' sums run side by side, which vectorizes.
+void transposed_product(const double* M, Eigen::Index rows, Eigen::Index n, const double* v, double* out) {
+  for (Eigen::Index j = 0; j < n; ++j) out[j] = 0.0;
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const double* row = M + i * n;
+    const double vi = v[i];
+    for (Eigen::Index j = 0; j < n; ++j) out[j] += row[j] * vi;
   }
 }
 
@@ -240,9 +253,10 @@ struct DescentState {
   Workspace& ws;
   bool have_step_lambda = false;  // ws.step_lambda fits the gradient at y (from the last full step)
   Descent out;
+  // The objective, leaving its residual A y - f in ws.r.
   double objective() {
-    double* r = ws.vm2.data();
-    residual(A, f, y, r);
+    double* r = ws.r.data();
+    residual(A, f, y, ws.free_set, r);
     double sum = 0.0;
     for (Eigen::Index i = 0; i < A.rows(); ++i) sum += r[i] * r[i];
     return sum;
@@ -366,6 +380,8 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     s.out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
     return s.out;
   };
+  rows_of(A, ws.At.data());
+  rows_of(E, ws.Et.data());
   if (settle)
     if (const Inner e = minimize_passive(s, -1); e == Inner::limit || e == Inner::nonfinite) return stopped(e);
   double progress_objective = s.objective();
@@ -375,14 +391,15 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   VectorXd& mu = ws.mu;
   VectorXd& lambda = ws.lambda;
   for (;;) {
-    residual(A, f, y, r.data());
+    // r = A y - f is in ws.r: s.objective() left it there at this y.
     // Rounding noise of r: below it neither the objective nor mu means anything.
     const double r_noise = 64.0 * std::numeric_limits<double>::epsilon() * (f_sum + col_scale * y.cwiseAbs().sum());
     if (r.squaredNorm() <= stop_objective || r.norm() <= r_noise) {
       s.out.lambda.setZero();  // a zero gradient is balanced by zero multipliers
       return s.out;
     }
-    gradient(A, r.data(), g);
+    transposed_product(ws.At.data(), A.rows(), n, r.data(), g.data());
+    for (Eigen::Index j = 0; j < n; ++j) g[j] *= 2.0;  // g = 2 A' r
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
     if (s.have_step_lambda) lambda = ws.step_lambda;  // from the factorization of the step just taken
@@ -390,13 +407,12 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     else lambda.setZero();
     s.have_step_lambda = false;
     // Reduced costs mu = g - E' lambda, and the scale of both terms.
+    double* etl = ws.etl.data();
+    transposed_product(ws.Et.data(), p, n, lambda.data(), etl);
     double scale = 0.0;
-    const double* e = E.data();
-    for (Eigen::Index j = 0; j < n; ++j, e += p) {
-      double etl = 0.0;
-      for (Eigen::Index i = 0; i < p; ++i) etl += e[i] * lambda[i];
-      scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl)));
-      mu[j] = g[j] - etl;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl[j])));
+      mu[j] = g[j] - etl[j];
     }
     const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
     // Every bound that looked releasable failed to enter: the minimum-norm
