@@ -3,9 +3,11 @@
 #include "solvers/householder_kernels.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace eigenhand::solvers {
@@ -38,30 +40,73 @@ MatrixXd gather_cols(const MatrixXd& m, const std::vector<int>& cols) {
 
 std::size_t sz(Eigen::Index i) { return static_cast<std::size_t>(i); }
 
+// A slice of one of the workspace's buffers (its entries are not initialized).
+template <typename T>
+struct Buf {
+  T* p = nullptr;
+  std::size_t n = 0;
+  T* data() const { return p; }
+  T& operator[](std::size_t i) const { return p[i]; }
+  T* begin() const { return p; }
+  T* end() const { return p + n; }
+};
+
+// Hands out consecutive slices of one allocation: a solve's workspace costs
+// three allocations instead of one (zero-filled) per buffer.
+template <typename T>
+class Arena {
+ public:
+  explicit Arena(std::size_t total) : store_(new T[total]), total_(total) {}
+  Buf<T> take(std::size_t n) {
+    Buf<T> b{store_.get() + used_, n};
+    used_ += n;
+    return b;
+  }
+  bool exhausted() const { return used_ == total_; }
+
+ private:
+  std::unique_ptr<T[]> store_;
+  std::size_t total_, used_ = 0;
+};
+
 // Storage for the descents of one solve, sized once for its largest
 // subproblem (every column passive), so that no passive-set step allocates.
 // rows: the most rows of an objective (A in phase 2, E in phase 1), n the
 // columns, p the equality rows.
 struct Workspace {
   Workspace(Eigen::Index rows, Eigen::Index n, Eigen::Index p)
-      : AF(sz(rows * n)), EFt(sz(n * p)), AQt(sz(n * rows)), N(sz(rows * n)), yF(sz(n)), step(sz(n)), c(sz(n)),
-        gz(sz(n)), tau(sz(n)), norms(2 * sz(std::max(n, p))), vm(sz(rows)), vm2(sz(rows)), vp(sz(p)), vp2(sz(p)),
-        lsq(sz(hh::min_norm_lsq_scratch(static_cast<int>(rows), static_cast<int>(n)))), perm(sz(std::max(n, p))),
-        iperm(sz(n)), passive(sz(n)), rejected(sz(n)), At(sz(rows * n)), Et(sz(p * n)), etl(sz(n)), r(rows), g(n), mu(n),
-        lambda(p), step_lambda(p) {
+      : doubles(double_count(sz(rows), sz(n), sz(p))), ints(sz(std::max(n, p)) + sz(n)), flags(2 * sz(n)),
+        AF(doubles.take(sz(rows * n))), EFt(doubles.take(sz(n * p))), AQt(doubles.take(sz(n * rows))),
+        N(doubles.take(sz(rows * n))), yF(doubles.take(sz(n))), step(doubles.take(sz(n))), c(doubles.take(sz(n))),
+        gz(doubles.take(sz(n))), tau(doubles.take(sz(n))), norms(doubles.take(2 * sz(std::max(n, p)))),
+        vm(doubles.take(sz(rows))), vm2(doubles.take(sz(rows))), vp(doubles.take(sz(p))), vp2(doubles.take(sz(p))),
+        lsq(doubles.take(lsq_count(sz(rows), sz(n)))), At(doubles.take(sz(rows * n))), Et(doubles.take(sz(p * n))),
+        etl(doubles.take(sz(n))), perm(ints.take(sz(std::max(n, p)))), iperm(ints.take(sz(n))),
+        passive(flags.take(sz(n))), rejected(flags.take(sz(n))), r(rows), g(n), mu(n), lambda(p), step_lambda(p) {
     free_set.reserve(sz(n));
+    assert(doubles.exhausted() && ints.exhausted() && flags.exhausted());
   }
+  static std::size_t lsq_count(std::size_t rows, std::size_t n) {
+    return sz(hh::min_norm_lsq_scratch(static_cast<int>(rows), static_cast<int>(n)));
+  }
+  static std::size_t double_count(std::size_t rows, std::size_t n, std::size_t p) {
+    return 4 * rows * n + 2 * n * p + 6 * n + 2 * std::max(n, p) + 2 * rows + 2 * p + lsq_count(rows, n);
+  }
+  Arena<double> doubles;
+  Arena<int> ints;
+  Arena<char> flags;
   // One passive-set step: A_F (rows x k), E_F' (k x p), (A_F Q)' (k x rows), the null-space block.
-  std::vector<double> AF, EFt, AQt, N;
-  std::vector<double> yF, step, c, gz, tau, norms, vm, vm2, vp, vp2, lsq;
-  std::vector<int> perm, iperm;
+  Buf<double> AF, EFt, AQt, N;
+  Buf<double> yF, step, c, gz, tau, norms, vm, vm2, vp, vp2, lsq;
+  // One descent: the objective's and the equalities' matrices row by row
+  // (for the pricing), and E' lambda.
+  Buf<double> At, Et, etl;
+  Buf<int> perm, iperm;
   // One descent: the passive set (flags, and its columns in increasing
-  // order), the bounds tried since the last progress, the objective's and
-  // the equalities' matrices row by row (for the pricing), the residual, the
-  // gradient, E' lambda, the reduced costs and the multipliers.
-  std::vector<char> passive, rejected;
+  // order), the bounds tried since the last progress, the residual, the
+  // gradient, the reduced costs and the multipliers.
+  Buf<char> passive, rejected;
   std::vector<int> free_set;
-  std::vector<double> At, Et, etl;
   VectorXd r, g, mu, lambda, step_lambda;
 };
 
@@ -200,7 +245,7 @@ void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector
 
 enum class Outcome { converged, iteration_limit, stalled };
 
-void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const std::vector<char>& passive,
+void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const Buf<char>& passive,
                          double tol, VectorXd& lambda, VectorXd& mu);
 
 struct Descent {
@@ -322,7 +367,7 @@ Inner minimize_passive(DescentState& s, int enter) {
 // equal reduced cost about the direction of the contact's force), and their
 // rounding must not choose the path. any_negative: some bound, rejected or
 // not, has a reduced cost below -tol.
-int pick_entering(const std::vector<char>& passive, const std::vector<char>& rejected, const VectorXd& mu, double tol,
+int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const VectorXd& mu, double tol,
                   bool* any_negative) {
   double most_negative = -tol;
   bool found = false;
@@ -358,8 +403,8 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   s.out.lambda = VectorXd::Zero(p);
   ws.lambda.resize(p);
   ws.step_lambda.resize(p);
-  std::vector<char>& passive = ws.passive;
-  std::vector<char>& rejected = ws.rejected;
+  const Buf<char>& passive = ws.passive;
+  const Buf<char>& rejected = ws.rejected;
   ws.free_set.clear();
   for (Eigen::Index j = 0; j < n; ++j) {
     passive[sz(j)] = y[j] > 0 ? 1 : 0;
@@ -457,7 +502,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
 // a negative reduced cost, look for the smallest w that makes every reduced
 // cost >= -tol: a least-distance problem, solved as Lawson and Hanson's LDP
 // (ch. 23) through the same NNLS iteration. Updates lambda and mu if found.
-void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const std::vector<char>& passive,
+void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const Buf<char>& passive,
                          double tol, VectorXd& lambda, VectorXd& mu) {
   const Eigen::Index p = E.rows();
   MatrixXd N;
