@@ -157,12 +157,10 @@ void basic_multipliers(const hh::PivotedQr& qr, int p, const double* x, VectorXd
 // column-pivoted QR of E_F' = Q R P': with d = Q [v; u], the equalities fix v
 // (R11' v = (P' (b - E_F yF))_1..r, which also removes drift) and u, the
 // null-space part, is the minimum-norm least-squares solution.
-// Also returns in `lambda` the multipliers that fit the gradient at the full
-// step, 2 A_F'(A_F z - f) = E_F' lambda (basic least-squares solution), from
-// the same factorization: the next pricing needs them if the step is taken.
-// Reads ws.yF and writes ws.step (k entries each).
-void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
-                     const std::vector<int>& F, Workspace& ws, VectorXd& lambda) {
+// Reads ws.yF and writes ws.step (k entries each); returns the QR of E_F'
+// (in ws.EFt, ws.tau, ws.perm), which step_multipliers reads.
+hh::PivotedQr subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
+                              const std::vector<int>& F, Workspace& ws) {
   const int k = static_cast<int>(F.size()), p = static_cast<int>(E.rows()), m = static_cast<int>(A.rows());
   gather_a(A, F, ws);
   const double* y = ws.yF.data();
@@ -172,7 +170,7 @@ void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, co
     passive_residual(ws, m, k, y, f, rhs);
     for (int r = 0; r < m; ++r) rhs[r] = -rhs[r];
     hh::min_norm_lsq(hh::Block{ws.AF.data(), m, k, m}, rhs, step, ws.lsq.data(), ws.iperm.data());
-    return;
+    return {};
   }
   gather_et(E, F, ws);
   double* rhs = ws.vp.data();  // b - E_F yF
@@ -212,7 +210,19 @@ void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, co
   }
   std::copy(c, c + k, step);
   hh::apply_q(qr, step, 1, k);
-  // The multipliers at z = y + step: E_F' lambda = 2 A_F' (A_F z - f).
+  return qr;
+}
+
+// The multipliers that fit the gradient at the full step z = yF + step,
+// 2 A_F'(A_F z - f) = E_F' lambda (basic least-squares solution), from the
+// step's factorization `qr` (ws.AF, ws.yF and ws.step as the step left them):
+// the next pricing needs them when the full step is taken, so they are formed
+// only then.
+void step_multipliers(const VectorXd& f, int m, int p, int k, const hh::PivotedQr& qr, Workspace& ws,
+                      VectorXd& lambda) {
+  const int r = qr.rank;
+  const double* y = ws.yF.data();
+  const double* step = ws.step.data();
   double* z = ws.c.data();
   for (int i = 0; i < k; ++i) z[i] = y[i] + step[i];
   double* res = ws.vm2.data();
@@ -326,7 +336,7 @@ Inner minimize_passive(DescentState& s, int enter) {
     if (k == 0) return Inner::done;
     double* yF = s.ws.yF.data();
     for (int i = 0; i < k; ++i) yF[i] = s.y[F[sz(i)]];
-    subproblem_step(s.A, s.f, s.E, s.b, F, s.ws, s.ws.step_lambda);
+    const hh::PivotedQr qr = subproblem_step(s.A, s.f, s.E, s.b, F, s.ws);
     const double* step = s.ws.step.data();
     double alpha = 1.0, y_max = 0.0;
     for (int i = 0; i < k; ++i) {
@@ -353,6 +363,8 @@ Inner minimize_passive(DescentState& s, int enter) {
     F.resize(sz(kept));
     if (alpha >= 1.0 && !removed) {
       s.have_step_lambda = s.E.rows() > 0;
+      if (s.have_step_lambda)
+        step_multipliers(s.f, static_cast<int>(s.A.rows()), static_cast<int>(s.E.rows()), k, qr, s.ws, s.ws.step_lambda);
       return Inner::done;
     }
     if (enter >= 0 && !s.ws.passive[sz(enter)]) return Inner::left;  // the candidate left again at once
