@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <limits>
 #include <optional>
 #include <random>
 #include <vector>
@@ -152,6 +154,60 @@ INSTANTIATE_TEST_SUITE_P(RandomFourContactGrasps, ActiveSetReference,
                                            Family{model::ContactModel::soft, std::nullopt, 2000, 1e-9},
                                            Family{model::ContactModel::pcwf, 0.05, 500, 1e-7},
                                            Family{model::ContactModel::soft, 0.05, 500, 1e-7}));
+
+// Warm starts from the optimum of the same grasp under another load (the
+// closing's loaded QPs and the capacity bisection): the start is feasible, so
+// phase 1 is skipped and phase 2 first settles on the start's support, the
+// path that starts pricing from a point that is not a basic solution. Same
+// steps and point as the Eigen implementation from the same start, and the
+// same optimal objective as a cold start (unique even where y is not).
+TEST(ActiveSetReference, WarmStartsFromAnotherLoadTakeTheReferenceSteps) {
+  const auto& m = test::gripper2f();
+  const auto act = model::resolve_actuation(m, m.parameter_values());
+  std::mt19937 rng(4242);
+  std::normal_distribution<double> nd;
+  for (const auto cm : {model::ContactModel::pcwf, model::ContactModel::soft}) {
+    testdata::FeasibleGraspSpec spec;
+    spec.contacts = testdata::gripper2f_four_contact_spec(cm, 2, 3);
+    const int count = test::scaled(2000, 50);
+    const auto grasps = testdata::feasible_random_grasps(m, spec, count, 777);
+    analysis::EquilibriumSettings s;
+    blocks::GraspBlocks b;
+    int warm_optimal = 0, settled_steps = 0;
+    for (const auto& g : grasps) {
+      blocks::build_grasp_blocks(m, act, g, 8, b);
+      const auto p = analysis::equilibrium_problem(m, b, s);
+      const auto cold = solvers::solve_lsq_active_set(p);
+      ASSERT_EQ(cold.status, solvers::QpStatus::optimal) << g.id;
+      solvers::LsqProblem loaded = p;
+      // A load of the size of the grasp's own force and moment scales.
+      const double scale = std::max(1e-3, max_abs(p.A * cold.y));
+      for (Eigen::Index i = 0; i < loaded.f.size(); ++i) loaded.f[i] += 0.3 * scale * nd(rng);
+      const auto fast = solvers::solve_lsq_active_set(loaded, {}, &cold.y);
+      const auto ref = test::reference_active_set(loaded, /*lowest_index_ties=*/true, {}, &cold.y);
+      ASSERT_EQ(fast.status, ref.status) << g.id << ": " << fast.message << " / " << ref.message;
+      EXPECT_EQ(fast.iterations, ref.iterations) << g.id;
+      const double ys = max_abs(ref.y);
+      EXPECT_LE(max_abs(fast.y - ref.y), 1e-9 * ys) << g.id;
+      EXPECT_LE(max_abs(fast.lambda - ref.lambda), 1e-9 * max_abs(ref.lambda)) << g.id;
+      EXPECT_LE(max_abs(loaded.E * fast.y - loaded.b), 1e-9 * std::max(1.0, max_abs(loaded.b))) << g.id;
+      const auto fresh = solvers::solve_lsq_active_set(loaded);
+      ASSERT_EQ(fresh.status, fast.status) << g.id;
+      // Both stop once every reduced cost is within 1e-10 of the gradient's
+      // scale, so from two starts the optimal objectives agree to about 1e-9
+      // (one of these 4,000 differs by 1.6e-9): 1e-8 relative; below the
+      // residual's rounding noise (the solver's own stopping level,
+      // 64 eps (|f|_1 + max|A| |y|_1)) they are not compared.
+      const double noise = 64 * std::numeric_limits<double>::epsilon() *
+                           (loaded.f.cwiseAbs().sum() + loaded.A.cwiseAbs().maxCoeff() * fast.y.cwiseAbs().sum());
+      EXPECT_LE(std::abs(fast.objective - fresh.objective), 1e-8 * fresh.objective + 4 * noise * noise) << g.id;
+      warm_optimal += fast.status == solvers::QpStatus::optimal;
+      settled_steps += fast.iterations;
+    }
+    EXPECT_EQ(warm_optimal, count) << model::to_string(cm);
+    EXPECT_GT(settled_steps, count);  // the warm starts do take steps: the load moved the optimum
+  }
+}
 
 // Shapes the grasps do not have: 1..8 equality rows, 1..8 objective rows
 // (phase 1 and 2 on blocks of different heights), rank-deficient A, feasible
