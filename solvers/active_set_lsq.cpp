@@ -3,9 +3,11 @@
 #include "solvers/householder_kernels.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace eigenhand::solvers {
@@ -38,26 +40,72 @@ MatrixXd gather_cols(const MatrixXd& m, const std::vector<int>& cols) {
 
 std::size_t sz(Eigen::Index i) { return static_cast<std::size_t>(i); }
 
+// A slice of one of the workspace's buffers (its entries are not initialized).
+template <typename T>
+struct Buf {
+  T* p = nullptr;
+  std::size_t n = 0;
+  T* data() const { return p; }
+  T& operator[](std::size_t i) const { return p[i]; }
+  T* begin() const { return p; }
+  T* end() const { return p + n; }
+};
+
+// Hands out consecutive slices of one allocation: a solve's workspace costs
+// three allocations instead of one (zero-filled) per buffer.
+template <typename T>
+class Arena {
+ public:
+  explicit Arena(std::size_t total) : store_(new T[total]), total_(total) {}
+  Buf<T> take(std::size_t n) {
+    Buf<T> b{store_.get() + used_, n};
+    used_ += n;
+    return b;
+  }
+  bool exhausted() const { return used_ == total_; }
+
+ private:
+  std::unique_ptr<T[]> store_;
+  std::size_t total_, used_ = 0;
+};
+
 // Storage for the descents of one solve, sized once for its largest
 // subproblem (every column passive), so that no passive-set step allocates.
 // rows: the most rows of an objective (A in phase 2, E in phase 1), n the
 // columns, p the equality rows.
 struct Workspace {
   Workspace(Eigen::Index rows, Eigen::Index n, Eigen::Index p)
-      : AF(sz(rows * n)), EFt(sz(n * p)), AQt(sz(n * rows)), N(sz(rows * n)), yF(sz(n)), step(sz(n)), c(sz(n)),
-        gz(sz(n)), tau(sz(n)), norms(2 * sz(std::max(n, p))), vm(sz(rows)), vm2(sz(rows)), vp(sz(p)), vp2(sz(p)),
-        lsq(sz(hh::min_norm_lsq_scratch(static_cast<int>(rows), static_cast<int>(n)))), perm(sz(std::max(n, p))),
-        iperm(sz(n)), passive(sz(n)), rejected(sz(n)), r(rows), g(n), mu(n), lambda(p), step_lambda(p) {
+      : doubles(double_count(sz(rows), sz(n), sz(p))), ints(sz(std::max(n, p)) + sz(n)), flags(2 * sz(n)),
+        AF(doubles.take(sz(rows * n))), EFt(doubles.take(sz(n * p))), AQt(doubles.take(sz(n * rows))),
+        N(doubles.take(sz(rows * n))), yF(doubles.take(sz(n))), step(doubles.take(sz(n))), c(doubles.take(sz(n))),
+        gz(doubles.take(sz(n))), tau(doubles.take(sz(n))), norms(doubles.take(2 * sz(std::max(n, p)))),
+        vm(doubles.take(sz(rows))), vm2(doubles.take(sz(rows))), vp(doubles.take(sz(p))), vp2(doubles.take(sz(p))),
+        lsq(doubles.take(lsq_count(sz(rows), sz(n)))), At(doubles.take(sz(rows * n))), Et(doubles.take(sz(p * n))),
+        etl(doubles.take(sz(n))), perm(ints.take(sz(std::max(n, p)))), iperm(ints.take(sz(n))),
+        passive(flags.take(sz(n))), rejected(flags.take(sz(n))), r(rows), g(n), mu(n), lambda(p), step_lambda(p) {
     free_set.reserve(sz(n));
+    assert(doubles.exhausted() && ints.exhausted() && flags.exhausted());
   }
+  static std::size_t lsq_count(std::size_t rows, std::size_t n) {
+    return sz(hh::min_norm_lsq_scratch(static_cast<int>(rows), static_cast<int>(n)));
+  }
+  static std::size_t double_count(std::size_t rows, std::size_t n, std::size_t p) {
+    return 4 * rows * n + 2 * n * p + 6 * n + 2 * std::max(n, p) + 2 * rows + 2 * p + lsq_count(rows, n);
+  }
+  Arena<double> doubles;
+  Arena<int> ints;
+  Arena<char> flags;
   // One passive-set step: A_F (rows x k), E_F' (k x p), (A_F Q)' (k x rows), the null-space block.
-  std::vector<double> AF, EFt, AQt, N;
-  std::vector<double> yF, step, c, gz, tau, norms, vm, vm2, vp, vp2, lsq;
-  std::vector<int> perm, iperm;
+  Buf<double> AF, EFt, AQt, N;
+  Buf<double> yF, step, c, gz, tau, norms, vm, vm2, vp, vp2, lsq;
+  // One descent: the objective's and the equalities' matrices row by row
+  // (for the pricing), and E' lambda.
+  Buf<double> At, Et, etl;
+  Buf<int> perm, iperm;
   // One descent: the passive set (flags, and its columns in increasing
   // order), the bounds tried since the last progress, the residual, the
   // gradient, the reduced costs and the multipliers.
-  std::vector<char> passive, rejected;
+  Buf<char> passive, rejected;
   std::vector<int> free_set;
   VectorXd r, g, mu, lambda, step_lambda;
 };
@@ -109,12 +157,10 @@ void basic_multipliers(const hh::PivotedQr& qr, int p, const double* x, VectorXd
 // column-pivoted QR of E_F' = Q R P': with d = Q [v; u], the equalities fix v
 // (R11' v = (P' (b - E_F yF))_1..r, which also removes drift) and u, the
 // null-space part, is the minimum-norm least-squares solution.
-// Also returns in `lambda` the multipliers that fit the gradient at the full
-// step, 2 A_F'(A_F z - f) = E_F' lambda (basic least-squares solution), from
-// the same factorization: the next pricing needs them if the step is taken.
-// Reads ws.yF and writes ws.step (k entries each).
-void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
-                     const std::vector<int>& F, Workspace& ws, VectorXd& lambda) {
+// Reads ws.yF and writes ws.step (k entries each); returns the QR of E_F'
+// (in ws.EFt, ws.tau, ws.perm), which step_multipliers reads.
+hh::PivotedQr subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
+                              const std::vector<int>& F, Workspace& ws) {
   const int k = static_cast<int>(F.size()), p = static_cast<int>(E.rows()), m = static_cast<int>(A.rows());
   gather_a(A, F, ws);
   const double* y = ws.yF.data();
@@ -124,7 +170,7 @@ void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, co
     passive_residual(ws, m, k, y, f, rhs);
     for (int r = 0; r < m; ++r) rhs[r] = -rhs[r];
     hh::min_norm_lsq(hh::Block{ws.AF.data(), m, k, m}, rhs, step, ws.lsq.data(), ws.iperm.data());
-    return;
+    return {};
   }
   gather_et(E, F, ws);
   double* rhs = ws.vp.data();  // b - E_F yF
@@ -164,7 +210,19 @@ void subproblem_step(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, co
   }
   std::copy(c, c + k, step);
   hh::apply_q(qr, step, 1, k);
-  // The multipliers at z = y + step: E_F' lambda = 2 A_F' (A_F z - f).
+  return qr;
+}
+
+// The multipliers that fit the gradient at the full step z = yF + step,
+// 2 A_F'(A_F z - f) = E_F' lambda (basic least-squares solution), from the
+// step's factorization `qr` (ws.AF, ws.yF and ws.step as the step left them):
+// the next pricing needs them when the full step is taken, so they are formed
+// only then.
+void step_multipliers(const VectorXd& f, int m, int p, int k, const hh::PivotedQr& qr, Workspace& ws,
+                      VectorXd& lambda) {
+  const int r = qr.rank;
+  const double* y = ws.yF.data();
+  const double* step = ws.step.data();
   double* z = ws.c.data();
   for (int i = 0; i < k; ++i) z[i] = y[i] + step[i];
   double* res = ws.vm2.data();
@@ -197,7 +255,7 @@ void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector
 
 enum class Outcome { converged, iteration_limit, stalled };
 
-void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const std::vector<char>& passive,
+void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const Buf<char>& passive,
                          double tol, VectorXd& lambda, VectorXd& mu);
 
 struct Descent {
@@ -206,25 +264,35 @@ struct Descent {
   VectorXd lambda;
 };
 
-// r = A y - f (m entries), over the columns where y is nonzero.
-void residual(const MatrixXd& A, const VectorXd& f, const VectorXd& y, double* r) {
+// r = A y - f (m entries), over the columns of F (increasing) where y is
+// nonzero: y vanishes off the passive set, so this is the sum over all
+// nonzero y_j in the same order.
+void residual(const MatrixXd& A, const VectorXd& f, const VectorXd& y, const std::vector<int>& F, double* r) {
   const Eigen::Index m = A.rows();
   for (Eigen::Index i = 0; i < m; ++i) r[i] = -f[i];
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
+  for (const int j : F) {
     if (y[j] == 0.0) continue;
     const double* a = A.data() + j * m;
     for (Eigen::Index i = 0; i < m; ++i) r[i] += a[i] * y[j];
   }
 }
 
-// g = 2 A' r, one column at a time (A has a handful of rows).
-void gradient(const MatrixXd& A, const double* r, VectorXd& g) {
-  const Eigen::Index m = A.rows();
-  const double* a = A.data();
-  for (Eigen::Index j = 0; j < A.cols(); ++j, a += m) {
-    double t = 0.0;
-    for (Eigen::Index i = 0; i < m; ++i) t += a[i] * r[i];
-    g[j] = 2.0 * t;
+// m x n column-major into row-major (row i contiguous), for the pricing.
+void rows_of(const MatrixXd& M, double* out) {
+  const Eigen::Index m = M.rows(), n = M.cols();
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = 0; i < m; ++i) out[i * n + j] = M(i, j);
+}
+
+// out_j = sum_i M(i, j) v_i, the sum taken in increasing i from 0.0 (as a
+// column's dot product would), over the rows of M (rows x n, row-major): the
+// columns' sums run side by side, which vectorizes.
+void transposed_product(const double* M, Eigen::Index rows, Eigen::Index n, const double* v, double* out) {
+  for (Eigen::Index j = 0; j < n; ++j) out[j] = 0.0;
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    const double* row = M + i * n;
+    const double vi = v[i];
+    for (Eigen::Index j = 0; j < n; ++j) out[j] += row[j] * vi;
   }
 }
 
@@ -240,9 +308,10 @@ struct DescentState {
   Workspace& ws;
   bool have_step_lambda = false;  // ws.step_lambda fits the gradient at y (from the last full step)
   Descent out;
+  // The objective, leaving its residual A y - f in ws.r.
   double objective() {
-    double* r = ws.vm2.data();
-    residual(A, f, y, r);
+    double* r = ws.r.data();
+    residual(A, f, y, ws.free_set, r);
     double sum = 0.0;
     for (Eigen::Index i = 0; i < A.rows(); ++i) sum += r[i] * r[i];
     return sum;
@@ -267,7 +336,7 @@ Inner minimize_passive(DescentState& s, int enter) {
     if (k == 0) return Inner::done;
     double* yF = s.ws.yF.data();
     for (int i = 0; i < k; ++i) yF[i] = s.y[F[sz(i)]];
-    subproblem_step(s.A, s.f, s.E, s.b, F, s.ws, s.ws.step_lambda);
+    const hh::PivotedQr qr = subproblem_step(s.A, s.f, s.E, s.b, F, s.ws);
     const double* step = s.ws.step.data();
     double alpha = 1.0, y_max = 0.0;
     for (int i = 0; i < k; ++i) {
@@ -294,6 +363,8 @@ Inner minimize_passive(DescentState& s, int enter) {
     F.resize(sz(kept));
     if (alpha >= 1.0 && !removed) {
       s.have_step_lambda = s.E.rows() > 0;
+      if (s.have_step_lambda)
+        step_multipliers(s.f, static_cast<int>(s.A.rows()), static_cast<int>(s.E.rows()), k, qr, s.ws, s.ws.step_lambda);
       return Inner::done;
     }
     if (enter >= 0 && !s.ws.passive[sz(enter)]) return Inner::left;  // the candidate left again at once
@@ -308,7 +379,7 @@ Inner minimize_passive(DescentState& s, int enter) {
 // equal reduced cost about the direction of the contact's force), and their
 // rounding must not choose the path. any_negative: some bound, rejected or
 // not, has a reduced cost below -tol.
-int pick_entering(const std::vector<char>& passive, const std::vector<char>& rejected, const VectorXd& mu, double tol,
+int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const VectorXd& mu, double tol,
                   bool* any_negative) {
   double most_negative = -tol;
   bool found = false;
@@ -344,8 +415,8 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   s.out.lambda = VectorXd::Zero(p);
   ws.lambda.resize(p);
   ws.step_lambda.resize(p);
-  std::vector<char>& passive = ws.passive;
-  std::vector<char>& rejected = ws.rejected;
+  const Buf<char>& passive = ws.passive;
+  const Buf<char>& rejected = ws.rejected;
   ws.free_set.clear();
   for (Eigen::Index j = 0; j < n; ++j) {
     passive[sz(j)] = y[j] > 0 ? 1 : 0;
@@ -366,6 +437,8 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     s.out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
     return s.out;
   };
+  rows_of(A, ws.At.data());
+  rows_of(E, ws.Et.data());
   if (settle)
     if (const Inner e = minimize_passive(s, -1); e == Inner::limit || e == Inner::nonfinite) return stopped(e);
   double progress_objective = s.objective();
@@ -375,14 +448,15 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   VectorXd& mu = ws.mu;
   VectorXd& lambda = ws.lambda;
   for (;;) {
-    residual(A, f, y, r.data());
+    // r = A y - f is in ws.r: s.objective() left it there at this y.
     // Rounding noise of r: below it neither the objective nor mu means anything.
     const double r_noise = 64.0 * std::numeric_limits<double>::epsilon() * (f_sum + col_scale * y.cwiseAbs().sum());
     if (r.squaredNorm() <= stop_objective || r.norm() <= r_noise) {
       s.out.lambda.setZero();  // a zero gradient is balanced by zero multipliers
       return s.out;
     }
-    gradient(A, r.data(), g);
+    transposed_product(ws.At.data(), A.rows(), n, r.data(), g.data());
+    for (Eigen::Index j = 0; j < n; ++j) g[j] *= 2.0;  // g = 2 A' r
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
     if (s.have_step_lambda) lambda = ws.step_lambda;  // from the factorization of the step just taken
@@ -390,13 +464,12 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     else lambda.setZero();
     s.have_step_lambda = false;
     // Reduced costs mu = g - E' lambda, and the scale of both terms.
+    double* etl = ws.etl.data();
+    transposed_product(ws.Et.data(), p, n, lambda.data(), etl);
     double scale = 0.0;
-    const double* e = E.data();
-    for (Eigen::Index j = 0; j < n; ++j, e += p) {
-      double etl = 0.0;
-      for (Eigen::Index i = 0; i < p; ++i) etl += e[i] * lambda[i];
-      scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl)));
-      mu[j] = g[j] - etl;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl[j])));
+      mu[j] = g[j] - etl[j];
     }
     const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
     // Every bound that looked releasable failed to enter: the minimum-norm
@@ -441,7 +514,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
 // a negative reduced cost, look for the smallest w that makes every reduced
 // cost >= -tol: a least-distance problem, solved as Lawson and Hanson's LDP
 // (ch. 23) through the same NNLS iteration. Updates lambda and mu if found.
-void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const std::vector<char>& passive,
+void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const Buf<char>& passive,
                          double tol, VectorXd& lambda, VectorXd& mu) {
   const Eigen::Index p = E.rows();
   MatrixXd N;
