@@ -21,6 +21,10 @@ find_package(mujoco 2.2 REQUIRED CONFIG)
 # model/urdf_structure.cpp reads the link-joint tree with its line numbers.
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+# FreeType (glyph outlines) and zlib (PNG's compression): render/svg_raster.cpp draws our SVG pictures into PNG
+# in the process, without rsvg-convert.
+find_package(Freetype REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # io: strict YAML reading, CSV fields, XML text for TinyXML, JSON numbers, number text, atomic output files.
 eigenhand_module(io SOURCES io/strict_yaml.cpp io/yaml_tree.cpp io/yaml_fast_scanner.cpp io/atomic_file.cpp
@@ -94,7 +98,9 @@ eigenhand_module(render SOURCES render/scene.cpp render/scene_json.cpp render/sv
   render/svg_painter.cpp render/svg_legend.cpp render/svg_grasp.cpp render/svg_sheet.cpp render/picture_analysis.cpp
   render/simulate_json.cpp render/trace_csv.cpp render/external_tools.cpp render/pool_scene.cpp render/plan_csv.cpp
   render/view_page.cpp render/scene_check.cpp render/closing_scene.cpp render/render_run.cpp render/per_grasp_plot.cpp
-  PUBLIC eigenhand_sim eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json)
+  render/coverage_raster.cpp render/stroke_outline.cpp render/glyph_outlines.cpp render/png_write.cpp render/svg_raster.cpp
+  render/png_maker.cpp
+  PUBLIC eigenhand_sim eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json Freetype::Freetype ZLIB::ZLIB)
 
 # sweep: design-parameter grid sweeps over candidate grasps (thesis §6.4.1), the NLopt search, the pipeline.
 eigenhand_module(sweep SOURCES sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "lib/design/design_writer.hpp"
@@ -11,7 +12,7 @@
 #include "lib/io/input_error.hpp"
 #include "lib/io/output_plan.hpp"
 #include "lib/model/design_loader.hpp"
-#include "lib/render/external_tools.hpp"
+#include "lib/render/png_maker.hpp"
 #include "lib/render/per_grasp_plot.hpp"
 #include "solvers/solve.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -97,11 +98,13 @@ int run_optimize(const OptimizeOptions& o) {
   plan.put((folder / files[5]).string(), design::read_urdf_text(m));
   if (!o.no_plot) {  // the thesis's Figure 6.7, drawn from the CSV as written
     const std::string svg = render::per_grasp_svg(render::read_per_grasp_csv(per_grasp), m.name, design::to_string(out.objective));
-    const std::string rsvg = render::find_program("rsvg-convert");
-    if (rsvg.empty())
+    render::PngMaker pictures;  // drawn in the process; rsvg-convert only for what it does not cover
+    const std::optional<std::string> png = pictures.png(svg);
+    if (const std::string note = pictures.take_note(); !note.empty()) std::cerr << "optimize: " << note << "\n";
+    if (!png)
       std::cerr << "optimize: rsvg-convert not found on PATH: per_grasp.png not written, per_grasp.svg is (install librsvg2-bin)\n";
     else
-      plan.put((folder / "per_grasp.png").string(), render::svg_to_png(rsvg, svg));
+      plan.put((folder / "per_grasp.png").string(), *png);
     plan.put((folder / "per_grasp.svg").string(), svg);
   }
   plan.publish();
