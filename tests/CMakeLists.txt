@@ -48,6 +48,12 @@ eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp render/test
 eigenhand_test(test_render_cli render/test_render_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
 target_compile_definitions(test_render_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_render_cli eigenhand)
+# The built-in SVG rasterizer (lib/render/svg_raster) against hand-computed pixels and against rsvg-convert,
+# on hand-made documents and on the main job's per_grasp.svg (decoded with libpng).
+find_package(PNG REQUIRED)
+eigenhand_test(test_svg_raster render/test_svg_raster.cpp LIBS eigenhand_render PNG::PNG)
+target_compile_definitions(test_svg_raster PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
+add_dependencies(test_svg_raster eigenhand)
 # The viewer page's writer, its scene check and the scene of a closing (lib/render/view_page, scene_check,
 # closing_scene).
 eigenhand_test(test_view_page view/test_view_page.cpp view/test_closing_scene.cpp LIBS eigenhand_render eigenhand_analysis nlohmann_json::nlohmann_json)

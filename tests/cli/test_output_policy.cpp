@@ -195,9 +195,12 @@ TEST_F(OutputPolicy, ASweepKeepsToItsOwnFiles) {
 }
 
 // SIGTERM during optimize while its child runs (the PNG of the plot: here a
-// stand-in rsvg-convert, first on PATH, that only sleeps): the exit code says
-// the signal, no staging folder or temporary is left, and the child is gone.
+// stand-in rsvg-convert, first on PATH, that only sleeps; an object name with
+// a character the built-in rasterizer's font lacks sends the plot to it): the
+// exit code says the signal, no staging folder or temporary is left, and the
+// child is gone.
 TEST_F(OutputPolicy, ATerminatedRunLeavesNoStagingAndNoChild) {
+  dir.write("h.yaml", eigenhand::test::replace_once(read_text(pool), "object: cyl-r025\n", "object: cyl-r025-\xe6\xbc\xa2\n"));
   eigenhand::test::TempDir tools;
   tools.write("rsvg-convert", "#!/bin/sh\nexec sleep 60\n");
   fs::permissions(tools.path() / "rsvg-convert", fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec);

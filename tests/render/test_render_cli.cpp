@@ -133,15 +133,25 @@ TEST(RenderCli, ClosingFramesFromSimulate) {
   EXPECT_GE(j["grasps"][0]["object"].get<int>(), 0);            // simulate's object mesh is drawn
 }
 
-// Without rsvg-convert on PATH, --png says so and writes the SVG only.
-TEST(RenderCli, PngWithoutRsvgConvertSaysSo) {
+// Without rsvg-convert on PATH, --png still draws a grasp picture (the built-in rasterizer, the same bytes as
+// with it), and says so for a contact sheet (its clip paths need rsvg-convert), writing the SVG only.
+TEST(RenderCli, PngWithoutRsvgConvertDrawsPicturesAndSaysSoForSheets) {
   test::TempDir dir;
-  const auto r = test::run_shell("PATH=" + dir.path().string() + " " + std::string(EIGENHAND_BINARY) + " render --design " +
-                                 test::data("designs/gripper2f") + " --rest --png -o " + dir.file("hand.svg") + " 2>&1");
+  const std::string bin = "PATH=" + dir.path().string() + " " + std::string(EIGENHAND_BINARY);
+  const auto r = test::run_shell(bin + " render --design " + test::data("designs/gripper2f") + " --rest --png -o " + dir.file("hand.svg") + " 2>&1");
   EXPECT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("rsvg-convert not found on PATH: no PNG written"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output, "");
   EXPECT_TRUE(std::filesystem::exists(dir.file("hand.svg")));
-  EXPECT_FALSE(std::filesystem::exists(dir.file("hand.png")));
+  const auto with_path = test::run("render --design " + test::data("designs/gripper2f") + " --rest --png -o " + dir.file("hand2.svg"));
+  ASSERT_EQ(with_path.code, 0) << with_path.output;
+  EXPECT_EQ(slurp(dir.file("hand.png")), slurp(dir.file("hand2.png")));
+  EXPECT_EQ(slurp(dir.file("hand.png")).substr(1, 3), "PNG");
+  const auto sheet = test::run_shell(bin + " render --design " + test::data("designs/gripper2f") + " --pool " + basics_pool() +
+                                     " --png -o " + dir.file("sheet.svg") + " 2>&1");
+  EXPECT_EQ(sheet.code, 0) << sheet.output;
+  EXPECT_NE(sheet.output.find("rsvg-convert not found on PATH: no PNG written"), std::string::npos) << sheet.output;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("sheet.svg")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("sheet.png")));
 }
 
 // A plan --csv row: the palm at (0.1, 0, 0) in the object's frame, turned by

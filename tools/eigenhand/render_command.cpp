@@ -3,10 +3,12 @@
 // animation of a closing; the scene as JSON for viewers (lib/render).
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "lib/io/output_plan.hpp"
 #include "lib/render/external_tools.hpp"
+#include "lib/render/png_maker.hpp"
 #include "lib/render/render_run.hpp"
 #include "lib/render/scene_json.hpp"
 #include "tools/eigenhand/cli_common.hpp"
@@ -49,7 +51,6 @@ int run_render(const RenderOptions& o) {
   plan.file("--scene-json", o.scene_json);
   const bool animate = !o.trace.empty() && !o.no_animation;
   const std::string convert = animate ? render::find_program("convert") : "";
-  const std::string rsvg = o.png || animate ? render::find_program("rsvg-convert") : "";
   const std::string stem = render::render_stem(o.output);
   if (o.png) plan.file("--png", stem + ".png");
 
@@ -68,17 +69,29 @@ int run_render(const RenderOptions& o) {
   for (const auto& [path, content] : out.svgs) plan.put(path, content);
   if (!o.scene_json.empty()) plan.put(o.scene_json, render::scene_json(out.scene));
 
-  if (o.png && rsvg.empty()) std::cerr << "render: rsvg-convert not found on PATH: no PNG written (install librsvg2-bin)\n";
-  if (o.png && !rsvg.empty()) plan.put(stem + ".png", render::svg_to_png(rsvg, out.svgs.back().second));
-  if (animate && (rsvg.empty() || convert.empty())) {
-    std::cerr << "render: " << (rsvg.empty() ? "rsvg-convert" : "convert (ImageMagick)")
-              << " not found on PATH: frames written as SVG, no animation (install librsvg2-bin and imagemagick)\n";
-  } else if (animate) {
-    std::vector<std::string> pngs;
-    for (std::size_t k = 0; k + 1 < out.svgs.size(); ++k) pngs.push_back(render::svg_to_png(rsvg, out.svgs[k].second));
-    plan.file("animation", stem + ".gif");
-    plan.put(stem + ".gif", render::pngs_to_gif(convert, pngs, 8, 150));
+  // PNG drawn in the process; rsvg-convert only for what the built-in rasterizer does not cover (contact sheets).
+  render::PngMaker pictures;
+  if (o.png) {
+    const std::optional<std::string> png = pictures.png(out.svgs.back().second);
+    if (png) plan.put(stem + ".png", *png);
+    else std::cerr << "render: rsvg-convert not found on PATH: no PNG written (install librsvg2-bin)\n";
   }
+  if (animate) {
+    std::vector<std::string> pngs;
+    for (std::size_t k = 0; k + 1 < out.svgs.size() && !convert.empty(); ++k) {
+      std::optional<std::string> png = pictures.png(out.svgs[k].second);
+      if (!png) break;
+      pngs.push_back(std::move(*png));
+    }
+    if (convert.empty() || pngs.size() + 1 < out.svgs.size()) {
+      std::cerr << "render: " << (convert.empty() ? "convert (ImageMagick)" : "rsvg-convert")
+                << " not found on PATH: frames written as SVG, no animation (install imagemagick and librsvg2-bin)\n";
+    } else {
+      plan.file("animation", stem + ".gif");
+      plan.put(stem + ".gif", render::pngs_to_gif(convert, pngs, 8, 150));
+    }
+  }
+  if (const std::string note = pictures.take_note(); !note.empty()) std::cerr << "render: " << note << "\n";
   plan.publish();
   return kOk;
 }
@@ -97,8 +110,8 @@ Runner add_render_command(CLI::App& app) {
       "  --simulate-json F -o G.svg       the outcome of `simulate --json` (its object mesh unless --object)\n"
       "  --plan-csv F --row K -o G.svg    a grasp `plan --csv` found (posture and object; no contact points)\n"
       "  --rest -o HAND.svg               the hand at rest (every joint at 0)\n"
-      "  --trace T.csv (from `simulate --trace`) adds frames OUT-0000.svg ... and OUT.gif (needs rsvg-convert and\n"
-      "  ImageMagick's convert; without them only the SVG frames are written, and a message says so).\n"
+      "  --trace T.csv (from `simulate --trace`) adds frames OUT-0000.svg ... and OUT.gif (needs ImageMagick's\n"
+      "  convert; without it only the SVG frames are written, and a message says so).\n"
       "The same input gives the same bytes. Exit 0 on success, 2 on bad input.");
   app.add_option("--design", o->design, "design folder or YAML file")->capture_default_str();
   add_package_path_flag(app, o->package_path);
@@ -117,7 +130,7 @@ Runner add_render_command(CLI::App& app) {
   app.add_flag("--no-animation", o->no_animation, "with --trace: the SVG frames only, no GIF");
   app.add_option("-o,--output", o->output, "the SVG to write (PNG, frames and GIF go beside it)")->required();
   app.add_option("--scene-json", o->scene_json, "also write the scene as JSON (eigenhand-scene/1, docs/rendering.md)");
-  app.add_flag("--png", o->png, "also write OUT.png through rsvg-convert (when it is installed)");
+  app.add_flag("--png", o->png, "also write OUT.png (drawn in the process; a contact sheet through rsvg-convert, when it is installed)");
   app.add_option("--tendon-force", o->tendon_force,
                  "fix every tendon tension to F newtons (default: tensions are unknowns; for --simulate-json the design's "
                  "actuator force, as simulate's final QP)")
