@@ -5,8 +5,8 @@
 
 namespace eigenhand::render {
 
-CoveragePicture::CoveragePicture(int width, int height)
-    : width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0.0f) {}
+CoveragePicture::CoveragePicture(int width, int height, int first_row)
+    : width_(width), height_(height), first_row_(first_row), pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0.0f) {}
 
 // One edge's share of the coverage, in the box's cells (a and b relative to the box, which is w x h pixels).
 // The box holds the whole region except where the picture's border cut it: an edge is clipped to the box's
@@ -71,24 +71,33 @@ void CoveragePicture::fill(const std::vector<Contour>& contours, const Colour& c
     for (const auto& p : c) lx = std::min(lx, p.x()), ly = std::min(ly, p.y()), hx = std::max(hx, p.x()), hy = std::max(hy, p.y());
   if (!(lx <= hx) || colour.a <= 0) return;
   const int x0 = std::clamp(static_cast<int>(std::floor(lx)), 0, width_), x1 = std::clamp(static_cast<int>(std::ceil(hx)), 0, width_);
-  const int y0 = std::clamp(static_cast<int>(std::floor(ly)), 0, height_), y1 = std::clamp(static_cast<int>(std::ceil(hy)), 0, height_);
+  const int y0 = std::clamp(static_cast<int>(std::floor(ly)), first_row_, first_row_ + height_);
+  const int y1 = std::clamp(static_cast<int>(std::ceil(hy)), first_row_, first_row_ + height_);
   const int w = x1 - x0, h = y1 - y0;
   if (w <= 0 || h <= 0) return;
+  // The cells are all zero between fills (each is cleared as it is read), so only a bigger box needs more.
   cells_stride_ = w + 2;
-  cells_.assign(static_cast<std::size_t>(cells_stride_) * static_cast<std::size_t>(h), 0.0f);
+  const std::size_t need = static_cast<std::size_t>(cells_stride_) * static_cast<std::size_t>(h);
+  if (cells_.size() < need) cells_.resize(need, 0.0f);
   const Eigen::Vector2d origin(x0, y0);
   for (const auto& c : contours)
     for (std::size_t i = 0; i < c.size(); ++i) add_edge(c[i] - origin, c[(i + 1) % c.size()] - origin, w, h);
   const float a = static_cast<float>(colour.a);
   const float pr = static_cast<float>(colour.r) * a, pg = static_cast<float>(colour.g) * a, pb = static_cast<float>(colour.b) * a;
   for (int row = 0; row < h; ++row) {
-    const float* cell = &cells_[static_cast<std::size_t>(row) * static_cast<std::size_t>(cells_stride_)];
-    float* px = &pixels_[(static_cast<std::size_t>(y0 + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x0)) * 4];
+    float* cell = &cells_[static_cast<std::size_t>(row) * static_cast<std::size_t>(cells_stride_)];
+    float* px = &pixels_[(static_cast<std::size_t>(y0 - first_row_ + row) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x0)) * 4];
     float acc = 0.0f;
+    cell[w] = cell[w + 1] = 0.0f;  // what lies right of the box
     for (int k = 0; k < w; ++k, px += 4) {
       acc += cell[k];
+      cell[k] = 0.0f;
       const float cover = std::min(1.0f, std::abs(acc));
       if (cover < 1e-6f) continue;
+      if (cover >= 1.0f && a >= 1.0f) {  // covered by an opaque colour: what was there goes
+        px[0] = pr, px[1] = pg, px[2] = pb, px[3] = 1.0f;
+        continue;
+      }
       const float keep = 1.0f - cover * a;
       px[0] = pr * cover + px[0] * keep;
       px[1] = pg * cover + px[1] * keep;
@@ -100,10 +109,18 @@ void CoveragePicture::fill(const std::vector<Contour>& contours, const Colour& c
 
 std::vector<std::uint8_t> CoveragePicture::rgba() const {
   std::vector<std::uint8_t> out(pixels_.size());
-  const auto byte = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+  // Rounded to the nearest of 0..255 (the values are within 0..1 up to float rounding, clamped).
+  const auto byte = [](float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
+  bool opaque = true;
+  for (std::size_t i = 3; i < pixels_.size(); i += 4) opaque &= pixels_[i] >= 1.0f;
+  if (opaque) {  // premultiplied is plain: one loop over every value
+    for (std::size_t i = 0; i < pixels_.size(); ++i) out[i] = byte(pixels_[i]);
+    return out;
+  }
   for (std::size_t i = 0; i < pixels_.size(); i += 4) {
     const float a = pixels_[i + 3];
-    for (int c = 0; c < 3; ++c) out[i + static_cast<std::size_t>(c)] = a > 0 ? byte(pixels_[i + static_cast<std::size_t>(c)] / a) : 0;
+    const float inv = a > 0.0f ? 1.0f / a : 0.0f;
+    for (std::size_t c = 0; c < 3; ++c) out[i + c] = byte(pixels_[i + c] * inv);
     out[i + 3] = byte(a);
   }
   return out;

@@ -25,7 +25,9 @@ struct Colour {
 
 class CoveragePicture {
  public:
-  CoveragePicture(int width, int height);  // fully transparent
+  // Fully transparent; its rows are those from `first_row` on of a picture `width` wide (a band of it: regions are
+  // given in the whole picture's coordinates and painted where they meet the band).
+  CoveragePicture(int width, int height, int first_row = 0);
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -38,7 +40,7 @@ class CoveragePicture {
  private:
   void add_edge(Eigen::Vector2d a, Eigen::Vector2d b, int w, int h);
 
-  int width_, height_;
+  int width_, height_, first_row_;
   std::vector<float> pixels_;  // premultiplied RGBA, 0..1
   std::vector<float> cells_;   // the accumulation buffer of one fill, (w + 2) x h of its box
   int cells_stride_ = 0;

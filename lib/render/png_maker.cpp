@@ -11,7 +11,7 @@ bool PngMaker::rsvg_available() {
 
 std::optional<std::string> PngMaker::png(const std::string& svg) {
   try {
-    return rasterize_svg(svg, fonts_);
+    return rasterize_svg(svg, fonts_, threads_);
   } catch (const SvgNotCovered& e) {
     // Outside the subset (a clip path, another font, ...): rsvg-convert draws it.
     if (e.font_missing() && !noted_) {

@@ -14,7 +14,9 @@ namespace eigenhand::render {
 
 class PngMaker {
  public:
-  explicit PngMaker(std::string font_folder = "/usr/share/fonts/truetype/dejavu") : fonts_(std::move(font_folder)) {}
+  // `threads`: how many the built-in rasterizer may use (the bytes do not depend on it).
+  explicit PngMaker(int threads = 1, std::string font_folder = "/usr/share/fonts/truetype/dejavu")
+      : fonts_(std::move(font_folder)), threads_(threads) {}
 
   // The PNG bytes, or nullopt when the document needs rsvg-convert and it is not installed. Throws
   // std::runtime_error if rsvg-convert fails.
@@ -26,6 +28,7 @@ class PngMaker {
 
  private:
   SvgFonts fonts_;
+  int threads_;
   std::optional<std::string> rsvg_;  // its path once looked up ("" when absent)
   std::string note_;
   bool noted_ = false;

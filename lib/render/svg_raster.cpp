@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "lib/parallel/parallel_for.hpp"
 #include "lib/render/coverage_raster.hpp"
 #include "lib/render/glyph_outlines.hpp"
 #include "lib/render/png_write.hpp"
@@ -33,6 +34,15 @@ constexpr double kCurveTolerance = 0.01;  // px: circles and joins within this o
 constexpr double kGlyphTolerance = 0.02;  // px: glyph curves
 
 using Attributes = std::vector<std::pair<std::string, std::string>>;
+
+// Rows per band: the bands are drawn and compressed on parallel threads; their count depends on the picture's
+// height only, so that the bytes do not depend on the threads.
+constexpr int kBandRows = 128;
+
+struct Shape {
+  std::vector<Contour> contours;  // pixels
+  Colour colour;
+};
 
 // The inherited settings of the element being drawn.
 struct Style {
@@ -265,7 +275,8 @@ class Drawing {
  public:
   explicit Drawing(SvgFonts& fonts) : fonts_(fonts) {}
 
-  std::string run(const std::string& svg) {
+  // The regions to paint, in order.
+  std::vector<Shape> run(const std::string& svg) {
     Tags tags(svg);
     Tag t;
     std::string text;
@@ -297,9 +308,11 @@ class Drawing {
       }
     }
     if (!open.empty()) not_covered("<" + open.back() + "> is not closed");
-    if (!picture_) not_covered("no <svg> element");
-    return png_bytes(picture_->rgba(), picture_->width(), picture_->height());
+    if (!width_) not_covered("no <svg> element");
+    return std::move(shapes_);
   }
+  int width() const { return width_; }
+  int height() const { return height_; }
 
  private:
   double attr(const Tag& t, const std::string& name, double fallback) const {
@@ -321,7 +334,7 @@ class Drawing {
       if (!presentation(st, k, v)) not_covered("the attribute " + k + " of <" + t.name + ">");
     }
     if (t.name == "svg") return start_picture(t, st);
-    if (!picture_) not_covered("<" + t.name + "> before <svg>");
+    if (!width_) not_covered("<" + t.name + "> before <svg>");
     if (t.name == "rect") {
       const Eigen::Vector2d c(attr(t, "x", 0), attr(t, "y", 0));
       const double w = attr(t, "width", 0), h = attr(t, "height", 0);
@@ -367,7 +380,8 @@ class Drawing {
         const double s = std::min(w / b[2], h / b[3]);
         st.transform = Eigen::Translation2d((w - s * b[2]) / 2, (h - s * b[3]) / 2) * Eigen::Scaling(s) * Eigen::Translation2d(-b[0], -b[1]);
       }
-    picture_.emplace(static_cast<int>(w), static_cast<int>(h));
+    width_ = static_cast<int>(w);
+    height_ = static_cast<int>(h);
   }
 
   // User units per pixel along the transform (its mean scale), for the tolerances.
@@ -380,7 +394,7 @@ class Drawing {
     for (auto& contour : contours)
       for (auto& p : contour) p = st.transform * p;
     c.a *= opacity;
-    picture_->fill(contours, c);
+    shapes_.push_back({std::move(contours), c});
   }
   void paint_fill(const Style& st, std::vector<Contour> contours) {
     if (st.fill) paint(st, std::move(contours), *st.fill, st.fill_opacity);
@@ -400,17 +414,39 @@ class Drawing {
     std::vector<Contour> contours = face.contours(text, st.font_size, at, kGlyphTolerance);
     Colour c = *st.fill;
     c.a *= st.fill_opacity;
-    picture_->fill(contours, c);
+    shapes_.push_back({std::move(contours), c});
   }
 
   SvgFonts& fonts_;
-  std::optional<CoveragePicture> picture_;
+  int width_ = 0, height_ = 0;
+  std::vector<Shape> shapes_;
   std::string pending_text_;
   Eigen::Vector2d text_at_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace
 
-std::string rasterize_svg(const std::string& svg, SvgFonts& fonts) { return Drawing(fonts).run(svg); }
+std::string rasterize_svg(const std::string& svg, SvgFonts& fonts, int threads) {
+  Drawing d(fonts);
+  const std::vector<Shape> shapes = d.run(svg);
+  const int w = d.width(), h = d.height(), bands = (h + kBandRows - 1) / kBandRows;
+  std::vector<std::vector<std::uint8_t>> pixels(static_cast<std::size_t>(bands));
+  const auto rows = [&](std::size_t b) { return std::min(kBandRows, h - static_cast<int>(b) * kBandRows); };
+  parallel::parallel_for(static_cast<std::size_t>(bands), threads, [&](std::size_t b, int) {
+    CoveragePicture band(w, rows(b), static_cast<int>(b) * kBandRows);
+    for (const Shape& s : shapes) band.fill(s.contours, s.colour);
+    pixels[b] = band.rgba();
+  });
+  bool opaque = true;
+  for (const auto& p : pixels)
+    for (std::size_t i = 3; i < p.size() && opaque; i += 4) opaque = p[i] == 255;
+  const int channels = opaque ? 3 : 4;
+  std::vector<PngBand> encoded(static_cast<std::size_t>(bands));
+  parallel::parallel_for(static_cast<std::size_t>(bands), threads, [&](std::size_t b, int) {
+    const std::uint8_t* above = b ? pixels[b - 1].data() + (pixels[b - 1].size() - static_cast<std::size_t>(w) * 4) : nullptr;
+    encoded[b] = png_band(pixels[b].data(), w, rows(b), channels, above, b + 1 == static_cast<std::size_t>(bands));
+  });
+  return png_from_bands(w, h, channels, encoded);
+}
 
 }  // namespace eigenhand::render

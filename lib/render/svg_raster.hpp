@@ -52,8 +52,9 @@ class SvgFonts {
   std::unique_ptr<GlyphOutlines> faces_[2];
 };
 
-// PNG bytes of `svg` (its width x height pixels, as rsvg-convert makes them). Deterministic: the same
-// document gives the same bytes. Throws SvgNotCovered when the document leaves the subset.
-std::string rasterize_svg(const std::string& svg, SvgFonts& fonts);
+// PNG bytes of `svg` (its width x height pixels, as rsvg-convert makes them), bands of rows drawn and
+// compressed on up to `threads` threads. Deterministic: the same document gives the same bytes, whatever the
+// thread count. Throws SvgNotCovered when the document leaves the subset.
+std::string rasterize_svg(const std::string& svg, SvgFonts& fonts, int threads = 1);
 
 }  // namespace eigenhand::render

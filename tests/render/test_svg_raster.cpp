@@ -226,11 +226,28 @@ TEST(SvgRaster, TheMainJobsPlotMatchesRsvgConvert) {
   expect_colour(a, 1190, 300, 255, 255, 255, "margin (ours)");
 }
 
+// The same bytes again, and with any thread count (the picture is cut into bands of 128 rows whatever the
+// threads; a 300-row one has three).
 TEST(SvgRaster, TheSameDocumentGivesTheSameBytes) {
-  const std::string svg = document(50, 30, "<circle cx=\"20.3\" cy=\"14.1\" r=\"7.7\" fill=\"#1f77b4\"/>\n<text x=\"5\" y=\"25\" font-size=\"9\">grasp 7</text>\n");
-  const std::string a = ours(svg), b = ours(svg);
+  const std::string svg = document(50, 300, "<circle cx=\"20.3\" cy=\"128.1\" r=\"17.7\" fill=\"#1f77b4\"/>\n<text x=\"5\" y=\"260\" font-size=\"9\">grasp 7</text>\n");
+  render::SvgFonts fonts;
+  const std::string a = render::rasterize_svg(svg, fonts, 1), b = render::rasterize_svg(svg, fonts, 1);
   EXPECT_EQ(a, b);
+  EXPECT_EQ(a, render::rasterize_svg(svg, fonts, 2));
+  EXPECT_EQ(a, render::rasterize_svg(svg, fonts, 5));
   EXPECT_EQ(a.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+// Across the bands' borders (rows 128 and 256) nothing shows: a rectangle from y = 100.5 to 280.5 fills rows
+// 101 to 279 and half of rows 100 and 280; a disc on the border darkens its area, pi r^2.
+TEST(SvgRaster, BandsJoinWithoutASeam) {
+  const Image img = decode(ours(document(60, 300, "<rect x=\"4\" y=\"100.5\" width=\"10\" height=\"180\" fill=\"black\"/>\n")));
+  for (int y = 95; y < 286; ++y) {
+    const int expected = y < 100 || y > 280 ? 255 : y == 100 || y == 280 ? 128 : 0;
+    expect_colour(img, 8, y, expected, expected, expected, "the rectangle across the bands");
+  }
+  const Image disc = decode(ours(document(40, 300, "<circle cx=\"20\" cy=\"128.3\" r=\"11.5\" fill=\"black\"/>\n")));
+  EXPECT_NEAR(dark_area(disc), M_PI * 11.5 * 11.5, 0.5 / 255 * 80 + 2 * M_PI * 11.5 * 0.01);
 }
 
 // Outside the subset: refused with what was met, so that the caller hands the document to rsvg-convert.
@@ -267,7 +284,7 @@ TEST(SvgRaster, AMissingFontFallsBackToRsvgConvert) {
     EXPECT_NE(std::string(e.what()).find("DejaVuSansMono.ttf"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(render::rasterize_svg(document(40, 20, "<rect x=\"2\" y=\"2\" width=\"5\" height=\"5\"/>\n"), fonts));
-  render::PngMaker maker(empty.path().string());
+  render::PngMaker maker(1, empty.path().string());
   const std::optional<std::string> png = maker.png(with_text);
   const std::string note = maker.take_note();
   EXPECT_NE(note.find("not installed"), std::string::npos) << note;

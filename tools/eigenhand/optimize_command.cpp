@@ -98,7 +98,7 @@ int run_optimize(const OptimizeOptions& o) {
   plan.put((folder / files[5]).string(), design::read_urdf_text(m));
   if (!o.no_plot) {  // the thesis's Figure 6.7, drawn from the CSV as written
     const std::string svg = render::per_grasp_svg(render::read_per_grasp_csv(per_grasp), m.name, design::to_string(out.objective));
-    render::PngMaker pictures;  // drawn in the process; rsvg-convert only for what it does not cover
+    render::PngMaker pictures(o.threads);  // drawn in the process; rsvg-convert only for what it does not cover
     const std::optional<std::string> png = pictures.png(svg);
     if (const std::string note = pictures.take_note(); !note.empty()) std::cerr << "optimize: " << note << "\n";
     if (!png)

@@ -70,7 +70,7 @@ int run_render(const RenderOptions& o) {
   if (!o.scene_json.empty()) plan.put(o.scene_json, render::scene_json(out.scene));
 
   // PNG drawn in the process; rsvg-convert only for what the built-in rasterizer does not cover (contact sheets).
-  render::PngMaker pictures;
+  render::PngMaker pictures(o.threads);
   if (o.png) {
     const std::optional<std::string> png = pictures.png(out.svgs.back().second);
     if (png) plan.put(stem + ".png", *png);
