@@ -9,7 +9,8 @@ PKGS=(cmake g++ make pkg-config libeigen3-dev coinor-libipopt-dev libsuitesparse
   clang-14 libclang-rt-14-dev  # libFuzzer targets (tests/fuzz)
   python3-matplotlib python3-scipy python3-yaml  # the sweep plots (tools/plot-sweep); the pool generator scripts in tools/pools
   pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-pandas  # the Python module and its tests
-  librsvg2-bin imagemagick libjs-three chromium)  # PNG from SVG (render --png, optimize's per_grasp.png), animated traces, the HTML viewer and its browser test
+  libfreetype-dev zlib1g-dev fonts-dejavu-core libpng-dev  # the built-in SVG rasterizer (glyph outlines, PNG compression, its font; libpng decodes PNG in its tests)
+  librsvg2-bin imagemagick libjs-three chromium)  # PNG of contact sheets and the reference the rasterizer is tested against, animated traces, the HTML viewer and its browser test
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -31,7 +31,7 @@ void CoveragePicture::add_edge(Eigen::Vector2d a, Eigen::Vector2d b, int w, int 
   const double ys = std::max(a.y(), 0.0), ye = std::min(b.y(), static_cast<double>(h));
   if (!(ys < ye)) return;
   const double dxdy = (b.x() - a.x()) / (b.y() - a.y());
-  double x = a.x() + (ys - a.y()) * dxdy;
+  double x = std::clamp(a.x() + (ys - a.y()) * dxdy, 0.0, static_cast<double>(w));
   for (int row = static_cast<int>(std::floor(ys)); row < h && row < ye; ++row) {
     const double top = std::max(static_cast<double>(row), ys), bottom = std::min(row + 1.0, ye);
     const double dy = bottom - top;
@@ -70,9 +70,11 @@ void CoveragePicture::fill(const std::vector<Contour>& contours, const Colour& c
   for (const auto& c : contours)
     for (const auto& p : c) lx = std::min(lx, p.x()), ly = std::min(ly, p.y()), hx = std::max(hx, p.x()), hy = std::max(hy, p.y());
   if (!(lx <= hx) || colour.a <= 0) return;
-  const int x0 = std::clamp(static_cast<int>(std::floor(lx)), 0, width_), x1 = std::clamp(static_cast<int>(std::ceil(hx)), 0, width_);
-  const int y0 = std::clamp(static_cast<int>(std::floor(ly)), first_row_, first_row_ + height_);
-  const int y1 = std::clamp(static_cast<int>(std::ceil(hy)), first_row_, first_row_ + height_);
+  // Clamped as doubles first: a coordinate far outside (or not finite) is no integer to convert.
+  const auto clamp_to = [](double v, int lo, int hi) { return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi))); };
+  if (!std::isfinite(lx) || !std::isfinite(ly) || !std::isfinite(hx) || !std::isfinite(hy)) return;
+  const int x0 = clamp_to(std::floor(lx), 0, width_), x1 = clamp_to(std::ceil(hx), 0, width_);
+  const int y0 = clamp_to(std::floor(ly), first_row_, first_row_ + height_), y1 = clamp_to(std::ceil(hy), first_row_, first_row_ + height_);
   const int w = x1 - x0, h = y1 - y0;
   if (w <= 0 || h <= 0) return;
   // The cells are all zero between fills (each is cleared as it is read), so only a bigger box needs more.
@@ -129,7 +131,7 @@ std::vector<std::uint8_t> CoveragePicture::rgba() const {
 Contour circle_contour(const Eigen::Vector2d& centre, double radius, double tolerance, bool reverse) {
   const double r = std::max(radius, 0.0);
   int n = 8;
-  if (r > tolerance) n = std::clamp(static_cast<int>(std::ceil(M_PI / std::acos(1.0 - tolerance / r))), 8, 2048);
+  if (r > tolerance) n = static_cast<int>(std::fmin(std::fmax(std::ceil(M_PI / std::acos(1.0 - tolerance / r)), 8.0), 2048.0));  // (fmax: a NaN gives 8)
   Contour c(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const double t = 2.0 * M_PI * (reverse ? n - k : k) / n;

@@ -116,7 +116,7 @@ std::vector<Contour> GlyphOutlines::contours(const std::string& text, double siz
           // parameter step h is at most |B''| h^2 / 8, |B''| bounded by the control polygon's second differences.
           const Eigen::Vector2d d1 = from - 2 * seg.c1 + seg.c2, d2 = seg.c1 - 2 * seg.c2 + seg.to;
           const double bend = (seg.kind == 2 ? 2.0 * (from - 2 * seg.c1 + seg.to).norm() : 6.0 * std::max(d1.norm(), d2.norm())) * pixel_scale;
-          const int n = std::clamp(static_cast<int>(std::ceil(std::sqrt(bend / (8.0 * tolerance)))), 1, 64);
+          const int n = static_cast<int>(std::fmin(std::fmax(std::ceil(std::sqrt(bend / (8.0 * tolerance))), 1.0), 64.0));
           for (int k = 1; k <= n; ++k) {
             const double t = static_cast<double>(k) / n, u = 1 - t;
             const Eigen::Vector2d p = seg.kind == 2 ? Eigen::Vector2d(u * u * from + 2 * u * t * seg.c1 + t * t * seg.to)

@@ -85,7 +85,7 @@ std::vector<Contour> stroke_rect(const Eigen::Vector2d& corner, double w, double
     const Eigen::Vector2d corners[4] = {{hi.x(), lo.y()}, hi, {lo.x(), hi.y()}, lo};
     const double start[4] = {-M_PI / 2, 0, M_PI / 2, M_PI};
     for (int k = 0; k < 4; ++k) {
-      const int steps = join == LineJoin::round ? std::max(2, static_cast<int>(std::ceil((M_PI / 2) / std::acos(std::max(-1.0, 1.0 - tolerance / hw))))) : 1;
+      const int steps = join == LineJoin::round ? static_cast<int>(std::fmin(std::fmax(std::ceil((M_PI / 2) / std::acos(std::max(-1.0, 1.0 - tolerance / hw))), 2.0), 512.0)) : 1;
       for (int s = 0; s <= steps; ++s) {
         const double t = start[k] + (M_PI / 2) * s / steps;
         c.push_back(corners[k] + hw * Eigen::Vector2d(std::cos(t), std::sin(t)));

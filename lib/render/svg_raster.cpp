@@ -1,6 +1,8 @@
 #include "lib/render/svg_raster.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -76,7 +78,7 @@ std::vector<double> numbers(const std::string& s, const std::string& what) {
     }
     double v = 0;
     const auto r = std::from_chars(s.data() + i, s.data() + s.size(), v);
-    if (r.ec != std::errc()) not_covered(what + ": '" + s + "' is not a list of numbers");
+    if (r.ec != std::errc() || !std::isfinite(v)) not_covered(what + ": '" + s + "' is not a list of numbers");
     out.push_back(v);
     i = static_cast<std::size_t>(r.ptr - s.data());
   }
@@ -159,6 +161,17 @@ bool presentation(Style& st, const std::string& name, const std::string& v) {
     return false;
   }
   return true;
+}
+
+// The elements drawn and the attributes that place them; nullptr for another element.
+const std::vector<std::string>* geometry_attributes(const std::string& element) {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> kElements = {
+      {"svg", {"width", "height", "viewBox"}}, {"g", {}}, {"title", {}}, {"desc", {}},
+      {"rect", {"x", "y", "width", "height"}}, {"circle", {"cx", "cy", "r"}}, {"line", {"x1", "y1", "x2", "y2"}},
+      {"polygon", {"points"}}, {"polyline", {"points"}}, {"text", {"x", "y"}}};
+  for (const auto& [name, attributes] : kElements)
+    if (name == element) return &attributes;
+  return nullptr;
 }
 
 bool ignored(const std::string& name) {
@@ -323,14 +336,10 @@ class Drawing {
 
   // The element's own attributes into `st`, then what it draws.
   void element(const Tag& t, Style& st) {
-    static const std::vector<std::pair<std::string, std::vector<std::string>>> kGeometry = {
-        {"svg", {"width", "height", "viewBox"}}, {"g", {}}, {"title", {}}, {"desc", {}},
-        {"rect", {"x", "y", "width", "height"}}, {"circle", {"cx", "cy", "r"}}, {"line", {"x1", "y1", "x2", "y2"}},
-        {"polygon", {"points"}}, {"polyline", {"points"}}, {"text", {"x", "y"}}};
-    const auto kind = std::find_if(kGeometry.begin(), kGeometry.end(), [&](const auto& e) { return e.first == t.name; });
-    if (kind == kGeometry.end()) not_covered("the element <" + t.name + ">");
+    const std::vector<std::string>* geometry = geometry_attributes(t.name);
+    if (!geometry) not_covered("the element <" + t.name + ">");
     for (const auto& [k, v] : t.attributes) {
-      if (ignored(k) || std::find(kind->second.begin(), kind->second.end(), k) != kind->second.end()) continue;
+      if (ignored(k) || std::find(geometry->begin(), geometry->end(), k) != geometry->end()) continue;
       if (!presentation(st, k, v)) not_covered("the attribute " + k + " of <" + t.name + ">");
     }
     if (t.name == "svg") return start_picture(t, st);
@@ -370,8 +379,8 @@ class Drawing {
 
   void start_picture(const Tag& t, Style& st) {
     const double w = attr(t, "width", -1), h = attr(t, "height", -1);
-    if (!(w >= 1 && h >= 1 && w <= 20000 && h <= 20000 && w == std::floor(w) && h == std::floor(h)))
-      not_covered("<svg> width and height not whole numbers of pixels (1 to 20000)");
+    if (!(w >= 1 && h >= 1 && w <= 8192 && h <= 8192 && w == std::floor(w) && h == std::floor(h)))
+      not_covered("<svg> width and height not whole numbers of pixels (1 to 8192)");
     for (const auto& [k, v] : t.attributes)
       if (k == "viewBox") {
         const std::vector<double> b = numbers(v, "viewBox");

@@ -299,3 +299,19 @@ TEST(SvgRaster, AMissingFontFallsBackToRsvgConvert) {
     EXPECT_EQ(img.height, 20);
   }
 }
+
+// Coordinates far outside the picture are clipped (a huge disc covers it all, a rectangle wholly left of it
+// covers nothing), numbers that are not finite are refused, and a picture larger than the rasterizer draws is
+// left to rsvg-convert.
+TEST(SvgRaster, FarAndNonFiniteCoordinates) {
+  const Image huge = decode(ours(document(8, 8, "<circle cx=\"1e200\" cy=\"4\" r=\"2e200\" fill=\"black\"/>\n"
+                                              "<rect x=\"-1e300\" y=\"0\" width=\"1e290\" height=\"8\" fill=\"#ff0000\"/>\n")));
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x) expect_colour(huge, x, y, 0, 0, 0, "inside the huge disc");
+  const Image across = decode(ours(document(8, 8, "<line x1=\"-1e9\" y1=\"4\" x2=\"1e9\" y2=\"4\" stroke=\"black\" stroke-width=\"2\"/>\n")));
+  for (int x = 0; x < 8; ++x) expect_colour(across, x, 3, 0, 0, 0, "the long line"), expect_colour(across, x, 5, 255, 255, 255, "under it");
+  render::SvgFonts fonts;
+  EXPECT_THROW(render::rasterize_svg(document(8, 8, "<circle cx=\"nan\" cy=\"4\" r=\"2\"/>\n"), fonts), render::SvgNotCovered);
+  EXPECT_THROW(render::rasterize_svg(document(8, 8, "<polygon points=\"0,0 inf,4 2,2\"/>\n"), fonts), render::SvgNotCovered);
+  EXPECT_THROW(render::rasterize_svg(document(9000, 8, ""), fonts), render::SvgNotCovered);
+}
