@@ -92,6 +92,7 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   auto [b, q] = at(j);
   const Index m = b.M.rows(), e = q.u.size() - m, k = e + m;
   if (alpha_ > 0) q.x += alpha_ * q.dx, q.z += alpha_ * q.dz, q.u += alpha_ * q.du, q.r += alpha_ * q.dr;
+  q.Rx.noalias() = q.G.transpose() * q.u, q.Rx += q.z;
   prepare(q, s);
   q.Rr = -q.u.tail(m) - 2.0 * q.r;
   q.rho.noalias() = -(q.G * q.x);
@@ -99,17 +100,15 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   q.rho.tail(m) += aj(b, q) + q.r;
   q.rho.tail(m).noalias() += Bj(b, q) * p_;
   a.primal = std::max(a.primal, inf_norm(q.rho));
-  a.dual = std::max({a.dual, inf_norm(s.Rx), inf_norm(q.Rr)});
+  a.dual = std::max({a.dual, inf_norm(q.Rx), inf_norm(q.Rr)});
   a.dscale = std::max({a.dscale, inf_norm(q.u.tail(m)), inf_norm(q.z)});
   // What the residuals can move the objective by (see the stopping test in the header).
-  a.e += q.u.cwiseAbs().dot(q.rho.cwiseAbs()) + q.x.cwiseAbs().dot(s.Rx.cwiseAbs()) + q.r.cwiseAbs().dot(q.Rr.cwiseAbs());
+  a.e += q.u.cwiseAbs().dot(q.rho.cwiseAbs()) + q.x.cwiseAbs().dot(q.Rx.cwiseAbs()) + q.r.cwiseAbs().dot(q.Rr.cwiseAbs());
   q.rho.tail(m) += 0.5 * q.Rr;
   a.s0 += q.x.dot(q.z), a.f += q.r.squaredNorm();
   a.xz_max = std::max(a.xz_max, q.x.size() ? q.x.cwiseProduct(q.z).maxCoeff() : 0.0);
   a.v1.noalias() += Bj(b, q).transpose() * q.u.tail(m);
-  s.Gs = q.G * s.dinv.cwiseSqrt().asDiagonal();
-  s.K.setZero(k, k);
-  s.K.selfadjointView<Eigen::Lower>().rankUpdate(s.Gs);
+  gram_lower(q.G, s.dinv, s.K);
   s.K.diagonal().tail(m).array() += 0.5;
   // Pivot floors: a residual-row pivot is a diagonal entry of a Schur complement of
   // G D^-1 G' + diag(0, I/2), so >= 1/2 exactly; an equality-row pivot below kPivot times its
@@ -120,21 +119,23 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   s.floor.tail(m).setConstant(0.5);
   if (!q.K.compute(s.K, s.floor)) return void(a.ok = false);
   a.raised += q.K.raised();
+  // W = L^-1 [0; B]: its first e rows are zero, so only the last m are formed, and the Schur
+  // contributions W'W are summed on the lower triangle (all that the shared Cholesky reads).
   if (P_ > 0 && !sparse_) {  // no shared parameters: no Schur term (and no block of an empty matrix)
-    s.W.setZero(k, P_);
-    s.W.bottomRows(m) = Bj(b, q);
-    q.K.solve_l_in_place(s.W);
-    a.S.noalias() += s.W.transpose() * s.W;
+    s.W = Bj(b, q);
+    q.K.solve_trailing_l_in_place(s.W);
+    add_gram_lower(s.W, a.S);
   } else if (P_ > 0) {  // sparse: W'W over the block's own parameters, summed in block order later
-    s.W.setZero(k, static_cast<Index>(q.cols.size()));
-    s.W.bottomRows(m) = Bj(b, q)(Eigen::all, q.cols);
-    q.K.solve_l_in_place(s.W);
-    q.Sj.noalias() = s.W.transpose() * s.W;
+    s.W = Bj(b, q)(Eigen::all, q.cols);
+    q.K.solve_trailing_l_in_place(s.W);
+    q.Sj.setZero(s.W.cols(), s.W.cols());
+    add_gram_lower(s.W, q.Sj);
   }
   // Affine scaling: complementarity right-hand side -x z, so h = Rx + (-x z) / x = Rx - z.
-  s.h = s.Rx - q.z;
+  s.h = q.Rx - q.z;
   q.t_aff = q.rho;
-  q.t_aff.noalias() -= q.G * s.dinv.cwiseProduct(s.h);
+  s.v = s.dinv.cwiseProduct(s.h);  // (operands of products evaluated into scratch: no heap temporaries)
+  q.t_aff.noalias() -= q.G * s.v;
   q.K.solve_in_place(q.t_aff);
   a.v0.noalias() += Bj(b, q).transpose() * q.t_aff.tail(m);
 }
@@ -163,17 +164,19 @@ void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
   if (save_) q.xs = q.x;
   prepare(q, s);
   s.Rc = -q.x.cwiseProduct(q.z);
-  s.h = s.Rx - q.z;
+  s.h = q.Rx - q.z;
   back_substitute(b, q, s, q.t_aff, dp_);
   a.alpha = std::min({a.alpha, max_step(q.x, q.dx), max_step(q.z, q.dz)});
   a.s0 += q.x.dot(q.z), a.s1 += q.x.dot(q.dz) + q.z.dot(q.dx), a.s2 += q.dx.dot(q.dz);
   s.Rc -= q.dx.cwiseProduct(q.dz);
-  s.h = s.Rx + s.Rc.cwiseQuotient(q.x);
+  s.h = q.Rx + s.Rc.cwiseQuotient(q.x);
   q.t0 = q.rho;
-  q.t0.noalias() -= q.G * s.dinv.cwiseProduct(s.h);
+  s.v = s.dinv.cwiseProduct(s.h);
+  q.t0.noalias() -= q.G * s.v;
   q.K.solve_in_place(q.t0);
   a.v0.noalias() += Bj(b, q).transpose() * q.t0.tail(m);
-  q.t1.noalias() = -(q.G * s.dinv.cwiseQuotient(q.x));
+  s.v = s.dinv.cwiseQuotient(q.x);
+  q.t1.noalias() = -(q.G * s.v);
   q.K.solve_in_place(q.t1);
   a.v1.noalias() += Bj(b, q).transpose() * q.t1.tail(m);
 }
@@ -191,7 +194,7 @@ void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
   prepare(q, s);
   s.Rc = -q.x.cwiseProduct(q.z) - q.dx.cwiseProduct(q.dz);
   s.Rc.array() += sm_;
-  s.h = s.Rx + s.Rc.cwiseQuotient(q.x);
+  s.h = q.Rx + s.Rc.cwiseQuotient(q.x);
   s.t = q.t0 + sm_ * q.t1;
   back_substitute(b, q, s, s.t, dp_);
   q.t_aff.noalias() = q.rho - q.G * q.dx;
@@ -207,7 +210,7 @@ void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
 void Ipm::refine_block(Index j, Acc& a, Scratch& s) {
   auto [b, q] = at(j);
   const Index m = b.M.rows();
-  prepare(q, s, false);
+  prepare(q, s);
   s.t.setZero(q.u.size());
   s.t.tail(m).noalias() = Bj(b, q) * dp_;
   q.K.solve_in_place(s.t);

@@ -44,6 +44,39 @@ inline double max_step(const VectorXd& v, const VectorXd& dv) {
   return v.size() ? std::min(1.0, (dv.array() < 0).select(-v.array() / dv.array(), 1.0).minCoeff()) : 1.0;
 }
 
+// Small dense kernels of the block passes, on the lower triangles only (the blocks are a few
+// rows by a few tens of columns, where the general product routines spend more on packing and
+// dispatch than on arithmetic). Exact zeros of G (equality rows a column does not enter) are skipped.
+// K = G diag(d) G' (lower triangle; the strict upper one is left zero).
+inline void gram_lower(const MatrixXd& G, const VectorXd& d, MatrixXd& K) {
+  const Index k = G.rows(), n = G.cols();
+  K.setZero(k, k);
+  double* kd = K.data();
+  for (Index i = 0; i < n; ++i) {
+    const double* g = G.data() + i * k;
+    for (Index c = 0; c < k; ++c) {
+      const double gc = g[c] * d[i];
+      if (gc == 0) continue;
+      double* kc = kd + c * k;
+      for (Index r = c; r < k; ++r) kc[r] += g[r] * gc;
+    }
+  }
+}
+
+// S += W'W on S's lower triangle (S is P x P, W is m x P).
+inline void add_gram_lower(const MatrixXd& W, MatrixXd& S) {
+  const Index m = W.rows(), P = W.cols();
+  for (Index c = 0; c < P; ++c) {
+    const double* wc = W.data() + c * m;
+    for (Index r = c; r < P; ++r) {
+      const double* wr = W.data() + r * m;
+      double sum = 0;
+      for (Index i = 0; i < m; ++i) sum += wr[i] * wc[i];
+      S(r, c) += sum;
+    }
+  }
+}
+
 // Cholesky K = L L' (lower triangle of K read) in which pivot j is raised to floor[j] where it
 // falls below it. Where the pivot is bounded below by floor[j] in exact arithmetic this only
 // undoes rounding; elsewhere it is dynamic regularization (Altman & Gondzio 1999): only the pivots
@@ -75,9 +108,19 @@ class FloorCholesky {
     L_.triangularView<Eigen::Lower>().solveInPlace(b);
     L_.triangularView<Eigen::Lower>().adjoint().solveInPlace(b);
   }
-  template <typename T>
-  void solve_l_in_place(T& b) const {  // L^-1 b
-    L_.triangularView<Eigen::Lower>().solveInPlace(b);
+  // L^-1 [0; b] = [0; L22^-1 b] for b the last rows (the leading zero rows stay zero), in place on b.
+  void solve_trailing_l_in_place(MatrixXd& b) const {
+    const Index k = L_.rows(), m = b.rows(), cols = b.cols(), o = k - m;
+    for (Index j = 0; j < m; ++j) {
+      const double* lj = L_.data() + (o + j) * k + o;  // column o + j of L from row o
+      const double inv = 1.0 / lj[j];
+      for (Index c = 0; c < cols; ++c) {
+        double* bc = b.data() + c * m;
+        const double v = (bc[j] *= inv);
+        if (v != 0)
+          for (Index r = j + 1; r < m; ++r) bc[r] -= lj[r] * v;
+      }
+    }
   }
   template <typename T>
   T solve(T b) const {
@@ -94,7 +137,7 @@ class FloorCholesky {
 struct BlockState {
   VectorXd x, z, u, r;      // u = (y, w): multipliers of the Aeq rows, then of the residual rows
   VectorXd dx, dz, du, dr;  // direction (affine after pass 2, then combined)
-  VectorXd rho, Rr;         // -(primal residual) + (0, Rr/2), and r-stationarity -w - 2r
+  VectorXd rho, Rr, Rx;     // -(primal residual) + (0, Rr/2), r-stationarity -w - 2r, x-stationarity G'u + z
   VectorXd t_aff, t0, t1;   // K^-1 (right-hand sides): affine (later refinement), corrector, centering
   VectorXd xs;              // x of the best acceptable iterate (see the header), when one was kept
   FloorCholesky K;
@@ -133,8 +176,9 @@ struct Acc {
 };
 
 struct Scratch {
-  MatrixXd Gs, K, W;
-  VectorXd Rx, dinv, h, Rc, t, floor;
+  MatrixXd K, W;
+  VectorXd dinv, h, Rc, t, floor;
+  VectorXd v;  // a product's operand, evaluated here instead of into a heap temporary
 };
 
 class Ipm {
@@ -189,11 +233,9 @@ class Ipm {
   static const VectorXd& beq(const QpBlock& b, const BlockState& q) { return q.reduced ? q.beq : b.beq; }
   static const MatrixXd& Bj(const QpBlock& b, const BlockState& q) { return q.rotated ? q.Br : b.B; }
   static const VectorXd& aj(const QpBlock& b, const BlockState& q) { return q.rotated ? q.ar : b.a; }
-  // The dual residual Rx = G'u + z (zero at a solution; G = BlockState::G) and (D + delta_x)^-1.
-  static void prepare(const BlockState& q, Scratch& s, bool need_rx = true) {
-    if (need_rx) s.Rx.noalias() = q.G.transpose() * q.u, s.Rx += q.z;
-    s.dinv = q.x.cwiseQuotient(q.z + q.regx * q.x);
-  }
+  // (D + delta_x)^-1; the factor pass also evaluates the dual residual Rx = G'u + z (zero at a
+  // solution; G = BlockState::G), which the later passes of the iteration reuse (u, z unchanged).
+  static void prepare(const BlockState& q, Scratch& s) { s.dinv = q.x.cwiseQuotient(q.z + q.regx * q.x); }
   void start_block(Index j, Acc& a, Scratch& s);
   void factor_block(Index j, Acc& a, Scratch& s);
   void affine_block(Index j, Acc& a, Scratch& s);
