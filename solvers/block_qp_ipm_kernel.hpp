@@ -1,7 +1,8 @@
 // The interior-point method of solvers/block_qp_ipm.hpp, inside: its constants, the
 // floored Cholesky, the per-block and shared state, and the Ipm class, whose
 // per-block steps are in block_qp_ipm_blocks.cpp and whose shared steps and
-// main loop are in block_qp_ipm.cpp. Internal to solvers/: nothing outside it includes it.
+// main loop are in block_qp_ipm.cpp. Internal to solvers/: nothing outside it includes it but the
+// kernels' test (tests/solvers/test_block_qp_ipm_kernels.cpp).
 #pragma once
 
 #include <algorithm>
@@ -46,20 +47,16 @@ inline double max_step(const VectorXd& v, const VectorXd& dv) {
 
 // Small dense kernels of the block passes, on the lower triangles only (the blocks are a few
 // rows by a few tens of columns, where the general product routines spend more on packing and
-// dispatch than on arithmetic). Exact zeros of G (equality rows a column does not enter) are skipped.
-// K = G diag(d) G' (lower triangle; the strict upper one is left zero).
-inline void gram_lower(const MatrixXd& G, const VectorXd& d, MatrixXd& K) {
-  const Index k = G.rows(), n = G.cols();
+// dispatch than on arithmetic).
+// K = G diag(d) G' (lower triangle; the strict upper one is left zero), as dot products of G's
+// rows (long: one entry per generator) through a transposed copy Gt, so that they vectorize.
+inline void gram_lower(const MatrixXd& G, const VectorXd& d, MatrixXd& K, MatrixXd& Gt, VectorXd& gd) {
+  const Index k = G.rows();
+  Gt = G.transpose();
   K.setZero(k, k);
-  double* kd = K.data();
-  for (Index i = 0; i < n; ++i) {
-    const double* g = G.data() + i * k;
-    for (Index c = 0; c < k; ++c) {
-      const double gc = g[c] * d[i];
-      if (gc == 0) continue;
-      double* kc = kd + c * k;
-      for (Index r = c; r < k; ++r) kc[r] += g[r] * gc;
-    }
+  for (Index c = 0; c < k; ++c) {
+    gd = Gt.col(c).cwiseProduct(d);
+    for (Index r = c; r < k; ++r) K(r, c) = Gt.col(r).dot(gd);
   }
 }
 
@@ -176,7 +173,7 @@ struct Acc {
 };
 
 struct Scratch {
-  MatrixXd K, W;
+  MatrixXd K, W, Gt;
   VectorXd dinv, h, Rc, t, floor;
   VectorXd v;  // a product's operand, evaluated here instead of into a heap temporary
 };

@@ -22,7 +22,8 @@ function(eigenhand_test name)
 endfunction()
 
 eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_qp.cpp solvers/test_large_closing_qp.cpp LIBS eigenhand_solvers)
-eigenhand_test(test_block_qp solvers/test_block_qp_ipm.cpp solvers/test_block_qp_sparse_kkt.cpp LIBS eigenhand_solvers)
+eigenhand_test(test_block_qp solvers/test_block_qp_ipm.cpp solvers/test_block_qp_sparse_kkt.cpp solvers/test_block_qp_ipm_kernels.cpp
+  LIBS eigenhand_solvers)
 # The active-set solver's steps and the whole solver against a second, Eigen-based implementation.
 eigenhand_test(test_active_set_reference solvers/test_active_set_reference.cpp solvers/reference_active_set_lsq.cpp
   LIBS eigenhand_analysis eigenhand_testdata)
