@@ -201,10 +201,17 @@ struct ClosingObject {
 // The buffers of free_equilibrium (its residuals, Jacobians and index sets),
 // kept from call to call so that the closing's many posture solves allocate
 // nothing; every call starts from its own inputs only.
+// With a constant tendon Jacobian (no segment between two links), the
+// tendon torques J_d' f are formed once per solve and the Newton Jacobian is
+// diagonal (each free joint's residual depends on its own angle only): its
+// step is a division per joint, the numbers the LU solve gives (see
+// free_equilibrium.cpp). `plain` turns both off (tests compare the paths).
 struct FreeEquilibriumWork {
-  Eigen::VectorXd forces, r, rp, rm, rf, step, qp, qm;
+  Eigen::VectorXd forces, tendon, r, rp, rm, rf, step, qp, qm;
   Eigen::MatrixXd Jd, J;
   Eigen::FullPivLU<Eigen::MatrixXd> lu;
+  bool diagonal = false;  // J is diagonal and of full rank: the step is rf / diag(J), no LU
+  bool plain = false;
   std::vector<int> limit, free, jacobian_for;
   std::vector<Eigen::Isometry3d> poses;
 };

@@ -33,17 +33,54 @@ bool constant_tendon_jacobian(const model::ResolvedActuation &act) {
 // reused, and no forward kinematics is needed: the same numbers, without a
 // kinematics pass per Newton and difference step (a third of a closing on
 // sdm4f).
+//
+// With `constant` (and not `plain`), the tendon torques J_d' f are formed
+// with J_d into `tendon` and reused too. The same numbers: Eigen forms the
+// product of J_d' f - k (q - q0) into a temporary by the same matrix-vector
+// kernel before the differences, so the kept product is that temporary.
 bool actuation_residual(const model::HandModel &m, const model::ResolvedActuation &act, const Eigen::VectorXd &forces,
-                        const Eigen::VectorXd &q, std::vector<Eigen::Isometry3d> &poses, Eigen::MatrixXd &Jd,
-                        Eigen::VectorXd &r, bool constant, bool &have_jd) {
+                        const Eigen::VectorXd &q, FreeEquilibriumWork &w, Eigen::VectorXd &r, bool constant,
+                        bool &have_jd) {
   bool ok = true;
-  if (!constant || !have_jd || Jd.rows() != act.actuators || Jd.cols() != m.dofs()) {
-    if (!constant) model::forward_kinematics(m, q, poses);
-    ok = model::tendon_jacobian(m, act, poses, Jd);  // with `constant`, no segment reads `poses`
+  if (!constant || !have_jd || w.Jd.rows() != act.actuators || w.Jd.cols() != m.dofs()) {
+    if (!constant) model::forward_kinematics(m, q, w.poses);
+    ok = model::tendon_jacobian(m, act, w.poses, w.Jd);  // with `constant`, no segment reads `poses`
     have_jd = true;
+    if (constant && !w.plain) w.tendon.noalias() = w.Jd.transpose() * forces;
   }
-  r = Jd.transpose() * forces - act.stiffness.cwiseProduct(q - act.rest);
+  if (constant && !w.plain)
+    r = w.tendon - act.stiffness.cwiseProduct(q - act.rest);
+  else
+    r = w.Jd.transpose() * forces - act.stiffness.cwiseProduct(q - act.rest);
   return ok;
+}
+
+// Whether J is diagonal and every pivot of its full-pivoting LU would count
+// as nonzero (Eigen's default threshold, |J_aa| > eps n max|J_bb|, the test
+// FullPivLU::rank() makes). On such a J the LU is the diagonal itself (the
+// pivots are its entries, every multiplier and update is zero), and its
+// solve divides each right-hand side entry by its pivot (leaving an exact
+// zero as it is): the numbers diagonal_step gives.
+bool diagonal_full_rank(const Eigen::MatrixXd &J) {
+  const Eigen::Index n = J.rows();
+  double largest = 0;
+  for (Eigen::Index b = 0; b < n; ++b)
+    for (Eigen::Index a = 0; a < n; ++a)
+      if (a != b && J(a, b) != 0) return false;
+  for (Eigen::Index a = 0; a < n; ++a) largest = std::max(largest, std::abs(J(a, a)));
+  const double threshold = largest * (Eigen::NumTraits<double>::epsilon() * static_cast<double>(n));
+  for (Eigen::Index a = 0; a < n; ++a)
+    if (!(std::abs(J(a, a)) > threshold)) return false;
+  return true;
+}
+
+// The Newton step -J^-1 rf for a diagonal_full_rank J.
+void diagonal_step(const Eigen::MatrixXd &J, const Eigen::VectorXd &rf, Eigen::VectorXd &step) {
+  step.resize(rf.size());
+  for (Eigen::Index a = 0; a < rf.size(); ++a) {
+    const double c = -rf[a];
+    step[a] = c != 0 ? c / J(a, a) : c;
+  }
 }
 
 double lower_limit(const model::HandModel &m, int dof) {
@@ -70,8 +107,7 @@ bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation 
   const Eigen::VectorXd &forces = w.forces;
   std::vector<int> &limit = w.limit;
   limit.assign(static_cast<std::size_t>(n), 0);
-  std::vector<Eigen::Isometry3d> &poses = w.poses;
-  Eigen::MatrixXd &Jd = w.Jd, &J = w.J;
+  Eigen::MatrixXd &J = w.J;
   Eigen::VectorXd &r = w.r, &rp = w.rp, &rm = w.rm;
   bool have_jd = false, have_jacobian = false;
   const bool constant = constant_tendon_jacobian(act);
@@ -80,7 +116,7 @@ bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation 
     free.clear();
     for (int i = 0; i < n; ++i)
       if (!fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] == 0) free.push_back(i);
-    if (!actuation_residual(m, act, forces, q, poses, Jd, r, constant, have_jd)) return false;
+    if (!actuation_residual(m, act, forces, q, w, r, constant, have_jd)) return false;
     // Release a limit the torque no longer presses against.
     bool released = false;
     for (int i = 0; i < n; ++i) {
@@ -106,18 +142,22 @@ bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation 
         qm = q;
         qp[i] += h;
         qm[i] -= h;
-        if (!actuation_residual(m, act, forces, qp, poses, Jd, rp, constant, have_jd) ||
-            !actuation_residual(m, act, forces, qm, poses, Jd, rm, constant, have_jd))
+        if (!actuation_residual(m, act, forces, qp, w, rp, constant, have_jd) ||
+            !actuation_residual(m, act, forces, qm, w, rm, constant, have_jd))
           return false;
         for (int a = 0; a < nf; ++a)
           J(a, b) = (rp[free[static_cast<std::size_t>(a)]] - rm[free[static_cast<std::size_t>(a)]]) / (2 * h);
       }
-      w.lu.compute(J);
+      w.diagonal = constant && !w.plain && diagonal_full_rank(J);
+      if (!w.diagonal) w.lu.compute(J);
       w.jacobian_for = free;
       have_jacobian = true;
     }
     Eigen::VectorXd &step = w.step;
-    step = w.lu.solve(-rf);
+    if (w.diagonal)
+      diagonal_step(J, rf, step);
+    else
+      step = w.lu.solve(-rf);
     if (!step.allFinite()) return false;
     double largest = 0;
     bool clamped = false;
@@ -136,7 +176,7 @@ bool free_equilibrium(const model::HandModel &m, const model::ResolvedActuation 
   if (at_limit) *at_limit = limit;
   // A last check: converged if the free residual is negligible against the
   // springs' scale.
-  if (!actuation_residual(m, act, forces, q, poses, Jd, r, constant, have_jd)) return false;
+  if (!actuation_residual(m, act, forces, q, w, r, constant, have_jd)) return false;
   for (int i = 0; i < n; ++i)
     if (!fixed[static_cast<std::size_t>(i)] && limit[static_cast<std::size_t>(i)] == 0 &&
         std::abs(r[i]) > 1e-12 * std::max(1.0, act.stiffness[i]))

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "lib/geometry/mesh.hpp"
@@ -67,6 +68,11 @@ void expect_same_closing(const ClosingResult& a, const ClosingResult& b) {
   }
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.distance_queries, b.distance_queries);
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  for (std::size_t i = 0; i < a.trace.size(); ++i) {
+    EXPECT_EQ(a.trace[i].actuation, b.trace[i].actuation);
+    EXPECT_EQ(a.trace[i].q, b.trace[i].q);
+  }
   expect_same(a.actuation, b.actuation, "actuation");
   expect_same(a.max_unbalance, b.max_unbalance, "max_unbalance");
   expect_same(a.final_unbalance, b.final_unbalance, "final_unbalance");
@@ -207,6 +213,70 @@ TEST(ClosingPhases, PostureSolvesInKeptBuffersMatchFreshOnes) {
     }
   EXPECT_GE(solved, 12);  // (a few of these solves fail, fresh and kept alike: failures are compared too)
   EXPECT_GT(at_limit, 0);  // the limit logic ran too
+}
+
+// The posture solve's fast path for a constant tendon Jacobian (tendon
+// torques formed once, the diagonal Newton Jacobian divided, no LU) against
+// the plain path (every product formed, the LU solve), bit for bit: single
+// solves of sdm4f (constant) and gripper2f at several actuation levels and
+// stopped joints, from the rest and from a bent posture; then whole closings
+// of mug and glass candidates, each with a ClosingData whose posture solves
+// take the plain path.
+TEST(ClosingPhases, PostureSolvesFastPathMatchesThePlainPath) {
+  const model::HandModel sdm = model::load_design(EIGENHAND_DATA_DIR "/designs/sdm4f");
+  const model::HandModel grip = model::load_design(EIGENHAND_DATA_DIR "/designs/gripper2f/gripper2f.yaml");
+  FreeEquilibriumWork fast, plain;
+  plain.plain = true;
+  int solved = 0, diagonal = 0;
+  for (const model::HandModel* m : {&sdm, &grip}) {
+    const model::ResolvedActuation act = model::resolve_actuation(*m, m->parameter_values());
+    for (int round = 0; round < 4; ++round)
+      for (const double s : {0.0, 0.05, 0.3, 0.7, 1.0}) {
+        std::vector<char> fixed(static_cast<std::size_t>(m->dofs()), 0);
+        if (round > 1) fixed[static_cast<std::size_t>(round % m->dofs())] = 1;
+        Eigen::VectorXd start = act.rest;
+        if (round % 2) start += Eigen::VectorXd::Constant(m->dofs(), 0.3);
+        Eigen::VectorXd q_fast = start, q_plain = start;
+        std::vector<int> lim_fast, lim_plain;
+        const bool ok_fast = free_equilibrium(*m, act, s, fixed, q_fast, 50, &lim_fast, fast);
+        const bool ok_plain = free_equilibrium(*m, act, s, fixed, q_plain, 50, &lim_plain, plain);
+        EXPECT_EQ(ok_fast, ok_plain);
+        EXPECT_EQ(q_fast, q_plain) << m->name << " s " << s << " round " << round;
+        EXPECT_EQ(lim_fast, lim_plain);
+        EXPECT_FALSE(plain.diagonal);
+        solved += ok_fast;
+        diagonal += fast.diagonal;
+      }
+  }
+  EXPECT_GE(solved, 30);
+  EXPECT_GT(diagonal, 10);  // sdm4f's tendon runs over pulleys: the fast path ran
+
+  MugCandidates c;
+  c.settings.count = 12;
+  c.settings.closing.trace = true;
+  const ClosingModel model(c.m, c.values, c.hand, c.settings.closing);
+  const HandAxes axes = infer_hand_axes(c.m, c.values, c.hand, c.settings);
+  int closed = 0, stable = 0;
+  for (const char* object : {"mug", "glass"}) {
+    const geometry::CollisionMesh mesh{
+        geometry::load_mesh(std::string(EIGENHAND_DATA_DIR "/pools/objects/") + object + ".obj")};
+    ClosingData fast_data, plain_data;
+    plain_data.newton.plain = true;
+    for (const CandidatePose& start : candidate_poses(mesh.mesh(), axes, c.settings)) {
+      const Approach a = approach_candidate(c.m, c.values, c.hand, mesh, axes, start, c.settings);
+      if (a.miss) continue;
+      SCOPED_TRACE(std::string(object) + " " + std::to_string(start.index));
+      const ClosingObject ob{mesh, a.object_pose, a.object_origin};
+      const ClosingResult x = simulate_closing(model, ob, fast_data);
+      const ClosingResult y = simulate_closing(model, ob, plain_data);
+      expect_same_closing(x, y);
+      ++closed;
+      stable += x.status == ClosingStatus::stable;
+    }
+  }
+  EXPECT_GE(closed, 20);
+  EXPECT_GT(stable, 0);
+  EXPECT_LT(stable, closed);
 }
 
 TEST(ClosingPhases, AnInvalidModelSaysWhyAndRunsNothing) {
