@@ -8,11 +8,6 @@
 namespace eigenhand::geometry {
 namespace {
 
-// Squared distance from p to the box [lo, hi] (0 inside).
-double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
-}
-
 // Distance from p to the nearest of triangles `tris` (vertices `v`, all in one
 // frame); `nearest` gets the point. Brute force: the sets here are the few
 // triangles near a contact.

@@ -37,6 +37,12 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
                                            const Proximity& seed, const Eigen::Vector3d& normal,
                                            const PatchSettings& s);
 
+// Squared distance from p to the axis-aligned box [lo, hi] (0 inside);
+// branch-free, inline: the hot loop of the mesh queries' tree descents.
+inline double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
+}
+
 // The point of triangle abc nearest to p.
 Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                           const Eigen::Vector3d& c);

@@ -14,10 +14,6 @@ namespace {
 
 constexpr int kLeafSize = 4;
 
-double box_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();  // branch-free: the hot loop of nearest()
-}
-
 // Squared distance from p to the box's centre: the tie-break between children
 // whose boxes both hold p.
 double centre_distance2(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
