@@ -97,7 +97,7 @@ def anneal(b, tree, tmp):
     values = []
     for line in text.splitlines():
         cells = line.split()
-        if len(cells) == 7 and re.match(r"^[a-z][\w-]*$", cells[0]) and cells[-1].endswith("%"):
+        if len(cells) in (7, 8) and re.match(r"^[a-z][\w-]*$", cells[0]) and cells[-1].endswith("%"):
             values.append(float(cells[4]))
     if not values:
         sys.exit(f"speed_table: no annealing rows in:\n{text[-2000:]}")
