@@ -1,23 +1,61 @@
 include(GoogleTest)
 
-# eigenhand_test(NAME SOURCE... LIBS lib...)
+# A test program is its code, a static archive of its files linked whole (so
+# that every test registers), and what the tree itself compiles into it:
+# support/build_tree.cpp, the tree's eigenhand binary and whether the code
+# under test is sanitized. The sanitized tree (tools/ci/sanitize.sh) does not
+# instrument the test programs' own code, only the library and the CLI they
+# test, so it can link the archives a plain tree of the same sources built
+# (EIGENHAND_TEST_CODE_FROM) instead of compiling that code a second time.
+set(EIGENHAND_TEST_CODE_FROM "" CACHE PATH
+  "A build tree of these sources, with the same compiler, whose test programs' code archives this tree's test programs link")
+if(EIGENHAND_TEST_CODE_FROM AND NOT EXISTS "${EIGENHAND_TEST_CODE_FROM}/CMakeCache.txt")
+  message(FATAL_ERROR "EIGENHAND_TEST_CODE_FROM=${EIGENHAND_TEST_CODE_FROM}: not a configured build tree (no CMakeCache.txt)")
+endif()
+if(EIGENHAND_FUZZ)
+  set(EIGENHAND_SANITIZED_TREE 1)
+else()
+  set(EIGENHAND_SANITIZED_TREE 0)
+endif()
+# Every test program's code archive, for building them alone in a plain tree.
+add_custom_target(eigenhand_test_code)
+
+# eigenhand_test(NAME SOURCE... LIBS lib... [INCLUDES dir...] [OWN_CODE])
+# OWN_CODE: always compiled by this tree (its code depends on this tree's options).
 function(eigenhand_test name)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  cmake_parse_arguments(T "OWN_CODE" "" "LIBS;INCLUDES" ${ARGN})
+  set(code ${name}_code)
+  if(EIGENHAND_TEST_CODE_FROM AND NOT T_OWN_CODE)
+    add_library(${code} STATIC IMPORTED)
+    set_target_properties(${code} PROPERTIES IMPORTED_LOCATION "${EIGENHAND_TEST_CODE_FROM}/tests/lib${code}.a")
+  else()
+    add_library(${code} STATIC ${T_UNPARSED_ARGUMENTS})
+    set_target_properties(${code} PROPERTIES ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    target_link_libraries(${code} PRIVATE ${T_LIBS} GTest::gtest)
+    target_include_directories(${code} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${T_INCLUDES})
+    target_compile_definitions(${code} PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
+    if(EIGENHAND_UNITY_BUILD)
+      set_target_properties(${code} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    endif()
+    if(EIGENHAND_FUZZ)
+      # The sanitized tree: the code under test (the library and the CLI)
+      # carries ASan + UBSan, the test programs' own code does not (it links
+      # the runtimes): it compiled 37% faster so, measured on three test
+      # programs (tools/ci/README.md).
+      target_compile_options(${code} PRIVATE -fno-sanitize=all)
+    endif()
+    add_dependencies(eigenhand_test_code ${code})
+  endif()
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/support/build_tree.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE EIGENHAND_BINARY_PATH="$<TARGET_FILE:eigenhand>"
+    EIGENHAND_SANITIZED_TREE=${EIGENHAND_SANITIZED_TREE})
+  if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.24)
+    target_link_libraries(${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${code}>")
+  else()
+    target_link_libraries(${name} PRIVATE -Wl,--whole-archive ${code} -Wl,--no-whole-archive)
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE EIGENHAND_DATA_DIR="${EIGENHAND_DATA_DIR}")
-  if(EIGENHAND_UNITY_BUILD)
-    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  endif()
-  if(EIGENHAND_FUZZ)
-    # The sanitized tree (tools/ci/sanitize.sh): the code under test (the
-    # library and the CLI) carries ASan + UBSan, the test programs' own code
-    # does not (it links the runtimes): it compiled 37% faster so, measured on
-    # three test programs (tools/ci/README.md).
-    target_compile_options(${name} PRIVATE -fno-sanitize=all)
-    target_compile_definitions(${name} PRIVATE EIGENHAND_TEST_UNDER_ASAN=1)
-  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -47,56 +85,48 @@ eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_
 # Scenes and pictures of grasps, and optimize's per-grasp plot (lib/render).
 eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp render/test_render_run.cpp render/test_per_grasp_plot.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
 eigenhand_test(test_render_cli render/test_render_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
-target_compile_definitions(test_render_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_render_cli eigenhand)
 # The built-in SVG rasterizer (lib/render/svg_raster) against hand-computed pixels and against rsvg-convert,
 # on hand-made documents and on the main job's per_grasp.svg (decoded with libpng).
 find_package(PNG REQUIRED)
 eigenhand_test(test_svg_raster render/test_svg_raster.cpp LIBS eigenhand_render PNG::PNG)
-target_compile_definitions(test_svg_raster PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_svg_raster eigenhand)
 # The viewer page's writer, its scene check and the scene of a closing (lib/render/view_page, scene_check,
 # closing_scene).
 eigenhand_test(test_view_page view/test_view_page.cpp view/test_closing_scene.cpp LIBS eigenhand_render eigenhand_analysis nlohmann_json::nlohmann_json)
 eigenhand_test(test_view_cli view/test_view_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
-target_compile_definitions(test_view_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_view_cli eigenhand)
 eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 # Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists; temporaries flushed together.
 eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp io/test_atomic_file.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_cli eigenhand)
 eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp design/test_ipm_matches_ipopt.cpp LIBS eigenhand_design)
 # Joint-limit stops: the pool key, the per-grasp and design QPs on a hand-derived pinch, and the
 # closing's final verdicts against the analysis of the pools written from them.
 eigenhand_test(test_stops analysis/test_stops.cpp pool/test_pool_stops.cpp sim/test_closing_pool_agreement.cpp
   LIBS eigenhand_sim eigenhand_design)
-target_compile_definitions(test_stops PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_stops eigenhand)
 eigenhand_test(test_optimize_cli cli/test_optimize_cli.cpp LIBS eigenhand_io nlohmann_json::nlohmann_json)
-target_compile_definitions(test_optimize_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_optimize_cli eigenhand)
 # package:// through --package-path and ROS_PACKAGE_PATH, --mesh-units, a spec's relative paths from three folders.
 eigenhand_test(test_user_hands_cli cli/test_user_hands_cli.cpp LIBS eigenhand_io)
-target_compile_definitions(test_user_hands_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_user_hands_cli eigenhand)
 eigenhand_test(test_contact_cli cli/test_contact_cli.cpp LIBS eigenhand_pool)
-target_compile_definitions(test_contact_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_contact_cli eigenhand)
 eigenhand_test(test_pool pool/test_planar_builder.cpp pool/test_pool_io.cpp pool/test_pool_limits.cpp pool/test_planar_hands.cpp
   pool/test_contact_geometry_check.cpp LIBS eigenhand_analysis eigenhand_quality)
-target_compile_definitions(test_pool PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_pool eigenhand)
 eigenhand_test(test_quality quality/test_gws.cpp quality/test_quality_cli.cpp LIBS eigenhand_quality eigenhand_testdata)
-target_compile_definitions(test_quality PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_quality eigenhand)
-# Geometry: mesh loading, curvature (both methods when CGAL is built), mesh-fitted pool contacts.
+# Geometry: mesh loading, curvature (both methods when CGAL is built), mesh-fitted pool contacts. Its own code in
+# every tree: whether it tests CGAL's fit depends on the tree.
 eigenhand_test(test_geometry geometry/test_curvature.cpp geometry/test_mesh_io.cpp geometry/test_mesh_pool.cpp geometry/test_obj_reader.cpp
   geometry/test_ply_reader.cpp geometry/test_mesh_closure.cpp geometry/test_nearest_point_tree.cpp contact/test_mesh_soft_contacts.cpp
-  LIBS eigenhand_geometry eigenhand_pool)
+  LIBS eigenhand_geometry eigenhand_pool OWN_CODE)
 if(TARGET eigenhand_curvature_cgal)
   target_link_libraries(test_geometry PRIVATE eigenhand_curvature_cgal)
-  target_compile_definitions(test_geometry PRIVATE EIGENHAND_HAVE_CGAL=1)
+  target_link_libraries(test_geometry_code PRIVATE eigenhand_curvature_cgal)
+  target_compile_definitions(test_geometry_code PRIVATE EIGENHAND_HAVE_CGAL=1)
 endif()
 # Test-object meshes (pools/objects, tools/objects/make_objects.py): closed, oriented, documented sizes; regenerated byte-identically.
 eigenhand_test(test_object_meshes geometry/test_object_meshes.cpp LIBS eigenhand_geometry eigenhand_pool)
@@ -137,41 +167,33 @@ eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
 eigenhand_test(test_pipelines sim/test_sim_pipelines.cpp sim/test_candidate_ranking.cpp sweep/test_sweep_pipeline.cpp pool/test_planar_pool_pipeline.cpp
   planner/test_plan_pipeline.cpp validate/test_single_validation.cpp
   LIBS eigenhand_sim eigenhand_sweep eigenhand_planner eigenhand_validate nlohmann_json::nlohmann_json)
-target_compile_definitions(test_pipelines PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_pipelines eigenhand)
 eigenhand_test(test_sweep_cli cli/test_sweep_cli.cpp LIBS eigenhand_io)
-target_compile_definitions(test_sweep_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_sweep_cli eigenhand)
 # Hardening: byte-identical outputs over runs and threads; SIGKILL never leaves a partial output.
 eigenhand_test(test_hardening_cli cli/test_determinism.cpp cli/test_crash_safety.cpp LIBS eigenhand_io)
-target_compile_definitions(test_hardening_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_hardening_cli eigenhand)
 # --version and --progress, shared by every command.
 eigenhand_test(test_cli_basics cli/test_cli_basics.cpp LIBS eigenhand_io)
-target_compile_definitions(test_cli_basics PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_cli_basics eigenhand)
 # The output policy: inputs never overwritten, user files never deleted, symlinks written through, signals clean up.
 eigenhand_test(test_output_policy cli/test_output_policy.cpp LIBS eigenhand_io)
-target_compile_definitions(test_output_policy PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_output_policy eigenhand)
 # Inputs the fuzz targets (tests/fuzz, tools/ci/fuzz.sh) found, now input errors.
-eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/test_tinyxml_padding.cpp LIBS eigenhand_pool eigenhand_geometry eigenhand_sweep eigenhand_planner ${TINYXML_LIBRARY})
-target_include_directories(test_fuzz_regressions PRIVATE ${TINYXML_INCLUDE_DIR})
+eigenhand_test(test_fuzz_regressions fuzz/test_fuzz_regressions.cpp fuzz/test_tinyxml_padding.cpp LIBS eigenhand_pool eigenhand_geometry eigenhand_sweep eigenhand_planner ${TINYXML_LIBRARY}
+  INCLUDES ${TINYXML_INCLUDE_DIR})
 # Eigengrasp planning: subspaces, PCA fit, annealing (A.1)-(A.3), contact energy (4.5)-(4.6) and its bound.
 eigenhand_test(test_planner planner/test_eigengrasps.cpp planner/test_posture_pca.cpp planner/test_annealing.cpp
   planner/test_contact_energy.cpp planner/test_potential_quality.cpp planner/test_grasp_planner.cpp
   planner/test_interactive_planner.cpp planner/test_oriented_box.cpp planner/test_energy_bound.cpp LIBS eigenhand_planner)
 eigenhand_test(test_planner_cli planner/test_planner_cli.cpp LIBS eigenhand_planner)
-target_compile_definitions(test_planner_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_planner_cli eigenhand)
 # Dynamic validation in MuJoCo: MJCF export, rest postures and tendon torques against the model, rollouts.
 eigenhand_test(test_validate validate/test_mjcf_export.cpp validate/test_mujoco_rollout.cpp validate/test_validation_table.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)
 eigenhand_test(test_validate_cli validate/test_validate_cli.cpp LIBS eigenhand_validate nlohmann_json::nlohmann_json)
-target_compile_definitions(test_validate_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_validate_cli eigenhand)
 # Numerical robustness: every degenerate input a clear error or a reported status.
 eigenhand_test(test_robustness robustness/test_degenerate_inputs.cpp LIBS eigenhand_sim eigenhand_design)
-target_compile_definitions(test_robustness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_robustness eigenhand)
 # The documentation (docs/writing-docs.md): README.md and docs/*.md, their links and repository paths, and every
 # block marked runnable, run against the built CLI in a copy of the repository. The sanitized tree checks the links
@@ -197,19 +219,15 @@ add_test(NAME tracked_words COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_
 eigenhand_test(test_parallel_for parallel/test_parallel_for.cpp LIBS eigenhand_parallel)
 # Numeric command-line options: finite and within their stated physical ranges.
 eigenhand_test(test_numeric_options robustness/test_numeric_options.cpp)
-target_compile_definitions(test_numeric_options PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_numeric_options eigenhand)
 # Spec values outside the design's ranges or outside physics: refused at load with the line.
 eigenhand_test(test_spec_ranges robustness/test_spec_ranges.cpp)
-target_compile_definitions(test_spec_ranges PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_spec_ranges eigenhand)
 # Extreme but finite values: the limit's answer or a refusal with the range, never a NaN verdict.
 eigenhand_test(test_extreme_values robustness/test_extreme_values.cpp LIBS eigenhand_analysis)
-target_compile_definitions(test_extreme_values PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_extreme_values eigenhand)
 # Input files that do not describe what they claim: open or inside-out meshes, URDFs that are not one tree.
 eigenhand_test(test_input_files_cli robustness/test_input_files_cli.cpp)
-target_compile_definitions(test_input_files_cli PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_input_files_cli eigenhand)
 # The Python module (python/, docs/python.md): tests/python with pytest, against the built CLI, in
 # Debian's interpreter (Python3_EXECUTABLE). Never in the sanitized tree (the module is not built there:
@@ -230,7 +248,6 @@ set_tests_properties(viewer_browser PROPERTIES TIMEOUT 180 COST 50 SKIP_RETURN_C
 # symmetry, definiteness and frame invariance on the shipped pools.
 eigenhand_test(test_stiffness stiffness/test_pinch_stiffness.cpp stiffness/test_stiffness_nonlinear.cpp
   stiffness/test_stiffness_properties.cpp stiffness/test_stiffness_cli.cpp LIBS eigenhand_stiffness nlohmann_json::nlohmann_json)
-target_compile_definitions(test_stiffness PRIVATE EIGENHAND_BINARY="$<TARGET_FILE:eigenhand>")
 add_dependencies(test_stiffness eigenhand)
 # K against the object's displacement in MuJoCo under a small force (the export and MuJoCo 2.2 of lib/validate).
 eigenhand_test(test_stiffness_mujoco stiffness/test_stiffness_mujoco.cpp LIBS eigenhand_stiffness eigenhand_validate)

@@ -33,6 +33,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/build_tree.hpp"
 #include "tests/support/temp_files.hpp"
 #include "tests/support/test_scale.hpp"
 
@@ -63,10 +64,10 @@ pid_t spawn(const std::string& args) {
       dup2(fileno(null), 2);
     }
     std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(EIGENHAND_BINARY));
+    argv.push_back(const_cast<char*>(eigenhand::test::eigenhand_binary()));
     for (const auto& w : words) argv.push_back(const_cast<char*>(w.c_str()));
     argv.push_back(nullptr);
-    execv(EIGENHAND_BINARY, argv.data());
+    execv(eigenhand::test::eigenhand_binary(), argv.data());
     _exit(127);
   }
   if (pid > 0) setpgid(pid, pid);  // also here, so that the kill cannot come before the child's own setpgid

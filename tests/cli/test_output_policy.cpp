@@ -212,7 +212,7 @@ TEST_F(OutputPolicy, ATerminatedRunLeavesNoStagingAndNoChild) {
     freopen("/dev/null", "w", stderr);
     setenv("PATH", path.c_str(), 1);
     const std::string out = d + "/opt";
-    execl(EIGENHAND_BINARY, EIGENHAND_BINARY, "optimize", "--pool", pool.c_str(), "-o", out.c_str(), "-q", static_cast<char*>(nullptr));
+    execl(eigenhand::test::eigenhand_binary(), eigenhand::test::eigenhand_binary(), "optimize", "--pool", pool.c_str(), "-o", out.c_str(), "-q", static_cast<char*>(nullptr));
     _exit(127);
   }
   setpgid(pid, pid);

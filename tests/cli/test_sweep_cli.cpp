@@ -17,24 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/build_tree.hpp"
 #include "tests/support/temp_files.hpp"
 
-
-// The binary under test runs under ASan in the sanitized tree, whose test
-// programs are not instrumented themselves: tests/CMakeLists.txt defines
-// EIGENHAND_TEST_UNDER_ASAN there; otherwise the compiler says.
-#ifndef EIGENHAND_TEST_UNDER_ASAN
-#if defined(__SANITIZE_ADDRESS__)
-#define EIGENHAND_TEST_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define EIGENHAND_TEST_UNDER_ASAN 1
-#endif
-#endif
-#endif
-#ifndef EIGENHAND_TEST_UNDER_ASAN
-#define EIGENHAND_TEST_UNDER_ASAN 0
-#endif
 namespace {
 namespace fs = std::filesystem;
 using eigenhand::test::read_text;
@@ -65,7 +50,7 @@ int shell(const std::string& cmd, std::string* out = nullptr) {
 }
 
 std::string sweep(const std::string& spec, const std::string& out, const std::string& extra = "") {
-  return std::string(EIGENHAND_BINARY) + " sweep " + spec + " -o " + out + " --no-plots -q " + extra;
+  return std::string(eigenhand::test::eigenhand_binary()) + " sweep " + spec + " -o " + out + " --no-plots -q " + extra;
 }
 
 class SweepCli : public ::testing::Test {
@@ -83,13 +68,12 @@ TEST_F(SweepCli, ThreadsAndMpiRanksGiveIdenticalFiles) {
   EXPECT_NE(csv.find("3,0.8,0.6,average,"), std::string::npos) << csv;
   EXPECT_EQ(read_text(dir.file("t2/sweep.csv")), csv);
   EXPECT_EQ(read_text(dir.file("t2/sweep.json")), json);
-#if EIGENHAND_TEST_UNDER_ASAN
   // The MPI module is loaded with RTLD_DEEPBIND (tools/eigenhand/mpi_session.cpp),
   // which AddressSanitizer's runtime refuses (google/sanitizers#611): the ranks
   // are compared in the plain build: the thread comparison above still ran, the
   // rank comparison is reported as skipped here.
-  GTEST_SKIP() << "MPI ranks not compared under AddressSanitizer (RTLD_DEEPBIND); the plain build compares them";
-#endif
+  if (eigenhand::test::code_under_test_sanitized())
+    GTEST_SKIP() << "MPI ranks not compared under AddressSanitizer (RTLD_DEEPBIND); the plain build compares them";
   // Two ranks (the set-up script installs Open MPI; CI runs as root).
   std::string log;
   const int code = shell("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe " +
@@ -149,7 +133,7 @@ TEST_F(SweepCli, KilledAndResumedGivesTheUninterruptedResult) {
   // were finished and saved.
   EXPECT_GT(resumed_cells, 0);
   std::string log;
-  ASSERT_EQ(shell(std::string(EIGENHAND_BINARY) + " sweep " + spec + " -o " + dir.file("run") + " --no-plots --threads 1", &log), 0) << log;
+  ASSERT_EQ(shell(std::string(eigenhand::test::eigenhand_binary()) + " sweep " + spec + " -o " + dir.file("run") + " --no-plots --threads 1", &log), 0) << log;
   EXPECT_NE(log.find(std::to_string(resumed_cells) + " resumed"), std::string::npos) << log;
   EXPECT_EQ(read_text(dir.file("run/sweep.csv")), csv);
   EXPECT_EQ(read_text(dir.file("run/sweep.json")), read_text(dir.file("ref/sweep.json")));
@@ -169,7 +153,7 @@ TEST_F(SweepCli, BadInputExitsTwoAndWritesNothing) {
 
 TEST_F(SweepCli, WritesContourPlots) {
   std::string log;
-  ASSERT_EQ(shell(std::string(EIGENHAND_BINARY) + " sweep " + spec + " -o " + dir.file("p") + " -q --threads 2", &log), 0)
+  ASSERT_EQ(shell(std::string(eigenhand::test::eigenhand_binary()) + " sweep " + spec + " -o " + dir.file("p") + " -q --threads 2", &log), 0)
       << log;
   for (const char* f : {"sweep-cylinder.svg", "sweep-mug.png", "sweep-average.svg", "sweep-average.png"})
     EXPECT_TRUE(fs::exists(dir.file(std::string("p/plots/") + f))) << f;

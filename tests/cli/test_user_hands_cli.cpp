@@ -127,7 +127,7 @@ TEST(UserHandsCli, PackageMeshesResolveThroughTheFlagAndRosPackagePath) {
   const std::string design = (dir.path() / "hand").string(), ws = (dir.path() / "ws").string();
   const std::string out = dir.file("h.xml");
   // Unresolved: exit 2, the URI, the folders searched and the fix; nothing written.
-  auto r = test::run_shell("env -u ROS_PACKAGE_PATH " + std::string(EIGENHAND_BINARY) + " export mjcf --design " + design +
+  auto r = test::run_shell("env -u ROS_PACKAGE_PATH " + std::string(eigenhand::test::eigenhand_binary()) + " export mjcf --design " + design +
                            " -o " + out + " 2>&1");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("hand.urdf: link 'finger' <collision>: mesh 'package://hand_meshes/finger.obj': package "
@@ -136,13 +136,13 @@ TEST(UserHandsCli, PackageMeshesResolveThroughTheFlagAndRosPackagePath) {
       << r.output;
   EXPECT_FALSE(fs::exists(out));
   // --package-path DIR (DIR holds the package folder).
-  r = test::run_shell("env -u ROS_PACKAGE_PATH " + std::string(EIGENHAND_BINARY) + " export mjcf --design " + design +
+  r = test::run_shell("env -u ROS_PACKAGE_PATH " + std::string(eigenhand::test::eigenhand_binary()) + " export mjcf --design " + design +
                       " --package-path " + ws + " -o " + out + " 2>&1");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out));
   fs::remove(out);
   // ROS_PACKAGE_PATH, colon-separated, a missing folder first.
-  r = test::run_shell("ROS_PACKAGE_PATH=" + dir.file("nowhere") + ":" + ws + " " + std::string(EIGENHAND_BINARY) +
+  r = test::run_shell("ROS_PACKAGE_PATH=" + dir.file("nowhere") + ":" + ws + " " + std::string(eigenhand::test::eigenhand_binary()) +
                       " export mjcf --design " + design + " -o " + out + " 2>&1");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out));

@@ -303,7 +303,7 @@ TEST(ShippedPool, HouseholdPoolIsUpToDateAndFormClosed) {
 }
 
 // ---------------------------------------------------------------------------
-// The command line (the real eigenhand binary, EIGENHAND_BINARY)
+// The command line (the real eigenhand binary of this tree)
 
 namespace {
 

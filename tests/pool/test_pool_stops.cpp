@@ -8,6 +8,7 @@
 #include "lib/io/input_error.hpp"
 #include "lib/pool/pool_writer.hpp"
 #include "lib/pool/transpose.hpp"
+#include "tests/support/build_tree.hpp"
 #include "tests/support/stop_pinch.hpp"
 #include "tests/support/temp_files.hpp"
 
@@ -112,7 +113,7 @@ TEST(PoolStops, AnalyzeReportsTheLoadersWarningOnStderrAndInItsJson) {
   test::TempDir dir;
   const std::string pool = dir.write(
       "p.yaml", test::replace_once(test::stop_pinch_pool(""), "left_1: 0.0,", "left_1: 1.3,"));
-  const std::string cmd = std::string(EIGENHAND_BINARY) + " analyze --design " + test::data("designs/gripper2f") + " --pool " +
+  const std::string cmd = std::string(eigenhand::test::eigenhand_binary()) + " analyze --design " + test::data("designs/gripper2f") + " --pool " +
                           pool + " --json " + dir.file("a.json") + " -q 2> " + dir.file("err.txt");
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const std::string err = test::read_text(dir.file("err.txt"));

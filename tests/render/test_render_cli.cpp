@@ -137,7 +137,7 @@ TEST(RenderCli, ClosingFramesFromSimulate) {
 // with it), and says so for a contact sheet (its clip paths need rsvg-convert), writing the SVG only.
 TEST(RenderCli, PngWithoutRsvgConvertDrawsPicturesAndSaysSoForSheets) {
   test::TempDir dir;
-  const std::string bin = "PATH=" + dir.path().string() + " " + std::string(EIGENHAND_BINARY);
+  const std::string bin = "PATH=" + dir.path().string() + " " + std::string(eigenhand::test::eigenhand_binary());
   const auto r = test::run_shell(bin + " render --design " + test::data("designs/gripper2f") + " --rest --png -o " + dir.file("hand.svg") + " 2>&1");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(r.output, "");

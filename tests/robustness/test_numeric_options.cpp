@@ -125,14 +125,10 @@ TEST(NumericOptions, NonFiniteValuesExitTwoNamingTheOption) {
   };
   std::vector<Probe> probes;
   const std::vector<std::string> bad = {"inf", "1e309", "-1e309", "nan"};
-#if EIGENHAND_TEST_UNDER_ASAN
   // The sanitized binary starts ten times slower and the refusal comes
-  // before any computation: each option gets two of the four values, in
-  // turn, so that every value still meets every kind of option.
-  const std::size_t per_option = 2;
-#else
-  const std::size_t per_option = bad.size();
-#endif
+  // before any computation: there each option gets two of the four values,
+  // in turn, so that every value still meets every kind of option.
+  const std::size_t per_option = eigenhand::test::code_under_test_sanitized() ? 2 : bad.size();
   const std::vector<NumericOption>& options = numeric_options_of_every_command();
   for (std::size_t i = 0; i < options.size(); ++i)
     for (std::size_t k = 0; k < per_option; ++k) probes.push_back({options[i], bad[(i * per_option + k) % bad.size()], {}});

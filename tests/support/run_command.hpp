@@ -1,4 +1,4 @@
-// Runs the real eigenhand binary (EIGENHAND_BINARY) with arguments and
+// Runs the real eigenhand binary (this tree's, tests/support/build_tree.hpp) with arguments and
 // captures its exit code and combined output.
 #pragma once
 
@@ -7,6 +7,8 @@
 #include <array>
 #include <cstdio>
 #include <string>
+
+#include "tests/support/build_tree.hpp"
 
 namespace eigenhand::test {
 
@@ -27,11 +29,11 @@ inline CommandRun run_shell(const std::string& cmd) {
   return r;
 }
 
-inline CommandRun run(const std::string& args) { return run_shell(std::string(EIGENHAND_BINARY) + " " + args + " 2>&1"); }
+inline CommandRun run(const std::string& args) { return run_shell(std::string(eigenhand_binary()) + " " + args + " 2>&1"); }
 
 // The same with the working folder `cwd`.
 inline CommandRun run_in(const std::string& cwd, const std::string& args) {
-  return run_shell("cd '" + cwd + "' && " + std::string(EIGENHAND_BINARY) + " " + args + " 2>&1");
+  return run_shell("cd '" + cwd + "' && " + std::string(eigenhand_binary()) + " " + args + " 2>&1");
 }
 
 }  // namespace eigenhand::test

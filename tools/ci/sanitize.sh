@@ -11,6 +11,11 @@
 # Every test runs, the heaviest on smaller inputs: EIGENHAND_TEST_SCALE
 # (default here 0.25; tests/support/test_scale.hpp) shrinks their pools,
 # kill counts and sweeps, never the checks.
+# The test programs' own code is not instrumented here: it is taken from the
+# plain tree PLAIN_TREE (default build, the README's Release tree) when that
+# tree was configured from these sources with clang++-14; its test code is
+# brought up to date first (target eigenhand_test_code, nothing to do after
+# the README's build). PLAIN_TREE=none compiles it in this tree instead.
 # Environment: JOBS (default 2), CTEST_JOBS (default JOBS; 3 on 2 cores was
 # slower: 249 s against 200 s), NICE (default 0), CTEST_ARGS (extra
 # ctest args), EIGENHAND_TEST_SCALE. Timing: tools/ci/README.md.
@@ -23,7 +28,15 @@ nice_level=${NICE:-0}
 # shellcheck source=tools/ci/sanitized_tree.sh
 . tools/ci/sanitized_tree.sh
 start=$(date +%s)
-configure_sanitized_tree "$dir"
+code_from=$(test_code_tree "${PLAIN_TREE:-build}")
+[ "${PLAIN_TREE:-}" = none ] && code_from=none
+if [ "$code_from" != none ]; then
+  echo "sanitize: the test programs' code from $code_from"
+  nice -n "$nice_level" cmake --build "$code_from" -j"$jobs" --target eigenhand_test_code
+else
+  echo "sanitize: the test programs' code compiled in $dir (no plain clang++-14 tree of these sources at ${PLAIN_TREE:-build})"
+fi
+configure_sanitized_tree "$dir" "$code_from"
 nice -n "$nice_level" cmake --build "$dir" -j"$jobs"
 built=$(date +%s)
 export_sanitizer_options "$src"
