@@ -4,6 +4,7 @@ add_library(eigenhand_solvers
   presolve.cpp
   active_set_lsq.cpp
   householder_kernels.cpp
+  passive_qr_update.cpp
   ipopt_qp.cpp
   block_qp.cpp
   block_qp_ipopt.cpp

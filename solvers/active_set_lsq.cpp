@@ -1,6 +1,7 @@
 #include "solvers/active_set_lsq.hpp"
 
 #include "solvers/householder_kernels.hpp"
+#include "solvers/passive_qr_update.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -82,7 +83,8 @@ struct Workspace {
         vm(doubles.take(sz(rows))), vm2(doubles.take(sz(rows))), vp(doubles.take(sz(p))), vp2(doubles.take(sz(p))),
         lsq(doubles.take(lsq_count(sz(rows), sz(n)))), At(doubles.take(sz(rows * n))), Et(doubles.take(sz(p * n))),
         etl(doubles.take(sz(n))), perm(ints.take(sz(std::max(n, p)))), iperm(ints.take(sz(n))),
-        passive(flags.take(sz(n))), rejected(flags.take(sz(n))), r(rows), g(n), mu(n), lambda(p), step_lambda(p) {
+        passive(flags.take(sz(n))), rejected(flags.take(sz(n))), r(rows), g(n), mu(n), lambda(p), step_lambda(p),
+        updated(static_cast<int>(p), static_cast<int>(rows), static_cast<int>(n)) {
     free_set.reserve(sz(n));
     assert(doubles.exhausted() && ints.exhausted() && flags.exhausted());
   }
@@ -108,6 +110,10 @@ struct Workspace {
   Buf<char> passive, rejected;
   std::vector<int> free_set;
   VectorXd r, g, mu, lambda, step_lambda;
+  // Phase 2's factorization of E_F', updated from step to step; whether the
+  // last step came from it (otherwise from a new pivoted QR).
+  PassiveQr updated;
+  bool step_updated = false;
 };
 
 // The passive columns of A (m x k) into ws.AF.
@@ -165,6 +171,8 @@ hh::PivotedQr subproblem_step(const MatrixXd& A, const VectorXd& f, const Matrix
   gather_a(A, F, ws);
   const double* y = ws.yF.data();
   double* step = ws.step.data();
+  ws.step_updated = p > 0 && ws.updated.sync(E, A, F) && ws.updated.step(A, f, E, b, y, step);
+  if (ws.step_updated) return {};
   if (p == 0) {
     double* rhs = ws.vm.data();
     passive_residual(ws, m, k, y, f, rhs);
@@ -233,6 +241,10 @@ void step_multipliers(const VectorXd& f, int m, int p, int k, const hh::PivotedQ
     double t = 0.0;
     for (int row = 0; row < m; ++row) t += a[row] * res[row];
     gz[i] = 2.0 * t;
+  }
+  if (ws.step_updated) {
+    ws.updated.multipliers(gz, lambda);
+    return;
   }
   hh::apply_qt(qr, gz, 1, k);
   back_substitute(qr, r, gz, ws.vp2.data());
@@ -418,6 +430,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   const Buf<char>& passive = ws.passive;
   const Buf<char>& rejected = ws.rejected;
   ws.free_set.clear();
+  ws.updated.reset();
   for (Eigen::Index j = 0; j < n; ++j) {
     passive[sz(j)] = y[j] > 0 ? 1 : 0;
     rejected[sz(j)] = 0;
