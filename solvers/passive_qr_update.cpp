@@ -68,7 +68,7 @@ void PassiveQr::insert(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int c
   const int pos = static_cast<int>(std::lower_bound(rows_.begin(), rows_.end(), column) - rows_.begin());
   // Q gains a zero row at pos and the unit column e_pos; A_F Q the column A_j.
   for (int c = 0; c < k; ++c) {
-    for (int i = k; i > pos; --i) q(i, c) = q(i - 1, c);
+    std::copy_backward(&q(pos, c), &q(k, c), &q(k + 1, c));
     q(pos, c) = 0.0;
   }
   for (int i = 0; i <= k; ++i) q(i, k) = 0.0;
@@ -125,10 +125,10 @@ void PassiveQr::remove(int pos) {
   // Drop Q's row pos and first column, A_F Q's first column and R's first
   // row: what remains factors E_F' without that row.
   for (int c = 0; c + 1 < k; ++c) {
-    for (int i = 0, o = 0; i < k; ++i)
-      if (i != pos) q(o++, c) = q(i, c + 1);
-    for (int i = 0; i < am; ++i) aq(i, c) = aq(i, c + 1);
+    std::copy(&q(0, c + 1), &q(pos, c + 1), &q(0, c));
+    std::copy(&q(pos + 1, c + 1), &q(k, c + 1), &q(pos, c));
   }
+  std::copy(&aq(0, 1), &aq(0, k), &aq(0, 0));
   for (int i = 0; i < rrows; ++i)
     for (int l = 0; l < p_; ++l) r(i, l) = r(i + 1, l);
   rows_.erase(rows_.begin() + pos);
@@ -141,43 +141,55 @@ bool PassiveQr::sync(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, const s
     reset();
     return false;
   }
-  int changes = 0;
-  for (std::size_t i = 0, j = 0; i < rows_.size() || j < F.size();) {
-    if (j == F.size() || (i < rows_.size() && rows_[i] < F[j])) ++i, ++changes;
-    else if (i == rows_.size() || F[j] < rows_[i]) ++j, ++changes;
-    else ++i, ++j;
+  // One merge of the two increasing lists: the positions to delete, the
+  // columns to add (up to kMaxChanges of both).
+  int drop[kMaxChanges], add[kMaxChanges];
+  int drops = 0, adds = 0;
+  bool many = rows_.empty();
+  for (std::size_t i = 0, j = 0; !many && (i < rows_.size() || j < F.size());) {
+    if (j == F.size() || (i < rows_.size() && rows_[i] < F[j])) {
+      many = drops + adds == kMaxChanges;
+      if (!many) drop[drops++] = static_cast<int>(i);
+      ++i;
+    } else if (i == rows_.size() || F[j] < rows_[i]) {
+      many = drops + adds == kMaxChanges;
+      if (!many) add[adds++] = F[j];
+      ++j;
+    } else {
+      ++i, ++j;
+    }
   }
-  if (changes == 0) return true;
-  if (rows_.empty() || changes > kMaxChanges || updates_ + changes > kMaxUpdates) {
+  if (many || updates_ + drops + adds > kMaxUpdates) {
     reset();
     for (const int j : F) insert(E, A, j);
     updates_ = 0;
     return true;
   }
-  for (int i = size() - 1; i >= 0; --i)
-    if (!std::binary_search(F.begin(), F.end(), rows_[at(i)])) remove(i);
-  for (const int j : F)
-    if (!std::binary_search(rows_.begin(), rows_.end(), j)) insert(E, A, j);
+  for (int i = drops - 1; i >= 0; --i) remove(drop[i]);
+  for (int i = 0; i < adds; ++i) insert(E, A, add[i]);
   return true;
 }
 
-// Whether the upper triangle t (size x size, column stride ld) is clearly of
-// full rank: 1 / ||T^-1||_F (at most the smallest singular value, within
-// sqrt(size) of it) above kRankMargin * eps * scale.
+// Whether the upper triangle T (size x size, column stride ld) is clearly of
+// full rank: a lower bound of its smallest singular value above
+// kRankMargin * eps * scale. The bound: sigma_min >= 1 / (sqrt(size)
+// ||T^-1||_inf), and ||T^-1||_inf <= ||M^-1||_inf = max(M^-1 1) for the
+// comparison matrix M (|T_ii| on the diagonal, -|T_ij| above it), whose
+// inverse is nonnegative (Higham, Accuracy and Stability of Numerical
+// Algorithms, 2nd ed., 8.3): one triangular solve.
 bool PassiveQr::full_rank_clear(const double* t, int ld, int size, double scale) {
-  double sum = 0.0;
   double* x = work_.data();  // the first of work_'s vectors
-  for (int c = 0; c < size; ++c) {
-    if (t[c + c * ld] == 0.0) return false;
-    for (int i = c; i >= 0; --i) {
-      double v = i == c ? 1.0 : 0.0;
-      for (int j = i + 1; j <= c; ++j) v -= t[i + j * ld] * x[j];
-      x[i] = v / t[i + i * ld];
-      sum += x[i] * x[i];
-    }
+  double largest = 0.0;
+  for (int i = size - 1; i >= 0; --i) {
+    const double d = std::abs(t[i + i * ld]);
+    if (d == 0.0) return false;
+    double v = 1.0;
+    for (int j = i + 1; j < size; ++j) v += std::abs(t[i + j * ld]) * x[j];
+    x[i] = v / d;
+    largest = std::max(largest, x[i]);
   }
-  if (!std::isfinite(sum)) return false;
-  return 1.0 / std::sqrt(sum) > kRankMargin * std::numeric_limits<double>::epsilon() * scale;
+  if (!std::isfinite(largest)) return false;
+  return 1.0 > largest * std::sqrt(static_cast<double>(size)) * kRankMargin * std::numeric_limits<double>::epsilon() * scale;
 }
 
 bool PassiveQr::step(const Eigen::MatrixXd& A, const Eigen::VectorXd& f, const Eigen::MatrixXd& E,
@@ -193,10 +205,10 @@ bool PassiveQr::step(const Eigen::MatrixXd& A, const Eigen::VectorXd& f, const E
   double* rhs = cv + span_;            // b - E_F y (p entries), then z (nk)
   double* target = rhs + span_;        // m entries
   double* nblock = target + span_;
-  for (int c = 0; c < p; ++c) {
-    double t = b[c];
-    for (int i = 0; i < k; ++i) t -= E(c, rows_[at(i)]) * y[i];
-    rhs[c] = t;
+  for (int c = 0; c < p; ++c) rhs[c] = b[c];
+  for (int i = 0; i < k; ++i) {
+    const double* e = E.data() + static_cast<std::ptrdiff_t>(rows_[at(i)]) * p;
+    for (int c = 0; c < p; ++c) rhs[c] -= e[c] * y[i];
   }
   for (int i = 0; i < p; ++i) {  // R' v = b - E_F y
     double t = rhs[i];
@@ -234,10 +246,10 @@ bool PassiveQr::step(const Eigen::MatrixXd& A, const Eigen::VectorXd& f, const E
       cv[p + i] = t / nblock[i + i * am];
     }
   }
-  for (int i = 0; i < k; ++i) {  // d = Q [v; u]
-    double t = 0.0;
-    for (int j = 0; j < k; ++j) t += q(i, j) * cv[j];
-    step[i] = t;
+  for (int i = 0; i < k; ++i) step[i] = 0.0;  // d = Q [v; u]
+  for (int j = 0; j < k; ++j) {
+    const double* col = &q(0, j);
+    for (int i = 0; i < k; ++i) step[i] += col[i] * cv[j];
   }
   return true;
 }
