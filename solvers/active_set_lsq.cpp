@@ -298,10 +298,22 @@ void rows_of(const MatrixXd& M, double* out) {
 
 // out_j = sum_i M(i, j) v_i, the sum taken in increasing i from 0.0 (as a
 // column's dot product would), over the rows of M (rows x n, row-major): the
-// columns' sums run side by side, which vectorizes.
+// columns' sums run side by side, which vectorizes, four rows per pass over
+// out (the same additions in the same order).
 void transposed_product(const double* M, Eigen::Index rows, Eigen::Index n, const double* v, double* out) {
   for (Eigen::Index j = 0; j < n; ++j) out[j] = 0.0;
-  for (Eigen::Index i = 0; i < rows; ++i) {
+  Eigen::Index i = 0;
+  for (; i + 4 <= rows; i += 4) {
+    const double *r0 = M + i * n, *r1 = r0 + n, *r2 = r1 + n, *r3 = r2 + n;
+    const double v0 = v[i], v1 = v[i + 1], v2 = v[i + 2], v3 = v[i + 3];
+    for (Eigen::Index j = 0; j < n; ++j) out[j] = (((out[j] + r0[j] * v0) + r1[j] * v1) + r2[j] * v2) + r3[j] * v3;
+  }
+  for (; i + 2 <= rows; i += 2) {
+    const double *r0 = M + i * n, *r1 = r0 + n;
+    const double v0 = v[i], v1 = v[i + 1];
+    for (Eigen::Index j = 0; j < n; ++j) out[j] = (out[j] + r0[j] * v0) + r1[j] * v1;
+  }
+  for (; i < rows; ++i) {
     const double* row = M + i * n;
     const double vi = v[i];
     for (Eigen::Index j = 0; j < n; ++j) out[j] += row[j] * vi;

@@ -24,8 +24,9 @@ endfunction()
 eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_qp.cpp solvers/test_large_closing_qp.cpp LIBS eigenhand_solvers)
 eigenhand_test(test_block_qp solvers/test_block_qp_ipm.cpp solvers/test_block_qp_sparse_kkt.cpp solvers/test_block_qp_ipm_kernels.cpp
   LIBS eigenhand_solvers)
-# The active-set solver's steps and the whole solver against a second, Eigen-based implementation.
+# The active-set solver's steps, its updated factorization and the whole solver against a second, Eigen-based implementation.
 eigenhand_test(test_active_set_reference solvers/test_active_set_reference.cpp solvers/reference_active_set_lsq.cpp
+  solvers/test_passive_qr_update.cpp
   LIBS eigenhand_analysis eigenhand_testdata)
 # The presolve of dependent equality rows and the solver front door (solvers/presolve.hpp, solvers/solve.hpp).
 eigenhand_test(test_solver_front_door solvers/test_presolve_and_solve.cpp LIBS eigenhand_solvers)
