@@ -63,7 +63,27 @@ PassiveQr::PassiveQr(int p, int m, int n)
   work_.resize(at(4 * span_ + m_ * cap_));
 }
 
+// The per-grasp sizes (6 equality rows, 6 objective rows) compiled with
+// fixed loop lengths (P, M > 0); P = M = 0 reads them at run time.
 void PassiveQr::insert(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int column) {
+  if (p_ == 6 && A.rows() == 6) insert_sized<6, 6>(E, A, column);
+  else insert_sized<0, 0>(E, A, column);
+}
+
+void PassiveQr::remove(int position) {
+  if (p_ == 6 && m_ == 6) remove_sized<6, 6>(position);
+  else remove_sized<0, 0>(position);
+}
+
+bool PassiveQr::step(const Eigen::MatrixXd& A, const Eigen::VectorXd& f, const Eigen::MatrixXd& E,
+                     const Eigen::VectorXd& b, const double* y, double* step) {
+  if (p_ == 6 && A.rows() == 6) return step_sized<6, 6>(A, f, E, b, y, step);
+  return step_sized<0, 0>(A, f, E, b, y, step);
+}
+
+template <int P, int M>
+void PassiveQr::insert_sized(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int column) {
+  const int p = P > 0 ? P : p_;  // the fixed size where there is one
   const int k = size();
   const int pos = static_cast<int>(std::lower_bound(rows_.begin(), rows_.end(), column) - rows_.begin());
   // Q gains a zero row at pos and the unit column e_pos; A_F Q the column A_j.
@@ -73,7 +93,7 @@ void PassiveQr::insert(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int c
   }
   for (int i = 0; i <= k; ++i) q(i, k) = 0.0;
   q(pos, k) = 1.0;
-  const int am = static_cast<int>(A.rows());
+  const int am = M > 0 ? M : static_cast<int>(A.rows());
   double norm2 = 0.0;
   for (int i = 0; i < am; ++i) {
     aq(i, k) = A(i, column);
@@ -82,12 +102,12 @@ void PassiveQr::insert(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int c
   anorm2_.insert(anorm2_.begin() + pos, norm2);
   // The new row of E_F' (row k of R's extension), zeroed against R's rows.
   double* w = work_.data();
-  for (int l = 0; l < p_; ++l) w[l] = E(l, column);
-  const int rrows = std::min(k, p_);
+  for (int l = 0; l < p; ++l) w[l] = E(l, column);
+  const int rrows = std::min(k, p);
   for (int j = 0; j < rrows; ++j) {
     double c, s;
     if (!givens(r(j, j), w[j], c, s)) continue;
-    for (int l = j; l < p_; ++l) {
+    for (int l = j; l < p; ++l) {
       const double t = r(j, l);
       r(j, l) = c * t + s * w[l];
       w[l] = -s * t + c * w[l];
@@ -96,19 +116,21 @@ void PassiveQr::insert(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int c
     rotate(&q(0, j), &q(0, k), k + 1, c, s);
     rotate(&aq(0, j), &aq(0, k), am, c, s);
   }
-  if (k < p_)  // fewer rows than p: the rest of the new row is R's row k
-    for (int l = 0; l < p_; ++l) r(k, l) = l < k ? 0.0 : w[l];
+  if (k < p)  // fewer rows than p: the rest of the new row is R's row k
+    for (int l = 0; l < p; ++l) r(k, l) = l < k ? 0.0 : w[l];
   rows_.insert(rows_.begin() + pos, column);
   ++updates_;
 }
 
-void PassiveQr::remove(int pos) {
+template <int P, int M>
+void PassiveQr::remove_sized(int pos) {
+  const int p = P > 0 ? P : p_;
   const int k = size();
-  const int rrows = std::min(k, p_);
-  for (int l = 0; l < p_; ++l) r(rrows, l) = 0.0;  // the row the rotations fill
+  const int rrows = std::min(k, p);
+  for (int l = 0; l < p; ++l) r(rrows, l) = 0.0;  // the row the rotations fill
   // Rotations of adjacent columns, from the last, turn row pos of Q into
   // (+-1, 0, ..., 0); R becomes upper Hessenberg.
-  const int am = m_;
+  const int am = M > 0 ? M : m_;
   for (int i = k - 2; i >= 0; --i) {
     double c, s;
     if (!givens(q(pos, i), q(pos, i + 1), c, s)) continue;
@@ -116,7 +138,7 @@ void PassiveQr::remove(int pos) {
     q(pos, i + 1) = 0.0;
     rotate(&aq(0, i), &aq(0, i + 1), am, c, s);
     if (i < rrows)
-      for (int l = i; l < p_; ++l) {
+      for (int l = i; l < p; ++l) {
         const double t = r(i, l);
         r(i, l) = c * t + s * r(i + 1, l);
         r(i + 1, l) = -s * t + c * r(i + 1, l);
@@ -130,7 +152,7 @@ void PassiveQr::remove(int pos) {
   }
   std::copy(&aq(0, 1), &aq(0, k), &aq(0, 0));
   for (int i = 0; i < rrows; ++i)
-    for (int l = 0; l < p_; ++l) r(i, l) = r(i + 1, l);
+    for (int l = 0; l < p; ++l) r(i, l) = r(i + 1, l);
   rows_.erase(rows_.begin() + pos);
   anorm2_.erase(anorm2_.begin() + pos);
   ++updates_;
@@ -192,9 +214,10 @@ bool PassiveQr::full_rank_clear(const double* t, int ld, int size, double scale)
   return 1.0 > largest * std::sqrt(static_cast<double>(size)) * kRankMargin * std::numeric_limits<double>::epsilon() * scale;
 }
 
-bool PassiveQr::step(const Eigen::MatrixXd& A, const Eigen::VectorXd& f, const Eigen::MatrixXd& E,
-                     const Eigen::VectorXd& b, const double* y, double* step) {
-  const int k = size(), p = p_, am = static_cast<int>(A.rows()), nk = k - p;
+template <int P, int M>
+bool PassiveQr::step_sized(const Eigen::MatrixXd& A, const Eigen::VectorXd& f, const Eigen::MatrixXd& E,
+                           const Eigen::VectorXd& b, const double* y, double* step) {
+  const int k = size(), p = P > 0 ? P : p_, am = M > 0 ? M : static_cast<int>(A.rows()), nk = k - p;
   if (k < p || nk > am) return false;  // E_F' or N cannot have full column rank
   double rnorm = 0.0;
   for (int j = 0; j < p; ++j)

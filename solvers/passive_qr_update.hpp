@@ -53,6 +53,13 @@ class PassiveQr {
  private:
   void insert(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int column);
   void remove(int position);
+  template <int P, int M>
+  void insert_sized(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int column);
+  template <int P, int M>
+  void remove_sized(int position);
+  template <int P, int M>
+  bool step_sized(const Eigen::MatrixXd& A, const Eigen::VectorXd& f, const Eigen::MatrixXd& E,
+                  const Eigen::VectorXd& b, const double* y, double* step);
   bool full_rank_clear(const double* t, int ld, int size, double scale);
   double& q(int i, int j) { return Q_[static_cast<std::size_t>(i + j * cap_)]; }
   double& aq(int i, int j) { return AQ_[static_cast<std::size_t>(i + j * m_)]; }
