@@ -171,6 +171,8 @@ hh::PivotedQr subproblem_step(const MatrixXd& A, const VectorXd& f, const Matrix
   gather_a(A, F, ws);
   const double* y = ws.yF.data();
   double* step = ws.step.data();
+  // Phase 2: from the updated factorization where its ranks are clear (the
+  // same step up to rounding), otherwise from a new pivoted QR below.
   ws.step_updated = p > 0 && ws.updated.sync(E, A, F) && ws.updated.step(A, f, E, b, y, step);
   if (ws.step_updated) return {};
   if (p == 0) {

@@ -24,7 +24,8 @@ std::size_t at(int i) { return static_cast<std::size_t>(i); }
 // The rotation [c s; -s c] that maps (a, b) to (h, 0); false when b = 0.
 bool givens(double a, double b, double& c, double& s) {
   if (b == 0.0) return false;
-  const double h = std::sqrt(a * a + b * b);  // entries of Q and E: far from overflow
+  double h = std::sqrt(a * a + b * b);
+  if (!(h > 0.0 && h <= std::numeric_limits<double>::max())) h = std::hypot(a, b);  // the squares under- or overflowed
   c = a / h;
   s = b / h;
   return true;
