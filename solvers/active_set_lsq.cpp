@@ -1,6 +1,7 @@
 #include "solvers/active_set_lsq.hpp"
 
 #include "solvers/householder_kernels.hpp"
+#include "solvers/passive_qr_update.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -82,7 +83,8 @@ struct Workspace {
         vm(doubles.take(sz(rows))), vm2(doubles.take(sz(rows))), vp(doubles.take(sz(p))), vp2(doubles.take(sz(p))),
         lsq(doubles.take(lsq_count(sz(rows), sz(n)))), At(doubles.take(sz(rows * n))), Et(doubles.take(sz(p * n))),
         etl(doubles.take(sz(n))), perm(ints.take(sz(std::max(n, p)))), iperm(ints.take(sz(n))),
-        passive(flags.take(sz(n))), rejected(flags.take(sz(n))), r(rows), g(n), mu(n), lambda(p), step_lambda(p) {
+        passive(flags.take(sz(n))), rejected(flags.take(sz(n))), r(rows), g(n), mu(n), lambda(p), step_lambda(p),
+        updated(static_cast<int>(p), static_cast<int>(rows), static_cast<int>(n)) {
     free_set.reserve(sz(n));
     assert(doubles.exhausted() && ints.exhausted() && flags.exhausted());
   }
@@ -108,6 +110,10 @@ struct Workspace {
   Buf<char> passive, rejected;
   std::vector<int> free_set;
   VectorXd r, g, mu, lambda, step_lambda;
+  // Phase 2's factorization of E_F', updated from step to step; whether the
+  // last step came from it (otherwise from a new pivoted QR).
+  PassiveQr updated;
+  bool step_updated = false;
 };
 
 // The passive columns of A (m x k) into ws.AF.
@@ -165,6 +171,10 @@ hh::PivotedQr subproblem_step(const MatrixXd& A, const VectorXd& f, const Matrix
   gather_a(A, F, ws);
   const double* y = ws.yF.data();
   double* step = ws.step.data();
+  // Phase 2: from the updated factorization where its ranks are clear (the
+  // same step up to rounding), otherwise from a new pivoted QR below.
+  ws.step_updated = p > 0 && ws.updated.sync(E, A, F) && ws.updated.step(A, f, E, b, y, step);
+  if (ws.step_updated) return {};
   if (p == 0) {
     double* rhs = ws.vm.data();
     passive_residual(ws, m, k, y, f, rhs);
@@ -234,6 +244,10 @@ void step_multipliers(const VectorXd& f, int m, int p, int k, const hh::PivotedQ
     for (int row = 0; row < m; ++row) t += a[row] * res[row];
     gz[i] = 2.0 * t;
   }
+  if (ws.step_updated) {
+    ws.updated.multipliers(gz, lambda);
+    return;
+  }
   hh::apply_qt(qr, gz, 1, k);
   back_substitute(qr, r, gz, ws.vp2.data());
   basic_multipliers(qr, p, ws.vp2.data(), lambda);
@@ -286,10 +300,22 @@ void rows_of(const MatrixXd& M, double* out) {
 
 // out_j = sum_i M(i, j) v_i, the sum taken in increasing i from 0.0 (as a
 // column's dot product would), over the rows of M (rows x n, row-major): the
-// columns' sums run side by side, which vectorizes.
+// columns' sums run side by side, which vectorizes, four rows per pass over
+// out (the same additions in the same order).
 void transposed_product(const double* M, Eigen::Index rows, Eigen::Index n, const double* v, double* out) {
   for (Eigen::Index j = 0; j < n; ++j) out[j] = 0.0;
-  for (Eigen::Index i = 0; i < rows; ++i) {
+  Eigen::Index i = 0;
+  for (; i + 4 <= rows; i += 4) {
+    const double *r0 = M + i * n, *r1 = r0 + n, *r2 = r1 + n, *r3 = r2 + n;
+    const double v0 = v[i], v1 = v[i + 1], v2 = v[i + 2], v3 = v[i + 3];
+    for (Eigen::Index j = 0; j < n; ++j) out[j] = (((out[j] + r0[j] * v0) + r1[j] * v1) + r2[j] * v2) + r3[j] * v3;
+  }
+  for (; i + 2 <= rows; i += 2) {
+    const double *r0 = M + i * n, *r1 = r0 + n;
+    const double v0 = v[i], v1 = v[i + 1];
+    for (Eigen::Index j = 0; j < n; ++j) out[j] = (out[j] + r0[j] * v0) + r1[j] * v1;
+  }
+  for (; i < rows; ++i) {
     const double* row = M + i * n;
     const double vi = v[i];
     for (Eigen::Index j = 0; j < n; ++j) out[j] += row[j] * vi;
@@ -418,6 +444,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   const Buf<char>& passive = ws.passive;
   const Buf<char>& rejected = ws.rejected;
   ws.free_set.clear();
+  ws.updated.reset();
   for (Eigen::Index j = 0; j < n; ++j) {
     passive[sz(j)] = y[j] > 0 ? 1 : 0;
     rejected[sz(j)] = 0;
