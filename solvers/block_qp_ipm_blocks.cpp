@@ -108,7 +108,7 @@ void Ipm::factor_block(Index j, Acc& a, Scratch& s) {
   a.s0 += q.x.dot(q.z), a.f += q.r.squaredNorm();
   a.xz_max = std::max(a.xz_max, q.x.size() ? q.x.cwiseProduct(q.z).maxCoeff() : 0.0);
   a.v1.noalias() += Bj(b, q).transpose() * q.u.tail(m);
-  gram_lower(q.G, s.dinv, s.K, s.Gt, s.v);
+  gram_lower(q.G, s.dinv, s.K, s.v);
   s.K.diagonal().tail(m).array() += 0.5;
   // Pivot floors: a residual-row pivot is a diagonal entry of a Schur complement of
   // G D^-1 G' + diag(0, I/2), so >= 1/2 exactly; an equality-row pivot below kPivot times its

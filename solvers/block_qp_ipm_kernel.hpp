@@ -26,6 +26,9 @@ namespace eigenhand::solvers::ipm_detail {
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+// G = [A; M] of a block, stored by rows: G v is then dot products and G' v sums of rows, both over
+// contiguous runs of one entry per generator.
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 constexpr Index kChunk = 16;     // blocks per partial sum (P <= 64): fixed, so sums do not depend on the thread count
 constexpr Index kMaxChunksLargeP = 32;  // P > 64: at most this many chunks (each holds a dense P x P sum)
@@ -49,14 +52,14 @@ inline double max_step(const VectorXd& v, const VectorXd& dv) {
 // rows by a few tens of columns, where the general product routines spend more on packing and
 // dispatch than on arithmetic).
 // K = G diag(d) G' (lower triangle; the strict upper one is left zero), as dot products of G's
-// rows (long: one entry per generator) through a transposed copy Gt, so that they vectorize.
-inline void gram_lower(const MatrixXd& G, const VectorXd& d, MatrixXd& K, MatrixXd& Gt, VectorXd& gd) {
+// rows (long: one entry per generator), which G's row-major storage keeps contiguous so that they
+// vectorize.
+inline void gram_lower(const RowMatrixXd& G, const VectorXd& d, MatrixXd& K, VectorXd& gd) {
   const Index k = G.rows();
-  Gt = G.transpose();
   K.setZero(k, k);
   for (Index c = 0; c < k; ++c) {
-    gd = Gt.col(c).cwiseProduct(d);
-    for (Index r = c; r < k; ++r) K(r, c) = Gt.col(r).dot(gd);
+    gd = G.row(c).transpose().cwiseProduct(d);
+    for (Index r = c; r < k; ++r) K(r, c) = G.row(r).dot(gd.transpose());
   }
 }
 
@@ -143,7 +146,7 @@ struct BlockState {
   bool rotated = false;   // residual rows reduced against Aeq: [Mr; 0], Br, ar replace M, B, a
   MatrixXd A, Br;
   // G = [A; M] (or [A; Mr; 0] when rotated), built once at the start: every pass multiplies by it.
-  MatrixXd G;
+  RowMatrixXd G;
   // Sparse shared system only: the parameters B has nonzero columns for, this block's
   // W'W over them, and where each of its lower-triangle entries sits in the values of S.
   std::vector<Index> cols;
@@ -173,7 +176,7 @@ struct Acc {
 };
 
 struct Scratch {
-  MatrixXd K, W, Gt;
+  MatrixXd K, W;
   VectorXd dinv, h, Rc, t, floor;
   VectorXd v;  // a product's operand, evaluated here instead of into a heap temporary
 };

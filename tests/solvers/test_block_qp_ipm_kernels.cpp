@@ -37,9 +37,9 @@ TEST(BlockQpIpmKernels, GramLowerIsTheLowerTriangleOfGDGt) {
       if (k > 1) G.row(k - 1).setZero();  // a zero row (a rotated block's dropped residual row)
       VectorXd d(n);
       for (Index i = 0; i < n; ++i) d[i] = pos(gen);  // the barrier diagonal spans many decades
-      MatrixXd K, Gt;
+      MatrixXd K;
       VectorXd gd;
-      gram_lower(G, d, K, Gt, gd);
+      gram_lower(RowMatrixXd(G), d, K, gd);
       const MatrixXd plain = G * d.asDiagonal() * G.transpose();
       EXPECT_LE(lower_error(K, plain), 1e-14) << k << " x " << n;
       for (Index j = 1; j < k; ++j) EXPECT_EQ(K.col(j).head(j).norm(), 0.0);  // upper triangle left zero
