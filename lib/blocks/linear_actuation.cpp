@@ -79,6 +79,49 @@ ActuationLinearization::ActuationLinearization(const model::HandModel& m, const 
   }
   probe(lower, "(all at their lower bounds)");
   probe(upper, "(all at their upper bounds)");
+  base_id_ = route_set(base_);
+  for (std::size_t k = 0; k < plus_.size(); ++k) plus_id_.push_back(route_set(plus_[k])), minus_id_.push_back(route_set(minus_[k]));
+  for (const Probe& pr : probes_) probe_id_.push_back(route_set(pr.act));
+}
+
+namespace {
+
+bool same_routes(const model::ResolvedActuation& a, const model::ResolvedActuation& b) {
+  if (a.actuators != b.actuators || a.routes.size() != b.routes.size()) return false;
+  for (std::size_t i = 0; i < a.routes.size(); ++i) {
+    const auto &r = a.routes[i], &s = b.routes[i];
+    if (r.actuator != s.actuator || r.ratio != s.ratio || r.links != s.links || r.points != s.points ||
+        r.pulleys.size() != s.pulleys.size())
+      return false;
+    for (std::size_t k = 0; k < r.pulleys.size(); ++k)
+      if (r.pulleys[k].dof != s.pulleys[k].dof || r.pulleys[k].radius != s.pulleys[k].radius ||
+          r.pulleys[k].constant != s.pulleys[k].constant)
+        return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int ActuationLinearization::route_set(const model::ResolvedActuation& act) {
+  for (std::size_t i = 0; i < route_sets_.size(); ++i)
+    if (same_routes(route_sets_[i], act)) return static_cast<int>(i);
+  route_sets_.push_back(act);
+  return static_cast<int>(route_sets_.size()) - 1;
+}
+
+// The same arithmetic as actuation_torque (so the same bits), with the tendon part shared.
+Eigen::VectorXd ActuationLinearization::torque(const model::HandModel& m, const model::ResolvedActuation& act, int id,
+                                               const Eigen::VectorXd& q, const std::vector<Eigen::Isometry3d>& poses,
+                                               std::vector<Eigen::VectorXd>& tendon) const {
+  Eigen::VectorXd& t = tendon[static_cast<std::size_t>(id)];
+  if (t.size() == 0) {
+    Eigen::MatrixXd Jd;
+    if (!model::tendon_jacobian(m, act, poses, Jd))
+      throw std::invalid_argument("a tendon segment has zero length: tendon torques are undefined");
+    t = Jd.transpose() * Eigen::VectorXd::Constant(act.actuators, tendon_force_);
+  }
+  return t - act.stiffness.cwiseProduct(q - act.rest);
 }
 
 LinearActuation ActuationLinearization::at(const model::HandModel& m, const Eigen::VectorXd& q,
@@ -86,16 +129,18 @@ LinearActuation ActuationLinearization::at(const model::HandModel& m, const Eige
   const Eigen::Index P = p0_.size();
   LinearActuation out;
   out.B.resize(m.dofs(), P);
-  const Eigen::VectorXd t0 = actuation_torque(m, base_, q, poses, tendon_force_);
+  std::vector<Eigen::VectorXd> tendon(route_sets_.size());  // per route set, at this posture
+  const Eigen::VectorXd t0 = torque(m, base_, base_id_, q, poses, tendon);
   for (Eigen::Index k = 0; k < P; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    const Eigen::VectorXd tp = actuation_torque(m, plus_[kk], q, poses, tendon_force_);
-    const Eigen::VectorXd tm = actuation_torque(m, minus_[kk], q, poses, tendon_force_);
+    const Eigen::VectorXd tp = torque(m, plus_[kk], plus_id_[kk], q, poses, tendon);
+    const Eigen::VectorXd tm = torque(m, minus_[kk], minus_id_[kk], q, poses, tendon);
     out.B.col(k) = (tp - tm) / (2 * h_[k]);
   }
   out.a = t0 - out.B * p0_;
-  for (const Probe& pr : probes_) {
-    const Eigen::VectorXd t = actuation_torque(m, pr.act, q, poses, tendon_force_);
+  for (std::size_t i = 0; i < probes_.size(); ++i) {
+    const Probe& pr = probes_[i];
+    const Eigen::VectorXd t = torque(m, pr.act, probe_id_[i], q, poses, tendon);
     const Eigen::VectorXd lin = out.B * pr.p + out.a;
     const double scale = std::max({t.cwiseAbs().maxCoeff(), t0.cwiseAbs().maxCoeff(), 1e-12});
     if ((t - lin).cwiseAbs().maxCoeff() > 1e-9 * scale)

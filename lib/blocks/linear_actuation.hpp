@@ -11,8 +11,9 @@
 // kinematic tree (a link length is folded in at load and cannot be free,
 // lib/model/design_loader.cpp), so every perturbed torque reuses the
 // posture's link poses; only the tendon Jacobian is evaluated again per
-// perturbation, because a segment's direction depends on where its routing
-// points sit. The perturbed actuations themselves do not depend on the
+// perturbation that moves routing points or pulleys, because a segment's
+// direction depends on where its routing points sit (a spring parameter leaves
+// the routes as they are: their tendon torques are evaluated once). The perturbed actuations themselves do not depend on the
 // posture: ActuationLinearization resolves them once for a whole pool.
 #pragma once
 
@@ -63,11 +64,24 @@ class ActuationLinearization {
     model::ResolvedActuation act;
     std::string where;
   };
+  // The joint torque of actuation `act`, whose tendon routes are route set `id`: the tendon part
+  // J_d' delta is evaluated once per posture and route set (`tendon`, filled on first use), so a
+  // perturbation that moves only springs reuses its route set's tendon Jacobian.
+  Eigen::VectorXd torque(const model::HandModel& m, const model::ResolvedActuation& act, int id,
+                         const Eigen::VectorXd& q, const std::vector<Eigen::Isometry3d>& poses,
+                         std::vector<Eigen::VectorXd>& tendon) const;
+  // Index of act's routes among route_sets_ (exact comparison), added if new.
+  int route_set(const model::ResolvedActuation& act);
   double tendon_force_;
   Eigen::VectorXd p0_, h_;
   model::ResolvedActuation base_;
   std::vector<model::ResolvedActuation> plus_, minus_;  // per free parameter: at p0 +- h
   std::vector<Probe> probes_;
+  // The distinct tendon routings among base_, plus_, minus_ and the probes (the first actuation
+  // that has each, copied), and which one each actuation has.
+  std::vector<model::ResolvedActuation> route_sets_;
+  int base_id_ = 0;
+  std::vector<int> plus_id_, minus_id_, probe_id_;
 };
 
 // One posture: forward kinematics once, then ActuationLinearization::at.

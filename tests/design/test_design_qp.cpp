@@ -101,6 +101,38 @@ TEST(LinearActuation, MatchesRoutingPointsAndTheClosedForm) {
   }
 }
 
+// The linearization evaluates the tendon torques once per distinct routing (a spring parameter
+// leaves the routes unchanged): B and a must be bit for bit those of evaluating every perturbed
+// design on its own, the central differences with steps h_k = max(1e-3 (upper - lower), 1e-9).
+TEST(LinearActuation, SharedTendonTermsGiveTheSameBitsAsEachPerturbationAlone) {
+  const auto& m = test::gripper2f();
+  const auto spec = gripper_spec();
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> uq(-0.9, 1.25);
+  const auto P = static_cast<Eigen::Index>(spec.free.size());
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd q(6);
+    for (int i = 0; i < 6; ++i) q[i] = uq(rng);
+    const auto la = blocks::linear_actuation(m, spec.values, spec.free, spec.lower, spec.upper, q, 1.0);
+    Eigen::MatrixXd B(6, P);
+    Eigen::VectorXd p0(P);
+    for (Eigen::Index k = 0; k < P; ++k) {
+      const auto i = static_cast<std::size_t>(spec.free[static_cast<std::size_t>(k)]);
+      const double h = std::max(1e-3 * (spec.upper[k] - spec.lower[k]), 1e-9);
+      std::vector<double> v = spec.values;
+      p0[k] = v[i];
+      v[i] = spec.values[i] + h;
+      const Eigen::VectorXd tp = blocks::actuation_torque(m, v, q, 1.0);
+      v[i] = spec.values[i] - h;
+      const Eigen::VectorXd tm = blocks::actuation_torque(m, v, q, 1.0);
+      B.col(k) = (tp - tm) / (2 * h);
+    }
+    const Eigen::VectorXd a = blocks::actuation_torque(m, spec.values, q, 1.0) - B * p0;
+    EXPECT_EQ((la.B - B).cwiseAbs().maxCoeff(), 0.0) << "trial " << trial;
+    EXPECT_EQ((la.a - a).cwiseAbs().maxCoeff(), 0.0) << "trial " << trial;
+  }
+}
+
 TEST(LinearActuation, RefusesBoundsWhereTheTendonWrapsTheOtherWay) {
   // r cos(q/2) - l sin(q/2) > 0 fails for l = 0.02 at q = 1.2: not linear there.
   const auto& m = test::gripper2f();
