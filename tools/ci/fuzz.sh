@@ -5,7 +5,7 @@
 # and runs each for a bounded time; fails on the first crash, leak, uncaught
 # exception, timeout (> 10 s per input) or memory blow-up (> 2 GB).
 #
-#   tools/ci/fuzz.sh [SECONDS_PER_TARGET]    (default 20; CI runs 10)
+#   tools/ci/fuzz.sh [SECONDS_PER_TARGET]    (default 20; CI runs 5)
 #
 # Environment:
 #   BUILD_DIR  build folder (default build-sanitize)
@@ -13,6 +13,7 @@
 #   RUNS       run each target for this many executions instead of a time
 #              (the long run of tests/fuzz/README.md: RUNS=1000000)
 #   JOBS       build jobs (default 2); NICE (default 0; the long run: 19)
+#   FUZZ_JOBS  targets fuzzed at a time (default JOBS)
 #   TIMEOUT    seconds one input may take before it counts as a hang (default
 #              10; wall time, so a long run at nice 19 beside other work uses
 #              60 to tell starvation from a hang)
@@ -72,21 +73,46 @@ dict() {
 
 export_sanitizer_options "$src"
 mkdir -p "$dir/logs" "$dir/artifacts"
-failed=()
-for t in $targets; do
-  corpus="$dir/corpus/$t"
+# One target: its corpus, its run, its summary line in $dir/logs/TARGET.result
+# (the first word its exit code).
+fuzz_one() {
+  local t=$1 corpus="$dir/corpus/$1" log="$dir/logs/$1.log" limit rc=0 execs
   mkdir -p "$corpus" "$dir/seeds/$t"
   for f in $(seeds "$t"); do cp "$f" "$dir/seeds/$t/"; done
   if [ -n "${RUNS:-}" ]; then limit="-runs=$RUNS"; else limit="-max_total_time=$secs"; fi
-  log="$dir/logs/$t.log"
-  rc=0
   # shellcheck disable=SC2046
   nice -n "$nice_level" "$dir/fuzz/$t" $limit -timeout="${TIMEOUT:-10}" -rss_limit_mb=2048 -max_len=4096 $(dict "$t") \
     -print_final_stats=1 -artifact_prefix="$dir/artifacts/$t-" "$corpus" "$dir/seeds/$t" >"$log" 2>&1 || rc=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
-  echo "fuzz: $t: $execs executions, corpus $(ls "$corpus" | wc -l) inputs, rc $rc"
+  echo "$rc fuzz: $t: $execs executions, corpus $(ls "$corpus" | wc -l) inputs, rc $rc" >"$dir/logs/$t.result"
+}
+# FUZZ_JOBS targets at a time (default JOBS: each libFuzzer process uses one
+# core); the summaries are printed in the targets' order whatever the order
+# they finish in.
+running=0
+for t in $targets; do
+  rm -f "$dir/logs/$t.result"
+  fuzz_one "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "${FUZZ_JOBS:-$jobs}" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+failed=()
+for t in $targets; do
+  result="$dir/logs/$t.result"
+  if [ ! -f "$result" ]; then
+    echo "fuzz: $t: no result (the run did not finish)"
+    failed+=("$t")
+    continue
+  fi
+  read -r rc line <"$result"
+  echo "$line"
   if [ "$rc" -ne 0 ]; then
     failed+=("$t")
+    log="$dir/logs/$t.log"
     grep -E "ERROR|SUMMARY|==[0-9]+==|runtime error|uncaught|fuzz check|Test unit written" "$log" | head -20 || true
     tail -40 "$log"
   fi
