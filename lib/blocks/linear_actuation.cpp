@@ -1,6 +1,7 @@
 #include "lib/blocks/linear_actuation.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -110,14 +111,53 @@ int ActuationLinearization::route_set(const model::ResolvedActuation& act) {
   return static_cast<int>(route_sets_.size()) - 1;
 }
 
+const Eigen::MatrixXd& PointJacobians::get(const model::HandModel& m, const std::vector<Eigen::Isometry3d>& poses,
+                                           int link, const Eigen::Vector3d& p) {
+  for (const Entry& e : entries_)  // bits compared: the cached Jacobian is the one point_jacobian gives for p
+    if (e.link == link && std::memcmp(e.p.data(), p.data(), sizeof(double) * 3) == 0) return e.J;
+  Entry& e = entries_.emplace_back();
+  e.link = link, e.p = p, e.J.resize(3, m.dofs());
+  Jw_.resize(3, m.dofs());
+  model::point_jacobian(m, poses, link, p, e.J, Jw_);
+  return e.J;
+}
+
+// model::tendon_jacobian, operation for operation (the same bits), with the routing points'
+// Jacobians taken from `points`.
+bool ActuationLinearization::tendon_jacobian(const model::HandModel& m, const model::ResolvedActuation& act,
+                                             const std::vector<Eigen::Isometry3d>& poses, PointJacobians& points,
+                                             Eigen::MatrixXd& Jd) {
+  const int n = m.dofs();
+  Jd.setZero(act.actuators, n);
+  bool ok = true;
+  for (const auto& r : act.routes) {
+    for (const auto& p : r.pulleys) Jd(r.actuator, p.dof) += r.ratio * p.radius;
+    for (std::size_t k = 0; k + 1 < r.points.size(); ++k) {
+      if (r.links[k] == r.links[k + 1]) continue;
+      const Eigen::Vector3d a = poses[static_cast<std::size_t>(r.links[k])] * r.points[k];
+      const Eigen::Vector3d b = poses[static_cast<std::size_t>(r.links[k + 1])] * r.points[k + 1];
+      const double len = (b - a).norm();
+      if (!(len > 1e-12)) {
+        ok = false;
+        continue;
+      }
+      const Eigen::Vector3d u = (b - a) / len;
+      const Eigen::MatrixXd& Ja = points.get(m, poses, r.links[k], a);  // (a deque: references stay valid)
+      const Eigen::MatrixXd& Jb = points.get(m, poses, r.links[k + 1], b);
+      Jd.row(r.actuator) -= r.ratio * (u.transpose() * (Jb - Ja));
+    }
+  }
+  return ok;
+}
+
 // The same arithmetic as actuation_torque (so the same bits), with the tendon part shared.
 Eigen::VectorXd ActuationLinearization::torque(const model::HandModel& m, const model::ResolvedActuation& act, int id,
                                                const Eigen::VectorXd& q, const std::vector<Eigen::Isometry3d>& poses,
-                                               std::vector<Eigen::VectorXd>& tendon) const {
+                                               std::vector<Eigen::VectorXd>& tendon, PointJacobians& points) const {
   Eigen::VectorXd& t = tendon[static_cast<std::size_t>(id)];
   if (t.size() == 0) {
     Eigen::MatrixXd Jd;
-    if (!model::tendon_jacobian(m, act, poses, Jd))
+    if (!tendon_jacobian(m, act, poses, points, Jd))
       throw std::invalid_argument("a tendon segment has zero length: tendon torques are undefined");
     t = Jd.transpose() * Eigen::VectorXd::Constant(act.actuators, tendon_force_);
   }
@@ -130,17 +170,18 @@ LinearActuation ActuationLinearization::at(const model::HandModel& m, const Eige
   LinearActuation out;
   out.B.resize(m.dofs(), P);
   std::vector<Eigen::VectorXd> tendon(route_sets_.size());  // per route set, at this posture
-  const Eigen::VectorXd t0 = torque(m, base_, base_id_, q, poses, tendon);
+  PointJacobians points;                                     // per routing point, at this posture
+  const Eigen::VectorXd t0 = torque(m, base_, base_id_, q, poses, tendon, points);
   for (Eigen::Index k = 0; k < P; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    const Eigen::VectorXd tp = torque(m, plus_[kk], plus_id_[kk], q, poses, tendon);
-    const Eigen::VectorXd tm = torque(m, minus_[kk], minus_id_[kk], q, poses, tendon);
+    const Eigen::VectorXd tp = torque(m, plus_[kk], plus_id_[kk], q, poses, tendon, points);
+    const Eigen::VectorXd tm = torque(m, minus_[kk], minus_id_[kk], q, poses, tendon, points);
     out.B.col(k) = (tp - tm) / (2 * h_[k]);
   }
   out.a = t0 - out.B * p0_;
   for (std::size_t i = 0; i < probes_.size(); ++i) {
     const Probe& pr = probes_[i];
-    const Eigen::VectorXd t = torque(m, pr.act, probe_id_[i], q, poses, tendon);
+    const Eigen::VectorXd t = torque(m, pr.act, probe_id_[i], q, poses, tendon, points);
     const Eigen::VectorXd lin = out.B * pr.p + out.a;
     const double scale = std::max({t.cwiseAbs().maxCoeff(), t0.cwiseAbs().maxCoeff(), 1e-12});
     if ((t - lin).cwiseAbs().maxCoeff() > 1e-9 * scale)

@@ -13,11 +13,14 @@
 // posture's link poses; only the tendon Jacobian is evaluated again per
 // perturbation that moves routing points or pulleys, because a segment's
 // direction depends on where its routing points sit (a spring parameter leaves
-// the routes as they are: their tendon torques are evaluated once). The perturbed actuations themselves do not depend on the
+// the routes as they are: their tendon torques are evaluated once), and within one posture each
+// routing point's Jacobian is evaluated once (PointJacobians: a tendon-offset parameter moves a
+// single routing point, the other segments keep theirs). The perturbed actuations themselves do not depend on the
 // posture: ActuationLinearization resolves them once for a whole pool.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -40,6 +43,24 @@ Eigen::VectorXd actuation_torque(const model::HandModel& m, const std::vector<do
 // if a tendon segment has zero length.
 Eigen::VectorXd actuation_torque(const model::HandModel& m, const model::ResolvedActuation& act, const Eigen::VectorXd& q,
                                  const std::vector<Eigen::Isometry3d>& poses, double tendon_force);
+
+// The Jacobians (3 x dofs, linear velocity) of the routing points met at one posture, by link and
+// world point: the perturbed routings share every routing point but the one a parameter moves.
+class PointJacobians {
+ public:
+  // model::point_jacobian of world point p on link `link`, evaluated on first use.
+  const Eigen::MatrixXd& get(const model::HandModel& m, const std::vector<Eigen::Isometry3d>& poses, int link,
+                             const Eigen::Vector3d& p);
+
+ private:
+  struct Entry {
+    int link = 0;
+    Eigen::Vector3d p;
+    Eigen::MatrixXd J;
+  };
+  std::deque<Entry> entries_;  // (a deque: get's references survive later insertions)
+  Eigen::MatrixXd Jw_;         // the angular part, unused
+};
 
 // B, a around the parameter values `values` for the parameters `free`
 // (indices into m.parameters) with bounds [lower, upper], at any posture.
@@ -69,7 +90,10 @@ class ActuationLinearization {
   // perturbation that moves only springs reuses its route set's tendon Jacobian.
   Eigen::VectorXd torque(const model::HandModel& m, const model::ResolvedActuation& act, int id,
                          const Eigen::VectorXd& q, const std::vector<Eigen::Isometry3d>& poses,
-                         std::vector<Eigen::VectorXd>& tendon) const;
+                         std::vector<Eigen::VectorXd>& tendon, PointJacobians& points) const;
+  // model::tendon_jacobian with the routing points' Jacobians from `points` (the same bits).
+  static bool tendon_jacobian(const model::HandModel& m, const model::ResolvedActuation& act,
+                              const std::vector<Eigen::Isometry3d>& poses, PointJacobians& points, Eigen::MatrixXd& Jd);
   // Index of act's routes among route_sets_ (exact comparison), added if new.
   int route_set(const model::ResolvedActuation& act);
   double tendon_force_;
