@@ -51,15 +51,69 @@ inline double max_step(const VectorXd& v, const VectorXd& dv) {
 // Small dense kernels of the block passes, on the lower triangles only (the blocks are a few
 // rows by a few tens of columns, where the general product routines spend more on packing and
 // dispatch than on arithmetic).
+// R dot products x[r]'y of length n at once (R rows sharing the loads of y), each summed in the
+// order of Eigen's vectorized dot product (Core/Redux.h: two packet accumulators, then one more
+// packet, the horizontal sum, the scalar tail), so that each equals Map(x[r], n).dot(Map(y, n))
+// bit for bit, whatever the packet size. Without packets, or below one packet, Eigen's dot itself.
+template <int R>
+inline void dots(const double* const* x, const double* y, Index n, double* out) {
+  namespace ei = Eigen::internal;
+  using Packet = ei::packet_traits<double>::type;
+  constexpr Index ps = ei::unpacket_traits<Packet>::size;
+  const Index end2 = n / (2 * ps) * (2 * ps), end = n / ps * ps;
+  if (ps == 1 || end == 0) {
+    for (int r = 0; r < R; ++r) out[r] = Eigen::Map<const VectorXd>(x[r], n).dot(Eigen::Map<const VectorXd>(y, n));
+    return;
+  }
+  Packet a[R];
+  if (end > ps) {
+    Packet b[R];
+    const Packet y0 = ei::ploadu<Packet>(y), y1 = ei::ploadu<Packet>(y + ps);
+    for (int r = 0; r < R; ++r) a[r] = ei::pmul(ei::ploadu<Packet>(x[r]), y0), b[r] = ei::pmul(ei::ploadu<Packet>(x[r] + ps), y1);
+    for (Index i = 2 * ps; i < end2; i += 2 * ps) {
+      const Packet yi = ei::ploadu<Packet>(y + i), yj = ei::ploadu<Packet>(y + i + ps);
+      for (int r = 0; r < R; ++r) {
+        a[r] = ei::padd(a[r], ei::pmul(ei::ploadu<Packet>(x[r] + i), yi));
+        b[r] = ei::padd(b[r], ei::pmul(ei::ploadu<Packet>(x[r] + i + ps), yj));
+      }
+    }
+    for (int r = 0; r < R; ++r) a[r] = ei::padd(a[r], b[r]);
+    if (end > end2) {
+      const Packet ye = ei::ploadu<Packet>(y + end2);
+      for (int r = 0; r < R; ++r) a[r] = ei::padd(a[r], ei::pmul(ei::ploadu<Packet>(x[r] + end2), ye));
+    }
+  } else {
+    const Packet y0 = ei::ploadu<Packet>(y);
+    for (int r = 0; r < R; ++r) a[r] = ei::pmul(ei::ploadu<Packet>(x[r]), y0);
+  }
+  for (int r = 0; r < R; ++r) {
+    double sum = ei::predux(a[r]);
+    for (Index i = end; i < n; ++i) sum += x[r][i] * y[i];
+    out[r] = sum;
+  }
+}
+
 // K = G diag(d) G' (lower triangle; the strict upper one is left zero), as dot products of G's
-// rows (long: one entry per generator), which G's row-major storage keeps contiguous so that they
-// vectorize.
+// rows (long: one entry per generator), which G's row-major storage keeps contiguous; four rows
+// at a time against each G(c, :) d (dots: the same bits as one G.row(r).dot at a time).
 inline void gram_lower(const RowMatrixXd& G, const VectorXd& d, MatrixXd& K, VectorXd& gd) {
-  const Index k = G.rows();
+  const Index k = G.rows(), n = G.cols();
   K.setZero(k, k);
+  const double* rows[4];
+  double out[4];
   for (Index c = 0; c < k; ++c) {
     gd = G.row(c).transpose().cwiseProduct(d);
-    for (Index r = c; r < k; ++r) K(r, c) = G.row(r).dot(gd.transpose());
+    Index r = c;
+    for (; r + 4 <= k; r += 4) {
+      for (int i = 0; i < 4; ++i) rows[i] = G.data() + (r + i) * n;
+      dots<4>(rows, gd.data(), n, out);
+      for (int i = 0; i < 4; ++i) K(r + i, c) = out[i];
+    }
+    for (; r < k; ++r) {
+      rows[0] = G.data() + r * n;
+      dots<1>(rows, gd.data(), n, out);
+      K(r, c) = out[0];
+    }
   }
 }
 

@@ -5,6 +5,7 @@
 // triangular solve of L W = [0; B].
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <random>
 
 #include "solvers/block_qp_ipm_kernel.hpp"
@@ -44,6 +45,32 @@ TEST(BlockQpIpmKernels, GramLowerIsTheLowerTriangleOfGDGt) {
       EXPECT_LE(lower_error(K, plain), 1e-14) << k << " x " << n;
       for (Index j = 1; j < k; ++j) EXPECT_EQ(K.col(j).head(j).norm(), 0.0);  // upper triangle left zero
       if (k > 1) EXPECT_EQ(K.row(k - 1).norm(), 0.0);  // the zero row gives exact zeros
+    }
+  }
+}
+
+// The four-row dot products keep the order of Eigen's own dot product: every entry of K equals
+// G.row(r).dot(G.row(c) .* d) bit for bit, on every length around the packet boundaries.
+TEST(BlockQpIpmKernels, GramLowerHasTheBitsOfRowDotProducts) {
+  std::mt19937 gen(12);
+  std::uniform_real_distribution<double> pos(1e-6, 1e6);
+  for (const Index k : {1, 3, 4, 5, 7, 13}) {
+    for (Index n = 0; n <= 19; ++n) {
+      for (const Index nn : {n, n + 36, n + 170}) {
+        const RowMatrixXd G = random_matrix(k, nn, gen);
+        VectorXd d(nn);
+        for (Index i = 0; i < nn; ++i) d[i] = pos(gen);
+        MatrixXd K;
+        VectorXd gd;
+        gram_lower(G, d, K, gd);
+        for (Index c = 0; c < k; ++c) {
+          const Eigen::RowVectorXd gc = G.row(c).cwiseProduct(d.transpose());
+          for (Index r = c; r < k; ++r) {
+            const double plain = G.row(r).dot(gc);
+            EXPECT_EQ(std::memcmp(&K(r, c), &plain, sizeof plain), 0) << k << " x " << nn << " at " << r << ", " << c;
+          }
+        }
+      }
     }
   }
 }
