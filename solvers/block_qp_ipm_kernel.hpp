@@ -95,7 +95,8 @@ inline void dots(const double* const* x, const double* y, Index n, double* out) 
 
 // K = G diag(d) G' (lower triangle; the strict upper one is left zero), as dot products of G's
 // rows (long: one entry per generator), which G's row-major storage keeps contiguous; four rows
-// at a time against each G(c, :) d (dots: the same bits as one G.row(r).dot at a time).
+// at a time against each G(c, :) d, the last one to three together (dots: the same bits as one
+// G.row(r).dot at a time).
 inline void gram_lower(const RowMatrixXd& G, const VectorXd& d, MatrixXd& K, VectorXd& gd) {
   const Index k = G.rows(), n = G.cols();
   K.setZero(k, k);
@@ -109,11 +110,12 @@ inline void gram_lower(const RowMatrixXd& G, const VectorXd& d, MatrixXd& K, Vec
       dots<4>(rows, gd.data(), n, out);
       for (int i = 0; i < 4; ++i) K(r + i, c) = out[i];
     }
-    for (; r < k; ++r) {
-      rows[0] = G.data() + r * n;
-      dots<1>(rows, gd.data(), n, out);
-      K(r, c) = out[0];
-    }
+    const Index left = k - r;  // 0 to 3 rows
+    for (Index i = 0; i < left; ++i) rows[i] = G.data() + (r + i) * n;
+    if (left == 3) dots<3>(rows, gd.data(), n, out);
+    if (left == 2) dots<2>(rows, gd.data(), n, out);
+    if (left == 1) dots<1>(rows, gd.data(), n, out);
+    for (Index i = 0; i < left; ++i) K(r + i, c) = out[i];
   }
 }
 
