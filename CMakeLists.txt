@@ -21,7 +21,7 @@ option(EIGENHAND_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
 # them once per batch instead of once per file roughly halved those targets'
 # compile time (tools/ci/README.md). The library's own files stay one per
 # translation unit (their heavy solver files compile in parallel).
-option(EIGENHAND_UNITY_BUILD "Unity-build the tests and the eigenhand CLI" ON)
+option(EIGENHAND_UNITY_BUILD "Unity-build the tests, the eigenhand CLI, the Python module and render's writers" ON)
 if(EIGENHAND_FUZZ)
   include(tests/fuzz/flags.cmake)
 endif()

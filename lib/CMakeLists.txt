@@ -101,6 +101,19 @@ eigenhand_module(render SOURCES render/scene.cpp render/scene_json.cpp render/sv
   render/coverage_raster.cpp render/stroke_outline.cpp render/glyph_outlines.cpp render/png_write.cpp render/svg_raster.cpp
   render/png_maker.cpp
   PUBLIC eigenhand_sim eigenhand_analysis eigenhand_quality PRIVATE nlohmann_json::nlohmann_json Freetype::Freetype ZLIB::ZLIB)
+if(EIGENHAND_UNITY_BUILD)
+  # render's small writers spend most of their compile parsing the same headers: three groups of them are
+  # compiled as one file each. No two files of a group define a file-local name twice (their internal symbols
+  # compared with nm; a repeat would be a compile error, or worse, an overload picked from another file); the
+  # four files that do share such names (scene_json, scene_check, simulate_json, svg_raster) stay alone.
+  set_target_properties(eigenhand_render PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set_source_files_properties(render/svg_view.cpp render/svg_canvas.cpp render/svg_painter.cpp render/svg_legend.cpp
+    render/svg_grasp.cpp render/svg_sheet.cpp render/picture_analysis.cpp PROPERTIES UNITY_GROUP render_svg)
+  set_source_files_properties(render/trace_csv.cpp render/pool_scene.cpp render/plan_csv.cpp render/view_page.cpp
+    render/closing_scene.cpp render/render_run.cpp render/per_grasp_plot.cpp render/scene.cpp PROPERTIES UNITY_GROUP render_scenes)
+  set_source_files_properties(render/coverage_raster.cpp render/stroke_outline.cpp render/glyph_outlines.cpp
+    render/png_write.cpp render/png_maker.cpp render/external_tools.cpp PROPERTIES UNITY_GROUP render_png)
+endif()
 
 # sweep: design-parameter grid sweeps over candidate grasps (thesis §6.4.1), the NLopt search, the pipeline.
 eigenhand_module(sweep SOURCES sweep/sweep_spec.cpp sweep/sweep.cpp sweep/sweep_report.cpp sweep/design_search.cpp

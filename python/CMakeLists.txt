@@ -26,6 +26,13 @@ target_include_directories(_eigenhand PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_eigenhand PRIVATE eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_stiffness eigenhand_sim eigenhand_sweep
   eigenhand_planner eigenhand_validate eigenhand_geometry eigenhand_pool eigenhand_io)
 set_target_properties(_eigenhand PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EIGENHAND_PYTHON_PACKAGE_DIR})
+if(EIGENHAND_UNITY_BUILD)
+  # The binding files parse and instantiate the same pybind11, Eigen and
+  # library headers: the 13 files compiled as one took 58 CPU s against 167 s
+  # apart (clang 14 -O3, on a loaded machine). Two batches, so that the two
+  # cores share them.
+  set_target_properties(_eigenhand PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+endif()
 
 # The pure-Python files beside the extension, copied whenever they change.
 set(EIGENHAND_PYTHON_FILES __init__.py __init__.pyi py.typed)

@@ -95,7 +95,7 @@ AnalysisResult collect(DesignPtr design, PoolPtr pool, const analysis::Equilibri
   return r;
 }
 
-std::string json_text(const AnalysisResult& r) {
+std::string analysis_json_text(const AnalysisResult& r) {
   analysis::ReportContext ctx{r.design->name, r.design->design_file, r.pool->pool.file, &r.settings};
   return analysis::render_json(ctx, r.pool->pool, r.results);
 }
@@ -164,10 +164,10 @@ void bind_analysis(py::module_& m) {
         return r.normal_forces.segment(r.contact_offsets[i], r.contact_offsets[i + 1] - r.contact_offsets[i]);
       }, py::arg("grasp"), py::return_value_policy::reference_internal, "grasp i's normal forces, N (a view)")
       .def("__len__", [](const AnalysisResult& r) { return r.results.size(); })
-      .def("to_json", &json_text, "the JSON text `eigenhand analyze --json` writes for the same inputs")
+      .def("to_json", &analysis_json_text, "the JSON text `eigenhand analyze --json` writes for the same inputs")
       .def("to_csv", [](const AnalysisResult& r) { return analysis::render_csv(r.pool->pool, r.results); },
            "the CSV text `eigenhand analyze --csv` writes")
-      .def("to_dict", [](const AnalysisResult& r) { return json_dict(json_text(r)); }, "to_json() as a dict (JSON-ready)")
+      .def("to_dict", [](const AnalysisResult& r) { return json_dict(analysis_json_text(r)); }, "to_json() as a dict (JSON-ready)")
       .def("__repr__", [](const AnalysisResult& r) {
         return "<eigenhand.AnalysisResult " + std::to_string(r.results.size()) + " grasps: stable " +
                std::to_string(r.counts.at("stable")) + ", unbalanced " + std::to_string(r.counts.at("unbalanced")) +

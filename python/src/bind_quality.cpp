@@ -25,7 +25,7 @@ struct QualityResult {
   std::map<std::string, int> counts;
 };
 
-std::string json_text(const QualityResult& r) {
+std::string quality_json_text(const QualityResult& r) {
   quality::QualityReportContext c{r.design->name, r.design->design_file, r.pool->pool.file, r.threshold};
   return quality::render_quality_json(c, *r.design, r.pool->pool, r.q);
 }
@@ -70,10 +70,10 @@ void bind_quality(py::module_& m) {
       .def_property_readonly("at_least_threshold", [](const QualityResult& r) { return quality::count_at_least(r.q, r.threshold); },
                              "grasps with epsilon >= threshold")
       .def("__len__", [](const QualityResult& r) { return r.q.size(); })
-      .def("to_json", &json_text, "the JSON text `eigenhand quality --json` writes")
+      .def("to_json", &quality_json_text, "the JSON text `eigenhand quality --json` writes")
       .def("to_csv", [](const QualityResult& r) { return quality::render_quality_csv(*r.design, r.pool->pool, r.q); },
            "the CSV text `eigenhand quality --csv` writes")
-      .def("to_dict", [](const QualityResult& r) { return json_dict(json_text(r)); })
+      .def("to_dict", [](const QualityResult& r) { return json_dict(quality_json_text(r)); })
       .def("__repr__", [](const QualityResult& r) {
         return "<eigenhand.QualityResult " + std::to_string(r.q.size()) + " grasps: form-closed " +
                std::to_string(r.counts.at("ok")) + ", epsilon >= " + py::repr(py::float_(r.threshold)).cast<std::string>() +

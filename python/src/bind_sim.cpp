@@ -139,7 +139,7 @@ Eigen::VectorXd per_candidate(const Candidates& c, F f) {
   return v;
 }
 
-const double kNaN = std::nan("");
+const double kNoValue = std::nan("");
 
 }  // namespace
 
@@ -192,16 +192,16 @@ void bind_sim(py::module_& m) {
         return v;
       }, "(n,) int32: final contacts per candidate")
       .def_property_readonly("max_unbalance", [](const Candidates& c) {
-        return per_candidate(c, [](const sim::CandidateResult& r) { return r.miss ? kNaN : r.closing.max_unbalance; });
+        return per_candidate(c, [](const sim::CandidateResult& r) { return r.miss ? kNoValue : r.closing.max_unbalance; });
       }, "(n,) float64, N (NaN for a miss)")
       .def_property_readonly("final_unbalance", [](const Candidates& c) {
-        return per_candidate(c, [](const sim::CandidateResult& r) { return r.miss ? kNaN : r.closing.final_unbalance; });
+        return per_candidate(c, [](const sim::CandidateResult& r) { return r.miss ? kNoValue : r.closing.final_unbalance; });
       }, "(n,) float64, N")
       .def_property_readonly("epsilon", [](const Candidates& c) {
-        return per_candidate(c, [](const sim::CandidateResult& r) { return r.miss ? kNaN : r.closing.epsilon; });
+        return per_candidate(c, [](const sim::CandidateResult& r) { return r.miss ? kNoValue : r.closing.epsilon; });
       }, "(n,) float64")
       .def_property_readonly("actuation", [](const Candidates& c) {
-        return per_candidate(c, [](const sim::CandidateResult& r) { return r.miss ? kNaN : r.closing.actuation; });
+        return per_candidate(c, [](const sim::CandidateResult& r) { return r.miss ? kNoValue : r.closing.actuation; });
       }, "(n,) float64")
       .def_property_readonly("advance", [](const Candidates& c) {
         return per_candidate(c, [](const sim::CandidateResult& r) { return r.advance; });

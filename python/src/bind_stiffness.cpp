@@ -147,7 +147,7 @@ StiffnessResult stiffness_of(const DesignPtr& design, const PoolPtr& pool, const
   return out;
 }
 
-std::string json_text(const StiffnessResult& s) { return stiffness::render_stiffness_json(s.context, s.grasps, s.r); }
+std::string stiffness_json_text(const StiffnessResult& s) { return stiffness::render_stiffness_json(s.context, s.grasps, s.r); }
 
 }  // namespace
 
@@ -237,12 +237,12 @@ void bind_stiffness(py::module_& m) {
         });
       }, "per grasp (contacts, 3): normal (N/m), tangential (N/m), torsional (N m/rad) stiffness of each contact")
       .def("__len__", [](const R& s) { return s.r.size(); })
-      .def("to_json", &json_text, "the JSON text `eigenhand stiffness --json` writes for the same inputs")
+      .def("to_json", &stiffness_json_text, "the JSON text `eigenhand stiffness --json` writes for the same inputs")
       .def("to_csv", [](const R& s) { return stiffness::render_stiffness_csv(s.grasps, s.r); },
            "the CSV text `eigenhand stiffness --csv` writes")
       .def("to_table", [](const R& s) { return stiffness::render_stiffness_table(s.context, s.grasps, s.r); },
            "the table `eigenhand stiffness` prints")
-      .def("to_dict", [](const R& s) { return json_dict(json_text(s)); }, "to_json() as a dict (null: infinity)")
+      .def("to_dict", [](const R& s) { return json_dict(stiffness_json_text(s)); }, "to_json() as a dict (null: infinity)")
       .def("__repr__", [](const R& s) {
         int n = 0;
         for (const auto& e : s.r) n += e.analysed;

@@ -77,4 +77,9 @@ INSTANTIATE_TEST_SUITE_P(FourContactGrasps, SolverAgreement,
                          ::testing::Values(Case{model::ContactModel::pcwf, 2, 3, std::nullopt},
                                            Case{model::ContactModel::soft, 2, 3, std::nullopt},
                                            Case{model::ContactModel::pcwf, 1, 3, 0.05},
-                                           Case{model::ContactModel::soft, 1, 3, 0.05}));
+                                           Case{model::ContactModel::soft, 1, 3, 0.05}),
+                         [](const ::testing::TestParamInfo<Case>& i) {  // a stable name, not the struct's bytes
+                           return std::string(model::to_string(i.param.contact_model)) + "_links_" +
+                                  std::to_string(i.param.first_link) + "_" + std::to_string(i.param.second_link) +
+                                  (i.param.tendon_force ? "_fixed_tension" : "_free_tension");
+                         });

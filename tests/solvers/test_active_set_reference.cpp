@@ -153,7 +153,11 @@ INSTANTIATE_TEST_SUITE_P(RandomFourContactGrasps, ActiveSetReference,
                          ::testing::Values(Family{model::ContactModel::pcwf, std::nullopt, 2000, 1e-9},
                                            Family{model::ContactModel::soft, std::nullopt, 2000, 1e-9},
                                            Family{model::ContactModel::pcwf, 0.05, 500, 1e-7},
-                                           Family{model::ContactModel::soft, 0.05, 500, 1e-7}));
+                                           Family{model::ContactModel::soft, 0.05, 500, 1e-7}),
+                         [](const ::testing::TestParamInfo<Family>& i) {  // a stable name, not the struct's bytes
+                           return std::string(model::to_string(i.param.contact_model)) +
+                                  (i.param.tendon_force ? "_fixed_tension_" : "_free_tension_") + std::to_string(i.param.grasps);
+                         });
 
 // Warm starts from the optimum of the same grasp under another load (the
 // closing's loaded QPs and the capacity bisection): the start is feasible, so
