@@ -114,6 +114,14 @@ struct Workspace {
   // last step came from it (otherwise from a new pivoted QR).
   PassiveQr updated;
   bool step_updated = false;
+  // correct_multipliers' storage, kept from call to call of one solve (made
+  // at the first call): the SVD of E_F' and its input, the null-space basis,
+  // the least-distance problem and its descent's workspace.
+  Eigen::JacobiSVD<MatrixXd> svd;
+  MatrixXd eft, null_basis, ldp;
+  VectorXd ldp_target, ldp_u, ldp_w, ldp_nw;
+  std::vector<int> bounded;
+  std::unique_ptr<Workspace> ldp_ws;
 };
 
 // The passive columns of A (m x k) into ws.AF.
@@ -255,7 +263,7 @@ void step_multipliers(const VectorXd& f, int m, int p, int k, const hh::PivotedQ
 
 // Equality multipliers fitting the passive gradient, E_F' lambda = g_F, as the
 // basic least-squares solution from a column-pivoted QR of E_F'.
-void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector<int>& F, Workspace& ws,
+void passive_multipliers(const MatrixXd& E, const double* g, const std::vector<int>& F, Workspace& ws,
                          VectorXd& lambda) {
   const int k = static_cast<int>(F.size()), p = static_cast<int>(E.rows());
   gather_et(E, F, ws);
@@ -269,8 +277,7 @@ void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector
 
 enum class Outcome { converged, iteration_limit, stalled };
 
-void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const Buf<char>& passive,
-                         double tol, VectorXd& lambda, VectorXd& mu);
+void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd& lambda, Eigen::Ref<VectorXd> mu);
 
 struct Descent {
   Outcome outcome = Outcome::converged;
@@ -405,7 +412,7 @@ Inner minimize_passive(DescentState& s, int enter) {
 // equal reduced cost about the direction of the contact's force), and their
 // rounding must not choose the path. any_negative: some bound, rejected or
 // not, has a reduced cost below -tol.
-int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const VectorXd& mu, double tol,
+int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const Eigen::Ref<const VectorXd>& mu, double tol,
                   bool* any_negative) {
   double most_negative = -tol;
   bool found = false;
@@ -471,8 +478,9 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   double progress_objective = s.objective();
 
   auto r = ws.r.head(A.rows());  // the workspace holds the most rows of both phases
-  VectorXd& g = ws.g;
-  VectorXd& mu = ws.mu;
+  // The workspace may be sized for more columns (the least-distance problems' one).
+  auto g = ws.g.head(n);
+  auto mu = ws.mu.head(n);
   VectorXd& lambda = ws.lambda;
   for (;;) {
     // r = A y - f is in ws.r: s.objective() left it there at this y.
@@ -487,7 +495,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
     if (s.have_step_lambda) lambda = ws.step_lambda;  // from the factorization of the step just taken
-    else if (p > 0 && !ws.free_set.empty()) passive_multipliers(E, g, ws.free_set, ws, lambda);
+    else if (p > 0 && !ws.free_set.empty()) passive_multipliers(E, g.data(), ws.free_set, ws, lambda);
     else lambda.setZero();
     s.have_step_lambda = false;
     // Reduced costs mu = g - E' lambda, and the scale of both terms.
@@ -502,12 +510,12 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     // Every bound that looked releasable failed to enter: the minimum-norm
     // multipliers may be the wrong ones (see correct_multipliers). From then
     // until the next progress, candidates are judged on corrected ones.
-    if (corrected && p > 0) correct_multipliers(E, ws.free_set, passive, tol, lambda, mu);
+    if (corrected && p > 0) correct_multipliers(E, ws, tol, lambda, mu);
     bool any_negative = false;
     int enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     if (enter < 0 && any_negative && p > 0 && !corrected) {
       corrected = true;
-      correct_multipliers(E, ws.free_set, passive, tol, lambda, mu);
+      correct_multipliers(E, ws, tol, lambda, mu);
       std::fill(rejected.begin(), rejected.end(), 0);
       enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     }
@@ -541,40 +549,73 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
 // a negative reduced cost, look for the smallest w that makes every reduced
 // cost >= -tol: a least-distance problem, solved as Lawson and Hanson's LDP
 // (ch. 23) through the same NNLS iteration. Updates lambda and mu if found.
-void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const Buf<char>& passive,
-                         double tol, VectorXd& lambda, VectorXd& mu) {
-  const Eigen::Index p = E.rows();
-  MatrixXd N;
+void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd& lambda, Eigen::Ref<VectorXd> mu) {
+  const Eigen::Index p = E.rows(), n = E.cols();
+  const std::vector<int>& free_set = ws.free_set;
+  MatrixXd& N = ws.null_basis;
   if (free_set.empty()) {
-    N = MatrixXd::Identity(p, p);
+    N.setIdentity(p, p);
   } else {
-    Eigen::JacobiSVD<MatrixXd> svd(gather_cols(E, free_set).transpose(), Eigen::ComputeFullV);
-    svd.setThreshold(1e-12);
-    const Eigen::Index rank = svd.rank();
+    // E_F' (k x p); the SVD object keeps its storage while the sizes repeat.
+    MatrixXd& eft = ws.eft;
+    eft.resize(static_cast<Eigen::Index>(free_set.size()), p);
+    for (std::size_t k = 0; k < free_set.size(); ++k) eft.row(static_cast<Eigen::Index>(k)) = E.col(free_set[k]).transpose();
+    ws.svd.setThreshold(1e-12);
+    ws.svd.compute(eft, Eigen::ComputeFullV);
+    const Eigen::Index rank = ws.svd.rank();
     if (rank == p) return;
-    N = svd.matrixV().rightCols(p - rank);
+    N = ws.svd.matrixV().rightCols(p - rank);
   }
-  std::vector<int> bounded;
-  for (Eigen::Index j = 0; j < E.cols(); ++j)
-    if (!passive[static_cast<size_t>(j)]) bounded.push_back(static_cast<int>(j));
+  std::vector<int>& bounded = ws.bounded;
+  bounded.clear();
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (!ws.passive[sz(j)]) bounded.push_back(static_cast<int>(j));
   // mu_j(w) = mu_j - (E_j' N) w >= -tol/2  <=>  G w >= h, G = -(E_j' N), h = -mu_j - tol/2.
   const Eigen::Index d = N.cols(), m = static_cast<Eigen::Index>(bounded.size());
-  MatrixXd ldp(d + 1, m);
+  MatrixXd& ldp = ws.ldp;
+  ldp.resize(d + 1, m);
   for (Eigen::Index i = 0; i < m; ++i) {
-    const int j = bounded[static_cast<size_t>(i)];
-    ldp.col(i).head(d) = -(N.transpose() * E.col(j));
+    const int j = bounded[sz(i)];
+    const double* e = E.data() + j * p;
+    for (Eigen::Index c = 0; c < d; ++c) {
+      const double* nc = N.data() + c * p;
+      double t = 0.0;
+      for (Eigen::Index r = 0; r < p; ++r) t += nc[r] * e[r];
+      ldp(c, i) = -t;
+    }
     ldp(d, i) = -mu[j] - 0.5 * tol;  // half the slack, so rounding in w keeps mu >= -tol
   }
-  VectorXd target = VectorXd::Zero(d + 1);
+  VectorXd& target = ws.ldp_target;
+  target.setZero(d + 1);
   target[d] = 1.0;
-  VectorXd u = VectorXd::Zero(m);
-  Workspace ws(d + 1, m, 0);
-  passive_set_descent(ldp, target, MatrixXd(0, m), VectorXd(0), u, 10 * static_cast<int>(m + d + 1), 1e-12, 0.0, ws);
-  const VectorXd r = ldp * u - target;
-  if (!(r[d] < -1e-12)) return;  // no such w: the negative reduced cost is real
-  const VectorXd w = -r.head(d) / r[d];
-  lambda += N * w;
-  mu -= E.transpose() * (N * w);
+  VectorXd& u = ws.ldp_u;
+  u.setZero(m);
+  // Sized for the largest least-distance problem of this solve: p + 1 rows, n columns.
+  if (!ws.ldp_ws) ws.ldp_ws = std::make_unique<Workspace>(p + 1, n, 0);
+  passive_set_descent(ldp, target, MatrixXd(0, m), VectorXd(0), u, 10 * static_cast<int>(m + d + 1), 1e-12, 0.0,
+                      *ws.ldp_ws);
+  // r = ldp u - target; only its last entry and the first d are needed.
+  VectorXd& w = ws.ldp_w;
+  w.setZero(d + 1);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double ui = u[i];
+    if (ui == 0.0) continue;
+    for (Eigen::Index c = 0; c <= d; ++c) w[c] += ldp(c, i) * ui;
+  }
+  const double rd = w[d] - 1.0;
+  if (!(rd < -1e-12)) return;  // no such w: the negative reduced cost is real
+  for (Eigen::Index c = 0; c < d; ++c) w[c] = -w[c] / rd;
+  VectorXd& nw = ws.ldp_nw;  // N w
+  nw.setZero(p);
+  for (Eigen::Index c = 0; c < d; ++c)
+    for (Eigen::Index r = 0; r < p; ++r) nw[r] += N(r, c) * w[c];
+  lambda += nw;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double* e = E.data() + j * p;
+    double t = 0.0;
+    for (Eigen::Index r = 0; r < p; ++r) t += e[r] * nw[r];
+    mu[j] -= t;
+  }
 }
 
 }  // namespace
