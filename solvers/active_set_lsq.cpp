@@ -118,8 +118,9 @@ struct Workspace {
   // at the first call): the SVD of E_F' and its input, the null-space basis,
   // the least-distance problem and its descent's workspace.
   Eigen::JacobiSVD<MatrixXd> svd;
-  MatrixXd eft, null_basis, ldp;
-  VectorXd ldp_target, ldp_u, ldp_w, ldp_nw;
+  MatrixXd ef, eft, null_basis, nte, ldp;
+  VectorXd ef_tau, ef_norms, ldp_target, ldp_u, ldp_w, ldp_nw;
+  std::vector<int> ef_perm;
   std::vector<int> bounded;
   std::unique_ptr<Workspace> ldp_ws;
 };
@@ -542,6 +543,47 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   }
 }
 
+// Bounds on the singular values of E_F (p x k) from its column-pivoted QR,
+// E_F P = Q [R11 R12; 0 R22] (R11 r x r): sigma_r >= sigma_min(R11) >=
+// |r_rr| / 2^r (Faddeev, Kublanovskaya and Faddeeva's bound for this
+// pivoting), sigma_{r+1} <= ||R22||_F, and |r_11| <= sigma_1 <= ||R||_F.
+// When they put sigma_r far above and sigma_{r+1} far below the SVD's rank
+// threshold (1e-12 sigma_1), the rank is the SVD's, and the last p - r
+// columns of Q are an orthonormal basis of null(E_F'), the space the SVD's
+// right singular vectors span (to rounding: sigma_r >= 1e-6 sigma_1 keeps
+// the two within about 1e-10). Writes that basis into ws.null_basis and
+// returns r; -1 when the bounds decide nothing (the caller takes the SVD).
+int certified_null_basis(const MatrixXd& E, Workspace& ws) {
+  const int p = static_cast<int>(E.rows()), k = static_cast<int>(ws.free_set.size());
+  MatrixXd& ef = ws.ef;
+  ef.resize(p, k);
+  for (int i = 0; i < k; ++i) ef.col(i) = E.col(ws.free_set[sz(i)]);
+  ws.ef_tau.resize(std::min(p, k));
+  ws.ef_norms.resize(2 * k);
+  ws.ef_perm.resize(sz(k));
+  const hh::PivotedQr qr = hh::pivoted_qr(hh::Block{ef.data(), p, k, p}, ws.ef_tau.data(), ws.ef_perm.data(), ws.ef_norms.data());
+  const int size = std::min(p, k);
+  double frobenius = 0.0;
+  for (int j = 0; j < k; ++j)
+    for (int i = 0; i <= std::min(j, size - 1); ++i) frobenius += qr.qr(i, j) * qr.qr(i, j);
+  frobenius = std::sqrt(frobenius);
+  const double r11 = size > 0 ? std::abs(qr.qr(0, 0)) : 0.0;
+  if (!(r11 > 0.0)) return -1;
+  int r = 0;
+  while (r < size && std::abs(qr.qr(r, r)) > 1e-13 * r11) ++r;
+  if (std::ldexp(std::abs(qr.qr(r - 1, r - 1)), -r) < 1e-6 * frobenius) return -1;
+  double trailing = 0.0;
+  for (int j = r; j < k; ++j)
+    for (int i = r; i <= std::min(j, size - 1); ++i) trailing += qr.qr(i, j) * qr.qr(i, j);
+  if (std::sqrt(trailing) > 1e-14 * r11) return -1;
+  if (r == p) return r;
+  MatrixXd& N = ws.null_basis;
+  N.setZero(p, p - r);
+  for (int c = 0; c < p - r; ++c) N(r + c, c) = 1.0;
+  hh::apply_q(qr, N.data(), p - r, p);
+  return r;
+}
+
 // When the passive columns of E do not span all its rows, the multipliers are
 // not unique: lambda + N w fits the passive gradient for any w, N a basis of
 // null(E_F'). A bound may then look releasable under the minimum-norm lambda
@@ -555,6 +597,8 @@ void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd&
   MatrixXd& N = ws.null_basis;
   if (free_set.empty()) {
     N.setIdentity(p, p);
+  } else if (const int qr_rank = certified_null_basis(E, ws); qr_rank >= 0) {
+    if (qr_rank == p) return;
   } else {
     // E_F' (k x p); the SVD object keeps its storage while the sizes repeat.
     MatrixXd& eft = ws.eft;
@@ -572,17 +616,15 @@ void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd&
     if (!ws.passive[sz(j)]) bounded.push_back(static_cast<int>(j));
   // mu_j(w) = mu_j - (E_j' N) w >= -tol/2  <=>  G w >= h, G = -(E_j' N), h = -mu_j - tol/2.
   const Eigen::Index d = N.cols(), m = static_cast<Eigen::Index>(bounded.size());
+  // Row c of N'E (all n columns) from E's rows, which ws.Et holds for the pricing.
+  MatrixXd& nte = ws.nte;
+  nte.resize(n, d);
+  for (Eigen::Index c = 0; c < d; ++c) transposed_product(ws.Et.data(), p, n, N.col(c).data(), nte.col(c).data());
   MatrixXd& ldp = ws.ldp;
   ldp.resize(d + 1, m);
   for (Eigen::Index i = 0; i < m; ++i) {
     const int j = bounded[sz(i)];
-    const double* e = E.data() + j * p;
-    for (Eigen::Index c = 0; c < d; ++c) {
-      const double* nc = N.data() + c * p;
-      double t = 0.0;
-      for (Eigen::Index r = 0; r < p; ++r) t += nc[r] * e[r];
-      ldp(c, i) = -t;
-    }
+    for (Eigen::Index c = 0; c < d; ++c) ldp(c, i) = -nte(j, c);
     ldp(d, i) = -mu[j] - 0.5 * tol;  // half the slack, so rounding in w keeps mu >= -tol
   }
   VectorXd& target = ws.ldp_target;
@@ -610,12 +652,9 @@ void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd&
   for (Eigen::Index c = 0; c < d; ++c)
     for (Eigen::Index r = 0; r < p; ++r) nw[r] += N(r, c) * w[c];
   lambda += nw;
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const double* e = E.data() + j * p;
-    double t = 0.0;
-    for (Eigen::Index r = 0; r < p; ++r) t += e[r] * nw[r];
-    mu[j] -= t;
-  }
+  double* etw = ws.etl.data();  // E' N w
+  transposed_product(ws.Et.data(), p, n, nw.data(), etw);
+  for (Eigen::Index j = 0; j < n; ++j) mu[j] -= etw[j];
 }
 
 }  // namespace
