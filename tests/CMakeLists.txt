@@ -101,7 +101,8 @@ eigenhand_test(test_cli cli/test_bad_input.cpp LIBS eigenhand_io)
 # Strict YAML: duplicate keys (in every loader), alias and nesting bounds, the file size cap, streamed lists; temporaries flushed together.
 eigenhand_test(test_io io/test_strict_yaml.cpp io/test_yaml_fast_scanner.cpp io/test_duplicate_keys.cpp io/test_json_numbers.cpp io/test_atomic_file.cpp LIBS eigenhand_planner eigenhand_sweep eigenhand_design nlohmann_json::nlohmann_json)
 add_dependencies(test_cli eigenhand)
-eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp design/test_ipm_matches_ipopt.cpp LIBS eigenhand_design)
+eigenhand_test(test_design design/test_design_qp.cpp design/test_design_objectives.cpp design/test_ipm_matches_ipopt.cpp
+  design/test_residual_solves.cpp solvers/reference_active_set_lsq.cpp LIBS eigenhand_design)
 # Joint-limit stops: the pool key, the per-grasp and design QPs on a hand-derived pinch, and the
 # closing's final verdicts against the analysis of the pools written from them.
 eigenhand_test(test_stops analysis/test_stops.cpp pool/test_pool_stops.cpp sim/test_closing_pool_agreement.cpp
