@@ -1,5 +1,6 @@
 #include "solvers/active_set_lsq.hpp"
 
+#include "solvers/active_set_workspace.hpp"
 #include "solvers/householder_kernels.hpp"
 #include "solvers/passive_qr_update.hpp"
 
@@ -30,6 +31,9 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 namespace hh = householder;
+using active_set_internal::Buf;
+using active_set_internal::sz;
+using active_set_internal::Workspace;
 
 bool all_finite(const MatrixXd& m) { return m.allFinite(); }
 
@@ -39,82 +43,6 @@ MatrixXd gather_cols(const MatrixXd& m, const std::vector<int>& cols) {
   return out;
 }
 
-std::size_t sz(Eigen::Index i) { return static_cast<std::size_t>(i); }
-
-// A slice of one of the workspace's buffers (its entries are not initialized).
-template <typename T>
-struct Buf {
-  T* p = nullptr;
-  std::size_t n = 0;
-  T* data() const { return p; }
-  T& operator[](std::size_t i) const { return p[i]; }
-  T* begin() const { return p; }
-  T* end() const { return p + n; }
-};
-
-// Hands out consecutive slices of one allocation: a solve's workspace costs
-// three allocations instead of one (zero-filled) per buffer.
-template <typename T>
-class Arena {
- public:
-  explicit Arena(std::size_t total) : store_(new T[total]), total_(total) {}
-  Buf<T> take(std::size_t n) {
-    Buf<T> b{store_.get() + used_, n};
-    used_ += n;
-    return b;
-  }
-  bool exhausted() const { return used_ == total_; }
-
- private:
-  std::unique_ptr<T[]> store_;
-  std::size_t total_, used_ = 0;
-};
-
-// Storage for the descents of one solve, sized once for its largest
-// subproblem (every column passive), so that no passive-set step allocates.
-// rows: the most rows of an objective (A in phase 2, E in phase 1), n the
-// columns, p the equality rows.
-struct Workspace {
-  Workspace(Eigen::Index rows, Eigen::Index n, Eigen::Index p)
-      : doubles(double_count(sz(rows), sz(n), sz(p))), ints(sz(std::max(n, p)) + sz(n)), flags(2 * sz(n)),
-        AF(doubles.take(sz(rows * n))), EFt(doubles.take(sz(n * p))), AQt(doubles.take(sz(n * rows))),
-        N(doubles.take(sz(rows * n))), yF(doubles.take(sz(n))), step(doubles.take(sz(n))), c(doubles.take(sz(n))),
-        gz(doubles.take(sz(n))), tau(doubles.take(sz(n))), norms(doubles.take(2 * sz(std::max(n, p)))),
-        vm(doubles.take(sz(rows))), vm2(doubles.take(sz(rows))), vp(doubles.take(sz(p))), vp2(doubles.take(sz(p))),
-        lsq(doubles.take(lsq_count(sz(rows), sz(n)))), At(doubles.take(sz(rows * n))), Et(doubles.take(sz(p * n))),
-        etl(doubles.take(sz(n))), perm(ints.take(sz(std::max(n, p)))), iperm(ints.take(sz(n))),
-        passive(flags.take(sz(n))), rejected(flags.take(sz(n))), r(rows), g(n), mu(n), lambda(p), step_lambda(p),
-        updated(static_cast<int>(p), static_cast<int>(rows), static_cast<int>(n)) {
-    free_set.reserve(sz(n));
-    assert(doubles.exhausted() && ints.exhausted() && flags.exhausted());
-  }
-  static std::size_t lsq_count(std::size_t rows, std::size_t n) {
-    return sz(hh::min_norm_lsq_scratch(static_cast<int>(rows), static_cast<int>(n)));
-  }
-  static std::size_t double_count(std::size_t rows, std::size_t n, std::size_t p) {
-    return 4 * rows * n + 2 * n * p + 6 * n + 2 * std::max(n, p) + 2 * rows + 2 * p + lsq_count(rows, n);
-  }
-  Arena<double> doubles;
-  Arena<int> ints;
-  Arena<char> flags;
-  // One passive-set step: A_F (rows x k), E_F' (k x p), (A_F Q)' (k x rows), the null-space block.
-  Buf<double> AF, EFt, AQt, N;
-  Buf<double> yF, step, c, gz, tau, norms, vm, vm2, vp, vp2, lsq;
-  // One descent: the objective's and the equalities' matrices row by row
-  // (for the pricing), and E' lambda.
-  Buf<double> At, Et, etl;
-  Buf<int> perm, iperm;
-  // One descent: the passive set (flags, and its columns in increasing
-  // order), the bounds tried since the last progress, the residual, the
-  // gradient, the reduced costs and the multipliers.
-  Buf<char> passive, rejected;
-  std::vector<int> free_set;
-  VectorXd r, g, mu, lambda, step_lambda;
-  // Phase 2's factorization of E_F', updated from step to step; whether the
-  // last step came from it (otherwise from a new pivoted QR).
-  PassiveQr updated;
-  bool step_updated = false;
-};
 
 // The passive columns of A (m x k) into ws.AF.
 void gather_a(const MatrixXd& A, const std::vector<int>& F, Workspace& ws) {
@@ -255,7 +183,7 @@ void step_multipliers(const VectorXd& f, int m, int p, int k, const hh::PivotedQ
 
 // Equality multipliers fitting the passive gradient, E_F' lambda = g_F, as the
 // basic least-squares solution from a column-pivoted QR of E_F'.
-void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector<int>& F, Workspace& ws,
+void passive_multipliers(const MatrixXd& E, const double* g, const std::vector<int>& F, Workspace& ws,
                          VectorXd& lambda) {
   const int k = static_cast<int>(F.size()), p = static_cast<int>(E.rows());
   gather_et(E, F, ws);
@@ -269,8 +197,7 @@ void passive_multipliers(const MatrixXd& E, const VectorXd& g, const std::vector
 
 enum class Outcome { converged, iteration_limit, stalled };
 
-void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const Buf<char>& passive,
-                         double tol, VectorXd& lambda, VectorXd& mu);
+void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd& lambda, Eigen::Ref<VectorXd> mu);
 
 struct Descent {
   Outcome outcome = Outcome::converged;
@@ -405,7 +332,7 @@ Inner minimize_passive(DescentState& s, int enter) {
 // equal reduced cost about the direction of the contact's force), and their
 // rounding must not choose the path. any_negative: some bound, rejected or
 // not, has a reduced cost below -tol.
-int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const VectorXd& mu, double tol,
+int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const Eigen::Ref<const VectorXd>& mu, double tol,
                   bool* any_negative) {
   double most_negative = -tol;
   bool found = false;
@@ -471,8 +398,9 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   double progress_objective = s.objective();
 
   auto r = ws.r.head(A.rows());  // the workspace holds the most rows of both phases
-  VectorXd& g = ws.g;
-  VectorXd& mu = ws.mu;
+  // The workspace may be sized for more columns (the least-distance problems' one).
+  auto g = ws.g.head(n);
+  auto mu = ws.mu.head(n);
   VectorXd& lambda = ws.lambda;
   for (;;) {
     // r = A y - f is in ws.r: s.objective() left it there at this y.
@@ -487,7 +415,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
 
     // Equality multipliers from the passive columns (minimum-norm least squares).
     if (s.have_step_lambda) lambda = ws.step_lambda;  // from the factorization of the step just taken
-    else if (p > 0 && !ws.free_set.empty()) passive_multipliers(E, g, ws.free_set, ws, lambda);
+    else if (p > 0 && !ws.free_set.empty()) passive_multipliers(E, g.data(), ws.free_set, ws, lambda);
     else lambda.setZero();
     s.have_step_lambda = false;
     // Reduced costs mu = g - E' lambda, and the scale of both terms.
@@ -502,12 +430,12 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     // Every bound that looked releasable failed to enter: the minimum-norm
     // multipliers may be the wrong ones (see correct_multipliers). From then
     // until the next progress, candidates are judged on corrected ones.
-    if (corrected && p > 0) correct_multipliers(E, ws.free_set, passive, tol, lambda, mu);
+    if (corrected && p > 0) correct_multipliers(E, ws, tol, lambda, mu);
     bool any_negative = false;
     int enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     if (enter < 0 && any_negative && p > 0 && !corrected) {
       corrected = true;
-      correct_multipliers(E, ws.free_set, passive, tol, lambda, mu);
+      correct_multipliers(E, ws, tol, lambda, mu);
       std::fill(rejected.begin(), rejected.end(), 0);
       enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     }
@@ -534,6 +462,47 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   }
 }
 
+// Bounds on the singular values of E_F (p x k) from its column-pivoted QR,
+// E_F P = Q [R11 R12; 0 R22] (R11 r x r): sigma_r >= sigma_min(R11) >=
+// |r_rr| / 2^r (Faddeev, Kublanovskaya and Faddeeva's bound for this
+// pivoting), sigma_{r+1} <= ||R22||_F, and |r_11| <= sigma_1 <= ||R||_F.
+// When they put sigma_r far above and sigma_{r+1} far below the SVD's rank
+// threshold (1e-12 sigma_1), the rank is the SVD's, and the last p - r
+// columns of Q are an orthonormal basis of null(E_F'), the space the SVD's
+// right singular vectors span (to rounding: sigma_r >= 1e-6 sigma_1 keeps
+// the two within about 1e-10). Writes that basis into ws.null_basis and
+// returns r; -1 when the bounds decide nothing (the caller takes the SVD).
+int certified_null_basis(const MatrixXd& E, Workspace& ws) {
+  const int p = static_cast<int>(E.rows()), k = static_cast<int>(ws.free_set.size());
+  MatrixXd& ef = ws.ef;
+  ef.resize(p, k);
+  for (int i = 0; i < k; ++i) ef.col(i) = E.col(ws.free_set[sz(i)]);
+  ws.ef_tau.resize(std::min(p, k));
+  ws.ef_norms.resize(2 * k);
+  ws.ef_perm.resize(sz(k));
+  const hh::PivotedQr qr = hh::pivoted_qr(hh::Block{ef.data(), p, k, p}, ws.ef_tau.data(), ws.ef_perm.data(), ws.ef_norms.data());
+  const int size = std::min(p, k);
+  double frobenius = 0.0;
+  for (int j = 0; j < k; ++j)
+    for (int i = 0; i <= std::min(j, size - 1); ++i) frobenius += qr.qr(i, j) * qr.qr(i, j);
+  frobenius = std::sqrt(frobenius);
+  const double r11 = size > 0 ? std::abs(qr.qr(0, 0)) : 0.0;
+  if (!(r11 > 0.0)) return -1;
+  int r = 0;
+  while (r < size && std::abs(qr.qr(r, r)) > 1e-13 * r11) ++r;
+  if (std::ldexp(std::abs(qr.qr(r - 1, r - 1)), -r) < 1e-6 * frobenius) return -1;
+  double trailing = 0.0;
+  for (int j = r; j < k; ++j)
+    for (int i = r; i <= std::min(j, size - 1); ++i) trailing += qr.qr(i, j) * qr.qr(i, j);
+  if (std::sqrt(trailing) > 1e-14 * r11) return -1;
+  if (r == p) return r;
+  MatrixXd& N = ws.null_basis;
+  N.setZero(p, p - r);
+  for (int c = 0; c < p - r; ++c) N(r + c, c) = 1.0;
+  hh::apply_q(qr, N.data(), p - r, p);
+  return r;
+}
+
 // When the passive columns of E do not span all its rows, the multipliers are
 // not unique: lambda + N w fits the passive gradient for any w, N a basis of
 // null(E_F'). A bound may then look releasable under the minimum-norm lambda
@@ -541,40 +510,70 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
 // a negative reduced cost, look for the smallest w that makes every reduced
 // cost >= -tol: a least-distance problem, solved as Lawson and Hanson's LDP
 // (ch. 23) through the same NNLS iteration. Updates lambda and mu if found.
-void correct_multipliers(const MatrixXd& E, const std::vector<int>& free_set, const Buf<char>& passive,
-                         double tol, VectorXd& lambda, VectorXd& mu) {
-  const Eigen::Index p = E.rows();
-  MatrixXd N;
+void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd& lambda, Eigen::Ref<VectorXd> mu) {
+  const Eigen::Index p = E.rows(), n = E.cols();
+  const std::vector<int>& free_set = ws.free_set;
+  MatrixXd& N = ws.null_basis;
   if (free_set.empty()) {
-    N = MatrixXd::Identity(p, p);
+    N.setIdentity(p, p);
+  } else if (const int qr_rank = certified_null_basis(E, ws); qr_rank >= 0) {
+    if (qr_rank == p) return;
   } else {
-    Eigen::JacobiSVD<MatrixXd> svd(gather_cols(E, free_set).transpose(), Eigen::ComputeFullV);
-    svd.setThreshold(1e-12);
-    const Eigen::Index rank = svd.rank();
+    // E_F' (k x p); the SVD object keeps its storage while the sizes repeat.
+    MatrixXd& eft = ws.eft;
+    eft.resize(static_cast<Eigen::Index>(free_set.size()), p);
+    for (std::size_t k = 0; k < free_set.size(); ++k) eft.row(static_cast<Eigen::Index>(k)) = E.col(free_set[k]).transpose();
+    ws.svd.setThreshold(1e-12);
+    ws.svd.compute(eft, Eigen::ComputeFullV);
+    const Eigen::Index rank = ws.svd.rank();
     if (rank == p) return;
-    N = svd.matrixV().rightCols(p - rank);
+    N = ws.svd.matrixV().rightCols(p - rank);
   }
-  std::vector<int> bounded;
-  for (Eigen::Index j = 0; j < E.cols(); ++j)
-    if (!passive[static_cast<size_t>(j)]) bounded.push_back(static_cast<int>(j));
+  std::vector<int>& bounded = ws.bounded;
+  bounded.clear();
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (!ws.passive[sz(j)]) bounded.push_back(static_cast<int>(j));
   // mu_j(w) = mu_j - (E_j' N) w >= -tol/2  <=>  G w >= h, G = -(E_j' N), h = -mu_j - tol/2.
   const Eigen::Index d = N.cols(), m = static_cast<Eigen::Index>(bounded.size());
-  MatrixXd ldp(d + 1, m);
+  // Row c of N'E (all n columns) from E's rows, which ws.Et holds for the pricing.
+  MatrixXd& nte = ws.nte;
+  nte.resize(n, d);
+  for (Eigen::Index c = 0; c < d; ++c) transposed_product(ws.Et.data(), p, n, N.col(c).data(), nte.col(c).data());
+  MatrixXd& ldp = ws.ldp;
+  ldp.resize(d + 1, m);
   for (Eigen::Index i = 0; i < m; ++i) {
-    const int j = bounded[static_cast<size_t>(i)];
-    ldp.col(i).head(d) = -(N.transpose() * E.col(j));
+    const int j = bounded[sz(i)];
+    for (Eigen::Index c = 0; c < d; ++c) ldp(c, i) = -nte(j, c);
     ldp(d, i) = -mu[j] - 0.5 * tol;  // half the slack, so rounding in w keeps mu >= -tol
   }
-  VectorXd target = VectorXd::Zero(d + 1);
+  VectorXd& target = ws.ldp_target;
+  target.setZero(d + 1);
   target[d] = 1.0;
-  VectorXd u = VectorXd::Zero(m);
-  Workspace ws(d + 1, m, 0);
-  passive_set_descent(ldp, target, MatrixXd(0, m), VectorXd(0), u, 10 * static_cast<int>(m + d + 1), 1e-12, 0.0, ws);
-  const VectorXd r = ldp * u - target;
-  if (!(r[d] < -1e-12)) return;  // no such w: the negative reduced cost is real
-  const VectorXd w = -r.head(d) / r[d];
-  lambda += N * w;
-  mu -= E.transpose() * (N * w);
+  VectorXd& u = ws.ldp_u;
+  u.setZero(m);
+  // Sized for the largest least-distance problem of this solve: p + 1 rows, n columns.
+  if (!ws.ldp_ws) ws.ldp_ws = std::make_unique<Workspace>(p + 1, n, 0);
+  passive_set_descent(ldp, target, MatrixXd(0, m), VectorXd(0), u, 10 * static_cast<int>(m + d + 1), 1e-12, 0.0,
+                      *ws.ldp_ws);
+  // r = ldp u - target; only its last entry and the first d are needed.
+  VectorXd& w = ws.ldp_w;
+  w.setZero(d + 1);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double ui = u[i];
+    if (ui == 0.0) continue;
+    for (Eigen::Index c = 0; c <= d; ++c) w[c] += ldp(c, i) * ui;
+  }
+  const double rd = w[d] - 1.0;
+  if (!(rd < -1e-12)) return;  // no such w: the negative reduced cost is real
+  for (Eigen::Index c = 0; c < d; ++c) w[c] = -w[c] / rd;
+  VectorXd& nw = ws.ldp_nw;  // N w
+  nw.setZero(p);
+  for (Eigen::Index c = 0; c < d; ++c)
+    for (Eigen::Index r = 0; r < p; ++r) nw[r] += N(r, c) * w[c];
+  lambda += nw;
+  double* etw = ws.etl.data();  // E' N w
+  transposed_product(ws.Et.data(), p, n, nw.data(), etw);
+  for (Eigen::Index j = 0; j < n; ++j) mu[j] -= etw[j];
 }
 
 }  // namespace
