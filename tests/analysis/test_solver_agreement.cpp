@@ -21,6 +21,11 @@ struct Case {
   int first_link, second_link;
   std::optional<double> tendon_force;
 };
+// How gtest shows a case (instead of the struct's bytes).
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << model::to_string(c.contact_model) << " on links " << c.first_link << "," << c.second_link
+      << (c.tendon_force ? ", fixed tension" : ", free tension");
+}
 
 class SolverAgreement : public ::testing::TestWithParam<Case> {};
 

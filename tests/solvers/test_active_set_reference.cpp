@@ -100,6 +100,10 @@ struct Family {
   int grasps;
   double y_tolerance;  // relative to max |y|
 };
+// How gtest shows a family (instead of the struct's bytes).
+void PrintTo(const Family& f, std::ostream* os) {
+  *os << model::to_string(f.contact_model) << (f.tendon_force ? ", fixed tension, " : ", free tension, ") << f.grasps << " grasps";
+}
 
 class ActiveSetReference : public ::testing::TestWithParam<Family> {};
 
