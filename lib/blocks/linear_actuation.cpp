@@ -122,32 +122,15 @@ const Eigen::MatrixXd& PointJacobians::get(const model::HandModel& m, const std:
   return e.J;
 }
 
-// model::tendon_jacobian, operation for operation (the same bits), with the routing points'
-// Jacobians taken from `points`.
+// model::tendon_jacobian with the routing points' Jacobians taken from `points` (the same
+// operations, so the same bits).
 bool ActuationLinearization::tendon_jacobian(const model::HandModel& m, const model::ResolvedActuation& act,
                                              const std::vector<Eigen::Isometry3d>& poses, PointJacobians& points,
                                              Eigen::MatrixXd& Jd) {
-  const int n = m.dofs();
-  Jd.setZero(act.actuators, n);
-  bool ok = true;
-  for (const auto& r : act.routes) {
-    for (const auto& p : r.pulleys) Jd(r.actuator, p.dof) += r.ratio * p.radius;
-    for (std::size_t k = 0; k + 1 < r.points.size(); ++k) {
-      if (r.links[k] == r.links[k + 1]) continue;
-      const Eigen::Vector3d a = poses[static_cast<std::size_t>(r.links[k])] * r.points[k];
-      const Eigen::Vector3d b = poses[static_cast<std::size_t>(r.links[k + 1])] * r.points[k + 1];
-      const double len = (b - a).norm();
-      if (!(len > 1e-12)) {
-        ok = false;
-        continue;
-      }
-      const Eigen::Vector3d u = (b - a) / len;
-      const Eigen::MatrixXd& Ja = points.get(m, poses, r.links[k], a);  // (a deque: references stay valid)
-      const Eigen::MatrixXd& Jb = points.get(m, poses, r.links[k + 1], b);
-      Jd.row(r.actuator) -= r.ratio * (u.transpose() * (Jb - Ja));
-    }
-  }
-  return ok;
+  return model::tendon_jacobian_from(
+      m, act, poses,
+      [&](int link, const Eigen::Vector3d& p, int) -> const Eigen::MatrixXd& { return points.get(m, poses, link, p); },
+      Jd);
 }
 
 // The same arithmetic as actuation_torque (so the same bits), with the tendon part shared.

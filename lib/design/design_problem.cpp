@@ -257,17 +257,21 @@ DesignSolution solve_design(const DesignProblem& pr, solvers::Backend backend, i
   return s;
 }
 
+solvers::LsqProblem fixed_design_block(const DesignProblem& pr, const Eigen::VectorXd& ps, std::size_t j) {
+  const auto& blk = pr.qp.blocks[j];
+  solvers::LsqProblem lp;
+  lp.A = blk.M;
+  lp.f = blk.B * ps + blk.a;
+  lp.E = blk.Aeq;
+  lp.b = blk.beq;
+  return lp;
+}
+
 std::vector<double> fixed_design_residuals(const DesignProblem& pr, const Eigen::VectorXd& p) {
   const Eigen::VectorXd ps = p.cwiseQuotient(pr.p_scale);
   std::vector<double> out;
   for (std::size_t j = 0; j < pr.qp.blocks.size(); ++j) {
-    const auto& blk = pr.qp.blocks[j];
-    solvers::LsqProblem lp;
-    lp.A = blk.M;
-    lp.f = blk.B * ps + blk.a;
-    lp.E = blk.Aeq;
-    lp.b = blk.beq;
-    const auto r = solvers::solve_lsq_active_set(lp);
+    const auto r = solvers::solve_lsq_active_set(fixed_design_block(pr, ps, j));
     out.push_back(r.status == solvers::QpStatus::optimal ? std::sqrt(r.objective) * pr.torque_scale / std::sqrt(pr.block_weight[j])
                                                          : std::numeric_limits<double>::quiet_NaN());
   }

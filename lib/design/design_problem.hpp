@@ -103,4 +103,8 @@ DesignSolution solve_design(const DesignProblem& problem, solvers::Backend backe
 // design QP with p fixed, which separates per grasp). N m, in block order.
 std::vector<double> fixed_design_residuals(const DesignProblem& problem, const Eigen::VectorXd& p);
 
+// Block j's QP at the fixed design: min || M y - (B p_s + a) ||^2 with Aeq y = beq, y >= 0, p_s the
+// parameters in the problem's scaling (p / p_scale). fixed_design_residuals solves these.
+solvers::LsqProblem fixed_design_block(const DesignProblem& problem, const Eigen::VectorXd& p_scaled, std::size_t j);
+
 }  // namespace eigenhand::design

@@ -23,4 +23,37 @@ Eigen::VectorXd tendon_lengths(const ResolvedActuation& act, const std::vector<E
 bool tendon_jacobian(const HandModel& m, const ResolvedActuation& act, const std::vector<Eigen::Isometry3d>& poses,
                      Eigen::MatrixXd& Jd);
 
+// The same, with the routing points' translational Jacobians (3 x dofs) from
+// point_jac(link, world_point, end), end 0 for a segment's first point and 1
+// for its second (a caller without a cache keeps one buffer per end; both
+// references must stay valid through the segment). tendon_jacobian is this
+// with point_jacobian (lib/model/kinematics.hpp); a caller that caches
+// points gets the same bits.
+template <class PointJacobian>
+bool tendon_jacobian_from(const HandModel& m, const ResolvedActuation& act, const std::vector<Eigen::Isometry3d>& poses,
+                          PointJacobian&& point_jac, Eigen::MatrixXd& Jd) {
+  Jd.setZero(act.actuators, m.dofs());
+  bool ok = true;
+  for (const auto& r : act.routes) {
+    // Pulleys: dL/dq_j = -radius, so J_d gains +ratio * radius.
+    for (const auto& p : r.pulleys) Jd(r.actuator, p.dof) += r.ratio * p.radius;
+    for (std::size_t k = 0; k + 1 < r.points.size(); ++k) {
+      if (r.links[k] == r.links[k + 1]) continue;  // both ends on one link: constant length
+      const Eigen::Vector3d a = poses[static_cast<std::size_t>(r.links[k])] * r.points[k];
+      const Eigen::Vector3d b = poses[static_cast<std::size_t>(r.links[k + 1])] * r.points[k + 1];
+      const double len = (b - a).norm();
+      if (!(len > 1e-12)) {
+        ok = false;
+        continue;
+      }
+      const Eigen::Vector3d u = (b - a) / len;
+      const Eigen::MatrixXd& Ja = point_jac(r.links[k], a, 0);
+      const Eigen::MatrixXd& Jb = point_jac(r.links[k + 1], b, 1);
+      // dL/dq of this segment = u' (Jb - Ja); J_d = -ratio * dL/dq.
+      Jd.row(r.actuator) -= r.ratio * (u.transpose() * (Jb - Ja));
+    }
+  }
+  return ok;
+}
+
 }  // namespace eigenhand::model

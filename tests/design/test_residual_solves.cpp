@@ -50,12 +50,7 @@ TEST(FixedDesignResidualSolves, SameStepsPointAndMultipliersAsTheReference) {
     const auto residuals = design::fixed_design_residuals(pr, p);
     ASSERT_EQ(residuals.size(), pr.qp.blocks.size());
     for (std::size_t j = 0; j < pr.qp.blocks.size(); ++j) {
-      const auto& blk = pr.qp.blocks[j];
-      solvers::LsqProblem lp;
-      lp.A = blk.M;
-      lp.f = blk.B * ps + blk.a;
-      lp.E = blk.Aeq;
-      lp.b = blk.beq;
+      const solvers::LsqProblem lp = design::fixed_design_block(pr, ps, j);
       const auto fast = solvers::solve_lsq_active_set(lp);
       const auto ref = test::reference_active_set(lp, /*lowest_index_ties=*/true);
       ASSERT_EQ(fast.status, ref.status) << design << "/" << j << ": " << fast.message << " / " << ref.message;

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The speed table of docs/benchmarks.md: every benchmarked row, for one or
+"""The speed table of docs/speed-targets.md: every benchmarked row, for one or
 more builds of eigenhand, run one after the other on the same machine.
 
     /usr/bin/python3 tools/bench/speed_table.py [--label NAME=TREE ...] [--out F.md]
