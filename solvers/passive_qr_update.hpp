@@ -10,6 +10,11 @@
 // Computations, 4th ed., 6.5.2, the row deletion of a QR factorization).
 // The same rotations act on Q and on A_F Q, so the null-space block of the
 // step's least-squares problem comes without a product.
+// Written here because neither Eigen (whose QR classes factor anew; only its
+// JacobiRotation is a building block) nor SuiteSparse (CHOLMOD updates a
+// Cholesky factor, SPQR factors anew) updates a dense QR by a row; the
+// updated steps are tested against an SVD route through Eigen
+// (tests/solvers/test_passive_qr_update.cpp).
 //
 // The step and the multipliers computed from it are unique when E_F' has
 // full column rank p and the null-space block N = (A_F Q)_{p+1..k} full

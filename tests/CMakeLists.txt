@@ -19,6 +19,11 @@ else()
 endif()
 # Every test program's code archive, for building them alone in a plain tree.
 add_custom_target(eigenhand_test_code)
+# What this tree compiles into every test program itself (support/build_tree.hpp): one object for all of them.
+add_library(eigenhand_build_tree OBJECT support/build_tree.cpp)
+target_include_directories(eigenhand_build_tree PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(eigenhand_build_tree PRIVATE EIGENHAND_BINARY_PATH="$<TARGET_FILE:eigenhand>"
+  EIGENHAND_SANITIZED_TREE=${EIGENHAND_SANITIZED_TREE})
 
 # eigenhand_test(NAME SOURCE... LIBS lib... [INCLUDES dir...] [OWN_CODE])
 # OWN_CODE: always compiled by this tree (its code depends on this tree's options).
@@ -46,10 +51,7 @@ function(eigenhand_test name)
     endif()
     add_dependencies(eigenhand_test_code ${code})
   endif()
-  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/support/build_tree.cpp)
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE EIGENHAND_BINARY_PATH="$<TARGET_FILE:eigenhand>"
-    EIGENHAND_SANITIZED_TREE=${EIGENHAND_SANITIZED_TREE})
+  add_executable(${name} $<TARGET_OBJECTS:eigenhand_build_tree>)
   if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.24)
     target_link_libraries(${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${code}>")
   else()
