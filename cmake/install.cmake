@@ -1,5 +1,6 @@
 # `cmake --install`: the libraries and their headers as the CMake package
-# eigenhand (cmake/eigenhandConfig.cmake.in), the CLI, the MPI module, and
+# eigenhand (cmake/eigenhandConfig.cmake.in), the CLI, its modules (MPI and
+# the backends, cmake/backends.cmake) in lib/eigenhand, and
 # the shipped data (designs, pools, objects, examples, scripts) under
 # share/eigenhand, where the CLI finds them at run time
 # (tools/eigenhand/install_paths.hpp). In the build tree the CLI finds the
@@ -10,7 +11,14 @@ include(CMakePackageConfigHelpers)
 set(EIGENHAND_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/eigenhand)
 set(EIGENHAND_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/eigenhand)
 
-install(TARGETS ${EIGENHAND_LIBRARIES} eigenhand_all EXPORT eigenhandTargets
+get_property(EIGENHAND_BACKENDS GLOBAL PROPERTY EIGENHAND_BACKENDS)
+set(EIGENHAND_BACKENDS_LINKED "")
+set(EIGENHAND_BACKEND_MODULES "")
+foreach(b ${EIGENHAND_BACKENDS})
+  list(APPEND EIGENHAND_BACKENDS_LINKED eigenhand_${b}_linked)
+  list(APPEND EIGENHAND_BACKEND_MODULES eigenhand_${b})
+endforeach()
+install(TARGETS ${EIGENHAND_LIBRARIES} ${EIGENHAND_BACKENDS_LINKED} eigenhand_all EXPORT eigenhandTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY lib solvers DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eigenhand FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT eigenhandTargets NAMESPACE eigenhand:: DESTINATION ${EIGENHAND_INSTALL_CMAKEDIR})
@@ -22,6 +30,7 @@ install(FILES ${CMAKE_BINARY_DIR}/eigenhandConfig.cmake ${CMAKE_BINARY_DIR}/eige
         DESTINATION ${EIGENHAND_INSTALL_CMAKEDIR})
 
 install(TARGETS eigenhand RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${EIGENHAND_BACKEND_MODULES} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/eigenhand)
 if(TARGET eigenhand_mpi)
   install(TARGETS eigenhand_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/eigenhand)
 endif()

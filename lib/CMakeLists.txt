@@ -39,7 +39,12 @@ eigenhand_module(parallel SOURCES parallel/parallel_for.cpp PUBLIC Threads::Thre
 eigenhand_module(geometry SOURCES geometry/mesh.cpp geometry/primitives.cpp geometry/mesh_closure.cpp
   geometry/oriented_box.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp geometry/curvature_eigen.cpp
   geometry/collision.cpp geometry/contact_patch.cpp geometry/mesh_query.cpp geometry/nearest_point_tree.cpp geometry/box_triangle_distance.cpp
-  PUBLIC eigenhand_io Eigen3::Eigen PRIVATE assimp::assimp fcl)
+  PUBLIC eigenhand_io Eigen3::Eigen)
+# FCL's and assimp's calls: the backends fcl and assimp (cmake/backends.cmake).
+eigenhand_backend(fcl SOURCE geometry/fcl_backend.cpp LIBS fcl)
+eigenhand_backend(assimp SOURCE geometry/assimp_backend.cpp LIBS assimp::assimp)
+eigenhand_backend_link(eigenhand_geometry fcl)
+eigenhand_backend_link(eigenhand_geometry assimp)
 
 # CGAL's jet fitting (GPL-3+, heavy to compile): one optional file of lib/geometry in a target of its own,
 # so that nothing else links CGAL.

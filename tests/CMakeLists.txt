@@ -177,8 +177,8 @@ add_dependencies(test_sweep_cli eigenhand)
 # Hardening: byte-identical outputs over runs and threads; SIGKILL never leaves a partial output.
 eigenhand_test(test_hardening_cli cli/test_determinism.cpp cli/test_crash_safety.cpp LIBS eigenhand_io)
 add_dependencies(test_hardening_cli eigenhand)
-# --version and --progress, shared by every command.
-eigenhand_test(test_cli_basics cli/test_cli_basics.cpp LIBS eigenhand_io)
+# --version and --progress, shared by every command; the backends' modules loaded on first use.
+eigenhand_test(test_cli_basics cli/test_cli_basics.cpp cli/test_backend_modules.cpp LIBS eigenhand_io)
 add_dependencies(test_cli_basics eigenhand)
 # The output policy: inputs never overwritten, user files never deleted, symlinks written through, signals clean up.
 eigenhand_test(test_output_policy cli/test_output_policy.cpp LIBS eigenhand_io)

@@ -35,6 +35,7 @@ add_executable(eigenhand
   eigenhand/mpi_session.cpp
   eigenhand/version.cpp
   eigenhand/install_paths.cpp
+  eigenhand/backend_modules.cpp
 )
 target_link_libraries(eigenhand PRIVATE eigenhand_testdata eigenhand_stiffness eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner eigenhand_render CLI11::CLI11 NLopt::nlopt Qhull::qhull_r yaml-cpp
   nlohmann_json::nlohmann_json)
@@ -50,6 +51,12 @@ if(EIGENHAND_UNITY_BUILD)
   # Two batches, so that both cores compile the CLI.
   set_target_properties(eigenhand PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)
 endif()
+# FCL, assimp and Ipopt: modules loaded on first use (cmake/backends.cmake), beside the binary.
+set_target_properties(eigenhand PROPERTIES EIGENHAND_BACKEND_MODULES ON)
+set_source_files_properties(eigenhand/backend_modules.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_DEFINITIONS
+  "EIGENHAND_FCL_MODULE=\"$<TARGET_FILE_NAME:eigenhand_fcl>\";EIGENHAND_ASSIMP_MODULE=\"$<TARGET_FILE_NAME:eigenhand_assimp>\";EIGENHAND_IPOPT_MODULE=\"$<TARGET_FILE_NAME:eigenhand_ipopt>\"")
+add_dependencies(eigenhand eigenhand_fcl eigenhand_assimp eigenhand_ipopt)
+target_link_libraries(eigenhand PRIVATE ${CMAKE_DL_LIBS})
 # The binary sits at the top of the build folder: build/eigenhand.
 set_target_properties(eigenhand PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # MPI (Open MPI from Debian) for `mpirun -np N eigenhand sweep`: optional;

@@ -1,8 +1,6 @@
 #include "lib/geometry/collision.hpp"
 
-#include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
+#include "lib/geometry/fcl_backend.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -10,18 +8,10 @@
 #include <vector>
 
 namespace eigenhand::geometry {
-namespace {
-using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
-const Bvh *bvh(const CollisionMesh &m) { return static_cast<const Bvh *>(m.fcl_geometry()); }
-}  // namespace
 
 CollisionMesh::CollisionMesh(const Mesh &mesh) : mesh_(mesh) {
   if (mesh.triangle_count() == 0) return;
-  std::vector<fcl::Vector3d> v(static_cast<std::size_t>(mesh.vertex_count()));
-  for (int i = 0; i < mesh.vertex_count(); ++i) {
-    v[static_cast<std::size_t>(i)] = mesh.vertices.row(i).transpose();
-    radius_ = std::max(radius_, v[static_cast<std::size_t>(i)].norm());
-  }
+  for (int i = 0; i < mesh.vertex_count(); ++i) radius_ = std::max(radius_, Eigen::Vector3d(mesh.vertices.row(i).transpose()).norm());
   lower_ = mesh.vertices.colwise().minCoeff().transpose();
   upper_ = mesh.vertices.colwise().maxCoeff().transpose();
   edges_.reserve(static_cast<std::size_t>(3 * mesh.triangle_count()));
@@ -29,17 +19,15 @@ CollisionMesh::CollisionMesh(const Mesh &mesh) : mesh_(mesh) {
     for (int k = 0; k < 3; ++k) edges_.push_back(std::minmax(mesh.triangles(t, k), mesh.triangles(t, (k + 1) % 3)));
   std::sort(edges_.begin(), edges_.end());
   edges_.erase(std::unique(edges_.begin(), edges_.end()), edges_.end());
-  std::vector<fcl::Triangle> t(static_cast<std::size_t>(mesh.triangle_count()));
-  for (int i = 0; i < mesh.triangle_count(); ++i)
-    t[static_cast<std::size_t>(i)] = fcl::Triangle(mesh.triangles(i, 0), mesh.triangles(i, 1), mesh.triangles(i, 2));
-  auto model = std::make_shared<Bvh>();
-  model->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size()));
-  model->addSubModel(v, t);
-  model->endModel();
-  model->computeLocalAABB();
-  bvh_ = model;
   box_ = box_of(mesh);
   query_ = std::make_shared<const MeshQuery>(mesh);
+  fcl_ = std::make_shared<FclTree>();
+}
+
+const void *CollisionMesh::fcl_geometry() const {
+  if (!fcl_) return nullptr;
+  std::call_once(fcl_->built, [&] { fcl_->tree = fcl_backend().build_tree(mesh_); });
+  return fcl_->tree.get();
 }
 
 namespace {
@@ -79,11 +67,9 @@ Proximity proximity_fcl(const CollisionMesh &a, const Eigen::Isometry3d &pose_a,
     p.distance = std::numeric_limits<double>::infinity();
     return p;
   }
-  fcl::DistanceRequestd request;
-  request.enable_nearest_points = true;
-  fcl::DistanceResultd result;
-  const fcl::Transform3d ta(pose_a.matrix()), tb(pose_b.matrix());
-  const double d = fcl::distance(bvh(a), ta, bvh(b), tb, request, result);
+  Eigen::Vector3d point_a, point_b;
+  int triangle_a = -1, triangle_b = -1;
+  const double d = fcl_backend().distance(a.fcl_geometry(), pose_a, b.fcl_geometry(), pose_b, &point_a, &point_b, &triangle_a, &triangle_b);
   if (d <= 0) {
     // FCL reports an intersection of meshes as distance 0 (or -1); confirm it
     // with the collision test, which is exact for triangles.
@@ -91,23 +77,17 @@ Proximity proximity_fcl(const CollisionMesh &a, const Eigen::Isometry3d &pose_a,
     if (p.colliding) return p;
   }
   p.distance = std::max(d, 0.0);
-  // Since FCL 0.6 both nearest points are in the common (world) frame for mesh
-  // pairs.
-  p.point_a = result.nearest_points[0];
-  p.point_b = result.nearest_points[1];
-  p.triangle_a = static_cast<int>(result.b1);
-  p.triangle_b = static_cast<int>(result.b2);
+  p.point_a = point_a;
+  p.point_b = point_b;
+  p.triangle_a = triangle_a;
+  p.triangle_b = triangle_b;
   return p;
 }
 
 bool collides(const CollisionMesh &a, const Eigen::Isometry3d &pose_a, const CollisionMesh &b,
               const Eigen::Isometry3d &pose_b) {
   if (a.empty() || b.empty()) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  const fcl::Transform3d ta(pose_a.matrix()), tb(pose_b.matrix());
-  fcl::collide(bvh(a), ta, bvh(b), tb, request, result);
-  return result.isCollision();
+  return fcl_backend().collide(a.fcl_geometry(), pose_a, b.fcl_geometry(), pose_b);
 }
 
 }  // namespace eigenhand::geometry

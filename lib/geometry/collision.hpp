@@ -1,14 +1,16 @@
 // Distance and collision queries between triangle meshes through FCL
-// (BVHModel<OBBRSS>, exact triangle-triangle distance), and, when one mesh
+// (BVHModel<OBBRSS>, exact triangle-triangle distance; fcl_backend.hpp), and, when one mesh
 // is a box (every shipped hand's links are), through the other's own
 // bounding-box tree (MeshQuery::nearest_to_box: the same exact distance at a
 // fraction of the cost). A CollisionMesh is built once and shared read-only
 // between threads; a query takes the two bodies' poses in one common frame
-// (here: the hand's base frame).
+// (here: the hand's base frame). FCL's tree of a mesh is built the first
+// time a query needs it (never, for a box against a mesh).
 #pragma once
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -24,7 +26,7 @@ class CollisionMesh {
   CollisionMesh() = default;
   explicit CollisionMesh(const Mesh& mesh);  // an empty mesh gives an empty body (never touches anything)
 
-  bool empty() const { return !bvh_; }
+  bool empty() const { return mesh_.triangle_count() == 0; }
   const Mesh& mesh() const { return mesh_; }
   // Largest distance of a vertex from the mesh frame's origin (0 if empty).
   double radius() const { return radius_; }
@@ -33,7 +35,9 @@ class CollisionMesh {
   const Eigen::Vector3d& upper() const { return upper_; }
   // The mesh's unique edges (vertex index pairs, smaller first, sorted).
   const std::vector<std::pair<int, int>>& edges() const { return edges_; }
-  const void* fcl_geometry() const { return bvh_.get(); }
+  // FCL's tree of the mesh (fcl_backend.hpp), built on the first call
+  // (thread-safe; copies share it); null if empty.
+  const void* fcl_geometry() const;
   // The box the mesh is (geometry::box_of), if it is one; its tree for point
   // and box queries (null if empty).
   const OrientedBox* box() const { return box_ ? &*box_ : nullptr; }
@@ -45,7 +49,11 @@ class CollisionMesh {
   std::vector<std::pair<int, int>> edges_;
   std::optional<OrientedBox> box_;
   std::shared_ptr<const MeshQuery> query_;
-  std::shared_ptr<const void> bvh_;  // fcl::BVHModel<fcl::OBBRSSd>, kept opaque so FCL's headers stay in one file
+  struct FclTree {
+    std::once_flag built;
+    std::shared_ptr<const void> tree;  // fcl::BVHModel<fcl::OBBRSSd>, opaque: FCL's headers stay in fcl_backend.cpp
+  };
+  std::shared_ptr<FclTree> fcl_;  // null if empty
   double radius_ = 0.0;
 };
 

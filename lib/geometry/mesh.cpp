@@ -1,12 +1,8 @@
 #include "lib/geometry/mesh.hpp"
 
 #include <Eigen/Geometry>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
 #include <array>
 #include <cctype>
-#include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "lib/geometry/assimp_backend.hpp"
 #include "lib/geometry/obj_reader.hpp"
 #include "lib/geometry/ply_reader.hpp"
 #include "lib/io/input_error.hpp"
@@ -236,33 +233,26 @@ Mesh load_mesh_with_assimp(const std::string& path) {
   check_regular_file(path);
   check_ply_header(path);
   check_off_counts(path);
-  Assimp::Importer importer;
-  // No post-processing but ValidateDataStructure, which turns a malformed
-  // scene (a face with no indices, an index past the vertices) into an error.
-  // assimp's Triangulate step aborts the process on some malformed files
-  // (ai_assert "numOut != pMesh->mNumFaces", found by tests/fuzz/fuzz_mesh),
-  // so polygons are split here, and the weld does what
-  // JoinIdenticalVertices would.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
-  if (!scene) throw io::InputError(path, 0, std::string("cannot read mesh: ") + importer.GetErrorString());
+  ImportedMeshes scene;
+  std::string error;
+  if (!assimp_backend().import(path, &scene, &error)) throw io::InputError(path, 0, "cannot read mesh: " + error);
 
   // Sub-meshes (OBJ groups, materials) are concatenated; node transforms are
   // ignored, since OFF, STL and PLY have none and OBJ's are the identity.
+  // Polygons are split here (MeshBuilder::polygon), and the weld does what
+  // assimp's JoinIdenticalVertices would.
   MeshBuilder b;
   std::vector<int> remap, welded;
-  for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
-    const aiMesh* am = scene->mMeshes[mi];
-    remap.assign(am->mNumVertices, 0);
-    for (unsigned v = 0; v < am->mNumVertices; ++v) {
-      const aiVector3D& p = am->mVertices[v];
-      remap[v] = b.vertex(path, p.x, p.y, p.z);
-    }
-    for (unsigned f = 0; f < am->mNumFaces; ++f) {
-      const aiFace& face = am->mFaces[f];
+  for (const ImportedMeshes::Part& part : scene.parts) {
+    const std::size_t vertices = part.xyz.size() / 3;
+    remap.assign(vertices, 0);
+    for (std::size_t v = 0; v < vertices; ++v) remap[v] = b.vertex(path, part.xyz[3 * v], part.xyz[3 * v + 1], part.xyz[3 * v + 2]);
+    std::size_t at = 0;
+    for (const unsigned corners : part.face_sizes) {
       welded.clear();
-      for (unsigned i = 0; i < face.mNumIndices; ++i) {
-        if (face.mIndices[i] >= am->mNumVertices) throw io::InputError(path, 0, "mesh has a face with a vertex index out of range");
-        welded.push_back(remap[face.mIndices[i]]);
+      for (unsigned i = 0; i < corners; ++i, ++at) {
+        if (part.corners[at] >= vertices) throw io::InputError(path, 0, "mesh has a face with a vertex index out of range");
+        welded.push_back(remap[part.corners[at]]);
       }
       b.polygon(welded.data(), welded.size());
     }

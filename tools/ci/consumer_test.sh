@@ -46,10 +46,16 @@ grep -q '^optimize: 140 grasps' main-job.log
 grep -q '^status: optimal' main-job/params.yaml
 test -f main-job/gripper2f/gripper2f.yaml
 "$work/prefix/bin/eigenhand" analyze --help | grep -q 'designs/gripper2f (shipped)'
+# A backend module from PREFIX/lib/eigenhand: assimp for an STL object, Ipopt for --backend ipopt.
+test -f "$work/prefix/lib/eigenhand/libeigenhand_assimp.so"
+"$work/prefix/bin/eigenhand" simulate -q --object "$work/prefix/share/eigenhand/pools/objects/cylinder.stl" --json stl.json
+grep -q '"outcome"' stl.json
+"$work/prefix/bin/eigenhand" analyze -q --backend ipopt --csv ipopt.csv
+test -s ipopt.csv
 # A copy of the binary with no data beside it says so, and EIGENHAND_DATA_DIR points it at the data.
 mkdir "$work/lonely"
 cp "$work/prefix/bin/eigenhand" "$work/lonely/"
 if "$work/lonely/eigenhand" analyze > lonely.txt 2>&1; then exit 1; fi
 grep -q 'set EIGENHAND_DATA_DIR' lonely.txt
 EIGENHAND_DATA_DIR="$work/prefix/share/eigenhand" "$work/lonely/eigenhand" analyze | grep -q '^summary: stable 12 '
-echo "consumer test: installed, examples built with find_package(eigenhand), the installed CLI ran the main job"
+echo "consumer test: installed, examples built with find_package(eigenhand), the installed CLI ran the main job and loaded its modules"

@@ -1,0 +1,53 @@
+// The CLI's side of the backends (cmake/backends.cmake): the tables of
+// FCL's, assimp's and Ipopt's calls come from modules beside the binary (or
+// in ../lib/eigenhand), each loaded the first time a command asks for it, so
+// that a command that never does not load those libraries at its start.
+#include <dlfcn.h>
+
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include "lib/geometry/assimp_backend.hpp"
+#include "lib/geometry/fcl_backend.hpp"
+#include "solvers/ipopt_backend.hpp"
+#include "tools/eigenhand/install_paths.hpp"
+
+namespace eigenhand {
+namespace {
+
+// The table `symbol` of the module `file` (loaded once; kept loaded, since
+// the objects it made, FCL's trees say, are freed by its code).
+template <class Table>
+const Table& load_table(const char* file, const char* symbol, const char* library) {
+  const std::string path = cli::installed_module(file).string();
+  if (path.empty())
+    throw std::runtime_error(std::string("cannot find the ") + library + " module " + file + " beside eigenhand (" +
+                             cli::executable_dir().string() + ") or in ../lib/eigenhand (reinstall eigenhand)");
+  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw std::runtime_error(std::string("cannot load the ") + library + " module " + path + ": " + dlerror());
+  auto* get = reinterpret_cast<const Table* (*)()>(dlsym(handle, symbol));
+  if (!get) throw std::runtime_error(std::string("the ") + library + " module " + path + " lacks " + symbol);
+  return *get();
+}
+
+// A function-local static initialized by a throwing call is retried on the
+// next call, so a missing module is reported every time it is asked for.
+}  // namespace
+
+const geometry::FclBackend& geometry::fcl_backend() {
+  static const FclBackend& t = load_table<FclBackend>(EIGENHAND_FCL_MODULE, "eigenhand_fcl_backend", "FCL");
+  return t;
+}
+
+const geometry::AssimpBackend& geometry::assimp_backend() {
+  static const AssimpBackend& t = load_table<AssimpBackend>(EIGENHAND_ASSIMP_MODULE, "eigenhand_assimp_backend", "assimp");
+  return t;
+}
+
+const solvers::IpoptBackend& solvers::ipopt_backend() {
+  static const IpoptBackend& t = load_table<IpoptBackend>(EIGENHAND_IPOPT_MODULE, "eigenhand_ipopt_backend", "Ipopt");
+  return t;
+}
+
+}  // namespace eigenhand
