@@ -17,12 +17,14 @@ add_library(eigenhand_solvers
 )
 target_include_directories(eigenhand_solvers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/eigenhand>)
 # SuiteSparse ships no CMake config: CHOLMOD's header (in suitesparse/, which Eigen/CholmodSupport
-# needs on the include path) and libraries by name; only sparse_cholesky.cpp includes it.
+# needs on the include path) and libraries by name; only cholmod_backend.cpp includes it.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
-set_source_files_properties(sparse_cholesky.cpp PROPERTIES INCLUDE_DIRECTORIES "${CHOLMOD_INCLUDE_DIR}" SKIP_UNITY_BUILD_INCLUSION ON)
-target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen PRIVATE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen)
+# CHOLMOD's calls: the backend cholmod (cmake/backends.cmake).
+eigenhand_backend(cholmod SOURCE cholmod_backend.cpp INCLUDES ${CHOLMOD_INCLUDE_DIR} LIBS ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+eigenhand_backend_link(eigenhand_solvers cholmod)
 # Ipopt's calls: the backend ipopt (cmake/backends.cmake); solver_versions.cpp reads Ipopt's version from its headers.
 set_source_files_properties(solver_versions.cpp PROPERTIES INCLUDE_DIRECTORIES "${IPOPT_INCLUDE_DIRS}")
 eigenhand_backend(ipopt SOURCE ipopt_backend.cpp LIBS PkgConfig::IPOPT)

@@ -32,7 +32,9 @@ struct IpoptSettings {
 // Invalid settings, sizes that disagree or NaN/Inf data give invalid_problem
 // without calling Ipopt. `lambda` holds the multipliers of the Aeq rows with
 // H y + c = Aeq' lambda - Ain' nu + z, nu >= 0, z the bound multipliers.
-// `y` is empty when Ipopt returned no point. Never throws.
+// `y` is empty when Ipopt returned no point. Never throws, except
+// std::runtime_error where Ipopt is a module that cannot be loaded (the
+// CLI's, cmake/backends.cmake).
 //
 // Mehrotra mode cannot detect infeasibility (it stalls or diverges); such a run
 // is stopped after 10 iterations without progress in the constraint violation

@@ -2,8 +2,9 @@
 // CHOLMOD (supernodal or simplicial as CHOLMOD chooses, fill-reducing ordering
 // chosen once from the pattern): the interior point's shared system when the
 // Schur complement in the parameters is sparse (block_qp_ipm.hpp, kkt =
-// sparse_cholmod). The pattern is analysed once; each factor() reuses it.
-// CHOLMOD's headers stay in the .cpp: callers see Eigen types only.
+// sparse_cholmod). The pattern is analysed once; each factor() reuses it;
+// factor() and solve() need analyze() first.
+// CHOLMOD's calls are in cholmod_backend.cpp: callers see Eigen types only.
 #pragma once
 
 #include <Eigen/Core>

@@ -42,6 +42,12 @@ function(eigenhand_test name)
     if(EIGENHAND_UNITY_BUILD)
       set_target_properties(${code} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
     endif()
+    if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+      # The test programs' own code (set-ups, reference solutions, checks) at
+      # -O1: the code under test keeps the build's -O3. test_design compiled
+      # in 35% less CPU time (53 -> 35 s) and ran as fast (tools/ci/README.md).
+      target_compile_options(${code} PRIVATE -O1)
+    endif()
     if(EIGENHAND_FUZZ)
       # The sanitized tree: the code under test (the library and the CLI)
       # carries ASan + UBSan, the test programs' own code does not (it links

@@ -51,11 +51,11 @@ if(EIGENHAND_UNITY_BUILD)
   # Two batches, so that both cores compile the CLI.
   set_target_properties(eigenhand PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 9)
 endif()
-# FCL, assimp and Ipopt: modules loaded on first use (cmake/backends.cmake), beside the binary.
+# FCL, assimp, Ipopt and CHOLMOD: modules loaded on first use (cmake/backends.cmake), beside the binary.
 set_target_properties(eigenhand PROPERTIES EIGENHAND_BACKEND_MODULES ON)
 set_source_files_properties(eigenhand/backend_modules.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON COMPILE_DEFINITIONS
-  "EIGENHAND_FCL_MODULE=\"$<TARGET_FILE_NAME:eigenhand_fcl>\";EIGENHAND_ASSIMP_MODULE=\"$<TARGET_FILE_NAME:eigenhand_assimp>\";EIGENHAND_IPOPT_MODULE=\"$<TARGET_FILE_NAME:eigenhand_ipopt>\"")
-add_dependencies(eigenhand eigenhand_fcl eigenhand_assimp eigenhand_ipopt)
+  "EIGENHAND_FCL_MODULE=\"$<TARGET_FILE_NAME:eigenhand_fcl>\";EIGENHAND_ASSIMP_MODULE=\"$<TARGET_FILE_NAME:eigenhand_assimp>\";EIGENHAND_IPOPT_MODULE=\"$<TARGET_FILE_NAME:eigenhand_ipopt>\";EIGENHAND_CHOLMOD_MODULE=\"$<TARGET_FILE_NAME:eigenhand_cholmod>\"")
+add_dependencies(eigenhand eigenhand_fcl eigenhand_assimp eigenhand_ipopt eigenhand_cholmod)
 target_link_libraries(eigenhand PRIVATE ${CMAKE_DL_LIBS})
 # The binary sits at the top of the build folder: build/eigenhand.
 set_target_properties(eigenhand PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,4 +1,4 @@
-// The CLI loads FCL, assimp and Ipopt only when a command asks for them
+// The CLI loads FCL, assimp, Ipopt and CHOLMOD only when a command asks for them
 // (cmake/backends.cmake): a command that needs none of them starts without
 // those libraries, one that needs one loads its module, and a binary whose
 // modules are missing says which and where it looked, with exit code 1 and
@@ -54,7 +54,8 @@ TEST(BackendModules, ACommandThatNeedsNoneStartsWithoutThem) {
   test::TempDir dir;
   const std::string files = loaded_files("analyze -q --pool " + kBasicsPool + " --csv " + dir.file("a.csv"));
   ASSERT_TRUE(opened(files, "libyaml-cpp")) << "LD_DEBUG gave no file list: " << files;
-  for (const char* lib : {"libfcl", "libassimp", "libipopt", "libeigenhand_fcl", "libeigenhand_assimp", "libeigenhand_ipopt"})
+  for (const char* lib : {"libfcl", "libassimp", "libipopt", "libcholmod", "libeigenhand_fcl", "libeigenhand_assimp", "libeigenhand_ipopt",
+                          "libeigenhand_cholmod"})
     EXPECT_FALSE(opened(files, lib)) << lib << " was loaded:\n" << files;
 }
 
@@ -69,6 +70,9 @@ TEST(BackendModules, ACommandLoadsTheModuleItNeeds) {
   EXPECT_TRUE(opened(stl, "libassimp")) << stl;
   EXPECT_FALSE(opened(stl, "libfcl")) << "box links against a mesh need no FCL tree:\n" << stl;
   EXPECT_TRUE(fs::exists(dir.file("s.json")));
+  const std::string cholmod = loaded_files("bench optimize --params 120 --param-blocks 40 --kkt sparse_cholmod --backends ipm --threads 1");
+  EXPECT_TRUE(opened(cholmod, "libeigenhand_cholmod")) << cholmod;
+  EXPECT_TRUE(opened(cholmod, "libcholmod")) << cholmod;
   const std::string cylinders = write_cylinder_fingered_gripper(dir);
   const std::string fcl = loaded_files(kSimulate + "--design " + cylinders + " --json " + dir.file("c.json"));
   EXPECT_TRUE(opened(fcl, "libeigenhand_fcl")) << fcl;

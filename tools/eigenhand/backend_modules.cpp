@@ -1,5 +1,5 @@
 // The CLI's side of the backends (cmake/backends.cmake): the tables of
-// FCL's, assimp's and Ipopt's calls come from modules beside the binary (or
+// FCL's, assimp's, Ipopt's and CHOLMOD's calls come from modules beside the binary (or
 // in ../lib/eigenhand), each loaded the first time a command asks for it, so
 // that a command that never does not load those libraries at its start.
 #include <dlfcn.h>
@@ -10,6 +10,7 @@
 
 #include "lib/geometry/assimp_backend.hpp"
 #include "lib/geometry/fcl_backend.hpp"
+#include "solvers/cholmod_backend.hpp"
 #include "solvers/ipopt_backend.hpp"
 #include "tools/eigenhand/install_paths.hpp"
 
@@ -47,6 +48,11 @@ const geometry::AssimpBackend& geometry::assimp_backend() {
 
 const solvers::IpoptBackend& solvers::ipopt_backend() {
   static const IpoptBackend& t = load_table<IpoptBackend>(EIGENHAND_IPOPT_MODULE, "eigenhand_ipopt_backend", "Ipopt");
+  return t;
+}
+
+const solvers::CholmodBackend& solvers::cholmod_backend() {
+  static const CholmodBackend& t = load_table<CholmodBackend>(EIGENHAND_CHOLMOD_MODULE, "eigenhand_cholmod_backend", "CHOLMOD");
   return t;
 }
 
