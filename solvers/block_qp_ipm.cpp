@@ -174,13 +174,20 @@ double Ipm::init_shared(Index* pairs, Index* block_pairs) {
 }
 
 // Bound slacks at least 1% of |p| (so p may start outside a zero-width box),
-// their multipliers balanced at the blocks' mean complementarity mu0.
-void Ipm::start_shared_slacks(double mu0) {
+// their multipliers balanced at the blocks' mean complementarity mu0 and raised by 1% of the
+// objective's gradient in p at the start, g = sum B'w (the blocks' z get the same floor from
+// their gradient M'w): a multiplier at mu0 / s alone is far below the scale of the objective,
+// the barrier then hardly curves the first Newton steps in p, and where the objective is flat
+// in a parameter they jump from bound to bound with short steps (26 iterations instead of 19
+// on the 20,000-grasp design QP). Equal on both sides of a box, so the dual residual in p is
+// that of mu0 / s alone.
+void Ipm::start_shared_slacks(double mu0, const VectorXd& g) {
   sl_.setOnes(P_), su_.setOnes(P_), zl_.setZero(P_), zu_.setZero(P_), nu_.setZero(c_);
+  const double zg = kStartShift * inf_norm(g);
   for (Index i = 0; i < P_; ++i) {
     const double floor = 1e-2 * std::max(1.0, std::abs(p_[i]));
-    if (ml_[i]) sl_[i] = std::max(p_[i] - lf_[i], floor), zl_[i] = mu0 / sl_[i];
-    if (mu_[i]) su_[i] = std::max(uf_[i] - p_[i], floor), zu_[i] = mu0 / su_[i];
+    if (ml_[i]) sl_[i] = std::max(p_[i] - lf_[i], floor), zl_[i] = mu0 / sl_[i] + zg;
+    if (mu_[i]) su_[i] = std::max(uf_[i] - p_[i], floor), zu_[i] = mu0 / su_[i] + zg;
   }
 }
 
@@ -274,7 +281,7 @@ BlockQpResult Ipm::run() {
     return res;
   }
   const double mu0 = start.s0 > 0 && Nx > 0 ? start.s0 / static_cast<double>(Nx) : 1.0;
-  start_shared_slacks(mu0);
+  start_shared_slacks(mu0, start.v1);
   int tiny_steps = 0;
   double kkt[3] = {0, 0, 0};  // absolute primal, relative dual, largest product at the last iterate
   double f_zero = 0;          // objectives below this count as zero in the gap test

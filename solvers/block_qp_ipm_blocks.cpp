@@ -84,6 +84,7 @@ void Ipm::start_block(Index j, Acc& a, Scratch&) {
   q.u.resize(e + m), q.u << y, -2.0 * q.r;
   q.dx.setZero(n), q.dz.setZero(n), q.du.setZero(e + m), q.dr.setZero(m);
   a.s0 += x.dot(z);
+  if (P_ > 0) a.v1.noalias() += Bj(b, q).transpose() * q.u.tail(m);
 }
 
 // Pass 1: take the last step, evaluate residuals, factor K_j, add the Schur
