@@ -193,9 +193,9 @@ void Ipm::start_shared_slacks(double mu0, const VectorXd& g) {
 
 // One predictor-corrector step from the iterate the factor pass evaluated
 // (shared residual Rp, its block sum f_v0, complementarity sum s0 and mean
-// mu over N pairs): the shared part moves now, the blocks at the next factor pass
-// (alpha_). Returns the step length.
-double Ipm::newton_step(const VectorXd& Rp, const VectorXd& f_v0, double s0, double mu, Index N) {
+// mu over N pairs, the blocks' largest primal residual primal): the shared part moves now, the
+// blocks at the next factor pass (alpha_). Returns the step length.
+double Ipm::newton_step(const VectorXd& Rp, const VectorXd& f_v0, double s0, double mu, Index N, double primal) {
   // Predictor (affine scaling).
   solve_shared(Rp, f_v0, -sl_.cwiseProduct(zl_), -su_.cwiseProduct(zu_), El_, Eu_, EC_);
   const Acc a = for_blocks(&Ipm::affine_block);
@@ -218,13 +218,25 @@ double Ipm::newton_step(const VectorXd& Rp, const VectorXd& f_v0, double s0, dou
   VectorXd rp_lin = Rp - c.v1 + dzl_ - dzu_;
   VectorXd ec = EC_;
   if (c_) rp_lin += qp_.C.transpose() * dnu_, ec += qp_.C * dp_;
+  // Only where the direction's error in the linearized rows (the blocks' primal rows, the shared
+  // dual and C rows) exceeds kRefine of the residual it is to remove: elsewhere the refined step
+  // would change the next residual by less than that fraction (in the early iterations the
+  // error is ~1e-15 against residuals ~1e-3; at the end D^-1 ~ 1e12 makes it ~1e-12 against ~0).
+  if (!s_.refine_every_step && c.primal <= kRefine * primal && inf_norm(rp_lin) <= kRefine * inf_norm(Rp) &&
+      inf_norm(ec) <= kRefine * inf_norm(EC_))
+    return take_step(c.alpha);
   const VectorXd dp0 = dp_, dnu0 = dnu_, dsl0 = dsl_, dzl0 = dzl_, dsu0 = dsu_, dzu0 = dzu_, zero = VectorXd::Zero(P_);
   solve_shared(rp_lin, c.v0, zero, zero, zero, zero, ec);
   const Acc rf = for_blocks(&Ipm::refine_block);
   if (rf.threw) throw std::runtime_error("a worker failed in the refinement pass");
   dp_ += dp0, dsl_ += dsl0, dzl_ += dzl0, dsu_ += dsu0, dzu_ += dzu0;
   if (c_) dnu_ += dnu0;
-  const double alpha = std::min(1.0, kEta * std::min(rf.alpha, shared_step()));
+  return take_step(rf.alpha);
+}
+
+// The step along the direction, alpha_blocks the blocks' largest step to their boundary.
+double Ipm::take_step(double alpha_blocks) {
+  const double alpha = std::min(1.0, kEta * std::min(alpha_blocks, shared_step()));
   p_ += alpha * dp_, sl_ += alpha * dsl_, zl_ += alpha * dzl_, su_ += alpha * dsu_, zu_ += alpha * dzu_;
   if (c_) nu_ += alpha * dnu_;
   alpha_ = alpha;  // the blocks take the step at the start of the next factor pass
@@ -362,7 +374,7 @@ BlockQpResult Ipm::run() {
       res.status = st, res.message = why + buf;
       break;
     }
-    const double alpha = newton_step(Rp, f.v0, s0, mu, N);
+    const double alpha = newton_step(Rp, f.v0, s0, mu, N, f.primal);
     tiny_steps = alpha < 1e-10 ? tiny_steps + 1 : 0;
   }
   finish(res, start.rotated, raised, kkt);

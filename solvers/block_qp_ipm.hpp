@@ -53,7 +53,10 @@
 // unregularized problem, so regularization only perturbs Newton directions,
 // never the accepted point. One step of iterative refinement of the whole
 // Newton system per iteration removes the ~1e-10 rounding that D^-1 ~ 1e12
-// leaves in the primal rows.
+// leaves in the primal rows; it is skipped where that error is below 1e-6 of the residual the
+// step is to remove (the early iterations, where it is ~1e-15 against ~1e-3).
+// The shared bound multipliers start at mu0 / slack plus 1% of the largest entry of the
+// objective's gradient in p, as the blocks' z are shifted by 1% of their gradient M'w.
 //
 // Stopping (all relative, each <= tolerance): primal max-residual /
 // (1 + largest |beq|, |a|, |d|, finite bound); dual max-residual / (1 +
@@ -111,6 +114,9 @@ struct IpmSettings {
   double tolerance = 1e-10;  // relative KKT tolerance (see above), in (0, 1)
   double max_seconds = 600;  // wall clock; exceeded -> iteration_limit
   int threads = 1;           // std::thread workers over blocks, 1..256
+  // One refinement pass in every iteration; by default only where the direction's error in the
+  // linearized rows exceeds 1e-6 of the residual it is to remove (the plain path, for tests).
+  bool refine_every_step = false;
   bool IsValid(std::string* why) const;
 };
 

@@ -188,7 +188,8 @@ void Ipm::affine_block(Index j, Acc& a, Scratch& s) {
 // stall primal feasibility there. So the pass also starts one step of
 // iterative refinement of the whole Newton system: the block's primal row
 // error e, t_e = K^-1 (-e) (in t_aff, no longer needed) and the sums
-// B' t_e and B' dw for the shared row.
+// B' t_e and B' dw for the shared row; it also gives the largest error e and the step length of
+// the unrefined direction (taken where the refinement would not matter, see newton_step).
 void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
   auto [b, q] = at(j);
   const Index m = b.M.rows();
@@ -198,9 +199,11 @@ void Ipm::corrector_block(Index j, Acc& a, Scratch& s) {
   s.h = q.Rx + s.Rc.cwiseQuotient(q.x);
   s.t = q.t0 + sm_ * q.t1;
   back_substitute(b, q, s, s.t, dp_);
+  a.alpha = std::min({a.alpha, max_step(q.x, q.dx), max_step(q.z, q.dz)});  // taken if not refined
   q.t_aff.noalias() = q.rho - q.G * q.dx;
   q.t_aff.tail(m) += q.dr - 0.5 * q.Rr;
   q.t_aff.tail(m).noalias() += Bj(b, q) * dp_;
+  a.primal = std::max(a.primal, inf_norm(q.t_aff));
   q.K.solve_in_place(q.t_aff);
   a.v0.noalias() += Bj(b, q).transpose() * q.t_aff.tail(m);
   a.v1.noalias() += Bj(b, q).transpose() * q.du.tail(m);

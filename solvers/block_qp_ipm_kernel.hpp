@@ -37,6 +37,7 @@ constexpr double kRank = kDependentRowThreshold;  // presolve: relative threshol
 constexpr double kPivot = 1e-8;  // floor of a block equality-row pivot, relative to its diagonal entry
 constexpr double kRegP = 1e-12, kRegX = 1e-12, kRegC = 1e-13;
 constexpr double kStartShift = 1e-2;     // start: multipliers raised by at least this fraction of their gradient
+constexpr double kRefine = 1e-6;         // refine a direction whose row error exceeds this fraction of the residual
 constexpr double kZeroObjective = 1e-6;  // objectives below this fraction of the starting one count as zero
 constexpr double kAcceptable = 100;      // acceptable gap: kAcceptable * tolerance (see the header)
 constexpr int kStall = 5;        // iterations without a better acceptable point before stopping there
@@ -315,7 +316,8 @@ class Ipm {
   // The steps of run(): the shared start, one predictor-corrector step (its length), the result.
   double init_shared(Index* pairs, Index* block_pairs);
   void start_shared_slacks(double mu0, const VectorXd& g);  // g: the start's sum B'w
-  double newton_step(const VectorXd& Rp, const VectorXd& f_v0, double s0, double mu, Index N);
+  double newton_step(const VectorXd& Rp, const VectorXd& f_v0, double s0, double mu, Index N, double primal);
+  double take_step(double alpha_blocks);
   void finish(BlockQpResult& res, long rotated, long raised, const double kkt[3]);
   double shared_step() const {
     return std::min({max_step(sl_, dsl_), max_step(zl_, dzl_), max_step(su_, dsu_), max_step(zu_, dzu_)});

@@ -371,6 +371,30 @@ TEST(BlockQpIpm, DesignShapedBlocksBitwiseIdenticalForAnyThreadCount) {
   }
 }
 
+// The refinement pass only where the direction's row error matters (IpmSettings::
+// refine_every_step): against the plain path, the same optimum, on the design-shaped blocks
+// (checked against the dense solve too) and on random blocks with C rows; the points differ in
+// their last bits, so the passes were skipped.
+TEST(BlockQpIpm, SkippedRefinementGivesTheOptimumOfThePlainPath) {
+  std::vector<PlanarGrasp> grasps = basic_pinches();
+  for (const PlanarGrasp& g : basic_wraps()) grasps.push_back(g);
+  const BlockQp planar = planar_design_qp(grasps, 0.03);
+  const BlockQp random = random_problem(7, 40, 12, 4, 6, 12, 3);
+  for (const BlockQp* qp : {&planar, &random}) {
+    SCOPED_TRACE(qp == &planar ? "planar design blocks" : "random blocks with C rows");
+    IpmSettings plain;
+    plain.refine_every_step = true;
+    const BlockQpResult ref = solve_block_qp_ipm(*qp, plain), r = solve_block_qp_ipm(*qp);
+    ASSERT_EQ(ref.status, QpStatus::optimal) << ref.message;
+    ASSERT_EQ(r.status, QpStatus::optimal) << r.message;
+    EXPECT_NEAR(r.objective, ref.objective, 1e-9 * ref.objective);
+    EXPECT_LE((r.p - ref.p).lpNorm<Eigen::Infinity>(), 1e-7 * (1.0 + ref.p.lpNorm<Eigen::Infinity>()));
+    EXPECT_LE(r.primal_residual, std::max(1e-12, 10 * ref.primal_residual));
+    EXPECT_FALSE(same_bits(r.p, ref.p)) << "no refinement pass was skipped";
+    if (qp == &planar) EXPECT_NEAR(r.objective, dense_objective(planar), 1e-8 * r.objective);
+  }
+}
+
 TEST(BlockQpIpm, ResidualRowsInTheEqualityRowSpaceAgreeWithIpopt) {
   // As in the planar blocks: residual rows that are combinations of Aeq rows (constant on the
   // feasible set up to the rest), a duplicated row and a zero row, so [Aeq; M] has short rank.
