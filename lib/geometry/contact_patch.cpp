@@ -128,13 +128,30 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
   std::vector<Eigen::Vector3d> va(static_cast<std::size_t>(ma.vertex_count())),
       vb(static_cast<std::size_t>(mb.vertex_count()));
   for (int i = 0; i < ma.vertex_count(); ++i) va[static_cast<std::size_t>(i)] = ma.vertices.row(i).transpose();
-  for (int i = 0; i < mb.vertex_count(); ++i)
-    vb[static_cast<std::size_t>(i)] = b_in_a * Eigen::Vector3d(mb.vertices.row(i).transpose());
+  // b's vertices in a's frame, each placed when first needed (the same
+  // numbers as placing them all).
+  std::vector<char> placed(vb.size(), 0);
+  auto place = [&](int i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!placed[u]) vb[u] = b_in_a * Eigen::Vector3d(mb.vertices.row(i).transpose()), placed[u] = 1;
+  };
   std::vector<int> near_b, all_a(static_cast<std::size_t>(ma.triangle_count()));
   for (int k = 0; k < ma.triangle_count(); ++k) all_a[static_cast<std::size_t>(k)] = k;
   std::vector<char> vertex_near(vb.size(), 0);
   std::vector<Eigen::Vector3d> near_lo, near_hi;  // bounds of each of near_b (a's frame)
-  for (int k = 0; k < mb.triangle_count(); ++k) {
+  // The triangles to screen: with b's tree, those of the leaves whose placed
+  // bounds reach into the box (grown by a nanometre, the placement's
+  // rounding), in index order; else all of them.
+  std::vector<int> screen;
+  if (s.tree && b.query()) {
+    b.query()->triangles_near(b_in_a, lo, hi, 1e-9, screen);
+    std::sort(screen.begin(), screen.end());
+  } else {
+    screen.resize(static_cast<std::size_t>(mb.triangle_count()));
+    for (int k = 0; k < mb.triangle_count(); ++k) screen[static_cast<std::size_t>(k)] = k;
+  }
+  for (const int k : screen) {
+    for (int j = 0; j < 3; ++j) place(mb.triangles(k, j));
     Eigen::Vector3d tlo = vb[static_cast<std::size_t>(mb.triangles(k, 0))], thi = tlo;
     for (int j = 1; j < 3; ++j) {
       tlo = tlo.cwiseMin(vb[static_cast<std::size_t>(mb.triangles(k, j))]);
@@ -179,6 +196,8 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
   // on a): these find where a's faces meet b's edges and vertices.
   for (const auto& [i, j] : b.edges()) {
     if (!vertex_near[static_cast<std::size_t>(i)] && !vertex_near[static_cast<std::size_t>(j)]) continue;
+    place(i);
+    place(j);
     const Eigen::Vector3d& p0 = vb[static_cast<std::size_t>(i)];
     const Eigen::Vector3d e = vb[static_cast<std::size_t>(j)] - p0;
     for (int k = 0; k <= steps; ++k) {

@@ -28,6 +28,10 @@ struct PatchSettings {
   // edge, up to the first within the band (the same samples; off: every
   // sample against every triangle near a, the plain scan).
   bool pruned = true;
+  // b's triangles near a found through b's tree (MeshQuery::triangles_near)
+  // instead of screening every one: the same triangles, in the same order
+  // (off: every triangle screened, the plain scan).
+  bool tree = true;
 };
 
 // Points on mesh a (common frame) where a touches b, seeded by the nearest

@@ -212,6 +212,31 @@ bool MeshQuery::touches_box(const geometry::OrientedBox& box) const {
   return false;
 }
 
+void MeshQuery::triangles_near(const Eigen::Isometry3d& pose, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                               double grow, std::vector<int>& out) const {
+  const Eigen::Matrix3d abs_r = pose.linear().cwiseAbs();
+  const Eigen::Vector3d glo = lo - Eigen::Vector3d::Constant(grow), ghi = hi + Eigen::Vector3d::Constant(grow);
+  // A node's placed bounds: its box turned by the pose, within the
+  // axis-aligned box of half extents |R| h about its placed centre.
+  auto meets = [&](const Node& nd) {
+    const Eigen::Vector3d c = pose * (0.5 * (nd.lo + nd.hi)), h = abs_r * (0.5 * (nd.hi - nd.lo));
+    return !((c - h).array() > ghi.array()).any() && !((c + h).array() < glo.array()).any();
+  };
+  int stack[128];
+  int top = 0;
+  if (nodes_.empty() || !meets(nodes_[0])) return;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (nd.left < 0) {
+      for (int t = nd.first; t < nd.first + nd.count; ++t) out.push_back(id_[static_cast<std::size_t>(t)]);
+      continue;
+    }
+    if (meets(nodes_[static_cast<std::size_t>(nd.left)])) stack[top++] = nd.left;
+    if (meets(nodes_[static_cast<std::size_t>(nd.right)])) stack[top++] = nd.right;
+  }
+}
+
 MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint) const {
   BoxNearest out;
   const Eigen::Matrix3d abs_axes = box.axes.cwiseAbs();

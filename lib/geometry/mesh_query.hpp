@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "lib/geometry/mesh.hpp"
@@ -54,6 +55,14 @@ class MeshQuery {
   // point query). The answer does not depend on it: every triangle within
   // rounding of the least distance is measured, whatever the order.
   BoxNearest nearest_to_box(const OrientedBox& box, int hint = -1) const;
+
+  // Appends the triangles (original indices, in no particular order) of
+  // every leaf whose bounds, placed by `pose` (this mesh's frame into
+  // another) and grown by `grow`, meet the axis-aligned box [lo, hi] of that
+  // frame: every triangle whose own bounds, placed the same way, meet the
+  // box is among them (for `grow` above the rounding of the placement).
+  void triangles_near(const Eigen::Isometry3d& pose, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                      double grow, std::vector<int>& out) const;
 
   const Eigen::Vector3d& lower() const { return lower_; }
   const Eigen::Vector3d& upper() const { return upper_; }
