@@ -27,17 +27,68 @@ double distance_to(const Eigen::Vector3d& p, const std::vector<int>& tris, const
   return std::sqrt(best);
 }
 
-// Whether p lies within `band` of one of triangles `tris`: distance_to(p,
-// tris, ...) <= band, stopping at the first triangle that is.
-bool within(const Eigen::Vector3d& p, const std::vector<int>& tris, const Eigen::MatrixX3i& t,
-            const std::vector<Eigen::Vector3d>& v, double band) {
+// Unit normals of triangles `tris` (zero for a degenerate one): their planes
+// bound the distance to them from below.
+std::vector<Eigen::Vector3d> normals_of(const std::vector<int>& tris, const Eigen::MatrixX3i& t,
+                                        const std::vector<Eigen::Vector3d>& v) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(tris.size());
   for (const int k : tris) {
-    const Eigen::Vector3d q = closest_point_on_triangle(p, v[static_cast<std::size_t>(t(k, 0))],
-                                                        v[static_cast<std::size_t>(t(k, 1))],
-                                                        v[static_cast<std::size_t>(t(k, 2))]);
+    const Eigen::Vector3d& a = v[static_cast<std::size_t>(t(k, 0))];
+    const Eigen::Vector3d n =
+        (v[static_cast<std::size_t>(t(k, 1))] - a).cross(v[static_cast<std::size_t>(t(k, 2))] - a);
+    out.push_back(n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero());
+  }
+  return out;
+}
+
+// A triangle's distance from p is at least the distance from its plane; a
+// plane farther than `limit` by more than the rounding of both (1e-12 m)
+// means a computed distance above `limit`.
+bool plane_beyond(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& n, double limit) {
+  return std::abs(n.dot(p - a)) > limit + 1e-12;
+}
+
+// Whether p lies within `band` of one of the triangles near[i], i in `which`
+// (normals nrm[i]): distance_to() over them <= band, stopping at the first
+// triangle that is; a triangle whose plane lies beyond the band cannot be
+// and is not measured.
+bool within_near(const Eigen::Vector3d& p, const std::vector<int>& which, const std::vector<int>& near,
+                 const std::vector<Eigen::Vector3d>& nrm, const Eigen::MatrixX3i& t,
+                 const std::vector<Eigen::Vector3d>& v, double band) {
+  for (const int i : which) {
+    const int k = near[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d& a = v[static_cast<std::size_t>(t(k, 0))];
+    if (plane_beyond(p, a, nrm[static_cast<std::size_t>(i)], band)) continue;
+    const Eigen::Vector3d q =
+        closest_point_on_triangle(p, a, v[static_cast<std::size_t>(t(k, 1))], v[static_cast<std::size_t>(t(k, 2))]);
     if (std::sqrt((q - p).squaredNorm()) <= band) return true;
   }
   return false;
+}
+
+// Whether p lies within `band` of triangles `tris` (normals nrm), and if so
+// the nearest point, as distance_to() gives it (the first triangle of least
+// distance): a triangle whose plane lies beyond the band or beyond the best
+// so far cannot be that triangle and is not measured.
+bool nearest_within(const Eigen::Vector3d& p, const std::vector<int>& tris, const std::vector<Eigen::Vector3d>& nrm,
+                    const Eigen::MatrixX3i& t, const std::vector<Eigen::Vector3d>& v, double band,
+                    Eigen::Vector3d* nearest) {
+  double best = std::numeric_limits<double>::infinity(), limit = band;
+  for (std::size_t i = 0; i < tris.size(); ++i) {
+    const int k = tris[i];
+    const Eigen::Vector3d& a = v[static_cast<std::size_t>(t(k, 0))];
+    if (plane_beyond(p, a, nrm[i], limit)) continue;
+    const Eigen::Vector3d q =
+        closest_point_on_triangle(p, a, v[static_cast<std::size_t>(t(k, 1))], v[static_cast<std::size_t>(t(k, 2))]);
+    const double d = (q - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      *nearest = q;
+      limit = std::min(band, std::sqrt(best));
+    }
+  }
+  return std::sqrt(best) <= band;
 }
 
 // Distance from the point x to the convex polygon `poly` (2-D, in order;
@@ -169,13 +220,15 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
   // (Pruned: only the triangles whose bounds come within the band of the
   // edge's bounds can hold a sample within the band, and the first triangle
   // within the band decides; the same samples as the distance to all of
-  // near_b, whose least is within the band exactly when one of them is.)
-  std::vector<int> edge_near;
+  // near_b, whose least is within the band exactly when one of them is.
+  // Pruned too, the samples on b's edges skip a's triangles whose planes
+  // rule them out: the same nearest points.)
+  std::vector<int> edge_near;  // pruned: positions in near_b
+  const std::vector<Eigen::Vector3d> near_n = s.pruned ? normals_of(near_b, mb.triangles, vb) : std::vector<Eigen::Vector3d>{};
   if (!near_b.empty())
     for (const auto& [i, j] : a.edges()) {
       const Eigen::Vector3d& p0 = va[static_cast<std::size_t>(i)];
       const Eigen::Vector3d e = va[static_cast<std::size_t>(j)] - p0;
-      const std::vector<int>* tris = &near_b;
       if (s.pruned) {
         // (grown by a nanometre more than the band: the samples' rounding)
         const Eigen::Vector3d grow = Eigen::Vector3d::Constant(s.band + 1e-9);
@@ -183,17 +236,18 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
         edge_near.clear();
         for (std::size_t n = 0; n < near_b.size(); ++n)
           if (!(near_lo[n].array() > ehi.array()).any() && !(near_hi[n].array() < elo.array()).any())
-            edge_near.push_back(near_b[n]);
-        tris = &edge_near;
+            edge_near.push_back(static_cast<int>(n));
       }
       for (int k = 0; k <= steps; ++k) {
         const Eigen::Vector3d p = p0 + (static_cast<double>(k) / steps) * e;
-        if (s.pruned ? within(p, *tris, mb.triangles, vb, s.band) : distance_to(p, near_b, mb.triangles, vb, nullptr) <= s.band)
+        if (s.pruned ? within_near(p, edge_near, near_b, near_n, mb.triangles, vb, s.band)
+                     : distance_to(p, near_b, mb.triangles, vb, nullptr) <= s.band)
           pa.push_back(p);
       }
     }
   // ... and on b's edges near a within the band of a (their nearest points
   // on a): these find where a's faces meet b's edges and vertices.
+  const std::vector<Eigen::Vector3d> all_a_n = s.pruned ? normals_of(all_a, ma.triangles, va) : std::vector<Eigen::Vector3d>{};
   for (const auto& [i, j] : b.edges()) {
     if (!vertex_near[static_cast<std::size_t>(i)] && !vertex_near[static_cast<std::size_t>(j)]) continue;
     place(i);
@@ -204,7 +258,9 @@ std::vector<Eigen::Vector3d> contact_patch(const CollisionMesh& a, const Eigen::
       const Eigen::Vector3d p = p0 + (static_cast<double>(k) / steps) * e;
       if (box_distance2(p, lo, hi) > 0) continue;
       Eigen::Vector3d q;
-      if (distance_to(p, all_a, ma.triangles, va, &q) <= s.band) pa.push_back(q);
+      if (s.pruned ? nearest_within(p, all_a, all_a_n, ma.triangles, va, s.band, &q)
+                   : distance_to(p, all_a, ma.triangles, va, &q) <= s.band)
+        pa.push_back(q);
     }
   }
   // Tangent-plane coordinates about the seed point (a's frame).

@@ -25,8 +25,10 @@ struct PatchSettings {
   int max_points = 8;    // corners kept at most
   double merge = 1e-3;   // m: a region smaller than this stays one point; a corner this close to the others' polygon is dropped
   // Samples on a's edges are tested only against b's triangles near each
-  // edge, up to the first within the band (the same samples; off: every
-  // sample against every triangle near a, the plain scan).
+  // edge, up to the first within the band, and every sample skips the
+  // triangles whose planes lie beyond the band (or, for the nearest point
+  // on a of a sample on b, beyond the nearest so far): the same samples and
+  // points (off: every sample against every triangle, the plain scan).
   bool pruned = true;
   // b's triangles near a found through b's tree (MeshQuery::triangles_near)
   // instead of screening every one: the same triangles, in the same order
