@@ -43,6 +43,18 @@ std::vector<Eigen::Isometry3d> rest_poses(const model::HandModel& m, const std::
   return poses;
 }
 
+// A lower bound on the distance between link a at pose_a and object b at
+// pose_b (common frame): the gap between b's axis-aligned bounds and a's
+// bounds placed in b's frame (the box about them along b's axes), less a
+// margin far above their rounding.
+double bounds_gap(const geometry::CollisionMesh& a, const Eigen::Isometry3d& pose_a, const geometry::CollisionMesh& b,
+                  const Eigen::Isometry3d& pose_b) {
+  const Eigen::Isometry3d a_in_b = pose_b.inverse() * pose_a;
+  const Eigen::Vector3d c = a_in_b * (0.5 * (a.lower() + a.upper())),
+                        h = a_in_b.linear().cwiseAbs() * (0.5 * (a.upper() - a.lower()));
+  return (b.lower() - (c + h)).cwiseMax((c - h) - b.upper()).cwiseMax(0.0).norm() - 1e-12;
+}
+
 }  // namespace
 
 bool CandidateSettings::IsValid(std::string* why) const {
@@ -155,6 +167,10 @@ Approach approach_candidate(const model::HandModel& m, const std::vector<double>
   std::vector<int> hint(nl, -1);  // each link's last nearest triangle: the next query's first bound
   for (std::size_t l = 0; l < nl; ++l)
     if (!hand.links[l].empty()) {
+      if (s.approach_bounds) {
+        bound[l] = bounds_gap(hand.links[l], poses[l], object, pose);
+        continue;
+      }
       const geometry::Proximity p = geometry::proximity(hand.links[l], poses[l], object, pose);
       bound[l] = p.colliding ? -1.0 : p.distance;
       exact[l] = 1;

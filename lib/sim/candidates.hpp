@@ -29,6 +29,12 @@ struct CandidateSettings {
   double margin = 0.01;  // m between the hand's front and the box face at the start
   int threads = 1;
   ClosingSettings closing;
+  // The approach starts each link from a lower bound on its distance (the
+  // gap between its placed bounds and the object's) and measures only the
+  // links that come to hold the least bound: the same approach (each step is
+  // the exact least distance), with fewer distance queries. Off: every link
+  // is measured at the start (the plain path, which tests compare with).
+  bool approach_bounds = true;
   bool IsValid(std::string* why) const;
 };
 
