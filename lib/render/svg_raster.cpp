@@ -38,8 +38,10 @@ constexpr double kGlyphTolerance = 0.02;  // px: glyph curves
 using Attributes = std::vector<std::pair<std::string, std::string>>;
 
 // Rows per band: the bands are drawn and compressed on parallel threads; their count depends on the picture's
-// height only, so that the bytes do not depend on the threads.
-constexpr int kBandRows = 128;
+// height only, so that the bytes do not depend on the threads. 64 rows split optimize's 700-row plot into 11
+// bands, which two threads share more evenly than 6 bands of 128 (its drawing 12 -> 9 ms, the same pixels,
+// docs/speed-targets.md); 32 was slower again (each band goes over every shape).
+constexpr int kBandRows = 64;
 
 struct Shape {
   std::vector<Contour> contours;  // pixels
