@@ -30,18 +30,6 @@ Eigen::Vector3d snap_to_axis(const Eigen::Vector3d& v) {
   return a;
 }
 
-// Rest posture (springs' rest inside the limits) and its link poses.
-std::vector<Eigen::Isometry3d> rest_poses(const model::HandModel& m, const std::vector<double>& values) {
-  const model::ResolvedActuation act = model::resolve_actuation(m, values);
-  Eigen::VectorXd q = act.rest;
-  for (int i = 0; i < m.dofs(); ++i) {
-    const model::Joint& j = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])];
-    q[i] = std::clamp(q[i], j.lower, j.upper);
-  }
-  std::vector<Eigen::Isometry3d> poses;
-  model::forward_kinematics(m, q, poses);
-  return poses;
-}
 
 // A lower bound on the distance between link a at pose_a and object b at
 // pose_b (common frame): the gap between b's axis-aligned bounds and a's
@@ -56,6 +44,18 @@ double bounds_gap(const geometry::CollisionMesh& a, const Eigen::Isometry3d& pos
 }
 
 }  // namespace
+
+std::vector<Eigen::Isometry3d> rest_poses(const model::HandModel& m, const std::vector<double>& values) {
+  const model::ResolvedActuation act = model::resolve_actuation(m, values);
+  Eigen::VectorXd q = act.rest;
+  for (int i = 0; i < m.dofs(); ++i) {
+    const model::Joint& j = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])];
+    q[i] = std::clamp(q[i], j.lower, j.upper);
+  }
+  std::vector<Eigen::Isometry3d> poses;
+  model::forward_kinematics(m, q, poses);
+  return poses;
+}
 
 bool CandidateSettings::IsValid(std::string* why) const {
   auto bad = [&](const char* w) {

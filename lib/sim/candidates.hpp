@@ -48,6 +48,10 @@ struct HandAxes {
 HandAxes infer_hand_axes(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
                          const CandidateSettings& s);
 
+// The links' poses at the rest posture (the springs' rest clamped to the
+// joint limits), where every approach starts.
+std::vector<Eigen::Isometry3d> rest_poses(const model::HandModel& m, const std::vector<double>& values);
+
 struct CandidatePose {
   int index = 0;
   int axis = 0, sign = 1, roll = 0;  // approach along sign * box axis `axis`; closing axis = the roll-th other axis

@@ -85,13 +85,13 @@ TEST_F(SweepCli, ThreadsAndMpiRanksGiveIdenticalFiles) {
 }
 
 TEST_F(SweepCli, KilledAndResumedGivesTheUninterruptedResult) {
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(shell(sweep(spec, dir.file("ref"), "--threads 1")), 0);
-  const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string csv = read_text(dir.file("ref/sweep.csv"));
   // Kill once the first cell is saved (so that there is something to resume,
-  // however the run's time splits between setting up and closing), then at
-  // 70% of a whole run's time (the second run resumes the first's cells).
+  // however the run's time splits between setting up and closing), then
+  // once the second run, which resumes the first's cells, has saved one
+  // more (a kill timed by the clock let a resumed run finish on a loaded
+  // machine, leaving nothing to resume).
   int resumed_cells = 0;
   const auto saved_cells = [&] {
     int n = 0;
@@ -99,7 +99,8 @@ TEST_F(SweepCli, KilledAndResumedGivesTheUninterruptedResult) {
       for (const auto& e : fs::directory_iterator(dir.file("run/cells"))) n += e.path().filename().string().rfind("cell-", 0) == 0;
     return n;
   };
-  for (const double at : {-1.0, 0.7}) {
+  int saved_before = 0;
+  for (int kill_round = 0; kill_round < 2; ++kill_round) {
     const pid_t pid = fork();
     if (pid == 0) {
       setpgid(0, 0);
@@ -107,13 +108,10 @@ TEST_F(SweepCli, KilledAndResumedGivesTheUninterruptedResult) {
       _exit(127);
     }
     setpgid(pid, pid);
-    if (at < 0) {
-      const auto start = std::chrono::steady_clock::now();
-      while (saved_cells() == 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(60) && waitpid(pid, nullptr, WNOHANG) == 0)
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    } else {
-      std::this_thread::sleep_for(std::chrono::duration<double>(at * full));
-    }
+    const auto start = std::chrono::steady_clock::now();
+    while (saved_cells() <= saved_before && std::chrono::steady_clock::now() - start < std::chrono::seconds(60) &&
+           waitpid(pid, nullptr, WNOHANG) == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     kill(-pid, SIGKILL);
     int status = 0;
     waitpid(pid, &status, 0);
@@ -126,12 +124,12 @@ TEST_F(SweepCli, KilledAndResumedGivesTheUninterruptedResult) {
         EXPECT_EQ(read_text(e.path().string()).substr(read_text(e.path().string()).size() - 4), "end\n") << name;
       }
     if (fs::exists(dir.file("run/sweep.csv"))) EXPECT_EQ(read_text(dir.file("run/sweep.csv")), csv);
+    saved_before = saved_cells();
   }
   if (fs::exists(dir.file("run/cells")))
     for (const auto& e : fs::directory_iterator(dir.file("run/cells"))) resumed_cells += e.path().filename().string()[0] != '.';
-  // The two killed runs together lasted as long as a whole one: some cells
-  // were finished and saved.
-  EXPECT_GT(resumed_cells, 0);
+  // Each killed run saved a cell.
+  EXPECT_GE(resumed_cells, 2);
   std::string log;
   ASSERT_EQ(shell(std::string(eigenhand::test::eigenhand_binary()) + " sweep " + spec + " -o " + dir.file("run") + " --no-plots --threads 1", &log), 0) << log;
   EXPECT_NE(log.find(std::to_string(resumed_cells) + " resumed"), std::string::npos) << log;

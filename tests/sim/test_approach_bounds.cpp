@@ -62,14 +62,7 @@ TEST(ApproachBounds, StartBoundIsBelowTheMeasuredDistance) {
   CandidateSettings s;
   s.count = 24;
   const HandAxes axes = infer_hand_axes(m, values, hand, s);
-  model::ResolvedActuation act = model::resolve_actuation(m, values);
-  Eigen::VectorXd q = act.rest;
-  for (int i = 0; i < m.dofs(); ++i) {
-    const model::Joint& j = m.joints[static_cast<std::size_t>(m.dof_joints[static_cast<std::size_t>(i)])];
-    q[i] = std::clamp(q[i], j.lower, j.upper);
-  }
-  std::vector<Eigen::Isometry3d> poses;
-  model::forward_kinematics(m, q, poses);
+  const std::vector<Eigen::Isometry3d> poses = rest_poses(m, values);
   int skipped = 0;
   for (const CandidatePose& c : candidate_poses(mesh.mesh(), axes, s)) {
     double least = std::numeric_limits<double>::infinity();
