@@ -36,6 +36,7 @@ add_executable(eigenhand
   eigenhand/version.cpp
   eigenhand/install_paths.cpp
   eigenhand/backend_modules.cpp
+  eigenhand/module_loader.cpp
 )
 target_link_libraries(eigenhand PRIVATE eigenhand_testdata eigenhand_stiffness eigenhand_analysis eigenhand_design eigenhand_quality eigenhand_sim eigenhand_sweep eigenhand_validate eigenhand_planner eigenhand_render CLI11::CLI11 NLopt::nlopt Qhull::qhull_r yaml-cpp
   nlohmann_json::nlohmann_json)

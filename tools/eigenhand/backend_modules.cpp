@@ -4,32 +4,21 @@
 // that a command that never does not load those libraries at its start.
 #include <dlfcn.h>
 
-#include <mutex>
-#include <stdexcept>
-#include <string>
 
 #include "lib/geometry/assimp_backend.hpp"
 #include "lib/geometry/fcl_backend.hpp"
 #include "solvers/cholmod_backend.hpp"
 #include "solvers/ipopt_backend.hpp"
-#include "tools/eigenhand/install_paths.hpp"
+#include "tools/eigenhand/module_loader.hpp"
 
 namespace eigenhand {
 namespace {
 
-// The table `symbol` of the module `file` (loaded once; kept loaded, since
-// the objects it made, FCL's trees say, are freed by its code).
+// The table `symbol` of the module `file`, loaded once (module_loader.hpp).
 template <class Table>
 const Table& load_table(const char* file, const char* symbol, const char* library) {
-  const std::string path = cli::installed_module(file).string();
-  if (path.empty())
-    throw std::runtime_error(std::string("cannot find the ") + library + " module " + file + " beside eigenhand (" +
-                             cli::executable_dir().string() + ") or in ../lib/eigenhand (reinstall eigenhand)");
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw std::runtime_error(std::string("cannot load the ") + library + " module " + path + ": " + dlerror());
-  auto* get = reinterpret_cast<const Table* (*)()>(dlsym(handle, symbol));
-  if (!get) throw std::runtime_error(std::string("the ") + library + " module " + path + " lacks " + symbol);
-  return *get();
+  const cli::LoadedModule m = cli::load_module(file, library, RTLD_NOW | RTLD_LOCAL);
+  return *reinterpret_cast<const Table* (*)()>(cli::module_symbol(m, library, symbol))();
 }
 
 // A function-local static initialized by a throwing call is retried on the

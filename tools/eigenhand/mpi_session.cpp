@@ -1,6 +1,6 @@
 #include "tools/eigenhand/mpi_session.hpp"
 
-#include "tools/eigenhand/install_paths.hpp"
+#include "tools/eigenhand/module_loader.hpp"
 
 #include <dlfcn.h>
 
@@ -25,18 +25,12 @@ const MpiModule& module() {
     throw std::runtime_error("launched by mpirun, but this eigenhand was built without MPI (install libopenmpi-dev)");
     return MpiModule{};
 #else
-    const std::string path = installed_module(EIGENHAND_MPI_MODULE).string();
-    if (path.empty())
-      throw std::runtime_error("cannot find the MPI module " EIGENHAND_MPI_MODULE " beside eigenhand or in ../lib/eigenhand");
-    void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
-    if (!h) throw std::runtime_error(std::string("cannot load the MPI module: ") + dlerror());
+    const LoadedModule h = load_module(EIGENHAND_MPI_MODULE, "MPI", RTLD_NOW | RTLD_LOCAL | RTLD_DEEPBIND);
     MpiModule mm;
-    mm.init = reinterpret_cast<int (*)(int*, int*)>(dlsym(h, "eigenhand_mpi_init"));
-    mm.barrier = reinterpret_cast<void (*)()>(dlsym(h, "eigenhand_mpi_barrier"));
-    mm.max = reinterpret_cast<int (*)(int)>(dlsym(h, "eigenhand_mpi_max"));
-    mm.finalize = reinterpret_cast<void (*)()>(dlsym(h, "eigenhand_mpi_finalize"));
-    if (!mm.init || !mm.barrier || !mm.max || !mm.finalize)
-      throw std::runtime_error("the MPI module " + path + " lacks a function");
+    mm.init = reinterpret_cast<int (*)(int*, int*)>(module_symbol(h, "MPI", "eigenhand_mpi_init"));
+    mm.barrier = reinterpret_cast<void (*)()>(module_symbol(h, "MPI", "eigenhand_mpi_barrier"));
+    mm.max = reinterpret_cast<int (*)(int)>(module_symbol(h, "MPI", "eigenhand_mpi_max"));
+    mm.finalize = reinterpret_cast<void (*)()>(module_symbol(h, "MPI", "eigenhand_mpi_finalize"));
     return mm;
 #endif
   }();
