@@ -11,6 +11,7 @@ function(eigenhand_module name)
   target_link_libraries(eigenhand_${name} PUBLIC ${M_PUBLIC} PRIVATE ${M_PRIVATE})
   set_target_properties(eigenhand_${name} PROPERTIES EXPORT_NAME ${name})
   add_library(eigenhand::${name} ALIAS eigenhand_${name})
+  eigenhand_precompiled_headers(eigenhand_${name})
 endfunction()
 
 find_package(fcl 0.7 REQUIRED CONFIG)

@@ -22,6 +22,7 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 target_link_libraries(eigenhand_solvers PUBLIC Eigen3::Eigen)
+eigenhand_precompiled_headers(eigenhand_solvers)
 # CHOLMOD's calls: the backend cholmod (cmake/backends.cmake).
 eigenhand_backend(cholmod SOURCE cholmod_backend.cpp INCLUDES ${CHOLMOD_INCLUDE_DIR} LIBS ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 eigenhand_backend_link(eigenhand_solvers cholmod)

@@ -11,8 +11,10 @@ set(eigenhand_fuzzed_sources
   planner/interactive_planner.cpp io/csv_fields.cpp
   geometry/mesh.cpp geometry/obj_reader.cpp geometry/ply_reader.cpp)
 list(TRANSFORM eigenhand_fuzzed_sources PREPEND ${PROJECT_SOURCE_DIR}/lib/)
+# They skip the library's precompiled header (cmake/precompiled_headers.cmake): clang refuses a PCH compiled
+# without the coverage flag.
 set_source_files_properties(${eigenhand_fuzzed_sources} DIRECTORY ${PROJECT_SOURCE_DIR}/lib
-  PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+  PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_PRECOMPILE_HEADERS ON)
 
 function(eigenhand_fuzzer name source)
   add_executable(${name} ${source})
