@@ -170,7 +170,7 @@ if(EIGENHAND_BUILD_BENCHMARKS)
 endif()
 # Quasistatic closing (Algorithm 2), geometry queries, candidates.
 eigenhand_test(test_sim sim/test_closing.cpp sim/test_closing_data.cpp sim/test_candidates.cpp sim/test_collision.cpp geometry/test_box_distance.cpp
-               geometry/test_contact_patch_pruned.cpp sim/test_approach_bounds.cpp LIBS eigenhand_sim)
+               geometry/test_box_distance_pruned.cpp geometry/test_contact_patch_pruned.cpp sim/test_approach_bounds.cpp LIBS eigenhand_sim)
 eigenhand_test(test_sweep sweep/test_sweep.cpp LIBS eigenhand_sweep)
 # The commands' library pipelines (simulate, candidates, sweep, planar pools, plan, validate): what each
 # returns against what the CLI writes for the same input, values known without the code, and bad input.

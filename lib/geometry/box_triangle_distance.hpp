@@ -37,8 +37,10 @@ struct BoxTriangleDistance {
 };
 
 // `beyond`: a triangle that a separating axis (a box axis crossed with a
-// triangle edge) shows to be farther than this is not measured exactly (a
-// nearest-triangle search passes its best distance so far).
+// triangle edge), or the bounds of its feature pairs, show to be farther
+// than this is not measured exactly (a nearest-triangle search passes its
+// best distance so far). Within it the answer is exact, the same bit for bit
+// as box_triangle_distance_unpruned's.
 BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                           const Eigen::Vector3d& c,
                                           double beyond = std::numeric_limits<double>::infinity());
@@ -47,6 +49,13 @@ BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::V
 // box.axes^T (corner k - box.centre), as the caller may already have them).
 BoxTriangleDistance box_triangle_distance(const OrientedBox& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                           const Eigen::Vector3d& c, const Eigen::Vector3d (&v)[3], double beyond);
+
+// The same comparing every feature pair (no pair left out on the gap
+// between its bounds): the reference the faster path is held to, bit for
+// bit, within `beyond` (tests/geometry/test_box_distance_pruned.cpp).
+BoxTriangleDistance box_triangle_distance_unpruned(const OrientedBox& box, const Eigen::Vector3d& a,
+                                                   const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                                   double beyond = std::numeric_limits<double>::infinity());
 
 // Closest points of the segments p0-p1 and q0-q1 (either may be a point):
 // squared distance; s, t the parameters along them in [0, 1].

@@ -60,6 +60,12 @@ MeshQuery::MeshQuery(const geometry::Mesh& mesh) {
   }
   nodes_.reserve(static_cast<std::size_t>(2 * n / kLeafSize + 2));
   build(0, n);
+  tri_lo_.resize(static_cast<std::size_t>(n));
+  tri_hi_.resize(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < static_cast<std::size_t>(n); ++i) {
+    tri_lo_[i] = a_[i].cwiseMin(b_[i]).cwiseMin(c_[i]);
+    tri_hi_[i] = a_[i].cwiseMax(b_[i]).cwiseMax(c_[i]);
+  }
   tree_index_.assign(static_cast<std::size_t>(n), 0);
   for (int t = 0; t < n; ++t) tree_index_[static_cast<std::size_t>(id_[static_cast<std::size_t>(t)])] = t;
   lower_ = nodes_[0].lo;
@@ -246,12 +252,14 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
   // A lower bound on the distance from the box to anything in [lo, hi]: the
   // larger of the gap between the two axis-aligned boxes and the gaps along
   // the box's own axes (each a separating-axis projection, so a bound).
-  auto node_bound = [&](const Node& nd) {
-    const double aabb = (nd.lo - bhi).cwiseMax(blo - nd.hi).cwiseMax(0.0).norm();
+  // (Squared: nodes are compared with the band squared.)
+  auto node_bound2 = [&](const Node& nd) {
+    const double aabb = (nd.lo - bhi).cwiseMax(blo - nd.hi).cwiseMax(0.0).squaredNorm();
     const Eigen::Vector3d t = axes_t * (0.5 * (nd.lo + nd.hi) - box.centre);
     // (the node lies in the box-frame bounds of its own box: the distance to
     // those bounds, the norm of the per-axis gaps, is a bound too)
-    const double own = (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).cwiseMax(0.0).norm();
+    const double own =
+        (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).cwiseMax(0.0).squaredNorm();
     return std::max(aabb, own);
   };
   double best = std::numeric_limits<double>::infinity();
@@ -262,9 +270,17 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
   // distance equals the least is measured, and the answer (least distance,
   // then least original index) does not depend on the order of the search.
   auto band = [&] { return best * (1 + 1e-12) + 1e-15; };
+  auto band2 = [&] {
+    const double b = band();
+    return b * b;
+  };
   // Returns true when the box meets the triangle.
   auto test = [&](std::size_t i) {
-    // A lower bound first: the distance of the box from the triangle's plane.
+    // Lower bounds first: the gap between the triangle's bounds and the
+    // box's (a third of the triangles near the box are ruled out here,
+    // at the cost of a few comparisons); then the distance of the box from
+    // the triangle's plane.
+    if ((tri_lo_[i] - bhi).cwiseMax(blo - tri_hi_[i]).cwiseMax(0.0).norm() > band()) return false;
     // (The box reaches half . |axes^T n| along the unit normal n.)
     const double plane =
         std::abs(normal_[i].dot(box.centre - a_[i])) - (axes_t * normal_[i]).cwiseAbs().dot(box.half);
@@ -293,35 +309,38 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
     }
     return false;
   };
-  // A first bound from the hint, or else the triangle nearest the box's centre.
-  if (hint < 0 || hint >= static_cast<int>(tree_index_.size())) nearest(box.centre, nullptr, &hint);
-  if (test(static_cast<std::size_t>(tree_index_[static_cast<std::size_t>(hint)]))) return out;
+  // A first bound from the hint (without one, the search's first leaf, the
+  // nearest by its bound, gives it).
+  if (hint >= 0 && hint < static_cast<int>(tree_index_.size()) &&
+      test(static_cast<std::size_t>(tree_index_[static_cast<std::size_t>(hint)])))
+    return out;
   int stack[128];
-  double stack_d[128];
+  double stack_d2[128];
   int top = 0;
   stack[top] = 0;
-  stack_d[top++] = node_bound(nodes_[0]);
+  stack_d2[top++] = node_bound2(nodes_[0]);
   while (top > 0) {
     --top;
-    if (stack_d[top] > band()) continue;
+    if (stack_d2[top] > band2()) continue;
     const Node& nd = nodes_[static_cast<std::size_t>(stack[top])];
     if (nd.left < 0) {
       for (int t = nd.first; t < nd.first + nd.count; ++t)
         if (test(static_cast<std::size_t>(t))) return out;
       continue;
     }
-    const double dl = node_bound(nodes_[static_cast<std::size_t>(nd.left)]);
-    const double dr = node_bound(nodes_[static_cast<std::size_t>(nd.right)]);
+    const double limit2 = band2();
+    const double dl = node_bound2(nodes_[static_cast<std::size_t>(nd.left)]);
+    const double dr = node_bound2(nodes_[static_cast<std::size_t>(nd.right)]);
     const bool left_first = dl <= dr;
     const int first = left_first ? nd.left : nd.right, second = left_first ? nd.right : nd.left;
     const double d_first = left_first ? dl : dr, d_second = left_first ? dr : dl;
-    if (d_second <= band()) {
+    if (d_second <= limit2) {
       stack[top] = second;
-      stack_d[top++] = d_second;
+      stack_d2[top++] = d_second;
     }
-    if (d_first <= band()) {
+    if (d_first <= limit2) {
       stack[top] = first;
-      stack_d[top++] = d_first;
+      stack_d2[top++] = d_first;
     }
   }
   out.distance = best;

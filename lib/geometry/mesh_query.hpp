@@ -51,9 +51,9 @@ class MeshQuery {
   };
   // `hint`: a triangle (original index) likely near the box, e.g. the answer
   // of the previous query along a path; its distance is the search's first
-  // bound (by default, the triangle nearest the box's centre, which costs a
-  // point query). The answer does not depend on it: every triangle within
-  // rounding of the least distance is measured, whatever the order.
+  // bound (without one, the first leaf the search reaches gives it). The
+  // answer does not depend on it: every triangle within rounding of the
+  // least distance is measured, whatever the order.
   BoxNearest nearest_to_box(const OrientedBox& box, int hint = -1) const;
 
   // Appends the triangles (original indices, in no particular order) of
@@ -79,6 +79,7 @@ class MeshQuery {
   std::vector<Eigen::Vector3d> a_, b_, c_;  // triangle corners, in tree order
   std::vector<Eigen::Vector3d> centroid_;
   std::vector<Eigen::Vector3d> normal_;  // unit normal of each triangle (zero if degenerate)
+  std::vector<Eigen::Vector3d> tri_lo_, tri_hi_;  // each triangle's axis-aligned bounds
   std::vector<int> id_;  // original triangle index, in tree order
   std::vector<int> tree_index_;  // original triangle index -> tree order
   std::vector<Node> nodes_;
