@@ -310,10 +310,11 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
     return false;
   };
   // A first bound from the hint (without one, the search's first leaf, the
-  // nearest by its bound, gives it).
-  if (hint >= 0 && hint < static_cast<int>(tree_index_.size()) &&
-      test(static_cast<std::size_t>(tree_index_[static_cast<std::size_t>(hint)])))
-    return out;
+  // nearest by its bound, gives it); its leaf then skips it, measured.
+  const int measured = hint >= 0 && hint < static_cast<int>(tree_index_.size())
+                           ? tree_index_[static_cast<std::size_t>(hint)]
+                           : -1;
+  if (measured >= 0 && test(static_cast<std::size_t>(measured))) return out;
   int stack[128];
   double stack_d2[128];
   int top = 0;
@@ -325,7 +326,7 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
     const Node& nd = nodes_[static_cast<std::size_t>(stack[top])];
     if (nd.left < 0) {
       for (int t = nd.first; t < nd.first + nd.count; ++t)
-        if (test(static_cast<std::size_t>(t))) return out;
+        if (t != measured && test(static_cast<std::size_t>(t))) return out;
       continue;
     }
     const double limit2 = band2();
