@@ -1,5 +1,6 @@
 #include "solvers/active_set_lsq.hpp"
 
+#include "solvers/active_set_pricing.hpp"
 #include "solvers/active_set_workspace.hpp"
 #include "solvers/householder_kernels.hpp"
 #include "solvers/passive_qr_update.hpp"
@@ -34,6 +35,9 @@ namespace hh = householder;
 using active_set_internal::Buf;
 using active_set_internal::sz;
 using active_set_internal::Workspace;
+using active_set_internal::KeptPricing;
+using active_set_internal::rows_of;
+using active_set_internal::transposed_product;
 
 bool all_finite(const MatrixXd& m) { return m.allFinite(); }
 
@@ -198,6 +202,7 @@ void passive_multipliers(const MatrixXd& E, const double* g, const std::vector<i
 enum class Outcome { converged, iteration_limit, stalled };
 
 void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd& lambda, Eigen::Ref<VectorXd> mu);
+void reject_outside_span(const MatrixXd& E, Workspace& ws, const Eigen::Ref<const VectorXd>& mu, double tol);
 
 struct Descent {
   Outcome outcome = Outcome::converged;
@@ -215,37 +220,6 @@ void residual(const MatrixXd& A, const VectorXd& f, const VectorXd& y, const std
     if (y[j] == 0.0) continue;
     const double* a = A.data() + j * m;
     for (Eigen::Index i = 0; i < m; ++i) r[i] += a[i] * y[j];
-  }
-}
-
-// m x n column-major into row-major (row i contiguous), for the pricing.
-void rows_of(const MatrixXd& M, double* out) {
-  const Eigen::Index m = M.rows(), n = M.cols();
-  for (Eigen::Index j = 0; j < n; ++j)
-    for (Eigen::Index i = 0; i < m; ++i) out[i * n + j] = M(i, j);
-}
-
-// out_j = sum_i M(i, j) v_i, the sum taken in increasing i from 0.0 (as a
-// column's dot product would), over the rows of M (rows x n, row-major): the
-// columns' sums run side by side, which vectorizes, four rows per pass over
-// out (the same additions in the same order).
-void transposed_product(const double* M, Eigen::Index rows, Eigen::Index n, const double* v, double* out) {
-  for (Eigen::Index j = 0; j < n; ++j) out[j] = 0.0;
-  Eigen::Index i = 0;
-  for (; i + 4 <= rows; i += 4) {
-    const double *r0 = M + i * n, *r1 = r0 + n, *r2 = r1 + n, *r3 = r2 + n;
-    const double v0 = v[i], v1 = v[i + 1], v2 = v[i + 2], v3 = v[i + 3];
-    for (Eigen::Index j = 0; j < n; ++j) out[j] = (((out[j] + r0[j] * v0) + r1[j] * v1) + r2[j] * v2) + r3[j] * v3;
-  }
-  for (; i + 2 <= rows; i += 2) {
-    const double *r0 = M + i * n, *r1 = r0 + n;
-    const double v0 = v[i], v1 = v[i + 1];
-    for (Eigen::Index j = 0; j < n; ++j) out[j] = (out[j] + r0[j] * v0) + r1[j] * v1;
-  }
-  for (; i < rows; ++i) {
-    const double* row = M + i * n;
-    const double vi = v[i];
-    for (Eigen::Index j = 0; j < n; ++j) out[j] += row[j] * vi;
   }
 }
 
@@ -361,7 +335,8 @@ int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const Eig
 // (Workspace(max(A.rows(), ...), A.cols(), E.rows()) or larger).
 Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
                             VectorXd& y, int max_iterations, double optimality_rel, double stop_objective,
-                            Workspace& ws, bool settle = false) {
+                            Workspace& ws, bool settle = false, bool skip_outside_span = false,
+                            bool reuse_pricing = true) {
   const Eigen::Index n = A.cols();
   const Eigen::Index p = E.rows();
   DescentState s{A, f, E, b, y, max_iterations, ws, false, {}};
@@ -402,6 +377,8 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   auto g = ws.g.head(n);
   auto mu = ws.mu.head(n);
   VectorXd& lambda = ws.lambda;
+  KeptPricing kept;
+  auto correct = [&](double t, VectorXd& l, Eigen::Ref<VectorXd> m) { correct_multipliers(E, ws, t, l, m); };
   for (;;) {
     // r = A y - f is in ws.r: s.objective() left it there at this y.
     // Rounding noise of r: below it neither the objective nor mu means anything.
@@ -410,33 +387,44 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       s.out.lambda.setZero();  // a zero gradient is balanced by zero multipliers
       return s.out;
     }
-    transposed_product(ws.At.data(), A.rows(), n, r.data(), g.data());
-    for (Eigen::Index j = 0; j < n; ++j) g[j] *= 2.0;  // g = 2 A' r
-
-    // Equality multipliers from the passive columns (minimum-norm least squares).
-    if (s.have_step_lambda) lambda = ws.step_lambda;  // from the factorization of the step just taken
-    else if (p > 0 && !ws.free_set.empty()) passive_multipliers(E, g.data(), ws.free_set, ws, lambda);
-    else lambda.setZero();
-    s.have_step_lambda = false;
-    // Reduced costs mu = g - E' lambda, and the scale of both terms.
-    double* etl = ws.etl.data();
-    transposed_product(ws.Et.data(), p, n, lambda.data(), etl);
-    double scale = 0.0;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl[j])));
-      mu[j] = g[j] - etl[j];
+    double tol;
+    if (kept.valid) {  // the same y and passive set as the kept pricing's: the same g, lambda, mu and tol
+      lambda = kept.lambda;
+      mu = kept.mu;
+      tol = kept.tol;
+    } else {
+      transposed_product(ws.At.data(), A.rows(), n, r.data(), g.data());
+      for (Eigen::Index j = 0; j < n; ++j) g[j] *= 2.0;  // g = 2 A' r
+      // Equality multipliers from the passive columns (minimum-norm least squares).
+      const bool from_step = s.have_step_lambda;
+      if (s.have_step_lambda) lambda = ws.step_lambda;  // from the factorization of the step just taken
+      else if (p > 0 && !ws.free_set.empty()) passive_multipliers(E, g.data(), ws.free_set, ws, lambda);
+      else lambda.setZero();
+      s.have_step_lambda = false;
+      // Reduced costs mu = g - E' lambda, and the scale of both terms.
+      double* etl = ws.etl.data();
+      transposed_product(ws.Et.data(), p, n, lambda.data(), etl);
+      double scale = 0.0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl[j])));
+        mu[j] = g[j] - etl[j];
+      }
+      tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
+      kept.keep(from_step, lambda, mu, tol);
     }
-    const double tol = optimality_rel * scale + 2.0 * col_scale * r_noise;
     // Every bound that looked releasable failed to enter: the minimum-norm
     // multipliers may be the wrong ones (see correct_multipliers). From then
     // until the next progress, candidates are judged on corrected ones.
-    if (corrected && p > 0) correct_multipliers(E, ws, tol, lambda, mu);
+    if (corrected && p > 0) kept.corrected_multipliers(correct, tol, lambda, mu);
+    const bool skip = skip_outside_span && p > 0;
+    if (skip) reject_outside_span(E, ws, mu, tol);
     bool any_negative = false;
     int enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     if (enter < 0 && any_negative && p > 0 && !corrected) {
       corrected = true;
-      correct_multipliers(E, ws, tol, lambda, mu);
+      kept.corrected_multipliers(correct, tol, lambda, mu);
       std::fill(rejected.begin(), rejected.end(), 0);
+      if (skip) reject_outside_span(E, ws, mu, tol);
       enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     }
     s.out.lambda = lambda;
@@ -449,8 +437,11 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       return s.out;
     }
 
+    kept.before_release(y, ws.free_set);
     s.release(enter);
-    if (const Inner e = minimize_passive(s, enter); e == Inner::limit || e == Inner::nonfinite) return stopped(e);
+    const Inner e = minimize_passive(s, enter);
+    if (e == Inner::limit || e == Inner::nonfinite) return stopped(e);
+    kept.after_step(reuse_pricing && e == Inner::left, y, ws.free_set);
     const double objective = s.objective();
     if (passive[sz(enter)] && objective < progress_objective * (1.0 - 1e-12)) {
       std::fill(rejected.begin(), rejected.end(), 0);
@@ -576,6 +567,30 @@ void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd&
   for (Eigen::Index j = 0; j < n; ++j) mu[j] -= etw[j];
 }
 
+// Marks rejected (as the plain method would after trying it) every candidate
+// j (not passive or rejected, mu_j < -tol) whose column E_j has a part
+// outside the span of the passive columns, N' E_j with N a basis of
+// null(E_F'), above 1e-8 of its norm: E_F d_F + E_j d_j = 0 forces d_j = 0,
+// so its step leaves y where it was (but for rounding) and takes j out again.
+// Only where the pivoted QR certifies a rank of E_F below p.
+void reject_outside_span(const MatrixXd& E, Workspace& ws, const Eigen::Ref<const VectorXd>& mu, double tol) {
+  const Eigen::Index p = E.rows(), n = E.cols();
+  const int rank = ws.free_set.empty() ? -1 : certified_null_basis(E, ws);
+  if (rank < 0 || rank >= p) return;
+  const MatrixXd& N = ws.null_basis;  // p x (p - rank), orthonormal columns
+  const Eigen::Index d = N.cols();
+  MatrixXd& nte = ws.nte;  // column c: N(:, c)' E, all n columns
+  nte.resize(n, d);
+  for (Eigen::Index c = 0; c < d; ++c) transposed_product(ws.Et.data(), p, n, N.col(c).data(), nte.col(c).data());
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (ws.passive[sz(j)] || ws.rejected[sz(j)] || !(mu[j] < -tol)) continue;
+    double outside = 0.0, norm = 0.0;
+    for (Eigen::Index c = 0; c < d; ++c) outside += nte(j, c) * nte(j, c);
+    for (Eigen::Index r = 0; r < p; ++r) norm += ws.Et[sz(r * n + j)] * ws.Et[sz(r * n + j)];
+    if (outside > 1e-16 * norm) ws.rejected[sz(j)] = 1;
+  }
+}
+
 }  // namespace
 
 QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& settings, const Eigen::VectorXd* warm_start) {
@@ -623,7 +638,8 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
   // Phase 1: least equality residual over y >= 0.
   if (pr.E.rows() > 0 && !feasible_start) {
     const Descent p1 = passive_set_descent(pr.E, pr.b, MatrixXd(0, n), VectorXd(0), res.y, settings.max_iterations,
-                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol, ws, /*settle=*/warm);
+                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol, ws, /*settle=*/warm,
+                                           false, settings.reuse_unchanged_pricing);
     res.iterations = p1.iterations;
     res.equality_residual = (pr.E * res.y - pr.b).cwiseAbs().maxCoeff();
     if (res.equality_residual > feas_tol) {
@@ -636,7 +652,8 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
 
   // Phase 2: optimality, keeping the equalities.
   const Descent p2 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, res.y, settings.max_iterations - res.iterations,
-                                         settings.optimality_rel, 0.0, ws, /*settle=*/warm);
+                                         settings.optimality_rel, 0.0, ws, /*settle=*/warm, settings.skip_outside_span,
+                                         settings.reuse_unchanged_pricing);
   res.iterations += p2.iterations;
   res.lambda = p2.lambda;
   res.objective = (pr.A * res.y - pr.f).squaredNorm();

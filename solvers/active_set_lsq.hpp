@@ -45,6 +45,20 @@ struct ActiveSetSettings {
   double feasibility_rel = 1e-9;
   // Dual (reduced-cost) tolerance, relative to the gradient scale.
   double optimality_rel = 1e-10;
+  // Phase 2 releases no bound whose column of E lies clearly outside the
+  // span of the passive columns' (its part outside that span above 1e-8 of
+  // its norm, the span's rank certified): E y = b then holds the bound at
+  // zero, so its step is zero in exact arithmetic and the plain method tries
+  // it only to take it out again (with a step of rounding noise). Set, the
+  // descent follows the plain method's path in exact arithmetic without
+  // those trials; the optimum's objective is the same, its y and the
+  // residual within rounding of the plain method's (the closing's
+  // contact-event QPs, where most trials are of such bounds).
+  bool skip_outside_span = false;
+  // A pricing whose step changed nothing (y and the passive set the same,
+  // bit for bit) is reused by the next one: the same numbers as computing
+  // it again (false: computed again, the plain path the tests compare with).
+  bool reuse_unchanged_pricing = true;
   bool IsValid(std::string* why) const;
 };
 

@@ -183,6 +183,10 @@ analysis::EquilibriumSettings event_qp_settings(const ClosingModel &cm, const Cl
   analysis::EquilibriumSettings qs = cm.settings.qp;
   qs.external_wrench = load;
   qs.tendon_force = s * cm.force;
+  // An event's QP is judged by its least residual only (its forces start the
+  // next event's QP): the descent may skip the bounds the equalities hold
+  // at zero (solvers/active_set_lsq.hpp), same residual to rounding.
+  qs.active_set.skip_outside_span = true;
   qs.balanced_dofs = std::vector<int>{};
   qs.stops.clear();
   for (int i = 0; i < cm.hand_model.dofs(); ++i)
