@@ -37,6 +37,7 @@ using active_set_internal::sz;
 using active_set_internal::Workspace;
 using active_set_internal::KeptPricing;
 using active_set_internal::rows_of;
+using active_set_internal::squared_column_norms;
 using active_set_internal::transposed_product;
 
 bool all_finite(const MatrixXd& m) { return m.allFinite(); }
@@ -202,7 +203,8 @@ void passive_multipliers(const MatrixXd& E, const double* g, const std::vector<i
 enum class Outcome { converged, iteration_limit, stalled };
 
 void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd& lambda, Eigen::Ref<VectorXd> mu);
-void reject_outside_span(const MatrixXd& E, Workspace& ws, const Eigen::Ref<const VectorXd>& mu, double tol);
+void reject_outside_span(const MatrixXd& E, Workspace& ws, const Eigen::Ref<const VectorXd>& mu, double tol,
+                         const VectorXd& norm2);
 
 struct Descent {
   Outcome outcome = Outcome::converged;
@@ -379,6 +381,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   VectorXd& lambda = ws.lambda;
   KeptPricing kept;
   auto correct = [&](double t, VectorXd& l, Eigen::Ref<VectorXd> m) { correct_multipliers(E, ws, t, l, m); };
+  const VectorXd e_norm2 = squared_column_norms(ws.Et.data(), skip_outside_span ? p : 0, n);
   for (;;) {
     // r = A y - f is in ws.r: s.objective() left it there at this y.
     // Rounding noise of r: below it neither the objective nor mu means anything.
@@ -416,15 +419,14 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     // multipliers may be the wrong ones (see correct_multipliers). From then
     // until the next progress, candidates are judged on corrected ones.
     if (corrected && p > 0) kept.corrected_multipliers(correct, tol, lambda, mu);
-    const bool skip = skip_outside_span && p > 0;
-    if (skip) reject_outside_span(E, ws, mu, tol);
+    if (skip_outside_span) reject_outside_span(E, ws, mu, tol, e_norm2);
     bool any_negative = false;
     int enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     if (enter < 0 && any_negative && p > 0 && !corrected) {
       corrected = true;
       kept.corrected_multipliers(correct, tol, lambda, mu);
       std::fill(rejected.begin(), rejected.end(), 0);
-      if (skip) reject_outside_span(E, ws, mu, tol);
+      if (skip_outside_span) reject_outside_span(E, ws, mu, tol, e_norm2);
       enter = pick_entering(passive, rejected, mu, tol, &any_negative);
     }
     s.out.lambda = lambda;
@@ -567,27 +569,25 @@ void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd&
   for (Eigen::Index j = 0; j < n; ++j) mu[j] -= etw[j];
 }
 
-// Marks rejected (as the plain method would after trying it) every candidate
-// j (not passive or rejected, mu_j < -tol) whose column E_j has a part
-// outside the span of the passive columns, N' E_j with N a basis of
-// null(E_F'), above 1e-8 of its norm: E_F d_F + E_j d_j = 0 forces d_j = 0,
-// so its step leaves y where it was (but for rounding) and takes j out again.
-// Only where the pivoted QR certifies a rank of E_F below p.
-void reject_outside_span(const MatrixXd& E, Workspace& ws, const Eigen::Ref<const VectorXd>& mu, double tol) {
+// Rejects (as the plain method would after trying it) each candidate j whose
+// E_j has a part outside the span of E_F, N' E_j (N: null(E_F')), above 1e-8
+// of its norm (norm2_j = ||E_j||^2): E_F d_F + E_j d_j = 0 forces d_j = 0, a
+// step of rounding noise. Only where the QR certifies a rank of E_F below p.
+void reject_outside_span(const MatrixXd& E, Workspace& ws, const Eigen::Ref<const VectorXd>& mu, double tol,
+                         const VectorXd& norm2) {
   const Eigen::Index p = E.rows(), n = E.cols();
-  const int rank = ws.free_set.empty() ? -1 : certified_null_basis(E, ws);
+  const int rank = ws.free_set.empty() || p == 0 ? -1 : certified_null_basis(E, ws);
   if (rank < 0 || rank >= p) return;
   const MatrixXd& N = ws.null_basis;  // p x (p - rank), orthonormal columns
-  const Eigen::Index d = N.cols();
-  MatrixXd& nte = ws.nte;  // column c: N(:, c)' E, all n columns
-  nte.resize(n, d);
-  for (Eigen::Index c = 0; c < d; ++c) transposed_product(ws.Et.data(), p, n, N.col(c).data(), nte.col(c).data());
-  for (Eigen::Index j = 0; j < n; ++j) {
+  for (Eigen::Index j = 0; j < n; ++j) {  // candidates: not passive or rejected, mu_j < -tol
     if (ws.passive[sz(j)] || ws.rejected[sz(j)] || !(mu[j] < -tol)) continue;
-    double outside = 0.0, norm = 0.0;
-    for (Eigen::Index c = 0; c < d; ++c) outside += nte(j, c) * nte(j, c);
-    for (Eigen::Index r = 0; r < p; ++r) norm += ws.Et[sz(r * n + j)] * ws.Et[sz(r * n + j)];
-    if (outside > 1e-16 * norm) ws.rejected[sz(j)] = 1;
+    double outside = 0.0;
+    for (Eigen::Index c = 0; c < N.cols(); ++c) {
+      double t = 0.0;  // N(:, c)' E_j
+      for (Eigen::Index r = 0; r < p; ++r) t += ws.Et[sz(r * n + j)] * N(r, c);
+      outside += t * t;
+    }
+    if (outside > 1e-16 * norm2[j]) ws.rejected[sz(j)] = 1;
   }
 }
 

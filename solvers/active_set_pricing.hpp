@@ -21,6 +21,15 @@ inline void rows_of(const MatrixXd& M, double* out) {
     for (Eigen::Index i = 0; i < m; ++i) out[i * n + j] = M(i, j);
 }
 
+// The squared norms of the columns of M (rows x n, row-major), each summed
+// in increasing row order.
+inline VectorXd squared_column_norms(const double* M, Eigen::Index rows, Eigen::Index n) {
+  VectorXd out = VectorXd::Zero(n);
+  for (Eigen::Index i = 0; i < rows; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) out[j] += M[i * n + j] * M[i * n + j];
+  return out;
+}
+
 // out_j = sum_i M(i, j) v_i, the sum taken in increasing i from 0.0 (as a
 // column's dot product would), over the rows of M (rows x n, row-major): the
 // columns' sums run side by side, which vectorizes, four rows per pass over
