@@ -37,12 +37,6 @@ using active_set_internal::Workspace;
 
 bool all_finite(const MatrixXd& m) { return m.allFinite(); }
 
-MatrixXd gather_cols(const MatrixXd& m, const std::vector<int>& cols) {
-  MatrixXd out(m.rows(), static_cast<Eigen::Index>(cols.size()));
-  for (size_t k = 0; k < cols.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = m.col(cols[k]);
-  return out;
-}
-
 
 // The passive columns of A (m x k) into ws.AF.
 void gather_a(const MatrixXd& A, const std::vector<int>& F, Workspace& ws) {
@@ -646,32 +640,32 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
     // A degenerate vertex: b lies on a lower-dimensional face of the cone of
     // E's columns, so the passive columns span too few rows and improving
     // needs two bounds released at once. A tiny deterministic perturbation of
-    // b removes the degeneracy; the answer is then projected back onto E y = b
-    // on the support found (changing the objective by about the same 1e-9).
+    // b removes the degeneracy. Phase 1 of the perturbed problem runs to its
+    // exact least residual (stop objective 0): the perturbation is below
+    // feas_tol, whose absolute 1e-12 dominates when |b| < 1e-3 (spring
+    // torques of 1e-4 N m), and stopping at feas_tol can end on the same
+    // degenerate support. From the perturbed optimum, phase 2 with the true b
+    // first settles on its support (its steps restore E y = b) and then
+    // prices as usual, so the answer is the original problem's optimum.
     VectorXd bp = pr.b;
     const double scale = std::max(pr.b.cwiseAbs().maxCoeff(), 1e-300);
     for (Eigen::Index i = 0; i < bp.size(); ++i) bp[i] += 1e-9 * scale * (1.0 + 0.37 * static_cast<double>(i)) * (i % 2 ? -1.0 : 1.0);
     VectorXd y = VectorXd::Zero(n);
     const Descent q1 = passive_set_descent(pr.E, bp, MatrixXd(0, n), VectorXd(0), y, settings.max_iterations,
-                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol, ws);
+                                           settings.optimality_rel, 0.0, ws);
     const Descent q2 = passive_set_descent(pr.A, pr.f, pr.E, bp, y, settings.max_iterations, settings.optimality_rel, 0.0, ws);
     res.iterations += q1.iterations + q2.iterations;
-    std::vector<int> support;
-    for (Eigen::Index j = 0; j < n; ++j)
-      if (y[j] > 0) support.push_back(static_cast<int>(j));
-    if (q2.outcome == Outcome::converged && !support.empty()) {
-      const MatrixXd EF = gather_cols(pr.E, support);
-      VectorXd yF(static_cast<Eigen::Index>(support.size()));
-      for (std::size_t k = 0; k < support.size(); ++k) yF[static_cast<Eigen::Index>(k)] = y[support[k]];
-      yF += EF.completeOrthogonalDecomposition().solve(VectorXd(pr.b - EF * yF));
-      for (std::size_t k = 0; k < support.size(); ++k) y[support[k]] = std::max(0.0, yF[static_cast<Eigen::Index>(k)]);
+    if (q2.outcome == Outcome::converged) {
+      const Descent q3 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, y, settings.max_iterations, settings.optimality_rel,
+                                             0.0, ws, /*settle=*/true);
+      res.iterations += q3.iterations;
       const double resid = (pr.E * y - pr.b).cwiseAbs().maxCoeff();
-      if (resid <= feas_tol) {
+      if (q3.outcome == Outcome::converged && resid <= feas_tol) {
         res.y = y;
-        res.lambda = q2.lambda;
+        res.lambda = q3.lambda;
         res.objective = (pr.A * res.y - pr.f).squaredNorm();
         res.equality_residual = resid;
-        return finish(QpStatus::optimal, "optimal (degenerate vertex: solved with b perturbed by 1e-9 relative, projected back)");
+        return finish(QpStatus::optimal, "optimal (degenerate vertex: solved with b perturbed by 1e-9 relative, then from there with b)");
       }
     }
     return finish(QpStatus::numerical_error, "stalled: negative reduced costs remain but no bound can be released");
