@@ -30,8 +30,39 @@ bool serves_block_qp(Backend b) { return b == Backend::ipm || b == Backend::ipop
 
 namespace {
 
+// Reduced costs of y for min ||A y - f||^2, E y = b, y >= 0:
+// mu = 2 A'(A y - f) - E' lambda, which an optimum has >= 0. `scale` is what
+// they are measured against: the larger of |grad|, |E' lambda| and 1e-6 of
+// the gradient a residual the size of the data would give (at a zero optimum
+// the gradient is pure rounding).
+struct ReducedCosts {
+  Eigen::VectorXd mu;
+  double scale = 0.0;
+};
+ReducedCosts reduced_costs(const LsqProblem& p, const Eigen::VectorXd& y, const Eigen::VectorXd& lambda) {
+  ReducedCosts rc;
+  const Eigen::VectorXd g = 2.0 * p.A.transpose() * (p.A * y - p.f);
+  const Eigen::VectorXd etl = p.E.rows() ? Eigen::VectorXd(p.E.transpose() * lambda) : Eigen::VectorXd::Zero(y.size());
+  rc.mu = g - etl;
+  const double a = p.A.size() ? p.A.cwiseAbs().maxCoeff() : 0.0;
+  const double natural = 2.0 * a * (p.f.cwiseAbs().sum() + a * y.cwiseAbs().sum());
+  rc.scale = std::max({y.size() ? g.cwiseAbs().maxCoeff() : 0.0, y.size() ? etl.cwiseAbs().maxCoeff() : 0.0,
+                       1e-6 * natural, 1e-300});
+  return rc;
+}
+
 // Ipopt on the per-grasp QP, scaled so that the objective is of the size of
-// the unknowns squared (unknowns ~ |b| / |E|), its answer in the problem's units.
+// the unknowns squared (unknowns ~ |b| / |E|), its answer in the problem's
+// units. The box y <= B (IpoptSettings::variable_upper_bound, from 100 |b|/|E|)
+// keeps an interior point finite on an unbounded set of optima, but |b|/|E|
+// bounds nothing: a tendon pulling against the contacts balances at a tension
+// that the spring torques b do not set (a pinch of duo2f: 1.23 N against a
+// box of 0.21 N, where the box's optimum left 6.5e-3 N unbalanced). An
+// unknown on the box with a negative reduced cost means the box, not the
+// problem, stopped it: solved again with B 100 times larger, up to 1e8 |b|/|E|.
+// The answer must then meet the problem's own optimality conditions (no
+// reduced cost below -1e-4 of their scale; Ipopt's own are within 1e-6 on
+// the shipped and generated pools), or it is a numerical_error.
 QpResult lsq_ipopt(const LsqProblem& p) {
   const double lever = std::max(p.E.size() ? p.E.cwiseAbs().maxCoeff() : 0.0, 1e-12);
   const double force = std::max(p.b.size() ? p.b.cwiseAbs().maxCoeff() / lever : 0.0, 1e-9);
@@ -41,11 +72,45 @@ QpResult lsq_ipopt(const LsqProblem& p) {
   IpoptSettings is;
   is.tolerance = 1e-11;
   is.acceptable_tolerance = 1e-10;  // Ipopt's default 1e-6 would decide verdicts near a stable tolerance
-  is.variable_upper_bound = 100 * force;
   is.mehrotra = false;
-  QpResult r = solve_lsq_ipopt(scaled, is);
+  QpResult r;
+  std::string retried;
+  int iterations = 0;
+  for (double box = 100.0;; box *= 100.0) {
+    is.variable_upper_bound = box * force;
+    r = solve_lsq_ipopt(scaled, is);
+    r.lambda *= force * force;
+    iterations += r.iterations;
+    const bool answered = r.status == QpStatus::optimal || r.status == QpStatus::infeasible;
+    if (!answered || r.y.size() != p.A.cols()) break;
+    // On the box: an optimum held there by a negative reduced cost, or a
+    // least-violation point (infeasible) resting on it.
+    ReducedCosts rc;
+    if (r.status == QpStatus::optimal) rc = reduced_costs(p, r.y, r.lambda);
+    bool on_box = false;
+    for (Eigen::Index j = 0; j < r.y.size(); ++j)
+      on_box = on_box || (r.y[j] >= (1.0 - 1e-4) * is.variable_upper_bound &&
+                          (r.status == QpStatus::infeasible || rc.mu[j] < -1e-6 * rc.scale));
+    if (on_box && box < 1e8) {
+      retried += std::string(retried.empty() ? "" : ", ") + to_string(r.status) + " on y <= " +
+                 std::to_string(static_cast<long long>(box)) + " |b|/|E|";
+      continue;
+    }
+    if (r.status == QpStatus::optimal && on_box) {
+      r.status = QpStatus::numerical_error;
+      r.message += " (but an unknown rests on the bound y <= 1e8 |b|/|E| with a negative reduced cost)";
+    } else if (r.status == QpStatus::optimal && rc.mu.minCoeff() < -1e-4 * rc.scale) {
+      r.status = QpStatus::numerical_error;
+      r.message += " (but a reduced cost is below -1e-4 of the gradient: not an optimum)";
+    }
+    break;
+  }
   if (r.y.size() == p.A.cols()) r.objective = (p.A * r.y - p.f).squaredNorm();
-  r.lambda *= force * force;
+  r.iterations = iterations;
+  if (!retried.empty()) {
+    r.message = "solved again with a larger bound after ending " + retried + "; " + r.message;
+    r.fallback = "ipopt again with a larger bound on the unknowns";
+  }
   return r;
 }
 

@@ -47,8 +47,14 @@ struct LsqSolveSettings {
 // unknowns squared, with tight tolerances (its stopping test is absolute in
 // the objective's units, and contact forces are ~0.01 N: unscaled, its own
 // stopping error would decide verdicts near a stable tolerance); `objective`
-// and `lambda` come back in the problem's own units. A backend that does not
-// serve this problem gives invalid_problem.
+// and `lambda` come back in the problem's own units. Its unknowns are boxed
+// (y <= 100 |b|/|E|, which keeps an interior point finite); an answer that
+// rests on the box (an optimum held there by a negative reduced cost, or an
+// infeasible one's least-violation point) is solved again with the box 100
+// times larger, up to 1e8 |b|/|E| (QpResult::fallback says so), and an
+// optimum must meet the problem's own reduced-cost conditions, or the status
+// is numerical_error. A backend that does not serve this problem gives
+// invalid_problem.
 QpResult solve_lsq(const LsqProblem& problem, const LsqSolveSettings& settings = {},
                    const Eigen::VectorXd* warm_start = nullptr);
 
