@@ -59,10 +59,12 @@ ReducedCosts reduced_costs(const LsqProblem& p, const Eigen::VectorXd& y, const 
 // that the spring torques b do not set (a pinch of duo2f: 1.23 N against a
 // box of 0.21 N, where the box's optimum left 6.5e-3 N unbalanced). An
 // unknown on the box with a negative reduced cost means the box, not the
-// problem, stopped it: solved again with B 100 times larger, up to 1e8 |b|/|E|.
-// The answer must then meet the problem's own optimality conditions (no
-// reduced cost below -1e-4 of their scale; Ipopt's own are within 1e-6 on
-// the shipped and generated pools), or it is a numerical_error.
+// problem, stopped it, and so does an infeasible answer whose least-violation
+// point rests on the box: solved again with B 100 times larger, up to
+// 1e8 |b|/|E|, beyond which the status is numerical_error. An optimum must
+// meet the problem's own optimality conditions (no reduced cost below -1e-4
+// of their scale; Ipopt's own are within 1e-6 on the shipped and generated
+// pools), or it is a numerical_error.
 QpResult lsq_ipopt(const LsqProblem& p) {
   const double lever = std::max(p.E.size() ? p.E.cwiseAbs().maxCoeff() : 0.0, 1e-12);
   const double force = std::max(p.b.size() ? p.b.cwiseAbs().maxCoeff() / lever : 0.0, 1e-9);
@@ -96,9 +98,9 @@ QpResult lsq_ipopt(const LsqProblem& p) {
                  std::to_string(static_cast<long long>(box)) + " |b|/|E|";
       continue;
     }
-    if (r.status == QpStatus::optimal && on_box) {
+    if (on_box) {  // neither an optimum nor a proof of infeasibility, only the box's
+      r.message += std::string(" (but ended ") + to_string(r.status) + " on the bound y <= 1e8 |b|/|E|)";
       r.status = QpStatus::numerical_error;
-      r.message += " (but an unknown rests on the bound y <= 1e8 |b|/|E| with a negative reduced cost)";
     } else if (r.status == QpStatus::optimal && rc.mu.minCoeff() < -1e-4 * rc.scale) {
       r.status = QpStatus::numerical_error;
       r.message += " (but a reduced cost is below -1e-4 of the gradient: not an optimum)";
@@ -125,7 +127,15 @@ QpResult lsq_active_set(const LsqProblem& p, const LsqSolveSettings& s, const Ei
   const std::string first = q.message;
   const QpStatus first_status = q.status;
   const int first_iterations = q.iterations;
+  // A last iterate that meets the equalities (the active set stopped in its
+  // phase 2) proves the problem feasible, whatever Ipopt then says.
+  const double feas_tol = as.feasibility_abs + as.feasibility_rel * (p.b.size() ? p.b.cwiseAbs().maxCoeff() : 0.0);
+  const bool feasible = q.y.size() == p.A.cols() && q.equality_residual <= feas_tol;
   q = lsq_ipopt(p);
+  if (q.status == QpStatus::infeasible && feasible) {
+    q.status = QpStatus::numerical_error;
+    q.message += " (but the active set's last iterate meets the equalities)";
+  }
   q.backend = "active_set>ipopt";
   q.message = "active set: " + first + "; ipopt: " + q.message;
   q.iterations += first_iterations;

@@ -37,7 +37,9 @@ struct LsqSolveSettings {
   // iterations (n unknowns): on the candidates of `bench candidates` every
   // solve that converged took at most 9.3 n, and the few that reached the
   // default cap (cycling among degenerate contact patches, ~300 unknowns)
-  // cost more than the rest of their closing.
+  // cost more than the rest of their closing. Ipopt's answer is checked as
+  // solve_lsq says; "infeasible" after an active-set iterate that met the
+  // equalities is numerical_error (that iterate proves the problem feasible).
   bool fallback_to_ipopt = true;
   ActiveSetSettings active_set;
 };

@@ -5,39 +5,14 @@
 // on such problems) and agree with Ipopt on the optimum.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "solvers/active_set_lsq.hpp"
 #include "solvers/ipopt_qp.hpp"
+#include "tests/solvers/recorded_qp.hpp"
 #include "tests/support/kkt.hpp"
 
-namespace {
-
-eigenhand::solvers::LsqProblem read_recorded_qp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream body;
-  for (std::string line; std::getline(in, line);)
-    if (line.empty() || line[0] != '#') body << line << '\n';
-  int m = 0, n = 0, p = 0;
-  body >> m >> n >> p;
-  eigenhand::solvers::LsqProblem pr;
-  pr.A.resize(m, n);
-  pr.f.resize(m);
-  pr.E.resize(p, n);
-  pr.b.resize(p);
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < n; ++j) body >> pr.A(i, j);
-  for (int i = 0; i < m; ++i) body >> pr.f[i];
-  for (int i = 0; i < p; ++i)
-    for (int j = 0; j < n; ++j) body >> pr.E(i, j);
-  for (int i = 0; i < p; ++i) body >> pr.b[i];
-  EXPECT_FALSE(body.fail()) << path;
-  return pr;
-}
-
-}  // namespace
+using eigenhand::test::read_recorded_qp;
 
 TEST(LargeClosingQp, ActiveSetSolvesItWithinTheDefaultLimitAndAgreesWithIpopt) {
   using namespace eigenhand::solvers;
