@@ -91,6 +91,7 @@ eigenhand_test(test_sdm4f model/test_sdm4f.cpp LIBS eigenhand_pool urdfdom::urdf
 eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_pool)
 eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_finger_pool.cpp LIBS eigenhand_pool)
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
+  analysis/test_degenerate_pinch.cpp
   LIBS eigenhand_analysis eigenhand_testdata)
 # Scenes and pictures of grasps, and optimize's per-grasp plot (lib/render).
 eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp render/test_render_run.cpp render/test_per_grasp_plot.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)
