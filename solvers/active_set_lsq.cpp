@@ -646,7 +646,8 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
     // torques of 1e-4 N m), and stopping at feas_tol can end on the same
     // degenerate support. From the perturbed optimum, phase 2 with the true b
     // first settles on its support (its steps restore E y = b) and then
-    // prices as usual, so the answer is the original problem's optimum.
+    // prices as usual, so the answer is the original problem's optimum (a
+    // projection of the perturbed optimum where that does not converge).
     VectorXd bp = pr.b;
     const double scale = std::max(pr.b.cwiseAbs().maxCoeff(), 1e-300);
     for (Eigen::Index i = 0; i < bp.size(); ++i) bp[i] += 1e-9 * scale * (1.0 + 0.37 * static_cast<double>(i)) * (i % 2 ? -1.0 : 1.0);
@@ -656,16 +657,38 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
     const Descent q2 = passive_set_descent(pr.A, pr.f, pr.E, bp, y, settings.max_iterations, settings.optimality_rel, 0.0, ws);
     res.iterations += q1.iterations + q2.iterations;
     if (q2.outcome == Outcome::converged) {
-      const Descent q3 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, y, settings.max_iterations, settings.optimality_rel,
+      VectorXd ys = y;
+      const Descent q3 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, ys, settings.max_iterations, settings.optimality_rel,
                                              0.0, ws, /*settle=*/true);
       res.iterations += q3.iterations;
-      const double resid = (pr.E * y - pr.b).cwiseAbs().maxCoeff();
+      double resid = (pr.E * ys - pr.b).cwiseAbs().maxCoeff();
       if (q3.outcome == Outcome::converged && resid <= feas_tol) {
-        res.y = y;
+        res.y = ys;
         res.lambda = q3.lambda;
         res.objective = (pr.A * res.y - pr.f).squaredNorm();
         res.equality_residual = resid;
         return finish(QpStatus::optimal, "optimal (degenerate vertex: solved with b perturbed by 1e-9 relative, then from there with b)");
+      }
+      // Otherwise the perturbed optimum projected back onto E y = b on its
+      // support (changing the objective by about the perturbation's size).
+      std::vector<int> support;
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (y[j] > 0) support.push_back(static_cast<int>(j));
+      MatrixXd EF(pr.E.rows(), static_cast<Eigen::Index>(support.size()));
+      VectorXd yF(static_cast<Eigen::Index>(support.size()));
+      for (std::size_t k = 0; k < support.size(); ++k) {
+        EF.col(static_cast<Eigen::Index>(k)) = pr.E.col(support[k]);
+        yF[static_cast<Eigen::Index>(k)] = y[support[k]];
+      }
+      if (!support.empty()) yF += EF.completeOrthogonalDecomposition().solve(VectorXd(pr.b - EF * yF));
+      for (std::size_t k = 0; k < support.size(); ++k) y[support[k]] = std::max(0.0, yF[static_cast<Eigen::Index>(k)]);
+      resid = (pr.E * y - pr.b).cwiseAbs().maxCoeff();
+      if (!support.empty() && resid <= feas_tol) {
+        res.y = y;
+        res.lambda = q2.lambda;
+        res.objective = (pr.A * res.y - pr.f).squaredNorm();
+        res.equality_residual = resid;
+        return finish(QpStatus::optimal, "optimal (degenerate vertex: solved with b perturbed by 1e-9 relative, projected back)");
       }
     }
     return finish(QpStatus::numerical_error, "stalled: negative reduced costs remain but no bound can be released");

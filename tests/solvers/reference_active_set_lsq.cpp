@@ -436,17 +436,33 @@ QpResult reference_active_set(const LsqProblem& pr, bool lowest_index_ties, cons
     // A degenerate vertex: b lies on a lower-dimensional face of the cone of
     // E's columns, so the passive columns span too few rows and improving
     // needs two bounds released at once. A tiny deterministic perturbation of
-    // b removes the degeneracy; the answer is then projected back onto E y = b
-    // on the support found (changing the objective by about the same 1e-9).
+    // b removes the degeneracy; phase 1 of the perturbed problem runs to its
+    // exact least residual, and from the perturbed optimum phase 2 with the
+    // true b settles on its support and prices as usual (where that does not
+    // converge, the perturbed optimum is projected back onto E y = b).
     VectorXd bp = pr.b;
     const double scale = std::max(pr.b.cwiseAbs().maxCoeff(), 1e-300);
     for (Eigen::Index i = 0; i < bp.size(); ++i) bp[i] += 1e-9 * scale * (1.0 + 0.37 * static_cast<double>(i)) * (i % 2 ? -1.0 : 1.0);
     VectorXd y = VectorXd::Zero(n);
     const Descent q1 = passive_set_descent(pr.E, bp, MatrixXd(0, n), VectorXd(0), y, settings.max_iterations,
-                                           settings.optimality_rel, 0.01 * feas_tol * feas_tol, lowest_index_ties);
+                                           settings.optimality_rel, 0.0, lowest_index_ties);
     const Descent q2 = passive_set_descent(pr.A, pr.f, pr.E, bp, y, settings.max_iterations, settings.optimality_rel, 0.0,
                                            lowest_index_ties);
     res.iterations += q1.iterations + q2.iterations;
+    if (q2.outcome == Outcome::converged) {
+      VectorXd ys = y;
+      const Descent q3 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, ys, settings.max_iterations, settings.optimality_rel,
+                                             0.0, lowest_index_ties, /*settle=*/true);
+      res.iterations += q3.iterations;
+      const double settled = (pr.E * ys - pr.b).cwiseAbs().maxCoeff();
+      if (q3.outcome == Outcome::converged && settled <= feas_tol) {
+        res.y = ys;
+        res.lambda = q3.lambda;
+        res.objective = (pr.A * res.y - pr.f).squaredNorm();
+        res.equality_residual = settled;
+        return finish(QpStatus::optimal, "optimal (degenerate vertex: solved with b perturbed by 1e-9 relative, then from there with b)");
+      }
+    }
     std::vector<int> support;
     for (Eigen::Index j = 0; j < n; ++j)
       if (y[j] > 0) support.push_back(static_cast<int>(j));
