@@ -68,7 +68,7 @@ function(eigenhand_test name)
 endfunction()
 
 eigenhand_test(test_solvers solvers/test_active_set_lsq.cpp solvers/test_ipopt_qp.cpp solvers/test_large_closing_qp.cpp
-  solvers/test_event_qp_shortcuts.cpp LIBS eigenhand_solvers)
+  solvers/test_event_qp_shortcuts.cpp solvers/test_degenerate_pinch_qp.cpp LIBS eigenhand_solvers)
 eigenhand_test(test_block_qp solvers/test_block_qp_ipm.cpp solvers/test_block_qp_sparse_kkt.cpp solvers/test_block_qp_ipm_kernels.cpp
   LIBS eigenhand_solvers)
 # The active-set solver's steps, its updated factorization and the whole solver against a second, Eigen-based implementation.
@@ -91,6 +91,7 @@ eigenhand_test(test_sdm4f model/test_sdm4f.cpp LIBS eigenhand_pool urdfdom::urdf
 eigenhand_test(test_contact contact/test_wrench_samples.cpp LIBS eigenhand_pool)
 eigenhand_test(test_soft_finger contact/test_soft_finger.cpp contact/test_soft_finger_pool.cpp LIBS eigenhand_pool)
 eigenhand_test(test_analysis analysis/test_equilibrium.cpp analysis/test_solver_agreement.cpp analysis/test_shipped_pool.cpp
+  analysis/test_degenerate_pinch.cpp
   LIBS eigenhand_analysis eigenhand_testdata)
 # Scenes and pictures of grasps, and optimize's per-grasp plot (lib/render).
 eigenhand_test(test_render render/test_scene.cpp render/test_svg.cpp render/test_render_run.cpp render/test_per_grasp_plot.cpp LIBS eigenhand_render eigenhand_geometry nlohmann_json::nlohmann_json)

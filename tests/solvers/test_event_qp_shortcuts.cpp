@@ -11,11 +11,10 @@
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "solvers/active_set_lsq.hpp"
+#include "tests/solvers/recorded_qp.hpp"
 #include "tests/support/kkt.hpp"
 
 namespace {
@@ -30,31 +29,9 @@ struct Recorded {
   Eigen::VectorXd start;  // empty when the file has none
 };
 
-// The layout of tests/solvers/data: m n p, A, f, E, b, then (event QPs) the start.
 Recorded read_recorded(const std::string& name) {
-  const std::string path = std::string(EIGENHAND_DATA_DIR) + "/tests/solvers/data/" + name;
-  std::ifstream in(path);
-  std::stringstream body;
-  for (std::string line; std::getline(in, line);)
-    if (line.empty() || line[0] != '#') body << line << '\n';
-  int m = 0, n = 0, p = 0;
-  body >> m >> n >> p;
   Recorded r;
-  r.qp.A.resize(m, n);
-  r.qp.f.resize(m);
-  r.qp.E.resize(p, n);
-  r.qp.b.resize(p);
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < n; ++j) body >> r.qp.A(i, j);
-  for (int i = 0; i < m; ++i) body >> r.qp.f[i];
-  for (int i = 0; i < p; ++i)
-    for (int j = 0; j < n; ++j) body >> r.qp.E(i, j);
-  for (int i = 0; i < p; ++i) body >> r.qp.b[i];
-  EXPECT_FALSE(body.fail()) << path;
-  Eigen::VectorXd start(n);
-  for (int j = 0; j < n && body >> start[j]; ++j) {
-  }
-  if (!body.fail()) r.start = start;
+  r.qp = eigenhand::test::read_recorded_qp(std::string(EIGENHAND_DATA_DIR) + "/tests/solvers/data/" + name, &r.start);
   return r;
 }
 
