@@ -3,6 +3,7 @@ add_library(eigenhand_solvers
   qp_types.cpp
   presolve.cpp
   active_set_lsq.cpp
+  active_set_span.cpp
   householder_kernels.cpp
   passive_qr_update.cpp
   ipopt_qp.cpp
