@@ -545,7 +545,7 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
 
   res.y = VectorXd::Zero(n);
   res.lambda = VectorXd::Zero(pr.E.rows());
-  const double feas_tol = settings.feasibility_abs + settings.feasibility_rel * (pr.b.size() ? pr.b.cwiseAbs().maxCoeff() : 0.0);
+  const double feas_tol = settings.feasibility_tolerance(pr.b);
   if (n == 0) {  // nothing to choose: feasible exactly when b vanishes
     res.equality_residual = pr.b.size() ? pr.b.cwiseAbs().maxCoeff() : 0.0;
     res.objective = pr.f.squaredNorm();

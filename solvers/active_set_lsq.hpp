@@ -40,9 +40,13 @@ struct ActiveSetSettings {
   // to Ipopt, which took 0.15-3.2 s apiece (measured on the sweep's cells at
   // torque ratio 0.8). 20,000 steps cost at most ~0.2 s.
   int max_iterations = 20000;
-  // Equality residual accepted as feasible: abs + rel * max(1, ||b||_inf).
+  // Equality residual accepted as feasible: abs + rel * ||b||_inf
+  // (feasibility_tolerance).
   double feasibility_abs = 1e-12;
   double feasibility_rel = 1e-9;
+  double feasibility_tolerance(const Eigen::VectorXd& b) const {
+    return feasibility_abs + feasibility_rel * (b.size() ? b.cwiseAbs().maxCoeff() : 0.0);
+  }
   // Dual (reduced-cost) tolerance, relative to the gradient scale.
   double optimality_rel = 1e-10;
   // Phase 2 releases no bound whose column of E lies clearly outside the

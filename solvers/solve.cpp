@@ -129,7 +129,7 @@ QpResult lsq_active_set(const LsqProblem& p, const LsqSolveSettings& s, const Ei
   const int first_iterations = q.iterations;
   // A last iterate that meets the equalities (the active set stopped in its
   // phase 2) proves the problem feasible, whatever Ipopt then says.
-  const double feas_tol = as.feasibility_abs + as.feasibility_rel * (p.b.size() ? p.b.cwiseAbs().maxCoeff() : 0.0);
+  const double feas_tol = as.feasibility_tolerance(p.b);
   const bool feasible = q.y.size() == p.A.cols() && q.equality_residual <= feas_tol;
   q = lsq_ipopt(p);
   if (q.status == QpStatus::infeasible && feasible) {
