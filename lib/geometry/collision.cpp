@@ -60,6 +60,14 @@ Proximity proximity(const CollisionMesh &a, const Eigen::Isometry3d &pose_a, con
   return proximity_fcl(a, pose_a, b, pose_b);
 }
 
+bool farther_than(const CollisionMesh &a, const Eigen::Isometry3d &pose_a, const CollisionMesh &b,
+                  const Eigen::Isometry3d &pose_b, double limit) {
+  if (a.empty() || b.empty()) return false;
+  if (a.box()) return b.query()->box_beyond(transformed(*a.box(), pose_b.inverse() * pose_a), limit);
+  if (b.box()) return a.query()->box_beyond(transformed(*b.box(), pose_a.inverse() * pose_b), limit);
+  return false;
+}
+
 Proximity proximity_fcl(const CollisionMesh &a, const Eigen::Isometry3d &pose_a, const CollisionMesh &b,
                         const Eigen::Isometry3d &pose_b) {
   Proximity p;

@@ -74,6 +74,12 @@ struct Proximity {
 // answer (MeshQuery::nearest_to_box); ignored otherwise.
 Proximity proximity(const CollisionMesh& a, const Eigen::Isometry3d& pose_a, const CollisionMesh& b,
                     const Eigen::Isometry3d& pose_b, int hint = -1);
+// Whether a box against a mesh is provably farther apart than `limit`
+// (MeshQuery::box_beyond: then proximity(...).distance > limit); false when
+// it is not, when neither is a box, or when either is empty. A yes/no
+// question, cheaper than the distance.
+bool farther_than(const CollisionMesh& a, const Eigen::Isometry3d& pose_a, const CollisionMesh& b,
+                  const Eigen::Isometry3d& pose_b, double limit);
 // Always through FCL's mesh-mesh distance (the reference in tests).
 Proximity proximity_fcl(const CollisionMesh& a, const Eigen::Isometry3d& pose_a, const CollisionMesh& b,
                         const Eigen::Isometry3d& pose_b);

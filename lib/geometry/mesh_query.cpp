@@ -349,6 +349,61 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
   return out;
 }
 
+bool MeshQuery::box_beyond(const OrientedBox& box, double limit) const {
+  const Eigen::Matrix3d abs_axes = box.axes.cwiseAbs();
+  const Eigen::Matrix3d axes_t = box.axes.transpose();
+  const Eigen::Vector3d reach = abs_axes * box.half;
+  const Eigen::Vector3d blo = box.centre - reach, bhi = box.centre + reach;
+  // Everything at most this far is "within": the margin is far above the
+  // rounding of the bounds and of a measured distance.
+  const double within = limit + std::abs(limit) * 1e-9 + 1e-12;
+  if (within < 0) return true;  // no distance is negative
+  const double within2 = within * within;
+  // (node_bound2 of nearest_to_box: the larger of the axis-aligned gap and
+  // the gap along the box's own axes)
+  auto node_bound2 = [&](const Node& nd) {
+    const double aabb = (nd.lo - bhi).cwiseMax(blo - nd.hi).cwiseMax(0.0).squaredNorm();
+    const Eigen::Vector3d t = axes_t * (0.5 * (nd.lo + nd.hi) - box.centre);
+    const double own =
+        (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).cwiseMax(0.0).squaredNorm();
+    return std::max(aabb, own);
+  };
+  // Triangle i is beyond when one of nearest_to_box's lower bounds is, or
+  // else its distance.
+  auto beyond = [&](std::size_t i) {
+    if ((tri_lo_[i] - bhi).cwiseMax(blo - tri_hi_[i]).cwiseMax(0.0).norm() > within) return true;
+    const double plane =
+        std::abs(normal_[i].dot(box.centre - a_[i])) - (axes_t * normal_[i]).cwiseAbs().dot(box.half);
+    if (plane > within) return true;
+    const Eigen::Vector3d v[3] = {axes_t * (a_[i] - box.centre), axes_t * (b_[i] - box.centre),
+                                  axes_t * (c_[i] - box.centre)};
+    const Eigen::Vector3d lo = v[0].cwiseMin(v[1]).cwiseMin(v[2]), hi = v[0].cwiseMax(v[1]).cwiseMax(v[2]);
+    if ((lo - box.half).cwiseMax(-box.half - hi).cwiseMax(0.0).norm() > within) return true;
+    const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i], v, within);
+    return d.beyond || (!d.overlapping && d.distance > within);
+  };
+  // Nearest node first, so that a triangle within is met early.
+  int stack[128];
+  int top = 0;
+  if (node_bound2(nodes_[0]) > within2) return true;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& nd = nodes_[static_cast<std::size_t>(stack[--top])];
+    if (nd.left < 0) {
+      for (int t = nd.first; t < nd.first + nd.count; ++t)
+        if (!beyond(static_cast<std::size_t>(t))) return false;
+      continue;
+    }
+    const double dl = node_bound2(nodes_[static_cast<std::size_t>(nd.left)]);
+    const double dr = node_bound2(nodes_[static_cast<std::size_t>(nd.right)]);
+    const bool left_first = dl <= dr;
+    const int first = left_first ? nd.left : nd.right, second = left_first ? nd.right : nd.left;
+    if ((left_first ? dr : dl) <= within2) stack[top++] = second;
+    if ((left_first ? dl : dr) <= within2) stack[top++] = first;
+  }
+  return true;
+}
+
 bool MeshQuery::inside(const Eigen::Vector3d& p) const {
   const Eigen::Vector3d inv(1.0 / kRay[0], 1.0 / kRay[1], 1.0 / kRay[2]);
   int winding = 0;

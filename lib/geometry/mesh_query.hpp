@@ -55,6 +55,14 @@ class MeshQuery {
   // answer does not depend on it: every triangle within rounding of the
   // least distance is measured, whatever the order.
   BoxNearest nearest_to_box(const OrientedBox& box, int hint = -1) const;
+  // Whether the solid box (mesh frame) is provably farther than `limit` from
+  // every triangle: each triangle's lower bound (or, where the bounds do not
+  // decide, its distance) exceeds the limit by more than a margin of 1e-9
+  // relative plus 1e-12 m, so that nearest_to_box(box).distance > limit.
+  // False as soon as one triangle is within that (or meets the box). A
+  // yes/no question, cheaper than the distance: the search stops at the
+  // first triangle that decides it and measures no ties.
+  bool box_beyond(const OrientedBox& box, double limit) const;
 
   // Appends the triangles (original indices, in no particular order) of
   // every leaf whose bounds, placed by `pose` (this mesh's frame into

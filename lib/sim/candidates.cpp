@@ -172,6 +172,7 @@ Approach approach_candidate(const model::HandModel& m, const std::vector<double>
         continue;
       }
       const geometry::Proximity p = geometry::proximity(hand.links[l], poses[l], object, pose);
+      ++r.distance_queries;
       bound[l] = p.colliding ? -1.0 : p.distance;
       exact[l] = 1;
       hint[l] = p.triangle_b;
@@ -187,7 +188,24 @@ Approach approach_candidate(const model::HandModel& m, const std::vector<double>
         if (l < nl) dmin = bound[l], first = l;
         break;
       }
+      if (s.approach_bounds) {
+        // Only the least distance (and the first link at it) matters: a link
+        // provably farther than one measured already gets a bound just above
+        // that distance instead of its own (still a lower bound, and no
+        // longer the least), the same step as measuring it. (Not against an
+        // intersecting link's -1, which is no distance.)
+        double measured = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < nl; ++k)
+          if (!hand.links[k].empty() && exact[k]) measured = std::min(measured, bound[k]);
+        if (measured >= 0 && measured < std::numeric_limits<double>::infinity() &&
+            geometry::farther_than(hand.links[l], poses[l], object, pose, measured)) {
+          bound[l] = measured + 0.5 * (std::abs(measured) * 1e-9 + 1e-12);  // (farther_than's margin: within it)
+          ++r.farther_checks;
+          continue;
+        }
+      }
       const geometry::Proximity p = geometry::proximity(hand.links[l], poses[l], object, pose, hint[l]);
+      ++r.distance_queries;
       bound[l] = p.colliding ? -1.0 : p.distance;
       exact[l] = 1;
       if (!p.colliding) hint[l] = p.triangle_b;

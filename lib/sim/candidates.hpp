@@ -31,9 +31,12 @@ struct CandidateSettings {
   ClosingSettings closing;
   // The approach starts each link from a lower bound on its distance (the
   // gap between its placed bounds and the object's) and measures only the
-  // links that come to hold the least bound: the same approach (each step is
-  // the exact least distance), with fewer distance queries. Off: every link
-  // is measured at the start (the plain path, which tests compare with).
+  // links that come to hold the least bound, and of those only the ones not
+  // shown farther than a link measured already (geometry::farther_than, a
+  // yes/no search): the same approach (each step is the exact least
+  // distance), with fewer and cheaper distance queries. Off: every link is
+  // measured at the start and whenever it holds the least bound (the plain
+  // path, which tests compare with).
   bool approach_bounds = true;
   bool IsValid(std::string* why) const;
 };
@@ -81,6 +84,8 @@ struct Approach {
   Eigen::Isometry3d object_pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d object_origin = Eigen::Vector3d::Zero();
   double seconds = 0;  // wall time of this approach (approach_candidates measures it)
+  int distance_queries = 0;  // link-object distances measured
+  int farther_checks = 0;    // links shown farther than one measured (geometry::farther_than), not measured
 };
 Approach approach_candidate(const model::HandModel& m, const std::vector<double>& values, const HandGeometry& hand,
                             const geometry::CollisionMesh& object, const HandAxes& axes, const CandidatePose& start,

@@ -158,5 +158,52 @@ TEST(BoxProximityPruned, NearestToBoxIsTheLeastOverEveryTriangle) {
   }
 }
 
+// MeshQuery::box_beyond, the approach's yes/no question, against the
+// distance nearest_to_box measures: never yes unless the distance exceeds
+// the limit, always yes once it exceeds it by more than the stated margin
+// (1e-9 relative plus 1e-12 m), never yes for a box meeting the surface;
+// on shipped objects in metres and on one in millimetres (distances a
+// thousand times larger: the margin is relative).
+TEST(BoxProximityPruned, BoxBeyondAnswersAsTheDistanceDoes) {
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> r(0.0, 1.0);
+  int yes = 0, no = 0;
+  for (const double unit : {1.0, 1000.0}) {
+    for (const char* name : {"pools/objects/mug.obj", "pools/objects/phone.obj", "pools/objects/glass.obj"}) {
+      const Mesh metres = load_mesh(test::data(name));
+      Mesh m = metres;
+      m.vertices *= unit;
+      const MeshQuery query(m);
+      const int n = m.triangle_count();
+      for (int i = 0; i < 60; ++i) {
+        // Placed in metres, then scaled with the mesh.
+        OrientedBox b = box_off_surface(rng, metres, static_cast<int>(r(rng) * n) % n,
+                                        i % 6 == 5 ? -0.002 : i % 6 == 4 ? 0.03 * r(rng) : 0.003 * r(rng));
+        b.half *= unit;
+        b.centre *= unit;
+        const MeshQuery::BoxNearest d = query.nearest_to_box(b);
+        if (d.colliding) {
+          for (const double limit : {0.0, 1e-3 * unit, 0.1 * unit}) {
+            EXPECT_FALSE(query.box_beyond(b, limit)) << name << " " << i << " limit " << limit;
+            ++no;
+          }
+          continue;
+        }
+        const double D = d.distance;
+        for (const double limit : {0.0, 0.5 * D, 0.999 * D, D * (1 - 1e-6), D * (1 - 1e-12), D, D * (1 + 1e-6), 2 * D}) {
+          const bool got = query.box_beyond(b, limit);
+          if (got) EXPECT_GT(D, limit) << name << " " << i << " limit " << limit;
+          const double margin = std::abs(limit) * 1e-9 + 1e-12;
+          if (D > (limit + margin) * (1 + 1e-12) + 1e-15) EXPECT_TRUE(got) << name << " " << i << " limit " << limit;
+          if (limit >= D) EXPECT_FALSE(got) << name << " " << i << " limit " << limit;
+          (got ? yes : no) += 1;
+        }
+      }
+    }
+  }
+  EXPECT_GT(yes, 500);
+  EXPECT_GT(no, 500);
+}
+
 }  // namespace
 }  // namespace eigenhand::geometry

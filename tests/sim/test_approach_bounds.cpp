@@ -1,13 +1,16 @@
 // The approach from lower bounds (CandidateSettings::approach_bounds: each
-// link starts from the gap between its placed bounds and the object's, and
-// only links that come to hold the least bound are measured) against the
-// plain approach (every link measured at the start): on the shipped sdm4f
-// and gripper2f hands and four shipped objects, every candidate's approach
-// ends at the same object pose, advance and miss verdict, bit for bit; and
-// the bound is one: never above the measured distance at the start.
+// link starts from the gap between its placed bounds and the object's, only
+// links that come to hold the least bound are measured, and of those not
+// the ones shown farther than a link measured already) against the plain
+// approach (every link measured at the start and whenever it holds the
+// least bound): on the shipped sdm4f and gripper2f hands and four shipped
+// objects, every candidate's approach ends at the same object pose, advance
+// and miss verdict, bit for bit, with fewer distances measured; and the
+// bound is one: never above the measured distance at the start.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -23,6 +26,7 @@ namespace {
 
 TEST(ApproachBounds, SameApproachesAsMeasuringEveryLinkAtTheStart) {
   int compared = 0, misses = 0;
+  long bounded_queries = 0, plain_queries = 0, checks = 0;
   for (const char* design : {"sdm4f", "gripper2f"}) {
     const model::HandModel m = model::load_design(std::string(EIGENHAND_DATA_DIR "/designs/") + design);
     const HandGeometry hand = make_hand_geometry(m, model::load_link_meshes(m));
@@ -43,11 +47,21 @@ TEST(ApproachBounds, SameApproachesAsMeasuringEveryLinkAtTheStart) {
         EXPECT_EQ(a.object_origin, b.object_origin) << design << " " << object << " " << c.index;
         ++compared;
         misses += b.miss;
+        bounded_queries += a.distance_queries;
+        plain_queries += b.distance_queries;
+        checks += a.farther_checks;
+        EXPECT_EQ(b.farther_checks, 0);
       }
     }
   }
   EXPECT_EQ(compared, 2 * 4 * 36);
   EXPECT_LT(misses, compared / 2);  // most approaches reach the object (else little is compared)
+  // Not vacuous: the shortcuts are taken (on this data, about half the
+  // plain path's distances are measured).
+  EXPECT_GT(checks, compared);
+  EXPECT_LT(bounded_queries, plain_queries * 3 / 4);
+  std::printf("approaches %d: distances %ld bounded (%ld shown farther), %ld plain\n", compared, bounded_queries, checks,
+              plain_queries);
 }
 
 // The start bound of each link never exceeds its measured distance, and it
