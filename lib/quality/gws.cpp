@@ -66,13 +66,19 @@ double coordinate_scale(const Eigen::MatrixXd& w) { return w.size() ? w.cwiseAbs
 // coordinate scale (plus the facet's width); at most this many rounds of a
 // growing subset, each adding the farthest point beyond each of its this
 // many nearest facets, before the whole hull is taken instead. With the hull
-// kept between rounds (IncrementalHull), few points per round are cheapest:
-// on the 1,614 touched candidates of `bench validate`, 1, 2 or 4 facets per
-// round cost the same, 8 2% more, 32 (right when each round built its hull
-// anew) 6% more, 64 9% more.
+// kept between rounds (IncrementalHull), one point per round is cheapest:
+// every point added costs in proportion to the facets it sees, and a point
+// found for the second to fourth nearest facets is often not needed once
+// the nearest has moved. On the 62 stable grasps of `bench candidates -n 100`
+// (and those of -n 20 counted in instructions), 1 facet per round against 4:
+// 13 rounds instead of 7, hulls of 403 facets instead of 468 on average, the
+// epsilon 12.6% fewer instructions, stable grasps 10% less time; the same
+// epsilon to 6e-15 relative (the last facet's plane from other vertices of
+// the same face). (Measured before, with the hull built anew each round: 32
+// facets per round 6% more than 4, 64 9% more.)
 constexpr double kSupportTolerance = 1e-12;
-constexpr int kEpsilonRounds = 64;
-constexpr std::size_t kEpsilonFacetsPerRound = 4;
+constexpr int kEpsilonRounds = 128;
+constexpr std::size_t kEpsilonFacetsPerRound = 1;
 
 // A hull facet's plane: unit outward normal, and the origin's signed
 // distance inside it (Qhull's -offset).

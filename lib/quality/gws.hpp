@@ -88,14 +88,14 @@ GwsQuality gws_quality(const Eigen::MatrixXd& wrenches, bool volume = true);
 
 // Epsilon alone, by an expanding hull: Qhull on a subset of the points (the
 // extremes along the 12 axis directions), then, round by round, the farthest
-// point beyond each of the subset hull's 4 nearest facets is added to the
-// same hull (qh_addpoint), until the nearest facet has no point beyond it
-// (to 1e-12 times the coordinate scale plus the facet's width). That facet
-// is then a facet of the whole hull, whose inscribed ball is at least the
-// subset's, so epsilon is its distance: the same epsilon and status as
-// gws_quality(w, false), to `width`, from a hull of an eighth of the points
-// (the balanced grasps of `bench validate`: 7 rounds on 24 of 190 points on
-// average, at most 15 rounds). `facets` counts the subset hull's facets;
+// point beyond the subset hull's nearest facet is added to the same hull
+// (qh_addpoint), until the nearest facet has no point beyond it (to 1e-12
+// times the coordinate scale plus the facet's width). That facet is then a
+// facet of the whole hull, whose inscribed ball is at least the subset's,
+// so epsilon is its distance: the same epsilon and status as
+// gws_quality(w, false), to `width`, from a hull of a fraction of the
+// points (the stable grasps of `bench candidates -n 100`: 13 rounds on
+// average, at most 27). `facets` counts the subset hull's facets;
 // volume is 0. Anything else (not form-closed, degenerate, a Qhull failure on
 // a subset, no progress) is gws_quality(w, false) itself.
 GwsQuality gws_epsilon(const Eigen::MatrixXd& wrenches);
