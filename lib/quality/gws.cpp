@@ -1,5 +1,6 @@
 #include "lib/quality/gws.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -69,13 +70,15 @@ double coordinate_scale(const Eigen::MatrixXd& w) { return w.size() ? w.cwiseAbs
 // kept between rounds (IncrementalHull), one point per round is cheapest:
 // every point added costs in proportion to the facets it sees, and a point
 // found for the second to fourth nearest facets is often not needed once
-// the nearest has moved. On the 62 stable grasps of `bench candidates -n 100`
-// (and those of -n 20 counted in instructions), 1 facet per round against 4:
-// 13 rounds instead of 7, hulls of 403 facets instead of 468 on average, the
-// epsilon 12.6% fewer instructions, stable grasps 10% less time; the same
-// epsilon to 6e-15 relative (the last facet's plane from other vertices of
-// the same face). (Measured before, with the hull built anew each round: 32
-// facets per round 6% more than 4, 64 9% more.)
+// the nearest has moved. On the stable grasps of `bench candidates -n 100`
+// (and those of -n 20 counted in instructions), 1 facet per round against 4
+// (from the coordinate axes' first subset): 13 rounds instead of 7, hulls of
+// 403 facets instead of 468 on average, the epsilon 12.6% fewer
+// instructions, stable grasps 10% less time; the same epsilon to 6e-15
+// relative (the last facet's plane from other vertices of the same face).
+// 2 per round cost 6% more than 1 from the principal axes' first subset.
+// (Measured before, with the hull built anew each round: 32 facets per
+// round 6% more than 4, 64 9% more.)
 constexpr double kSupportTolerance = 1e-12;
 constexpr int kEpsilonRounds = 128;
 constexpr std::size_t kEpsilonFacetsPerRound = 1;
@@ -265,8 +268,13 @@ GwsQuality gws_epsilon(const Eigen::MatrixXd& w) {
   GwsQuality r;
   if (!valid_points(w, r) || w.cols() < 7) return gws_quality(w, /*volume=*/false);
   const double scale = coordinate_scale(w), tol = kSupportTolerance * scale;
-  // The first subset: the points extreme along the 12 axis directions (the
-  // 60 diagonals of pairs of axes as well cost 4% more: a larger first hull
+  // The first subset: the points extreme along both ways of the cloud's 6
+  // principal axes (the eigenvectors of the points' covariance). A GWS cloud
+  // is flat along directions that mix forces and torques, which the
+  // coordinate axes miss: on the stable grasps of `bench candidates` the
+  // principal axes' first hull leaves fewer rounds to the expansion, 24%
+  // fewer epsilon instructions than the 12 coordinate-axis extremes (whose
+  // 60 diagonals of pairs as well cost 4% more again: a larger first hull
   // with points the rounds do not need).
   std::vector<char> in(static_cast<std::size_t>(w.cols()), 0);
   auto add_support = [&](const Eigen::Matrix<double, 6, 1>& u) {
@@ -274,12 +282,10 @@ GwsQuality gws_epsilon(const Eigen::MatrixXd& w) {
     (u.transpose() * w).maxCoeff(&j);
     in[static_cast<std::size_t>(j)] = 1;
   };
+  const Eigen::MatrixXd centred = w.colwise() - w.rowwise().mean();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> axes(centred * centred.transpose());
   for (int i = 0; i < 6; ++i)
-    for (int a = -1; a <= 1; a += 2) {
-      Eigen::Matrix<double, 6, 1> u = Eigen::Matrix<double, 6, 1>::Zero();
-      u[i] = a;
-      add_support(u);
-    }
+    for (int a = -1; a <= 1; a += 2) add_support(a * axes.eigenvectors().col(i));
   std::vector<FacetPlane> planes;
   std::vector<Eigen::Index> subset;
   for (Eigen::Index j = 0; j < w.cols(); ++j)

@@ -87,15 +87,15 @@ int affine_rank(const Eigen::MatrixXd& points, double rel_tol = kRankTolerance);
 GwsQuality gws_quality(const Eigen::MatrixXd& wrenches, bool volume = true);
 
 // Epsilon alone, by an expanding hull: Qhull on a subset of the points (the
-// extremes along the 12 axis directions), then, round by round, the farthest
-// point beyond the subset hull's nearest facet is added to the same hull
-// (qh_addpoint), until the nearest facet has no point beyond it (to 1e-12
-// times the coordinate scale plus the facet's width). That facet is then a
-// facet of the whole hull, whose inscribed ball is at least the subset's,
-// so epsilon is its distance: the same epsilon and status as
-// gws_quality(w, false), to `width`, from a hull of a fraction of the
-// points (the stable grasps of `bench candidates -n 100`: 13 rounds on
-// average, at most 27). `facets` counts the subset hull's facets;
+// extremes both ways along the cloud's 6 principal axes), then, round by
+// round, the farthest point beyond the subset hull's nearest facet is added
+// to the same hull (qh_addpoint), until the nearest facet has no point
+// beyond it (to 1e-12 times the coordinate scale plus the facet's width).
+// That facet is then a facet of the whole hull, whose inscribed ball is at
+// least the subset's, so epsilon is its distance: the same epsilon and
+// status as gws_quality(w, false), to `width`, from a hull of a tenth of the
+// points (the stable grasps of `bench candidates -n 100`: 10 rounds on
+// average, at most 22, 21 of 209 points). `facets` counts the subset hull's facets;
 // volume is 0. Anything else (not form-closed, degenerate, a Qhull failure on
 // a subset, no progress) is gws_quality(w, false) itself.
 GwsQuality gws_epsilon(const Eigen::MatrixXd& wrenches);
