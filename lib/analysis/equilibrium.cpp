@@ -49,6 +49,11 @@ bool EquilibriumSettings::IsValid(std::string *why) const {
   return active_set.IsValid(why);
 }
 
+void set_external_wrench(const model::HandModel &m, const Eigen::Matrix<double, 6, 1> &w, solvers::LsqProblem &p) {
+  p.f = -w;  // G y should cancel it
+  p.f.tail<3>() /= m.length_scale;
+}
+
 solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const blocks::GraspBlocks &b,
                                         const EquilibriumSettings &s) {
   const int ng = b.generators();
@@ -72,8 +77,7 @@ solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const blocks:
   p.A.setZero(6, ng + na + ns);
   p.A.leftCols(ng) = b.G;
   if (ng > 0) p.A.block(3, 0, 3, ng) /= m.length_scale;  // (a block of an empty matrix offsets a null pointer: UB)
-  p.f = -s.external_wrench;  // G y should cancel it
-  p.f.tail<3>() /= m.length_scale;
+  set_external_wrench(m, s.external_wrench, p);
   p.E.resize(static_cast<Eigen::Index>(rows.size()), ng + na + ns);
   p.b.resize(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -83,27 +87,33 @@ solvers::LsqProblem equilibrium_problem(const model::HandModel &m, const blocks:
   return p;
 }
 
-EquilibriumResult analyze_equilibrium(const model::HandModel &m, const blocks::GraspBlocks &b,
-                                      const EquilibriumSettings &s) {
-  EquilibriumResult r;
+namespace {
+// The settings' checks before any QP; false (with the message set) when they fail.
+bool usable(const blocks::GraspBlocks &b, const EquilibriumSettings &s, EquilibriumResult &r) {
   std::string why;
   if (!s.IsValid(&why)) {
     r.message = "settings: " + why;
-    return r;
+    return false;
   }
   if (s.balanced_dofs)
     for (const int dof : *s.balanced_dofs)
       if (dof >= b.dofs) r.message = "settings: balanced dof " + std::to_string(dof) + " out of range";
   for (const auto &st : s.stops)
     if (st.first >= b.dofs) r.message = "settings: stop dof " + std::to_string(st.first) + " out of range";
-  if (!r.message.empty()) return r;
+  if (!r.message.empty()) return false;
   if (!b.tendons_defined) {
     r.message =
         "a tendon segment has zero length in this posture: tendon "
         "torques are undefined";
-    return r;
+    return false;
   }
-  const solvers::LsqProblem p = equilibrium_problem(m, b, s);
+  return true;
+}
+
+// The QP p solved, and its verdict.
+EquilibriumResult solve_equilibrium(const model::HandModel &m, const blocks::GraspBlocks &b,
+                                    const EquilibriumSettings &s, const solvers::LsqProblem &p) {
+  EquilibriumResult r;
   solvers::LsqSolveSettings ss;
   ss.backend = s.backend;
   ss.fallback_to_ipopt = s.fallback_to_ipopt;
@@ -153,15 +163,36 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const blocks::G
   r.status = r.unbalanced <= m.stable_tolerance * r.total_normal_force ? GraspStatus::stable : GraspStatus::unbalanced;
   return r;
 }
+}  // namespace
+
+EquilibriumResult analyze_equilibrium(const model::HandModel &m, const blocks::GraspBlocks &b,
+                                      const EquilibriumSettings &s) {
+  EquilibriumResult r;
+  if (!usable(b, s, r)) return r;
+  return solve_equilibrium(m, b, s, equilibrium_problem(m, b, s));
+}
+
+EquilibriumResult analyze_equilibrium(const model::HandModel &m, const blocks::GraspBlocks &b,
+                                      const EquilibriumSettings &s, const solvers::LsqProblem &p) {
+  EquilibriumResult r;
+  if (!usable(b, s, r)) return r;
+  return solve_equilibrium(m, b, s, p);
+}
 
 LoadCapacity load_capacity(const model::HandModel &m, const blocks::GraspBlocks &b, const EquilibriumSettings &s,
                            const Eigen::Matrix<double, 6, 1> &load, double max_multiple, double rel_tol) {
   LoadCapacity c;
   if (!(max_multiple > 0) || !(rel_tol > 0) || !load.allFinite()) return c;
   EquilibriumSettings loaded = s;
+  // One QP for every multiple (only its objective's right-hand side moves),
+  // once the settings pass the checks (else each solve reports why).
+  EquilibriumResult check;
+  const bool checked = usable(b, s, check);
+  solvers::LsqProblem p = checked ? equilibrium_problem(m, b, s) : solvers::LsqProblem{};
   auto balances = [&](double t) {
     loaded.external_wrench = s.external_wrench + t * load;
-    const EquilibriumResult e = analyze_equilibrium(m, b, loaded);
+    if (checked) set_external_wrench(m, loaded.external_wrench, p);
+    const EquilibriumResult e = checked ? analyze_equilibrium(m, b, loaded, p) : analyze_equilibrium(m, b, loaded);
     ++c.solves;
     if (e.status == GraspStatus::solver_failure) ++c.failures;
     // Every solve shares E and b: the last solution starts the next one.

@@ -74,6 +74,16 @@ solvers::LsqProblem equilibrium_problem(const model::HandModel& m, const blocks:
 
 EquilibriumResult analyze_equilibrium(const model::HandModel& m, const blocks::GraspBlocks& b, const EquilibriumSettings& s);
 
+// The same verdict, bit for bit, from the QP that equilibrium_problem(m, b, s)
+// builds, given: for a grasp analyzed under several external wrenches (loads,
+// capacities), whose QPs differ only in the objective's right-hand side,
+// build it once and set that side per wrench (set_external_wrench).
+EquilibriumResult analyze_equilibrium(const model::HandModel& m, const blocks::GraspBlocks& b, const EquilibriumSettings& s,
+                                      const solvers::LsqProblem& p);
+// Sets p's objective right-hand side to the external wrench w, as
+// equilibrium_problem forms it (the rest of the QP does not depend on w).
+void set_external_wrench(const model::HandModel& m, const Eigen::Matrix<double, 6, 1>& w, solvers::LsqProblem& p);
+
 // How much of a load a grasp carries: the largest t in [0, max_multiple]
 // such that the grasp still balances s.external_wrench + t * load (status
 // stable). The leftover ||W (G y + w_ext + t load)|| minimized over the same

@@ -501,13 +501,18 @@ void final_equilibrium(const ClosingModel &cm, const ClosingObject &ob, ClosingD
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
   // The loaded QPs: the final grasp's blocks (just built above, at the
-  // same posture) with another external wrench, warm-started from its optimum.
-  if (e.status == analysis::GraspStatus::stable || e.status == analysis::GraspStatus::unbalanced)
+  // same posture) with another external wrench, warm-started from its
+  // optimum; one QP for all of them, only its objective's right-hand side
+  // set per load (the settings passed the checks: the final QP solved).
+  if ((e.status == analysis::GraspStatus::stable || e.status == analysis::GraspStatus::unbalanced) && !st.loads.empty()) {
+    solvers::LsqProblem p = analysis::equilibrium_problem(cm.hand_model, d.blocks, final_qp_settings(cm, d, st.qp.external_wrench));
     for (const ObjectLoad &l : st.loads) {
       analysis::EquilibriumSettings qs = final_qp_settings(cm, d, load_wrench(ob, l));
       qs.start = e.y;  // same constraints: the unloaded optimum is feasible
-      res.load_qp.push_back(analysis::analyze_equilibrium(cm.hand_model, d.blocks, qs));
+      analysis::set_external_wrench(cm.hand_model, qs.external_wrench, p);
+      res.load_qp.push_back(analysis::analyze_equilibrium(cm.hand_model, d.blocks, qs, p));
     }
+  }
   if (e.status == analysis::GraspStatus::stable && !st.capacity_loads.empty()) {
     analysis::EquilibriumSettings qs = final_qp_settings(cm, d, st.qp.external_wrench);
     qs.start = e.y;

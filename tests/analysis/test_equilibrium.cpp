@@ -165,3 +165,52 @@ TEST(Equilibrium, AnExternalLoadIsHeldUpToTheFrictionTheTendonBuys) {
   bad.external_wrench[1] = std::nan("");
   EXPECT_EQ(analysis::analyze_equilibrium(m, b, bad).status, GraspStatus::solver_failure);
 }
+
+// One QP for several external wrenches (analyze_equilibrium with the QP
+// given, set_external_wrench per wrench, as the closing's loads and
+// load_capacity use it) against building it per wrench: the same verdict,
+// forces and multipliers bit for bit, on every grasp of the shipped pool
+// under loads along each axis and about it, warm-started or not; and a QP
+// for the wrong settings is never built: bad settings are refused first.
+TEST(Equilibrium, OneQpForManyWrenchesGivesTheSameVerdicts) {
+  const auto& m = test::gripper2f();
+  const pool::Pool p = pool::load_pool(test::data("pools/gripper2f-basics.yaml"), m);
+  const auto act = model::resolve_actuation(m, m.parameter_values());
+  int compared = 0, stable = 0, other = 0;
+  for (const auto& g : p.grasps) {
+    blocks::GraspBlocks b;
+    blocks::build_grasp_blocks(m, act, g, 8, b);
+    analysis::EquilibriumSettings s;
+    s.stops = g.stops;
+    const analysis::EquilibriumResult base = analysis::analyze_equilibrium(m, b, s);
+    if (base.status == GraspStatus::solver_failure) continue;
+    solvers::LsqProblem qp = analysis::equilibrium_problem(m, b, s);
+    for (int k = 0; k < 12; ++k) {
+      analysis::EquilibriumSettings loaded = s;
+      loaded.external_wrench[k % 6] = (k < 6 ? 0.05 : -0.02) * (1 + k);
+      if (k % 2 && base.y.size()) loaded.start = base.y;
+      analysis::set_external_wrench(m, loaded.external_wrench, qp);
+      EXPECT_EQ(qp.f, analysis::equilibrium_problem(m, b, loaded).f);
+      const analysis::EquilibriumResult a = analysis::analyze_equilibrium(m, b, loaded);
+      const analysis::EquilibriumResult c = analysis::analyze_equilibrium(m, b, loaded, qp);
+      ASSERT_EQ(a.status, c.status) << g.id << " " << k;
+      EXPECT_EQ(a.y, c.y) << g.id << " " << k;
+      EXPECT_EQ(a.lambda, c.lambda) << g.id << " " << k;
+      if (a.status != GraspStatus::slip) EXPECT_EQ(a.unbalanced, c.unbalanced) << g.id << " " << k;
+      ++compared;
+      (a.status == GraspStatus::stable ? stable : other) += 1;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(stable, 10);
+  EXPECT_GT(other, 10);
+  // A balanced dof out of range is refused before any QP is formed.
+  blocks::GraspBlocks b;
+  blocks::build_grasp_blocks(m, act, p.grasps.front(), 8, b);
+  analysis::EquilibriumSettings bad;
+  bad.balanced_dofs = std::vector<int>{b.dofs + 3};
+  const analysis::LoadCapacity refused =
+      analysis::load_capacity(m, b, bad, Eigen::Matrix<double, 6, 1>::Unit(2), 4.0);
+  EXPECT_EQ(refused.multiple, 0.0);
+  EXPECT_EQ(refused.failures, refused.solves);
+}
