@@ -180,7 +180,8 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const blocks::G
 }
 
 LoadCapacity load_capacity(const model::HandModel &m, const blocks::GraspBlocks &b, const EquilibriumSettings &s,
-                           const Eigen::Matrix<double, 6, 1> &load, double max_multiple, double rel_tol) {
+                           const Eigen::Matrix<double, 6, 1> &load, double max_multiple, double rel_tol,
+                           const EquilibriumResult *at_one) {
   LoadCapacity c;
   if (!(max_multiple > 0) || !(rel_tol > 0) || !load.allFinite()) return c;
   EquilibriumSettings loaded = s;
@@ -192,7 +193,9 @@ LoadCapacity load_capacity(const model::HandModel &m, const blocks::GraspBlocks 
   auto balances = [&](double t) {
     loaded.external_wrench = s.external_wrench + t * load;
     if (checked) set_external_wrench(m, loaded.external_wrench, p);
-    const EquilibriumResult e = checked ? analyze_equilibrium(m, b, loaded, p) : analyze_equilibrium(m, b, loaded);
+    const EquilibriumResult e = t == 1.0 && c.solves == 0 && at_one ? *at_one
+                                : checked                       ? analyze_equilibrium(m, b, loaded, p)
+                                                                : analyze_equilibrium(m, b, loaded);
     ++c.solves;
     if (e.status == GraspStatus::solver_failure) ++c.failures;
     // Every solve shares E and b: the last solution starts the next one.

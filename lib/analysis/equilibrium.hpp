@@ -96,8 +96,12 @@ struct LoadCapacity {
   double multiple = 0.0;  // the largest t found balanced (max_multiple: never lost)
   int solves = 0, failures = 0;
 };
+// `at_one`: the result of analyze_equilibrium with these settings and the
+// external wrench s.external_wrench + 1 * load (the same start), when the
+// caller has solved that QP already (the closing's loads hold it): the
+// first solve, taken as it is.
 LoadCapacity load_capacity(const model::HandModel& m, const blocks::GraspBlocks& b, const EquilibriumSettings& s,
                            const Eigen::Matrix<double, 6, 1>& load, double max_multiple = 1024.0,
-                           double rel_tol = 1e-2);
+                           double rel_tol = 1e-2, const EquilibriumResult* at_one = nullptr);
 
 }  // namespace eigenhand::analysis

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "lib/geometry/contact_patch.hpp"
@@ -516,9 +517,18 @@ void final_equilibrium(const ClosingModel &cm, const ClosingObject &ob, ClosingD
   if (e.status == analysis::GraspStatus::stable && !st.capacity_loads.empty()) {
     analysis::EquilibriumSettings qs = final_qp_settings(cm, d, st.qp.external_wrench);
     qs.start = e.y;
-    for (const ObjectLoad &l : st.capacity_loads)
-      res.load_capacity.push_back(
-          analysis::load_capacity(cm.hand_model, d.blocks, qs, load_wrench(ob, l), st.capacity_limit, st.capacity_tolerance));
+    for (const ObjectLoad &l : st.capacity_loads) {
+      // A load whose wrench is the capacity's first (once the load) to the
+      // bit: its QP (same settings, same start) is that first solve.
+      const Eigen::Matrix<double, 6, 1> w = load_wrench(ob, l), once = st.qp.external_wrench + 1.0 * w;
+      const analysis::EquilibriumResult *at_one = nullptr;
+      for (std::size_t k = 0; k < st.loads.size() && k < res.load_qp.size() && !at_one; ++k) {
+        const Eigen::Matrix<double, 6, 1> wk = load_wrench(ob, st.loads[k]);
+        if (std::memcmp(wk.data(), once.data(), sizeof(double) * 6) == 0) at_one = &res.load_qp[k];
+      }
+      res.load_capacity.push_back(analysis::load_capacity(cm.hand_model, d.blocks, qs, w, st.capacity_limit,
+                                                          st.capacity_tolerance, at_one));
+    }
   }
 }
 

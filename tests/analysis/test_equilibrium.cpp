@@ -155,6 +155,13 @@ TEST(Equilibrium, AnExternalLoadIsHeldUpToTheFrictionTheTendonBuys) {
     EXPECT_GT(c.multiple, capacity * (1 - 2e-4)) << sign;
     EXPECT_EQ(c.failures, 0);
     EXPECT_LT(c.solves, 40);
+    // Given its first solve (t = 1, the same start), the same capacity and count.
+    analysis::EquilibriumSettings once = es;
+    once.external_wrench = es.external_wrench + 1.0 * unit;
+    const analysis::EquilibriumResult first = analysis::analyze_equilibrium(m, b, once);
+    const analysis::LoadCapacity given = analysis::load_capacity(m, b, es, unit, 1024.0, 1e-4, &first);
+    EXPECT_EQ(given.multiple, c.multiple) << sign;
+    EXPECT_EQ(given.solves, c.solves) << sign;
     // In units of 1/1000 of it: doubling to 1024 and never lost.
     const analysis::LoadCapacity small = analysis::load_capacity(m, b, es, 1e-3 * capacity * unit, 1024.0, 1e-2);
     EXPECT_NEAR(small.multiple, 1000.0, 10.0) << sign;
