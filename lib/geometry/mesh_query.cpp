@@ -243,25 +243,59 @@ void MeshQuery::triangles_near(const Eigen::Isometry3d& pose, const Eigen::Vecto
   }
 }
 
-MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint) const {
-  BoxNearest out;
-  const Eigen::Matrix3d abs_axes = box.axes.cwiseAbs();
-  const Eigen::Matrix3d axes_t = box.axes.transpose();
-  const Eigen::Vector3d reach = abs_axes * box.half;
-  const Eigen::Vector3d blo = box.centre - reach, bhi = box.centre + reach;
+namespace {
+
+// The lower bounds of a box's distance searches (nearest_to_box, box_beyond).
+struct BoxBounds {
+  const OrientedBox& box;
+  Eigen::Matrix3d abs_axes, axes_t;
+  Eigen::Vector3d blo, bhi;  // the box's axis-aligned bounds
+  explicit BoxBounds(const OrientedBox& b) : box(b), abs_axes(b.axes.cwiseAbs()), axes_t(b.axes.transpose()) {
+    const Eigen::Vector3d reach = abs_axes * b.half;
+    blo = b.centre - reach;
+    bhi = b.centre + reach;
+  }
   // A lower bound on the distance from the box to anything in [lo, hi]: the
   // larger of the gap between the two axis-aligned boxes and the gaps along
   // the box's own axes (each a separating-axis projection, so a bound).
   // (Squared: nodes are compared with the band squared.)
-  auto node_bound2 = [&](const Node& nd) {
-    const double aabb = (nd.lo - bhi).cwiseMax(blo - nd.hi).cwiseMax(0.0).squaredNorm();
-    const Eigen::Vector3d t = axes_t * (0.5 * (nd.lo + nd.hi) - box.centre);
+  double node2(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
+    const double aabb = (lo - bhi).cwiseMax(blo - hi).cwiseMax(0.0).squaredNorm();
+    const Eigen::Vector3d t = axes_t * (0.5 * (lo + hi) - box.centre);
     // (the node lies in the box-frame bounds of its own box: the distance to
     // those bounds, the norm of the per-axis gaps, is a bound too)
     const double own =
-        (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).cwiseMax(0.0).squaredNorm();
+        (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (hi - lo))).cwiseMax(0.0).squaredNorm();
     return std::max(aabb, own);
-  };
+  }
+  // Whether triangle abc (axis-aligned bounds [tlo, thi], unit normal n)
+  // lies beyond `limit` by one of three lower bounds, cheapest first: the
+  // gap between its bounds and the box's (a third of the triangles near
+  // the box are ruled out here, at the cost of a few comparisons), the
+  // distance of the box from its plane, the gap between the box and its
+  // bounds in the box's frame. Otherwise false, with its corners in the
+  // box's frame in v, as box_triangle_distance forms them.
+  bool triangle_beyond(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                       const Eigen::Vector3d& tlo, const Eigen::Vector3d& thi, const Eigen::Vector3d& n, double limit,
+                       Eigen::Vector3d (&v)[3]) const {
+    if ((tlo - bhi).cwiseMax(blo - thi).cwiseMax(0.0).norm() > limit) return true;
+    // (The box reaches half . |axes^T n| along the unit normal n.)
+    const double plane = std::abs(n.dot(box.centre - a)) - (axes_t * n).cwiseAbs().dot(box.half);
+    if (plane > limit) return true;
+    v[0] = axes_t * (a - box.centre);
+    v[1] = axes_t * (b - box.centre);
+    v[2] = axes_t * (c - box.centre);
+    const Eigen::Vector3d lo = v[0].cwiseMin(v[1]).cwiseMin(v[2]), hi = v[0].cwiseMax(v[1]).cwiseMax(v[2]);
+    return (lo - box.half).cwiseMax(-box.half - hi).cwiseMax(0.0).norm() > limit;
+  }
+};
+
+}  // namespace
+
+MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint) const {
+  BoxNearest out;
+  const BoxBounds bounds(box);
+  auto node_bound2 = [&](const Node& nd) { return bounds.node2(nd.lo, nd.hi); };
   double best = std::numeric_limits<double>::infinity();
   int best_t = std::numeric_limits<int>::max();
   // What may still tie with the best: bounds above this prune. The band
@@ -276,23 +310,9 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
   };
   // Returns true when the box meets the triangle.
   auto test = [&](std::size_t i) {
-    // Lower bounds first: the gap between the triangle's bounds and the
-    // box's (a third of the triangles near the box are ruled out here,
-    // at the cost of a few comparisons); then the distance of the box from
-    // the triangle's plane.
-    if ((tri_lo_[i] - bhi).cwiseMax(blo - tri_hi_[i]).cwiseMax(0.0).norm() > band()) return false;
-    // (The box reaches half . |axes^T n| along the unit normal n.)
-    const double plane =
-        std::abs(normal_[i].dot(box.centre - a_[i])) - (axes_t * normal_[i]).cwiseAbs().dot(box.half);
-    if (plane > band()) return false;
-    // Then the distance from the box to the triangle's bounds in the box's
-    // frame (the norm of the gaps along the box's axes).
-    const Eigen::Vector3d v[3] = {axes_t * (a_[i] - box.centre), axes_t * (b_[i] - box.centre),
-                                  axes_t * (c_[i] - box.centre)};
-    const Eigen::Vector3d lo = v[0].cwiseMin(v[1]).cwiseMin(v[2]), hi = v[0].cwiseMax(v[1]).cwiseMax(v[2]);
-    const double axes_gap = (lo - box.half).cwiseMax(-box.half - hi).cwiseMax(0.0).norm();
-    if (axes_gap > band()) return false;
-    // (the corners in the box's frame, as box_triangle_distance would form them)
+    // Lower bounds first, then the distance itself.
+    Eigen::Vector3d v[3];
+    if (bounds.triangle_beyond(a_[i], b_[i], c_[i], tri_lo_[i], tri_hi_[i], normal_[i], band(), v)) return false;
     const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i], v, band());
     if (d.beyond) return false;  // farther than the best: not a tie either
     if (d.overlapping) {
@@ -350,35 +370,18 @@ MeshQuery::BoxNearest MeshQuery::nearest_to_box(const OrientedBox& box, int hint
 }
 
 bool MeshQuery::box_beyond(const OrientedBox& box, double limit) const {
-  const Eigen::Matrix3d abs_axes = box.axes.cwiseAbs();
-  const Eigen::Matrix3d axes_t = box.axes.transpose();
-  const Eigen::Vector3d reach = abs_axes * box.half;
-  const Eigen::Vector3d blo = box.centre - reach, bhi = box.centre + reach;
+  const BoxBounds bounds(box);
   // Everything at most this far is "within": the margin is far above the
   // rounding of the bounds and of a measured distance.
   const double within = limit + std::abs(limit) * 1e-9 + 1e-12;
   if (within < 0) return true;  // no distance is negative
   const double within2 = within * within;
-  // (node_bound2 of nearest_to_box: the larger of the axis-aligned gap and
-  // the gap along the box's own axes)
-  auto node_bound2 = [&](const Node& nd) {
-    const double aabb = (nd.lo - bhi).cwiseMax(blo - nd.hi).cwiseMax(0.0).squaredNorm();
-    const Eigen::Vector3d t = axes_t * (0.5 * (nd.lo + nd.hi) - box.centre);
-    const double own =
-        (t.cwiseAbs() - box.half - abs_axes.transpose() * (0.5 * (nd.hi - nd.lo))).cwiseMax(0.0).squaredNorm();
-    return std::max(aabb, own);
-  };
+  auto node_bound2 = [&](const Node& nd) { return bounds.node2(nd.lo, nd.hi); };
   // Triangle i is beyond when one of nearest_to_box's lower bounds is, or
   // else its distance.
   auto beyond = [&](std::size_t i) {
-    if ((tri_lo_[i] - bhi).cwiseMax(blo - tri_hi_[i]).cwiseMax(0.0).norm() > within) return true;
-    const double plane =
-        std::abs(normal_[i].dot(box.centre - a_[i])) - (axes_t * normal_[i]).cwiseAbs().dot(box.half);
-    if (plane > within) return true;
-    const Eigen::Vector3d v[3] = {axes_t * (a_[i] - box.centre), axes_t * (b_[i] - box.centre),
-                                  axes_t * (c_[i] - box.centre)};
-    const Eigen::Vector3d lo = v[0].cwiseMin(v[1]).cwiseMin(v[2]), hi = v[0].cwiseMax(v[1]).cwiseMax(v[2]);
-    if ((lo - box.half).cwiseMax(-box.half - hi).cwiseMax(0.0).norm() > within) return true;
+    Eigen::Vector3d v[3];
+    if (bounds.triangle_beyond(a_[i], b_[i], c_[i], tri_lo_[i], tri_hi_[i], normal_[i], within, v)) return true;
     const BoxTriangleDistance d = box_triangle_distance(box, a_[i], b_[i], c_[i], v, within);
     return d.beyond || (!d.overlapping && d.distance > within);
   };
