@@ -498,24 +498,27 @@ void final_equilibrium(const ClosingModel &cm, const ClosingObject &ob, ClosingD
   // No warm start: the optimal forces of these degenerate QPs are not unique
   // and the verdict compares the residual with their sum; solved from the
   // same start as a pool's analysis solves it, the verdict is the same.
-  res.final_qp = analysis::analyze_equilibrium(cm.hand_model, d.blocks, final_qp_settings(cm, d, st.qp.external_wrench));
+  // One QP for it and the loaded ones below (only the objective's
+  // right-hand side moves). Formed before analyze_equilibrium's checks,
+  // which is safe here: every joint is balanced and the stops are read
+  // from the posture, so no row or column index is out of range.
+  const analysis::EquilibriumSettings unloaded = final_qp_settings(cm, d, st.qp.external_wrench);
+  solvers::LsqProblem p = analysis::equilibrium_problem(cm.hand_model, d.blocks, unloaded);
+  res.final_qp = analysis::analyze_equilibrium(cm.hand_model, d.blocks, unloaded, p);
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
   // The loaded QPs: the final grasp's blocks (just built above, at the
   // same posture) with another external wrench, warm-started from its
-  // optimum; one QP for all of them, only its objective's right-hand side
-  // set per load (the settings passed the checks: the final QP solved).
-  if ((e.status == analysis::GraspStatus::stable || e.status == analysis::GraspStatus::unbalanced) && !st.loads.empty()) {
-    solvers::LsqProblem p = analysis::equilibrium_problem(cm.hand_model, d.blocks, final_qp_settings(cm, d, st.qp.external_wrench));
+  // optimum.
+  if (e.status == analysis::GraspStatus::stable || e.status == analysis::GraspStatus::unbalanced)
     for (const ObjectLoad &l : st.loads) {
       analysis::EquilibriumSettings qs = final_qp_settings(cm, d, load_wrench(ob, l));
       qs.start = e.y;  // same constraints: the unloaded optimum is feasible
       analysis::set_external_wrench(cm.hand_model, qs.external_wrench, p);
       res.load_qp.push_back(analysis::analyze_equilibrium(cm.hand_model, d.blocks, qs, p));
     }
-  }
   if (e.status == analysis::GraspStatus::stable && !st.capacity_loads.empty()) {
-    analysis::EquilibriumSettings qs = final_qp_settings(cm, d, st.qp.external_wrench);
+    analysis::EquilibriumSettings qs = unloaded;
     qs.start = e.y;
     for (const ObjectLoad &l : st.capacity_loads) {
       // A load whose wrench is the capacity's first (once the load) to the
