@@ -10,6 +10,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -43,7 +44,24 @@ using active_set_internal::transposed_product;
 using active_set_internal::certified_null_basis;
 using active_set_internal::reject_outside_span;
 
-bool all_finite(const MatrixXd& m) { return m.allFinite(); }
+// Whether every entry is finite: x * 0 is 0 for finite x and NaN for NaN or
+// Inf, so the sum is 0 exactly when all are (one vectorized pass, where
+// allFinite tests entry by entry).
+bool all_finite(const MatrixXd& m) { return (m.array() * 0.0).sum() == 0.0; }
+
+// The largest |entry| of an objective's matrix (at least 1e-300): the
+// scale of its columns in the rounding noise of a descent.
+double largest_entry(const MatrixXd& A) { return A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300; }
+
+// What a descent prices with, derived from its A and E alone: their rows
+// (row-major copies, for the pricing) and the objective's largest entry.
+// Derived once for every solve of a problem (ActiveSetReuse), or by the
+// descent itself into its workspace (null).
+struct DescentRows {
+  const double* at = nullptr;
+  const double* et = nullptr;
+  double col_scale = 1e-300;
+};
 
 
 // The passive columns of A (m x k) into ws.AF.
@@ -333,7 +351,7 @@ int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const Eig
 Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd& E, const VectorXd& b,
                             VectorXd& y, int max_iterations, double optimality_rel, double stop_objective,
                             Workspace& ws, bool settle = false, bool skip_outside_span = false,
-                            bool reuse_pricing = true) {
+                            bool reuse_pricing = true, const DescentRows* rows = nullptr) {
   const Eigen::Index n = A.cols();
   const Eigen::Index p = E.rows();
   DescentState s{A, f, E, b, y, max_iterations, ws, false, {}};
@@ -357,14 +375,23 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   // columns and 4 equality rows, stuck at one objective until the cap). With
   // every candidate used up the descent stalls, which the caller resolves by
   // perturbing b.
-  const double col_scale = A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300;
+  DescentRows own;
+  if (!rows) {
+    own.col_scale = largest_entry(A);
+    rows_of(A, ws.At.data());
+    rows_of(E, ws.Et.data());
+    own.at = ws.At.data();
+    own.et = ws.Et.data();
+    rows = &own;
+  }
+  ws.at_rows = rows->at;
+  ws.et_rows = rows->et;
+  const double col_scale = rows->col_scale;
   const double f_sum = f.cwiseAbs().sum();
   auto stopped = [&](Inner e) {
     s.out.outcome = e == Inner::limit ? Outcome::iteration_limit : Outcome::stalled;
     return s.out;
   };
-  rows_of(A, ws.At.data());
-  rows_of(E, ws.Et.data());
   if (settle)
     if (const Inner e = minimize_passive(s, -1); e == Inner::limit || e == Inner::nonfinite) return stopped(e);
   double progress_objective = s.objective();
@@ -376,7 +403,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
   VectorXd& lambda = ws.lambda;
   KeptPricing kept;
   auto correct = [&](double t, VectorXd& l, Eigen::Ref<VectorXd> m) { correct_multipliers(E, ws, t, l, m); };
-  const VectorXd e_norm2 = squared_column_norms(ws.Et.data(), skip_outside_span ? p : 0, n);
+  const VectorXd e_norm2 = squared_column_norms(ws.et_rows, skip_outside_span ? p : 0, n);
   for (;;) {
     // r = A y - f is in ws.r: s.objective() left it there at this y.
     // Rounding noise of r: below it neither the objective nor mu means anything.
@@ -391,7 +418,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       mu = kept.mu;
       tol = kept.tol;
     } else {
-      transposed_product(ws.At.data(), A.rows(), n, r.data(), g.data());
+      transposed_product(ws.at_rows, A.rows(), n, r.data(), g.data());
       for (Eigen::Index j = 0; j < n; ++j) g[j] *= 2.0;  // g = 2 A' r
       // Equality multipliers from the passive columns (minimum-norm least squares).
       const bool from_step = s.have_step_lambda;
@@ -401,7 +428,7 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
       s.have_step_lambda = false;
       // Reduced costs mu = g - E' lambda, and the scale of both terms.
       double* etl = ws.etl.data();
-      transposed_product(ws.Et.data(), p, n, lambda.data(), etl);
+      transposed_product(ws.et_rows, p, n, lambda.data(), etl);
       double scale = 0.0;
       for (Eigen::Index j = 0; j < n; ++j) {
         scale = std::max(scale, std::max(std::abs(g[j]), std::abs(etl[j])));
@@ -482,10 +509,10 @@ void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd&
     if (!ws.passive[sz(j)]) bounded.push_back(static_cast<int>(j));
   // mu_j(w) = mu_j - (E_j' N) w >= -tol/2  <=>  G w >= h, G = -(E_j' N), h = -mu_j - tol/2.
   const Eigen::Index d = N.cols(), m = static_cast<Eigen::Index>(bounded.size());
-  // Row c of N'E (all n columns) from E's rows, which ws.Et holds for the pricing.
+  // Row c of N'E (all n columns) from E's rows, which the pricing reads too.
   MatrixXd& nte = ws.nte;
   nte.resize(n, d);
-  for (Eigen::Index c = 0; c < d; ++c) transposed_product(ws.Et.data(), p, n, N.col(c).data(), nte.col(c).data());
+  for (Eigen::Index c = 0; c < d; ++c) transposed_product(ws.et_rows, p, n, N.col(c).data(), nte.col(c).data());
   MatrixXd& ldp = ws.ldp;
   ldp.resize(d + 1, m);
   for (Eigen::Index i = 0; i < m; ++i) {
@@ -519,13 +546,49 @@ void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd&
     for (Eigen::Index r = 0; r < p; ++r) nw[r] += N(r, c) * w[c];
   lambda += nw;
   double* etw = ws.etl.data();  // E' N w
-  transposed_product(ws.Et.data(), p, n, nw.data(), etw);
+  transposed_product(ws.et_rows, p, n, nw.data(), etw);
   for (Eigen::Index j = 0; j < n; ++j) mu[j] -= etw[j];
 }
 
 }  // namespace
 
-QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& settings, const Eigen::VectorXd* warm_start) {
+// A problem's A and E, and what the solves derive from them alone.
+struct ActiveSetReuse::Derived {
+  MatrixXd A, E;  // the matrices derived from (compared bit for bit)
+  bool finite = false;
+  std::vector<double> at, et;  // their rows
+  DescentRows phase1, phase2;  // phase 1's objective is E, phase 2's A
+  std::unique_ptr<Workspace> ws;
+  int derivations = 0;
+  static bool same(const MatrixXd& a, const MatrixXd& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() &&
+           (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * sz(a.size())) == 0);
+  }
+  void derive(const LsqProblem& pr) {
+    ++derivations;
+    A = pr.A;
+    E = pr.E;
+    finite = all_finite(A) && all_finite(E);
+    at.resize(sz(A.size()));
+    et.resize(sz(E.size()));
+    rows_of(A, at.data());
+    rows_of(E, et.data());
+    phase1 = DescentRows{et.data(), nullptr, largest_entry(E)};
+    phase2 = DescentRows{at.data(), et.data(), largest_entry(A)};
+    ws.reset();  // sized at the first solve that needs it
+  }
+};
+
+ActiveSetReuse::ActiveSetReuse() : d_(std::make_unique<Derived>()) {}
+ActiveSetReuse::~ActiveSetReuse() = default;
+int ActiveSetReuse::derivations() const { return d_->derivations; }
+ActiveSetReuse::Derived& ActiveSetReuse::derived(const LsqProblem& pr) {
+  if (d_->derivations == 0 || !Derived::same(pr.A, d_->A) || !Derived::same(pr.E, d_->E)) d_->derive(pr);
+  return *d_;
+}
+
+QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& settings, const Eigen::VectorXd* warm_start,
+                              ActiveSetReuse* reuse) {
   const auto start = std::chrono::steady_clock::now();
   QpResult res;
   res.backend = "active_set";
@@ -540,8 +603,11 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
   if (!settings.IsValid(&why)) return finish(QpStatus::invalid_problem, "settings: " + why);
   if (pr.f.size() != pr.A.rows() || pr.E.cols() != n || pr.b.size() != pr.E.rows() || (pr.E.rows() > 0 && pr.E.cols() != n))
     return finish(QpStatus::invalid_problem, "sizes of A, f, E, b disagree");
-  if (!all_finite(pr.A) || !pr.f.allFinite() || !all_finite(pr.E) || !pr.b.allFinite())
+  ActiveSetReuse::Derived* dv = reuse ? &reuse->derived(pr) : nullptr;
+  if (!(dv ? dv->finite : all_finite(pr.A) && all_finite(pr.E)) || !pr.f.allFinite() || !pr.b.allFinite())
     return finish(QpStatus::invalid_problem, "problem data holds NaN or Inf");
+  const DescentRows* rows1 = dv ? &dv->phase1 : nullptr;
+  const DescentRows* rows2 = dv ? &dv->phase2 : nullptr;
 
   res.y = VectorXd::Zero(n);
   res.lambda = VectorXd::Zero(pr.E.rows());
@@ -564,14 +630,18 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
     feasible_start = resid <= feas_tol;
   }
 
-  // One workspace for both phases (phase 1's objective is E, phase 2's A).
-  Workspace ws(std::max(pr.A.rows(), pr.E.rows()), n, pr.E.rows());
+  // One workspace for both phases (phase 1's objective is E, phase 2's A),
+  // or the one kept with the problem's derived data.
+  std::unique_ptr<Workspace> own_ws;
+  std::unique_ptr<Workspace>& ws_ptr = dv ? dv->ws : own_ws;
+  if (!ws_ptr) ws_ptr = std::make_unique<Workspace>(std::max(pr.A.rows(), pr.E.rows()), n, pr.E.rows());
+  Workspace& ws = *ws_ptr;
 
   // Phase 1: least equality residual over y >= 0.
   if (pr.E.rows() > 0 && !feasible_start) {
     const Descent p1 = passive_set_descent(pr.E, pr.b, MatrixXd(0, n), VectorXd(0), res.y, settings.max_iterations,
                                            settings.optimality_rel, 0.01 * feas_tol * feas_tol, ws, /*settle=*/warm,
-                                           false, settings.reuse_unchanged_pricing);
+                                           false, settings.reuse_unchanged_pricing, rows1);
     res.iterations = p1.iterations;
     res.equality_residual = (pr.E * res.y - pr.b).cwiseAbs().maxCoeff();
     if (res.equality_residual > feas_tol) {
@@ -585,7 +655,7 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
   // Phase 2: optimality, keeping the equalities.
   const Descent p2 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, res.y, settings.max_iterations - res.iterations,
                                          settings.optimality_rel, 0.0, ws, /*settle=*/warm, settings.skip_outside_span,
-                                         settings.reuse_unchanged_pricing);
+                                         settings.reuse_unchanged_pricing, rows2);
   res.iterations += p2.iterations;
   res.lambda = p2.lambda;
   res.objective = (pr.A * res.y - pr.f).squaredNorm();
@@ -608,13 +678,14 @@ QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& set
     for (Eigen::Index i = 0; i < bp.size(); ++i) bp[i] += 1e-9 * scale * (1.0 + 0.37 * static_cast<double>(i)) * (i % 2 ? -1.0 : 1.0);
     VectorXd y = VectorXd::Zero(n);
     const Descent q1 = passive_set_descent(pr.E, bp, MatrixXd(0, n), VectorXd(0), y, settings.max_iterations,
-                                           settings.optimality_rel, 0.0, ws);
-    const Descent q2 = passive_set_descent(pr.A, pr.f, pr.E, bp, y, settings.max_iterations, settings.optimality_rel, 0.0, ws);
+                                           settings.optimality_rel, 0.0, ws, false, false, true, rows1);
+    const Descent q2 = passive_set_descent(pr.A, pr.f, pr.E, bp, y, settings.max_iterations, settings.optimality_rel, 0.0,
+                                           ws, false, false, true, rows2);
     res.iterations += q1.iterations + q2.iterations;
     if (q2.outcome == Outcome::converged) {
       VectorXd ys = y;
       const Descent q3 = passive_set_descent(pr.A, pr.f, pr.E, pr.b, ys, settings.max_iterations, settings.optimality_rel,
-                                             0.0, ws, /*settle=*/true);
+                                             0.0, ws, /*settle=*/true, false, true, rows2);
       res.iterations += q3.iterations;
       double resid = (pr.E * ys - pr.b).cwiseAbs().maxCoeff();
       if (q3.outcome == Outcome::converged && resid <= feas_tol) {

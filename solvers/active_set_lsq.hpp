@@ -27,6 +27,7 @@
 // the method never cycles on degenerate ties and stops with a status.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "solvers/qp_types.hpp"
@@ -74,7 +75,30 @@ struct ActiveSetSettings {
 // previous contact event, padded for the new contacts), phase 1 starts
 // there. The optimum's objective is the same from any start; y, when not
 // unique, may differ.
+//
+// What a solve derives from A and E alone (that they are finite, their rows
+// laid out for the pricing, the objective's largest entry, the solver's
+// storage) can be kept for the next solve: a grasp analysed under several
+// external wrenches solves QPs that differ only in f (the closing's loaded
+// QPs and load capacities). Pass the same ActiveSetReuse to each; it checks
+// A and E against the ones it derived from, bit for bit, at every solve and
+// derives anew when they differ. The results are those of solves without it,
+// bit for bit. One per thread: a solve writes into it.
+class ActiveSetReuse {
+ public:
+  ActiveSetReuse();
+  ~ActiveSetReuse();
+  ActiveSetReuse(const ActiveSetReuse&) = delete;
+  ActiveSetReuse& operator=(const ActiveSetReuse&) = delete;
+  struct Derived;
+  Derived& derived(const LsqProblem& problem);  // the solver's use: matched or derived anew
+  int derivations() const;                      // how many times it derived (tests)
+
+ private:
+  std::unique_ptr<Derived> d_;
+};
+
 QpResult solve_lsq_active_set(const LsqProblem& problem, const ActiveSetSettings& settings = {},
-                              const Eigen::VectorXd* warm_start = nullptr);
+                              const Eigen::VectorXd* warm_start = nullptr, ActiveSetReuse* reuse = nullptr);
 
 }  // namespace eigenhand::solvers

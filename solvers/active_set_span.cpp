@@ -66,7 +66,7 @@ void reject_outside_span(const MatrixXd& E, Workspace& ws, const Eigen::Ref<cons
     double outside = 0.0;
     for (Eigen::Index c = 0; c < N.cols(); ++c) {
       double t = 0.0;  // N(:, c)' E_j
-      for (Eigen::Index r = 0; r < p; ++r) t += ws.Et[sz(r * n + j)] * N(r, c);
+      for (Eigen::Index r = 0; r < p; ++r) t += ws.et_rows[sz(r * n + j)] * N(r, c);
       outside += t * t;
     }
     if (outside > 1e-16 * norm2[j]) ws.rejected[sz(j)] = 1;

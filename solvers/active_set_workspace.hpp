@@ -81,8 +81,12 @@ struct Workspace {
   Buf<double> AF, EFt, AQt, N;
   Buf<double> yF, step, c, gz, tau, norms, vm, vm2, vp, vp2, lsq;
   // One descent: the objective's and the equalities' matrices row by row
-  // (for the pricing), and E' lambda.
+  // (for the pricing), and E' lambda. at_rows and et_rows point at the rows
+  // the descent prices with: At and Et, or the same rows derived once for
+  // every solve of the problem (ActiveSetReuse).
   Buf<double> At, Et, etl;
+  const double* at_rows = nullptr;
+  const double* et_rows = nullptr;
   Buf<int> perm, iperm;
   // One descent: the passive set (flags, and its columns in increasing
   // order), the bounds tried since the last progress, the residual, the

@@ -117,12 +117,13 @@ QpResult lsq_ipopt(const LsqProblem& p) {
 }
 
 // The active set, then Ipopt when it reports trouble (and the settings allow).
-QpResult lsq_active_set(const LsqProblem& p, const LsqSolveSettings& s, const Eigen::VectorXd* warm_start) {
+QpResult lsq_active_set(const LsqProblem& p, const LsqSolveSettings& s, const Eigen::VectorXd* warm_start,
+                        ActiveSetReuse* reuse) {
   ActiveSetSettings as = s.active_set;
   if (s.fallback_to_ipopt)
     as.max_iterations =
         static_cast<int>(std::min<long long>(as.max_iterations, 20LL * static_cast<long long>(p.A.cols()) + 1000));
-  QpResult q = solve_lsq_active_set(p, as, warm_start);
+  QpResult q = solve_lsq_active_set(p, as, warm_start, reuse);
   if (!s.fallback_to_ipopt || (q.status != QpStatus::numerical_error && q.status != QpStatus::iteration_limit)) return q;
   const std::string first = q.message;
   const QpStatus first_status = q.status;
@@ -164,7 +165,8 @@ BlockQpResult block_qp_ipopt(const BlockQp& qp) {
 
 }  // namespace
 
-QpResult solve_lsq(const LsqProblem& problem, const LsqSolveSettings& settings, const Eigen::VectorXd* warm_start) {
+QpResult solve_lsq(const LsqProblem& problem, const LsqSolveSettings& settings, const Eigen::VectorXd* warm_start,
+                   ActiveSetReuse* reuse) {
   if (!serves_lsq(settings.backend)) {
     QpResult r;
     r.status = QpStatus::invalid_problem;
@@ -172,7 +174,7 @@ QpResult solve_lsq(const LsqProblem& problem, const LsqSolveSettings& settings, 
     r.message = std::string("backend ") + to_string(settings.backend) + " does not solve the per-grasp QP (active_set or ipopt do)";
     return r;
   }
-  return settings.backend == Backend::active_set ? lsq_active_set(problem, settings, warm_start) : lsq_ipopt(problem);
+  return settings.backend == Backend::active_set ? lsq_active_set(problem, settings, warm_start, reuse) : lsq_ipopt(problem);
 }
 
 BlockQpResult solve_block_qp(const BlockQp& qp, const BlockQpSolveSettings& settings) {

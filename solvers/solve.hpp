@@ -56,9 +56,9 @@ struct LsqSolveSettings {
 // times larger, up to 1e8 |b|/|E| (QpResult::fallback says so), and an
 // optimum must meet the problem's own reduced-cost conditions, or the status
 // is numerical_error. A backend that does not serve this problem gives
-// invalid_problem.
+// invalid_problem. `reuse` (active set only): see ActiveSetReuse.
 QpResult solve_lsq(const LsqProblem& problem, const LsqSolveSettings& settings = {},
-                   const Eigen::VectorXd* warm_start = nullptr);
+                   const Eigen::VectorXd* warm_start = nullptr, ActiveSetReuse* reuse = nullptr);
 
 struct BlockQpSolveSettings {
   Backend backend = Backend::ipm;

@@ -112,13 +112,14 @@ bool usable(const blocks::GraspBlocks &b, const EquilibriumSettings &s, Equilibr
 
 // The QP p solved, and its verdict.
 EquilibriumResult solve_equilibrium(const model::HandModel &m, const blocks::GraspBlocks &b,
-                                    const EquilibriumSettings &s, const solvers::LsqProblem &p) {
+                                    const EquilibriumSettings &s, const solvers::LsqProblem &p,
+                                    solvers::ActiveSetReuse *reuse = nullptr) {
   EquilibriumResult r;
   solvers::LsqSolveSettings ss;
   ss.backend = s.backend;
   ss.fallback_to_ipopt = s.fallback_to_ipopt;
   ss.active_set = s.active_set;
-  const solvers::QpResult q = solvers::solve_lsq(p, ss, s.start.size() ? &s.start : nullptr);
+  const solvers::QpResult q = solvers::solve_lsq(p, ss, s.start.size() ? &s.start : nullptr, reuse);
   r.solver_status = q.status;
   r.backend = q.backend;
   r.fallback = q.fallback;
@@ -173,15 +174,16 @@ EquilibriumResult analyze_equilibrium(const model::HandModel &m, const blocks::G
 }
 
 EquilibriumResult analyze_equilibrium(const model::HandModel &m, const blocks::GraspBlocks &b,
-                                      const EquilibriumSettings &s, const solvers::LsqProblem &p) {
+                                      const EquilibriumSettings &s, const solvers::LsqProblem &p,
+                                      solvers::ActiveSetReuse *reuse) {
   EquilibriumResult r;
   if (!usable(b, s, r)) return r;
-  return solve_equilibrium(m, b, s, p);
+  return solve_equilibrium(m, b, s, p, reuse);
 }
 
 LoadCapacity load_capacity(const model::HandModel &m, const blocks::GraspBlocks &b, const EquilibriumSettings &s,
                            const Eigen::Matrix<double, 6, 1> &load, double max_multiple, double rel_tol,
-                           const EquilibriumResult *at_one) {
+                           const EquilibriumResult *at_one, solvers::ActiveSetReuse *reuse) {
   LoadCapacity c;
   if (!(max_multiple > 0) || !(rel_tol > 0) || !load.allFinite()) return c;
   EquilibriumSettings loaded = s;
@@ -190,11 +192,13 @@ LoadCapacity load_capacity(const model::HandModel &m, const blocks::GraspBlocks 
   EquilibriumResult check;
   const bool checked = usable(b, s, check);
   solvers::LsqProblem p = checked ? equilibrium_problem(m, b, s) : solvers::LsqProblem{};
+  solvers::ActiveSetReuse own;
+  solvers::ActiveSetReuse *shared = reuse ? reuse : &own;
   auto balances = [&](double t) {
     loaded.external_wrench = s.external_wrench + t * load;
     if (checked) set_external_wrench(m, loaded.external_wrench, p);
     const EquilibriumResult e = t == 1.0 && c.solves == 0 && at_one ? *at_one
-                                : checked                       ? analyze_equilibrium(m, b, loaded, p)
+                                : checked                       ? analyze_equilibrium(m, b, loaded, p, shared)
                                                                 : analyze_equilibrium(m, b, loaded);
     ++c.solves;
     if (e.status == GraspStatus::solver_failure) ++c.failures;

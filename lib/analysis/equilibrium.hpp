@@ -77,9 +77,11 @@ EquilibriumResult analyze_equilibrium(const model::HandModel& m, const blocks::G
 // The same verdict, bit for bit, from the QP that equilibrium_problem(m, b, s)
 // builds, given: for a grasp analyzed under several external wrenches (loads,
 // capacities), whose QPs differ only in the objective's right-hand side,
-// build it once and set that side per wrench (set_external_wrench).
+// build it once and set that side per wrench (set_external_wrench), and
+// pass one `reuse` to each solve (what the active set derives from the QP's
+// matrices is then derived once; solvers::ActiveSetReuse).
 EquilibriumResult analyze_equilibrium(const model::HandModel& m, const blocks::GraspBlocks& b, const EquilibriumSettings& s,
-                                      const solvers::LsqProblem& p);
+                                      const solvers::LsqProblem& p, solvers::ActiveSetReuse* reuse = nullptr);
 // Sets p's objective right-hand side to the external wrench w, as
 // equilibrium_problem forms it (the rest of the QP does not depend on w).
 void set_external_wrench(const model::HandModel& m, const Eigen::Matrix<double, 6, 1>& w, solvers::LsqProblem& p);
@@ -99,9 +101,11 @@ struct LoadCapacity {
 // `at_one`: the result of analyze_equilibrium with these settings and the
 // external wrench s.external_wrench + 1 * load (the same start), when the
 // caller has solved that QP already (the closing's loads hold it): the
-// first solve, taken as it is.
+// first solve, taken as it is. `reuse`: shared by the solves (one of the
+// caller's, e.g. the one its loaded QPs used; otherwise one of its own).
 LoadCapacity load_capacity(const model::HandModel& m, const blocks::GraspBlocks& b, const EquilibriumSettings& s,
                            const Eigen::Matrix<double, 6, 1>& load, double max_multiple = 1024.0,
-                           double rel_tol = 1e-2, const EquilibriumResult* at_one = nullptr);
+                           double rel_tol = 1e-2, const EquilibriumResult* at_one = nullptr,
+                           solvers::ActiveSetReuse* reuse = nullptr);
 
 }  // namespace eigenhand::analysis

@@ -504,7 +504,9 @@ void final_equilibrium(const ClosingModel &cm, const ClosingObject &ob, ClosingD
   // from the posture, so no row or column index is out of range.
   const analysis::EquilibriumSettings unloaded = final_qp_settings(cm, d, st.qp.external_wrench);
   solvers::LsqProblem p = analysis::equilibrium_problem(cm.hand_model, d.blocks, unloaded);
-  res.final_qp = analysis::analyze_equilibrium(cm.hand_model, d.blocks, unloaded, p);
+  // What the active set derives from the QP's matrices, once for its solves.
+  solvers::ActiveSetReuse reuse;
+  res.final_qp = analysis::analyze_equilibrium(cm.hand_model, d.blocks, unloaded, p, &reuse);
   const analysis::EquilibriumResult &e = res.final_qp;
   res.final_unbalance = e.status == analysis::GraspStatus::slip ? kNaN : e.unbalanced;
   // The loaded QPs: the final grasp's blocks (just built above, at the
@@ -515,7 +517,7 @@ void final_equilibrium(const ClosingModel &cm, const ClosingObject &ob, ClosingD
       analysis::EquilibriumSettings qs = final_qp_settings(cm, d, load_wrench(ob, l));
       qs.start = e.y;  // same constraints: the unloaded optimum is feasible
       analysis::set_external_wrench(cm.hand_model, qs.external_wrench, p);
-      res.load_qp.push_back(analysis::analyze_equilibrium(cm.hand_model, d.blocks, qs, p));
+      res.load_qp.push_back(analysis::analyze_equilibrium(cm.hand_model, d.blocks, qs, p, &reuse));
     }
   if (e.status == analysis::GraspStatus::stable && !st.capacity_loads.empty()) {
     analysis::EquilibriumSettings qs = unloaded;
@@ -530,7 +532,7 @@ void final_equilibrium(const ClosingModel &cm, const ClosingObject &ob, ClosingD
         if (std::memcmp(wk.data(), once.data(), sizeof(double) * 6) == 0) at_one = &res.load_qp[k];
       }
       res.load_capacity.push_back(analysis::load_capacity(cm.hand_model, d.blocks, qs, w, st.capacity_limit,
-                                                          st.capacity_tolerance, at_one));
+                                                          st.capacity_tolerance, at_one, &reuse));
     }
   }
 }

@@ -177,8 +177,9 @@ TEST(Equilibrium, AnExternalLoadIsHeldUpToTheFrictionTheTendonBuys) {
 // given, set_external_wrench per wrench, as the closing's loads and
 // load_capacity use it) against building it per wrench: the same verdict,
 // forces and multipliers bit for bit, on every grasp of the shipped pool
-// under loads along each axis and about it, warm-started or not; and a QP
-// for the wrong settings is never built: bad settings are refused first.
+// under loads along each axis and about it, warm-started or not, with the
+// solver's derivations kept across the wrenches or not; and a QP for the
+// wrong settings is never built: bad settings are refused first.
 TEST(Equilibrium, OneQpForManyWrenchesGivesTheSameVerdicts) {
   const auto& m = test::gripper2f();
   const pool::Pool p = pool::load_pool(test::data("pools/gripper2f-basics.yaml"), m);
@@ -192,6 +193,7 @@ TEST(Equilibrium, OneQpForManyWrenchesGivesTheSameVerdicts) {
     const analysis::EquilibriumResult base = analysis::analyze_equilibrium(m, b, s);
     if (base.status == GraspStatus::solver_failure) continue;
     solvers::LsqProblem qp = analysis::equilibrium_problem(m, b, s);
+    solvers::ActiveSetReuse reuse;  // what the solver derives from the QP's matrices, kept across the wrenches
     for (int k = 0; k < 12; ++k) {
       analysis::EquilibriumSettings loaded = s;
       loaded.external_wrench[k % 6] = (k < 6 ? 0.05 : -0.02) * (1 + k);
@@ -204,6 +206,11 @@ TEST(Equilibrium, OneQpForManyWrenchesGivesTheSameVerdicts) {
       EXPECT_EQ(a.y, c.y) << g.id << " " << k;
       EXPECT_EQ(a.lambda, c.lambda) << g.id << " " << k;
       if (a.status != GraspStatus::slip) EXPECT_EQ(a.unbalanced, c.unbalanced) << g.id << " " << k;
+      const analysis::EquilibriumResult r = analysis::analyze_equilibrium(m, b, loaded, qp, &reuse);
+      ASSERT_EQ(a.status, r.status) << g.id << " " << k;
+      EXPECT_EQ(a.y, r.y) << g.id << " " << k;
+      EXPECT_EQ(a.lambda, r.lambda) << g.id << " " << k;
+      EXPECT_EQ(a.iterations, r.iterations) << g.id << " " << k;
       ++compared;
       (a.status == GraspStatus::stable ? stable : other) += 1;
     }
