@@ -303,14 +303,34 @@ void end_state(const ClosingModel &cm, const ClosingObject &ob, ClosingData &d, 
   res.stops.clear();
   for (int i = 0; i < m.dofs(); ++i)
     if (const int side = limit_side(m, i, d.q[i])) res.stops.emplace_back(i, side);
-  // A link whose gap is a measured distance was measured at these poses
-  // (every step that moves it clears `exact`): its distance is not queried
-  // again.
-  res.min_distance = std::numeric_limits<double>::infinity();
+  // The least link-object distance. A link whose gap is a measured distance
+  // was measured at these poses (every step that moves it clears `exact`):
+  // it is not queried again. The others, least gap first: one whose gap (a
+  // lower bound) lies beyond the least distance so far, or that the
+  // object's tree shows farther than it (geometry::farther_than), cannot
+  // hold the least distance and is not measured. The same least distance,
+  // bit for bit, from fewer queries.
+  double least = std::numeric_limits<double>::infinity();
+  std::vector<int> others;
   for (std::size_t l = 0; l < m.links.size(); ++l)
-    if (!cm.hand.links[l].empty())
-      res.min_distance =
-          std::min(res.min_distance, d.exact[l] ? d.last[l].distance : query(cm, ob, d, static_cast<int>(l)).distance);
+    if (!cm.hand.links[l].empty()) {
+      if (d.exact[l])
+        least = std::min(least, d.last[l].distance);
+      else
+        others.push_back(static_cast<int>(l));
+    }
+  std::stable_sort(others.begin(), others.end(),
+                   [&](int a, int b) { return d.gap[static_cast<std::size_t>(a)] < d.gap[static_cast<std::size_t>(b)]; });
+  for (const int l : others) {
+    const auto li = static_cast<std::size_t>(l);
+    if (least < std::numeric_limits<double>::infinity()) {
+      // (A gap not yet set is +infinity, no bound; the margin is beyond any rounding of one.)
+      if (std::isfinite(d.gap[li]) && d.gap[li] > least + (least * 1e-9 + 1e-12)) continue;
+      if (geometry::farther_than(cm.hand.links[li], d.poses[li], ob.mesh, ob.pose, least)) continue;
+    }
+    least = std::min(least, query(cm, ob, d, l).distance);
+  }
+  res.min_distance = least;
 }
 
 // The start: nothing may intersect; anything within the tolerance touches.

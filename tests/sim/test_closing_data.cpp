@@ -168,9 +168,11 @@ TEST(ClosingPhases, RunCandidatesOnTwoThreadsGivesTheFreshResults) {
   EXPECT_LT(stable, closed);
 }
 
+// The closing's least link-object distance at the end (measured only for
+// links that can hold it: see end_state) against every link measured anew.
 TEST(ClosingPhases, FinalSmallestDistanceIsMeasuredAfresh) {
   MugCandidates c;
-  c.settings.count = 12;
+  c.settings.count = 48;
   int touching = 0;
   for (const CandidateResult& r : run_candidates(c.m, c.values, c.hand, c.object, c.settings)) {
     if (r.miss || r.closing.status == ClosingStatus::initial_collision) continue;
