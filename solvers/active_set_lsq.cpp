@@ -322,21 +322,24 @@ Inner minimize_passive(DescentState& s, int enter) {
 // rounding must not choose the path. any_negative: some bound, rejected or
 // not, has a reduced cost below -tol.
 int pick_entering(const Buf<char>& passive, const Buf<char>& rejected, const Eigen::Ref<const VectorXd>& mu, double tol,
-                  bool* any_negative) {
+                  bool* any_negative, const Buf<int>& candidates) {
+  // One pass over the columns lists the candidates (in increasing index)
+  // and their least reduced cost; the second runs over that list only.
   double most_negative = -tol;
-  bool found = false;
-  *any_negative = false;
+  bool negative = false;
+  std::size_t count = 0;
+  const double* m = mu.data();
   for (Eigen::Index j = 0; j < mu.size(); ++j) {
-    if (passive[sz(j)] || mu[j] >= -tol) continue;
-    *any_negative = true;
+    if (m[j] >= -tol || passive[sz(j)]) continue;  // (a NaN counts as negative, never picked)
+    negative = true;
     if (!rejected[sz(j)]) {
-      most_negative = std::min(most_negative, mu[j]);
-      found = true;
+      most_negative = std::min(most_negative, m[j]);
+      candidates[count++] = static_cast<int>(j);
     }
   }
-  if (!found) return -1;
-  for (Eigen::Index j = 0; j < mu.size(); ++j)
-    if (!passive[sz(j)] && !rejected[sz(j)] && mu[j] < -tol && mu[j] <= most_negative + tol) return static_cast<int>(j);
+  *any_negative = negative;
+  for (std::size_t i = 0; i < count; ++i)
+    if (m[candidates[i]] <= most_negative + tol) return candidates[i];
   return -1;
 }
 
@@ -443,13 +446,13 @@ Descent passive_set_descent(const MatrixXd& A, const VectorXd& f, const MatrixXd
     if (corrected && p > 0) kept.corrected_multipliers(correct, tol, lambda, mu);
     if (skip_outside_span) reject_outside_span(E, ws, mu, tol, e_norm2);
     bool any_negative = false;
-    int enter = pick_entering(passive, rejected, mu, tol, &any_negative);
+    int enter = pick_entering(passive, rejected, mu, tol, &any_negative, ws.entering);
     if (enter < 0 && any_negative && p > 0 && !corrected) {
       corrected = true;
       kept.corrected_multipliers(correct, tol, lambda, mu);
       std::fill(rejected.begin(), rejected.end(), 0);
       if (skip_outside_span) reject_outside_span(E, ws, mu, tol, e_norm2);
-      enter = pick_entering(passive, rejected, mu, tol, &any_negative);
+      enter = pick_entering(passive, rejected, mu, tol, &any_negative, ws.entering);
     }
     s.out.lambda = lambda;
     if (enter < 0) {

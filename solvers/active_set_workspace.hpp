@@ -56,13 +56,13 @@ class Arena {
 // columns, p the equality rows.
 struct Workspace {
   Workspace(Eigen::Index rows, Eigen::Index n, Eigen::Index p)
-      : doubles(double_count(sz(rows), sz(n), sz(p))), ints(sz(std::max(n, p)) + sz(n)), flags(2 * sz(n)),
+      : doubles(double_count(sz(rows), sz(n), sz(p))), ints(sz(std::max(n, p)) + 2 * sz(n)), flags(2 * sz(n)),
         AF(doubles.take(sz(rows * n))), EFt(doubles.take(sz(n * p))), AQt(doubles.take(sz(n * rows))),
         N(doubles.take(sz(rows * n))), yF(doubles.take(sz(n))), step(doubles.take(sz(n))), c(doubles.take(sz(n))),
         gz(doubles.take(sz(n))), tau(doubles.take(sz(n))), norms(doubles.take(2 * sz(std::max(n, p)))),
         vm(doubles.take(sz(rows))), vm2(doubles.take(sz(rows))), vp(doubles.take(sz(p))), vp2(doubles.take(sz(p))),
         lsq(doubles.take(lsq_count(sz(rows), sz(n)))), At(doubles.take(sz(rows * n))), Et(doubles.take(sz(p * n))),
-        etl(doubles.take(sz(n))), perm(ints.take(sz(std::max(n, p)))), iperm(ints.take(sz(n))),
+        etl(doubles.take(sz(n))), perm(ints.take(sz(std::max(n, p)))), iperm(ints.take(sz(n))), entering(ints.take(sz(n))),
         passive(flags.take(sz(n))), rejected(flags.take(sz(n))), r(rows), g(n), mu(n), lambda(p), step_lambda(p),
         updated(static_cast<int>(p), static_cast<int>(rows), static_cast<int>(n)) {
     free_set.reserve(sz(n));
@@ -88,6 +88,7 @@ struct Workspace {
   const double* at_rows = nullptr;
   const double* et_rows = nullptr;
   Buf<int> perm, iperm;
+  Buf<int> entering;  // the pricing's candidates to enter
   // One descent: the passive set (flags, and its columns in increasing
   // order), the bounds tried since the last progress, the residual, the
   // gradient, the reduced costs and the multipliers.
