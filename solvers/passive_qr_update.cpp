@@ -64,21 +64,26 @@ PassiveQr::PassiveQr(int p, int m, int n)
   work_.resize(at(4 * span_ + m_ * cap_));
 }
 
-// The per-grasp sizes (6 equality rows, 6 objective rows) compiled with
-// fixed loop lengths (P, M > 0); P = M = 0 reads them at run time.
+// The per-grasp sizes of the shipped hands (6 or 8 equality rows, the
+// joints; 6 objective rows, the wrench) compiled with fixed loop lengths
+// (P, M > 0): the same operations in the same order, unrolled. P = M = 0
+// reads them at run time.
 void PassiveQr::insert(const Eigen::MatrixXd& E, const Eigen::MatrixXd& A, int column) {
   if (p_ == 6 && A.rows() == 6) insert_sized<6, 6>(E, A, column);
+  else if (p_ == 8 && A.rows() == 6) insert_sized<8, 6>(E, A, column);
   else insert_sized<0, 0>(E, A, column);
 }
 
 void PassiveQr::remove(int position) {
   if (p_ == 6 && m_ == 6) remove_sized<6, 6>(position);
+  else if (p_ == 8 && m_ == 6) remove_sized<8, 6>(position);
   else remove_sized<0, 0>(position);
 }
 
 bool PassiveQr::step(const Eigen::MatrixXd& A, const Eigen::VectorXd& f, const Eigen::MatrixXd& E,
                      const Eigen::VectorXd& b, const double* y, double* step) {
   if (p_ == 6 && A.rows() == 6) return step_sized<6, 6>(A, f, E, b, y, step);
+  if (p_ == 8 && A.rows() == 6) return step_sized<8, 6>(A, f, E, b, y, step);
   return step_sized<0, 0>(A, f, E, b, y, step);
 }
 

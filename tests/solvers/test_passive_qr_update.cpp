@@ -5,6 +5,8 @@
 // declines (the solver then takes the pivoted path).
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <random>
@@ -39,13 +41,17 @@ Eigen::VectorXd svd_step(const Eigen::MatrixXd& EF, const Eigen::MatrixXd& AF, c
 
 }  // namespace
 
-// Random passive sets of random 6 x 40 blocks (the per-grasp sizes), changed
-// by one column, several, or all at once: each sync is an update or a fresh
-// factorization, and both must give the step of the SVD route.
+// Random passive sets of random p x 40 blocks (the per-grasp sizes: 6 or 8
+// joint rows, compiled with fixed sizes, and 5, read at run time; 6 wrench
+// rows), changed by one column, several, or all at once: each sync is an
+// update or a fresh factorization, and both must give the step of the SVD
+// route.
 TEST(PassiveQrUpdate, StepsAndMultipliersMatchTheSvdRouteAcrossUpdates) {
+ for (const int p : {6, 8, 5}) {
+  SCOPED_TRACE("p = " + std::to_string(p));
   std::mt19937 rng(2718);
   std::normal_distribution<double> nd;
-  const int p = 6, m = 6, n = 40;
+  const int m = 6, n = 40, most = p + 8;  // passive columns kept: 1..most
   int steps = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const Eigen::MatrixXd E = Eigen::MatrixXd::NullaryExpr(p, n, [&] { return nd(rng); });
@@ -58,7 +64,7 @@ TEST(PassiveQrUpdate, StepsAndMultipliersMatchTheSvdRouteAcrossUpdates) {
       // Add or drop one column (mostly), or several; keep 1..14 passive.
       const int moves = change % 7 == 6 ? 3 : 1;
       for (int mv = 0; mv < moves; ++mv) {
-        const bool grow = F.size() < 2 || (F.size() < 14 && rng() % 2);
+        const bool grow = F.size() < 2 || (static_cast<int>(F.size()) < most && rng() % 2);
         if (grow) {
           int j;
           do j = static_cast<int>(rng() % n);
@@ -76,7 +82,7 @@ TEST(PassiveQrUpdate, StepsAndMultipliersMatchTheSvdRouteAcrossUpdates) {
       Eigen::VectorXd d = Eigen::VectorXd::Constant(k, 7.0);
       const bool ok = qr.step(A, f, E, b, y.data(), d.data());
       // Random Gaussian blocks: ranks are clear exactly when the shapes allow
-      // full column rank of E_F' (k >= 6) and of N (k - 6 <= 6).
+      // full column rank of E_F' (k >= p) and of N (k - p <= 6).
       ASSERT_EQ(ok, k >= p && k - p <= m) << "k = " << k;
       if (!ok) {
         EXPECT_EQ(d, Eigen::VectorXd::Constant(k, 7.0));  // untouched
@@ -94,7 +100,8 @@ TEST(PassiveQrUpdate, StepsAndMultipliersMatchTheSvdRouteAcrossUpdates) {
       EXPECT_LT((lambda - lref).norm(), 1e-10 * (1 + lref.norm()));
     }
   }
-  EXPECT_GT(steps, 500);  // 770 of the 2,400 passive sets allow full ranks
+  EXPECT_GT(steps, 400);  // of the 2,400 passive sets, 448 (p = 8) to 1,117 (p = 5) allow full ranks
+ }
 }
 
 // Rank-deficient blocks: E of rank 5 (E_F' never has full column rank), and
