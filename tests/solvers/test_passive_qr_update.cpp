@@ -47,61 +47,61 @@ Eigen::VectorXd svd_step(const Eigen::MatrixXd& EF, const Eigen::MatrixXd& AF, c
 // update or a fresh factorization, and both must give the step of the SVD
 // route.
 TEST(PassiveQrUpdate, StepsAndMultipliersMatchTheSvdRouteAcrossUpdates) {
- for (const int p : {6, 8, 5}) {
-  SCOPED_TRACE("p = " + std::to_string(p));
-  std::mt19937 rng(2718);
-  std::normal_distribution<double> nd;
-  const int m = 6, n = 40, most = p + 8;  // passive columns kept: 1..most
-  int steps = 0;
-  for (int trial = 0; trial < 40; ++trial) {
-    const Eigen::MatrixXd E = Eigen::MatrixXd::NullaryExpr(p, n, [&] { return nd(rng); });
-    const Eigen::MatrixXd A = Eigen::MatrixXd::NullaryExpr(m, n, [&] { return nd(rng); });
-    const Eigen::VectorXd f = Eigen::VectorXd::NullaryExpr(m, [&] { return nd(rng); });
-    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(p, [&] { return nd(rng); });
-    PassiveQr qr(p, m, n);
-    std::vector<int> F;
-    for (int change = 0; change < 60; ++change) {
-      // Add or drop one column (mostly), or several; keep 1..14 passive.
-      const int moves = change % 7 == 6 ? 3 : 1;
-      for (int mv = 0; mv < moves; ++mv) {
-        const bool grow = F.size() < 2 || (static_cast<int>(F.size()) < most && rng() % 2);
-        if (grow) {
-          int j;
-          do j = static_cast<int>(rng() % n);
-          while (std::binary_search(F.begin(), F.end(), j));
-          F.insert(std::lower_bound(F.begin(), F.end(), j), j);
-        } else {
-          F.erase(F.begin() + static_cast<std::ptrdiff_t>(rng() % F.size()));
+  for (const int p : {6, 8, 5}) {
+    SCOPED_TRACE("p = " + std::to_string(p));
+    std::mt19937 rng(2718);
+    std::normal_distribution<double> nd;
+    const int m = 6, n = 40, most = p + 8;  // passive columns kept: 1..most
+    int steps = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      const Eigen::MatrixXd E = Eigen::MatrixXd::NullaryExpr(p, n, [&] { return nd(rng); });
+      const Eigen::MatrixXd A = Eigen::MatrixXd::NullaryExpr(m, n, [&] { return nd(rng); });
+      const Eigen::VectorXd f = Eigen::VectorXd::NullaryExpr(m, [&] { return nd(rng); });
+      const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(p, [&] { return nd(rng); });
+      PassiveQr qr(p, m, n);
+      std::vector<int> F;
+      for (int change = 0; change < 60; ++change) {
+        // Add or drop one column (mostly), or several; keep 1..14 passive.
+        const int moves = change % 7 == 6 ? 3 : 1;
+        for (int mv = 0; mv < moves; ++mv) {
+          const bool grow = F.size() < 2 || (static_cast<int>(F.size()) < most && rng() % 2);
+          if (grow) {
+            int j;
+            do j = static_cast<int>(rng() % n);
+            while (std::binary_search(F.begin(), F.end(), j));
+            F.insert(std::lower_bound(F.begin(), F.end(), j), j);
+          } else {
+            F.erase(F.begin() + static_cast<std::ptrdiff_t>(rng() % F.size()));
+          }
         }
+        ASSERT_TRUE(qr.sync(E, A, F));
+        ASSERT_EQ(qr.size(), static_cast<int>(F.size()));
+        const Eigen::MatrixXd EF = cols(E, F), AF = cols(A, F);
+        const Eigen::Index k = EF.cols();
+        Eigen::VectorXd y = Eigen::VectorXd::NullaryExpr(k, [&] { return std::abs(nd(rng)); });
+        Eigen::VectorXd d = Eigen::VectorXd::Constant(k, 7.0);
+        const bool ok = qr.step(A, f, E, b, y.data(), d.data());
+        // Random Gaussian blocks: ranks are clear exactly when the shapes allow
+        // full column rank of E_F' (k >= p) and of N (k - p <= 6).
+        ASSERT_EQ(ok, k >= p && k - p <= m) << "k = " << k;
+        if (!ok) {
+          EXPECT_EQ(d, Eigen::VectorXd::Constant(k, 7.0));  // untouched
+          continue;
+        }
+        ++steps;
+        const Eigen::VectorXd expected = svd_step(EF, AF, f, b, y);
+        EXPECT_LT((d - expected).norm(), 1e-10 * (1 + expected.norm())) << "trial " << trial << " change " << change;
+        EXPECT_LT((EF * (y + d) - b).norm(), 1e-10 * (1 + b.norm()));
+        // Multipliers of a gradient: the least-squares solution of E_F' lambda = g.
+        const Eigen::VectorXd g = Eigen::VectorXd::NullaryExpr(k, [&] { return nd(rng); });
+        Eigen::VectorXd lambda(p);
+        qr.multipliers(g.data(), lambda);
+        const Eigen::VectorXd lref = EF.transpose().colPivHouseholderQr().solve(g);
+        EXPECT_LT((lambda - lref).norm(), 1e-10 * (1 + lref.norm()));
       }
-      ASSERT_TRUE(qr.sync(E, A, F));
-      ASSERT_EQ(qr.size(), static_cast<int>(F.size()));
-      const Eigen::MatrixXd EF = cols(E, F), AF = cols(A, F);
-      const Eigen::Index k = EF.cols();
-      Eigen::VectorXd y = Eigen::VectorXd::NullaryExpr(k, [&] { return std::abs(nd(rng)); });
-      Eigen::VectorXd d = Eigen::VectorXd::Constant(k, 7.0);
-      const bool ok = qr.step(A, f, E, b, y.data(), d.data());
-      // Random Gaussian blocks: ranks are clear exactly when the shapes allow
-      // full column rank of E_F' (k >= p) and of N (k - p <= 6).
-      ASSERT_EQ(ok, k >= p && k - p <= m) << "k = " << k;
-      if (!ok) {
-        EXPECT_EQ(d, Eigen::VectorXd::Constant(k, 7.0));  // untouched
-        continue;
-      }
-      ++steps;
-      const Eigen::VectorXd expected = svd_step(EF, AF, f, b, y);
-      EXPECT_LT((d - expected).norm(), 1e-10 * (1 + expected.norm())) << "trial " << trial << " change " << change;
-      EXPECT_LT((EF * (y + d) - b).norm(), 1e-10 * (1 + b.norm()));
-      // Multipliers of a gradient: the least-squares solution of E_F' lambda = g.
-      const Eigen::VectorXd g = Eigen::VectorXd::NullaryExpr(k, [&] { return nd(rng); });
-      Eigen::VectorXd lambda(p);
-      qr.multipliers(g.data(), lambda);
-      const Eigen::VectorXd lref = EF.transpose().colPivHouseholderQr().solve(g);
-      EXPECT_LT((lambda - lref).norm(), 1e-10 * (1 + lref.norm()));
     }
+    EXPECT_GT(steps, 400);  // of the 2,400 passive sets, 448 (p = 8) to 1,117 (p = 5) allow full ranks
   }
-  EXPECT_GT(steps, 400);  // of the 2,400 passive sets, 448 (p = 8) to 1,117 (p = 5) allow full ranks
- }
 }
 
 // Rank-deficient blocks: E of rank 5 (E_F' never has full column rank), and
