@@ -4,6 +4,7 @@ add_library(eigenhand_solvers
   presolve.cpp
   active_set_lsq.cpp
   active_set_span.cpp
+  active_set_reuse.cpp
   householder_kernels.cpp
   passive_qr_update.cpp
   ipopt_qp.cpp

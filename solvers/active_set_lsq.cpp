@@ -1,6 +1,7 @@
 #include "solvers/active_set_lsq.hpp"
 
 #include "solvers/active_set_pricing.hpp"
+#include "solvers/active_set_reuse_data.hpp"
 #include "solvers/active_set_span.hpp"
 #include "solvers/active_set_workspace.hpp"
 #include "solvers/householder_kernels.hpp"
@@ -10,7 +11,6 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -43,25 +43,10 @@ using active_set_internal::squared_column_norms;
 using active_set_internal::transposed_product;
 using active_set_internal::certified_null_basis;
 using active_set_internal::reject_outside_span;
+using active_set_internal::all_finite;
+using active_set_internal::DescentRows;
+using active_set_internal::largest_entry;
 
-// Whether every entry is finite: x * 0 is 0 for finite x and NaN for NaN or
-// Inf, so the sum is 0 exactly when all are (one vectorized pass, where
-// allFinite tests entry by entry).
-bool all_finite(const MatrixXd& m) { return (m.array() * 0.0).sum() == 0.0; }
-
-// The largest |entry| of an objective's matrix (at least 1e-300): the
-// scale of its columns in the rounding noise of a descent.
-double largest_entry(const MatrixXd& A) { return A.size() ? std::max(A.cwiseAbs().maxCoeff(), 1e-300) : 1e-300; }
-
-// What a descent prices with, derived from its A and E alone: their rows
-// (row-major copies, for the pricing) and the objective's largest entry.
-// Derived once for every solve of a problem (ActiveSetReuse), or by the
-// descent itself into its workspace (null).
-struct DescentRows {
-  const double* at = nullptr;
-  const double* et = nullptr;
-  double col_scale = 1e-300;
-};
 
 
 // The passive columns of A (m x k) into ws.AF.
@@ -554,41 +539,6 @@ void correct_multipliers(const MatrixXd& E, Workspace& ws, double tol, VectorXd&
 }
 
 }  // namespace
-
-// A problem's A and E, and what the solves derive from them alone.
-struct ActiveSetReuse::Derived {
-  MatrixXd A, E;  // the matrices derived from (compared bit for bit)
-  bool finite = false;
-  std::vector<double> at, et;  // their rows
-  DescentRows phase1, phase2;  // phase 1's objective is E, phase 2's A
-  std::unique_ptr<Workspace> ws;
-  int derivations = 0;
-  static bool same(const MatrixXd& a, const MatrixXd& b) {
-    return a.rows() == b.rows() && a.cols() == b.cols() &&
-           (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * sz(a.size())) == 0);
-  }
-  void derive(const LsqProblem& pr) {
-    ++derivations;
-    A = pr.A;
-    E = pr.E;
-    finite = all_finite(A) && all_finite(E);
-    at.resize(sz(A.size()));
-    et.resize(sz(E.size()));
-    rows_of(A, at.data());
-    rows_of(E, et.data());
-    phase1 = DescentRows{et.data(), nullptr, largest_entry(E)};
-    phase2 = DescentRows{at.data(), et.data(), largest_entry(A)};
-    ws.reset();  // sized at the first solve that needs it
-  }
-};
-
-ActiveSetReuse::ActiveSetReuse() : d_(std::make_unique<Derived>()) {}
-ActiveSetReuse::~ActiveSetReuse() = default;
-int ActiveSetReuse::derivations() const { return d_->derivations; }
-ActiveSetReuse::Derived& ActiveSetReuse::derived(const LsqProblem& pr) {
-  if (d_->derivations == 0 || !Derived::same(pr.A, d_->A) || !Derived::same(pr.E, d_->E)) d_->derive(pr);
-  return *d_;
-}
 
 QpResult solve_lsq_active_set(const LsqProblem& pr, const ActiveSetSettings& settings, const Eigen::VectorXd* warm_start,
                               ActiveSetReuse* reuse) {
